@@ -1,0 +1,6 @@
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+
+add_executable(sweepwatch sweepwatch.cpp)
+target_link_libraries(sweepwatch PRIVATE sweepwatch::core CLI11::CLI11 spdlog::spdlog sweepwatch_warnings)
+install(TARGETS sweepwatch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

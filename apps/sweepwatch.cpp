@@ -1,0 +1,143 @@
+// sweepwatch command line program: inspect, convert and calibrate skeleton recordings.
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/io/inspection.hpp"
+#include "sweepwatch/io/recording_jsonl.hpp"
+#include "sweepwatch/io/source.hpp"
+#include "sweepwatch/skeleton/body_profile.hpp"
+#include "sweepwatch/skeleton/calibration.hpp"
+
+namespace sw = sweepwatch;
+
+namespace {
+
+// Options every command that reads a skeleton source accepts.
+struct SourceArgs {
+  std::string path;
+  std::optional<double> rate_hz;
+  double unit_m = 1.0;
+  std::optional<double> bvh_scale;
+  bool bvh_keep_first = false;
+  bool bvh_drop_first = false;
+
+  void add_to(CLI::App& cmd, const std::string& name, const std::string& what) {
+    cmd.add_option(name, path, what)->required();
+    cmd.add_option("--rate", rate_hz, "frame rate in Hz, for formats without timestamps (OpenPose, COCO-17, upper-body text)")
+        ->check(CLI::PositiveNumber);
+    cmd.add_option("--unit", unit_m, "metres per file unit for OpenPose / COCO-17 (0.001 for millimetres)")->check(CLI::PositiveNumber);
+    cmd.add_option("--bvh-scale", bvh_scale, "metres per BVH unit (default: CMU 0.056444, bvh11 1.0)")->check(CLI::PositiveNumber);
+    auto* keep = cmd.add_flag("--bvh-keep-first", bvh_keep_first, "keep the first BVH frame (default for bvh11)");
+    cmd.add_flag("--bvh-drop-first", bvh_drop_first, "drop the first BVH frame, an added T-pose (default for CMU)")->excludes(keep);
+  }
+
+  [[nodiscard]] sw::Recording read() const {
+    sw::SourceOptions o;
+    o.rate_hz = rate_hz;
+    o.unit_m = unit_m;
+    o.bvh_scale = bvh_scale;
+    if (bvh_keep_first) o.bvh_drop_first_frame = false;
+    if (bvh_drop_first) o.bvh_drop_first_frame = true;
+    sw::Recording r = sw::read_source(path, o);
+    spdlog::info("read {} frames from {} ({})", r.frames.size(), r.source, r.format);
+    return r;
+  }
+};
+
+sw::BodyProfile load_profile(const std::string& path) {
+  if (path.empty()) return sw::default_adult_profile();
+  sw::BodyProfile p = sw::load_body_profile(path);
+  spdlog::info("body profile '{}' from {}", p.name, path);
+  return p;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sweepwatch: predictive spatio-temporal collision watchdog for human-robot collaboration"};
+  app.require_subcommand(1);
+  std::string log_level = "warn";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+
+  // inspect
+  auto* inspect = app.add_subcommand("inspect", "read a skeleton source and report frames, rate, missing joints, rejections, repairs");
+  SourceArgs inspect_src;
+  inspect_src.add_to(*inspect, "SOURCE", "recording (.jsonl), BVH, OpenPose .json or folder, COCO-17 .json, upper-body .txt");
+  std::string inspect_profile;
+  inspect->add_option("--profile", inspect_profile, "body profile (YAML) for the filter; default: the built-in adult profile")
+      ->check(CLI::ExistingFile);
+
+  // convert
+  auto* convert = app.add_subcommand("convert", "convert any skeleton source to a sweepwatch recording (.jsonl)");
+  SourceArgs convert_src;
+  convert_src.add_to(*convert, "IN", "skeleton source");
+  std::string convert_out;
+  convert->add_option("OUT", convert_out, "output recording (.jsonl)")->required();
+
+  // calibrate
+  auto* calibrate = app.add_subcommand("calibrate", "measure a body profile (segment lengths, tolerances, histograms) from a recording");
+  SourceArgs calib_src;
+  calib_src.add_to(*calibrate, "RECORDING", "skeleton source taken under good conditions");
+  std::string calib_out = "body_profile.yaml";
+  std::string calib_csv;
+  std::string calib_svg;
+  std::string calib_name = "calibrated";
+  sw::CalibrationOptions calib_opts;
+  calibrate->add_option("-o,--output", calib_out, "body profile to write (YAML)")->capture_default_str();
+  calibrate->add_option("--name", calib_name, "profile name")->capture_default_str();
+  calibrate->add_option("--histograms-csv", calib_csv, "histogram CSV (default: OUTPUT with .histograms.csv)");
+  calibrate->add_option("--histograms-svg", calib_svg, "histogram image (default: OUTPUT with .histograms.svg)");
+  calibrate->add_option("-k,--k-sigma", calib_opts.k_sigma, "tolerance = k * standard deviation")->check(CLI::PositiveNumber)->capture_default_str();
+  calibrate->add_option("--floor", calib_opts.tolerance_floor_m, "smallest tolerance, metres")->check(CLI::PositiveNumber)->capture_default_str();
+  calibrate->add_option("--ceiling", calib_opts.tolerance_ceiling_m, "largest tolerance, metres")->check(CLI::PositiveNumber)->capture_default_str();
+
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  spdlog::set_default_logger(spdlog::default_logger());
+
+  try {
+    if (*inspect) {
+      const sw::Recording rec = inspect_src.read();
+      std::cout << sw::format_inspection(sw::inspect(rec, load_profile(inspect_profile)));
+    } else if (*convert) {
+      const sw::Recording rec = convert_src.read();
+      sw::write_recording_jsonl(rec, convert_out);
+      std::cout << "wrote " << rec.frames.size() << " frames to " << convert_out << "\n";
+    } else if (*calibrate) {
+      const sw::Recording rec = calib_src.read();
+      sw::BodyProfile base = sw::default_adult_profile();
+      base.name = calib_name;
+      const sw::Calibration cal = sw::calibrate(rec.frames, base, calib_opts);
+      std::filesystem::path out(calib_out);
+      if (calib_csv.empty()) calib_csv = std::filesystem::path(out).replace_extension(".histograms.csv").string();
+      if (calib_svg.empty()) calib_svg = std::filesystem::path(out).replace_extension(".histograms.svg").string();
+      sw::save_body_profile(cal.profile, out);
+      sw::write_histograms_csv(cal, calib_csv);
+      sw::write_histograms_svg(cal, calib_svg);
+      std::printf("%-12s %8s %9s %9s %9s\n", "segment", "samples", "mean_m", "sd_m", "tol_m");
+      for (sw::Segment s : sw::kAllSegments) {
+        const sw::SegmentLimits& l = cal.profile[s];
+        std::printf("%-12s %8zu %9.4f %9.4f %9.4f%s\n", std::string(sw::segment_name(s)).c_str(), l.samples, l.nominal_m, l.stddev_m,
+                    l.tolerance_m, l.samples == 0 ? "  (not measured: default kept)" : "");
+      }
+      std::cout << "wrote " << calib_out << ", " << calib_csv << ", " << calib_svg << "\n";
+    }
+  } catch (const sw::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

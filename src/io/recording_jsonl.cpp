@@ -1,0 +1,155 @@
+#include "sweepwatch/io/recording_jsonl.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "sweepwatch/io/input_error.hpp"
+
+namespace sweepwatch {
+namespace {
+
+using nlohmann::json;
+
+bool fail(LineError& e, std::string field, std::string message) {
+  e.field = std::move(field);
+  e.message = std::move(message);
+  return false;
+}
+
+bool read_index(const json& doc, const char* key, std::uint32_t& out, LineError& e) {
+  const auto it = doc.find(key);
+  if (it == doc.end()) {
+    out = 0;
+    return true;
+  }
+  if (!it->is_number_unsigned() || it->get<std::uint64_t>() > 0xFFFFFFFFULL)
+    return fail(e, key, "expected a non-negative integer");
+  out = static_cast<std::uint32_t>(it->get<std::uint64_t>());
+  return true;
+}
+
+template <typename Real>
+void append_number(std::string& s, Real v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  s.append(buf, res.ptr);
+}
+
+}  // namespace
+
+bool parse_recording_line(std::string_view line, SkeletonFrame& out, LineError& e) {
+  const json doc = json::parse(line.begin(), line.end(), nullptr, /*allow_exceptions=*/false);
+  if (doc.is_discarded()) return fail(e, "", "not valid JSON (truncated line?)");
+  if (!doc.is_object()) return fail(e, "", "expected a JSON object");
+  const auto t = doc.find("t");
+  if (t == doc.end()) return fail(e, "t", "missing");
+  if (!t->is_number()) return fail(e, "t", "expected a number (seconds)");
+  const double ts = t->get<double>();
+  if (!std::isfinite(ts)) return fail(e, "t", "not finite");
+  SkeletonFrame f;
+  f.timestamp = ts;
+  if (!read_index(doc, "camera", f.camera_id, e) || !read_index(doc, "person", f.person_id, e)) return false;
+  const auto joints = doc.find("joints");
+  if (joints == doc.end()) return fail(e, "joints", "missing");
+  if (!joints->is_array()) return fail(e, "joints", "expected an array of 18 joints");
+  if (joints->size() != kJointCount)
+    return fail(e, "joints", "expected 18 joints (COCO-18), got " + std::to_string(joints->size()));
+  for (Joint j : kAllJoints) {
+    const json& v = (*joints)[index(j)];
+    const std::string field = "joints[" + std::to_string(index(j)) + "] (" + std::string(joint_name(j)) + ")";
+    if (v.is_null()) {
+      f.clear(j);
+      continue;
+    }
+    if (!v.is_array() || v.size() != 4) return fail(e, field, "expected null or [x, y, z, confidence]");
+    double x[4];
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (!v[k].is_number()) return fail(e, field, "value " + std::to_string(k) + " is not a number");
+      x[k] = v[k].get<double>();
+      if (!std::isfinite(x[k])) return fail(e, field, "value " + std::to_string(k) + " is not finite");
+    }
+    if (x[3] < 0.0 || x[3] > 1.0) return fail(e, field, "confidence outside [0, 1]");
+    f.observe(j, Eigen::Vector3d(x[0], x[1], x[2]), static_cast<float>(x[3]));
+  }
+  out = f;
+  return true;
+}
+
+Recording read_recording_jsonl(const std::filesystem::path& path, ReadPolicy policy) {
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(file, 0, "", "cannot open");
+  Recording rec;
+  rec.source = file;
+  rec.format = "sweepwatch-jsonl";
+  std::map<std::pair<std::uint32_t, std::uint32_t>, double> last_time;
+  std::string line;
+  std::size_t line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    SkeletonFrame f;
+    LineError err;
+    bool ok = parse_recording_line(line, f, err);
+    if (ok) {
+      const auto key = std::make_pair(f.camera_id, f.person_id);
+      const auto it = last_time.find(key);
+      if (it != last_time.end() && !(f.timestamp > it->second)) {
+        ok = false;
+        err = {"t", "timestamp " + std::to_string(f.timestamp) + " s does not increase (previous " +
+                        std::to_string(it->second) + " s for camera " + std::to_string(f.camera_id) + ", person " +
+                        std::to_string(f.person_id) + ")"};
+      } else {
+        last_time[key] = f.timestamp;
+      }
+    }
+    if (!ok) {
+      if (policy == ReadPolicy::Strict) throw InputError(file, line_no, err.field, err.message);
+      rec.stats.reject((err.field.empty() ? "" : err.field + ": ") + err.message);
+      continue;
+    }
+    rec.frames.push_back(f);
+  }
+  if (rec.frames.empty() && rec.stats.rejected() == 0) throw InputError(file, 0, "", "empty: no frames");
+  return rec;
+}
+
+std::string format_recording_line(const SkeletonFrame& f) {
+  std::string s;
+  s.reserve(1024);
+  s += "{\"t\":";
+  append_number(s, f.timestamp);
+  s += ",\"camera\":" + std::to_string(f.camera_id) + ",\"person\":" + std::to_string(f.person_id) + ",\"joints\":[";
+  for (Joint j : kAllJoints) {
+    if (index(j) > 0) s += ',';
+    const JointState& js = f[j];
+    if (js.missing()) {
+      s += "null";
+      continue;
+    }
+    s += '[';
+    for (Eigen::Index k = 0; k < 3; ++k) {
+      append_number(s, js.position[k]);
+      s += ',';
+    }
+    append_number(s, js.confidence);
+    s += ']';
+  }
+  s += "]}";
+  return s;
+}
+
+void write_recording_jsonl(const Recording& recording, const std::filesystem::path& path) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(path.string(), 0, "", "cannot open for writing");
+  for (const SkeletonFrame& f : recording.frames) out << format_recording_line(f) << '\n';
+  if (!out) throw InputError(path.string(), 0, "", "write failed");
+}
+
+}  // namespace sweepwatch

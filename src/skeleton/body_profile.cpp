@@ -1,0 +1,178 @@
+#include "sweepwatch/skeleton/body_profile.hpp"
+
+#include <cmath>
+#include <fstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "sweepwatch/io/input_error.hpp"
+
+namespace sweepwatch {
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+std::size_t line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? static_cast<std::size_t>(n.Mark().line) + 1 : 0; }
+
+struct Reader {
+  std::string file;
+
+  YAML::Node require(const YAML::Node& parent, const std::string& key, const std::string& path) const {
+    YAML::Node n = parent[key];
+    if (!n) throw InputError(file, line_of(parent), path, "missing");
+    return n;
+  }
+
+  double number(const YAML::Node& parent, const std::string& key, const std::string& path) const {
+    YAML::Node n = require(parent, key, path);
+    double v = 0.0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(file, line_of(n), path, "not a number");
+    }
+    if (!std::isfinite(v)) throw InputError(file, line_of(n), path, "not finite");
+    return v;
+  }
+
+  double positive(const YAML::Node& parent, const std::string& key, const std::string& path) const {
+    double v = number(parent, key, path);
+    if (v <= 0.0) throw InputError(file, line_of(parent[key]), path, "must be > 0");
+    return v;
+  }
+
+  Eigen::Vector3d vec3(const YAML::Node& parent, const std::string& key, const std::string& path) const {
+    YAML::Node n = require(parent, key, path);
+    if (!n.IsSequence() || n.size() != 3) throw InputError(file, line_of(n), path, "expected [x, y, z]");
+    Eigen::Vector3d v;
+    for (std::size_t i = 0; i < 3; ++i) {
+      try {
+        v[static_cast<Eigen::Index>(i)] = n[i].as<double>();
+      } catch (const YAML::Exception&) {
+        throw InputError(file, line_of(n), path, "not a number");
+      }
+      if (!std::isfinite(v[static_cast<Eigen::Index>(i)])) throw InputError(file, line_of(n), path, "not finite");
+    }
+    return v;
+  }
+};
+
+}  // namespace
+
+BodyProfile default_adult_profile() {
+  BodyProfile p;
+  auto set = [&p](Segment s, double nominal) {
+    p[s].nominal_m = nominal;
+    p[s].tolerance_m = is_extremity(s) ? 0.15 : 0.10;
+  };
+  set(Segment::Neck, 0.20);
+  set(Segment::RUpperArm, 0.29);
+  set(Segment::LUpperArm, 0.29);
+  set(Segment::RForearm, 0.25);
+  set(Segment::LForearm, 0.25);
+  set(Segment::RTorso, 0.46);
+  set(Segment::LTorso, 0.46);
+  set(Segment::RThigh, 0.42);
+  set(Segment::LThigh, 0.42);
+  set(Segment::RShin, 0.41);
+  set(Segment::LShin, 0.41);
+  return p;
+}
+
+BodyProfile load_body_profile(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw InputError(file, 0, "", "cannot open");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file, static_cast<std::size_t>(e.mark.line + 1), "", e.msg);
+  }
+  Reader r{file};
+  if (!root.IsMap()) throw InputError(file, 0, "", "expected a YAML mapping");
+  const double version = r.number(root, "sweepwatch_body_profile", "sweepwatch_body_profile");
+  if (version != kFormatVersion)
+    throw InputError(file, line_of(root["sweepwatch_body_profile"]), "sweepwatch_body_profile",
+                     "unsupported version (this build reads version " + std::to_string(kFormatVersion) + ")");
+  BodyProfile p;
+  if (root["name"]) p.name = root["name"].as<std::string>();
+  YAML::Node segments = r.require(root, "segments", "segments");
+  for (Segment s : kAllSegments) {
+    const std::string key{segment_name(s)};
+    const std::string base = "segments." + key;
+    YAML::Node n = r.require(segments, key, base);
+    p[s].nominal_m = r.positive(n, "nominal", base + ".nominal");
+    p[s].tolerance_m = r.positive(n, "tolerance", base + ".tolerance");
+    if (n["stddev"]) p[s].stddev_m = r.number(n, "stddev", base + ".stddev");
+    if (n["samples"]) p[s].samples = static_cast<std::size_t>(r.number(n, "samples", base + ".samples"));
+  }
+  for (auto it = segments.begin(); it != segments.end(); ++it) {
+    const auto key = it->first.as<std::string>();
+    if (!segment_from_name(key)) throw InputError(file, line_of(it->first), "segments." + key, "unknown segment");
+  }
+  if (YAML::Node d = root["dimensions"]) {
+    BodyDimensions& dim = p.dimensions;
+    dim.neck_right_torso = r.vec3(d, "neck_right_torso", "dimensions.neck_right_torso");
+    dim.neck_left_torso = r.vec3(d, "neck_left_torso", "dimensions.neck_left_torso");
+    dim.crotch_torso = r.vec3(d, "crotch_torso", "dimensions.crotch_torso");
+    dim.head_right_head = r.vec3(d, "head_right_head", "dimensions.head_right_head");
+    dim.head_left_head = r.vec3(d, "head_left_head", "dimensions.head_left_head");
+    dim.arm_half_width_m = r.positive(d, "arm_half_width", "dimensions.arm_half_width");
+    dim.hand_half_width_m = r.positive(d, "hand_half_width", "dimensions.hand_half_width");
+    dim.leg_half_width_m = r.positive(d, "leg_half_width", "dimensions.leg_half_width");
+    dim.foot_half_width_m = r.positive(d, "foot_half_width", "dimensions.foot_half_width");
+    dim.torso_half_depth_m = r.positive(d, "torso_half_depth", "dimensions.torso_half_depth");
+    dim.head_half_depth_m = r.positive(d, "head_half_depth", "dimensions.head_half_depth");
+    dim.nose_ahead_of_ears_m = r.number(d, "nose_ahead_of_ears", "dimensions.nose_ahead_of_ears");
+    dim.nose_above_neck_m = r.number(d, "nose_above_neck", "dimensions.nose_above_neck");
+    dim.nose_ahead_of_neck_m = r.number(d, "nose_ahead_of_neck", "dimensions.nose_ahead_of_neck");
+  }
+  return p;
+}
+
+void save_body_profile(const BodyProfile& p, const std::filesystem::path& path) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(6);
+  out << YAML::BeginMap;
+  out << YAML::Key << "sweepwatch_body_profile" << YAML::Value << kFormatVersion;
+  out << YAML::Key << "name" << YAML::Value << p.name;
+  out << YAML::Key << "segments" << YAML::Value << YAML::BeginMap;
+  for (Segment s : kAllSegments) {
+    const SegmentLimits& l = p[s];
+    out << YAML::Key << std::string(segment_name(s)) << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "nominal" << YAML::Value << l.nominal_m;
+    out << YAML::Key << "tolerance" << YAML::Value << l.tolerance_m;
+    out << YAML::Key << "stddev" << YAML::Value << l.stddev_m;
+    out << YAML::Key << "samples" << YAML::Value << l.samples;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  const BodyDimensions& d = p.dimensions;
+  auto vec = [&out](const char* key, const Eigen::Vector3d& v) {
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
+  };
+  out << YAML::Key << "dimensions" << YAML::Value << YAML::BeginMap;
+  vec("neck_right_torso", d.neck_right_torso);
+  vec("neck_left_torso", d.neck_left_torso);
+  vec("crotch_torso", d.crotch_torso);
+  vec("head_right_head", d.head_right_head);
+  vec("head_left_head", d.head_left_head);
+  out << YAML::Key << "arm_half_width" << YAML::Value << d.arm_half_width_m;
+  out << YAML::Key << "hand_half_width" << YAML::Value << d.hand_half_width_m;
+  out << YAML::Key << "leg_half_width" << YAML::Value << d.leg_half_width_m;
+  out << YAML::Key << "foot_half_width" << YAML::Value << d.foot_half_width_m;
+  out << YAML::Key << "torso_half_depth" << YAML::Value << d.torso_half_depth_m;
+  out << YAML::Key << "head_half_depth" << YAML::Value << d.head_half_depth_m;
+  out << YAML::Key << "nose_ahead_of_ears" << YAML::Value << d.nose_ahead_of_ears_m;
+  out << YAML::Key << "nose_above_neck" << YAML::Value << d.nose_above_neck_m;
+  out << YAML::Key << "nose_ahead_of_neck" << YAML::Value << d.nose_ahead_of_neck_m;
+  out << YAML::EndMap << YAML::EndMap;
+  std::ofstream f(path);
+  if (!f) throw InputError(path.string(), 0, "", "cannot open for writing");
+  f << "# sweepwatch body profile: segment lengths and tolerances in metres (README.md, \"Body profile\")\n";
+  f << out.c_str() << "\n";
+  if (!f) throw InputError(path.string(), 0, "", "write failed");
+}
+
+}  // namespace sweepwatch

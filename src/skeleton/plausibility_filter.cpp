@@ -1,0 +1,39 @@
+#include "sweepwatch/skeleton/plausibility_filter.hpp"
+
+#include <cmath>
+
+namespace sweepwatch {
+
+FilterResult check_plausibility(const SkeletonFrame& frame, const BodyProfile& profile) noexcept {
+  FilterResult r;
+  for (Joint j : kAllJoints) {
+    const JointState& s = frame[j];
+    if (s.observed() && !s.position.allFinite()) {
+      r.status = FilterStatus::NonFinitePosition;
+      r.joint = j;
+      return r;
+    }
+  }
+  double worst_excess = 0.0;
+  for (Segment seg : kAllSegments) {
+    const Bone ends = segment_ends(seg);
+    const JointState& a = frame[ends.from];
+    const JointState& b = frame[ends.to];
+    if (!a.observed() || !b.observed()) continue;
+    ++r.segments_checked;
+    const SegmentLimits& lim = profile[seg];
+    const double measured = (a.position - b.position).norm();
+    const double excess = std::abs(measured - lim.nominal_m) - lim.tolerance_m;
+    if (excess > worst_excess) {
+      worst_excess = excess;
+      r.status = FilterStatus::SegmentOutOfTolerance;
+      r.segment = seg;
+      r.measured_m = measured;
+      r.nominal_m = lim.nominal_m;
+      r.tolerance_m = lim.tolerance_m;
+    }
+  }
+  return r;
+}
+
+}  // namespace sweepwatch
