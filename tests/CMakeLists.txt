@@ -1,0 +1,46 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# sweepwatch_test(NAME source...) — one GoogleTest executable, each test registered with ctest.
+function(sweepwatch_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE sweepwatch::core GTest::gtest_main sweepwatch_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${name} PRIVATE SWEEPWATCH_SHARED_DATA_DIR="${SWEEPWATCH_SHARED_DATA_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+sweepwatch_test(test_skeleton
+  skeleton/joint_test.cpp
+  skeleton/plausibility_filter_test.cpp
+  skeleton/repair_test.cpp
+  skeleton/calibration_test.cpp
+  skeleton/body_profile_test.cpp)
+sweepwatch_test(test_io
+  io/bvh_test.cpp
+  io/recording_jsonl_test.cpp
+  io/keypoint_json_test.cpp
+  io/upper_body_text_test.cpp
+  io/source_test.cpp)
+sweepwatch_test(test_human
+  human/torso_frame_test.cpp)
+
+if(SWEEPWATCH_BUILD_APPS)
+  add_test(NAME cli.inspect_real_clip COMMAND sweepwatch inspect ${SWEEPWATCH_SHARED_DATA_DIR}/mocap/cmu/07_01.bvh)
+  set_tests_properties(cli.inspect_real_clip PROPERTIES PASS_REGULAR_EXPRESSION "frames: +316 over 2.625 s")
+  add_test(NAME cli.bad_input_names_file_and_line
+           COMMAND sweepwatch inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/truncated.jsonl)
+  set_tests_properties(cli.bad_input_names_file_and_line PROPERTIES
+    PASS_REGULAR_EXPRESSION "error: .*truncated.jsonl:3: not valid JSON")
+  add_test(NAME cli.text_format_requires_rate
+           COMMAND sweepwatch inspect ${SWEEPWATCH_SHARED_DATA_DIR}/skeleton/openpose_realsense_assembly/Task1/Human1/trial1.txt)
+  set_tests_properties(cli.text_format_requires_rate PROPERTIES PASS_REGULAR_EXPRESSION "rate: .*--rate HZ")
+endif()
+
+# Builds a tiny consumer against the installed package: find_package(sweepwatch) + sweepwatch::core.
+add_test(NAME package.find_package_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DSWEEPWATCH_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)

@@ -1,0 +1,78 @@
+#include "sweepwatch/skeleton/body_profile.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/io/input_error.hpp"
+#include "test_support.hpp"
+
+namespace sweepwatch {
+namespace {
+
+TEST(BodyProfile, SaveLoadRoundTrip) {
+  test::TempDir dir;
+  BodyProfile p = default_adult_profile();
+  p.name = "alice";
+  p[Segment::LShin].nominal_m = 0.4321;
+  p[Segment::LShin].stddev_m = 0.0123;
+  p[Segment::LShin].samples = 77;
+  p.dimensions.arm_half_width_m = 0.061;
+  p.dimensions.crotch_torso = Eigen::Vector3d(0.55, 0.01, -0.02);
+  save_body_profile(p, dir / "p.yaml");
+  const BodyProfile q = load_body_profile(dir / "p.yaml");
+  EXPECT_EQ(q.name, "alice");
+  for (Segment s : kAllSegments) {
+    EXPECT_NEAR(q[s].nominal_m, p[s].nominal_m, 1e-6);
+    EXPECT_NEAR(q[s].tolerance_m, p[s].tolerance_m, 1e-6);
+    EXPECT_EQ(q[s].samples, p[s].samples);
+  }
+  EXPECT_NEAR(q.dimensions.arm_half_width_m, 0.061, 1e-9);
+  EXPECT_TRUE(q.dimensions.crotch_torso.isApprox(p.dimensions.crotch_torso, 1e-6));
+}
+
+// Loads `text` and returns the error message (empty when it loaded).
+std::string load_error(const std::string& text) {
+  test::TempDir dir;
+  test::write_file(dir / "p.yaml", text);
+  try {
+    load_body_profile(dir / "p.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string valid_profile_text() {
+  test::TempDir dir;
+  save_body_profile(default_adult_profile(), dir / "p.yaml");
+  return test::read_file(dir / "p.yaml");
+}
+
+TEST(BodyProfile, MissingFieldIsNamed) {
+  std::string text = valid_profile_text();
+  const auto at = text.find("  r_thigh:");
+  text.erase(at, text.find('\n', at) - at + 1);
+  EXPECT_NE(load_error(text).find("segments.r_thigh: missing"), std::string::npos) << load_error(text);
+}
+
+TEST(BodyProfile, NegativeToleranceNamesLineAndField) {
+  std::string text = valid_profile_text();
+  const auto at = text.find("tolerance", text.find("l_shin:"));
+  text.replace(at, std::string("tolerance: 0.15").size(), "tolerance: -1");
+  const std::string e = load_error(text);
+  EXPECT_NE(e.find("segments.l_shin.tolerance: must be > 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("p.yaml:"), std::string::npos) << e;
+}
+
+TEST(BodyProfile, UnknownSegmentVersionAndSyntaxAreRefused) {
+  std::string unknown = valid_profile_text();
+  unknown.insert(unknown.find("  neck:"), "  tail: {nominal: 1, tolerance: 1}\n");
+  EXPECT_NE(load_error(unknown).find("segments.tail: unknown segment"), std::string::npos) << load_error(unknown);
+  std::string version = valid_profile_text();
+  version.replace(version.find("sweepwatch_body_profile: 1"), 26, "sweepwatch_body_profile: 9");
+  EXPECT_NE(load_error(version).find("unsupported version"), std::string::npos);
+  EXPECT_NE(load_error("segments: [1, 2\n").find("p.yaml:"), std::string::npos);
+  EXPECT_NE(load_error("").find("expected a YAML mapping"), std::string::npos) << load_error("");
+}
+
+}  // namespace
+}  // namespace sweepwatch

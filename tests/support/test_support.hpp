@@ -1,0 +1,64 @@
+#pragma once
+// Helpers shared by the tests: where the real recordings are, temporary folders, file writing.
+
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/io/bvh.hpp"
+#include "sweepwatch/skeleton/skeleton_frame.hpp"
+
+namespace sweepwatch::test {
+
+/// A file of ../shared/data (the real recordings). Fails the test when it is absent: tests that
+/// need real data must not pass without it.
+inline std::filesystem::path shared_data(const std::string& relative) {
+  const std::filesystem::path p = std::filesystem::path(SWEEPWATCH_SHARED_DATA_DIR) / relative;
+  EXPECT_TRUE(std::filesystem::exists(p)) << "real data missing: " << p;
+  return p;
+}
+
+/// A fresh, empty folder under the system temp dir, removed when the object dies.
+class TempDir {
+ public:
+  TempDir() {
+    static std::atomic<int> counter{0};
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("sweepwatch-test-" + std::string(info ? info->name() : "x") + "-" + std::to_string(::getpid()) + "-" +
+             std::to_string(counter++));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline void write_file(const std::filesystem::path& p, const std::string& content) {
+  std::ofstream out(p, std::ios::binary);
+  out << content;
+}
+
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// The real CMU walk (07_01), all 18 joints, in metres, Z up.
+inline const Recording& cmu_walk() {
+  static const Recording r = read_bvh(shared_data("mocap/cmu/07_01.bvh"));
+  return r;
+}
+
+}  // namespace sweepwatch::test
