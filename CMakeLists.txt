@@ -20,6 +20,8 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
+find_package(tsl-robin-map 1.0 REQUIRED)
+find_package(urdfdom REQUIRED)
 
 add_library(sweepwatch_warnings INTERFACE)
 target_compile_options(sweepwatch_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)

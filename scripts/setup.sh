@@ -6,7 +6,7 @@ set -euo pipefail
 
 PACKAGES=(
   cmake g++ make pkg-config
-  libeigen3-dev nlohmann-json3-dev libyaml-cpp-dev
+  libeigen3-dev nlohmann-json3-dev libyaml-cpp-dev robin-map-dev liburdfdom-dev
   libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )

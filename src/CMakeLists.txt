@@ -7,6 +7,18 @@ add_library(sweepwatch_core
   skeleton/frame_cleaning.cpp
   skeleton/calibration.cpp
   human/torso_frame.cpp
+  human/head_frame.cpp
+  human/boundary_curves.cpp
+  sweep/swept_volume.cpp
+  sweep/curve_set.cpp
+  sweep/sweep.cpp
+  robot/robot_model.cpp
+  robot/urdf_robot.cpp
+  robot/joint_trajectory.cpp
+  robot/robot_sweep.cpp
+  robot/robot_sweep_cache.cpp
+  collision/collision_check.cpp
+  io/ply.cpp
   io/input_error.cpp
   io/recording.cpp
   io/recording_jsonl.cpp
@@ -23,8 +35,8 @@ target_include_directories(sweepwatch_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sweepwatch_core
-  PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json yaml-cpp $<BUILD_INTERFACE:sweepwatch_warnings>)
+  PUBLIC Eigen3::Eigen tsl::robin_map
+  PRIVATE nlohmann_json::nlohmann_json yaml-cpp urdfdom::urdfdom_model $<BUILD_INTERFACE:sweepwatch_warnings>)
 
 install(TARGETS sweepwatch_core EXPORT sweepwatchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

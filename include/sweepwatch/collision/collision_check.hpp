@@ -1,0 +1,56 @@
+#pragma once
+/// \file
+/// The spatio-temporal collision check of §3.5/§4: a collision is a voxel occupied by the human
+/// and by the robot (or by the robot within a safety margin of it) at overlapping times.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sweepwatch/sweep/swept_volume.hpp"
+
+namespace sweepwatch {
+
+struct CollisionOptions {
+  double safety_margin_m = 0.0;   ///< robot voxels whose centre is within this of a human voxel's centre count
+  double time_tolerance_s = 0.0;  ///< intervals closer than this in time count as overlapping
+};
+
+/// The earliest predicted contact and how much of the sweeps collide.
+struct CollisionResult {
+  bool collision = false;
+  double time = 0.0;            ///< earliest time both occupy a colliding place (s, monitor clock)
+  Eigen::Vector3d location = Eigen::Vector3d::Zero();  ///< centre of that human voxel (world, m)
+  std::size_t colliding_voxels = 0;  ///< human voxels with at least one collision
+  std::uint32_t human_label = 0;     ///< label of the human interval (curve, segment, body part)
+  std::uint32_t robot_label = 0;     ///< label of the robot interval (link)
+  VoxelKey human_voxel = 0;
+};
+
+enum class CheckStatus : std::uint8_t {
+  Ok = 0,
+  GridMismatch,  ///< the two volumes do not share one grid spacing
+};
+
+/// Checks human sweeps against a robot sweep. Holds the neighbour offsets of the safety margin,
+/// computed once. `check` allocates nothing unless asked to list colliding voxels into a vector
+/// that lacks capacity.
+class CollisionChecker {
+ public:
+  CollisionChecker(double spacing_m, const CollisionOptions& options);
+
+  [[nodiscard]] const CollisionOptions& options() const noexcept { return options_; }
+
+  /// Fills `result`. When `colliding` is given, the colliding human voxels are appended to it.
+  CheckStatus check(const SweptVolume& human, const SweptVolume& robot, CollisionResult& result,
+                    std::vector<VoxelKey>* colliding = nullptr) const noexcept;
+
+ private:
+  double spacing_;
+  CollisionOptions options_;
+  std::vector<Eigen::Vector3i> offsets_;  // voxel offsets within the safety margin (0,0,0 first)
+};
+
+}  // namespace sweepwatch

@@ -1,0 +1,44 @@
+#pragma once
+/// \file
+/// The offline robot sweep of a task, saved and loaded as a versioned binary cache. Its header
+/// records what it was computed from; a cache that does not match what is asked for, or that is
+/// corrupt or truncated, is refused with a message saying why (recompute with
+/// `sweepwatch sweep-robot`). Format in README.md, "Robot sweep cache".
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "sweepwatch/robot/joint_trajectory.hpp"
+#include "sweepwatch/robot/robot_model.hpp"
+#include "sweepwatch/sweep/swept_volume.hpp"
+
+namespace sweepwatch {
+
+inline constexpr std::uint32_t kRobotSweepCacheVersion = 1;
+
+/// What a robot sweep depends on.
+struct RobotSweepKey {
+  double spacing_m = 0.0;
+  std::string robot;
+  std::array<double, kRobotDof> link_radius_m{};
+  std::uint64_t geometry_hash = 0;    ///< kinematics, link paths and base pose
+  std::uint64_t trajectory_hash = 0;  ///< JointTrajectory::hash()
+  double start_time_s = 0.0;
+
+  /// Empty when equal; otherwise which fields differ, with both values.
+  [[nodiscard]] std::string differences(const RobotSweepKey& other) const;
+};
+
+/// The key of sweeping `task` with `model` on a grid of `spacing_m`.
+RobotSweepKey robot_sweep_key(const RobotModel& model, const RobotTask& task, double spacing_m);
+
+void save_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& key, const SweptVolume& volume);
+
+/// Loads a cache made for `expected`. Throws InputError naming the file when it cannot be read,
+/// is not a sweepwatch robot sweep, has another version, is truncated or corrupt (checksum), or
+/// was made for something else (the differing fields are named).
+SweptVolume load_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& expected);
+
+}  // namespace sweepwatch

@@ -1,0 +1,91 @@
+#pragma once
+/// \file
+/// A spatio-temporal point cloud resolved to the grid (§3.5): one entry per occupied voxel with
+/// the time interval(s) during which it is occupied, each labelled with what occupied it first
+/// (a human curve segment or a robot link). The same structure holds human and robot sweeps.
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <tsl/robin_map.h>
+
+#include "sweepwatch/sweep/voxel_grid.hpp"
+
+namespace sweepwatch {
+
+/// Seconds on the monitor's clock, and the label of what occupied the voxel at t_begin.
+struct OccupancyInterval {
+  double t_begin = 0.0;
+  double t_end = 0.0;
+  std::uint32_t label = 0;
+};
+
+/// Voxels with occupancy intervals. Intervals of one voxel that come closer than `merge_gap_s`
+/// are merged into one. Sized once (reserve()), then cleared and refilled without allocation.
+class SweptVolume {
+ public:
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+  /// One interval in the per-voxel list; `next` is kNone at the end.
+  struct Node {
+    OccupancyInterval interval;
+    std::uint32_t next = kNone;
+  };
+
+  /// `spacing_m` must lie in [kMinGridSpacing_m, kMaxGridSpacing_m] (std::invalid_argument).
+  explicit SweptVolume(double spacing_m = kDefaultGridSpacing_m, double merge_gap_s = 0.0);
+
+  [[nodiscard]] double spacing() const noexcept { return spacing_; }
+  [[nodiscard]] double merge_gap() const noexcept { return merge_gap_; }
+
+  /// Pre-sizes for this many voxels and intervals so that filling allocates nothing.
+  void reserve(std::size_t voxels, std::size_t intervals);
+  /// Empties the volume, keeping its memory.
+  void clear() noexcept;
+
+  /// Marks the voxel containing p_world occupied during [t_begin, t_end]. Points that are not
+  /// finite or outside the grid's range are counted (rejected_samples()) and otherwise ignored.
+  void add(const Eigen::Vector3d& p_world, double t_begin, double t_end, std::uint32_t label) noexcept;
+  /// Adds an interval to a voxel directly (cache loading, tests), merging like add().
+  void add_interval(VoxelKey key, const OccupancyInterval& interval) noexcept;
+
+  /// First node of a voxel's interval list, or kNone when the voxel is free.
+  [[nodiscard]] std::uint32_t first(VoxelKey key) const noexcept {
+    const auto it = index_.find(key);
+    return it == index_.end() ? kNone : it->second;
+  }
+  [[nodiscard]] const Node& node(std::uint32_t i) const noexcept { return nodes_[i]; }
+
+  [[nodiscard]] std::size_t voxel_count() const noexcept { return index_.size(); }
+  [[nodiscard]] std::size_t interval_count() const noexcept { return nodes_.size(); }
+  [[nodiscard]] std::size_t samples() const noexcept { return samples_; }
+  [[nodiscard]] std::size_t rejected_samples() const noexcept { return rejected_; }
+  [[nodiscard]] bool empty() const noexcept { return index_.empty(); }
+  /// Earliest t_begin and latest t_end over all intervals (0, 0 when empty).
+  [[nodiscard]] double t_min() const noexcept { return empty() ? 0.0 : t_min_; }
+  [[nodiscard]] double t_max() const noexcept { return empty() ? 0.0 : t_max_; }
+  /// Bytes held (hash buckets and interval nodes), for memory budgets.
+  [[nodiscard]] std::size_t memory_bytes() const noexcept;
+
+  /// Calls f(VoxelKey, first_node) for every occupied voxel, in unspecified order.
+  template <typename F>
+  void for_each_voxel(F&& f) const {
+    for (const auto& [key, head] : index_) f(key, head);
+  }
+
+ private:
+  void merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept;
+
+  double spacing_;
+  double merge_gap_;
+  tsl::robin_map<VoxelKey, std::uint32_t> index_;
+  std::vector<Node> nodes_;
+  std::size_t samples_ = 0;
+  std::size_t rejected_ = 0;
+  double t_min_ = std::numeric_limits<double>::infinity();
+  double t_max_ = -std::numeric_limits<double>::infinity();
+};
+
+}  // namespace sweepwatch

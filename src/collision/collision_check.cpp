@@ -1,0 +1,64 @@
+#include "sweepwatch/collision/collision_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sweepwatch {
+
+CollisionChecker::CollisionChecker(double spacing_m, const CollisionOptions& options) : spacing_(spacing_m), options_(options) {
+  if (!(spacing_m > 0.0)) throw std::invalid_argument("grid spacing must be > 0");
+  if (!(options.safety_margin_m >= 0.0) || !std::isfinite(options.safety_margin_m))
+    throw std::invalid_argument("safety margin must be >= 0 m");
+  if (!(options.time_tolerance_s >= 0.0) || !std::isfinite(options.time_tolerance_s))
+    throw std::invalid_argument("time tolerance must be >= 0 s");
+  const int r = static_cast<int>(std::ceil(options.safety_margin_m / spacing_m));
+  const double limit = options.safety_margin_m / spacing_m + 1e-9;
+  offsets_.emplace_back(0, 0, 0);
+  for (int x = -r; x <= r; ++x)
+    for (int y = -r; y <= r; ++y)
+      for (int z = -r; z <= r; ++z)
+        if ((x != 0 || y != 0 || z != 0) && std::sqrt(double(x * x + y * y + z * z)) <= limit) offsets_.emplace_back(x, y, z);
+}
+
+CheckStatus CollisionChecker::check(const SweptVolume& human, const SweptVolume& robot, CollisionResult& result,
+                                    std::vector<VoxelKey>* colliding) const noexcept {
+  result = CollisionResult{};
+  if (std::abs(human.spacing() - spacing_) > 1e-12 || std::abs(robot.spacing() - spacing_) > 1e-12) return CheckStatus::GridMismatch;
+  if (human.empty() || robot.empty()) return CheckStatus::Ok;
+  const double tol = options_.time_tolerance_s;
+  double best_time = 0.0;
+  human.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
+    const Eigen::Vector3i base = unpack_voxel(key);
+    bool hit = false;
+    for (const Eigen::Vector3i& o : offsets_) {
+      const Eigen::Vector3i k = base + o;
+      const std::uint32_t r_head = robot.first(pack_voxel(k.x(), k.y(), k.z()));
+      for (std::uint32_t r = r_head; r != SweptVolume::kNone; r = robot.node(r).next) {
+        const OccupancyInterval& ri = robot.node(r).interval;
+        for (std::uint32_t h = head; h != SweptVolume::kNone; h = human.node(h).next) {
+          const OccupancyInterval& hi = human.node(h).interval;
+          if (hi.t_begin > ri.t_end + tol || ri.t_begin > hi.t_end + tol) continue;
+          hit = true;
+          const double t = std::max(hi.t_begin, ri.t_begin);
+          if (!result.collision || t < best_time || (t == best_time && key < result.human_voxel)) {
+            result.collision = true;
+            best_time = t;
+            result.time = t;
+            result.human_voxel = key;
+            result.human_label = hi.label;
+            result.robot_label = ri.label;
+          }
+        }
+      }
+    }
+    if (hit) {
+      ++result.colliding_voxels;
+      if (colliding != nullptr) colliding->push_back(key);
+    }
+  });
+  if (result.collision) result.location = voxel_center(result.human_voxel, spacing_);
+  return CheckStatus::Ok;
+}
+
+}  // namespace sweepwatch

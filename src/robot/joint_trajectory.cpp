@@ -1,0 +1,114 @@
+#include "sweepwatch/robot/joint_trajectory.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "sweepwatch/io/input_error.hpp"
+
+namespace sweepwatch {
+
+JointVector JointTrajectory::at(double time) const noexcept {
+  if (time <= t.front()) return q.front();
+  if (time >= t.back()) return q.back();
+  const auto it = std::upper_bound(t.begin(), t.end(), time);
+  const auto i = static_cast<std::size_t>(it - t.begin());
+  const double w = (time - t[i - 1]) / (t[i] - t[i - 1]);
+  return (1.0 - w) * q[i - 1] + w * q[i];
+}
+
+std::uint64_t JointTrajectory::hash() const noexcept {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&h](double v) {
+    unsigned char bytes[sizeof v];
+    std::memcpy(bytes, &v, sizeof v);
+    for (unsigned char b : bytes) {
+      h ^= b;
+      h *= 1099511628211ULL;
+    }
+  };
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    mix(t[i]);
+    for (Eigen::Index k = 0; k < q[i].size(); ++k) mix(q[i][k]);
+  }
+  return h;
+}
+
+CsvTable read_numeric_csv(const std::filesystem::path& path, std::size_t columns) {
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(file, 0, "", "cannot open");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  CsvTable table;
+  std::size_t pos = 0;
+  std::size_t line_no = 0;
+  std::vector<double> row;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    const bool has_newline = end != std::string::npos;
+    if (!has_newline) end = text.size();
+    std::string_view line(text.data() + pos, end - pos);
+    pos = has_newline ? end + 1 : end;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.find_first_not_of(" \t") == std::string_view::npos) continue;
+    row.clear();
+    std::size_t i = 0;
+    bool bad = false;
+    std::string bad_field;
+    while (i <= line.size()) {
+      std::size_t j = line.find(',', i);
+      if (j == std::string_view::npos) j = line.size();
+      std::string_view cell = line.substr(i, j - i);
+      while (!cell.empty() && (cell.front() == ' ' || cell.front() == '\t')) cell.remove_prefix(1);
+      while (!cell.empty() && (cell.back() == ' ' || cell.back() == '\t')) cell.remove_suffix(1);
+      double v = 0.0;
+      const auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (cell.empty() || res.ec != std::errc() || res.ptr != cell.data() + cell.size() || !std::isfinite(v)) {
+        bad = true;
+        bad_field = "column " + std::to_string(row.size() + 1);
+        if (!cell.empty() && res.ec == std::errc() && res.ptr == cell.data() + cell.size()) bad_field += " (not finite)";
+        break;
+      }
+      row.push_back(v);
+      i = j + 1;
+    }
+    if (!bad && row.size() == columns) {
+      table.rows.push_back(row);
+      table.line_of_row.push_back(line_no);
+      continue;
+    }
+    if (!has_newline && (bad || row.size() < columns)) {  // the recording stopped mid-row
+      table.last_line_cut_short = true;
+      table.last_line = line_no;
+      break;
+    }
+    if (bad) throw InputError(file, line_no, bad_field, "not a finite number");
+    throw InputError(file, line_no, "", "expected " + std::to_string(columns) + " values, found " + std::to_string(row.size()));
+  }
+  if (table.rows.empty()) throw InputError(file, 0, "", "empty: no complete rows");
+  return table;
+}
+
+JointTrajectory read_joint_trajectory_csv(const std::filesystem::path& path, std::size_t* cut_short_line) {
+  const CsvTable table = read_numeric_csv(path, 1 + kRobotDof);
+  if (cut_short_line != nullptr) *cut_short_line = table.last_line_cut_short ? table.last_line : 0;
+  JointTrajectory tr;
+  tr.t.reserve(table.rows.size());
+  tr.q.reserve(table.rows.size());
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const auto& row = table.rows[r];
+    if (!tr.t.empty() && !(row[0] > tr.t.back()))
+      throw InputError(path.string(), table.line_of_row[r], "t",
+                       "time does not increase (" + std::to_string(row[0]) + " s after " + std::to_string(tr.t.back()) + " s)");
+    tr.t.push_back(row[0]);
+    JointVector q;
+    for (std::size_t k = 0; k < kRobotDof; ++k) q[static_cast<Eigen::Index>(k)] = row[k + 1];
+    tr.q.push_back(q);
+  }
+  return tr;
+}
+
+}  // namespace sweepwatch

@@ -1,0 +1,197 @@
+#include "sweepwatch/robot/robot_sweep_cache.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "sweepwatch/io/input_error.hpp"
+
+namespace sweepwatch {
+namespace {
+
+constexpr char kMagic[8] = {'S', 'W', 'R', 'S', 'W', 'E', 'E', 'P'};
+
+std::uint64_t fnv1a(const unsigned char* data, std::size_t n, std::uint64_t h = 1469598103934665603ULL) {
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= data[i];
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+std::uint64_t hash_doubles(const double* v, std::size_t n, std::uint64_t h) {
+  return fnv1a(reinterpret_cast<const unsigned char*>(v), n * sizeof(double), h);
+}
+
+std::uint64_t hash_isometry(const Eigen::Isometry3d& T, std::uint64_t h) {
+  const Eigen::Matrix4d m = T.matrix();
+  return hash_doubles(m.data(), 16, h);
+}
+
+class Writer {
+ public:
+  template <typename T>
+  void put(const T& v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    bytes.insert(bytes.end(), p, p + sizeof(T));
+  }
+  void put_string(const std::string& s) {
+    put(static_cast<std::uint32_t>(s.size()));
+    bytes.insert(bytes.end(), s.begin(), s.end());
+  }
+  std::vector<unsigned char> bytes;
+};
+
+class Reader {
+ public:
+  Reader(const std::vector<unsigned char>& b, std::string file) : bytes_(b), file_(std::move(file)) {}
+  template <typename T>
+  T get(const char* field) {
+    if (pos_ + sizeof(T) > end_) throw InputError(file_, 0, field, "truncated cache file");
+    T v;
+    std::memcpy(&v, bytes_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return v;
+  }
+  std::string get_string(const char* field) {
+    const auto n = get<std::uint32_t>(field);
+    if (n > 4096 || pos_ + n > end_) throw InputError(file_, 0, field, "truncated or corrupt cache file");
+    std::string s(reinterpret_cast<const char*>(bytes_.data() + pos_), n);
+    pos_ += n;
+    return s;
+  }
+  void limit(std::size_t end) { end_ = end; }
+  [[nodiscard]] std::size_t position() const { return pos_; }
+
+ private:
+  const std::vector<unsigned char>& bytes_;
+  std::string file_;
+  std::size_t pos_ = 0;
+  std::size_t end_ = 0;
+};
+
+void put_key(Writer& w, const RobotSweepKey& k) {
+  w.put(k.spacing_m);
+  w.put_string(k.robot);
+  for (double r : k.link_radius_m) w.put(r);
+  w.put(k.geometry_hash);
+  w.put(k.trajectory_hash);
+  w.put(k.start_time_s);
+}
+
+}  // namespace
+
+std::string RobotSweepKey::differences(const RobotSweepKey& o) const {
+  std::ostringstream s;
+  auto note = [&s](const char* what, const auto& mine, const auto& theirs) {
+    if (s.tellp() > 0) s << "; ";
+    s << what << " " << mine << " vs " << theirs;
+  };
+  if (spacing_m != o.spacing_m) note("grid spacing (m)", spacing_m, o.spacing_m);
+  if (robot != o.robot) note("robot", robot, o.robot);
+  for (std::size_t i = 0; i < kRobotDof; ++i)
+    if (link_radius_m[i] != o.link_radius_m[i]) note(("link " + std::to_string(i + 1) + " radius (m)").c_str(), link_radius_m[i], o.link_radius_m[i]);
+  if (geometry_hash != o.geometry_hash) note("robot geometry/base pose hash", geometry_hash, o.geometry_hash);
+  if (trajectory_hash != o.trajectory_hash) note("trajectory hash", trajectory_hash, o.trajectory_hash);
+  if (start_time_s != o.start_time_s) note("task start (s)", start_time_s, o.start_time_s);
+  return s.str();
+}
+
+RobotSweepKey robot_sweep_key(const RobotModel& m, const RobotTask& task, double spacing_m) {
+  RobotSweepKey k;
+  k.spacing_m = spacing_m;
+  k.robot = m.name;
+  k.link_radius_m = m.link_radius_m;
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const ChainJoint& j : m.joints) {
+    h = hash_isometry(j.origin, h);
+    h = hash_doubles(j.axis.data(), 3, h);
+  }
+  h = hash_isometry(m.tip, h);
+  for (const auto& path : m.link_paths)
+    for (const Eigen::Vector3d& p : path) h = hash_doubles(p.data(), 3, h);
+  h = hash_isometry(m.T_world_base, h);
+  k.geometry_hash = h;
+  k.trajectory_hash = task.trajectory.hash();
+  k.start_time_s = task.start_time_s;
+  return k;
+}
+
+void save_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& key, const SweptVolume& v) {
+  Writer w;
+  for (char c : kMagic) w.put(c);
+  w.put(kRobotSweepCacheVersion);
+  put_key(w, key);
+  w.put(v.merge_gap());
+  w.put(static_cast<std::uint64_t>(v.voxel_count()));
+  w.put(static_cast<std::uint64_t>(v.interval_count()));
+  v.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+    std::uint32_t n = 0;
+    for (std::uint32_t i = head; i != SweptVolume::kNone; i = v.node(i).next) ++n;
+    w.put(k);
+    w.put(n);
+    for (std::uint32_t i = head; i != SweptVolume::kNone; i = v.node(i).next) {
+      w.put(v.node(i).interval.t_begin);
+      w.put(v.node(i).interval.t_end);
+      w.put(v.node(i).interval.label);
+    }
+  });
+  w.put(fnv1a(w.bytes.data(), w.bytes.size()));
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(path.string(), 0, "", "cannot open for writing");
+  out.write(reinterpret_cast<const char*>(w.bytes.data()), static_cast<std::streamsize>(w.bytes.size()));
+  if (!out) throw InputError(path.string(), 0, "", "write failed");
+}
+
+SweptVolume load_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& expected) {
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(file, 0, "", "cannot open robot sweep cache (compute it with `sweepwatch sweep-robot`)");
+  const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (bytes.size() < sizeof kMagic + sizeof(std::uint32_t) + sizeof(std::uint64_t) ||
+      std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    throw InputError(file, 0, "", "not a sweepwatch robot sweep cache");
+  Reader r(bytes, file);
+  r.limit(bytes.size() - sizeof(std::uint64_t));
+  for (std::size_t i = 0; i < sizeof kMagic; ++i) r.get<char>("magic");
+  const auto version = r.get<std::uint32_t>("version");
+  if (version != kRobotSweepCacheVersion)
+    throw InputError(file, 0, "version", "cache version " + std::to_string(version) + ", this build reads " +
+                                             std::to_string(kRobotSweepCacheVersion) + ": recompute with `sweepwatch sweep-robot`");
+  std::uint64_t stored_sum = 0;
+  std::memcpy(&stored_sum, bytes.data() + bytes.size() - sizeof stored_sum, sizeof stored_sum);
+  if (fnv1a(bytes.data(), bytes.size() - sizeof stored_sum) != stored_sum)
+    throw InputError(file, 0, "checksum", "corrupt or truncated cache: recompute with `sweepwatch sweep-robot`");
+  RobotSweepKey key;
+  key.spacing_m = r.get<double>("spacing");
+  key.robot = r.get_string("robot");
+  for (double& x : key.link_radius_m) x = r.get<double>("link_radius");
+  key.geometry_hash = r.get<std::uint64_t>("geometry_hash");
+  key.trajectory_hash = r.get<std::uint64_t>("trajectory_hash");
+  key.start_time_s = r.get<double>("start_time");
+  const std::string diff = key.differences(expected);
+  if (!diff.empty())
+    throw InputError(file, 0, "", "cache was made for something else (cache vs expected: " + diff +
+                                      "): recompute with `sweepwatch sweep-robot`");
+  const auto merge_gap = r.get<double>("merge_gap");
+  const auto voxels = r.get<std::uint64_t>("voxel_count");
+  const auto intervals = r.get<std::uint64_t>("interval_count");
+  SweptVolume v(key.spacing_m, merge_gap);
+  v.reserve(voxels, intervals);
+  for (std::uint64_t i = 0; i < voxels; ++i) {
+    const auto k = r.get<VoxelKey>("voxel");
+    const auto n = r.get<std::uint32_t>("interval_count");
+    for (std::uint32_t j = 0; j < n; ++j) {
+      OccupancyInterval iv;
+      iv.t_begin = r.get<double>("t_begin");
+      iv.t_end = r.get<double>("t_end");
+      iv.label = r.get<std::uint32_t>("label");
+      v.add_interval(k, iv);
+    }
+  }
+  if (r.position() != bytes.size() - sizeof(std::uint64_t)) throw InputError(file, 0, "", "trailing bytes: corrupt cache");
+  return v;
+}
+
+}  // namespace sweepwatch

@@ -1,0 +1,117 @@
+#include "sweepwatch/sweep/sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sweepwatch {
+namespace {
+
+std::uint32_t samples_for(double length, double spacing) noexcept {
+  // ceil(length / spacing) intervals, at least one; a tiny epsilon keeps exact multiples from
+  // adding a row.
+  return std::max<std::uint32_t>(2, static_cast<std::uint32_t>(std::ceil(length / spacing - 1e-9)) + 1);
+}
+
+// Samples one patch into `out`; false when it would exceed the sample budget.
+bool add_patch(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b1,
+               double t0, double t1, std::uint32_t label, const SweepOptions& o, SweptVolume& out) noexcept {
+  const PatchResolution res = patch_resolution(a0, b0, a1, b1, out.spacing());
+  if (static_cast<std::uint64_t>(res.n_s) * res.n_v > o.max_samples_per_patch) return false;
+  sample_patch(a0, b0, a1, b1, t0, t1, res, [&out, label](const PatchSample& s) { out.add(s.p, s.t_begin, s.t_end, label); });
+  return true;
+}
+
+}  // namespace
+
+PatchResolution patch_resolution(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen::Vector3d& a1,
+                                 const Eigen::Vector3d& b1, double spacing) noexcept {
+  const double along_s = std::max((b0 - a0).norm(), (b1 - a1).norm());
+  const double along_v = std::max((a1 - a0).norm(), (b1 - b0).norm());
+  // Guard the conversion: a non-finite or absurd length saturates and is refused by the budget.
+  const double cap = 1e9;
+  return {samples_for(std::min(along_s, cap), spacing), samples_for(std::min(along_v, cap), spacing)};
+}
+
+SweepStatus sweep_between(const CurveSet& c0, double t0, const CurveSet& c1, double t1, const SweepOptions& o,
+                          SweptVolume& out) noexcept {
+  if (!c0.same_layout(c1)) return SweepStatus::LayoutMismatch;
+  if (!std::isfinite(t0) || !std::isfinite(t1) || !c0.all_finite() || !c1.all_finite()) return SweepStatus::NonFinite;
+  if (!(t1 > t0)) return SweepStatus::TimeNotIncreasing;
+  for (const Curve& c : c0.curves) {
+    const std::uint32_t n = c.segments();
+    if (c.count == 1) {  // a lone point sweeps a line
+      const Eigen::Vector3d& p0 = c0.points[c.first];
+      const Eigen::Vector3d& p1 = c1.points[c.first];
+      if (!add_patch(p0, p0, p1, p1, t0, t1, c0.labels[c.first], o, out)) return SweepStatus::PatchTooLarge;
+    }
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const std::uint32_t i = c.first + k;
+      const std::uint32_t j = c.first + (k + 1) % c.count;
+      if (!add_patch(c0.points[i], c0.points[j], c1.points[i], c1.points[j], t0, t1, c0.labels[i], o, out))
+        return SweepStatus::PatchTooLarge;
+    }
+  }
+  return SweepStatus::Ok;
+}
+
+SweepStatus sweep_caps(const CurveSet& c, double t, const SweepOptions& o, SweptVolume& out) noexcept {
+  if (!std::isfinite(t) || !c.all_finite()) return SweepStatus::NonFinite;
+  for (const Curve& curve : c.curves) {
+    if (!curve.closed || curve.count < 3) continue;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (std::uint32_t k = 0; k < curve.count; ++k) centroid += c.points[curve.first + k];
+    centroid /= static_cast<double>(curve.count);
+    for (std::uint32_t k = 0; k < curve.count; ++k) {
+      const std::uint32_t i = curve.first + k;
+      const std::uint32_t j = curve.first + (k + 1) % curve.count;
+      // Triangle (centroid, p_i, p_j) as a patch whose v = 0 edge collapses onto the centroid.
+      if (!add_patch(centroid, centroid, c.points[i], c.points[j], t, t, c.labels[i], o, out)) return SweepStatus::PatchTooLarge;
+    }
+  }
+  return SweepStatus::Ok;
+}
+
+SweepStatus sweep_sequence(std::span<const CurveSet> poses, std::span<const double> times, const SweepOptions& o,
+                           SweptVolume& out) noexcept {
+  if (poses.empty() || poses.size() != times.size()) return SweepStatus::LayoutMismatch;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    if (!poses[k].same_layout(poses[0])) return SweepStatus::LayoutMismatch;
+    if (!std::isfinite(times[k]) || !poses[k].all_finite()) return SweepStatus::NonFinite;
+    if (k > 0 && !(times[k] > times[k - 1])) return SweepStatus::TimeNotIncreasing;
+  }
+  if (poses.size() == 1) {
+    // A single pose: its curves at its own time (a patch with identical rows).
+    const CurveSet& c = poses[0];
+    for (const Curve& curve : c.curves) {
+      for (std::uint32_t k = 0; k < std::max<std::uint32_t>(curve.segments(), curve.count == 1 ? 1 : 0); ++k) {
+        const std::uint32_t i = curve.first + k;
+        const std::uint32_t j = curve.first + (k + 1) % curve.count;
+        if (!add_patch(c.points[i], c.points[j], c.points[i], c.points[j], times[0], times[0], c.labels[i], o, out))
+          return SweepStatus::PatchTooLarge;
+      }
+    }
+  }
+  for (std::size_t k = 0; k + 1 < poses.size(); ++k) {
+    const SweepStatus s = sweep_between(poses[k], times[k], poses[k + 1], times[k + 1], o, out);
+    if (s != SweepStatus::Ok) return s;
+  }
+  if (o.caps) {
+    SweepStatus s = sweep_caps(poses.front(), times.front(), o, out);
+    if (s == SweepStatus::Ok && poses.size() > 1) s = sweep_caps(poses.back(), times.back(), o, out);
+    if (s != SweepStatus::Ok) return s;
+  }
+  return SweepStatus::Ok;
+}
+
+const char* to_string(SweepStatus s) noexcept {
+  switch (s) {
+    case SweepStatus::Ok: return "ok";
+    case SweepStatus::LayoutMismatch: return "curve layouts differ";
+    case SweepStatus::NonFinite: return "non-finite point or time";
+    case SweepStatus::TimeNotIncreasing: return "time not increasing";
+    case SweepStatus::PatchTooLarge: return "patch too large";
+  }
+  return "unknown";
+}
+
+}  // namespace sweepwatch

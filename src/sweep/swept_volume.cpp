@@ -1,0 +1,70 @@
+#include "sweepwatch/sweep/swept_volume.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace sweepwatch {
+
+SweptVolume::SweptVolume(double spacing_m, double merge_gap_s) : spacing_(spacing_m), merge_gap_(merge_gap_s) {
+  if (!(spacing_m >= kMinGridSpacing_m - 1e-12 && spacing_m <= kMaxGridSpacing_m + 1e-12))
+    throw std::invalid_argument("grid spacing " + std::to_string(spacing_m) + " m outside 0.005-0.050 m");
+  if (!(merge_gap_s >= 0.0) || !std::isfinite(merge_gap_s)) throw std::invalid_argument("merge gap must be >= 0 s");
+}
+
+void SweptVolume::reserve(std::size_t voxels, std::size_t intervals) {
+  index_.reserve(voxels);
+  nodes_.reserve(intervals);
+}
+
+void SweptVolume::clear() noexcept {
+  index_.clear();
+  nodes_.clear();
+  samples_ = 0;
+  rejected_ = 0;
+  t_min_ = std::numeric_limits<double>::infinity();
+  t_max_ = -std::numeric_limits<double>::infinity();
+}
+
+void SweptVolume::add(const Eigen::Vector3d& p, double t_begin, double t_end, std::uint32_t label) noexcept {
+  VoxelKey key = 0;
+  if (!voxel_of(p, spacing_, key) || !std::isfinite(t_begin) || !std::isfinite(t_end)) {
+    ++rejected_;
+    return;
+  }
+  ++samples_;
+  merge_into(key, {t_begin, t_end, label});
+}
+
+void SweptVolume::add_interval(VoxelKey key, const OccupancyInterval& iv) noexcept { merge_into(key, iv); }
+
+void SweptVolume::merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept {
+  t_min_ = std::min(t_min_, iv.t_begin);
+  t_max_ = std::max(t_max_, iv.t_end);
+  auto [it, inserted] = index_.try_emplace(key, kNone);
+  if (!inserted) {
+    for (std::uint32_t i = it->second; i != kNone; i = nodes_[i].next) {
+      OccupancyInterval& cur = nodes_[i].interval;
+      if (iv.t_begin <= cur.t_end + merge_gap_ && cur.t_begin <= iv.t_end + merge_gap_) {
+        if (iv.t_begin < cur.t_begin) {
+          cur.t_begin = iv.t_begin;
+          cur.label = iv.label;
+        }
+        cur.t_end = std::max(cur.t_end, iv.t_end);
+        return;
+      }
+    }
+  }
+  nodes_.push_back({iv, it->second});
+  it.value() = static_cast<std::uint32_t>(nodes_.size() - 1);
+}
+
+std::size_t SweptVolume::memory_bytes() const noexcept {
+  // A tsl::robin_map bucket holds an int16 probe distance, a flag and the 8-aligned
+  // pair<uint64, uint32>: 24 bytes.
+  constexpr std::size_t kBucketBytes = 24;
+  return index_.bucket_count() * kBucketBytes + nodes_.capacity() * sizeof(Node);
+}
+
+}  // namespace sweepwatch
