@@ -23,7 +23,14 @@ sweepwatch_test(test_io
   io/upper_body_text_test.cpp
   io/source_test.cpp)
 sweepwatch_test(test_human
-  human/torso_frame_test.cpp)
+  human/torso_frame_test.cpp
+  human/boundary_curves_test.cpp)
+sweepwatch_test(test_robot
+  robot/robot_model_test.cpp
+  robot/robot_sweep_test.cpp)
+sweepwatch_test(test_sweep
+  sweep/sweep_test.cpp
+  collision/collision_check_test.cpp)
 
 if(SWEEPWATCH_BUILD_APPS)
   add_test(NAME cli.inspect_real_clip COMMAND sweepwatch inspect ${SWEEPWATCH_SHARED_DATA_DIR}/mocap/cmu/07_01.bvh)

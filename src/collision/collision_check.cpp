@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 namespace sweepwatch {
 
@@ -41,7 +42,9 @@ CheckStatus CollisionChecker::check(const SweptVolume& human, const SweptVolume&
           if (hi.t_begin > ri.t_end + tol || ri.t_begin > hi.t_end + tol) continue;
           hit = true;
           const double t = std::max(hi.t_begin, ri.t_begin);
-          if (!result.collision || t < best_time || (t == best_time && key < result.human_voxel)) {
+          // Earliest time first; ties broken by voxel, then labels, so the answer is unique.
+          if (!result.collision ||
+              std::tie(t, key, ri.label, hi.label) < std::tie(best_time, result.human_voxel, result.robot_label, result.human_label)) {
             result.collision = true;
             best_time = t;
             result.time = t;

@@ -75,15 +75,17 @@ CsvTable read_numeric_csv(const std::filesystem::path& path, std::size_t columns
       row.push_back(v);
       i = j + 1;
     }
+    if (!has_newline) {
+      // The logger ends every row with a newline: a last line without one was cut short, even
+      // when it happens to hold enough numbers (its last number may have lost digits).
+      table.last_line_cut_short = true;
+      table.last_line = line_no;
+      break;
+    }
     if (!bad && row.size() == columns) {
       table.rows.push_back(row);
       table.line_of_row.push_back(line_no);
       continue;
-    }
-    if (!has_newline && (bad || row.size() < columns)) {  // the recording stopped mid-row
-      table.last_line_cut_short = true;
-      table.last_line = line_no;
-      break;
     }
     if (bad) throw InputError(file, line_no, bad_field, "not a finite number");
     throw InputError(file, line_no, "", "expected " + std::to_string(columns) + " values, found " + std::to_string(row.size()));

@@ -187,7 +187,7 @@ SweptVolume load_robot_sweep(const std::filesystem::path& path, const RobotSweep
       iv.t_begin = r.get<double>("t_begin");
       iv.t_end = r.get<double>("t_end");
       iv.label = r.get<std::uint32_t>("label");
-      v.add_interval(k, iv);
+      v.append_interval(k, iv);
     }
   }
   if (r.position() != bytes.size() - sizeof(std::uint64_t)) throw InputError(file, 0, "", "trailing bytes: corrupt cache");

@@ -39,14 +39,23 @@ void SweptVolume::add(const Eigen::Vector3d& p, double t_begin, double t_end, st
 
 void SweptVolume::add_interval(VoxelKey key, const OccupancyInterval& iv) noexcept { merge_into(key, iv); }
 
+void SweptVolume::append_interval(VoxelKey key, const OccupancyInterval& iv) {
+  t_min_ = std::min(t_min_, iv.t_begin);
+  t_max_ = std::max(t_max_, iv.t_end);
+  auto it = index_.try_emplace(key, kNone).first;
+  nodes_.push_back({iv, it->second});
+  it.value() = static_cast<std::uint32_t>(nodes_.size() - 1);
+}
+
 void SweptVolume::merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept {
   t_min_ = std::min(t_min_, iv.t_begin);
   t_max_ = std::max(t_max_, iv.t_end);
   auto [it, inserted] = index_.try_emplace(key, kNone);
   if (!inserted) {
+    const double gap = merge_gap_ + kTouchTolerance_s;
     for (std::uint32_t i = it->second; i != kNone; i = nodes_[i].next) {
       OccupancyInterval& cur = nodes_[i].interval;
-      if (iv.t_begin <= cur.t_end + merge_gap_ && cur.t_begin <= iv.t_end + merge_gap_) {
+      if (iv.t_begin <= cur.t_end + gap && cur.t_begin <= iv.t_end + gap) {
         if (iv.t_begin < cur.t_begin) {
           cur.t_begin = iv.t_begin;
           cur.label = iv.label;

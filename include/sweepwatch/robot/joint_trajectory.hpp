@@ -35,9 +35,10 @@ struct CsvTable {
   std::size_t last_line = 0;         ///< 1-based number of that line
 };
 
-/// Reads rows of exactly `columns` comma-separated numbers (spaces allowed). A last line that is
-/// cut short (no newline and too few values) is dropped and reported; any other malformed row,
-/// NaN or Inf throws InputError naming file, line and column.
+/// Reads rows of exactly `columns` comma-separated numbers (spaces allowed). A last line without
+/// a terminating newline was cut short by the recorder (even when it holds enough numbers, the
+/// last may have lost digits): it is dropped and reported. Any other malformed row, NaN or Inf
+/// throws InputError naming file, line and column.
 CsvTable read_numeric_csv(const std::filesystem::path& path, std::size_t columns);
 
 /// Reads a `t, q1..q6` CSV (radians). Throws InputError for malformed rows and times that do not

@@ -15,6 +15,19 @@
 
 namespace sweepwatch {
 
+/// Hash of a voxel key (the murmur3 finaliser): std::hash of an integer is the identity, which
+/// with power-of-two tables would put every voxel of a column into the same buckets.
+struct VoxelKeyHash {
+  std::size_t operator()(VoxelKey k) const noexcept {
+    k ^= k >> 33;
+    k *= 0xff51afd7ed558ccdULL;
+    k ^= k >> 33;
+    k *= 0xc4ceb9fe1a85ec53ULL;
+    k ^= k >> 33;
+    return static_cast<std::size_t>(k);
+  }
+};
+
 /// Seconds on the monitor's clock, and the label of what occupied the voxel at t_begin.
 struct OccupancyInterval {
   double t_begin = 0.0;
@@ -22,11 +35,14 @@ struct OccupancyInterval {
   std::uint32_t label = 0;
 };
 
-/// Voxels with occupancy intervals. Intervals of one voxel that come closer than `merge_gap_s`
-/// are merged into one. Sized once (reserve()), then cleared and refilled without allocation.
+/// Voxels with occupancy intervals. Intervals of one voxel that overlap, touch (to within
+/// kTouchTolerance_s, so that round-off between sample rows never splits an interval) or come
+/// closer than `merge_gap_s` are merged into one. Sized once (reserve()), then cleared and
+/// refilled without allocation.
 class SweptVolume {
  public:
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  static constexpr double kTouchTolerance_s = 1e-9;
 
   /// One interval in the per-voxel list; `next` is kNone at the end.
   struct Node {
@@ -48,8 +64,10 @@ class SweptVolume {
   /// Marks the voxel containing p_world occupied during [t_begin, t_end]. Points that are not
   /// finite or outside the grid's range are counted (rejected_samples()) and otherwise ignored.
   void add(const Eigen::Vector3d& p_world, double t_begin, double t_end, std::uint32_t label) noexcept;
-  /// Adds an interval to a voxel directly (cache loading, tests), merging like add().
+  /// Adds an interval to a voxel directly (tests, other producers), merging like add().
   void add_interval(VoxelKey key, const OccupancyInterval& interval) noexcept;
+  /// Appends an interval to a voxel's list as it is, without merging (restoring a saved volume).
+  void append_interval(VoxelKey key, const OccupancyInterval& interval);
 
   /// First node of a voxel's interval list, or kNone when the voxel is free.
   [[nodiscard]] std::uint32_t first(VoxelKey key) const noexcept {
@@ -80,7 +98,7 @@ class SweptVolume {
 
   double spacing_;
   double merge_gap_;
-  tsl::robin_map<VoxelKey, std::uint32_t> index_;
+  tsl::robin_map<VoxelKey, std::uint32_t, VoxelKeyHash> index_;
   std::vector<Node> nodes_;
   std::size_t samples_ = 0;
   std::size_t rejected_ = 0;

@@ -1,0 +1,171 @@
+#include "sweepwatch/collision/collision_check.hpp"
+
+#include <random>
+#include <set>
+#include <tuple>
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/robot/robot_sweep.hpp"
+#include "sweepwatch/sweep/sweep.hpp"
+
+namespace sweepwatch {
+namespace {
+
+struct Entry {
+  VoxelKey key;
+  OccupancyInterval iv;
+};
+
+std::vector<Entry> entries(const SweptVolume& v) {
+  std::vector<Entry> e;
+  v.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+    for (auto i = head; i != SweptVolume::kNone; i = v.node(i).next) e.push_back({k, v.node(i).interval});
+  });
+  return e;
+}
+
+// Brute force over every pair of intervals: the oracle for CollisionChecker.
+CollisionResult brute_force(const SweptVolume& human, const SweptVolume& robot, const CollisionOptions& o) {
+  CollisionResult r;
+  std::set<VoxelKey> hits;
+  const auto he = entries(human);
+  const auto re = entries(robot);
+  const double h = human.spacing();
+  for (const Entry& a : he) {
+    for (const Entry& b : re) {
+      const double d = (voxel_center(a.key, h) - voxel_center(b.key, h)).norm();
+      if (d > o.safety_margin_m + 1e-9 * h) continue;
+      if (a.iv.t_begin > b.iv.t_end + o.time_tolerance_s || b.iv.t_begin > a.iv.t_end + o.time_tolerance_s) continue;
+      hits.insert(a.key);
+      const double t = std::max(a.iv.t_begin, b.iv.t_begin);
+      if (!r.collision || std::tie(t, a.key, b.iv.label, a.iv.label) < std::tie(r.time, r.human_voxel, r.robot_label, r.human_label)) {
+        r.collision = true;
+        r.time = t;
+        r.human_voxel = a.key;
+        r.human_label = a.iv.label;
+        r.robot_label = b.iv.label;
+      }
+    }
+  }
+  r.colliding_voxels = hits.size();
+  return r;
+}
+
+void random_fill(SweptVolume& v, std::mt19937& rng, int voxels, int extent) {
+  std::uniform_int_distribution<int> c(0, extent - 1);
+  std::uniform_real_distribution<double> t(0.0, 10.0);
+  std::uniform_real_distribution<double> len(0.0, 1.5);
+  std::uniform_int_distribution<std::uint32_t> label(0, 50);
+  for (int n = 0; n < voxels; ++n) {
+    const double t0 = t(rng);
+    v.add_interval(pack_voxel(c(rng), c(rng), c(rng)), {t0, t0 + len(rng), label(rng)});
+  }
+}
+
+TEST(CollisionCheck, AgreesWithBruteForceOnRandomClouds) {
+  std::mt19937 rng(2024);
+  const double h = 0.01;
+  for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.015, 0.0}, CollisionOptions{0.0, 0.3},
+                                   CollisionOptions{0.025, 0.2}}) {
+    const CollisionChecker checker(h, o);
+    for (int trial = 0; trial < 30; ++trial) {
+      SweptVolume human(h), robot(h);
+      random_fill(human, rng, 150, 8);
+      random_fill(robot, rng, 150, 8);
+      CollisionResult got;
+      std::vector<VoxelKey> listed;
+      ASSERT_EQ(checker.check(human, robot, got, &listed), CheckStatus::Ok);
+      const CollisionResult want = brute_force(human, robot, o);
+      ASSERT_EQ(got.collision, want.collision);
+      ASSERT_EQ(got.colliding_voxels, want.colliding_voxels);
+      ASSERT_EQ(listed.size(), want.colliding_voxels);
+      if (!want.collision) continue;
+      ASSERT_EQ(got.time, want.time);
+      ASSERT_EQ(got.human_voxel, want.human_voxel);
+      ASSERT_EQ(got.human_label, want.human_label);
+      ASSERT_EQ(got.robot_label, want.robot_label);
+      ASSERT_TRUE(got.location.isApprox(voxel_center(want.human_voxel, h)));
+    }
+  }
+}
+
+TEST(CollisionCheck, SamePlaceDifferentTimesIsNoCollision) {
+  SweptVolume human(0.01), robot(0.01);
+  for (int i = 0; i < 20; ++i) {
+    human.add_interval(pack_voxel(i, 0, 0), {1.0, 2.0, 0});
+    robot.add_interval(pack_voxel(i, 0, 0), {2.5, 4.0, 1});
+  }
+  CollisionResult r;
+  ASSERT_EQ(CollisionChecker(0.01, {}).check(human, robot, r), CheckStatus::Ok);
+  EXPECT_FALSE(r.collision);
+  // A time tolerance larger than the gap makes them overlap.
+  ASSERT_EQ(CollisionChecker(0.01, {0.0, 0.6}).check(human, robot, r), CheckStatus::Ok);
+  EXPECT_TRUE(r.collision);
+  EXPECT_EQ(r.colliding_voxels, 20U);
+}
+
+TEST(CollisionCheck, EmptyCloudsAndGridMismatch) {
+  SweptVolume a(0.01), b(0.01), c(0.02);
+  CollisionResult r;
+  const CollisionChecker checker(0.01, {});
+  EXPECT_EQ(checker.check(a, b, r), CheckStatus::Ok);
+  EXPECT_FALSE(r.collision);
+  EXPECT_EQ(checker.check(a, c, r), CheckStatus::GridMismatch);
+  EXPECT_THROW(CollisionChecker(0.01, {-1.0, 0.0}), std::invalid_argument);
+}
+
+TEST(CollisionCheck, HandSweptThroughAStillLinkHitsAtTheRightTimeAndLink) {
+  // A UR5 holding still; a 6 cm "hand" square moves at 0.5 m/s along x straight through the
+  // middle of link 3 (the forearm). First contact: when the hand's leading face reaches the
+  // forearm tube.
+  const double h = 0.01;
+  RobotModel ur = ur5();
+  const JointVector q = (JointVector() << 0.0, -M_PI / 2, M_PI / 2, 0.0, 0.0, 0.0).finished();
+  RobotPose pose;
+  forward_kinematics(ur, q, pose);
+  // Forearm (body 2) path: from body 2's origin along its x axis by a3.
+  const Eigen::Vector3d a = pose.body[2] * Eigen::Vector3d::Zero();
+  const Eigen::Vector3d b = pose.body[2] * Eigen::Vector3d(ur.link_paths[2].back());
+  const Eigen::Vector3d mid = 0.5 * (a + b);
+  const Eigen::Vector3d axis = (b - a).normalized();
+  // Motion direction perpendicular to the forearm.
+  const Eigen::Vector3d dir = axis.cross(Eigen::Vector3d::UnitZ()).norm() > 0.1 ? axis.cross(Eigen::Vector3d::UnitZ()).normalized()
+                                                                                  : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d side = axis;  // the square spans the forearm's direction and z
+  const double speed = 0.5, start = 0.4, half = 0.03;
+  auto hand_at = [&](double dist) {
+    const Eigen::Vector3d c = mid - dir * dist;
+    CurveSet s;
+    s.points = {c - half * side - half * Eigen::Vector3d::UnitZ(), c + half * side - half * Eigen::Vector3d::UnitZ(),
+                c + half * side + half * Eigen::Vector3d::UnitZ(), c - half * side + half * Eigen::Vector3d::UnitZ()};
+    s.labels = {7, 7, 7, 7};
+    s.curves = {{0, 4, true}};
+    return s;
+  };
+  const double t0 = 100.0;
+  const double t1 = t0 + 2.0 * start / speed;
+  SweptVolume human(h);
+  const CurveSet poses[2] = {hand_at(start), hand_at(-start)};
+  const double times[2] = {t0, t1};
+  ASSERT_EQ(sweep_sequence(poses, times, {.caps = false}, human), SweepStatus::Ok);
+
+  RobotTask still;
+  still.trajectory.t = {0.0, 1.0, 2.0};
+  still.trajectory.q = {q, q, q};
+  still.start_time_s = t0 - 0.5;
+  SweptVolume robot(h);
+  ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur, h), still, {}, robot), SweepStatus::Ok);
+
+  CollisionResult r;
+  ASSERT_EQ(CollisionChecker(h, {}).check(human, robot, r), CheckStatus::Ok);
+  ASSERT_TRUE(r.collision);
+  EXPECT_EQ(robot_label(2), r.robot_label);
+  EXPECT_EQ(r.human_label, 7U);
+  const double contact = t0 + (start - ur.link_radius_m[2]) / speed;  // hand plane meets the tube
+  EXPECT_NEAR(r.time, contact, 2.0 * h / speed);
+  EXPECT_LT((r.location - mid).norm(), ur.link_radius_m[2] + half + 2 * h);
+}
+
+}  // namespace
+}  // namespace sweepwatch

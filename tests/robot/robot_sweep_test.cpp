@@ -1,0 +1,192 @@
+#include "sweepwatch/robot/robot_sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/io/ply.hpp"
+#include "sweepwatch/robot/robot_sweep_cache.hpp"
+#include "test_support.hpp"
+
+namespace sweepwatch {
+namespace {
+
+double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double s = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (a + s * ab - p).norm();
+}
+
+const JointVector kPose = (JointVector() << 0.4, -1.3, 1.2, -0.6, 1.2, 0.3).finished();
+
+TEST(RobotCurves, RingsLieOnEachLinksTubeAndAreDense) {
+  const double h = 0.01;
+  const RobotModel ur = ur5();
+  const RobotCurveBuilder builder(ur, h);
+  CurveSet c = builder.make_curve_set();
+  builder.build(kPose, c);
+  RobotPose pose;
+  forward_kinematics(ur, kPose, pose);
+  for (const Curve& ring : c.curves) {
+    const std::size_t body = c.labels[ring.first];
+    const auto& path = ur.link_paths[body];
+    for (std::uint32_t k = 0; k < ring.count; ++k) {
+      const Eigen::Vector3d& p = c.points[ring.first + k];
+      double d = 1e9;
+      for (std::size_t s = 0; s + 1 < path.size(); ++s)
+        d = std::min(d, distance_to_segment(p, pose.body[body] * path[s], pose.body[body] * path[s + 1]));
+      ASSERT_NEAR(d, ur.link_radius_m[body], 1e-9);
+      ASSERT_LE((p - c.points[ring.first + (k + 1) % ring.count]).norm(), h + 1e-12);
+    }
+  }
+  EXPECT_GT(builder.ring_count(), 100U);
+}
+
+TEST(RobotSweep, StillRobotOccupiesItsTubesForTheWholeTask) {
+  const double h = 0.01;
+  const RobotModel ur = ur5();
+  RobotTask task;
+  task.trajectory.t = {0.0, 0.5, 2.0};
+  task.trajectory.q = {kPose, kPose, kPose};
+  task.start_time_s = 50.0;
+  SweptVolume v(h);
+  RobotSweepStats stats;
+  ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur, h), task, {}, v, &stats), SweepStatus::Ok);
+  EXPECT_EQ(stats.poses_swept, 1U);  // nothing moves: one patch row from start to end
+  RobotPose pose;
+  forward_kinematics(ur, kPose, pose);
+  v.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
+    const OccupancyInterval& iv = v.node(head).interval;
+    ASSERT_EQ(iv.t_begin, 50.0);
+    ASSERT_EQ(iv.t_end, 52.0);
+    const std::size_t body = iv.label;
+    const auto& path = ur.link_paths[body];
+    double d = 1e9;
+    for (std::size_t s = 0; s + 1 < path.size(); ++s)
+      d = std::min(d, distance_to_segment(voxel_center(key, h), pose.body[body] * path[s], pose.body[body] * path[s + 1]));
+    ASSERT_NEAR(d, ur.link_radius_m[body], 0.5 * std::sqrt(3.0) * h + 1e-9);
+  });
+}
+
+RobotTask real_task(double start) {
+  RobotTask t;
+  t.name = "Movement_No1";
+  t.trajectory = read_joint_trajectory_csv(test::shared_data("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
+  t.start_time_s = start;
+  return t;
+}
+
+TEST(RobotSweep, RealTrajectoryTimesAreOnTheMonitorsClock) {
+  const double h = 0.02;
+  const RobotTask task = real_task(1000.0);
+  SweptVolume v(h);
+  RobotSweepStats stats;
+  ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur5(), h), task, {}, v, &stats), SweepStatus::Ok);
+  EXPECT_EQ(stats.waypoints, task.trajectory.t.size());
+  EXPECT_LT(stats.poses_swept, stats.waypoints);
+  EXPECT_NEAR(v.t_min(), 1000.0, 1e-9);
+  EXPECT_NEAR(v.t_max(), 1000.0 + task.trajectory.duration(), 1e-9);
+  std::set<std::uint32_t> links;
+  v.for_each_voxel([&](VoxelKey, std::uint32_t head) { links.insert(v.node(head).interval.label); });
+  EXPECT_EQ(links.size(), kRobotDof);
+}
+
+TEST(RobotSweepCache, RoundTripAndRefusals) {
+  test::TempDir dir;
+  const double h = 0.02;
+  const RobotModel ur = ur5();
+  const RobotTask task = real_task(0.0);
+  SweptVolume v(h);
+  ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur, h), task, {}, v), SweepStatus::Ok);
+  const RobotSweepKey key = robot_sweep_key(ur, task, h);
+  save_robot_sweep(dir / "s.bin", key, v);
+  const SweptVolume back = load_robot_sweep(dir / "s.bin", key);
+  ASSERT_EQ(back.voxel_count(), v.voxel_count());
+  ASSERT_EQ(back.interval_count(), v.interval_count());
+  v.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+    const auto bh = back.first(k);
+    ASSERT_NE(bh, SweptVolume::kNone);
+    std::size_t n = 0;
+    for (auto i = head; i != SweptVolume::kNone; i = v.node(i).next) ++n;
+    std::size_t m = 0;
+    for (auto i = bh; i != SweptVolume::kNone; i = back.node(i).next) ++m;
+    ASSERT_EQ(n, m);
+  });
+  auto err = [&](const std::filesystem::path& p, const RobotSweepKey& k) {
+    try {
+      load_robot_sweep(p, k);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  RobotSweepKey other_grid = key;
+  other_grid.spacing_m = 0.01;
+  EXPECT_NE(err(dir / "s.bin", other_grid).find("grid spacing (m) 0.02 vs 0.01"), std::string::npos) << err(dir / "s.bin", other_grid);
+  RobotTask moved = task;
+  moved.trajectory.q[10][0] += 0.01;
+  EXPECT_NE(err(dir / "s.bin", robot_sweep_key(ur, moved, h)).find("trajectory hash"), std::string::npos);
+  RobotModel placed = ur;
+  placed.T_world_base.translation().x() += 0.1;
+  EXPECT_NE(err(dir / "s.bin", robot_sweep_key(placed, task, h)).find("base pose"), std::string::npos);
+  const std::string bytes = test::read_file(dir / "s.bin");
+  test::write_file(dir / "cut.bin", bytes.substr(0, bytes.size() / 2));
+  EXPECT_NE(err(dir / "cut.bin", key).find("corrupt or truncated"), std::string::npos);
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] = static_cast<char>(flipped[bytes.size() / 2] ^ 0x10);
+  test::write_file(dir / "flip.bin", flipped);
+  EXPECT_NE(err(dir / "flip.bin", key).find("corrupt"), std::string::npos);
+  test::write_file(dir / "junk.bin", "hello world, not a cache");
+  EXPECT_NE(err(dir / "junk.bin", key).find("not a sweepwatch robot sweep cache"), std::string::npos);
+  EXPECT_NE(err(dir / "none.bin", key).find("sweep-robot"), std::string::npos);
+}
+
+// Reads the vertices of a binary PLY written by write_sweep_ply (independent parser for the test).
+struct PlyRead {
+  std::size_t count = 0;
+  std::vector<float> times;
+  std::size_t red = 0;
+  bool has_time = false;
+};
+
+PlyRead read_ply(const std::filesystem::path& p) {
+  const std::string data = test::read_file(p);
+  PlyRead r;
+  const auto end = data.find("end_header\n");
+  EXPECT_NE(end, std::string::npos);
+  const std::string header = data.substr(0, end);
+  EXPECT_EQ(header.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0U);
+  const auto at = header.find("element vertex ");
+  r.count = std::stoul(header.substr(at + 15));
+  r.has_time = header.find("property float time") != std::string::npos;
+  const char* v = data.data() + end + 11;
+  EXPECT_EQ(data.size() - (end + 11), r.count * 19);
+  for (std::size_t i = 0; i < r.count; ++i, v += 19) {
+    float t = 0;
+    std::memcpy(&t, v + 15, 4);
+    r.times.push_back(t);
+    if (static_cast<unsigned char>(v[12]) == 255 && v[13] == 0 && v[14] == 0) ++r.red;
+  }
+  return r;
+}
+
+TEST(Ply, RoundTripsPointCountAndTimes) {
+  test::TempDir dir;
+  SweptVolume v(0.01);
+  std::vector<float> expected;
+  for (int i = 0; i < 300; ++i) {
+    v.add_interval(pack_voxel(i % 17, i / 17, 3), {0.25 * i, 0.25 * i + 0.1, 0});
+    expected.push_back(static_cast<float>(0.25 * i));
+  }
+  const std::vector<VoxelKey> colliding = {pack_voxel(1, 0, 3), pack_voxel(2, 0, 3)};
+  write_sweep_ply(dir / "s.ply", v, &colliding);
+  const PlyRead r = read_ply(dir / "s.ply");
+  EXPECT_TRUE(r.has_time);
+  EXPECT_EQ(r.count, 300U);
+  EXPECT_EQ(r.red, 2U);
+  std::vector<float> got = r.times;
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, expected);
+}
+
+}  // namespace
+}  // namespace sweepwatch

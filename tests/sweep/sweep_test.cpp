@@ -1,0 +1,201 @@
+#include "sweepwatch/sweep/sweep.hpp"
+
+#include <random>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/human/boundary_curves.hpp"
+#include "test_support.hpp"
+
+namespace sweepwatch {
+namespace {
+
+Eigen::Vector3d bilinear(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b1,
+                         double s, double v) {
+  return (1 - v) * ((1 - s) * a0 + s * b0) + v * ((1 - s) * a1 + s * b1);
+}
+
+TEST(Sweep, PatchSamplesLieOnTheBilinearSurfaceWithExactCorners) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  auto rnd = [&] { return Eigen::Vector3d(u(rng), u(rng), u(rng)); };
+  for (int n = 0; n < 50; ++n) {
+    const Eigen::Vector3d a0 = rnd(), b0 = rnd(), a1 = rnd(), b1 = rnd();
+    const double h = 0.01;
+    const double t0 = 3.0, t1 = 3.04;
+    const PatchResolution res = patch_resolution(a0, b0, a1, b1, h);
+    std::vector<PatchSample> samples;
+    sample_patch(a0, b0, a1, b1, t0, t1, res, [&](const PatchSample& s) { samples.push_back(s); });
+    ASSERT_EQ(samples.size(), std::size_t{res.n_s} * res.n_v);
+    for (std::uint32_t iv = 0; iv < res.n_v; ++iv) {
+      for (std::uint32_t is = 0; is < res.n_s; ++is) {
+        const PatchSample& s = samples[iv * res.n_s + is];
+        const double sv = double(is) / (res.n_s - 1), vv = double(iv) / (res.n_v - 1);
+        ASSERT_TRUE(s.p.isApprox(bilinear(a0, b0, a1, b1, sv, vv), 1e-12));
+        ASSERT_NEAR(s.t, t0 + vv * (t1 - t0), 1e-15);
+        ASSERT_LE(s.t_begin, s.t);
+        ASSERT_GE(s.t_end, s.t);
+        // Neighbours no farther apart than the grid spacing.
+        if (is > 0) {
+          ASSERT_LE((s.p - samples[iv * res.n_s + is - 1].p).norm(), h + 1e-12);
+        }
+        if (iv > 0) {
+          ASSERT_LE((s.p - samples[(iv - 1) * res.n_s + is].p).norm(), h + 1e-12);
+        }
+      }
+    }
+    EXPECT_EQ(samples.front().p, a0);
+    EXPECT_EQ(samples[res.n_s - 1].p, b0);
+    EXPECT_EQ(samples[(res.n_v - 1) * res.n_s].p, a1);
+    EXPECT_EQ(samples.back().p, b1);
+    EXPECT_EQ(samples.front().t, t0);
+    EXPECT_EQ(samples.front().t_begin, t0);
+    EXPECT_EQ(samples.back().t, t1);
+    EXPECT_EQ(samples.back().t_end, t1);
+  }
+}
+
+CurveSet square(double x, double size = 0.1) {
+  CurveSet c;
+  c.points = {{x, 0, 0}, {x, size, 0}, {x, size, size}, {x, 0, size}};
+  c.labels = {1, 2, 3, 4};
+  c.curves = {{0, 4, true}};
+  return c;
+}
+
+CurveSet curves_of_walk() {
+  CurveSet c = make_human_curve_set();
+  EXPECT_EQ(build_human_curves(test::cmu_walk().frames[60], default_adult_profile(), c), CurveStatus::Ok);
+  return c;
+}
+
+std::set<VoxelKey> keys_of(const SweptVolume& v) {
+  std::set<VoxelKey> k;
+  v.for_each_voxel([&](VoxelKey key, std::uint32_t) { k.insert(key); });
+  return k;
+}
+
+TEST(Sweep, StaticPoseSweepsOnlyItsOwnSurface) {
+  const SweepOptions no_caps{.caps = false};
+  const CurveSet c = curves_of_walk();
+  SweptVolume still(0.01);
+  const CurveSet poses[2] = {c, c};
+  const double times[2] = {1.0, 1.5};
+  ASSERT_EQ(sweep_sequence(poses, times, no_caps, still), SweepStatus::Ok);
+  SweptVolume single(0.01);
+  ASSERT_EQ(sweep_sequence(std::span<const CurveSet>(poses, 1), std::span<const double>(times, 1), no_caps, single), SweepStatus::Ok);
+  EXPECT_EQ(keys_of(still), keys_of(single));
+  still.for_each_voxel([&](VoxelKey, std::uint32_t head) {
+    EXPECT_EQ(still.node(head).next, SweptVolume::kNone);
+    EXPECT_EQ(still.node(head).interval.t_begin, 1.0);
+    EXPECT_EQ(still.node(head).interval.t_end, 1.5);
+  });
+}
+
+TEST(Sweep, CoverageOfTheExactRuledSurfaceInSpaceAndTime) {
+  // Two real poses 37 ms apart (the paper's frame period), swept at 10 mm: every point of the
+  // exact ruled surfaces lies within half a voxel diagonal of an occupied voxel whose interval
+  // contains its time.
+  const double h = 0.01;
+  const Recording& walk = test::cmu_walk();
+  CurveSet c0 = make_human_curve_set(), c1 = make_human_curve_set();
+  ASSERT_EQ(build_human_curves(walk.frames[100], default_adult_profile(), c0), CurveStatus::Ok);
+  ASSERT_EQ(build_human_curves(walk.frames[104], default_adult_profile(), c1), CurveStatus::Ok);
+  const double t0 = 10.0, t1 = 10.037;
+  SweptVolume v(h);
+  ASSERT_EQ(sweep_between(c0, t0, c1, t1, {}, v), SweepStatus::Ok);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double half_diagonal = 0.5 * std::sqrt(3.0) * h;
+  int checked = 0;
+  for (const Curve& curve : c0.curves) {
+    for (std::uint32_t k = 0; k < curve.segments(); ++k) {
+      const std::uint32_t i = curve.first + k, j = curve.first + (k + 1) % curve.count;
+      for (int n = 0; n < 40; ++n) {
+        const double s = u(rng), w = u(rng);
+        const Eigen::Vector3d p = bilinear(c0.points[i], c0.points[j], c1.points[i], c1.points[j], s, w);
+        const double t = t0 + w * (t1 - t0);
+        bool covered = false;
+        const Eigen::Vector3i base = (p / h).array().floor().cast<int>();
+        for (int dx = -1; dx <= 1 && !covered; ++dx)
+          for (int dy = -1; dy <= 1 && !covered; ++dy)
+            for (int dz = -1; dz <= 1 && !covered; ++dz) {
+              const Eigen::Vector3i k3 = base + Eigen::Vector3i(dx, dy, dz);
+              const Eigen::Vector3d lo = k3.cast<double>() * h;
+              const Eigen::Vector3d nearest = p.cwiseMax(lo).cwiseMin(lo + Eigen::Vector3d::Constant(h));
+              if ((nearest - p).norm() > half_diagonal) continue;
+              for (auto x = v.first(pack_voxel(k3.x(), k3.y(), k3.z())); x != SweptVolume::kNone; x = v.node(x).next)
+                if (v.node(x).interval.t_begin <= t && t <= v.node(x).interval.t_end) covered = true;
+            }
+        ASSERT_TRUE(covered) << "segment " << i << " s=" << s << " v=" << w;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 2000);
+}
+
+TEST(Sweep, CapsCloseFirstAndLastPose) {
+  SweptVolume capped(0.01), open(0.01);
+  const CurveSet poses[2] = {square(0.0), square(0.2)};
+  const double times[2] = {0.0, 1.0};
+  ASSERT_EQ(sweep_sequence(poses, times, {}, capped), SweepStatus::Ok);
+  ASSERT_EQ(sweep_sequence(poses, times, {.caps = false}, open), SweepStatus::Ok);
+  // The centre of the first square is covered only with caps, at t = 0.
+  const VoxelKey centre = pack_voxel(0, 5, 5);
+  EXPECT_EQ(open.first(centre), SweptVolume::kNone);
+  ASSERT_NE(capped.first(centre), SweptVolume::kNone);
+  EXPECT_EQ(capped.node(capped.first(centre)).interval.t_begin, 0.0);
+}
+
+TEST(Sweep, BadInputIsAStatusNotACrash) {
+  SweptVolume v(0.01);
+  CurveSet bad = square(0.0);
+  bad.points[2].y() = std::nan("");
+  EXPECT_EQ(sweep_between(square(0.0), 0.0, bad, 1.0, {}, v), SweepStatus::NonFinite);
+  EXPECT_EQ(sweep_between(square(0.0), 1.0, square(0.1), 1.0, {}, v), SweepStatus::TimeNotIncreasing);
+  CurveSet other = square(0.0);
+  other.curves[0].count = 3;
+  EXPECT_EQ(sweep_between(square(0.0), 0.0, other, 1.0, {}, v), SweepStatus::LayoutMismatch);
+  EXPECT_EQ(sweep_between(square(0.0), 0.0, square(500.0), 1.0, {}, v), SweepStatus::PatchTooLarge);
+  EXPECT_TRUE(v.empty());
+}
+
+TEST(SweptVolume, IntervalsMergeOnlyWhenTheyTouch) {
+  SweptVolume v(0.01);
+  const Eigen::Vector3d p(0.005, 0.005, 0.005);
+  v.add(p, 1.0, 2.0, 7);
+  v.add(p, 2.0, 3.0, 8);  // touches: merged
+  v.add(p, 5.0, 6.0, 9);  // separate
+  v.add(p, 0.5, 1.0, 3);  // extends the first backwards: takes its label
+  ASSERT_EQ(v.voxel_count(), 1U);
+  ASSERT_EQ(v.interval_count(), 2U);
+  std::vector<OccupancyInterval> ivs;
+  for (auto i = v.first(pack_voxel(0, 0, 0)); i != SweptVolume::kNone; i = v.node(i).next) ivs.push_back(v.node(i).interval);
+  std::sort(ivs.begin(), ivs.end(), [](auto& a, auto& b) { return a.t_begin < b.t_begin; });
+  EXPECT_EQ(ivs[0].t_begin, 0.5);
+  EXPECT_EQ(ivs[0].t_end, 3.0);
+  EXPECT_EQ(ivs[0].label, 3U);
+  EXPECT_EQ(ivs[1].t_begin, 5.0);
+  v.add({std::nan(""), 0, 0}, 0, 1, 0);
+  v.add({1e9, 0, 0}, 0, 1, 0);
+  EXPECT_EQ(v.rejected_samples(), 2U);
+  EXPECT_THROW(SweptVolume(0.001), std::invalid_argument);
+  EXPECT_THROW(SweptVolume(0.06), std::invalid_argument);
+}
+
+TEST(VoxelGrid, PackUnpackRoundTripAtTheLimits) {
+  for (std::int64_t i : {-kVoxelIndexLimit, std::int64_t{-1}, std::int64_t{0}, std::int64_t{1}, kVoxelIndexLimit})
+    for (std::int64_t j : {-kVoxelIndexLimit, std::int64_t{0}, kVoxelIndexLimit}) {
+      const Eigen::Vector3i back = unpack_voxel(pack_voxel(i, j, -i));
+      EXPECT_EQ(back, Eigen::Vector3i(int(i), int(j), int(-i)));
+    }
+  VoxelKey k = 0;
+  EXPECT_TRUE(voxel_of({-0.001, 0.0, 0.0199}, 0.01, k));
+  EXPECT_EQ(unpack_voxel(k), Eigen::Vector3i(-1, 0, 1));
+  EXPECT_FALSE(voxel_of({std::nan(""), 0, 0}, 0.01, k));
+}
+
+}  // namespace
+}  // namespace sweepwatch
