@@ -10,7 +10,12 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <chrono>
+
 #include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/io/ply.hpp"
+#include "sweepwatch/robot/robot_sweep.hpp"
+#include "sweepwatch/robot/robot_sweep_cache.hpp"
 #include "sweepwatch/io/inspection.hpp"
 #include "sweepwatch/io/recording_jsonl.hpp"
 #include "sweepwatch/io/source.hpp"
@@ -101,6 +106,37 @@ int main(int argc, char** argv) {
   calibrate->add_option("--floor", calib_opts.tolerance_floor_m, "smallest tolerance, metres")->check(CLI::PositiveNumber)->capture_default_str();
   calibrate->add_option("--ceiling", calib_opts.tolerance_ceiling_m, "largest tolerance, metres")->check(CLI::PositiveNumber)->capture_default_str();
 
+  // sweep-robot
+  auto* sweep_robot = app.add_subcommand("sweep-robot", "compute a robot task's swept volume offline and save it as a cache");
+  std::string robot_name = "ur5";
+  std::string urdf_file;
+  std::string urdf_base = "base_link";
+  std::string urdf_tip = "tool0";
+  std::string trajectory_file;
+  std::string cache_out;
+  std::string robot_ply;
+  double grid = sw::kDefaultGridSpacing_m;
+  double task_start = 0.0;
+  std::vector<double> base_pose;
+  bool force = false;
+  double merge_gap = 0.1;
+  sweep_robot->add_option("--robot", robot_name, "built-in model: ur5, ur5e, ur10e")->capture_default_str();
+  sweep_robot->add_option("--urdf", urdf_file, "URDF file instead of a built-in model")->check(CLI::ExistingFile);
+  sweep_robot->add_option("--base-link", urdf_base, "URDF link the chain starts at")->capture_default_str();
+  sweep_robot->add_option("--tip-link", urdf_tip, "URDF link the chain ends at")->capture_default_str();
+  sweep_robot->add_option("--trajectory", trajectory_file, "joint trajectory CSV: t, q1..q6 (s, rad)")->required()->check(CLI::ExistingFile);
+  sweep_robot->add_option("--grid", grid, "grid spacing, metres (0.005-0.05)")->check(CLI::Range(sw::kMinGridSpacing_m, sw::kMaxGridSpacing_m))->capture_default_str();
+  sweep_robot->add_option("--start", task_start, "monitor time at which the task starts, s")->capture_default_str();
+  sweep_robot->add_option("--base", base_pose, "robot base in the cell: x y z (m) yaw (deg)")->expected(4);
+  sweep_robot->add_option("-o,--output", cache_out, "cache file to write")->required();
+  sweep_robot->add_option("--ply", robot_ply, "also write the sweep as PLY (time as colour)");
+  sweep_robot->add_option("--merge-gap", merge_gap,
+                          "merge a voxel's occupancy intervals closer than this, s (a tube passing through a voxel occupies it "
+                          "from its front to its back surface)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sweep_robot->add_flag("--force", force, "recompute even when the cache is up to date");
+
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_default_logger(spdlog::default_logger());
@@ -131,6 +167,43 @@ int main(int argc, char** argv) {
                     l.tolerance_m, l.samples == 0 ? "  (not measured: default kept)" : "");
       }
       std::cout << "wrote " << calib_out << ", " << calib_csv << ", " << calib_svg << "\n";
+    } else if (*sweep_robot) {
+      sw::RobotModel model = urdf_file.empty() ? sw::builtin_robot(robot_name) : sw::load_urdf_robot(urdf_file, urdf_base, urdf_tip);
+      if (base_pose.size() == 4)
+        model.T_world_base = Eigen::Translation3d(base_pose[0], base_pose[1], base_pose[2]) *
+                             Eigen::AngleAxisd(base_pose[3] * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+      sw::RobotTask task;
+      task.name = trajectory_file;
+      std::size_t cut = 0;
+      task.trajectory = sw::read_joint_trajectory_csv(trajectory_file, &cut);
+      if (cut > 0) spdlog::warn("{}:{}: last line cut short: dropped", trajectory_file, cut);
+      task.start_time_s = task_start;
+      const sw::RobotSweepKey key = sw::robot_sweep_key(model, task, grid, merge_gap);
+      if (!force && std::filesystem::exists(cache_out)) {
+        try {
+          const sw::SweptVolume cached = sw::load_robot_sweep(cache_out, key);
+          std::cout << cache_out << " is up to date (" << cached.voxel_count() << " voxels); --force recomputes it\n";
+          return 0;
+        } catch (const sw::InputError& e) {
+          std::cout << "recomputing: " << e.what() << "\n";
+        }
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      sw::SweptVolume volume(grid, merge_gap);
+      sw::RobotSweepStats stats;
+      const sw::SweepStatus status = sw::sweep_robot_task(sw::RobotCurveBuilder(model, grid), task, {}, volume, &stats);
+      if (status != sw::SweepStatus::Ok) {
+        std::cerr << "error: robot sweep failed: " << sw::to_string(status) << "\n";
+        return 1;
+      }
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      sw::save_robot_sweep(cache_out, key, volume);
+      if (!robot_ply.empty()) sw::write_sweep_ply(robot_ply, volume);
+      std::printf("%s: %s, %.3f s of trajectory (%zu waypoints, %zu poses swept), grid %.3f m\n", cache_out.c_str(), model.name.c_str(),
+                  task.trajectory.duration(), stats.waypoints, stats.poses_swept, grid);
+      std::printf("%zu voxels, %zu intervals, %.1f MiB, computed in %.3f s (%.1f ms per second of trajectory)\n", volume.voxel_count(),
+                  volume.interval_count(), static_cast<double>(volume.memory_bytes()) / (1024.0 * 1024.0), seconds,
+                  1e3 * seconds / std::max(task.trajectory.duration(), 1e-9));
     }
   } catch (const sw::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -28,6 +28,8 @@ sweepwatch_test(test_human
 sweepwatch_test(test_robot
   robot/robot_model_test.cpp
   robot/robot_sweep_test.cpp)
+sweepwatch_test(test_alloc
+  alloc/hot_path_alloc_test.cpp)
 sweepwatch_test(test_sweep
   sweep/sweep_test.cpp
   collision/collision_check_test.cpp)

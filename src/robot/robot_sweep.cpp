@@ -98,6 +98,7 @@ SweepStatus sweep_robot_task(const RobotCurveBuilder& builder, const RobotTask& 
       return s;
     }
   }
+  out.shrink_to_fit();
   if (stats != nullptr) *stats = {tr.t.size(), swept};
   return SweepStatus::Ok;
 }

@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <stdexcept>
 #include <sstream>
 #include <vector>
 
@@ -73,6 +74,7 @@ class Reader {
 
 void put_key(Writer& w, const RobotSweepKey& k) {
   w.put(k.spacing_m);
+  w.put(k.merge_gap_s);
   w.put_string(k.robot);
   for (double r : k.link_radius_m) w.put(r);
   w.put(k.geometry_hash);
@@ -89,6 +91,7 @@ std::string RobotSweepKey::differences(const RobotSweepKey& o) const {
     s << what << " " << mine << " vs " << theirs;
   };
   if (spacing_m != o.spacing_m) note("grid spacing (m)", spacing_m, o.spacing_m);
+  if (merge_gap_s != o.merge_gap_s) note("merge gap (s)", merge_gap_s, o.merge_gap_s);
   if (robot != o.robot) note("robot", robot, o.robot);
   for (std::size_t i = 0; i < kRobotDof; ++i)
     if (link_radius_m[i] != o.link_radius_m[i]) note(("link " + std::to_string(i + 1) + " radius (m)").c_str(), link_radius_m[i], o.link_radius_m[i]);
@@ -98,9 +101,10 @@ std::string RobotSweepKey::differences(const RobotSweepKey& o) const {
   return s.str();
 }
 
-RobotSweepKey robot_sweep_key(const RobotModel& m, const RobotTask& task, double spacing_m) {
+RobotSweepKey robot_sweep_key(const RobotModel& m, const RobotTask& task, double spacing_m, double merge_gap_s) {
   RobotSweepKey k;
   k.spacing_m = spacing_m;
+  k.merge_gap_s = merge_gap_s;
   k.robot = m.name;
   k.link_radius_m = m.link_radius_m;
   std::uint64_t h = 1469598103934665603ULL;
@@ -122,8 +126,9 @@ void save_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& ke
   Writer w;
   for (char c : kMagic) w.put(c);
   w.put(kRobotSweepCacheVersion);
+  if (key.spacing_m != v.spacing() || key.merge_gap_s != v.merge_gap())
+    throw std::invalid_argument("robot sweep key does not describe the volume (grid spacing or merge gap)");
   put_key(w, key);
-  w.put(v.merge_gap());
   w.put(static_cast<std::uint64_t>(v.voxel_count()));
   w.put(static_cast<std::uint64_t>(v.interval_count()));
   v.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
@@ -165,6 +170,7 @@ SweptVolume load_robot_sweep(const std::filesystem::path& path, const RobotSweep
     throw InputError(file, 0, "checksum", "corrupt or truncated cache: recompute with `sweepwatch sweep-robot`");
   RobotSweepKey key;
   key.spacing_m = r.get<double>("spacing");
+  key.merge_gap_s = r.get<double>("merge_gap");
   key.robot = r.get_string("robot");
   for (double& x : key.link_radius_m) x = r.get<double>("link_radius");
   key.geometry_hash = r.get<std::uint64_t>("geometry_hash");
@@ -174,10 +180,9 @@ SweptVolume load_robot_sweep(const std::filesystem::path& path, const RobotSweep
   if (!diff.empty())
     throw InputError(file, 0, "", "cache was made for something else (cache vs expected: " + diff +
                                       "): recompute with `sweepwatch sweep-robot`");
-  const auto merge_gap = r.get<double>("merge_gap");
   const auto voxels = r.get<std::uint64_t>("voxel_count");
   const auto intervals = r.get<std::uint64_t>("interval_count");
-  SweptVolume v(key.spacing_m, merge_gap);
+  SweptVolume v(key.spacing_m, key.merge_gap_s);
   v.reserve(voxels, intervals);
   for (std::uint64_t i = 0; i < voxels; ++i) {
     const auto k = r.get<VoxelKey>("voxel");

@@ -44,18 +44,35 @@ SweepStatus sweep_between(const CurveSet& c0, double t0, const CurveSet& c1, dou
       const Eigen::Vector3d& p1 = c1.points[c.first];
       if (!add_patch(p0, p0, p1, p1, t0, t1, c0.labels[c.first], o, out)) return SweepStatus::PatchTooLarge;
     }
+    // Each patch gets its own rows; when two neighbouring patches have the same rows, their
+    // shared edge column is sampled once (by the patch that starts there).
+    const auto rows = [&](std::uint32_t k) {
+      const std::uint32_t i = c.first + k;
+      const std::uint32_t j = c.first + (k + 1) % c.count;
+      const double along_v = std::max((c1.points[i] - c0.points[i]).norm(), (c1.points[j] - c0.points[j]).norm());
+      return samples_for(std::min(along_v, 1e9), out.spacing());
+    };
+    const std::uint32_t first_rows = n > 0 ? rows(0) : 0;
+    std::uint32_t previous_rows = 0;
     for (std::uint32_t k = 0; k < n; ++k) {
       const std::uint32_t i = c.first + k;
       const std::uint32_t j = c.first + (k + 1) % c.count;
-      if (!add_patch(c0.points[i], c0.points[j], c1.points[i], c1.points[j], t0, t1, c0.labels[i], o, out))
-        return SweepStatus::PatchTooLarge;
+      const double along_s = std::max((c0.points[j] - c0.points[i]).norm(), (c1.points[j] - c1.points[i]).norm());
+      const PatchResolution res{samples_for(std::min(along_s, 1e9), out.spacing()), rows(k)};
+      if (static_cast<std::uint64_t>(res.n_s) * res.n_v > o.max_samples_per_patch) return SweepStatus::PatchTooLarge;
+      const std::uint32_t first_column = (k > 0 && res.n_v == previous_rows) ? 1 : 0;
+      const std::uint32_t end_column = (c.closed && k + 1 == n && k > 0 && res.n_v == first_rows) ? res.n_s - 1 : res.n_s;
+      previous_rows = res.n_v;
+      const std::uint32_t label = c0.labels[i];
+      sample_patch(c0.points[i], c0.points[j], c1.points[i], c1.points[j], t0, t1, res,
+                   [&out, label](const PatchSample& smp) { out.add(smp.p, smp.t_begin, smp.t_end, label); }, first_column, end_column);
     }
   }
   return SweepStatus::Ok;
 }
 
-SweepStatus sweep_caps(const CurveSet& c, double t, const SweepOptions& o, SweptVolume& out) noexcept {
-  if (!std::isfinite(t) || !c.all_finite()) return SweepStatus::NonFinite;
+SweepStatus sweep_caps(const CurveSet& c, double t_begin, double t_end, const SweepOptions& o, SweptVolume& out) noexcept {
+  if (!std::isfinite(t_begin) || !std::isfinite(t_end) || !c.all_finite()) return SweepStatus::NonFinite;
   for (const Curve& curve : c.curves) {
     if (!curve.closed || curve.count < 3) continue;
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -64,8 +81,10 @@ SweepStatus sweep_caps(const CurveSet& c, double t, const SweepOptions& o, Swept
     for (std::uint32_t k = 0; k < curve.count; ++k) {
       const std::uint32_t i = curve.first + k;
       const std::uint32_t j = curve.first + (k + 1) % curve.count;
-      // Triangle (centroid, p_i, p_j) as a patch whose v = 0 edge collapses onto the centroid.
-      if (!add_patch(centroid, centroid, c.points[i], c.points[j], t, t, c.labels[i], o, out)) return SweepStatus::PatchTooLarge;
+      const std::uint32_t label = c.labels[i];
+      const bool ok = sample_triangle(centroid, c.points[i], c.points[j], t_begin, t_end, out.spacing(), o.max_samples_per_patch,
+                                      [&out, label](const PatchSample& s) { out.add(s.p, s.t_begin, s.t_end, label); });
+      if (!ok) return SweepStatus::PatchTooLarge;
     }
   }
   return SweepStatus::Ok;
@@ -96,8 +115,8 @@ SweepStatus sweep_sequence(std::span<const CurveSet> poses, std::span<const doub
     if (s != SweepStatus::Ok) return s;
   }
   if (o.caps) {
-    SweepStatus s = sweep_caps(poses.front(), times.front(), o, out);
-    if (s == SweepStatus::Ok && poses.size() > 1) s = sweep_caps(poses.back(), times.back(), o, out);
+    SweepStatus s = sweep_caps(poses.front(), times.front(), times.back(), o, out);
+    if (s == SweepStatus::Ok && poses.size() > 1) s = sweep_caps(poses.back(), times.front(), times.back(), o, out);
     if (s != SweepStatus::Ok) return s;
   }
   return SweepStatus::Ok;

@@ -18,9 +18,15 @@ void SweptVolume::reserve(std::size_t voxels, std::size_t intervals) {
   nodes_.reserve(intervals);
 }
 
+void SweptVolume::shrink_to_fit() {
+  nodes_.shrink_to_fit();
+  index_.rehash(0);
+}
+
 void SweptVolume::clear() noexcept {
   index_.clear();
   nodes_.clear();
+  last_node_ = kNone;
   samples_ = 0;
   rejected_ = 0;
   t_min_ = std::numeric_limits<double>::infinity();
@@ -50,9 +56,17 @@ void SweptVolume::append_interval(VoxelKey key, const OccupancyInterval& iv) {
 void SweptVolume::merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept {
   t_min_ = std::min(t_min_, iv.t_begin);
   t_max_ = std::max(t_max_, iv.t_end);
+  const double gap = merge_gap_ + kTouchTolerance_s;
+  if (last_node_ != kNone && key == last_key_) {  // fast path: same voxel as the previous sample
+    OccupancyInterval& cur = nodes_[last_node_].interval;
+    if (iv.t_begin <= cur.t_end + gap && cur.t_begin <= iv.t_end + gap && iv.t_begin >= cur.t_begin) {
+      cur.t_end = std::max(cur.t_end, iv.t_end);
+      return;
+    }
+  }
+  last_key_ = key;
   auto [it, inserted] = index_.try_emplace(key, kNone);
   if (!inserted) {
-    const double gap = merge_gap_ + kTouchTolerance_s;
     for (std::uint32_t i = it->second; i != kNone; i = nodes_[i].next) {
       OccupancyInterval& cur = nodes_[i].interval;
       if (iv.t_begin <= cur.t_end + gap && cur.t_begin <= iv.t_end + gap) {
@@ -61,12 +75,14 @@ void SweptVolume::merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept
           cur.label = iv.label;
         }
         cur.t_end = std::max(cur.t_end, iv.t_end);
+        last_node_ = i;
         return;
       }
     }
   }
   nodes_.push_back({iv, it->second});
   it.value() = static_cast<std::uint32_t>(nodes_.size() - 1);
+  last_node_ = it.value();
 }
 
 std::size_t SweptVolume::memory_bytes() const noexcept {

@@ -97,7 +97,7 @@ TEST(RobotSweepCache, RoundTripAndRefusals) {
   const RobotTask task = real_task(0.0);
   SweptVolume v(h);
   ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur, h), task, {}, v), SweepStatus::Ok);
-  const RobotSweepKey key = robot_sweep_key(ur, task, h);
+  const RobotSweepKey key = robot_sweep_key(ur, task, h, 0.0);
   save_robot_sweep(dir / "s.bin", key, v);
   const SweptVolume back = load_robot_sweep(dir / "s.bin", key);
   ASSERT_EQ(back.voxel_count(), v.voxel_count());
@@ -122,12 +122,13 @@ TEST(RobotSweepCache, RoundTripAndRefusals) {
   RobotSweepKey other_grid = key;
   other_grid.spacing_m = 0.01;
   EXPECT_NE(err(dir / "s.bin", other_grid).find("grid spacing (m) 0.02 vs 0.01"), std::string::npos) << err(dir / "s.bin", other_grid);
+  EXPECT_NE(err(dir / "s.bin", robot_sweep_key(ur, task, h, 0.1)).find("merge gap (s) 0 vs 0.1"), std::string::npos);
   RobotTask moved = task;
   moved.trajectory.q[10][0] += 0.01;
-  EXPECT_NE(err(dir / "s.bin", robot_sweep_key(ur, moved, h)).find("trajectory hash"), std::string::npos);
+  EXPECT_NE(err(dir / "s.bin", robot_sweep_key(ur, moved, h, 0.0)).find("trajectory hash"), std::string::npos);
   RobotModel placed = ur;
   placed.T_world_base.translation().x() += 0.1;
-  EXPECT_NE(err(dir / "s.bin", robot_sweep_key(placed, task, h)).find("base pose"), std::string::npos);
+  EXPECT_NE(err(dir / "s.bin", robot_sweep_key(placed, task, h, 0.0)).find("base pose"), std::string::npos);
   const std::string bytes = test::read_file(dir / "s.bin");
   test::write_file(dir / "cut.bin", bytes.substr(0, bytes.size() / 2));
   EXPECT_NE(err(dir / "cut.bin", key).find("corrupt or truncated"), std::string::npos);

@@ -54,7 +54,7 @@ struct RobotSweepStats {
 
 /// Sweeps a task's trajectory into `out` (which sets the grid spacing; it is not cleared), times
 /// on the monitor's clock: task.start_time_s + (t − trajectory.start()). No caps: a link's ends
-/// lie inside its neighbours' tubes.
+/// lie inside its neighbours' tubes. Releases the volume's spare capacity at the end.
 SweepStatus sweep_robot_task(const RobotCurveBuilder& builder, const RobotTask& task, const RobotSweepOptions& options,
                              SweptVolume& out, RobotSweepStats* stats = nullptr);
 

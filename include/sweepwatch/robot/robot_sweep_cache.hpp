@@ -21,6 +21,7 @@ inline constexpr std::uint32_t kRobotSweepCacheVersion = 1;
 /// What a robot sweep depends on.
 struct RobotSweepKey {
   double spacing_m = 0.0;
+  double merge_gap_s = 0.0;  ///< SweptVolume::merge_gap() the sweep was made with
   std::string robot;
   std::array<double, kRobotDof> link_radius_m{};
   std::uint64_t geometry_hash = 0;    ///< kinematics, link paths and base pose
@@ -31,8 +32,9 @@ struct RobotSweepKey {
   [[nodiscard]] std::string differences(const RobotSweepKey& other) const;
 };
 
-/// The key of sweeping `task` with `model` on a grid of `spacing_m`.
-RobotSweepKey robot_sweep_key(const RobotModel& model, const RobotTask& task, double spacing_m);
+/// The key of sweeping `task` with `model` on a grid of `spacing_m`, merging intervals closer
+/// than `merge_gap_s`.
+RobotSweepKey robot_sweep_key(const RobotModel& model, const RobotTask& task, double spacing_m, double merge_gap_s);
 
 void save_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& key, const SweptVolume& volume);
 

@@ -9,6 +9,8 @@
 /// segment c0(s) = (1−s)·a0 + s·b0 at t0 and c1(s) = (1−s)·a1 + s·b1 at t1 is the bilinear ruled
 /// surface S(s, v) = (1−v)·c0(s) + v·c1(s), occupied at t(v) = t0 + v·(t1 − t0).
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 
@@ -51,10 +53,13 @@ PatchResolution patch_resolution(const Eigen::Vector3d& a0, const Eigen::Vector3
                                  const Eigen::Vector3d& b1, double spacing) noexcept;
 
 /// Calls sink(const PatchSample&) for every sample of the bilinear patch, row by row
-/// (v = 0 first); corner samples are the corners exactly, at t0 and t1 exactly.
+/// (v = 0 first); corner samples are the corners exactly, at t0 and t1 exactly. Only columns
+/// [first_column, end_column) are emitted (neighbouring patches share their edge columns).
 template <typename Sink>
 void sample_patch(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen::Vector3d& a1,
-                  const Eigen::Vector3d& b1, double t0, double t1, PatchResolution res, Sink&& sink) {
+                  const Eigen::Vector3d& b1, double t0, double t1, PatchResolution res, Sink&& sink,
+                  std::uint32_t first_column = 0, std::uint32_t end_column = 0xFFFFFFFFU) {
+  end_column = std::min(end_column, res.n_s);
   const double dt_half = 0.5 * (t1 - t0) / static_cast<double>(res.n_v - 1);
   for (std::uint32_t iv = 0; iv < res.n_v; ++iv) {
     const double v = static_cast<double>(iv) / static_cast<double>(res.n_v - 1);
@@ -63,23 +68,57 @@ void sample_patch(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Ei
     const double t = iv + 1 == res.n_v ? t1 : t0 + v * (t1 - t0);
     const double tb = iv == 0 ? t0 : t - dt_half;
     const double te = iv + 1 == res.n_v ? t1 : t + dt_half;
-    for (std::uint32_t is = 0; is < res.n_s; ++is) {
+    for (std::uint32_t is = first_column; is < end_column; ++is) {
       const double s = static_cast<double>(is) / static_cast<double>(res.n_s - 1);
       sink(PatchSample{is + 1 == res.n_s ? b : (1.0 - s) * a + s * b, t, tb, te});
     }
   }
 }
 
+/// Calls sink(const PatchSample&) for samples of the triangle (c, a, b), row by row from c
+/// (v = 0) to the edge a–b (v = 1), each row sampled along its own length, so that neighbouring
+/// samples in a row and between rows are at most `spacing` apart. Every sample is occupied
+/// during [t_begin, t_end]. Returns false (sampling nothing) when it would take more than
+/// `max_samples` samples.
+template <typename Sink>
+bool sample_triangle(const Eigen::Vector3d& c, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t_begin,
+                     double t_end, double spacing, std::uint32_t max_samples, Sink&& sink) {
+  const double radial = std::max((a - c).norm(), (b - c).norm());
+  const double edge = (b - a).norm();
+  if (!(radial < 1e6 && edge < 1e6)) return false;
+  const auto n_v = static_cast<std::uint32_t>(std::ceil(radial / spacing - 1e-9)) + 1;
+  const auto n_edge = static_cast<std::uint32_t>(std::ceil(edge / spacing - 1e-9)) + 1;
+  if (static_cast<std::uint64_t>(n_v) * n_edge > max_samples) return false;
+  const double t_mid = 0.5 * (t_begin + t_end);
+  for (std::uint32_t iv = 0; iv < n_v; ++iv) {
+    const double v = n_v > 1 ? static_cast<double>(iv) / static_cast<double>(n_v - 1) : 1.0;
+    const Eigen::Vector3d ra = c + v * (a - c);
+    const Eigen::Vector3d rb = c + v * (b - c);
+    const auto n_s = static_cast<std::uint32_t>(std::ceil(v * edge / spacing - 1e-9)) + 1;
+    for (std::uint32_t is = 0; is < n_s; ++is) {
+      const double s = n_s > 1 ? static_cast<double>(is) / static_cast<double>(n_s - 1) : 0.0;
+      sink(PatchSample{(1.0 - s) * ra + s * rb, t_mid, t_begin, t_end});
+    }
+  }
+  return true;
+}
+
 /// Sweeps every segment of c0 (at t0) to the matching segment of c1 (at t1) into `out`.
 SweepStatus sweep_between(const CurveSet& c0, double t0, const CurveSet& c1, double t1, const SweepOptions& options,
                           SweptVolume& out) noexcept;
 
-/// Closes every closed curve of c at time t with a fan of triangles from the curve's centroid.
-SweepStatus sweep_caps(const CurveSet& c, double t, const SweepOptions& options, SweptVolume& out) noexcept;
+/// Closes every closed curve of c with a fan of triangles from the curve's centroid, occupied
+/// during [t_begin, t_end].
+SweepStatus sweep_caps(const CurveSet& c, double t_begin, double t_end, const SweepOptions& options, SweptVolume& out) noexcept;
 
 /// The whole sweep of §3.5 over any number of poses (≥ 1): patches between consecutive poses,
 /// plus caps on the first and last pose when options.caps. A single pose gives its own curves
 /// (and caps) at its time. Times must increase.
+///
+/// The caps stand for the body's interior, which the paper gives no time for. A cap occupied
+/// only at the instant of its pose would let a robot link enter the silhouette between the two
+/// instants unseen, so both caps are occupied during the whole sweep, [t_first, t_last]:
+/// conservative by at most one sweep window.
 SweepStatus sweep_sequence(std::span<const CurveSet> poses, std::span<const double> times, const SweepOptions& options,
                            SweptVolume& out) noexcept;
 

@@ -58,6 +58,8 @@ class SweptVolume {
 
   /// Pre-sizes for this many voxels and intervals so that filling allocates nothing.
   void reserve(std::size_t voxels, std::size_t intervals);
+  /// Releases spare capacity (for volumes built once and kept, like a robot task's sweep).
+  void shrink_to_fit();
   /// Empties the volume, keeping its memory.
   void clear() noexcept;
 
@@ -100,6 +102,8 @@ class SweptVolume {
   double merge_gap_;
   tsl::robin_map<VoxelKey, std::uint32_t, VoxelKeyHash> index_;
   std::vector<Node> nodes_;
+  VoxelKey last_key_ = 0;           // voxel of the previous sample: consecutive samples often share it
+  std::uint32_t last_node_ = kNone;  // and the interval it went into
   std::size_t samples_ = 0;
   std::size_t rejected_ = 0;
   double t_min_ = std::numeric_limits<double>::infinity();

@@ -1,0 +1,185 @@
+// Per-submodule benchmarks of the per-frame path on real data (CMU walk, real UR5 trajectory):
+// filter + repair (§3.2, §3.4), boundary curves (§3.3), sweep (§3.5), collision check (§4),
+// and the offline robot sweep. Each reports p50 / p99 / max besides Google Benchmark's mean.
+
+#include <random>
+
+#include "bench_support.hpp"
+#include "sweepwatch/collision/collision_check.hpp"
+#include "sweepwatch/human/boundary_curves.hpp"
+#include "sweepwatch/io/bvh.hpp"
+#include "sweepwatch/robot/robot_sweep.hpp"
+#include "sweepwatch/skeleton/frame_cleaning.hpp"
+#include "sweepwatch/sweep/sweep.hpp"
+
+namespace sweepwatch::bench {
+namespace {
+
+constexpr double kGrid = 0.010;
+constexpr double kRobotMergeGap = 0.1;  // the `sweepwatch sweep-robot` default
+constexpr std::size_t kFramesPerCameraFrame = 4;  // 120 Hz mocap → ~30 Hz camera: 33 ms apart
+
+// The CMU walk placed so that the person walks past a UR5 at the cell origin.
+const Recording& walk() {
+  static const Recording r = [] {
+    BvhImportOptions o;
+    o.T_world_mocap = Eigen::Translation3d(0.2, -0.6, 0.0) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
+    return read_bvh(data_path("mocap/cmu/07_01.bvh"), o);
+  }();
+  return r;
+}
+
+// Camera-like frames: every 4th mocap frame, with one random arm or leg joint lost per frame so
+// that repair has work to do.
+std::vector<SkeletonFrame> camera_frames() {
+  std::vector<SkeletonFrame> out;
+  std::mt19937 rng(1);
+  const Joint lose[] = {Joint::RWrist, Joint::LElbow, Joint::RAnkle, Joint::LKnee, Joint::REar, Joint::Nose};
+  for (std::size_t i = 0; i < walk().frames.size(); i += kFramesPerCameraFrame) {
+    SkeletonFrame f = walk().frames[i];
+    f.clear(lose[rng() % std::size(lose)]);
+    out.push_back(f);
+  }
+  return out;
+}
+
+std::vector<CurveSet> human_curves() {
+  std::vector<CurveSet> out;
+  for (SkeletonFrame f : camera_frames()) {
+    clean_frame(f, default_adult_profile());
+    CurveSet c = make_human_curve_set();
+    build_human_curves(f, default_adult_profile(), c);
+    out.push_back(c);
+  }
+  return out;
+}
+
+RobotTask ur5_task() {
+  RobotTask t;
+  t.trajectory = read_joint_trajectory_csv(data_path("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
+  return t;
+}
+
+const SweptVolume& robot_sweep() {
+  static const SweptVolume v = [] {
+    SweptVolume s(kGrid, kRobotMergeGap);
+    sweep_robot_task(RobotCurveBuilder(ur5(), kGrid), ur5_task(), {}, s);
+    return s;
+  }();
+  return v;
+}
+
+void BM_FilterAndRepair(benchmark::State& state) {
+  const std::vector<SkeletonFrame> frames = camera_frames();
+  const BodyProfile profile = default_adult_profile();
+  Latency lat;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    SkeletonFrame f = frames[i++ % frames.size()];
+    lat.start();
+    const CleanResult r = clean_frame(f, profile);
+    lat.stop();
+    benchmark::DoNotOptimize(r);
+  }
+  lat.publish(state);
+}
+BENCHMARK(BM_FilterAndRepair);
+
+void BM_BoundaryCurves(benchmark::State& state) {
+  std::vector<SkeletonFrame> frames = camera_frames();
+  for (SkeletonFrame& f : frames) clean_frame(f, default_adult_profile());
+  const BodyProfile profile = default_adult_profile();
+  CurveSet c = make_human_curve_set();
+  Latency lat;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    lat.start();
+    build_human_curves(frames[i++ % frames.size()], profile, c);
+    lat.stop();
+    benchmark::DoNotOptimize(c.points.data());
+  }
+  lat.publish(state);
+}
+BENCHMARK(BM_BoundaryCurves);
+
+// The paper's setting: a sweep between the last two frames (33 ms apart), caps on, 10 mm grid.
+void BM_HumanSweepTwoFrames(benchmark::State& state) {
+  const std::vector<CurveSet> curves = human_curves();
+  SweptVolume v(kGrid);
+  v.reserve(1 << 15, 1 << 15);
+  Latency lat;
+  std::size_t i = 0;
+  std::size_t voxels = 0;
+  std::size_t samples = 0;
+  const SweepOptions options{.caps = state.range(0) != 0};
+  for (auto _ : state) {
+    const std::size_t k = i++ % (curves.size() - 1);
+    const CurveSet poses[2] = {curves[k], curves[k + 1]};
+    const double times[2] = {0.0, 0.033};
+    lat.start();
+    v.clear();
+    sweep_sequence(poses, times, options, v);
+    lat.stop();
+    voxels += v.voxel_count();
+    samples += v.samples();
+  }
+  state.counters["voxels"] = benchmark::Counter(static_cast<double>(voxels), benchmark::Counter::kAvgIterations);
+  state.counters["samples"] = benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kAvgIterations);
+  lat.publish(state);
+}
+BENCHMARK(BM_HumanSweepTwoFrames)->ArgName("caps")->Arg(1)->Arg(0);
+
+void BM_CollisionCheck(benchmark::State& state) {
+  const std::vector<CurveSet> curves = human_curves();
+  const SweptVolume& robot = robot_sweep();
+  std::vector<SweptVolume> humans;
+  for (std::size_t k = 0; k + 1 < curves.size(); ++k) {
+    SweptVolume v(kGrid);
+    const CurveSet poses[2] = {curves[k], curves[k + 1]};
+    const double t0 = robot.t_min() + 0.1 * static_cast<double>(k);
+    const double times[2] = {t0, t0 + 0.033};
+    sweep_sequence(poses, times, {}, v);
+    humans.push_back(std::move(v));
+  }
+  const CollisionChecker checker(kGrid, {});
+  Latency lat;
+  std::size_t i = 0;
+  std::size_t hits = 0;
+  for (auto _ : state) {
+    CollisionResult r;
+    lat.start();
+    checker.check(humans[i++ % humans.size()], robot, r);
+    lat.stop();
+    hits += r.collision ? 1 : 0;
+  }
+  state.counters["collision_rate"] = benchmark::Counter(static_cast<double>(hits), benchmark::Counter::kAvgIterations);
+  state.counters["robot_voxels"] = static_cast<double>(robot.voxel_count());
+  lat.publish(state);
+}
+BENCHMARK(BM_CollisionCheck);
+
+// Offline: the whole robot sweep of the real UR5 Movement_No1 (35.8 s) at 10 mm.
+void BM_RobotSweepPrecompute(benchmark::State& state) {
+  const RobotTask task = ur5_task();
+  const RobotCurveBuilder builder(ur5(), kGrid);
+  std::size_t bytes = 0;
+  Latency lat;
+  for (auto _ : state) {
+    SweptVolume v(kGrid, kRobotMergeGap);
+    lat.start();
+    sweep_robot_task(builder, task, {}, v);
+    lat.stop();
+    bytes = v.memory_bytes();
+    benchmark::DoNotOptimize(v.voxel_count());
+  }
+  lat.publish(state);
+  state.counters["trajectory_s"] = task.trajectory.duration();
+  state.counters["ms_per_trajectory_s"] = state.counters["p50_us"] * 1e-3 / task.trajectory.duration();
+  state.counters["MiB"] = static_cast<double>(bytes) / (1024.0 * 1024.0);
+}
+BENCHMARK(BM_RobotSweepPrecompute)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+}  // namespace sweepwatch::bench
+
+BENCHMARK_MAIN();

@@ -1,0 +1,94 @@
+// Proves that the per-frame path allocates nothing in steady state: filter + repair, boundary
+// curves, sweep into a reused volume, and the collision check, over real frames, with every
+// global operator new counted.
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/collision/collision_check.hpp"
+#include "sweepwatch/human/boundary_curves.hpp"
+#include "sweepwatch/robot/robot_sweep.hpp"
+#include "sweepwatch/skeleton/frame_cleaning.hpp"
+#include "sweepwatch/sweep/sweep.hpp"
+#include "test_support.hpp"
+
+namespace {
+std::atomic<std::size_t> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace sweepwatch {
+namespace {
+
+TEST(HotPath, NoAllocationPerFrameInSteadyState) {
+  const double h = 0.01;
+  const BodyProfile profile = default_adult_profile();
+  std::vector<SkeletonFrame> frames;
+  for (std::size_t i = 0; i < test::cmu_walk().frames.size(); i += 4) {
+    SkeletonFrame f = test::cmu_walk().frames[i];
+    f.transform(Eigen::Isometry3d(Eigen::Translation3d(0.3, -0.5, 0.0)));
+    if (i % 8 == 0) f.clear(Joint::RWrist);  // repair has work to do
+    frames.push_back(f);
+  }
+  RobotTask task;
+  task.trajectory = read_joint_trajectory_csv(test::shared_data("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
+  SweptVolume robot(h);
+  ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur5(), h), task, {}, robot), SweepStatus::Ok);
+
+  // Workspace, allocated once.
+  SweptVolume human(h);
+  human.reserve(1 << 16, 1 << 16);
+  CurveSet previous = make_human_curve_set();
+  CurveSet current = make_human_curve_set();
+  const CollisionChecker checker(h, {0.02, 0.0});
+  std::vector<VoxelKey> colliding;
+  colliding.reserve(1 << 16);
+  const SweepOptions options{};
+
+  std::size_t collisions = 0;
+  // Frames played forwards then backwards, so that consecutive frames are always neighbours.
+  const auto ping_pong = [&](std::size_t k) {
+    const std::size_t period = 2 * frames.size() - 2;
+    const std::size_t i = k % period;
+    return i < frames.size() ? i : period - i;
+  };
+  auto cycle = [&](std::size_t k) {
+    SkeletonFrame f = frames[ping_pong(k)];
+    const CleanResult c = clean_frame(f, profile);
+    if (!c.accepted()) return;
+    if (build_human_curves(f, profile, current) != CurveStatus::Ok) return;
+    human.clear();
+    const CurveSet* pair[2] = {&previous, &current};
+    const double t = task.trajectory.start() + 0.033 * static_cast<double>(k);
+    if (sweep_between(*pair[0], t, *pair[1], t + 0.033, options, human) != SweepStatus::Ok) return;
+    sweep_caps(current, t, t + 0.033, options, human);
+    colliding.clear();
+    CollisionResult r;
+    checker.check(human, robot, r, &colliding);
+    collisions += r.collision ? 1 : 0;
+    std::swap(previous.points, current.points);
+  };
+  const std::size_t period = 2 * frames.size() - 2;
+  for (std::size_t k = 0; k < period; ++k) cycle(k);  // warm-up: buffers reach their size
+  const std::size_t before = g_allocations.load();
+  for (std::size_t k = period; k < 3 * period; ++k) cycle(k);
+  EXPECT_EQ(g_allocations.load() - before, 0U);
+  EXPECT_GT(frames.size(), 50U);
+  EXPECT_GT(collisions, 0U);  // the path really ran: the walk passes through the robot's sweep
+}
+
+}  // namespace
+}  // namespace sweepwatch
