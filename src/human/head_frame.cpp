@@ -41,10 +41,7 @@ HeadFrame head_frame(const SkeletonFrame& f, const TorsoFrame& torso, const Body
     hz.normalize();
   }
   const Eigen::Vector3d hy = hz.cross(hx);  // eq. 14
-  h.T.linear().col(0) = hx;                 // eq. 15
-  h.T.linear().col(1) = hy;
-  h.T.linear().col(2) = hz;
-  h.T.translation() = pn;
+  h.T = frame_from_axes(hx, hy, hz, pn);    // eq. 15
   return h;
 }
 

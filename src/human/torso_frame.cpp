@@ -12,6 +12,16 @@ Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& a) noexcept {
 }
 }  // namespace
 
+Eigen::Isometry3d frame_from_axes(const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& z,
+                                  const Eigen::Vector3d& origin) noexcept {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = x;
+  T.linear().col(1) = y;
+  T.linear().col(2) = z;
+  T.translation() = origin;
+  return T;
+}
+
 TorsoFrame torso_frame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p8, const Eigen::Vector3d& p11) noexcept {
   TorsoFrame f;
   const Eigen::Vector3d u18 = p8 - p1;                    // eq. 1
@@ -35,10 +45,7 @@ TorsoFrame torso_frame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p8, con
   // re-orthogonalise against round-off and the fall-back cases.
   uz = (uz - uz.dot(ux) * ux).normalized();
   const Eigen::Vector3d uy = uz.cross(ux);  // eq. 6
-  f.T.linear().col(0) = ux;                 // eq. 7
-  f.T.linear().col(1) = uy;
-  f.T.linear().col(2) = uz;
-  f.T.translation() = p1;
+  f.T = frame_from_axes(ux, uy, uz, p1);    // eq. 7
   return f;
 }
 

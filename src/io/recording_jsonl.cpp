@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "line_reader.hpp"
 #include "sweepwatch/io/input_error.hpp"
 
 namespace sweepwatch {
@@ -88,12 +89,7 @@ Recording read_recording_jsonl(const std::filesystem::path& path, ReadPolicy pol
   rec.source = file;
   rec.format = "sweepwatch-jsonl";
   std::map<std::pair<std::uint32_t, std::uint32_t>, double> last_time;
-  std::string line;
-  std::size_t line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+  detail::for_each_nonblank_line(in, [&](std::string_view line, std::size_t line_no) {
     SkeletonFrame f;
     LineError err;
     bool ok = parse_recording_line(line, f, err);
@@ -112,10 +108,10 @@ Recording read_recording_jsonl(const std::filesystem::path& path, ReadPolicy pol
     if (!ok) {
       if (policy == ReadPolicy::Strict) throw InputError(file, line_no, err.field, err.message);
       rec.stats.reject((err.field.empty() ? "" : err.field + ": ") + err.message);
-      continue;
+      return;
     }
     rec.frames.push_back(f);
-  }
+  });
   if (rec.frames.empty() && rec.stats.rejected() == 0) throw InputError(file, 0, "", "empty: no frames");
   return rec;
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "line_reader.hpp"
 #include "sweepwatch/io/input_error.hpp"
 
 namespace sweepwatch {
@@ -25,12 +26,7 @@ Recording read_upper_body_text(const std::filesystem::path& path, const UpperBod
   rec.source = file;
   rec.format = "upper-body-text";
   rec.nominal_rate_hz = o.rate_hz;
-  std::string line;
-  std::size_t line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+  detail::for_each_nonblank_line(in, [&](std::string_view line, std::size_t line_no) {
     std::array<double, 18> v{};
     std::size_t n = 0;
     std::size_t i = 0;
@@ -44,7 +40,7 @@ Recording read_upper_body_text(const std::filesystem::path& path, const UpperBod
         double x = 0.0;
         const auto res = std::from_chars(line.data() + i, line.data() + j, x);
         if (res.ec != std::errc() || res.ptr != line.data() + j)
-          throw InputError(file, line_no, field, "'" + line.substr(i, j - i) + "' is not a number");
+          throw InputError(file, line_no, field, "'" + std::string(line.substr(i, j - i)) + "' is not a number");
         if (!std::isfinite(x)) throw InputError(file, line_no, field, "not finite");
         v[n++] = x;
       }
@@ -58,7 +54,7 @@ Recording read_upper_body_text(const std::filesystem::path& path, const UpperBod
     for (std::size_t k = 0; k < kColumns.size(); ++k) f.observe(kColumns[k], Eigen::Vector3d(v[3 * k], v[3 * k + 1], v[3 * k + 2]));
     f.observe(Joint::Neck, 0.5 * (f[Joint::LShoulder].position + f[Joint::RShoulder].position));
     rec.frames.push_back(f);
-  }
+  });
   if (rec.frames.empty()) throw InputError(file, 0, "", "empty: no frames");
   return rec;
 }

@@ -18,6 +18,11 @@ struct TorsoFrame {
   [[nodiscard]] Eigen::Vector3d u_z() const { return T.linear().col(2); }  ///< forward (chest normal)
 };
 
+/// The frame with unit axes x, y, z (right-handed, orthonormal) and origin o: [x y z o; 0 0 0 1]
+/// as in eqs 7 and 15.
+Eigen::Isometry3d frame_from_axes(const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& z,
+                                  const Eigen::Vector3d& origin) noexcept;
+
 /// Eqs 1–7 from the neck P1 and the hips P8 (right), P11 (left). Always finite: when the three
 /// points are collinear (|u_z| < 1e-9 before normalisation) u_z is chosen perpendicular to u_x
 /// and to the axis of the input frame least aligned with u_x; when the hips' midpoint coincides
