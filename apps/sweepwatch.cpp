@@ -12,6 +12,7 @@
 
 #include <chrono>
 
+#include "demo.hpp"
 #include "sweepwatch/io/input_error.hpp"
 #include "sweepwatch/io/ply.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
@@ -137,6 +138,22 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   sweep_robot->add_flag("--force", force, "recompute even when the cache is up to date");
 
+  // run, truth, demo
+  auto* run = app.add_subcommand("run", "replay a scenario through the monitor: verdict per frame, Table II summary");
+  sw::app::RunArgs run_args;
+  run->add_option("SCENARIO", run_args.scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--events", run_args.events, "write events as JSON Lines to this file ('-': standard output)");
+  run->add_option("--timing", run_args.timing_csv, "write per-frame milliseconds per submodule (CSV)");
+  run->add_flag("--realtime", run_args.realtime, "feed frames at their recorded times instead of as fast as possible");
+  auto* truth = app.add_subcommand("truth", "print a scenario's ground-truth contacts (capsules, 2 ms steps)");
+  std::string truth_scenario;
+  truth->add_option("SCENARIO", truth_scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  auto* demo = app.add_subcommand("demo", "run the bundled scenarios: predicted collisions, true contacts, Table II");
+  std::string demo_dir = SWEEPWATCH_SCENARIO_DIR;
+  std::string demo_out = "sweepwatch-demo";
+  demo->add_option("--scenarios", demo_dir, "folder of scenarios")->capture_default_str()->check(CLI::ExistingDirectory);
+  demo->add_option("-o,--output", demo_out, "output folder")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_default_logger(spdlog::default_logger());
@@ -167,6 +184,12 @@ int main(int argc, char** argv) {
                     l.tolerance_m, l.samples == 0 ? "  (not measured: default kept)" : "");
       }
       std::cout << "wrote " << calib_out << ", " << calib_csv << ", " << calib_svg << "\n";
+    } else if (*run) {
+      return sw::app::run_scenario(run_args);
+    } else if (*truth) {
+      return sw::app::print_truth(truth_scenario);
+    } else if (*demo) {
+      return sw::app::run_demo(demo_dir, demo_out);
     } else if (*sweep_robot) {
       sw::RobotModel model = urdf_file.empty() ? sw::builtin_robot(robot_name) : sw::load_urdf_robot(urdf_file, urdf_base, urdf_tip);
       if (base_pose.size() == 4)

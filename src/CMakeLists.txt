@@ -18,6 +18,11 @@ add_library(sweepwatch_core
   robot/robot_sweep.cpp
   robot/robot_sweep_cache.cpp
   collision/collision_check.cpp
+  collision/segment_distance.cpp
+  monitor/monitor.cpp
+  monitor/scenario.cpp
+  monitor/replay.cpp
+  sim/ground_truth.cpp
   io/ply.cpp
   io/input_error.cpp
   io/recording.cpp

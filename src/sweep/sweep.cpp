@@ -115,8 +115,9 @@ SweepStatus sweep_sequence(std::span<const CurveSet> poses, std::span<const doub
     if (s != SweepStatus::Ok) return s;
   }
   if (o.caps) {
-    SweepStatus s = sweep_caps(poses.front(), times.front(), times.back(), o, out);
-    if (s == SweepStatus::Ok && poses.size() > 1) s = sweep_caps(poses.back(), times.front(), times.back(), o, out);
+    const double mid = 0.5 * (times.front() + times.back());
+    SweepStatus s = sweep_caps(poses.front(), times.front(), mid, o, out);
+    if (s == SweepStatus::Ok && poses.size() > 1) s = sweep_caps(poses.back(), mid, times.back(), o, out);
     if (s != SweepStatus::Ok) return s;
   }
   return SweepStatus::Ok;

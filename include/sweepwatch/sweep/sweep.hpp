@@ -117,8 +117,9 @@ SweepStatus sweep_caps(const CurveSet& c, double t_begin, double t_end, const Sw
 ///
 /// The caps stand for the body's interior, which the paper gives no time for. A cap occupied
 /// only at the instant of its pose would let a robot link enter the silhouette between the two
-/// instants unseen, so both caps are occupied during the whole sweep, [t_first, t_last]:
-/// conservative by at most one sweep window.
+/// instants unseen, so each cap holds for half the sweep: the first pose's interior during
+/// [t_first, t_mid], the last pose's during [t_mid, t_last], t_mid their midpoint. (Holding a
+/// predicted pose's interior from t_first would place the future body in the present.)
 SweepStatus sweep_sequence(std::span<const CurveSet> poses, std::span<const double> times, const SweepOptions& options,
                            SweptVolume& out) noexcept;
 

@@ -1,0 +1,200 @@
+#include "demo.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+#include <spdlog/spdlog.h>
+
+#include "sweepwatch/io/ply.hpp"
+#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/sim/ground_truth.hpp"
+
+namespace sweepwatch::app {
+namespace {
+
+GroundTruth truth_of(const Scenario& s) { return ground_truth(s.human, s.robot, s.schedule, s.t_begin, s.t_end); }
+
+std::string describe_truth(const GroundTruth& gt) {
+  char buf[160];
+  if (gt.collides()) {
+    const ContactInterval& c = gt.contacts.front();
+    std::snprintf(buf, sizeof buf, "contact at %.3f s (%s, link %zu)", c.begin_s, std::string(body_part_name(c.body_part)).c_str(),
+                  c.link + 1);
+  } else {
+    std::snprintf(buf, sizeof buf, "no contact (closest %.3f m at %.3f s)", gt.min_distance_m, gt.min_distance_time_s);
+  }
+  return buf;
+}
+
+// Progress on a terminal: one line, rewritten.
+class Progress {
+ public:
+  Progress(std::string label, std::size_t total, bool enabled)
+      : label_(std::move(label)), total_(total), enabled_(enabled && isatty(STDERR_FILENO)) {}
+  void update(std::size_t done) {
+    if (!enabled_ || (done % 25 != 0 && done != total_)) return;
+    std::fprintf(stderr, "\r%s: frame %zu / %zu", label_.c_str(), done, total_);
+    if (done == total_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::string label_;
+  std::size_t total_;
+  bool enabled_;
+};
+
+// The paper's Table II layout: one row per run, mean / std of each submodule, then its mean row.
+std::string format_table_ii(const std::vector<std::pair<std::string, TimingSummary>>& rows) {
+  std::string s;
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "%-28s %15s %15s %15s %15s %15s %9s\n", "run", "curves", "sweep", "check", "total raw",
+                "total no outl.", "rejected");
+  s += buf;
+  auto cell = [](const TimingStats& t) {
+    char c[32];
+    std::snprintf(c, sizeof c, "%6.3f / %6.3f", t.mean, t.stddev);
+    return std::string(c);
+  };
+  for (const auto& [name, t] : rows) {
+    std::snprintf(buf, sizeof buf, "%-28s %15s %15s %15s %15s %15s %9zu\n", name.c_str(), cell(t.curves).c_str(), cell(t.sweep).c_str(),
+                  cell(t.check).c_str(), cell(t.total).c_str(), cell(t.total_without_outliers).c_str(), t.frames_rejected);
+    s += buf;
+  }
+  std::snprintf(buf, sizeof buf, "%-28s %15s %15s %15s %15s %15s %9s\n", "paper (Table II mean)", " 1.33 /  2.72", " 1.45 /  3.04",
+                " 5.60 /  4.55", "14.08 / 61.53", " 8.56 /  4.94", "-");
+  s += buf;
+  return s;
+}
+
+}  // namespace
+
+int print_truth(const std::string& path) {
+  const Scenario s = load_scenario(path);
+  const GroundTruth gt = truth_of(s);
+  std::cout << s.name << ": " << describe_truth(gt) << "\n";
+  for (const ContactInterval& c : gt.contacts)
+    std::printf("  contact %.3f - %.3f s: %s, link %zu\n", c.begin_s, c.end_s, std::string(body_part_name(c.body_part)).c_str(), c.link + 1);
+  return 0;
+}
+
+int run_scenario(const RunArgs& a) {
+  const Scenario s = load_scenario(a.scenario);
+  spdlog::info("scenario {}: {} camera frames at {} Hz, {} robot tasks", s.name, s.camera.frames.size(), s.camera_rate_hz,
+               s.schedule.size());
+  const SweptVolume robot = sweep_schedule(s);
+  spdlog::info("robot sweep: {} voxels", robot.voxel_count());
+  std::ofstream events_file;
+  std::ofstream timing_file;
+  ReplayOptions o;
+  o.realtime = a.realtime;
+  if (a.events == "-") {
+    o.events = &std::cout;
+  } else if (!a.events.empty()) {
+    events_file.open(a.events);
+    o.events = &events_file;
+  }
+  if (!a.timing_csv.empty()) {
+    timing_file.open(a.timing_csv);
+    o.timing_csv = &timing_file;
+  }
+  Progress progress(s.name, s.camera.frames.size(), a.progress && a.events != "-");
+  std::size_t frames = 0;
+  o.on_event = [&](const MonitorEvent& e, const Monitor&) {
+    if (e.has_frame) progress.update(++frames);
+  };
+  const ReplaySummary r = replay(s, robot, o);
+  std::ostream& out = a.events == "-" ? std::cerr : std::cout;
+  out << s.name << ": " << r.frames << " frames, " << r.frames_accepted << " accepted, " << r.stops << " stop, " << r.warnings
+      << " warning events\n";
+  if (r.first_stop_s) out << "first stop for a predicted collision at " << *r.first_stop_s << " s\n";
+  out << format_timing_summary(r.timing);
+  return 0;
+}
+
+int run_demo(const std::filesystem::path& dir, const std::filesystem::path& output) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) {
+    std::cerr << "error: no scenarios (*.yaml) in " << dir << "\n";
+    return 2;
+  }
+  std::filesystem::create_directories(output);
+  const auto wall0 = std::chrono::steady_clock::now();
+  std::ostringstream md;
+  md << "# sweepwatch demo\n\n| scenario | ground truth | first stop (predicted contact) | lead before contact | warnings | "
+        "frames (rejected) | outcome |\n|---|---|---|---|---|---|---|\n";
+  std::vector<std::pair<std::string, TimingSummary>> tables;
+  int missed = 0;
+  std::printf("%-28s %-44s %-26s %-10s %s\n", "scenario", "ground truth (capsules, 2 ms)", "first stop (pred. contact)", "lead", "outcome");
+  for (const auto& file : files) {
+    const Scenario s = load_scenario(file);
+    const GroundTruth gt = truth_of(s);
+    const SweptVolume robot = sweep_schedule(s);
+    std::ofstream events(output / (s.name + ".events.jsonl"));
+    std::ofstream timing(output / (s.name + ".timing.csv"));
+    ReplayOptions o;
+    o.events = &events;
+    o.timing_csv = &timing;
+    bool saved = false;
+    std::vector<VoxelKey> colliding;
+    colliding.reserve(1 << 16);
+    Progress progress(s.name, s.camera.frames.size(), true);
+    std::size_t frames = 0;
+    o.on_event = [&](const MonitorEvent& e, const Monitor& m) {
+      if (e.has_frame) progress.update(++frames);
+      if (saved || e.verdict != Verdict::Stop || e.reason != VerdictReason::CollisionPredicted) return;
+      // The first predicted collision: the human sweep (collisions red) and the robot's sweep
+      // over the same window, for Figs 8–10.
+      saved = true;
+      const CollisionChecker checker(m.settings().grid_spacing_m, m.settings().collision);
+      CollisionResult r;
+      checker.check(m.human_sweep(), robot, r, &colliding);
+      write_sweep_ply(output / (s.name + ".collision-human.ply"), m.human_sweep(), &colliding);
+      write_sweep_ply(output / (s.name + ".collision-robot.ply"), slice_in_time(robot, e.window_begin_s, e.window_end_s));
+    };
+    const ReplaySummary r = replay(s, robot, o);
+    std::string stop = "none";
+    std::string lead = "-";
+    std::string outcome;
+    char buf[160];
+    if (r.first_stop_s) {
+      std::snprintf(buf, sizeof buf, "%.3f s (%.3f s)", *r.first_stop_s, r.first_predicted_contact_s.value_or(0.0));
+      stop = buf;
+    }
+    if (gt.collides()) {
+      const bool in_time = r.first_stop_s && *r.first_stop_s < gt.first_contact();
+      if (r.first_stop_s) {
+        std::snprintf(buf, sizeof buf, "%.3f s", gt.first_contact() - *r.first_stop_s);
+        lead = buf;
+      }
+      outcome = in_time ? "collision predicted in time" : "MISSED: no stop before contact";
+      missed += in_time ? 0 : 1;
+    } else {
+      outcome = r.first_stop_s ? "false alarm: stop without contact" : "clear, as it should be";
+    }
+    std::printf("%-28s %-44s %-26s %-10s %s\n", s.name.c_str(), describe_truth(gt).c_str(), stop.c_str(), lead.c_str(), outcome.c_str());
+    md << "| " << s.name << " | " << describe_truth(gt) << " | " << stop << " | " << lead << " | " << r.warnings << " | " << r.frames
+       << " (" << r.frames - r.frames_accepted << ") | " << outcome << " |\n";
+    tables.emplace_back(s.name, r.timing);
+  }
+  const std::string table = format_table_ii(tables);
+  std::printf("\nTable II (ms per frame, mean / std; the paper's mean row last):\n%s", table.c_str());
+  md << "\n## Table II (ms per frame, mean / std)\n\n```\n" << table << "```\n";
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  md << "\nEvents (`*.events.jsonl`), per-frame timings (`*.timing.csv`) and, for every scenario with a predicted collision, "
+        "the human sweep at that moment with the colliding voxels in red (`*.collision-human.ply`) and the robot's sweep over the "
+        "same window (`*.collision-robot.ply`) are beside this file.\n";
+  std::ofstream(output / "summary.md") << md.str();
+  std::printf("\nwrote events, timings, PLY sweeps and summary.md to %s (%.1f s)\n", output.string().c_str(), seconds);
+  return missed > 0 ? 3 : 0;
+}
+
+}  // namespace sweepwatch::app

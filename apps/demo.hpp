@@ -1,0 +1,23 @@
+#pragma once
+// `sweepwatch run`, `truth` and `demo`: scenarios through the monitor, beside the ground truth.
+
+#include <filesystem>
+#include <string>
+
+namespace sweepwatch::app {
+
+struct RunArgs {
+  std::string scenario;
+  std::string events;      // JSON Lines events, "-" = stdout
+  std::string timing_csv;
+  bool realtime = false;
+  bool progress = true;
+};
+
+int run_scenario(const RunArgs& args);
+int print_truth(const std::string& scenario);
+/// Runs every *.yaml in `scenarios`, writes events, timings, PLY sweeps of the colliding moments
+/// and summary.md into `output`. Returns 3 when a true contact was not predicted before it.
+int run_demo(const std::filesystem::path& scenarios, const std::filesystem::path& output);
+
+}  // namespace sweepwatch::app

@@ -1,0 +1,14 @@
+#pragma once
+/// \file
+/// Closest distance between two line segments (capsule axes), for the ground truth.
+
+#include <Eigen/Core>
+
+namespace sweepwatch {
+
+/// Distance between segments [p0, p1] and [q0, q1] (either may be a point), metres. The closest
+/// points by clamped parameters (Ericson, Real-Time Collision Detection, §5.1.9).
+double segment_distance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                        const Eigen::Vector3d& q1) noexcept;
+
+}  // namespace sweepwatch

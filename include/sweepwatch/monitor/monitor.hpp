@@ -1,0 +1,149 @@
+#pragma once
+/// \file
+/// The watchdog of §4: for every skeleton frame, filter (§3.2) → repair (§3.4) → prediction →
+/// boundary curves (§3.3) → human sweep (§3.5) → spatio-temporal check against the robot's
+/// sweep on the same clock → verdict. A const robot sweep and settings, plus workspaces
+/// allocated once: the per-frame call allocates nothing and throws nothing.
+
+#include <cstdint>
+#include <limits>
+#include <string_view>
+
+#include "sweepwatch/collision/collision_check.hpp"
+#include "sweepwatch/skeleton/body_profile.hpp"
+#include "sweepwatch/skeleton/frame_cleaning.hpp"
+#include "sweepwatch/sweep/curve_set.hpp"
+#include "sweepwatch/sweep/sweep.hpp"
+#include "sweepwatch/sweep/swept_volume.hpp"
+
+namespace sweepwatch {
+
+/// What the robot should do.
+enum class Verdict : std::uint8_t {
+  Clear = 0,  ///< no contact predicted: continue
+  Warning,    ///< contact predicted, but later than the stop horizon: slow down
+  Stop,       ///< contact predicted within the stop horizon, or the watchdog cannot see: protective stop
+};
+
+/// Why the verdict is what it is.
+enum class VerdictReason : std::uint8_t {
+  NoCollision = 0,     ///< the human sweep does not meet the robot's
+  CollisionPredicted,  ///< it does (see MonitorEvent::collision)
+  NoData,              ///< no accepted frame for longer than the stale timeout (or none yet)
+  HeldAfterRejection,  ///< this frame was rejected; the previous verdict stands (within the timeout)
+  TimeNotIncreasing,   ///< the frame's time is not after the previous frame's: dropped
+  SweepFailed,         ///< the sweep could not be built (e.g. a patch too large): treated as stop
+};
+
+/// How the future is obtained (§3, §4).
+enum class PredictionMode : std::uint8_t {
+  /// The paper's emulation: the previous accepted frame is the present (at the newest frame's
+  /// time t), the newest frame is the prediction, at t + prediction_shift_s.
+  Paper = 0,
+  /// No prediction: the sweep between the last two accepted frames at their own times.
+  None,
+  /// Beyond the paper: the body (the mean of neck and hips) continues at its velocity over the
+  /// last two accepted frames for the whole shift; each limb and head joint moves with the body
+  /// and continues its own velocity relative to it for at most limb_horizon_s (hands and feet
+  /// swing and turn; they rarely keep a direction for half a second). Displacements are capped at
+  /// max_prediction_speed_mps · shift. The sweep runs from the newest frame at its time t to the
+  /// predicted pose at t + prediction_shift_s.
+  ConstantVelocity,
+};
+
+struct MonitorSettings {
+  double grid_spacing_m = kDefaultGridSpacing_m;
+  PredictionMode prediction = PredictionMode::Paper;
+  double prediction_shift_s = 0.5;  ///< Paper / ConstantVelocity: how far ahead the prediction reaches
+  /// ConstantVelocity: joint speeds above this are capped (ISO 13855's approach speed of the body, 1.6 m/s)
+  double max_prediction_speed_mps = 1.6;
+  double limb_horizon_s = 0.2;  ///< ConstantVelocity: how long a limb keeps its own velocity
+  double stale_timeout_s = 0.111;   ///< no accepted frame for longer → Stop (default: 3 periods at 27 Hz)
+  double stop_horizon_s = 0.3;      ///< predicted contact sooner than this → Stop, later → Warning
+  CollisionOptions collision{};
+  BodyProfile profile = default_adult_profile();
+  SweepOptions sweep{};
+};
+
+/// Milliseconds spent per submodule on one frame (the columns of Table II).
+struct FrameTiming {
+  double filter_repair_ms = 0.0;
+  double curves_ms = 0.0;
+  double sweep_ms = 0.0;
+  double check_ms = 0.0;
+  double total_ms = 0.0;
+};
+
+/// Everything the monitor says about one frame (or one tick without a frame).
+struct MonitorEvent {
+  double time = 0.0;            ///< frame (or tick) time, s
+  std::uint64_t sequence = 0;   ///< 0, 1, 2, ... over all events
+  bool has_frame = false;       ///< false for a tick
+  std::uint32_t camera_id = 0;
+  Verdict verdict = Verdict::Stop;
+  VerdictReason reason = VerdictReason::NoData;
+  bool frame_accepted = false;
+  CleanResult clean{};           ///< filter and repair outcome of this frame
+  SkeletonFrame repaired{};      ///< the frame after repair (joints mapped as recorded)
+  CollisionResult collision{};   ///< valid when reason == CollisionPredicted
+  double time_to_contact_s = std::numeric_limits<double>::infinity();
+  double window_begin_s = 0.0;   ///< time span the human sweep covers
+  double window_end_s = 0.0;
+  double since_accepted_s = std::numeric_limits<double>::infinity();  ///< age of the last accepted frame
+  FrameTiming timing{};
+};
+
+/// The per-frame watchdog. `robot` is the robot's swept volume for the whole schedule, on the
+/// same clock as the frames' timestamps, on the grid of settings.grid_spacing_m.
+class Monitor {
+ public:
+  /// Throws std::invalid_argument for inconsistent settings (grid mismatch, non-positive times).
+  Monitor(const MonitorSettings& settings, const SweptVolume& robot);
+
+  /// Processes one frame (positions in the world frame). Allocation-free in steady state.
+  const MonitorEvent& process(const SkeletonFrame& frame) noexcept;
+  /// A clock tick without a frame: Stop with NoData when the last accepted frame is older than
+  /// the stale timeout, otherwise the previous verdict and reason hold.
+  const MonitorEvent& tick(double now) noexcept;
+
+  [[nodiscard]] const MonitorEvent& last_event() const noexcept { return event_; }
+  /// The human sweep of the last accepted frame.
+  [[nodiscard]] const SweptVolume& human_sweep() const noexcept { return human_; }
+  [[nodiscard]] const CurveSet& current_curves() const noexcept { return current_; }
+  [[nodiscard]] const MonitorSettings& settings() const noexcept { return settings_; }
+  /// Lists the colliding human voxels of every following check into `keys` (cleared per
+  /// frame); nullptr stops listing. The vector should have capacity reserved.
+  void list_colliding_voxels(std::vector<VoxelKey>* keys) noexcept { colliding_ = keys; }
+
+ private:
+  void begin_event(double time, bool has_frame) noexcept;
+  void apply_staleness(VerdictReason held_reason) noexcept;
+  void predict_constant_velocity(double t) noexcept;
+
+  MonitorSettings settings_;
+  const SweptVolume& robot_;
+  CollisionChecker checker_;
+  SweptVolume human_;
+  CurveSet previous_;
+  CurveSet current_;
+  CurveSet predicted_;
+  SkeletonFrame previous_frame_{};
+  SkeletonFrame predicted_frame_{};
+  std::vector<VoxelKey>* colliding_ = nullptr;
+  bool have_previous_ = false;
+  double previous_time_ = 0.0;
+  double last_frame_time_ = -std::numeric_limits<double>::infinity();
+  double last_accepted_time_ = -std::numeric_limits<double>::infinity();
+  Verdict last_verdict_ = Verdict::Stop;
+  VerdictReason last_reason_ = VerdictReason::NoData;
+  std::uint64_t sequence_ = 0;
+  MonitorEvent event_;
+};
+
+const char* to_string(Verdict v) noexcept;
+const char* to_string(VerdictReason r) noexcept;
+const char* to_string(PredictionMode m) noexcept;
+/// "paper", "none" or "constant-velocity"; false when the name is unknown.
+bool prediction_mode_from_name(std::string_view name, PredictionMode& mode) noexcept;
+
+}  // namespace sweepwatch

@@ -1,0 +1,84 @@
+#pragma once
+/// \file
+/// Replaying a scenario through the monitor: the robot's sweep computed once (offline), the
+/// camera frames fed in order (with clock ticks across gaps, so that missing data turns into a
+/// stop), events written as JSON Lines, and the Table II summary.
+
+#include <cstddef>
+#include <functional>
+#include <iosfwd>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sweepwatch/monitor/monitor.hpp"
+#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/robot/robot_sweep.hpp"
+
+namespace sweepwatch {
+
+/// The robot's sweep over the scenario's whole schedule, on the monitor's grid, every link
+/// radius grown by the scenario's robot margin. Robot volumes
+/// merge intervals closer than `merge_gap_s` (a link's tube passing a voxel occupies it from its
+/// front to its back surface).
+SweptVolume sweep_schedule(const Scenario& scenario, double merge_gap_s = 0.1);
+
+/// The voxels of `volume` occupied at some time in [t0, t1], with those intervals (for looking at
+/// one moment of a long robot sweep).
+SweptVolume slice_in_time(const SweptVolume& volume, double t0, double t1);
+
+/// Mean and standard deviation, plus the tail, of one timing column (ms).
+struct TimingStats {
+  double mean = 0.0;
+  double stddev = 0.0;
+  double median = 0.0;
+  double p99 = 0.0;
+  double max = 0.0;
+  std::size_t count = 0;
+};
+
+/// Table II of the paper for one run: boundary curve, surface sweep, collision check, total raw,
+/// total with outliers removed (samples above mean + 3σ of the raw total dropped), frames rejected.
+struct TimingSummary {
+  TimingStats filter_repair, curves, sweep, check, total, total_without_outliers;
+  std::size_t frames_rejected = 0;
+};
+
+TimingStats timing_stats(std::vector<double> samples);
+
+struct ReplaySummary {
+  std::string scenario;
+  std::size_t frames = 0;
+  std::size_t frames_accepted = 0;
+  std::map<std::string, std::size_t> rejected_by_reason;
+  std::size_t joints_repaired = 0;
+  std::size_t events = 0;
+  std::size_t stops = 0;
+  std::size_t warnings = 0;
+  std::optional<double> first_stop_s;         ///< first Stop for a predicted collision
+  std::optional<double> first_warning_s;      ///< first Warning
+  std::optional<double> first_predicted_contact_s;  ///< predicted contact time of that first collision verdict
+  std::optional<double> first_no_data_stop_s;
+  TimingSummary timing;
+};
+
+struct ReplayOptions {
+  bool realtime = false;               ///< sleep so that frames arrive at their recorded times
+  std::ostream* events = nullptr;      ///< JSON Lines events (README.md "Events")
+  std::ostream* timing_csv = nullptr;  ///< per-frame milliseconds per submodule
+  /// Called for every event (after it is written), e.g. for progress or to save a sweep.
+  std::function<void(const MonitorEvent&, const Monitor&)> on_event;
+};
+
+/// Runs the scenario's camera frames through a monitor over `robot`.
+ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const ReplayOptions& options = {});
+
+/// One event as a JSON line (no newline). Deterministic: the same event gives the same bytes, so
+/// timings are not in it (they go to the timing CSV).
+std::string format_event(const MonitorEvent& event);
+
+/// Table II as text, with the paper's figures beside ours.
+std::string format_timing_summary(const TimingSummary& t);
+
+}  // namespace sweepwatch

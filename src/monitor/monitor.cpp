@@ -1,0 +1,233 @@
+#include "sweepwatch/monitor/monitor.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "sweepwatch/human/boundary_curves.hpp"
+
+namespace sweepwatch {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) noexcept {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Expected size of a human sweep at 10 mm (two frames with caps: ~32 k voxels), scaled by grid.
+std::size_t expected_voxels(double spacing) noexcept {
+  const double scale = (0.01 / spacing) * (0.01 / spacing);
+  return static_cast<std::size_t>(65536.0 * std::max(1.0, scale));
+}
+
+}  // namespace
+
+Monitor::Monitor(const MonitorSettings& settings, const SweptVolume& robot)
+    : settings_(settings),
+      robot_(robot),
+      checker_(settings.grid_spacing_m, settings.collision),
+      human_(settings.grid_spacing_m),
+      previous_(make_human_curve_set()),
+      current_(make_human_curve_set()),
+      predicted_(make_human_curve_set()) {
+  if (std::abs(robot.spacing() - settings.grid_spacing_m) > 1e-12)
+    throw std::invalid_argument("robot sweep grid " + std::to_string(robot.spacing()) + " m differs from the monitor grid " +
+                                std::to_string(settings.grid_spacing_m) + " m");
+  if (!(settings.stale_timeout_s > 0.0)) throw std::invalid_argument("stale timeout must be > 0 s");
+  if (settings.prediction != PredictionMode::None && !(settings.prediction_shift_s > 0.0))
+    throw std::invalid_argument("prediction shift must be > 0 s");
+  if (!(settings.max_prediction_speed_mps > 0.0)) throw std::invalid_argument("maximum prediction speed must be > 0 m/s");
+  if (!(settings.stop_horizon_s >= 0.0)) throw std::invalid_argument("stop horizon must be >= 0 s");
+  const std::size_t n = expected_voxels(settings.grid_spacing_m);
+  human_.reserve(n, n);
+}
+
+void Monitor::begin_event(double time, bool has_frame) noexcept {
+  const SkeletonFrame keep_out{};
+  event_.time = time;
+  event_.sequence = sequence_++;
+  event_.has_frame = has_frame;
+  event_.frame_accepted = false;
+  event_.clean = CleanResult{};
+  event_.repaired = keep_out;
+  event_.collision = CollisionResult{};
+  event_.time_to_contact_s = std::numeric_limits<double>::infinity();
+  event_.timing = FrameTiming{};
+  event_.since_accepted_s = time - last_accepted_time_;
+}
+
+// Without a fresh accepted frame: the previous verdict holds within the timeout (with
+// `held_reason`); after it the monitor cannot see, and says stop.
+void Monitor::apply_staleness(VerdictReason held_reason) noexcept {
+  if (event_.since_accepted_s > settings_.stale_timeout_s) {
+    event_.verdict = Verdict::Stop;
+    event_.reason = VerdictReason::NoData;
+  } else {
+    event_.verdict = last_verdict_;
+    event_.reason = held_reason;
+  }
+  last_verdict_ = event_.verdict;
+  last_reason_ = event_.reason;
+}
+
+void Monitor::predict_constant_velocity(double t) noexcept {
+  predicted_frame_ = event_.repaired;
+  if (!have_previous_ || !(t > previous_time_)) return;  // no velocity yet: the pose is held
+  const double dt = t - previous_time_;
+  const double shift = settings_.prediction_shift_s;
+  const double reach = settings_.max_prediction_speed_mps * shift;
+  const auto capped = [reach](Eigen::Vector3d d) {
+    const double n = d.norm();
+    return n > reach ? Eigen::Vector3d(d * (reach / n)) : d;
+  };
+  const auto body = [](const SkeletonFrame& f) {
+    return (f[Joint::Neck].position + f[Joint::RHip].position + f[Joint::LHip].position) / 3.0;
+  };
+  const Eigen::Vector3d body_velocity = (body(event_.repaired) - body(previous_frame_)) / dt;
+  const Eigen::Vector3d body_shift = capped(body_velocity * shift);
+  const double limb_time = std::min(shift, settings_.limb_horizon_s);
+  for (Joint j : kAllJoints) {
+    const Eigen::Vector3d v = (event_.repaired[j].position - previous_frame_[j].position) / dt;
+    const bool trunk = j == Joint::Neck || j == Joint::RHip || j == Joint::LHip;
+    predicted_frame_[j].position += trunk ? body_shift : capped(body_shift + (v - body_velocity) * limb_time);
+  }
+}
+
+const MonitorEvent& Monitor::tick(double now) noexcept {
+  begin_event(now, false);
+  apply_staleness(last_reason_);
+  return event_;
+}
+
+const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
+  const Clock::time_point start = Clock::now();
+  const double t = frame.timestamp;
+  begin_event(t, true);
+  event_.camera_id = frame.camera_id;
+  if (!(t > last_frame_time_) || !std::isfinite(t)) {
+    event_.since_accepted_s = last_frame_time_ - last_accepted_time_;
+    apply_staleness(VerdictReason::TimeNotIncreasing);
+    return event_;
+  }
+  last_frame_time_ = t;
+
+  event_.repaired = frame;
+  event_.clean = clean_frame(event_.repaired, settings_.profile);
+  event_.timing.filter_repair_ms = ms_since(start);
+  if (!event_.clean.accepted()) {
+    apply_staleness(VerdictReason::HeldAfterRejection);
+    event_.timing.total_ms = ms_since(start);
+    return event_;
+  }
+
+  const Clock::time_point t_curves = Clock::now();
+  const CurveStatus curves = build_human_curves(event_.repaired, settings_.profile, current_);
+  event_.timing.curves_ms = ms_since(t_curves);
+  if (curves != CurveStatus::Ok) {  // cannot happen after a successful repair; never read as "no human"
+    event_.reason = last_reason_ = VerdictReason::SweepFailed;
+    event_.verdict = last_verdict_ = Verdict::Stop;
+    return event_;
+  }
+  event_.frame_accepted = true;
+  last_accepted_time_ = t;
+  event_.since_accepted_s = 0.0;
+
+  // The human sweep: present → prediction (Paper, ConstantVelocity) or previous → newest (None).
+  const Clock::time_point t_sweep = Clock::now();
+  human_.clear();
+  const CurveSet* from = have_previous_ ? &previous_ : &current_;
+  const CurveSet* to = &current_;
+  double t0 = t;
+  double t1 = t + settings_.prediction_shift_s;
+  if (settings_.prediction == PredictionMode::None) {
+    t0 = have_previous_ ? previous_time_ : t;
+    t1 = t;
+  } else if (settings_.prediction == PredictionMode::ConstantVelocity) {
+    predict_constant_velocity(t);
+    build_human_curves(predicted_frame_, settings_.profile, predicted_);
+    from = &current_;
+    to = &predicted_;
+  }
+  SweepStatus status = SweepStatus::Ok;
+  if (t1 > t0) {
+    status = sweep_between(*from, t0, *to, t1, settings_.sweep, human_);
+    const double mid = 0.5 * (t0 + t1);  // each pose's interior holds for half the window (sweep.hpp)
+    if (status == SweepStatus::Ok && settings_.sweep.caps) status = sweep_caps(*from, t0, mid, settings_.sweep, human_);
+    if (status == SweepStatus::Ok && settings_.sweep.caps) status = sweep_caps(*to, mid, t1, settings_.sweep, human_);
+  } else {  // the first frame in None mode: its pose at its instant
+    status = sweep_sequence(std::span<const CurveSet>(&current_, 1), std::span<const double>(&t, 1), settings_.sweep, human_);
+  }
+  event_.window_begin_s = t0;
+  event_.window_end_s = t1;
+  event_.timing.sweep_ms = ms_since(t_sweep);
+  std::swap(previous_.points, current_.points);
+  previous_frame_ = event_.repaired;
+  have_previous_ = true;
+  previous_time_ = t;
+  if (status != SweepStatus::Ok) {
+    event_.reason = last_reason_ = VerdictReason::SweepFailed;
+    event_.verdict = last_verdict_ = Verdict::Stop;
+    event_.timing.total_ms = ms_since(start);
+    return event_;
+  }
+
+  const Clock::time_point t_check = Clock::now();
+  if (colliding_ != nullptr) colliding_->clear();
+  checker_.check(human_, robot_, event_.collision, colliding_);
+  event_.timing.check_ms = ms_since(t_check);
+  if (event_.collision.collision) {
+    event_.time_to_contact_s = std::max(0.0, event_.collision.time - t);
+    event_.reason = VerdictReason::CollisionPredicted;
+    event_.verdict = event_.time_to_contact_s <= settings_.stop_horizon_s ? Verdict::Stop : Verdict::Warning;
+  } else {
+    event_.reason = VerdictReason::NoCollision;
+    event_.verdict = Verdict::Clear;
+  }
+  last_verdict_ = event_.verdict;
+  last_reason_ = event_.reason;
+  event_.timing.total_ms = ms_since(start);
+  return event_;
+}
+
+const char* to_string(Verdict v) noexcept {
+  switch (v) {
+    case Verdict::Clear: return "clear";
+    case Verdict::Warning: return "warning";
+    case Verdict::Stop: return "stop";
+  }
+  return "stop";
+}
+
+const char* to_string(VerdictReason r) noexcept {
+  switch (r) {
+    case VerdictReason::NoCollision: return "no collision predicted";
+    case VerdictReason::CollisionPredicted: return "collision predicted";
+    case VerdictReason::NoData: return "no data";
+    case VerdictReason::HeldAfterRejection: return "frame rejected, previous verdict held";
+    case VerdictReason::TimeNotIncreasing: return "frame time not increasing, dropped";
+    case VerdictReason::SweepFailed: return "sweep failed";
+  }
+  return "unknown";
+}
+
+const char* to_string(PredictionMode m) noexcept {
+  switch (m) {
+    case PredictionMode::Paper: return "paper";
+    case PredictionMode::None: return "none";
+    case PredictionMode::ConstantVelocity: return "constant-velocity";
+  }
+  return "unknown";
+}
+
+bool prediction_mode_from_name(std::string_view name, PredictionMode& mode) noexcept {
+  for (PredictionMode m : {PredictionMode::Paper, PredictionMode::None, PredictionMode::ConstantVelocity}) {
+    if (name == to_string(m)) {
+      mode = m;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace sweepwatch

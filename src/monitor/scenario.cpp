@@ -1,0 +1,239 @@
+#include "sweepwatch/monitor/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <yaml-cpp/yaml.h>
+
+#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/io/source.hpp"
+
+namespace sweepwatch {
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+struct Yaml {
+  std::string file;
+
+  static std::size_t line(const YAML::Node& n) { return n.Mark().line >= 0 ? static_cast<std::size_t>(n.Mark().line) + 1 : 0; }
+
+  YAML::Node require(const YAML::Node& parent, const char* key, const std::string& path) const {
+    YAML::Node n = parent[key];
+    if (!n) throw InputError(file, line(parent), path, "missing");
+    return n;
+  }
+  template <typename T>
+  T as(const YAML::Node& n, const std::string& path, const char* what) const {
+    try {
+      return n.as<T>();
+    } catch (const YAML::Exception&) {
+      throw InputError(file, line(n), path, std::string("expected ") + what);
+    }
+  }
+  double number(const YAML::Node& n, const std::string& path) const {
+    const double v = as<double>(n, path, "a number");
+    if (!std::isfinite(v)) throw InputError(file, line(n), path, "not finite");
+    return v;
+  }
+  double number_or(const YAML::Node& parent, const char* key, const std::string& path, double fallback) const {
+    return parent[key] ? number(parent[key], path) : fallback;
+  }
+  double positive_or(const YAML::Node& parent, const char* key, const std::string& path, double fallback) const {
+    const double v = number_or(parent, key, path, fallback);
+    if (!(v > 0.0)) throw InputError(file, line(parent[key]), path, "must be > 0");
+    return v;
+  }
+  std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::size_t count) const {
+    if (!n.IsSequence() || n.size() != count)
+      throw InputError(file, line(n), path, "expected a list of " + std::to_string(count) + " numbers");
+    std::vector<double> v;
+    for (std::size_t i = 0; i < count; ++i) v.push_back(number(n[i], path + "[" + std::to_string(i) + "]"));
+    return v;
+  }
+  // {xyz: [x, y, z], yaw_deg: a} → a placement (rotation about z, then translation).
+  Eigen::Isometry3d placement(const YAML::Node& parent, const char* key, const std::string& path) const {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    const YAML::Node n = parent[key];
+    if (!n) return T;
+    const std::vector<double> xyz = n["xyz"] ? numbers(n["xyz"], path + ".xyz", 3) : std::vector<double>{0, 0, 0};
+    const double yaw = number_or(n, "yaw_deg", path + ".yaw_deg", 0.0);
+    T = Eigen::Translation3d(xyz[0], xyz[1], xyz[2]) * Eigen::AngleAxisd(yaw * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+    return T;
+  }
+  std::filesystem::path relative_path(const YAML::Node& n, const std::string& path) const {
+    const std::filesystem::path p = as<std::string>(n, path, "a path");
+    return p.is_absolute() ? p : std::filesystem::path(file).parent_path() / p;
+  }
+};
+
+// The waypoints of `tr` within [t0, t1] of its own clock (interpolated at both ends).
+JointTrajectory clip(const JointTrajectory& tr, double t0, double t1) {
+  JointTrajectory out;
+  out.t.push_back(t0);
+  out.q.push_back(tr.at(t0));
+  for (std::size_t i = 0; i < tr.t.size(); ++i)
+    if (tr.t[i] > t0 && tr.t[i] < t1) {
+      out.t.push_back(tr.t[i]);
+      out.q.push_back(tr.q[i]);
+    }
+  out.t.push_back(t1);
+  out.q.push_back(tr.at(t1));
+  return out;
+}
+
+RobotTask hold(const JointVector& q, double from, double to, const std::string& name) {
+  RobotTask t;
+  t.name = name;
+  t.trajectory.t = {0.0, to - from};
+  t.trajectory.q = {q, q};
+  t.start_time_s = from;
+  return t;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw InputError(file, 0, "", "cannot open");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file, static_cast<std::size_t>(e.mark.line + 1), "", e.msg);
+  }
+  const Yaml y{file};
+  if (!root.IsMap()) throw InputError(file, 0, "", "expected a YAML mapping");
+  const double version = y.number(y.require(root, "sweepwatch_scenario", "sweepwatch_scenario"), "sweepwatch_scenario");
+  if (version != kFormatVersion) throw InputError(file, Yaml::line(root["sweepwatch_scenario"]), "sweepwatch_scenario", "unsupported version");
+  Scenario s;
+  s.file = path;
+  s.name = root["name"] ? y.as<std::string>(root["name"], "name", "a string") : path.stem().string();
+  if (root["description"]) s.description = y.as<std::string>(root["description"], "description", "a string");
+
+  // Monitor settings first: the prediction shift sets the scenario's end.
+  MonitorSettings& m = s.monitor;
+  if (const YAML::Node mon = root["monitor"]) {
+    m.grid_spacing_m = y.number_or(mon, "grid", "monitor.grid", m.grid_spacing_m);
+    if (m.grid_spacing_m < kMinGridSpacing_m - 1e-12 || m.grid_spacing_m > kMaxGridSpacing_m + 1e-12)
+      throw InputError(file, Yaml::line(mon["grid"]), "monitor.grid", "must lie in 0.005-0.050 m");
+    if (mon["prediction"]) {
+      const auto mode = y.as<std::string>(mon["prediction"], "monitor.prediction", "paper, none or constant-velocity");
+      if (!prediction_mode_from_name(mode, m.prediction))
+        throw InputError(file, Yaml::line(mon["prediction"]), "monitor.prediction", "expected paper, none or constant-velocity");
+    }
+    m.prediction_shift_s = y.positive_or(mon, "prediction_shift", "monitor.prediction_shift", m.prediction_shift_s);
+    m.max_prediction_speed_mps = y.positive_or(mon, "max_prediction_speed", "monitor.max_prediction_speed", m.max_prediction_speed_mps);
+    m.limb_horizon_s = y.positive_or(mon, "limb_horizon", "monitor.limb_horizon", m.limb_horizon_s);
+    m.stale_timeout_s = y.positive_or(mon, "stale_timeout", "monitor.stale_timeout", m.stale_timeout_s);
+    m.stop_horizon_s = y.number_or(mon, "stop_horizon", "monitor.stop_horizon", m.stop_horizon_s);
+    m.collision.safety_margin_m = y.number_or(mon, "safety_margin", "monitor.safety_margin", 0.0);
+    m.collision.time_tolerance_s = y.number_or(mon, "time_tolerance", "monitor.time_tolerance", 0.0);
+    if (mon["caps"]) m.sweep.caps = y.as<bool>(mon["caps"], "monitor.caps", "true or false");
+    if (m.stop_horizon_s < 0 || m.collision.safety_margin_m < 0 || m.collision.time_tolerance_s < 0)
+      throw InputError(file, Yaml::line(mon), "monitor", "stop_horizon, safety_margin and time_tolerance must be >= 0");
+    if (mon["profile"]) m.profile = load_body_profile(y.relative_path(mon["profile"], "monitor.profile"));
+  }
+
+  // Human.
+  const YAML::Node h = y.require(root, "human", "human");
+  SourceOptions so;
+  if (h["rate"]) so.rate_hz = y.positive_or(h, "rate", "human.rate", 30.0);
+  so.T_world_source = y.placement(h, "placement", "human.placement");
+  Recording rec = read_source(y.relative_path(y.require(h, "source", "human.source"), "human.source"), so);
+  const double first = rec.frames.front().timestamp;
+  double clip0 = first;
+  double clip1 = rec.frames.back().timestamp;
+  if (h["clip"]) {
+    const std::vector<double> c = y.numbers(h["clip"], "human.clip", 2);
+    clip0 = first + c[0];
+    clip1 = first + c[1];
+    if (!(clip1 > clip0)) throw InputError(file, Yaml::line(h["clip"]), "human.clip", "end must be after start");
+  }
+  const double start = y.number_or(h, "start_time", "human.start_time", 0.0);
+  s.human.source = rec.source;
+  s.human.format = rec.format;
+  s.human.nominal_rate_hz = rec.nominal_rate_hz;
+  for (SkeletonFrame f : rec.frames) {
+    if (f.timestamp < clip0 - 1e-9 || f.timestamp > clip1 + 1e-9) continue;
+    f.timestamp = start + (f.timestamp - clip0);
+    s.human.frames.push_back(f);
+  }
+  if (s.human.frames.size() < 2) throw InputError(file, Yaml::line(h), "human.clip", "fewer than two frames");
+  s.camera_rate_hz = y.positive_or(h, "camera_rate", "human.camera_rate", rec.nominal_rate_hz > 0 ? rec.nominal_rate_hz : 30.0);
+  s.camera = s.human;
+  s.camera.frames.clear();
+  double next = s.human.frames.front().timestamp;
+  for (const SkeletonFrame& f : s.human.frames) {
+    if (f.timestamp + 1e-9 < next) continue;
+    s.camera.frames.push_back(f);
+    next += 1.0 / s.camera_rate_hz;
+  }
+  s.camera.nominal_rate_hz = s.camera_rate_hz;
+  if (!root["monitor"] || !root["monitor"]["stale_timeout"]) m.stale_timeout_s = 3.0 / s.camera_rate_hz;
+  s.t_begin = s.camera.frames.front().timestamp;
+  s.t_end = s.camera.frames.back().timestamp + (m.prediction != PredictionMode::None ? m.prediction_shift_s : 0.0) + 0.1;
+
+  // Robot.
+  const YAML::Node r = y.require(root, "robot", "robot");
+  if (r["urdf"]) {
+    s.robot = load_urdf_robot(y.relative_path(r["urdf"], "robot.urdf"),
+                              r["base_link"] ? y.as<std::string>(r["base_link"], "robot.base_link", "a link name") : "base_link",
+                              r["tip_link"] ? y.as<std::string>(r["tip_link"], "robot.tip_link", "a link name") : "tool0");
+  } else {
+    const auto name = r["model"] ? y.as<std::string>(r["model"], "robot.model", "a model name") : std::string("ur5");
+    try {
+      s.robot = builtin_robot(name);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(file, Yaml::line(r["model"]), "robot.model", e.what());
+    }
+  }
+  s.robot.T_world_base = y.placement(r, "base", "robot.base");
+  s.robot_margin_m = y.number_or(r, "margin", "robot.margin", 0.0);
+  if (s.robot_margin_m < 0.0) throw InputError(file, Yaml::line(r["margin"]), "robot.margin", "must be >= 0 m");
+  const YAML::Node tasks = y.require(r, "tasks", "robot.tasks");
+  if (!tasks.IsSequence() || tasks.size() == 0) throw InputError(file, Yaml::line(tasks), "robot.tasks", "expected a list of tasks");
+  TaskSchedule planned;
+  double cursor = s.t_begin;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const YAML::Node t = tasks[i];
+    const std::string base = "robot.tasks[" + std::to_string(i) + "]";
+    RobotTask task;
+    task.name = t["name"] ? y.as<std::string>(t["name"], base + ".name", "a string") : "task " + std::to_string(i + 1);
+    task.start_time_s = y.number_or(t, "start_time", base + ".start_time", cursor);
+    if (t["hold"]) {
+      const std::vector<double> q = y.numbers(t["hold"], base + ".hold", kRobotDof);
+      const double duration = y.positive_or(t, "duration", base + ".duration", 1.0);
+      JointVector qv;
+      for (std::size_t k = 0; k < kRobotDof; ++k) qv[static_cast<Eigen::Index>(k)] = q[k];
+      task = hold(qv, task.start_time_s, task.start_time_s + duration, task.name);
+    } else {
+      const std::filesystem::path csv = y.relative_path(y.require(t, "trajectory", base + ".trajectory"), base + ".trajectory");
+      JointTrajectory tr = read_joint_trajectory_csv(csv);
+      if (t["clip"]) {
+        const std::vector<double> c = y.numbers(t["clip"], base + ".clip", 2);
+        if (!(c[1] > c[0])) throw InputError(file, Yaml::line(t["clip"]), base + ".clip", "end must be after start");
+        tr = clip(tr, tr.start() + c[0], tr.start() + c[1]);
+      }
+      task.trajectory = std::move(tr);
+    }
+    if (!planned.empty() && task.start_time_s < planned.back().start_time_s + planned.back().trajectory.duration() - 1e-9)
+      throw InputError(file, Yaml::line(t), base + ".start_time", "overlaps the previous task");
+    cursor = task.start_time_s + task.trajectory.duration();
+    planned.push_back(std::move(task));
+  }
+  // Fill every gap with the robot holding its pose: before the first task, between tasks, after.
+  if (planned.front().start_time_s > s.t_begin)
+    s.schedule.push_back(hold(planned.front().trajectory.q.front(), s.t_begin, planned.front().start_time_s, "hold"));
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    const double end = planned[i].start_time_s + planned[i].trajectory.duration();
+    const JointVector last = planned[i].trajectory.q.back();
+    s.schedule.push_back(planned[i]);
+    const double next_start = i + 1 < planned.size() ? planned[i + 1].start_time_s : s.t_end;
+    if (next_start > end + 1e-9) s.schedule.push_back(hold(last, end, next_start, "hold"));
+  }
+  return s;
+}
+
+}  // namespace sweepwatch

@@ -1,0 +1,118 @@
+#include "sweepwatch/sim/ground_truth.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "sweepwatch/collision/segment_distance.hpp"
+
+namespace sweepwatch {
+namespace {
+
+struct HumanCapsule {
+  Joint a;
+  Joint b;
+  double HumanCapsuleRadii::*radius;
+  BodyPart part;
+};
+
+using J = Joint;
+using B = BodyPart;
+using R = HumanCapsuleRadii;
+
+constexpr HumanCapsule kCapsules[] = {
+    {J::Nose, J::Nose, &R::head, B::Head},
+    {J::Neck, J::Nose, &R::neck, B::Head},
+    {J::Neck, J::RShoulder, &R::shoulder_girdle, B::Torso},
+    {J::Neck, J::LShoulder, &R::shoulder_girdle, B::Torso},
+    {J::RShoulder, J::RElbow, &R::upper_arm, B::RUpperArm},
+    {J::LShoulder, J::LElbow, &R::upper_arm, B::LUpperArm},
+    {J::RElbow, J::RWrist, &R::forearm, B::RForearm},
+    {J::LElbow, J::LWrist, &R::forearm, B::LForearm},
+    {J::RWrist, J::RWrist, &R::hand, B::RHand},
+    {J::LWrist, J::LWrist, &R::hand, B::LHand},
+    {J::Neck, J::RHip, &R::torso, B::Torso},
+    {J::Neck, J::LHip, &R::torso, B::Torso},
+    {J::RHip, J::LHip, &R::hip_girdle, B::Torso},
+    {J::RHip, J::RKnee, &R::thigh, B::RThigh},
+    {J::LHip, J::LKnee, &R::thigh, B::LThigh},
+    {J::RKnee, J::RAnkle, &R::shin, B::RShin},
+    {J::LKnee, J::LAnkle, &R::shin, B::LShin},
+    {J::RAnkle, J::RAnkle, &R::foot, B::RFoot},
+    {J::LAnkle, J::LAnkle, &R::foot, B::LFoot},
+};
+
+// Joint positions of the recording at time t (linear between frames, held at the ends).
+void human_at(const Recording& rec, double t, std::array<Eigen::Vector3d, kJointCount>& out) {
+  const auto& f = rec.frames;
+  const auto it = std::upper_bound(f.begin(), f.end(), t, [](double v, const SkeletonFrame& s) { return v < s.timestamp; });
+  if (it == f.begin() || it == f.end()) {
+    const SkeletonFrame& s = it == f.begin() ? f.front() : f.back();
+    for (Joint j : kAllJoints) out[index(j)] = s[j].position;
+    return;
+  }
+  const SkeletonFrame& b = *it;
+  const SkeletonFrame& a = *(it - 1);
+  const double w = (t - a.timestamp) / (b.timestamp - a.timestamp);
+  for (Joint j : kAllJoints) out[index(j)] = (1.0 - w) * a[j].position + w * b[j].position;
+}
+
+// Joint angles of the schedule at time t.
+JointVector robot_at(const TaskSchedule& schedule, double t) {
+  const RobotTask* task = &schedule.front();
+  for (const RobotTask& k : schedule)
+    if (t >= k.start_time_s) task = &k;
+  const JointTrajectory& tr = task->trajectory;
+  return tr.at(tr.start() + (t - task->start_time_s));
+}
+
+}  // namespace
+
+GroundTruth ground_truth(const Recording& human, const RobotModel& robot, const TaskSchedule& schedule, double t_begin,
+                         double t_end, double step_s, const HumanCapsuleRadii& radii) {
+  if (human.frames.empty() || schedule.empty()) throw std::invalid_argument("ground truth needs a human recording and a robot task");
+  if (!(step_s > 0.0) || step_s > 0.002 + 1e-12) throw std::invalid_argument("ground truth step must be in (0, 2 ms]");
+  for (const SkeletonFrame& f : human.frames)
+    if (f.count(JointStatus::Observed) != kJointCount) throw std::invalid_argument("ground truth needs clean frames (all joints observed)");
+  GroundTruth gt;
+  gt.step_s = step_s;
+  gt.min_distance_m = std::numeric_limits<double>::infinity();
+  std::array<Eigen::Vector3d, kJointCount> p;
+  RobotPose pose;
+  bool in_contact = false;
+  const auto steps = static_cast<std::size_t>(std::floor((t_end - t_begin) / step_s + 1e-9));
+  for (std::size_t i = 0; i <= steps; ++i) {
+    const double t = t_begin + static_cast<double>(i) * step_s;
+    human_at(human, t, p);
+    forward_kinematics(robot, robot_at(schedule, t), pose);
+    double best = std::numeric_limits<double>::infinity();
+    BodyPart best_part = B::Torso;
+    std::size_t best_link = 0;
+    for (std::size_t l = 0; l < kRobotDof; ++l) {
+      const auto& path = robot.link_paths[l];
+      for (std::size_t s = 0; s + 1 < path.size(); ++s) {
+        const Eigen::Vector3d q0 = pose.body[l] * path[s];
+        const Eigen::Vector3d q1 = pose.body[l] * path[s + 1];
+        for (const HumanCapsule& c : kCapsules) {
+          const double d = segment_distance(p[index(c.a)], p[index(c.b)], q0, q1) - radii.*c.radius - robot.link_radius_m[l];
+          if (d < best) {
+            best = d;
+            best_part = c.part;
+            best_link = l;
+          }
+        }
+      }
+    }
+    if (best < gt.min_distance_m) {
+      gt.min_distance_m = best;
+      gt.min_distance_time_s = t;
+    }
+    const bool contact = best <= 0.0;
+    if (contact && !in_contact) gt.contacts.push_back({t, t, best_part, best_link});
+    if (contact) gt.contacts.back().end_s = t;
+    in_contact = contact;
+  }
+  return gt;
+}
+
+}  // namespace sweepwatch
