@@ -28,6 +28,9 @@ sweepwatch_test(test_human
 sweepwatch_test(test_robot
   robot/robot_model_test.cpp
   robot/robot_sweep_test.cpp)
+sweepwatch_test(test_monitor
+  monitor/monitor_test.cpp)
+target_compile_definitions(test_monitor PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_alloc
   alloc/hot_path_alloc_test.cpp)
 sweepwatch_test(test_sweep

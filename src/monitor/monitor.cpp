@@ -15,10 +15,11 @@ double ms_since(Clock::time_point t0) noexcept {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// Expected size of a human sweep at 10 mm (two frames with caps: ~32 k voxels), scaled by grid.
+// Workspace for a human sweep: at 10 mm two poses with caps take ~32 k voxels, a walker
+// predicted 0.5 s ahead up to ~140 k; room for 256 k, scaled with the grid (area ∝ 1/h²).
 std::size_t expected_voxels(double spacing) noexcept {
   const double scale = (0.01 / spacing) * (0.01 / spacing);
-  return static_cast<std::size_t>(65536.0 * std::max(1.0, scale));
+  return static_cast<std::size_t>(262144.0 * std::max(1.0, scale));
 }
 
 }  // namespace

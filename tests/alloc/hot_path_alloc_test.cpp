@@ -10,6 +10,7 @@
 
 #include "sweepwatch/collision/collision_check.hpp"
 #include "sweepwatch/human/boundary_curves.hpp"
+#include "sweepwatch/monitor/monitor.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
 #include "sweepwatch/skeleton/frame_cleaning.hpp"
 #include "sweepwatch/sweep/sweep.hpp"
@@ -88,6 +89,43 @@ TEST(HotPath, NoAllocationPerFrameInSteadyState) {
   EXPECT_EQ(g_allocations.load() - before, 0U);
   EXPECT_GT(frames.size(), 50U);
   EXPECT_GT(collisions, 0U);  // the path really ran: the walk passes through the robot's sweep
+}
+
+TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
+  const double h = 0.01;
+  RobotTask task;
+  task.trajectory = read_joint_trajectory_csv(test::shared_data("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
+  SweptVolume robot(h, 0.1);
+  ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur5(), h), task, {}, robot), SweepStatus::Ok);
+  const Recording& walk = test::cmu_walk();
+  for (PredictionMode mode : {PredictionMode::Paper, PredictionMode::ConstantVelocity, PredictionMode::None}) {
+    MonitorSettings settings;
+    settings.prediction = mode;
+    Monitor monitor(settings, robot);
+    std::size_t collisions = 0;
+    double t = task.trajectory.start();
+    std::size_t k = 0;  // one continuous motion across both runs
+    auto run = [&](std::size_t cycles) {
+      for (const std::size_t end = k + cycles; k < end; ++k) {
+        const std::size_t period = 2 * (walk.frames.size() / 4) - 2;
+        const std::size_t i = k % period;
+        SkeletonFrame f = walk.frames[4 * (i < period / 2 + 1 ? i : period - i)];
+        f.transform(Eigen::Isometry3d(Eigen::Translation3d(0.3, -0.5, 0.0)));
+        if (k % 7 == 0) f.clear(Joint::LElbow);
+        if (k % 11 == 0) f.observe(Joint::RWrist, f[Joint::RWrist].position + Eigen::Vector3d(0, 0, 2.0));  // rejected
+        t += 0.037;
+        f.timestamp = t;
+        const MonitorEvent& e = monitor.process(f);
+        collisions += e.reason == VerdictReason::CollisionPredicted ? 1 : 0;
+        if (k % 13 == 0) monitor.tick(t + 0.01);
+      }
+    };
+    run(160);  // warm-up: one period of the ping-pong and more
+    const std::size_t before = g_allocations.load();
+    run(160);
+    EXPECT_EQ(g_allocations.load() - before, 0U) << to_string(mode);
+    EXPECT_GT(collisions, 0U) << to_string(mode);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,241 @@
+#include "sweepwatch/monitor/monitor.hpp"
+
+#include <random>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/collision/segment_distance.hpp"
+#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/sim/ground_truth.hpp"
+#include "test_support.hpp"
+
+namespace sweepwatch {
+namespace {
+
+std::filesystem::path scenario_file(const std::string& name) {
+  return std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios" / (name + ".yaml");
+}
+
+// Every bundled scenario, checked against its own ground truth: a true contact must be met by a
+// stop before it; a run without contact must raise no stop.
+class BundledScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BundledScenario, VerdictsAgreeWithTheGroundTruth) {
+  const Scenario s = load_scenario(scenario_file(GetParam()));
+  const GroundTruth gt = ground_truth(s.human, s.robot, s.schedule, s.t_begin, s.t_end);
+  const SweptVolume robot = sweep_schedule(s);
+  const ReplaySummary r = replay(s, robot);
+  EXPECT_EQ(r.frames, s.camera.frames.size());
+  EXPECT_FALSE(r.first_no_data_stop_s.has_value()) << "a clean recording never goes stale";
+  if (gt.collides()) {
+    ASSERT_TRUE(r.first_stop_s.has_value()) << "missed: true contact at " << gt.first_contact();
+    EXPECT_LT(*r.first_stop_s, gt.first_contact());
+  } else {
+    EXPECT_FALSE(r.first_stop_s.has_value()) << "false stop at " << *r.first_stop_s << " s, closest " << gt.min_distance_m << " m";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, BundledScenario,
+                         ::testing::Values("fig7-still-robot-touched", "task1-mixing-across-clear", "task1-mixing-across-collision",
+                                           "task2-hammering-in-front-clear", "task2-hammering-in-front-collision",
+                                           "task3-walks-out-of-the-way-clear", "task3-stays-in-the-way-collision"));
+
+TEST(BundledScenarios, EachPairHasOneContactAndOneClearRun) {
+  // The outcome follows from the motion: the ground truth, not a label, says which run collides.
+  for (const auto& [clear, collision] : {std::pair{"task1-mixing-across-clear", "task1-mixing-across-collision"},
+                                         std::pair{"task2-hammering-in-front-clear", "task2-hammering-in-front-collision"},
+                                         std::pair{"task3-walks-out-of-the-way-clear", "task3-stays-in-the-way-collision"}}) {
+    const Scenario a = load_scenario(scenario_file(clear));
+    const Scenario b = load_scenario(scenario_file(collision));
+    EXPECT_FALSE(ground_truth(a.human, a.robot, a.schedule, a.t_begin, a.t_end).collides()) << clear;
+    EXPECT_TRUE(ground_truth(b.human, b.robot, b.schedule, b.t_begin, b.t_end).collides()) << collision;
+  }
+}
+
+TEST(Replay, SameInputTwiceGivesByteIdenticalEvents) {
+  const Scenario s = load_scenario(scenario_file("task2-hammering-in-front-collision"));
+  const SweptVolume robot = sweep_schedule(s);
+  std::ostringstream a, b;
+  ReplayOptions o;
+  o.events = &a;
+  replay(s, robot, o);
+  o.events = &b;
+  replay(s, robot, o);
+  EXPECT_FALSE(a.str().empty());
+  EXPECT_EQ(a.str(), b.str());
+}
+
+TEST(Replay, StaleInputStopsWithNoData) {
+  Scenario s = load_scenario(scenario_file("task1-mixing-across-clear"));
+  // The camera loses the person for 0.5 s (18 periods at 27 Hz) in the middle of the run.
+  const double gap_begin = 2.0, gap_end = 2.5;
+  std::erase_if(s.camera.frames, [&](const SkeletonFrame& f) { return f.timestamp > gap_begin && f.timestamp < gap_end; });
+  const SweptVolume robot = sweep_schedule(s);
+  std::vector<MonitorEvent> events;
+  ReplayOptions o;
+  o.on_event = [&](const MonitorEvent& e, const Monitor&) { events.push_back(e); };
+  const ReplaySummary r = replay(s, robot, o);
+  ASSERT_TRUE(r.first_no_data_stop_s.has_value());
+  EXPECT_GT(*r.first_no_data_stop_s, gap_begin);
+  EXPECT_LE(*r.first_no_data_stop_s, gap_begin + s.monitor.stale_timeout_s + 1.0 / s.camera_rate_hz + 1e-9);
+  for (const MonitorEvent& e : events) {
+    if (e.has_frame || e.time < gap_begin + s.monitor.stale_timeout_s + 1e-9) continue;
+    EXPECT_EQ(e.verdict, Verdict::Stop) << e.time;
+    EXPECT_EQ(e.reason, VerdictReason::NoData) << e.time;
+  }
+}
+
+// A monitor over a still UR5 and frames from the real walk, for the fail-safe rules.
+struct StillRobot {
+  SweptVolume robot{0.01};
+  StillRobot() {
+    RobotTask still;
+    still.trajectory.t = {0.0, 100.0};
+    still.trajectory.q = {JointVector::Zero(), JointVector::Zero()};
+    RobotModel ur = ur5();
+    ur.T_world_base = Eigen::Translation3d(5.0, 5.0, 0.0) * Eigen::Isometry3d::Identity();  // far from the person
+    sweep_robot_task(RobotCurveBuilder(ur, 0.01), still, {}, robot);
+  }
+};
+
+SkeletonFrame walk_frame(std::size_t i, double t) {
+  SkeletonFrame f = test::cmu_walk().frames[i];
+  f.timestamp = t;
+  return f;
+}
+
+TEST(Monitor, NoFrameYetMeansStop) {
+  StillRobot r;
+  Monitor m(MonitorSettings{}, r.robot);
+  const MonitorEvent& e = m.tick(1.0);
+  EXPECT_EQ(e.verdict, Verdict::Stop);
+  EXPECT_EQ(e.reason, VerdictReason::NoData);
+}
+
+TEST(Monitor, RejectedFramesHoldTheVerdictThenStop) {
+  StillRobot r;
+  MonitorSettings settings;
+  settings.stale_timeout_s = 0.1;
+  Monitor m(settings, r.robot);
+  EXPECT_EQ(m.process(walk_frame(0, 1.0)).verdict, Verdict::Clear);
+  EXPECT_EQ(m.process(walk_frame(4, 1.033)).verdict, Verdict::Clear);
+  SkeletonFrame wild = walk_frame(8, 1.066);
+  wild.observe(Joint::LWrist, wild[Joint::LWrist].position + Eigen::Vector3d(0, 0, 1.5));
+  const MonitorEvent& held = m.process(wild);
+  EXPECT_FALSE(held.frame_accepted);
+  EXPECT_EQ(held.reason, VerdictReason::HeldAfterRejection);
+  EXPECT_EQ(held.verdict, Verdict::Clear);
+  wild.timestamp = 1.2;  // 167 ms after the last accepted frame: the monitor cannot see
+  const MonitorEvent& blind = m.process(wild);
+  EXPECT_EQ(blind.verdict, Verdict::Stop);
+  EXPECT_EQ(blind.reason, VerdictReason::NoData);
+  // A frame that cannot be repaired (no neck) is never "no human": it is not accepted either.
+  SkeletonFrame headless = walk_frame(12, 1.25);
+  headless.clear(Joint::Neck);
+  EXPECT_EQ(m.process(headless).verdict, Verdict::Stop);
+  EXPECT_EQ(m.process(walk_frame(16, 1.3)).verdict, Verdict::Clear);  // sees again
+}
+
+TEST(Monitor, TimeGoingBackwardsIsDropped) {
+  StillRobot r;
+  Monitor m(MonitorSettings{}, r.robot);
+  m.process(walk_frame(0, 2.0));
+  const MonitorEvent& e = m.process(walk_frame(4, 1.9));
+  EXPECT_EQ(e.reason, VerdictReason::TimeNotIncreasing);
+  EXPECT_FALSE(e.frame_accepted);
+  SkeletonFrame nan = walk_frame(4, std::nan(""));
+  EXPECT_EQ(m.process(nan).reason, VerdictReason::TimeNotIncreasing);
+}
+
+TEST(Monitor, PredictionModesCoverTheirWindows) {
+  StillRobot r;
+  for (PredictionMode mode : {PredictionMode::Paper, PredictionMode::None, PredictionMode::ConstantVelocity}) {
+    MonitorSettings settings;
+    settings.prediction = mode;
+    Monitor m(settings, r.robot);
+    m.process(walk_frame(0, 1.0));
+    const MonitorEvent& e = m.process(walk_frame(4, 1.033));
+    ASSERT_TRUE(e.frame_accepted);
+    if (mode == PredictionMode::None) {
+      EXPECT_DOUBLE_EQ(e.window_begin_s, 1.0);
+      EXPECT_DOUBLE_EQ(e.window_end_s, 1.033);
+    } else {
+      EXPECT_DOUBLE_EQ(e.window_begin_s, 1.033);
+      EXPECT_DOUBLE_EQ(e.window_end_s, 1.533);
+    }
+    EXPECT_NEAR(m.human_sweep().t_min(), e.window_begin_s, 1e-12);
+    EXPECT_NEAR(m.human_sweep().t_max(), e.window_end_s, 1e-12);
+  }
+}
+
+TEST(Monitor, GradedVerdictByTimeToContact) {
+  // A still robot in the walk's path: far ahead → warning, within the stop horizon → stop.
+  RobotModel ur = ur5();
+  const SkeletonFrame& f0 = test::cmu_walk().frames[0];
+  ur.T_world_base = Eigen::Translation3d(f0[Joint::Neck].position.x(), f0[Joint::Neck].position.y() - 1.0, 0.4) * Eigen::Isometry3d::Identity();
+  RobotTask still;
+  still.trajectory.t = {0.0, 100.0};
+  still.trajectory.q = {JointVector::Zero(), JointVector::Zero()};
+  SweptVolume robot(0.01);
+  sweep_robot_task(RobotCurveBuilder(ur, 0.01), still, {}, robot);
+  MonitorSettings settings;
+  settings.prediction = PredictionMode::ConstantVelocity;
+  settings.prediction_shift_s = 1.0;
+  settings.stop_horizon_s = 0.3;
+  Monitor m(settings, robot);
+  bool warned = false, stopped = false;
+  for (std::size_t i = 0; i + 4 < test::cmu_walk().frames.size() && !stopped; i += 4) {
+    const MonitorEvent& e = m.process(test::cmu_walk().frames[i]);
+    if (e.verdict == Verdict::Warning) {
+      warned = true;
+      EXPECT_GT(e.time_to_contact_s, settings.stop_horizon_s);
+    }
+    if (e.verdict == Verdict::Stop) {
+      stopped = true;
+      EXPECT_TRUE(warned) << "a person walking into a still robot is warned before the stop";
+      EXPECT_LE(e.time_to_contact_s, settings.stop_horizon_s);
+    }
+  }
+  EXPECT_TRUE(stopped);
+}
+
+TEST(SegmentDistance, AgreesWithDenseSampling) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n = 0; n < 300; ++n) {
+    const Eigen::Vector3d p0(u(rng), u(rng), u(rng)), p1(u(rng), u(rng), u(rng)), q0(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d q1 = n % 10 == 0 ? q0 : Eigen::Vector3d(u(rng), u(rng), u(rng));  // some points
+    double brute = 1e9;
+    for (int i = 0; i <= 200; ++i)
+      for (int j = 0; j <= 200; ++j)
+        brute = std::min(brute, ((p0 + (p1 - p0) * (i / 200.0)) - (q0 + (q1 - q0) * (j / 200.0))).norm());
+    const double d = segment_distance(p0, p1, q0, q1);
+    EXPECT_LE(d, brute + 1e-12);
+    EXPECT_GT(d, brute - 0.02);
+  }
+  EXPECT_NEAR(segment_distance({0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, 2, 0}), 1.0, 1e-12);  // T
+  EXPECT_NEAR(segment_distance({0, 0, 0}, {1, 0, 0}, {0, 0.5, 0}, {1, 0.5, 0}), 0.5, 1e-12);  // parallel
+}
+
+TEST(GroundTruth, ContactOfAStillRobotAndAWalkerStartsWhenTheCapsulesMeet) {
+  // The walk passes a still UR5 that stands upright in the path: contact must begin before the
+  // walker reaches the robot's base, with the surfaces interpenetrating.
+  Recording walk = test::cmu_walk();
+  RobotModel ur = ur5();
+  const SkeletonFrame& mid = walk.frames[150];
+  ur.T_world_base = Eigen::Translation3d(mid[Joint::Neck].position.x(), mid[Joint::Neck].position.y(), 0.0) * Eigen::Isometry3d::Identity();
+  const JointVector up = (JointVector() << 0.0, -M_PI / 2, 0.0, -M_PI / 2, 0.0, 0.0).finished();
+  RobotTask still;
+  still.trajectory.t = {0.0, 10.0};
+  still.trajectory.q = {up, up};
+  const GroundTruth gt = ground_truth(walk, ur, {still}, walk.frames.front().timestamp, walk.frames.back().timestamp);
+  ASSERT_TRUE(gt.collides());
+  EXPECT_LT(gt.first_contact(), mid.timestamp);
+  EXPECT_LT(gt.min_distance_m, 0.0);
+  EXPECT_THROW(ground_truth(walk, ur, {still}, 0, 1, 0.005), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sweepwatch
