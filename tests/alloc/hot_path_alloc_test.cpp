@@ -113,7 +113,7 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
         f.transform(Eigen::Isometry3d(Eigen::Translation3d(0.3, -0.5, 0.0)));
         if (k % 7 == 0) f.clear(Joint::LElbow);
         if (k % 11 == 0) f.observe(Joint::RWrist, f[Joint::RWrist].position + Eigen::Vector3d(0, 0, 2.0));  // rejected
-        t += 0.037;
+        t += 0.1;  // 10 Hz: the run covers 32 s of the robot's task
         f.timestamp = t;
         const MonitorEvent& e = monitor.process(f);
         collisions += e.reason == VerdictReason::CollisionPredicted ? 1 : 0;
