@@ -53,7 +53,7 @@ class Progress {
 std::string format_table_ii(const std::vector<std::pair<std::string, TimingSummary>>& rows) {
   std::string s;
   char buf[320];
-  std::snprintf(buf, sizeof buf, "%-28s %15s %15s %15s %15s %15s %9s\n", "run", "curves", "sweep", "check", "total raw",
+  std::snprintf(buf, sizeof buf, "%-36s %15s %15s %15s %15s %15s %9s\n", "run", "curves", "sweep", "check", "total raw",
                 "total no outl.", "rejected");
   s += buf;
   auto cell = [](const TimingStats& t) {
@@ -62,11 +62,11 @@ std::string format_table_ii(const std::vector<std::pair<std::string, TimingSumma
     return std::string(c);
   };
   for (const auto& [name, t] : rows) {
-    std::snprintf(buf, sizeof buf, "%-28s %15s %15s %15s %15s %15s %9zu\n", name.c_str(), cell(t.curves).c_str(), cell(t.sweep).c_str(),
+    std::snprintf(buf, sizeof buf, "%-36s %15s %15s %15s %15s %15s %9zu\n", name.c_str(), cell(t.curves).c_str(), cell(t.sweep).c_str(),
                   cell(t.check).c_str(), cell(t.total).c_str(), cell(t.total_without_outliers).c_str(), t.frames_rejected);
     s += buf;
   }
-  std::snprintf(buf, sizeof buf, "%-28s %15s %15s %15s %15s %15s %9s\n", "paper (Table II mean)", " 1.33 /  2.72", " 1.45 /  3.04",
+  std::snprintf(buf, sizeof buf, "%-36s %15s %15s %15s %15s %15s %9s\n", "paper (Table II mean)", " 1.33 /  2.72", " 1.45 /  3.04",
                 " 5.60 /  4.55", "14.08 / 61.53", " 8.56 /  4.94", "-");
   s += buf;
   return s;
@@ -133,11 +133,12 @@ int run_demo(const std::filesystem::path& dir, const std::filesystem::path& outp
         "frames (rejected) | outcome |\n|---|---|---|---|---|---|---|\n";
   std::vector<std::pair<std::string, TimingSummary>> tables;
   int missed = 0;
-  std::printf("%-28s %-44s %-26s %-10s %s\n", "scenario", "ground truth (capsules, 2 ms)", "first stop (pred. contact)", "lead", "outcome");
+  std::printf("%-36s %-44s %-26s %-10s %s\n", "scenario", "ground truth (capsules, 2 ms)", "first stop (pred. contact)", "lead", "outcome");
   for (const auto& file : files) {
     const Scenario s = load_scenario(file);
     const GroundTruth gt = truth_of(s);
     const SweptVolume robot = sweep_schedule(s);
+    for (const char* stale : {".collision-human.ply", ".collision-robot.ply"}) std::filesystem::remove(output / (s.name + stale));
     std::ofstream events(output / (s.name + ".events.jsonl"));
     std::ofstream timing(output / (s.name + ".timing.csv"));
     ReplayOptions o;
@@ -180,7 +181,7 @@ int run_demo(const std::filesystem::path& dir, const std::filesystem::path& outp
     } else {
       outcome = r.first_stop_s ? "false alarm: stop without contact" : "clear, as it should be";
     }
-    std::printf("%-28s %-44s %-26s %-10s %s\n", s.name.c_str(), describe_truth(gt).c_str(), stop.c_str(), lead.c_str(), outcome.c_str());
+    std::printf("%-36s %-44s %-26s %-10s %s\n", s.name.c_str(), describe_truth(gt).c_str(), stop.c_str(), lead.c_str(), outcome.c_str());
     md << "| " << s.name << " | " << describe_truth(gt) << " | " << stop << " | " << lead << " | " << r.warnings << " | " << r.frames
        << " (" << r.frames - r.frames_accepted << ") | " << outcome << " |\n";
     tables.emplace_back(s.name, r.timing);
