@@ -87,7 +87,7 @@ int run_scenario(const RunArgs& a) {
   const Scenario s = load_scenario(a.scenario);
   spdlog::info("scenario {}: {} camera frames at {} Hz, {} robot tasks", s.name, s.camera.frames.size(), s.camera_rate_hz,
                s.schedule.size());
-  const SweptVolume robot = sweep_schedule(s);
+  const SweptVolume robot = a.robot_sweep.empty() ? sweep_schedule(s) : cached_schedule_sweep(s, a.robot_sweep);
   spdlog::info("robot sweep: {} voxels", robot.voxel_count());
   std::ofstream events_file;
   std::ofstream timing_file;

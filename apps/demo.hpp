@@ -10,6 +10,7 @@ struct RunArgs {
   std::string scenario;
   std::string events;      // JSON Lines events, "-" = stdout
   std::string timing_csv;
+  std::string robot_sweep;  // cache file: loaded when it matches, written when absent
   bool realtime = false;
   bool progress = true;
 };

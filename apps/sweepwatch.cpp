@@ -13,6 +13,8 @@
 #include <chrono>
 
 #include "demo.hpp"
+#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/monitor/scenario.hpp"
 #include "sweepwatch/io/input_error.hpp"
 #include "sweepwatch/io/ply.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
@@ -125,7 +127,11 @@ int main(int argc, char** argv) {
   sweep_robot->add_option("--urdf", urdf_file, "URDF file instead of a built-in model")->check(CLI::ExistingFile);
   sweep_robot->add_option("--base-link", urdf_base, "URDF link the chain starts at")->capture_default_str();
   sweep_robot->add_option("--tip-link", urdf_tip, "URDF link the chain ends at")->capture_default_str();
-  sweep_robot->add_option("--trajectory", trajectory_file, "joint trajectory CSV: t, q1..q6 (s, rad)")->required()->check(CLI::ExistingFile);
+  std::string sweep_scenario;
+  auto* traj_opt = sweep_robot->add_option("--trajectory", trajectory_file, "joint trajectory CSV: t, q1..q6 (s, rad)")->check(CLI::ExistingFile);
+  sweep_robot->add_option("--scenario", sweep_scenario, "sweep the whole task schedule of a scenario (its robot, base, margin, grid)")
+      ->check(CLI::ExistingFile)
+      ->excludes(traj_opt);
   sweep_robot->add_option("--grid", grid, "grid spacing, metres (0.005-0.05)")->check(CLI::Range(sw::kMinGridSpacing_m, sw::kMaxGridSpacing_m))->capture_default_str();
   sweep_robot->add_option("--start", task_start, "monitor time at which the task starts, s")->capture_default_str();
   sweep_robot->add_option("--base", base_pose, "robot base in the cell: x y z (m) yaw (deg)")->expected(4);
@@ -145,6 +151,8 @@ int main(int argc, char** argv) {
   run->add_option("--events", run_args.events, "write events as JSON Lines to this file ('-': standard output)");
   run->add_option("--timing", run_args.timing_csv, "write per-frame milliseconds per submodule (CSV)");
   run->add_flag("--realtime", run_args.realtime, "feed frames at their recorded times instead of as fast as possible");
+  run->add_option("--robot-sweep", run_args.robot_sweep,
+                  "robot sweep cache: loaded when it matches the scenario, written when absent, refused otherwise");
   auto* truth = app.add_subcommand("truth", "print a scenario's ground-truth contacts (capsules, 2 ms steps)");
   std::string truth_scenario;
   truth->add_option("SCENARIO", truth_scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
@@ -190,7 +198,23 @@ int main(int argc, char** argv) {
       return sw::app::print_truth(truth_scenario);
     } else if (*demo) {
       return sw::app::run_demo(demo_dir, demo_out);
+    } else if (*sweep_robot && !sweep_scenario.empty()) {
+      const sw::Scenario s = sw::load_scenario(sweep_scenario);
+      if (std::filesystem::exists(cache_out) && !force) {
+        try {
+          sw::cached_schedule_sweep(s, cache_out, merge_gap);
+          std::cout << cache_out << " is up to date; --force recomputes it\n";
+          return 0;
+        } catch (const sw::InputError& e) {
+          std::cout << "recomputing: " << e.what() << "\n";
+        }
+      }
+      std::filesystem::remove(cache_out);
+      const sw::SweptVolume v = sw::cached_schedule_sweep(s, cache_out, merge_gap);
+      std::printf("%s: %s schedule of %zu tasks, %zu voxels, %.1f MiB\n", cache_out.c_str(), s.name.c_str(), s.schedule.size(),
+                  v.voxel_count(), static_cast<double>(v.memory_bytes()) / (1024.0 * 1024.0));
     } else if (*sweep_robot) {
+      if (trajectory_file.empty()) throw sw::InputError("sweep-robot", 0, "--trajectory", "give --trajectory FILE or --scenario FILE");
       sw::RobotModel model = urdf_file.empty() ? sw::builtin_robot(robot_name) : sw::load_urdf_robot(urdf_file, urdf_base, urdf_tip);
       if (base_pose.size() == 4)
         model.T_world_base = Eigen::Translation3d(base_pose[0], base_pose[1], base_pose[2]) *

@@ -10,14 +10,27 @@
 #include <thread>
 
 #include "sweepwatch/human/body_part.hpp"
+#include "sweepwatch/robot/robot_sweep_cache.hpp"
 
 namespace sweepwatch {
 
-SweptVolume sweep_schedule(const Scenario& s, double merge_gap_s) {
-  SweptVolume v(s.monitor.grid_spacing_m, merge_gap_s);
+RobotModel swept_robot_model(const Scenario& s) {
   RobotModel inflated = s.robot;
   for (double& r : inflated.link_radius_m) r += s.robot_margin_m;
-  const RobotCurveBuilder builder(inflated, s.monitor.grid_spacing_m);
+  return inflated;
+}
+
+SweptVolume cached_schedule_sweep(const Scenario& s, const std::filesystem::path& cache, double merge_gap_s) {
+  const RobotSweepKey key = robot_sweep_key(swept_robot_model(s), s.schedule, s.monitor.grid_spacing_m, merge_gap_s);
+  if (std::filesystem::exists(cache)) return load_robot_sweep(cache, key);
+  SweptVolume v = sweep_schedule(s, merge_gap_s);
+  save_robot_sweep(cache, key, v);
+  return v;
+}
+
+SweptVolume sweep_schedule(const Scenario& s, double merge_gap_s) {
+  SweptVolume v(s.monitor.grid_spacing_m, merge_gap_s);
+  const RobotCurveBuilder builder(swept_robot_model(s), s.monitor.grid_spacing_m);
   for (const RobotTask& task : s.schedule) {
     const SweepStatus st = sweep_robot_task(builder, task, {}, v);
     if (st != SweepStatus::Ok) throw std::runtime_error("robot sweep of task '" + task.name + "' failed: " + to_string(st));

@@ -122,6 +122,20 @@ RobotSweepKey robot_sweep_key(const RobotModel& m, const RobotTask& task, double
   return k;
 }
 
+RobotSweepKey robot_sweep_key(const RobotModel& model, const TaskSchedule& schedule, double spacing_m, double merge_gap_s) {
+  if (schedule.empty()) throw std::invalid_argument("robot sweep key of an empty schedule");
+  RobotSweepKey k = robot_sweep_key(model, schedule.front(), spacing_m, merge_gap_s);
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const RobotTask& task : schedule) {
+    h = hash_doubles(&task.start_time_s, 1, h);
+    const std::uint64_t th = task.trajectory.hash();
+    h = fnv1a(reinterpret_cast<const unsigned char*>(&th), sizeof th, h);
+  }
+  k.trajectory_hash = h;
+  k.start_time_s = schedule.front().start_time_s;
+  return k;
+}
+
 void save_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& key, const SweptVolume& v) {
   Writer w;
   for (char c : kMagic) w.put(c);

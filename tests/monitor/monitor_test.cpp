@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "sweepwatch/collision/segment_distance.hpp"
+#include "sweepwatch/io/input_error.hpp"
 #include "sweepwatch/monitor/replay.hpp"
 #include "sweepwatch/monitor/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
@@ -65,6 +66,29 @@ TEST(Replay, SameInputTwiceGivesByteIdenticalEvents) {
   replay(s, robot, o);
   EXPECT_FALSE(a.str().empty());
   EXPECT_EQ(a.str(), b.str());
+}
+
+TEST(Replay, ScheduleSweepCacheIsWrittenLoadedAndRefused) {
+  test::TempDir dir;
+  const Scenario a = load_scenario(scenario_file("task1-mixing-across-clear"));
+  const Scenario b = load_scenario(scenario_file("task2-hammering-in-front-clear"));
+  const SweptVolume made = cached_schedule_sweep(a, dir / "a.sweep");
+  ASSERT_TRUE(std::filesystem::exists(dir / "a.sweep"));
+  const SweptVolume loaded = cached_schedule_sweep(a, dir / "a.sweep");
+  EXPECT_EQ(loaded.voxel_count(), made.voxel_count());
+  EXPECT_EQ(loaded.interval_count(), made.interval_count());
+  // Replaying with the loaded sweep gives the same events as with the computed one.
+  std::ostringstream x, y;
+  ReplayOptions o;
+  o.events = &x;
+  replay(a, made, o);
+  o.events = &y;
+  replay(a, loaded, o);
+  EXPECT_EQ(x.str(), y.str());
+  EXPECT_THROW(cached_schedule_sweep(b, dir / "a.sweep"), InputError);
+  Scenario wider = a;
+  wider.robot_margin_m += 0.01;
+  EXPECT_THROW(cached_schedule_sweep(wider, dir / "a.sweep"), InputError);
 }
 
 TEST(Replay, StaleInputStopsWithNoData) {

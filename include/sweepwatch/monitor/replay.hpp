@@ -24,6 +24,15 @@ namespace sweepwatch {
 /// front to its back surface).
 SweptVolume sweep_schedule(const Scenario& scenario, double merge_gap_s = 0.1);
 
+/// The robot model the scenario's sweep is built with (link radii grown by the margin).
+RobotModel swept_robot_model(const Scenario& scenario);
+
+/// The robot sweep of a scenario through a cache file: loaded when `cache` holds the sweep of
+/// exactly this robot, schedule, grid and margin; computed and saved when the file does not
+/// exist. A file that exists but was made for something else (or is corrupt) is refused with
+/// InputError: recompute it with `sweepwatch sweep-robot --scenario` (or delete it).
+SweptVolume cached_schedule_sweep(const Scenario& scenario, const std::filesystem::path& cache, double merge_gap_s = 0.1);
+
 /// The voxels of `volume` occupied at some time in [t0, t1], with those intervals (for looking at
 /// one moment of a long robot sweep).
 SweptVolume slice_in_time(const SweptVolume& volume, double t0, double t1);

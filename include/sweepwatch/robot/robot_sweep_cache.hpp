@@ -36,6 +36,10 @@ struct RobotSweepKey {
 /// than `merge_gap_s`.
 RobotSweepKey robot_sweep_key(const RobotModel& model, const RobotTask& task, double spacing_m, double merge_gap_s);
 
+/// The key of sweeping a whole schedule: its trajectory hash covers every task's name-free
+/// content (start time and waypoints) in order.
+RobotSweepKey robot_sweep_key(const RobotModel& model, const TaskSchedule& schedule, double spacing_m, double merge_gap_s);
+
 void save_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& key, const SweptVolume& volume);
 
 /// Loads a cache made for `expected`. Throws InputError naming the file when it cannot be read,
