@@ -141,7 +141,8 @@ void BM_CollisionCheck(benchmark::State& state) {
     sweep_sequence(poses, times, {}, v);
     humans.push_back(std::move(v));
   }
-  const CollisionChecker checker(kGrid, {});
+  CollisionChecker checker(kGrid, {});
+  if (state.range(0) != 0) checker.prepare(robot);
   Latency lat;
   std::size_t i = 0;
   std::size_t hits = 0;
@@ -156,7 +157,7 @@ void BM_CollisionCheck(benchmark::State& state) {
   state.counters["robot_voxels"] = static_cast<double>(robot.voxel_count());
   lat.publish(state);
 }
-BENCHMARK(BM_CollisionCheck);
+BENCHMARK(BM_CollisionCheck)->ArgName("mask")->Arg(1)->Arg(0);
 
 // Offline: the whole robot sweep of the real UR5 Movement_No1 (35.8 s) at 10 mm.
 void BM_RobotSweepPrecompute(benchmark::State& state) {

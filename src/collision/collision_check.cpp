@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <limits>
 #include <tuple>
 
 namespace sweepwatch {
@@ -22,6 +23,46 @@ CollisionChecker::CollisionChecker(double spacing_m, const CollisionOptions& opt
         if ((x != 0 || y != 0 || z != 0) && std::sqrt(double(x * x + y * y + z * z)) <= limit) offsets_.emplace_back(x, y, z);
 }
 
+void CollisionChecker::prepare(const SweptVolume& robot) {
+  prepared_ = nullptr;
+  mask_.clear();
+  if (robot.empty() || std::abs(robot.spacing() - spacing_) > 1e-12) return;
+  Eigen::Vector3i lo = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
+  Eigen::Vector3i hi = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
+  robot.for_each_voxel([&](VoxelKey k, std::uint32_t) {
+    const Eigen::Vector3i v = unpack_voxel(k);
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  });
+  int reach = 0;
+  for (const Eigen::Vector3i& o : offsets_) reach = std::max(reach, o.cwiseAbs().maxCoeff());
+  mask_origin_ = lo - Eigen::Vector3i::Constant(reach);
+  mask_size_ = hi - lo + Eigen::Vector3i::Constant(2 * reach + 1);
+  const std::size_t bits = static_cast<std::size_t>(mask_size_.x()) * static_cast<std::size_t>(mask_size_.y()) *
+                           static_cast<std::size_t>(mask_size_.z());
+  mask_.assign((bits + 63) / 64, 0);
+  robot.for_each_voxel([&](VoxelKey k, std::uint32_t) {
+    const Eigen::Vector3i v = unpack_voxel(k) - mask_origin_;
+    for (const Eigen::Vector3i& o : offsets_) {  // a human voxel at v − o has this robot voxel within the margin
+      const Eigen::Vector3i m = v - o;
+      const std::size_t bit = static_cast<std::size_t>(m.x()) +
+                              static_cast<std::size_t>(mask_size_.x()) *
+                                  (static_cast<std::size_t>(m.y()) + static_cast<std::size_t>(mask_size_.y()) * static_cast<std::size_t>(m.z()));
+      mask_[bit / 64] |= std::uint64_t{1} << (bit % 64);
+    }
+  });
+  prepared_ = &robot;
+}
+
+bool CollisionChecker::may_collide(const Eigen::Vector3i& voxel) const noexcept {
+  const Eigen::Vector3i m = voxel - mask_origin_;
+  if ((m.array() < 0).any() || (m.array() >= mask_size_.array()).any()) return false;
+  const std::size_t bit = static_cast<std::size_t>(m.x()) +
+                          static_cast<std::size_t>(mask_size_.x()) *
+                              (static_cast<std::size_t>(m.y()) + static_cast<std::size_t>(mask_size_.y()) * static_cast<std::size_t>(m.z()));
+  return (mask_[bit / 64] >> (bit % 64)) & 1U;
+}
+
 CheckStatus CollisionChecker::check(const SweptVolume& human, const SweptVolume& robot, CollisionResult& result,
                                     std::vector<VoxelKey>* colliding) const noexcept {
   result = CollisionResult{};
@@ -29,8 +70,10 @@ CheckStatus CollisionChecker::check(const SweptVolume& human, const SweptVolume&
   if (human.empty() || robot.empty()) return CheckStatus::Ok;
   const double tol = options_.time_tolerance_s;
   double best_time = 0.0;
+  const bool masked = prepared_ == &robot;
   human.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
     const Eigen::Vector3i base = unpack_voxel(key);
+    if (masked && !may_collide(base)) return;
     bool hit = false;
     for (const Eigen::Vector3i& o : offsets_) {
       const Eigen::Vector3i k = base + o;

@@ -42,6 +42,7 @@ Monitor::Monitor(const MonitorSettings& settings, const SweptVolume& robot)
   if (!(settings.stop_horizon_s >= 0.0)) throw std::invalid_argument("stop horizon must be >= 0 s");
   const std::size_t n = expected_voxels(settings.grid_spacing_m);
   human_.reserve(n, n);
+  checker_.prepare(robot_);
 }
 
 void Monitor::begin_event(double time, bool has_frame) noexcept {

@@ -86,6 +86,14 @@ TEST(CollisionCheck, AgreesWithBruteForceOnRandomClouds) {
       ASSERT_EQ(got.human_label, want.human_label);
       ASSERT_EQ(got.robot_label, want.robot_label);
       ASSERT_TRUE(got.location.isApprox(voxel_center(want.human_voxel, h)));
+      // The same answer through the robot's bit mask.
+      CollisionChecker prepared(h, o);
+      prepared.prepare(robot);
+      CollisionResult masked;
+      ASSERT_EQ(prepared.check(human, robot, masked), CheckStatus::Ok);
+      ASSERT_EQ(masked.colliding_voxels, want.colliding_voxels);
+      ASSERT_EQ(masked.time, want.time);
+      ASSERT_EQ(masked.human_voxel, want.human_voxel);
     }
   }
 }

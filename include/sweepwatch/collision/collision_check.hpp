@@ -43,14 +43,26 @@ class CollisionChecker {
 
   [[nodiscard]] const CollisionOptions& options() const noexcept { return options_; }
 
+  /// Builds, once, a dense bit mask over `robot`'s bounding box with a bit set wherever a robot
+  /// voxel lies within the safety margin. Later checks against this same volume reject most
+  /// human voxels with one bit test instead of hash lookups. `robot` must outlive the checker
+  /// and not change; a check against another volume ignores the mask.
+  void prepare(const SweptVolume& robot);
+
   /// Fills `result`. When `colliding` is given, the colliding human voxels are appended to it.
   CheckStatus check(const SweptVolume& human, const SweptVolume& robot, CollisionResult& result,
                     std::vector<VoxelKey>* colliding = nullptr) const noexcept;
 
  private:
+  [[nodiscard]] bool may_collide(const Eigen::Vector3i& voxel) const noexcept;
+
   double spacing_;
   CollisionOptions options_;
   std::vector<Eigen::Vector3i> offsets_;  // voxel offsets within the safety margin (0,0,0 first)
+  const SweptVolume* prepared_ = nullptr;
+  Eigen::Vector3i mask_origin_ = Eigen::Vector3i::Zero();
+  Eigen::Vector3i mask_size_ = Eigen::Vector3i::Zero();
+  std::vector<std::uint64_t> mask_;  // bit (x, y, z) at x + size_x·(y + size_y·z)
 };
 
 }  // namespace sweepwatch

@@ -98,6 +98,7 @@ struct MonitorEvent {
 class Monitor {
  public:
   /// Throws std::invalid_argument for inconsistent settings (grid mismatch, non-positive times).
+  /// `robot` must outlive the monitor and not change (the checker's mask is built from it once).
   Monitor(const MonitorSettings& settings, const SweptVolume& robot);
 
   /// Processes one frame (positions in the world frame). Allocation-free in steady state.
