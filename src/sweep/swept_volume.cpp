@@ -26,7 +26,7 @@ void SweptVolume::shrink_to_fit() {
 void SweptVolume::clear() noexcept {
   index_.clear();
   nodes_.clear();
-  last_node_ = kNone;
+  std::fill(cache_.begin(), cache_.end(), CacheSlot{});
   samples_ = 0;
   rejected_ = 0;
   t_min_ = std::numeric_limits<double>::infinity();
@@ -57,14 +57,15 @@ void SweptVolume::merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept
   t_min_ = std::min(t_min_, iv.t_begin);
   t_max_ = std::max(t_max_, iv.t_end);
   const double gap = merge_gap_ + kTouchTolerance_s;
-  if (last_node_ != kNone && key == last_key_) {  // fast path: same voxel as the previous sample
-    OccupancyInterval& cur = nodes_[last_node_].interval;
+  CacheSlot& slot = cache_[(key * 0x9E3779B97F4A7C15ULL) >> 52];  // top 12 bits: 4096 slots
+  if (slot.node != kNone && slot.key == key) {  // fast path: this voxel was filled a moment ago
+    OccupancyInterval& cur = nodes_[slot.node].interval;
     if (iv.t_begin <= cur.t_end + gap && cur.t_begin <= iv.t_end + gap && iv.t_begin >= cur.t_begin) {
       cur.t_end = std::max(cur.t_end, iv.t_end);
       return;
     }
   }
-  last_key_ = key;
+  slot.key = key;
   auto [it, inserted] = index_.try_emplace(key, kNone);
   if (!inserted) {
     for (std::uint32_t i = it->second; i != kNone; i = nodes_[i].next) {
@@ -75,14 +76,14 @@ void SweptVolume::merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept
           cur.label = iv.label;
         }
         cur.t_end = std::max(cur.t_end, iv.t_end);
-        last_node_ = i;
+        slot.node = i;
         return;
       }
     }
   }
   nodes_.push_back({iv, it->second});
   it.value() = static_cast<std::uint32_t>(nodes_.size() - 1);
-  last_node_ = it.value();
+  slot.node = it.value();
 }
 
 std::size_t SweptVolume::memory_bytes() const noexcept {

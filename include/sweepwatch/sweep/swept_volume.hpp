@@ -102,8 +102,14 @@ class SweptVolume {
   double merge_gap_;
   tsl::robin_map<VoxelKey, std::uint32_t, VoxelKeyHash> index_;
   std::vector<Node> nodes_;
-  VoxelKey last_key_ = 0;           // voxel of the previous sample: consecutive samples often share it
-  std::uint32_t last_node_ = kNone;  // and the interval it went into
+  // Direct-mapped cache in front of the hash table: neighbouring samples (along a row, and in
+  // the next row) mostly land in voxels seen a moment ago, and find their interval here.
+  struct CacheSlot {
+    VoxelKey key = 0;
+    std::uint32_t node = kNone;
+  };
+  static constexpr std::size_t kCacheSlots = 4096;
+  std::vector<CacheSlot> cache_ = std::vector<CacheSlot>(kCacheSlots);
   std::size_t samples_ = 0;
   std::size_t rejected_ = 0;
   double t_min_ = std::numeric_limits<double>::infinity();
