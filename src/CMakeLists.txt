@@ -23,6 +23,7 @@ add_library(sweepwatch_core
   monitor/scenario.cpp
   monitor/replay.cpp
   sim/ground_truth.cpp
+  sim/tracker_simulator.cpp
   io/ply.cpp
   io/input_error.cpp
   io/recording.cpp

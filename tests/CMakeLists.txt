@@ -31,6 +31,9 @@ sweepwatch_test(test_robot
 sweepwatch_test(test_monitor
   monitor/monitor_test.cpp)
 target_compile_definitions(test_monitor PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+sweepwatch_test(test_sim
+  sim/tracker_simulator_test.cpp)
+target_compile_definitions(test_sim PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_alloc
   alloc/hot_path_alloc_test.cpp)
 sweepwatch_test(test_sweep

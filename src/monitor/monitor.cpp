@@ -77,22 +77,39 @@ void Monitor::predict_constant_velocity(double t) noexcept {
   predicted_frame_ = event_.repaired;
   if (!have_previous_ || !(t > previous_time_)) return;  // no velocity yet: the pose is held
   const double dt = t - previous_time_;
+  const double alpha = 1.0 - std::exp(-dt / std::max(settings_.velocity_time_constant_s, 1e-9));
+  const auto smooth = [&](Joint j) {
+    const Eigen::Vector3d raw = (event_.repaired[j].position - previous_frame_[j].position) / dt;
+    velocity_[index(j)] = have_velocity_ ? Eigen::Vector3d(alpha * raw + (1.0 - alpha) * velocity_[index(j)]) : raw;
+  };
+  // The trunk is always observed in an accepted frame (repair requires it).
+  for (Joint j : {Joint::Neck, Joint::RHip, Joint::LHip}) smooth(j);
+  const Eigen::Vector3d trunk_velocity =
+      (velocity_[index(Joint::Neck)] + velocity_[index(Joint::RHip)] + velocity_[index(Joint::LHip)]) / 3.0;
+  for (Joint j : kAllJoints) {
+    if (j == Joint::Neck || j == Joint::RHip || j == Joint::LHip) continue;
+    // A joint repaired in either frame, or just reappearing, jumps between its ancestor and its
+    // true place: that jump is no velocity. It moves with the body until seen twice again.
+    if (event_.repaired[j].observed() && previous_frame_[j].observed()) {
+      smooth(j);
+    } else {
+      velocity_[index(j)] = trunk_velocity;
+    }
+  }
+  have_velocity_ = true;
   const double shift = settings_.prediction_shift_s;
   const double reach = settings_.max_prediction_speed_mps * shift;
   const auto capped = [reach](Eigen::Vector3d d) {
     const double n = d.norm();
     return n > reach ? Eigen::Vector3d(d * (reach / n)) : d;
   };
-  const auto body = [](const SkeletonFrame& f) {
-    return (f[Joint::Neck].position + f[Joint::RHip].position + f[Joint::LHip].position) / 3.0;
-  };
-  const Eigen::Vector3d body_velocity = (body(event_.repaired) - body(previous_frame_)) / dt;
+  const Eigen::Vector3d body_velocity =
+      (velocity_[index(Joint::Neck)] + velocity_[index(Joint::RHip)] + velocity_[index(Joint::LHip)]) / 3.0;
   const Eigen::Vector3d body_shift = capped(body_velocity * shift);
   const double limb_time = std::min(shift, settings_.limb_horizon_s);
   for (Joint j : kAllJoints) {
-    const Eigen::Vector3d v = (event_.repaired[j].position - previous_frame_[j].position) / dt;
     const bool trunk = j == Joint::Neck || j == Joint::RHip || j == Joint::LHip;
-    predicted_frame_[j].position += trunk ? body_shift : capped(body_shift + (v - body_velocity) * limb_time);
+    predicted_frame_[j].position += trunk ? body_shift : capped(body_shift + (velocity_[index(j)] - body_velocity) * limb_time);
   }
 }
 

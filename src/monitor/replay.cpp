@@ -201,15 +201,16 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
     ++sum.events;
     if (e.verdict == Verdict::Stop) {
       ++sum.stops;
-      if (e.reason == VerdictReason::CollisionPredicted && !sum.first_stop_s) sum.first_stop_s = e.time;
+      if (e.reason == VerdictReason::CollisionPredicted && !sum.first_stop_s) {
+        sum.first_stop_s = e.time;
+        sum.first_predicted_contact_s = e.collision.time;
+      }
       if (e.reason == VerdictReason::NoData && !sum.first_no_data_stop_s) sum.first_no_data_stop_s = e.time;
     }
     if (e.verdict == Verdict::Warning) {
       ++sum.warnings;
       if (!sum.first_warning_s) sum.first_warning_s = e.time;
     }
-    if (e.reason == VerdictReason::CollisionPredicted && e.collision.collision && !sum.first_predicted_contact_s)
-      sum.first_predicted_contact_s = e.collision.time;
     if (o.events != nullptr) *o.events << format_event(e) << '\n';
     if (o.on_event) o.on_event(e, monitor);
   };

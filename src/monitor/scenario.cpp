@@ -125,6 +125,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
     }
     m.prediction_shift_s = y.positive_or(mon, "prediction_shift", "monitor.prediction_shift", m.prediction_shift_s);
     m.max_prediction_speed_mps = y.positive_or(mon, "max_prediction_speed", "monitor.max_prediction_speed", m.max_prediction_speed_mps);
+    m.velocity_time_constant_s = y.positive_or(mon, "velocity_time_constant", "monitor.velocity_time_constant", m.velocity_time_constant_s);
     m.limb_horizon_s = y.positive_or(mon, "limb_horizon", "monitor.limb_horizon", m.limb_horizon_s);
     m.stale_timeout_s = y.positive_or(mon, "stale_timeout", "monitor.stale_timeout", m.stale_timeout_s);
     m.stop_horizon_s = y.number_or(mon, "stop_horizon", "monitor.stop_horizon", m.stop_horizon_s);
@@ -162,6 +163,25 @@ Scenario load_scenario(const std::filesystem::path& path) {
   }
   if (s.human.frames.size() < 2) throw InputError(file, Yaml::line(h), "human.clip", "fewer than two frames");
   s.camera_rate_hz = y.positive_or(h, "camera_rate", "human.camera_rate", rec.nominal_rate_hz > 0 ? rec.nominal_rate_hz : 30.0);
+  if (const YAML::Node tr = h["tracker"]) {
+    TrackerModel t;
+    t.rate_hz = s.camera_rate_hz;
+    if (tr["camera"]) t.camera_position = Eigen::Vector3d(y.numbers(tr["camera"], "human.tracker.camera", 3).data());
+    if (tr["look_at"]) t.look_at = Eigen::Vector3d(y.numbers(tr["look_at"], "human.tracker.look_at", 3).data());
+    t.noise_torso_m = y.number_or(tr, "noise_torso", "human.tracker.noise_torso", t.noise_torso_m);
+    t.noise_limb_m = y.number_or(tr, "noise_limb", "human.tracker.noise_limb", t.noise_limb_m);
+    t.noise_extremity_m = y.number_or(tr, "noise_extremity", "human.tracker.noise_extremity", t.noise_extremity_m);
+    t.dropout_probability = y.number_or(tr, "dropout", "human.tracker.dropout", t.dropout_probability);
+    t.wild_probability = y.number_or(tr, "wild", "human.tracker.wild", t.wild_probability);
+    t.occlusion_edge_m = y.number_or(tr, "occlusion_edge", "human.tracker.occlusion_edge", t.occlusion_edge_m);
+    if (tr["occlusion"]) t.occlusion = y.as<bool>(tr["occlusion"], "human.tracker.occlusion", "true or false");
+    if (tr["seed"]) t.seed = y.as<std::uint64_t>(tr["seed"], "human.tracker.seed", "a non-negative integer");
+    for (double v : {t.noise_torso_m, t.noise_limb_m, t.noise_extremity_m, t.occlusion_edge_m})
+      if (v < 0.0) throw InputError(file, Yaml::line(tr), "human.tracker", "noise and edge widths must be >= 0 m");
+    for (double v : {t.dropout_probability, t.wild_probability})
+      if (v < 0.0 || v > 1.0) throw InputError(file, Yaml::line(tr), "human.tracker", "probabilities must lie in [0, 1]");
+    s.tracker = t;
+  }
   s.camera = s.human;
   s.camera.frames.clear();
   double next = s.human.frames.front().timestamp;
@@ -232,6 +252,10 @@ Scenario load_scenario(const std::filesystem::path& path) {
     s.schedule.push_back(planned[i]);
     const double next_start = i + 1 < planned.size() ? planned[i + 1].start_time_s : s.t_end;
     if (next_start > end + 1e-9) s.schedule.push_back(hold(last, end, next_start, "hold"));
+  }
+  if (s.tracker) {  // the camera sees the robot too: simulate once the schedule is known
+    s.camera = simulate_tracker(s.human, s.robot, s.schedule, *s.tracker, &s.tracker_stats);
+    if (s.camera.frames.empty()) throw InputError(file, 0, "human.tracker", "the simulated tracker delivered no frame");
   }
   return s;
 }

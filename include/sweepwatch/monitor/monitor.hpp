@@ -5,6 +5,7 @@
 /// sweep on the same clock → verdict. A const robot sweep and settings, plus workspaces
 /// allocated once: the per-frame call allocates nothing and throws nothing.
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <string_view>
@@ -42,12 +43,15 @@ enum class PredictionMode : std::uint8_t {
   Paper = 0,
   /// No prediction: the sweep between the last two accepted frames at their own times.
   None,
-  /// Beyond the paper: the body (the mean of neck and hips) continues at its velocity over the
-  /// last two accepted frames for the whole shift; each limb and head joint moves with the body
+  /// Beyond the paper: the body (the mean of neck and hips) continues at its velocity for the
+  /// whole shift; each limb and head joint moves with the body
   /// and continues its own velocity relative to it for at most limb_horizon_s (hands and feet
   /// swing and turn; they rarely keep a direction for half a second). Displacements are capped at
-  /// max_prediction_speed_mps · shift. The sweep runs from the newest frame at its time t to the
-  /// predicted pose at t + prediction_shift_s.
+  /// max_prediction_speed_mps · shift. Velocities are the frame-to-frame differences of the
+  /// accepted frames, smoothed exponentially with time constant velocity_time_constant_s (a
+  /// tracker's 1–2 cm noise over 37 ms is ~0.5 m/s of false velocity); a joint repaired in either
+  /// frame has no velocity of its own. The sweep runs from the
+  /// newest frame at its time t to the predicted pose at t + prediction_shift_s.
   ConstantVelocity,
 };
 
@@ -58,6 +62,7 @@ struct MonitorSettings {
   /// ConstantVelocity: joint speeds above this are capped (ISO 13855's approach speed of the body, 1.6 m/s)
   double max_prediction_speed_mps = 1.6;
   double limb_horizon_s = 0.2;  ///< ConstantVelocity: how long a limb keeps its own velocity
+  double velocity_time_constant_s = 0.1;  ///< ConstantVelocity: smoothing of the velocity estimate
   double stale_timeout_s = 0.111;   ///< no accepted frame for longer → Stop (default: 3 periods at 27 Hz)
   double stop_horizon_s = 0.3;      ///< predicted contact sooner than this → Stop, later → Warning
   CollisionOptions collision{};
@@ -129,6 +134,8 @@ class Monitor {
   CurveSet current_;
   CurveSet predicted_;
   SkeletonFrame previous_frame_{};
+  std::array<Eigen::Vector3d, kJointCount> velocity_{};  // smoothed joint velocities, m/s
+  bool have_velocity_ = false;
   SkeletonFrame predicted_frame_{};
   std::vector<VoxelKey>* colliding_ = nullptr;
   bool have_previous_ = false;

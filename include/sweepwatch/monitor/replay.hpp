@@ -67,7 +67,7 @@ struct ReplaySummary {
   std::size_t warnings = 0;
   std::optional<double> first_stop_s;         ///< first Stop for a predicted collision
   std::optional<double> first_warning_s;      ///< first Warning
-  std::optional<double> first_predicted_contact_s;  ///< predicted contact time of that first collision verdict
+  std::optional<double> first_predicted_contact_s;  ///< the contact time that first stop predicted
   std::optional<double> first_no_data_stop_s;
   TimingSummary timing;
 };

@@ -5,12 +5,14 @@
 /// are relative to the file.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "sweepwatch/io/recording.hpp"
 #include "sweepwatch/monitor/monitor.hpp"
 #include "sweepwatch/robot/joint_trajectory.hpp"
 #include "sweepwatch/robot/robot_model.hpp"
+#include "sweepwatch/sim/tracker_simulator.hpp"
 
 namespace sweepwatch {
 
@@ -21,8 +23,11 @@ struct Scenario {
   /// The human as recorded, placed in the cell, on the scenario clock (full rate; the ground
   /// truth's input).
   Recording human;
-  /// What the monitor receives: `human` at the camera rate.
+  /// What the monitor receives: `human` at the camera rate, or, when the scenario has a
+  /// `human.tracker` section, what the simulated tracker reports.
   Recording camera;
+  std::optional<TrackerModel> tracker;
+  TrackerStats tracker_stats;
   double camera_rate_hz = 0.0;
   RobotModel robot;
   /// Added to every link radius when the robot's sweep is built (not in the ground truth): the

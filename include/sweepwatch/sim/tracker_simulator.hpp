@@ -1,0 +1,54 @@
+#pragma once
+/// \file
+/// A simulated depth camera with a skeleton tracker (§3.1): turns clean motion into what a
+/// tracker delivers — per-joint noise (extremities noisier than torso and legs, Fig. 3), random
+/// dropouts, occlusion of joints hidden behind the robot's links or the person's own body as
+/// seen from the camera, and wild points for joints at the edge of an occlusion (placed far from
+/// the body). Seeded and deterministic.
+
+#include <cstdint>
+
+#include <Eigen/Geometry>
+
+#include "sweepwatch/io/recording.hpp"
+#include "sweepwatch/robot/joint_trajectory.hpp"
+#include "sweepwatch/robot/robot_model.hpp"
+
+namespace sweepwatch {
+
+struct TrackerModel {
+  /// Camera position in the cell and the point it looks at (m, world).
+  Eigen::Vector3d camera_position{2.5, 0.0, 1.6};
+  Eigen::Vector3d look_at{0.0, 0.0, 1.0};
+  double rate_hz = 27.0;  ///< the paper's 37 ms per frame
+  /// Standard deviation of the per-axis position noise, m: neck and hips / shoulders, elbows,
+  /// knees / wrists, ankles, nose, eyes, ears.
+  double noise_torso_m = 0.008;
+  double noise_limb_m = 0.012;
+  double noise_extremity_m = 0.020;
+  double dropout_probability = 0.01;  ///< per joint and frame, independent of occlusion
+  /// A joint whose line of sight passes within this of an occluder (but clears it) is at the
+  /// edge of an occlusion.
+  double occlusion_edge_m = 0.03;
+  double wild_probability = 0.3;  ///< chance that a joint at an occlusion edge is reported wild
+  double wild_min_m = 0.3;        ///< wild points land this far ...
+  double wild_max_m = 1.0;        ///< ... to this far from the true joint, along the line of sight
+  bool occlusion = true;          ///< test lines of sight at all
+  std::uint64_t seed = 1;
+};
+
+/// What the simulator did, for reports.
+struct TrackerStats {
+  std::size_t frames = 0;
+  std::size_t joints_occluded = 0;
+  std::size_t joints_dropped = 0;
+  std::size_t joints_wild = 0;
+};
+
+/// Samples `clean` (all joints observed, world frame, any rate) at the tracker's rate over its
+/// time span and returns what the tracker reports, in the world frame. The robot follows
+/// `schedule` (it occludes). Deterministic for a given seed.
+Recording simulate_tracker(const Recording& clean, const RobotModel& robot, const TaskSchedule& schedule,
+                           const TrackerModel& model, TrackerStats* stats = nullptr);
+
+}  // namespace sweepwatch

@@ -1,0 +1,128 @@
+#include "sweepwatch/sim/tracker_simulator.hpp"
+
+#include <algorithm>
+#include <array>
+#include <random>
+#include <stdexcept>
+
+#include "sweepwatch/collision/segment_distance.hpp"
+
+namespace sweepwatch {
+namespace {
+
+using J = Joint;
+
+double noise_of(Joint j, const TrackerModel& m) {
+  switch (j) {
+    case J::Neck:
+    case J::RHip:
+    case J::LHip: return m.noise_torso_m;
+    case J::RShoulder:
+    case J::LShoulder:
+    case J::RElbow:
+    case J::LElbow:
+    case J::RKnee:
+    case J::LKnee: return m.noise_limb_m;
+    default: return m.noise_extremity_m;
+  }
+}
+
+// The person's own body as occluders: capsules between joints, radius m.
+struct BodyCapsule {
+  Joint a;
+  Joint b;
+  double radius;
+};
+constexpr std::array<BodyCapsule, 11> kBody = {{
+    {J::Neck, J::RHip, 0.12},       {J::Neck, J::LHip, 0.12},       {J::RShoulder, J::RElbow, 0.045},
+    {J::RElbow, J::RWrist, 0.04},   {J::LShoulder, J::LElbow, 0.045}, {J::LElbow, J::LWrist, 0.04},
+    {J::RHip, J::RKnee, 0.07},      {J::RKnee, J::RAnkle, 0.05},    {J::LHip, J::LKnee, 0.07},
+    {J::LKnee, J::LAnkle, 0.05},    {J::Neck, J::Nose, 0.09},
+}};
+
+bool touches(Joint j, const BodyCapsule& c) { return j == c.a || j == c.b || parent(j) == c.a || parent(j) == c.b; }
+
+JointVector robot_at(const TaskSchedule& schedule, double t) {
+  const RobotTask* task = &schedule.front();
+  for (const RobotTask& k : schedule)
+    if (t >= k.start_time_s) task = &k;
+  return task->trajectory.at(task->trajectory.start() + (t - task->start_time_s));
+}
+
+}  // namespace
+
+Recording simulate_tracker(const Recording& clean, const RobotModel& robot, const TaskSchedule& schedule,
+                           const TrackerModel& m, TrackerStats* stats) {
+  if (clean.frames.size() < 2) throw std::invalid_argument("tracker simulation needs at least two clean frames");
+  if (!(m.rate_hz > 0.0)) throw std::invalid_argument("tracker rate must be > 0 Hz");
+  std::mt19937_64 rng(m.seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  Recording out;
+  out.source = clean.source + " (simulated tracker)";
+  out.format = clean.format;
+  out.nominal_rate_hz = m.rate_hz;
+  TrackerStats st;
+  RobotPose pose;
+  const Eigen::Vector3d& cam = m.camera_position;
+  const double t0 = clean.frames.front().timestamp;
+  const double t1 = clean.frames.back().timestamp;
+  std::size_t k = 0;
+  for (double t = t0; t <= t1 + 1e-9; t = t0 + static_cast<double>(++k) / m.rate_hz) {
+    // The true pose at t, linear between the clean frames.
+    const auto it = std::lower_bound(clean.frames.begin(), clean.frames.end(), t,
+                                     [](const SkeletonFrame& f, double v) { return f.timestamp < v; });
+    const SkeletonFrame& b = it == clean.frames.end() ? clean.frames.back() : *it;
+    const SkeletonFrame& a = it == clean.frames.begin() || it == clean.frames.end() ? b : *(it - 1);
+    const double w = b.timestamp > a.timestamp ? (t - a.timestamp) / (b.timestamp - a.timestamp) : 0.0;
+    std::array<Eigen::Vector3d, kJointCount> truth;
+    for (Joint j : kAllJoints) truth[index(j)] = (1.0 - w) * a[j].position + w * b[j].position;
+    if (!schedule.empty()) forward_kinematics(robot, robot_at(schedule, t), pose);
+
+    SkeletonFrame f;
+    f.timestamp = t;
+    f.camera_id = 0;
+    for (Joint j : kAllJoints) {
+      const Eigen::Vector3d& p = truth[index(j)];
+      // Line of sight, stopped short of the joint so that its own surface does not hide it.
+      const Eigen::Vector3d to = p + 0.05 * (cam - p).normalized();
+      double clearance = 1e9;
+      if (m.occlusion) {
+        for (std::size_t l = 0; l < kRobotDof && !schedule.empty(); ++l) {
+          const auto& path = robot.link_paths[l];
+          for (std::size_t s = 0; s + 1 < path.size(); ++s)
+            clearance = std::min(clearance, segment_distance(cam, to, pose.body[l] * path[s], pose.body[l] * path[s + 1]) -
+                                                robot.link_radius_m[l]);
+        }
+        for (const BodyCapsule& c : kBody)
+          if (!touches(j, c))
+            clearance = std::min(clearance, segment_distance(cam, to, truth[index(c.a)], truth[index(c.b)]) - c.radius);
+      }
+      // Draw every random number every time, so that one joint's fate does not shift another's.
+      const Eigen::Vector3d n(gauss(rng), gauss(rng), gauss(rng));
+      const double drop = uniform(rng);
+      const double wild = uniform(rng);
+      const double wild_distance = m.wild_min_m + (m.wild_max_m - m.wild_min_m) * uniform(rng);
+      if (clearance < 0.0) {
+        ++st.joints_occluded;
+        continue;  // missing
+      }
+      if (drop < m.dropout_probability) {
+        ++st.joints_dropped;
+        continue;
+      }
+      if (clearance < m.occlusion_edge_m && wild < m.wild_probability) {
+        ++st.joints_wild;  // §3.1: a point leaving the line of sight is placed far from the body
+        f.observe(j, p + wild_distance * (p - cam).normalized(), 0.3F);
+        continue;
+      }
+      f.observe(j, p + noise_of(j, m) * n, clearance < m.occlusion_edge_m ? 0.5F : 0.9F);
+    }
+    ++st.frames;
+    out.frames.push_back(f);
+  }
+  if (stats != nullptr) *stats = st;
+  return out;
+}
+
+}  // namespace sweepwatch

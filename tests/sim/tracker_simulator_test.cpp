@@ -1,0 +1,121 @@
+#include "sweepwatch/sim/tracker_simulator.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/sim/ground_truth.hpp"
+#include "test_support.hpp"
+
+namespace sweepwatch {
+namespace {
+
+// A robot far away (it occludes nothing) holding still.
+TaskSchedule still_far(RobotModel& ur) {
+  ur.T_world_base = Eigen::Translation3d(20.0, 20.0, 0.0) * Eigen::Isometry3d::Identity();
+  RobotTask t;
+  t.trajectory.t = {0.0, 100.0};
+  t.trajectory.q = {JointVector::Zero(), JointVector::Zero()};
+  return {t};
+}
+
+TEST(TrackerSimulator, SameSeedSameFramesOtherSeedOtherFrames) {
+  RobotModel ur = ur5();
+  const TaskSchedule s = still_far(ur);
+  TrackerModel m;
+  const Recording a = simulate_tracker(test::cmu_walk(), ur, s, m);
+  const Recording b = simulate_tracker(test::cmu_walk(), ur, s, m);
+  m.seed = 2;
+  const Recording c = simulate_tracker(test::cmu_walk(), ur, s, m);
+  ASSERT_EQ(a.frames.size(), b.frames.size());
+  bool differs = false;
+  for (std::size_t i = 0; i < a.frames.size(); ++i)
+    for (Joint j : kAllJoints) {
+      ASSERT_EQ(a.frames[i][j].status, b.frames[i][j].status);
+      if (a.frames[i][j].present()) {
+        ASSERT_EQ(a.frames[i][j].position, b.frames[i][j].position);
+      }
+      if (a.frames[i][j].present() && c.frames[i][j].present() && a.frames[i][j].position != c.frames[i][j].position) differs = true;
+    }
+  EXPECT_TRUE(differs);
+  EXPECT_NEAR(a.frames[1].timestamp - a.frames[0].timestamp, 1.0 / 27.0, 1e-12);
+}
+
+TEST(TrackerSimulator, NoiseHasTheConfiguredSpreadAndExtremitiesAreNoisier) {
+  RobotModel ur = ur5();
+  const TaskSchedule s = still_far(ur);
+  TrackerModel m;
+  m.occlusion = false;
+  m.dropout_probability = 0.0;
+  // The walk at the camera rate, noise-free, as reference.
+  TrackerModel exact = m;
+  exact.noise_torso_m = exact.noise_limb_m = exact.noise_extremity_m = 0.0;
+  const Recording truth = simulate_tracker(test::cmu_walk(), ur, s, exact);
+  const Recording noisy = simulate_tracker(test::cmu_walk(), ur, s, m);
+  auto spread = [&](std::initializer_list<Joint> joints) {
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < truth.frames.size(); ++i)
+      for (Joint j : joints) {
+        sum += (noisy.frames[i][j].position - truth.frames[i][j].position).squaredNorm();
+        n += 3;
+      }
+    return std::sqrt(sum / static_cast<double>(n));
+  };
+  const double torso = spread({Joint::Neck, Joint::RHip, Joint::LHip});
+  const double hands = spread({Joint::RWrist, Joint::LWrist, Joint::RAnkle, Joint::LAnkle});
+  EXPECT_NEAR(torso, m.noise_torso_m, 0.15 * m.noise_torso_m);
+  EXPECT_NEAR(hands, m.noise_extremity_m, 0.15 * m.noise_extremity_m);
+  EXPECT_GT(hands, torso);
+}
+
+TEST(TrackerSimulator, JointsBehindARobotLinkAreOccludedOrWild) {
+  // A UR5 stands straight up between the camera and the walker's path: joints whose line of
+  // sight crosses a link are not delivered, or delivered far away (wild), never quietly.
+  RobotModel ur = ur5();
+  const SkeletonFrame& mid = test::cmu_walk().frames[150];
+  const Eigen::Vector3d chest = mid[Joint::Neck].position;
+  TrackerModel m;
+  m.camera_position = chest + Eigen::Vector3d(2.0, 0.0, 0.0);
+  m.dropout_probability = 0.0;
+  ur.T_world_base = Eigen::Translation3d(chest.x() + 1.0, chest.y(), 0.0) * Eigen::Isometry3d::Identity();
+  RobotTask t;
+  t.trajectory.t = {0.0, 100.0};
+  const JointVector up = (JointVector() << 0.0, -M_PI / 2, 0.0, -M_PI / 2, 0.0, 0.0).finished();
+  t.trajectory.q = {up, up};
+  TrackerStats stats;
+  const Recording seen = simulate_tracker(test::cmu_walk(), ur, {t}, m, &stats);
+  EXPECT_GT(stats.joints_occluded, 0U);
+  EXPECT_GT(stats.joints_wild, 0U);
+  std::size_t missing = 0;
+  for (const SkeletonFrame& f : seen.frames) missing += f.count(JointStatus::Missing);
+  EXPECT_EQ(missing, stats.joints_occluded);
+}
+
+TEST(TrackerSimulator, NoisyScenariosStillAgreeWithTheGroundTruth) {
+  // The bundled contact and clear runs of task 2 through a simulated tracker: the stop still
+  // comes before the contact, the clear run stays clear.
+  for (const char* name : {"task2-hammering-in-front-collision", "task2-hammering-in-front-clear", "task1-mixing-across-clear"}) {
+    Scenario s = load_scenario(std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios" / (std::string(name) + ".yaml"));
+    TrackerModel m;
+    m.camera_position = Eigen::Vector3d(2.0, 2.5, 1.8);
+    m.look_at = Eigen::Vector3d(0.0, 0.5, 1.0);
+    m.seed = 7;
+    TrackerStats stats;
+    s.camera = simulate_tracker(s.human, s.robot, s.schedule, m, &stats);
+    const GroundTruth gt = ground_truth(s.human, s.robot, s.schedule, s.t_begin, s.t_end);
+    const ReplaySummary r = replay(s, sweep_schedule(s));
+    EXPECT_GT(stats.joints_occluded + stats.joints_dropped, 0U) << name;
+    if (gt.collides()) {
+      ASSERT_TRUE(r.first_stop_s.has_value()) << name;
+      EXPECT_LT(*r.first_stop_s, gt.first_contact()) << name;
+    } else {
+      EXPECT_FALSE(r.first_stop_s.has_value()) << name << " stopped at " << r.first_stop_s.value_or(0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sweepwatch
