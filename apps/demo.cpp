@@ -199,3 +199,52 @@ int run_demo(const std::filesystem::path& dir, const std::filesystem::path& outp
 }
 
 }  // namespace sweepwatch::app
+
+#include <map>
+
+#include "sweepwatch/eval/evaluation.hpp"
+#include "sweepwatch/io/bvh.hpp"
+
+namespace sweepwatch::app {
+
+int run_eval(const std::filesystem::path& suite_file, const std::filesystem::path& output, const std::filesystem::path& standing_clip) {
+  const Suite suite = load_suite(suite_file);
+  const auto wall0 = std::chrono::steady_clock::now();
+  std::map<std::string, SweptVolume> robots;  // one robot sweep per scenario file
+  std::vector<RunMetrics> runs;
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  for (std::size_t i = 0; i < suite.runs.size(); ++i) {
+    const SuiteRun& run = suite.runs[i];
+    if (tty) std::fprintf(stderr, "\r[%zu/%zu] %-70s", i + 1, suite.runs.size(), run.name.c_str());
+    Scenario s = load_scenario(run.scenario);
+    s.name = run.name;
+    if (run.tracker.model) {
+      TrackerModel m = *run.tracker.model;
+      m.rate_hz = s.camera_rate_hz;
+      m.seed = run.seed;
+      s.tracker = m;
+    }
+    place_human(s, Eigen::Isometry3d(Eigen::Translation3d(run.offset_m.x(), run.offset_m.y(), 0.0)));
+    auto it = robots.find(run.scenario.string());
+    if (it == robots.end()) it = robots.emplace(run.scenario.string(), sweep_schedule(s)).first;
+    runs.push_back(evaluate_run(s, it->second));
+    spdlog::info("{}: contact {} stop {}", run.name, runs.back().true_contact, runs.back().first_stop_s.value_or(-1.0));
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  std::optional<std::array<DitherResult, kDitherPoints>> dither;
+  if (suite.dither) {
+    const Scenario base = load_scenario(suite.runs.front().scenario);
+    const Recording standing = read_bvh(standing_clip);
+    dither = dither_test(base, standing, suite.dither_runs, [&](std::size_t done, std::size_t total) {
+      if (tty) std::fprintf(stderr, "\rdither test: %zu / %zu runs", done, total);
+    });
+    if (tty) std::fprintf(stderr, "\n");
+  }
+  const std::string md = write_report(output, suite.name, runs, dither);
+  std::cout << md;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  std::printf("\nwrote report.md, runs.csv, dither.csv and plots to %s (%zu runs, %.1f s)\n", output.string().c_str(), runs.size(), seconds);
+  return 0;
+}
+
+}  // namespace sweepwatch::app

@@ -22,3 +22,8 @@ int print_truth(const std::string& scenario);
 int run_demo(const std::filesystem::path& scenarios, const std::filesystem::path& output);
 
 }  // namespace sweepwatch::app
+
+namespace sweepwatch::app {
+/// Runs an evaluation suite (and the dither test) and writes the report into `output`.
+int run_eval(const std::filesystem::path& suite, const std::filesystem::path& output, const std::filesystem::path& standing_clip);
+}  // namespace sweepwatch::app

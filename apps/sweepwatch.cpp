@@ -162,6 +162,14 @@ int main(int argc, char** argv) {
   demo->add_option("--scenarios", demo_dir, "folder of scenarios")->capture_default_str()->check(CLI::ExistingDirectory);
   demo->add_option("-o,--output", demo_out, "output folder")->capture_default_str();
 
+  auto* eval = app.add_subcommand("eval", "run an evaluation suite against ground truth and write a report (Markdown, CSV, SVG plots)");
+  std::string eval_suite;
+  std::string eval_out = "sweepwatch-eval";
+  std::string eval_stand = std::string(SWEEPWATCH_SCENARIO_DIR) + "/../data/mocap/cmu/79_13.bvh";
+  eval->add_option("SUITE", eval_suite, "suite file (YAML)")->required()->check(CLI::ExistingFile);
+  eval->add_option("-o,--output", eval_out, "report folder")->capture_default_str();
+  eval->add_option("--standing-clip", eval_stand, "BVH whose first frame is the dither test's standing pose")->check(CLI::ExistingFile);
+
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_default_logger(spdlog::default_logger());
@@ -196,6 +204,8 @@ int main(int argc, char** argv) {
       return sw::app::run_scenario(run_args);
     } else if (*truth) {
       return sw::app::print_truth(truth_scenario);
+    } else if (*eval) {
+      return sw::app::run_eval(eval_suite, eval_out, eval_stand);
     } else if (*demo) {
       return sw::app::run_demo(demo_dir, demo_out);
     } else if (*sweep_robot && !sweep_scenario.empty()) {

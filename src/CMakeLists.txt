@@ -24,6 +24,7 @@ add_library(sweepwatch_core
   monitor/replay.cpp
   sim/ground_truth.cpp
   sim/tracker_simulator.cpp
+  eval/evaluation.cpp
   io/ply.cpp
   io/input_error.cpp
   io/recording.cpp

@@ -93,6 +93,25 @@ RobotTask hold(const JointVector& q, double from, double to, const std::string& 
 
 }  // namespace
 
+Recording at_camera_rate(const Recording& human, double rate_hz) {
+  Recording camera = human;
+  camera.frames.clear();
+  double next = human.frames.front().timestamp;
+  for (const SkeletonFrame& f : human.frames) {
+    if (f.timestamp + 1e-9 < next) continue;
+    camera.frames.push_back(f);
+    next += 1.0 / rate_hz;
+  }
+  camera.nominal_rate_hz = rate_hz;
+  return camera;
+}
+
+void place_human(Scenario& s, const Eigen::Isometry3d& T_world_new_world) {
+  for (SkeletonFrame& f : s.human.frames) f.transform(T_world_new_world);
+  s.camera = s.tracker ? simulate_tracker(s.human, s.robot, s.schedule, *s.tracker, &s.tracker_stats)
+                       : at_camera_rate(s.human, s.camera_rate_hz);
+}
+
 Scenario load_scenario(const std::filesystem::path& path) {
   const std::string file = path.string();
   YAML::Node root;
@@ -182,15 +201,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
       if (v < 0.0 || v > 1.0) throw InputError(file, Yaml::line(tr), "human.tracker", "probabilities must lie in [0, 1]");
     s.tracker = t;
   }
-  s.camera = s.human;
-  s.camera.frames.clear();
-  double next = s.human.frames.front().timestamp;
-  for (const SkeletonFrame& f : s.human.frames) {
-    if (f.timestamp + 1e-9 < next) continue;
-    s.camera.frames.push_back(f);
-    next += 1.0 / s.camera_rate_hz;
-  }
-  s.camera.nominal_rate_hz = s.camera_rate_hz;
+  s.camera = at_camera_rate(s.human, s.camera_rate_hz);
   if (!root["monitor"] || !root["monitor"]["stale_timeout"]) m.stale_timeout_s = 3.0 / s.camera_rate_hz;
   s.t_begin = s.camera.frames.front().timestamp;
   s.t_end = s.camera.frames.back().timestamp + (m.prediction != PredictionMode::None ? m.prediction_shift_s : 0.0) + 0.1;

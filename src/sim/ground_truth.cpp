@@ -68,6 +68,27 @@ JointVector robot_at(const TaskSchedule& schedule, double t) {
 
 }  // namespace
 
+double human_robot_distance(const std::array<Eigen::Vector3d, kJointCount>& p, const RobotModel& robot, const RobotPose& pose,
+                            const HumanCapsuleRadii& radii, BodyPart* part, std::size_t* link) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < kRobotDof; ++l) {
+    const auto& path = robot.link_paths[l];
+    for (std::size_t s = 0; s + 1 < path.size(); ++s) {
+      const Eigen::Vector3d q0 = pose.body[l] * path[s];
+      const Eigen::Vector3d q1 = pose.body[l] * path[s + 1];
+      for (const HumanCapsule& c : kCapsules) {
+        const double d = segment_distance(p[index(c.a)], p[index(c.b)], q0, q1) - radii.*c.radius - robot.link_radius_m[l];
+        if (d < best) {
+          best = d;
+          if (part != nullptr) *part = c.part;
+          if (link != nullptr) *link = l;
+        }
+      }
+    }
+  }
+  return best;
+}
+
 GroundTruth ground_truth(const Recording& human, const RobotModel& robot, const TaskSchedule& schedule, double t_begin,
                          double t_end, double step_s, const HumanCapsuleRadii& radii) {
   if (human.frames.empty() || schedule.empty()) throw std::invalid_argument("ground truth needs a human recording and a robot task");
@@ -85,24 +106,9 @@ GroundTruth ground_truth(const Recording& human, const RobotModel& robot, const 
     const double t = t_begin + static_cast<double>(i) * step_s;
     human_at(human, t, p);
     forward_kinematics(robot, robot_at(schedule, t), pose);
-    double best = std::numeric_limits<double>::infinity();
     BodyPart best_part = B::Torso;
     std::size_t best_link = 0;
-    for (std::size_t l = 0; l < kRobotDof; ++l) {
-      const auto& path = robot.link_paths[l];
-      for (std::size_t s = 0; s + 1 < path.size(); ++s) {
-        const Eigen::Vector3d q0 = pose.body[l] * path[s];
-        const Eigen::Vector3d q1 = pose.body[l] * path[s + 1];
-        for (const HumanCapsule& c : kCapsules) {
-          const double d = segment_distance(p[index(c.a)], p[index(c.b)], q0, q1) - radii.*c.radius - robot.link_radius_m[l];
-          if (d < best) {
-            best = d;
-            best_part = c.part;
-            best_link = l;
-          }
-        }
-      }
-    }
+    const double best = human_robot_distance(p, robot, pose, radii, &best_part, &best_link);
     if (best < gt.min_distance_m) {
       gt.min_distance_m = best;
       gt.min_distance_time_s = t;

@@ -40,6 +40,13 @@ struct Scenario {
   double t_end = 0.0;    ///< last camera frame + prediction shift
 };
 
+/// Every frame of `human` at least 1 / rate_hz after the previous one kept (mocap → camera rate).
+Recording at_camera_rate(const Recording& human, double rate_hz);
+
+/// Moves the scenario's human by T (applied on top of its placement) and re-derives what the
+/// camera sees (re-simulating the tracker when there is one).
+void place_human(Scenario& scenario, const Eigen::Isometry3d& T);
+
 /// Reads and prepares a scenario. Throws InputError naming the file, line and field for anything
 /// missing or malformed, and for errors in the files it refers to.
 Scenario load_scenario(const std::filesystem::path& path);

@@ -41,6 +41,12 @@ struct GroundTruth {
   [[nodiscard]] double first_contact() const noexcept { return contacts.empty() ? 0.0 : contacts.front().begin_s; }
 };
 
+/// Smallest surface-to-surface distance (m, negative when they interpenetrate) between the human
+/// capsules of joint positions `p` and the robot's link capsules at `pose`; names the closest
+/// body part and 0-based link.
+double human_robot_distance(const std::array<Eigen::Vector3d, kJointCount>& p, const RobotModel& robot, const RobotPose& pose,
+                            const HumanCapsuleRadii& radii, BodyPart* part = nullptr, std::size_t* link = nullptr);
+
 /// Evaluates distance every `step_s` (≤ 0.002 s) over [t_begin, t_end] on the monitor's clock.
 /// `human` holds clean frames (all joints observed, world frame) interpolated linearly in time;
 /// the robot follows `schedule` (its pose held before the first and after the last task).

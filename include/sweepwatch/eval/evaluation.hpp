@@ -1,0 +1,95 @@
+#pragma once
+/// \file
+/// Judging the watchdog against ground truth: metrics of one run, a suite of runs generated from
+/// a parameter file (scenarios × placements × tracker variants), and the dither test of the
+/// paper's Table I.
+
+#include <array>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/sim/ground_truth.hpp"
+
+namespace sweepwatch {
+
+/// Safety metrics of one run, from the ground truth.
+struct RunMetrics {
+  std::string name;
+  bool true_contact = false;
+  double first_contact_s = 0.0;
+  double min_distance_m = 0.0;
+  std::optional<double> first_stop_s;  ///< first stop for a predicted collision
+  double lead_time_s = 0.0;            ///< first_contact − first stop (when both exist)
+  bool missed = false;                 ///< a true contact without a stop before it
+  std::size_t frames = 0;
+  std::size_t stop_frames = 0;         ///< frames with a stop for a predicted collision
+  /// Of those, the ones with no true contact within the prediction window plus 0.2 s.
+  std::size_t false_alarm_frames = 0;
+  std::size_t warning_frames = 0;
+  std::size_t no_data_events = 0;
+  std::size_t frames_rejected = 0;
+  std::size_t joints_repaired = 0;
+  TrackerStats tracker{};
+  TimingSummary timing{};
+};
+
+/// Runs the scenario and measures it against its ground truth.
+RunMetrics evaluate_run(const Scenario& scenario, const SweptVolume& robot);
+
+/// One tracker variant of a suite; `seeds` empty means clean frames (no tracker).
+struct TrackerVariant {
+  std::string name = "clean";
+  std::optional<TrackerModel> model;
+  std::vector<std::uint64_t> seeds;
+};
+
+/// The runs a suite file describes: every scenario × every placement offset × every tracker
+/// variant × its seeds.
+struct SuiteRun {
+  std::filesystem::path scenario;
+  Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();  ///< extra horizontal placement of the human
+  TrackerVariant tracker;
+  std::uint64_t seed = 0;
+  std::string name;
+};
+
+struct Suite {
+  std::string name;
+  std::vector<SuiteRun> runs;
+  bool dither = true;          ///< also run the Table I dither test
+  std::size_t dither_runs = 10;  ///< seeds per point
+};
+
+/// Reads a suite file (README.md "Evaluation suite"). Throws InputError naming file, line, field.
+Suite load_suite(const std::filesystem::path& path);
+
+/// The five points of Table I on a UR5 at its home pose.
+enum class DitherPoint : std::uint8_t { Link2 = 0, Joint2, Joint3, Joint1, Joint5 };
+inline constexpr std::size_t kDitherPoints = 5;
+const char* to_string(DitherPoint p) noexcept;
+
+struct DitherResult {
+  DitherPoint point = DitherPoint::Link2;
+  std::vector<double> flicker_start_m;  ///< per run: largest distance with a non-clear verdict
+  std::vector<double> solid_m;          ///< per run: distance from which every frame is non-clear
+  std::vector<double> band_m;           ///< per run: flicker_start − solid (the paper's "error")
+};
+
+/// Table I: the robot of `base` still at the first pose of its schedule; the first frame of
+/// `standing` (a real standing pose) with its right arm held straight out forward approaches
+/// each point at 5 cm/s, hand first, through the simulated tracker (a camera 2 m to the side;
+/// `runs` seeds); distances are the ground truth's surface distances.
+std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const Recording& standing, std::size_t runs,
+                                                    const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// Writes report.md, runs.csv, dither.csv and the plots lead_times.svg, false_alarms.svg and
+/// dither.svg into `folder`; returns the Markdown.
+std::string write_report(const std::filesystem::path& folder, const std::string& suite, const std::vector<RunMetrics>& runs,
+                         const std::optional<std::array<DitherResult, kDitherPoints>>& dither);
+
+}  // namespace sweepwatch

@@ -1,0 +1,397 @@
+#include "sweepwatch/eval/evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "sweepwatch/human/torso_frame.hpp"
+#include "sweepwatch/io/input_error.hpp"
+
+namespace sweepwatch {
+namespace {
+
+bool contact_within(const GroundTruth& gt, double t0, double t1) {
+  for (const ContactInterval& c : gt.contacts)
+    if (c.begin_s <= t1 && c.end_s >= t0) return true;
+  return false;
+}
+
+double mean(const std::vector<double>& v) { return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
+
+double stddev(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  const double m = mean(v);
+  double s = 0.0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+// A horizontal bar chart as SVG: one bar per label, optional ± error.
+std::string bar_chart(const std::string& title, const std::string& unit, const std::vector<std::string>& labels,
+                      const std::vector<double>& values, const std::vector<double>& errors = {},
+                      const std::vector<std::string>& colours = {}) {
+  const int row = 22, left = 330, width = 420, top = 40;
+  const int height = top + row * static_cast<int>(labels.size()) + 40;
+  double vmax = 1e-9;
+  for (std::size_t i = 0; i < values.size(); ++i) vmax = std::max(vmax, values[i] + (errors.empty() ? 0.0 : errors[i]));
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << left + width + 80 << "\" height=\"" << height
+    << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+    << "<text x=\"10\" y=\"22\" font-size=\"15\">" << title << "</text>\n";
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const int y = top + row * static_cast<int>(i);
+    const double w = std::max(0.0, values[i]) / vmax * width;
+    s << "<text x=\"" << left - 8 << "\" y=\"" << y + 15 << "\" text-anchor=\"end\">" << labels[i] << "</text>\n"
+      << "<rect x=\"" << left << "\" y=\"" << y + 3 << "\" width=\"" << w << "\" height=\"" << row - 6 << "\" fill=\""
+      << (colours.empty() ? "steelblue" : colours[i]) << "\"/>\n";
+    if (!errors.empty() && errors[i] > 0) {
+      const double x0 = left + std::max(0.0, values[i] - errors[i]) / vmax * width;
+      const double x1 = left + (values[i] + errors[i]) / vmax * width;
+      s << "<line x1=\"" << x0 << "\" y1=\"" << y + row / 2 << "\" x2=\"" << x1 << "\" y2=\"" << y + row / 2 << "\" stroke=\"black\"/>\n";
+    }
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3g %s", values[i], unit.c_str());
+    s << "<text x=\"" << left + w + 6 << "\" y=\"" << y + 15 << "\">" << buf << "</text>\n";
+  }
+  s << "</svg>\n";
+  return s.str();
+}
+
+void write(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p);
+  if (!out) throw InputError(p.string(), 0, "", "cannot open for writing");
+  out << text;
+}
+
+}  // namespace
+
+RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot) {
+  RunMetrics m;
+  m.name = s.name;
+  m.tracker = s.tracker_stats;
+  const GroundTruth gt = ground_truth(s.human, s.robot, s.schedule, s.t_begin, s.t_end);
+  m.true_contact = gt.collides();
+  m.first_contact_s = gt.first_contact();
+  m.min_distance_m = gt.min_distance_m;
+  ReplayOptions o;
+  o.on_event = [&](const MonitorEvent& e, const Monitor&) {
+    if (e.reason == VerdictReason::NoData) ++m.no_data_events;
+    if (e.verdict == Verdict::Warning) ++m.warning_frames;
+    if (e.verdict == Verdict::Stop && e.reason == VerdictReason::CollisionPredicted) {
+      ++m.stop_frames;
+      if (!m.first_stop_s) m.first_stop_s = e.time;
+      const double window = e.window_end_s - e.window_begin_s;
+      if (!contact_within(gt, e.time, e.time + window + 0.2)) ++m.false_alarm_frames;
+    }
+  };
+  const ReplaySummary r = replay(s, robot, o);
+  m.frames = r.frames;
+  m.frames_rejected = r.frames - r.frames_accepted;
+  m.joints_repaired = r.joints_repaired;
+  m.timing = r.timing;
+  if (m.true_contact) {
+    m.missed = !m.first_stop_s || *m.first_stop_s >= m.first_contact_s;
+    if (m.first_stop_s) m.lead_time_s = m.first_contact_s - *m.first_stop_s;
+  }
+  return m;
+}
+
+Suite load_suite(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw InputError(file, 0, "", "cannot open");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file, static_cast<std::size_t>(e.mark.line + 1), "", e.msg);
+  }
+  auto line = [](const YAML::Node& n) { return n.Mark().line >= 0 ? static_cast<std::size_t>(n.Mark().line) + 1 : 0; };
+  auto need = [&](const YAML::Node& parent, const char* key) {
+    if (!parent[key]) throw InputError(file, line(parent), key, "missing");
+    return parent[key];
+  };
+  auto vec3 = [&](const YAML::Node& n, const std::string& field) {
+    if (!n.IsSequence() || n.size() != 3) throw InputError(file, line(n), field, "expected [x, y, z]");
+    return Eigen::Vector3d(n[0].as<double>(), n[1].as<double>(), n[2].as<double>());
+  };
+  if (!root["sweepwatch_suite"] || root["sweepwatch_suite"].as<int>() != 1)
+    throw InputError(file, line(root), "sweepwatch_suite", "missing or unsupported version (expected 1)");
+  Suite suite;
+  suite.name = root["name"] ? root["name"].as<std::string>() : path.stem().string();
+  try {
+    const YAML::Node scenarios = need(root, "scenarios");
+    std::vector<Eigen::Vector2d> placements{Eigen::Vector2d::Zero()};
+    if (const YAML::Node p = root["placements"]) {
+      placements.clear();
+      for (const YAML::Node& q : p) {
+        if (!q.IsSequence() || q.size() != 2) throw InputError(file, line(q), "placements", "expected [dx, dy] in metres");
+        placements.emplace_back(q[0].as<double>(), q[1].as<double>());
+      }
+    }
+    std::vector<TrackerVariant> trackers{TrackerVariant{}};
+    if (const YAML::Node t = root["trackers"]) {
+      trackers.clear();
+      for (const YAML::Node& v : t) {
+        TrackerVariant tv;
+        tv.name = need(v, "name").as<std::string>();
+        if (v["seeds"]) {
+          TrackerModel m;
+          if (v["camera"]) m.camera_position = vec3(v["camera"], "trackers.camera");
+          if (v["look_at"]) m.look_at = vec3(v["look_at"], "trackers.look_at");
+          const double scale = v["noise_scale"] ? v["noise_scale"].as<double>() : 1.0;
+          m.noise_torso_m *= scale;
+          m.noise_limb_m *= scale;
+          m.noise_extremity_m *= scale;
+          if (v["dropout"]) m.dropout_probability = v["dropout"].as<double>();
+          if (v["wild"]) m.wild_probability = v["wild"].as<double>();
+          tv.model = m;
+          for (const YAML::Node& s : v["seeds"]) tv.seeds.push_back(s.as<std::uint64_t>());
+          if (tv.seeds.empty()) throw InputError(file, line(v), "trackers.seeds", "give at least one seed");
+        }
+        trackers.push_back(tv);
+      }
+    }
+    for (const YAML::Node& sc : scenarios) {
+      std::filesystem::path p = sc.as<std::string>();
+      if (p.is_relative()) p = path.parent_path() / p;
+      for (const Eigen::Vector2d& off : placements)
+        for (const TrackerVariant& tv : trackers) {
+          const std::vector<std::uint64_t> seeds = tv.model ? tv.seeds : std::vector<std::uint64_t>{0};
+          for (std::uint64_t seed : seeds) {
+            SuiteRun r{p, off, tv, seed, ""};
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "%+.2f%+.2f", off.x(), off.y());
+            r.name = p.stem().string() + " @" + buf + " " + tv.name + (tv.model ? " s" + std::to_string(seed) : "");
+            suite.runs.push_back(r);
+          }
+        }
+    }
+    if (const YAML::Node d = root["dither"]) {
+      if (d.IsScalar()) {
+        suite.dither = d.as<bool>();
+      } else {
+        suite.dither = true;
+        if (d["runs"]) suite.dither_runs = d["runs"].as<std::size_t>();
+      }
+    }
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, static_cast<std::size_t>(e.mark.line + 1), "", e.msg);
+  }
+  if (suite.runs.empty()) throw InputError(file, 0, "scenarios", "no runs");
+  return suite;
+}
+
+const char* to_string(DitherPoint p) noexcept {
+  switch (p) {
+    case DitherPoint::Link2: return "Location 1: Link 2";
+    case DitherPoint::Joint2: return "Location 2: Joint 2";
+    case DitherPoint::Joint3: return "Location 3: Joint 3";
+    case DitherPoint::Joint1: return "Location 4: Joint 1";
+    case DitherPoint::Joint5: return "Location 5: Joint 5";
+  }
+  return "?";
+}
+
+std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const Recording& stand, std::size_t runs,
+                                                    const std::function<void(std::size_t, std::size_t)>& progress) {
+  // The robot's pose at the start of the base scenario, held.
+  const JointVector home = base.schedule.front().trajectory.q.front();
+  RobotPose pose;
+  forward_kinematics(base.robot, home, pose);
+  const RobotModel& ur = base.robot;
+  std::array<Eigen::Vector3d, kDitherPoints> points;
+  points[0] = 0.5 * (pose.body[1].translation() + pose.body[2].translation());  // link 2: middle of the upper arm
+  points[1] = pose.body[1].translation();                                          // joint 2: shoulder
+  points[2] = pose.body[2].translation();                                          // joint 3: elbow
+  points[3] = pose.body[0] * Eigen::Vector3d(0, 0, 0.5 * ur.link_paths[0].back().z());  // joint 1: the base column
+  points[4] = pose.body[4].translation();                                          // joint 5
+
+  // A real standing pose with the right arm held straight out forward.
+  SkeletonFrame pose0 = stand.frames.front();
+  const TorsoFrame torso = torso_frame(pose0[Joint::Neck].position, pose0[Joint::RHip].position, pose0[Joint::LHip].position);
+  Eigen::Vector3d fwd = torso.u_z();
+  fwd.z() = 0.0;
+  fwd.normalize();
+  const double upper = (pose0[Joint::RElbow].position - pose0[Joint::RShoulder].position).norm();
+  const double fore = (pose0[Joint::RWrist].position - pose0[Joint::RElbow].position).norm();
+  pose0.observe(Joint::RElbow, pose0[Joint::RShoulder].position + upper * fwd);
+  pose0.observe(Joint::RWrist, pose0[Joint::RElbow].position + fore * fwd);
+
+  constexpr double kSpeed = 0.05, kStart = 0.40, kEnd = -0.05, kClip = 120.0;
+  const double duration = (kStart - kEnd) / kSpeed;
+  RobotTask still;
+  still.trajectory.t = {0.0, duration + 2.0};
+  still.trajectory.q = {home, home};
+  Scenario s = base;
+  s.schedule = {still};
+  s.t_begin = 0.0;
+  s.t_end = duration + 0.6;
+  const SweptVolume robot = sweep_schedule(s);
+
+  std::array<DitherResult, kDitherPoints> out;
+  std::size_t done = 0;
+  for (std::size_t k = 0; k < kDitherPoints; ++k) {
+    DitherResult& res = out[k];
+    res.point = static_cast<DitherPoint>(k);
+    const Eigen::Vector3d& P = points[k];
+    Eigen::Vector3d radial = P - ur.T_world_base.translation();
+    radial.z() = 0.0;
+    const Eigen::Vector3d d = radial.norm() > 0.05 ? Eigen::Vector3d(-radial.normalized()) : Eigen::Vector3d(-1, 0, 0);
+    // Rotate the person to face d, then slide it so the wrist runs from P − d·0.40 to P + d·0.05.
+    const double yaw = std::atan2(d.y(), d.x()) - std::atan2(fwd.y(), fwd.x());
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d wrist0 = R * pose0[Joint::RWrist].position;
+    Recording clean;
+    clean.source = "dither approach";
+    for (std::size_t i = 0; i <= static_cast<std::size_t>(duration * kClip); ++i) {
+      const double t = static_cast<double>(i) / kClip;
+      const double gap = kStart - kSpeed * t;
+      SkeletonFrame f = pose0;
+      f.timestamp = t;
+      f.transform(Eigen::Translation3d(P - d * gap - wrist0) * Eigen::Isometry3d(R));
+      clean.frames.push_back(f);
+    }
+    s.human = clean;
+    for (std::size_t run = 0; run < runs; ++run) {
+      TrackerModel m;
+      const Eigen::Vector3d side(-d.y(), d.x(), 0.0);
+      m.camera_position = P + 2.0 * side + Eigen::Vector3d(0, 0, 0.5);
+      m.look_at = P;
+      m.seed = 1000 * (k + 1) + run + 1;
+      s.tracker = m;
+      s.camera = simulate_tracker(s.human, s.robot, s.schedule, m, &s.tracker_stats);
+      std::vector<std::pair<double, bool>> seen;  // (true distance, not clear)
+      bool seeing = false;
+      ReplayOptions o;
+      o.on_event = [&](const MonitorEvent& e, const Monitor&) {
+        seeing = seeing || e.frame_accepted;
+        if (!e.has_frame || !seeing) return;  // before the first accepted frame the stop says nothing of distance
+        std::array<Eigen::Vector3d, kJointCount> p;
+        const double gap = kStart - kSpeed * e.time;
+        SkeletonFrame f = pose0;
+        f.transform(Eigen::Translation3d(P - d * gap - wrist0) * Eigen::Isometry3d(R));
+        for (Joint j : kAllJoints) p[index(j)] = f[j].position;
+        const double dist = human_robot_distance(p, ur, pose, HumanCapsuleRadii{});
+        seen.emplace_back(dist, e.verdict != Verdict::Clear);
+      };
+      replay(s, robot, o);
+      double flicker = -1.0;
+      for (const auto& [dist, hit] : seen)
+        if (hit) flicker = std::max(flicker, dist);
+      double solid = flicker;
+      for (const auto& [dist, hit] : seen)
+        if (!hit && dist < flicker) solid = std::min(solid, dist);
+      res.flicker_start_m.push_back(flicker);
+      res.solid_m.push_back(solid);
+      res.band_m.push_back(std::max(0.0, flicker - solid));
+      if (progress) progress(++done, kDitherPoints * runs);
+    }
+  }
+  return out;
+}
+
+std::string write_report(const std::filesystem::path& folder, const std::string& suite, const std::vector<RunMetrics>& runs,
+                         const std::optional<std::array<DitherResult, kDitherPoints>>& dither) {
+  std::filesystem::create_directories(folder);
+  std::ostringstream csv;
+  csv << "run,true_contact,first_contact_s,min_distance_m,first_stop_s,lead_time_s,missed,frames,stop_frames,false_alarm_frames,"
+         "warning_frames,no_data_events,frames_rejected,joints_repaired,joints_occluded,joints_wild,total_ms_mean,total_ms_p99\n";
+  std::ostringstream md;
+  md << "# sweepwatch evaluation: " << suite << "\n\n";
+  std::size_t contacts = 0, missed = 0, clear_runs = 0, clear_with_stop = 0, false_frames = 0, frames = 0, rejected = 0, repaired = 0;
+  std::vector<double> leads;
+  for (const RunMetrics& r : runs) {
+    csv << '"' << r.name << "\"," << r.true_contact << ',' << r.first_contact_s << ',' << r.min_distance_m << ','
+        << (r.first_stop_s ? std::to_string(*r.first_stop_s) : "") << ',' << (r.true_contact && r.first_stop_s ? std::to_string(r.lead_time_s) : "")
+        << ',' << r.missed << ',' << r.frames << ',' << r.stop_frames << ',' << r.false_alarm_frames << ',' << r.warning_frames << ','
+        << r.no_data_events << ',' << r.frames_rejected << ',' << r.joints_repaired << ',' << r.tracker.joints_occluded << ','
+        << r.tracker.joints_wild << ',' << r.timing.total.mean << ',' << r.timing.total.p99 << '\n';
+    frames += r.frames;
+    false_frames += r.false_alarm_frames;
+    rejected += r.frames_rejected;
+    repaired += r.joints_repaired;
+    if (r.true_contact) {
+      ++contacts;
+      missed += r.missed ? 1 : 0;
+      if (!r.missed) leads.push_back(r.lead_time_s);
+    } else {
+      ++clear_runs;
+      clear_with_stop += r.first_stop_s ? 1 : 0;
+    }
+  }
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "| runs | with true contact | missed | lead time mean / min (s) | runs without contact | of those with a stop | "
+                "false-alarm frames | frames | rejected | joints repaired |\n|---|---|---|---|---|---|---|---|---|---|\n"
+                "| %zu | %zu | %zu | %.3f / %.3f | %zu | %zu | %zu | %zu | %zu | %zu |\n\n",
+                runs.size(), contacts, missed, mean(leads), leads.empty() ? 0.0 : *std::min_element(leads.begin(), leads.end()), clear_runs,
+                clear_with_stop, false_frames, frames, rejected, repaired);
+  md << "## Totals\n\n" << buf;
+  md << "## Runs\n\n| run | ground truth | first stop | lead (s) | false-alarm frames | rejected | repaired | total ms mean / p99 |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (const RunMetrics& r : runs) {
+    std::string gt = r.true_contact ? "contact " + std::to_string(r.first_contact_s).substr(0, 5) + " s"
+                                    : "clear, closest " + std::to_string(r.min_distance_m).substr(0, 5) + " m";
+    std::string stop = r.first_stop_s ? std::to_string(*r.first_stop_s).substr(0, 5) + " s" : "none";
+    std::string lead = r.true_contact ? (r.missed ? "**MISSED**" : std::to_string(r.lead_time_s).substr(0, 5)) : "-";
+    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %zu | %zu | %zu | %.2f / %.2f |\n", r.name.c_str(), gt.c_str(), stop.c_str(),
+                  lead.c_str(), r.false_alarm_frames, r.frames_rejected, r.joints_repaired, r.timing.total.mean, r.timing.total.p99);
+    md << buf;
+  }
+  // Plots.
+  std::vector<std::string> lead_labels, alarm_labels, colours;
+  std::vector<double> lead_values, alarm_values;
+  for (const RunMetrics& r : runs) {
+    if (r.true_contact) {
+      lead_labels.push_back(r.name);
+      lead_values.push_back(r.missed ? 0.0 : r.lead_time_s);
+      colours.push_back(r.missed ? "red" : "steelblue");
+    }
+    alarm_labels.push_back(r.name);
+    alarm_values.push_back(static_cast<double>(r.false_alarm_frames));
+  }
+  write(folder / "lead_times.svg", bar_chart("Warning lead time before the true contact (red: missed)", "s", lead_labels, lead_values, {}, colours));
+  write(folder / "false_alarms.svg", bar_chart("False-alarm frames (a stop with no contact within the window + 0.2 s)", "frames", alarm_labels, alarm_values));
+  md << "\n![lead times](lead_times.svg)\n\n![false alarms](false_alarms.svg)\n";
+  if (dither) {
+    static constexpr double kPaperMean[kDitherPoints] = {13.11, 18.29, 15.57, 22.28, 21.42};
+    static constexpr double kPaperStd[kDitherPoints] = {5.93, 4.34, 6.03, 3.48, 4.29};
+    std::ostringstream dcsv;
+    dcsv << "point,run,flicker_start_m,solid_m,band_m\n";
+    md << "\n## Dither test (Table I)\n\nRobot still at home; an outstretched hand approaches each point at 5 cm/s through the "
+          "simulated tracker; distances are the ground truth's surface distances, in mm.\n\n"
+          "| location | flicker starts at (mean ± sd) | solid from (mean ± sd) | dither band (mean ± sd) | paper: band mean ± sd |\n"
+          "|---|---|---|---|---|\n";
+    std::vector<std::string> labels;
+    std::vector<double> values, errors;
+    for (std::size_t k = 0; k < kDitherPoints; ++k) {
+      const DitherResult& d = (*dither)[k];
+      for (std::size_t i = 0; i < d.band_m.size(); ++i)
+        dcsv << '"' << to_string(d.point) << "\"," << i << ',' << d.flicker_start_m[i] << ',' << d.solid_m[i] << ',' << d.band_m[i] << '\n';
+      std::snprintf(buf, sizeof buf, "| %s | %.1f ± %.1f | %.1f ± %.1f | %.1f ± %.1f | %.2f ± %.2f |\n", to_string(d.point),
+                    1e3 * mean(d.flicker_start_m), 1e3 * stddev(d.flicker_start_m), 1e3 * mean(d.solid_m), 1e3 * stddev(d.solid_m),
+                    1e3 * mean(d.band_m), 1e3 * stddev(d.band_m), kPaperMean[k], kPaperStd[k]);
+      md << buf;
+      labels.push_back(std::string(to_string(d.point)) + " (sweepwatch)");
+      values.push_back(1e3 * mean(d.band_m));
+      errors.push_back(1e3 * stddev(d.band_m));
+      labels.push_back(std::string(to_string(d.point)) + " (paper)");
+      values.push_back(kPaperMean[k]);
+      errors.push_back(kPaperStd[k]);
+    }
+    write(folder / "dither.csv", dcsv.str());
+    write(folder / "dither.svg", bar_chart("Dither band per point, mean ± sd (paper's Table I beside)", "mm", labels, values, errors));
+    md << "\n![dither](dither.svg)\n";
+  }
+  write(folder / "runs.csv", csv.str());
+  write(folder / "report.md", md.str());
+  return md.str();
+}
+
+}  // namespace sweepwatch
