@@ -240,12 +240,32 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
     DitherResult& res = out[k];
     res.point = static_cast<DitherPoint>(k);
     const Eigen::Vector3d& P = points[k];
-    Eigen::Vector3d radial = P - ur.T_world_base.translation();
-    radial.z() = 0.0;
-    const Eigen::Vector3d d = radial.norm() > 0.05 ? Eigen::Vector3d(-radial.normalized()) : Eigen::Vector3d(-1, 0, 0);
-    // Rotate the person to face d, then slide it so the wrist runs from P − d·0.40 to P + d·0.05.
-    const double yaw = std::atan2(d.y(), d.x()) - std::atan2(fwd.y(), fwd.x());
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    // The person faces d and slides so that the wrist runs from P − d·0.40 to P + d·0.05. Of
+    // twelve horizontal directions, the one whose start pose is farthest from the whole robot
+    // (the approach must begin clear of every link, not only of the target).
+    const auto posed = [&](const Eigen::Vector3d& dir, double gap, const Eigen::Matrix3d& rot, const Eigen::Vector3d& w0) {
+      SkeletonFrame f = pose0;
+      f.transform(Eigen::Translation3d(P - dir * gap - w0) * Eigen::Isometry3d(rot));
+      return f;
+    };
+    const auto rotation_to = [&](const Eigen::Vector3d& dir) {
+      return Eigen::AngleAxisd(std::atan2(dir.y(), dir.x()) - std::atan2(fwd.y(), fwd.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    };
+    Eigen::Vector3d d = Eigen::Vector3d::UnitX();
+    double best_clearance = -1e9;
+    for (int a = 0; a < 12; ++a) {
+      const Eigen::Vector3d dir(std::cos(a * M_PI / 6), std::sin(a * M_PI / 6), 0.0);
+      const Eigen::Matrix3d rot = rotation_to(dir);
+      const SkeletonFrame f = posed(dir, kStart, rot, rot * pose0[Joint::RWrist].position);
+      std::array<Eigen::Vector3d, kJointCount> p;
+      for (Joint j : kAllJoints) p[index(j)] = f[j].position;
+      const double c = human_robot_distance(p, ur, pose, HumanCapsuleRadii{});
+      if (c > best_clearance) {
+        best_clearance = c;
+        d = dir;
+      }
+    }
+    const Eigen::Matrix3d R = rotation_to(d);
     const Eigen::Vector3d wrist0 = R * pose0[Joint::RWrist].position;
     Recording clean;
     clean.source = "dither approach";
@@ -278,15 +298,20 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
         f.transform(Eigen::Translation3d(P - d * gap - wrist0) * Eigen::Isometry3d(R));
         for (Joint j : kAllJoints) p[index(j)] = f[j].position;
         const double dist = human_robot_distance(p, ur, pose, HumanCapsuleRadii{});
+        // Blind frames (no data) say nothing about distance; after contact the test is over.
+        if (e.reason == VerdictReason::NoData || dist < 0.0) return;
         seen.emplace_back(dist, e.verdict != Verdict::Clear);
       };
       replay(s, robot, o);
-      double flicker = -1.0;
+      // Flicker starts at the farthest non-clear frame; detection is solid below the nearest
+      // clear frame (0 when the monitor was still clear at contact).
+      double flicker = 0.0;
       for (const auto& [dist, hit] : seen)
         if (hit) flicker = std::max(flicker, dist);
       double solid = flicker;
       for (const auto& [dist, hit] : seen)
         if (!hit && dist < flicker) solid = std::min(solid, dist);
+      if (flicker == 0.0) solid = 0.0;
       res.flicker_start_m.push_back(flicker);
       res.solid_m.push_back(solid);
       res.band_m.push_back(std::max(0.0, flicker - solid));

@@ -93,7 +93,17 @@ double half_width(Joint j, const BodyDimensions& d) noexcept {
 
 class Builder {
  public:
-  Builder(const SkeletonFrame& f, const TorsoFrame& torso) : f_(f), uz_(torso.u_z()), ux_(torso.u_x()) {}
+  Builder(const SkeletonFrame& f, const TorsoFrame& torso, double hand_length)
+      : f_(f), uz_(torso.u_z()), ux_(torso.u_x()), hand_length_(hand_length) {}
+
+  // Where a joint's boundary points are centred: the joint itself, except for the hands, whose
+  // points sit hand_length beyond the wrist along the forearm (3-D, not projected).
+  [[nodiscard]] Eigen::Vector3d centre(Joint j) const noexcept {
+    if (j != Joint::RWrist && j != Joint::LWrist) return p(j);
+    const Eigen::Vector3d forearm = p(j) - p(*parent(j));
+    const double n = forearm.norm();
+    return n > kTiny ? Eigen::Vector3d(p(j) + (hand_length_ / n) * forearm) : p(j);
+  }
 
   // eq. 20: projection into the torso plane (u_z is unit).
   [[nodiscard]] Eigen::Vector3d project(const Eigen::Vector3d& u) const noexcept { return u - u.dot(uz_) * uz_; }
@@ -144,6 +154,7 @@ class Builder {
   const SkeletonFrame& f_;
   Eigen::Vector3d uz_;
   Eigen::Vector3d ux_;
+  double hand_length_;
 };
 
 void set_layout(CurveSet& c) {
@@ -194,14 +205,14 @@ CurveStatus build_human_curves(const SkeletonFrame& f, const BodyProfile& profil
   const BodyDimensions& d = profile.dimensions;
   const TorsoFrame torso = torso_frame(f[J::Neck].position, f[J::RHip].position, f[J::LHip].position);
   const HeadFrame head = head_frame(f, torso, d);
-  const Builder b(f, torso);
+  const Builder b(f, torso, d.hand_length_m);
 
   for (std::uint32_t k = 0; k < kPrimaryCurvePoints; ++k) {
     const PointSpec& s = kPrimary[k];
     Eigen::Vector3d& q = out.points[k];
     switch (s.rule) {
-      case Rule::Inner: q = b.p(s.joint) + half_width(s.joint, d) * b.boundary_direction(s.joint); break;
-      case Rule::Outer: q = b.p(s.joint) - half_width(s.joint, d) * b.boundary_direction(s.joint); break;
+      case Rule::Inner: q = b.centre(s.joint) + half_width(s.joint, d) * b.boundary_direction(s.joint); break;
+      case Rule::Outer: q = b.centre(s.joint) - half_width(s.joint, d) * b.boundary_direction(s.joint); break;
       case Rule::Neck7: q = torso.T * d.neck_right_torso; break;  // eq. 8
       case Rule::Head8: q = head.T * d.head_right_head; break;    // eq. 16
       case Rule::Head9: q = head.T * d.head_left_head; break;     // eq. 17
@@ -218,8 +229,8 @@ CurveStatus build_human_curves(const SkeletonFrame& f, const BodyProfile& profil
     const Joint chain[3] = {s.root, s.middle, s.end};
     for (int k = 0; k < 3; ++k) {
       const double w = half_width(chain[k], d);
-      q[k] = b.p(chain[k]) + w * uz;
-      q[5 - k] = b.p(chain[k]) - w * uz;
+      q[k] = b.centre(chain[k]) + w * uz;
+      q[5 - k] = b.centre(chain[k]) - w * uz;
     }
   }
   Eigen::Vector3d* t = &out.points[out.curves[static_cast<std::size_t>(HumanCurve::TorsoSide)].first];

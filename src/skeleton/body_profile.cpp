@@ -120,6 +120,8 @@ BodyProfile load_body_profile(const std::filesystem::path& path) {
     dim.head_left_head = r.vec3(d, "head_left_head", "dimensions.head_left_head");
     dim.arm_half_width_m = r.positive(d, "arm_half_width", "dimensions.arm_half_width");
     dim.hand_half_width_m = r.positive(d, "hand_half_width", "dimensions.hand_half_width");
+    if (d["hand_length"]) dim.hand_length_m = r.number(d, "hand_length", "dimensions.hand_length");
+    if (dim.hand_length_m < 0.0) throw InputError(file, line_of(d["hand_length"]), "dimensions.hand_length", "must be >= 0");
     dim.leg_half_width_m = r.positive(d, "leg_half_width", "dimensions.leg_half_width");
     dim.foot_half_width_m = r.positive(d, "foot_half_width", "dimensions.foot_half_width");
     dim.torso_half_depth_m = r.positive(d, "torso_half_depth", "dimensions.torso_half_depth");
@@ -160,6 +162,7 @@ void save_body_profile(const BodyProfile& p, const std::filesystem::path& path) 
   vec("head_left_head", d.head_left_head);
   out << YAML::Key << "arm_half_width" << YAML::Value << d.arm_half_width_m;
   out << YAML::Key << "hand_half_width" << YAML::Value << d.hand_half_width_m;
+  out << YAML::Key << "hand_length" << YAML::Value << d.hand_length_m;
   out << YAML::Key << "leg_half_width" << YAML::Value << d.leg_half_width_m;
   out << YAML::Key << "foot_half_width" << YAML::Value << d.foot_half_width_m;
   out << YAML::Key << "torso_half_depth" << YAML::Value << d.torso_half_depth_m;

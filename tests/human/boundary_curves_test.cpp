@@ -88,10 +88,18 @@ TEST(BoundaryCurves, JointPointsLieOnTheBisectorAtHalfWidth) {
   // Inner means towards the body: the right armpit BP1 lies nearer the midline than the shoulder.
   EXPECT_GT(bp(c, 1).y(), f[Joint::RShoulder].position.y());
   EXPECT_LT(bp(c, 16).y(), f[Joint::LShoulder].position.y());
-  // Hand points are normal to the direction to the parent.
+  // Hand points are normal to the direction to the parent, centred hand_length beyond the wrist.
   const Eigen::Vector3d w = f[Joint::RWrist].position;
-  EXPECT_NEAR((bp(c, 3) - w).dot(proj(w - e).normalized()), 0.0, 1e-12);
-  EXPECT_NEAR((bp(c, 3) - w).norm(), d.hand_half_width_m, 1e-12);
+  const Eigen::Vector3d hand = w + d.hand_length_m * (w - e).normalized();
+  EXPECT_NEAR((bp(c, 3) - hand).dot(proj(w - e).normalized()), 0.0, 1e-12);
+  EXPECT_NEAR((bp(c, 3) - hand).norm(), d.hand_half_width_m, 1e-12);
+  EXPECT_TRUE((0.5 * (bp(c, 3) + bp(c, 4))).isApprox(hand, 1e-12));
+  // With no hand length, the paper's points: at the wrist itself.
+  BodyProfile paper = default_adult_profile();
+  paper.dimensions.hand_length_m = 0.0;
+  CurveSet at_wrist = make_human_curve_set();
+  ASSERT_EQ(build_human_curves(f, paper, at_wrist), CurveStatus::Ok);
+  EXPECT_TRUE((0.5 * (bp(at_wrist, 3) + bp(at_wrist, 4))).isApprox(w, 1e-12));
 }
 
 TEST(BoundaryCurves, SideProfilesAreOffsetAlongTheChestNormal) {

@@ -75,8 +75,9 @@ const char* to_string(DitherPoint p) noexcept;
 
 struct DitherResult {
   DitherPoint point = DitherPoint::Link2;
-  std::vector<double> flicker_start_m;  ///< per run: largest distance with a non-clear verdict
-  std::vector<double> solid_m;          ///< per run: distance from which every frame is non-clear
+  std::vector<double> flicker_start_m;  ///< per run: largest true distance with a non-clear verdict
+  std::vector<double> solid_m;          ///< per run: below this every frame before contact is non-clear
+  // Frames without data (NoData) and frames after contact are left out.
   std::vector<double> band_m;           ///< per run: flicker_start − solid (the paper's "error")
 };
 

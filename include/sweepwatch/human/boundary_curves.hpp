@@ -10,7 +10,8 @@
 /// (outer side down, inner side up, BP17–BP21), crotch BP22, right leg (inner down, outer up,
 /// BP23–BP27), closed back to BP1. A joint contributes its two points on the bisector b of the
 /// torso-plane projections of the directions to its parent and child (eqs 18–21), offset by the
-/// limb's half-width; a hand or foot its two points normal to the direction to its parent.
+/// limb's half-width; a hand or foot its two points normal to the direction to its parent (a hand's
+/// centred `hand_length_m` beyond the wrist: the tracker's wrist is not the fingertip).
 
 #include <cstdint>
 

@@ -33,6 +33,9 @@ struct BodyDimensions {
   Eigen::Vector3d head_left_head{0.2, 0.15, 0.0};       ///< BP9, eq. 17
   double arm_half_width_m = 0.05;    ///< shoulder/elbow boundary points either side of the joint
   double hand_half_width_m = 0.05;   ///< wrist boundary points
+  /// The tracked wrist is not the fingertip: the hand's boundary points sit this far beyond the
+  /// wrist along the forearm (0 puts them at the wrist, as in the paper).
+  double hand_length_m = 0.08;
   double leg_half_width_m = 0.08;    ///< hip/knee boundary points
   double foot_half_width_m = 0.06;   ///< ankle boundary points
   double torso_half_depth_m = 0.12;  ///< side profile: chest/back offset along u_z
