@@ -79,7 +79,9 @@ RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot) {
   m.first_contact_s = gt.first_contact();
   m.min_distance_m = gt.min_distance_m;
   ReplayOptions o;
+  Verdict at_contact = Verdict::Clear;
   o.on_event = [&](const MonitorEvent& e, const Monitor&) {
+    if (m.true_contact && e.time <= m.first_contact_s) at_contact = e.verdict;
     if (e.reason == VerdictReason::NoData) ++m.no_data_events;
     if (e.verdict == Verdict::Warning) ++m.warning_frames;
     if (e.verdict == Verdict::Stop && e.reason == VerdictReason::CollisionPredicted) {
@@ -95,7 +97,9 @@ RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot) {
   m.joints_repaired = r.joints_repaired;
   m.timing = r.timing;
   if (m.true_contact) {
-    m.missed = !m.first_stop_s || *m.first_stop_s >= m.first_contact_s;
+    m.predicted = m.first_stop_s && *m.first_stop_s < m.first_contact_s;
+    m.stopped_blind = !m.predicted && at_contact == Verdict::Stop;
+    m.missed = !m.predicted && !m.stopped_blind;
     if (m.first_stop_s) m.lead_time_s = m.first_contact_s - *m.first_stop_s;
   }
   return m;
@@ -325,16 +329,16 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
                          const std::optional<std::array<DitherResult, kDitherPoints>>& dither) {
   std::filesystem::create_directories(folder);
   std::ostringstream csv;
-  csv << "run,true_contact,first_contact_s,min_distance_m,first_stop_s,lead_time_s,missed,frames,stop_frames,false_alarm_frames,"
+  csv << "run,true_contact,first_contact_s,min_distance_m,first_stop_s,lead_time_s,missed,stopped_blind,frames,stop_frames,false_alarm_frames,"
          "warning_frames,no_data_events,frames_rejected,joints_repaired,joints_occluded,joints_wild,total_ms_mean,total_ms_p99\n";
   std::ostringstream md;
   md << "# sweepwatch evaluation: " << suite << "\n\n";
-  std::size_t contacts = 0, missed = 0, clear_runs = 0, clear_with_stop = 0, false_frames = 0, frames = 0, rejected = 0, repaired = 0;
+  std::size_t contacts = 0, missed = 0, blind = 0, clear_runs = 0, clear_with_stop = 0, false_frames = 0, frames = 0, rejected = 0, repaired = 0;
   std::vector<double> leads;
   for (const RunMetrics& r : runs) {
     csv << '"' << r.name << "\"," << r.true_contact << ',' << r.first_contact_s << ',' << r.min_distance_m << ','
         << (r.first_stop_s ? std::to_string(*r.first_stop_s) : "") << ',' << (r.true_contact && r.first_stop_s ? std::to_string(r.lead_time_s) : "")
-        << ',' << r.missed << ',' << r.frames << ',' << r.stop_frames << ',' << r.false_alarm_frames << ',' << r.warning_frames << ','
+        << ',' << r.missed << ',' << r.stopped_blind << ',' << r.frames << ',' << r.stop_frames << ',' << r.false_alarm_frames << ',' << r.warning_frames << ','
         << r.no_data_events << ',' << r.frames_rejected << ',' << r.joints_repaired << ',' << r.tracker.joints_occluded << ','
         << r.tracker.joints_wild << ',' << r.timing.total.mean << ',' << r.timing.total.p99 << '\n';
     frames += r.frames;
@@ -344,7 +348,8 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
     if (r.true_contact) {
       ++contacts;
       missed += r.missed ? 1 : 0;
-      if (!r.missed) leads.push_back(r.lead_time_s);
+      blind += r.stopped_blind ? 1 : 0;
+      if (r.predicted) leads.push_back(r.lead_time_s);
     } else {
       ++clear_runs;
       clear_with_stop += r.first_stop_s ? 1 : 0;
@@ -352,10 +357,11 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
   }
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "| runs | with true contact | missed | lead time mean / min (s) | runs without contact | of those with a stop | "
-                "false-alarm frames | frames | rejected | joints repaired |\n|---|---|---|---|---|---|---|---|---|---|\n"
-                "| %zu | %zu | %zu | %.3f / %.3f | %zu | %zu | %zu | %zu | %zu | %zu |\n\n",
-                runs.size(), contacts, missed, mean(leads), leads.empty() ? 0.0 : *std::min_element(leads.begin(), leads.end()), clear_runs,
+                "| runs | with true contact | predicted in time | stopped blind (no data) | missed | lead time mean / min (s) | "
+                "runs without contact | of those with a stop | false-alarm frames | frames | rejected | joints repaired |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+                "| %zu | %zu | %zu | %zu | %zu | %.3f / %.3f | %zu | %zu | %zu | %zu | %zu | %zu |\n\n",
+                runs.size(), contacts, contacts - missed - blind, blind, missed, mean(leads), leads.empty() ? 0.0 : *std::min_element(leads.begin(), leads.end()), clear_runs,
                 clear_with_stop, false_frames, frames, rejected, repaired);
   md << "## Totals\n\n" << buf;
   md << "## Runs\n\n| run | ground truth | first stop | lead (s) | false-alarm frames | rejected | repaired | total ms mean / p99 |\n"
@@ -364,7 +370,8 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
     std::string gt = r.true_contact ? "contact " + std::to_string(r.first_contact_s).substr(0, 5) + " s"
                                     : "clear, closest " + std::to_string(r.min_distance_m).substr(0, 5) + " m";
     std::string stop = r.first_stop_s ? std::to_string(*r.first_stop_s).substr(0, 5) + " s" : "none";
-    std::string lead = r.true_contact ? (r.missed ? "**MISSED**" : std::to_string(r.lead_time_s).substr(0, 5)) : "-";
+    std::string lead = "-";
+    if (r.true_contact) lead = r.predicted ? std::to_string(r.lead_time_s).substr(0, 5) : r.stopped_blind ? "not predicted; stopped blind" : "**MISSED**";
     std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %zu | %zu | %zu | %.2f / %.2f |\n", r.name.c_str(), gt.c_str(), stop.c_str(),
                   lead.c_str(), r.false_alarm_frames, r.frames_rejected, r.joints_repaired, r.timing.total.mean, r.timing.total.p99);
     md << buf;
@@ -375,13 +382,13 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
   for (const RunMetrics& r : runs) {
     if (r.true_contact) {
       lead_labels.push_back(r.name);
-      lead_values.push_back(r.missed ? 0.0 : r.lead_time_s);
-      colours.push_back(r.missed ? "red" : "steelblue");
+      lead_values.push_back(r.predicted ? r.lead_time_s : 0.0);
+      colours.push_back(r.predicted ? "steelblue" : "red");
     }
     alarm_labels.push_back(r.name);
     alarm_values.push_back(static_cast<double>(r.false_alarm_frames));
   }
-  write(folder / "lead_times.svg", bar_chart("Warning lead time before the true contact (red: missed)", "s", lead_labels, lead_values, {}, colours));
+  write(folder / "lead_times.svg", bar_chart("Lead time of the first stop before the true contact (red: not predicted)", "s", lead_labels, lead_values, {}, colours));
   write(folder / "false_alarms.svg", bar_chart("False-alarm frames (a stop with no contact within the window + 0.2 s)", "frames", alarm_labels, alarm_values));
   md << "\n![lead times](lead_times.svg)\n\n![false alarms](false_alarms.svg)\n";
   if (dither) {

@@ -119,3 +119,40 @@ TEST(TrackerSimulator, NoisyScenariosStillAgreeWithTheGroundTruth) {
 
 }  // namespace
 }  // namespace sweepwatch
+
+#include "sweepwatch/eval/evaluation.hpp"
+#include "sweepwatch/io/input_error.hpp"
+
+namespace sweepwatch {
+namespace {
+
+TEST(Evaluation, SuiteExpandsToEveryCombination) {
+  test::TempDir dir;
+  test::write_file(dir / "s.yaml", std::string("sweepwatch_suite: 1\nname: t\nscenarios: [") + SWEEPWATCH_SOURCE_DIR +
+                                       "/scenarios/task1-mixing-across-clear.yaml, " + SWEEPWATCH_SOURCE_DIR +
+                                       "/scenarios/task1-mixing-across-collision.yaml]\n"
+                                       "placements: [[0, 0], [0.1, 0], [0, 0.1]]\n"
+                                       "trackers:\n  - {name: clean}\n  - {name: noisy, seeds: [1, 2]}\ndither: false\n");
+  const Suite s = load_suite(dir / "s.yaml");
+  EXPECT_EQ(s.runs.size(), 2U * 3U * 3U);
+  EXPECT_FALSE(s.dither);
+  test::write_file(dir / "bad.yaml", "sweepwatch_suite: 1\nplacements: [[0]]\nscenarios: [a.yaml]\n");
+  EXPECT_THROW(load_suite(dir / "bad.yaml"), InputError);
+  test::write_file(dir / "none.yaml", "sweepwatch_suite: 1\n");
+  EXPECT_THROW(load_suite(dir / "none.yaml"), InputError);
+}
+
+TEST(Evaluation, RunMetricsFollowTheGroundTruth) {
+  const Scenario hit = load_scenario(std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios/task2-hammering-in-front-collision.yaml");
+  const RunMetrics m = evaluate_run(hit, sweep_schedule(hit));
+  EXPECT_TRUE(m.true_contact);
+  EXPECT_FALSE(m.missed);
+  ASSERT_TRUE(m.first_stop_s.has_value());
+  EXPECT_NEAR(m.lead_time_s, m.first_contact_s - *m.first_stop_s, 1e-12);
+  EXPECT_GT(m.stop_frames, 0U);
+  EXPECT_LE(m.false_alarm_frames, m.stop_frames);
+  EXPECT_EQ(m.frames, hit.camera.frames.size());
+}
+
+}  // namespace
+}  // namespace sweepwatch

@@ -25,7 +25,11 @@ struct RunMetrics {
   double min_distance_m = 0.0;
   std::optional<double> first_stop_s;  ///< first stop for a predicted collision
   double lead_time_s = 0.0;            ///< first_contact − first stop (when both exist)
-  bool missed = false;                 ///< a true contact without a stop before it
+  /// A true contact with neither a stop for a predicted collision before it nor a stop of any
+  /// kind (also "no data") in force at its moment.
+  bool missed = false;
+  bool predicted = false;              ///< a stop for a predicted collision came before the contact
+  bool stopped_blind = false;          ///< not predicted, but a "no data" stop was in force at contact
   std::size_t frames = 0;
   std::size_t stop_frames = 0;         ///< frames with a stop for a predicted collision
   /// Of those, the ones with no true contact within the prediction window plus 0.2 s.
