@@ -9,6 +9,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "../io/yaml_file.hpp"
+
 #include "sweepwatch/human/torso_frame.hpp"
 #include "sweepwatch/io/input_error.hpp"
 
@@ -107,15 +109,8 @@ RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot) {
 
 Suite load_suite(const std::filesystem::path& path) {
   const std::string file = path.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw InputError(file, 0, "", "cannot open");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file, static_cast<std::size_t>(e.mark.line + 1), "", e.msg);
-  }
-  auto line = [](const YAML::Node& n) { return n.Mark().line >= 0 ? static_cast<std::size_t>(n.Mark().line) + 1 : 0; };
+  const YAML::Node root = detail::load_yaml_file(file);
+  const auto line = detail::yaml_line;
   auto need = [&](const YAML::Node& parent, const char* key) {
     if (!parent[key]) throw InputError(file, line(parent), key, "missing");
     return parent[key];

@@ -5,6 +5,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "../io/yaml_file.hpp"
+
 #include "sweepwatch/io/input_error.hpp"
 #include "sweepwatch/io/source.hpp"
 
@@ -16,7 +18,7 @@ constexpr int kFormatVersion = 1;
 struct Yaml {
   std::string file;
 
-  static std::size_t line(const YAML::Node& n) { return n.Mark().line >= 0 ? static_cast<std::size_t>(n.Mark().line) + 1 : 0; }
+  static std::size_t line(const YAML::Node& n) { return detail::yaml_line(n); }
 
   YAML::Node require(const YAML::Node& parent, const char* key, const std::string& path) const {
     YAML::Node n = parent[key];
@@ -114,14 +116,7 @@ void place_human(Scenario& s, const Eigen::Isometry3d& T_world_new_world) {
 
 Scenario load_scenario(const std::filesystem::path& path) {
   const std::string file = path.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw InputError(file, 0, "", "cannot open");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file, static_cast<std::size_t>(e.mark.line + 1), "", e.msg);
-  }
+  const YAML::Node root = detail::load_yaml_file(file);
   const Yaml y{file};
   if (!root.IsMap()) throw InputError(file, 0, "", "expected a YAML mapping");
   const double version = y.number(y.require(root, "sweepwatch_scenario", "sweepwatch_scenario"), "sweepwatch_scenario");

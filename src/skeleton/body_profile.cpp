@@ -5,6 +5,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "../io/yaml_file.hpp"
+
 #include "sweepwatch/io/input_error.hpp"
 
 namespace sweepwatch {
@@ -12,7 +14,7 @@ namespace {
 
 constexpr int kFormatVersion = 1;
 
-std::size_t line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? static_cast<std::size_t>(n.Mark().line) + 1 : 0; }
+std::size_t line_of(const YAML::Node& n) { return detail::yaml_line(n); }
 
 struct Reader {
   std::string file;
@@ -81,14 +83,7 @@ BodyProfile default_adult_profile() {
 
 BodyProfile load_body_profile(const std::filesystem::path& path) {
   const std::string file = path.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw InputError(file, 0, "", "cannot open");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file, static_cast<std::size_t>(e.mark.line + 1), "", e.msg);
-  }
+  const YAML::Node root = detail::load_yaml_file(file);
   Reader r{file};
   if (!root.IsMap()) throw InputError(file, 0, "", "expected a YAML mapping");
   const double version = r.number(root, "sweepwatch_body_profile", "sweepwatch_body_profile");
