@@ -2,12 +2,16 @@
 // filter + repair (§3.2, §3.4), boundary curves (§3.3), sweep (§3.5), collision check (§4),
 // and the offline robot sweep. Each reports p50 / p99 / max besides Google Benchmark's mean.
 
+#include <algorithm>
+#include <filesystem>
 #include <random>
 
 #include "bench_support.hpp"
 #include "sweepwatch/collision/collision_check.hpp"
 #include "sweepwatch/human/boundary_curves.hpp"
 #include "sweepwatch/io/bvh.hpp"
+#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/monitor/scenario.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
 #include "sweepwatch/skeleton/frame_cleaning.hpp"
 #include "sweepwatch/sweep/sweep.hpp"
@@ -158,6 +162,45 @@ void BM_CollisionCheck(benchmark::State& state) {
   lat.publish(state);
 }
 BENCHMARK(BM_CollisionCheck)->ArgName("mask")->Arg(1)->Arg(0);
+
+// The whole monitor cycle over the bundled scenarios' camera frames (thousands of frames in all),
+// each scenario with its own robot sweep: p50 / p99 / max of Monitor::process.
+void BM_MonitorCycleDemoScenarios(benchmark::State& state) {
+  struct Run {
+    Scenario scenario;
+    SweptVolume robot;
+  };
+  static std::vector<Run> runs = [] {
+    std::vector<Run> r;
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(SWEEPWATCH_SCENARIO_DIR))
+      if (e.path().extension() == ".yaml") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      Scenario s = load_scenario(f);
+      SweptVolume v = sweep_schedule(s);
+      r.push_back({std::move(s), std::move(v)});
+    }
+    return r;
+  }();
+  Latency total;
+  std::size_t frames = 0;
+  for (auto _ : state) {
+    for (const Run& run : runs) {
+      Monitor monitor(run.scenario.monitor, run.robot);
+      for (const SkeletonFrame& f : run.scenario.camera.frames) {
+        total.start();
+        const MonitorEvent& e = monitor.process(f);
+        total.stop();
+        benchmark::DoNotOptimize(e.verdict);
+        ++frames;
+      }
+    }
+  }
+  state.counters["frames"] = static_cast<double>(frames);
+  total.publish(state);
+}
+BENCHMARK(BM_MonitorCycleDemoScenarios)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // Offline: the whole robot sweep of the real UR5 Movement_No1 (35.8 s) at 10 mm.
 void BM_RobotSweepPrecompute(benchmark::State& state) {

@@ -32,6 +32,7 @@ Monitor::Monitor(const MonitorSettings& settings, const SweptVolume& robot)
       previous_(make_human_curve_set()),
       current_(make_human_curve_set()),
       predicted_(make_human_curve_set()) {
+  last_seen_.fill(-std::numeric_limits<double>::infinity());
   if (std::abs(robot.spacing() - settings.grid_spacing_m) > 1e-12)
     throw std::invalid_argument("robot sweep grid " + std::to_string(robot.spacing()) + " m differs from the monitor grid " +
                                 std::to_string(settings.grid_spacing_m) + " m");
@@ -40,6 +41,7 @@ Monitor::Monitor(const MonitorSettings& settings, const SweptVolume& robot)
     throw std::invalid_argument("prediction shift must be > 0 s");
   if (!(settings.max_prediction_speed_mps > 0.0)) throw std::invalid_argument("maximum prediction speed must be > 0 m/s");
   if (!(settings.stop_horizon_s >= 0.0)) throw std::invalid_argument("stop horizon must be >= 0 s");
+  if (!(settings.carry_hidden_s >= 0.0)) throw std::invalid_argument("carry time must be >= 0 s");
   const std::size_t n = expected_voxels(settings.grid_spacing_m);
   human_.reserve(n, n);
   checker_.prepare(robot_);
@@ -113,6 +115,65 @@ void Monitor::predict_constant_velocity(double t) noexcept {
   }
 }
 
+namespace {
+// Every joint but the trunk, each after its parent.
+constexpr std::array<Joint, kJointCount - 3> kCarryOrder = {
+    Joint::Nose,   Joint::REye,   Joint::LEye,   Joint::REar,   Joint::LEar,  Joint::RShoulder, Joint::LShoulder, Joint::RElbow,
+    Joint::LElbow, Joint::RWrist, Joint::LWrist, Joint::RKnee,  Joint::LKnee, Joint::RAnkle,    Joint::LAnkle};
+}  // namespace
+
+std::uint8_t Monitor::carry_hidden_joints(double t) noexcept {
+  SkeletonFrame& f = event_.repaired;
+  if (!(settings_.carry_hidden_s > 0.0)) return 0;
+  std::uint8_t carried = 0;
+  const auto carry = [&](Joint j, const Eigen::Vector3d& anchor) {
+    JointState& s = f[j];
+    s.position = anchor + last_offset_[index(j)];
+    s.confidence = 0.0F;
+    s.status = JointStatus::Repaired;
+    s.mapped_to = j;
+    ++carried;
+  };
+  // The trunk first: a hidden hip from the neck, a hidden neck from the hips' midpoint.
+  const auto recent = [&](Joint j) { return t - last_seen_[index(j)] <= settings_.carry_hidden_s; };
+  if (f[Joint::Neck].observed()) {
+    for (Joint hip : {Joint::RHip, Joint::LHip})
+      if (f[hip].missing() && recent(hip)) carry(hip, f[Joint::Neck].position);
+  } else if (f[Joint::Neck].missing() && f[Joint::RHip].observed() && f[Joint::LHip].observed() && recent(Joint::Neck)) {
+    carry(Joint::Neck, 0.5 * (f[Joint::RHip].position + f[Joint::LHip].position));
+  }
+  if (f[Joint::Neck].missing() || f[Joint::RHip].missing() || f[Joint::LHip].missing()) return carried;
+  for (Joint j : kCarryOrder) {
+    const JointState& s = f[j];
+    const Joint p = *parent(j);
+    if (!s.missing() || !f[p].present() || !recent(j)) continue;
+    carry(j, f[p].position);
+  }
+  return carried;
+}
+
+void Monitor::remember_observed_joints(double t) noexcept {
+  const SkeletonFrame& f = event_.repaired;
+  if (f[Joint::Neck].observed()) {
+    for (Joint hip : {Joint::RHip, Joint::LHip})
+      if (f[hip].observed()) {
+        last_offset_[index(hip)] = f[hip].position - f[Joint::Neck].position;
+        last_seen_[index(hip)] = t;
+      }
+    if (f[Joint::RHip].observed() && f[Joint::LHip].observed()) {
+      last_offset_[index(Joint::Neck)] = f[Joint::Neck].position - 0.5 * (f[Joint::RHip].position + f[Joint::LHip].position);
+      last_seen_[index(Joint::Neck)] = t;
+    }
+  }
+  for (Joint j : kCarryOrder) {
+    const Joint p = *parent(j);
+    if (f[j].observed() && f[p].present()) {
+      last_offset_[index(j)] = f[j].position - f[p].position;
+      last_seen_[index(j)] = t;
+    }
+  }
+}
+
 const MonitorEvent& Monitor::tick(double now) noexcept {
   begin_event(now, false);
   apply_staleness(last_reason_);
@@ -131,8 +192,15 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   }
   last_frame_time_ = t;
 
+  // Filter (§3.2), carry briefly hidden joints, repair the rest (§3.4).
   event_.repaired = frame;
-  event_.clean = clean_frame(event_.repaired, settings_.profile);
+  event_.clean = CleanResult{};
+  event_.clean.filter = check_plausibility(event_.repaired, settings_.profile);
+  if (event_.clean.filter.accepted()) {
+    const std::uint8_t carried = carry_hidden_joints(t);
+    event_.clean.repair = repair(event_.repaired, settings_.profile);
+    if (event_.clean.repair.ok()) event_.clean.repair.joints_repaired = static_cast<std::uint8_t>(event_.clean.repair.joints_repaired + carried);
+  }
   event_.timing.filter_repair_ms = ms_since(start);
   if (!event_.clean.accepted()) {
     apply_staleness(VerdictReason::HeldAfterRejection);
@@ -149,6 +217,7 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
     return event_;
   }
   event_.frame_accepted = true;
+  remember_observed_joints(t);
   last_accepted_time_ = t;
   event_.since_accepted_s = 0.0;
 

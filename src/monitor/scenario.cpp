@@ -140,6 +140,8 @@ Scenario load_scenario(const std::filesystem::path& path) {
     m.prediction_shift_s = y.positive_or(mon, "prediction_shift", "monitor.prediction_shift", m.prediction_shift_s);
     m.max_prediction_speed_mps = y.positive_or(mon, "max_prediction_speed", "monitor.max_prediction_speed", m.max_prediction_speed_mps);
     m.velocity_time_constant_s = y.positive_or(mon, "velocity_time_constant", "monitor.velocity_time_constant", m.velocity_time_constant_s);
+    m.carry_hidden_s = y.number_or(mon, "carry_hidden", "monitor.carry_hidden", m.carry_hidden_s);
+    if (m.carry_hidden_s < 0.0) throw InputError(file, Yaml::line(mon["carry_hidden"]), "monitor.carry_hidden", "must be >= 0 s");
     m.limb_horizon_s = y.positive_or(mon, "limb_horizon", "monitor.limb_horizon", m.limb_horizon_s);
     m.stale_timeout_s = y.positive_or(mon, "stale_timeout", "monitor.stale_timeout", m.stale_timeout_s);
     m.stop_horizon_s = y.number_or(mon, "stop_horizon", "monitor.stop_horizon", m.stop_horizon_s);

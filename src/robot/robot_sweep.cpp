@@ -12,7 +12,6 @@ RobotCurveBuilder::RobotCurveBuilder(const RobotModel& model, double spacing_m) 
     const double r = model.link_radius_m[b];
     if (!(r > 0.0)) throw std::invalid_argument("link " + std::to_string(b + 1) + " radius must be > 0");
     const auto& path = model.link_paths[b];
-    const auto per_ring = static_cast<std::uint32_t>(std::max(8.0, std::ceil(2.0 * M_PI * r / spacing_m)));
     for (std::size_t s = 0; s + 1 < path.size(); ++s) {
       const Eigen::Vector3d a = path[s];
       const Eigen::Vector3d c = path[s + 1];
@@ -24,17 +23,24 @@ RobotCurveBuilder::RobotCurveBuilder(const RobotModel& model, double spacing_m) 
       e.cwiseAbs().minCoeff(&axis);
       const Eigen::Vector3d e1 = (Eigen::Vector3d::Unit(axis) - e[axis] * e).normalized();
       const Eigen::Vector3d e2 = e.cross(e1);
-      const auto rings = static_cast<std::uint32_t>(std::ceil(len / spacing_m - 1e-9)) + 1;
-      for (std::uint32_t k = 0; k < rings; ++k) {
-        const Eigen::Vector3d centre = a + (len * k / (rings - 1)) * e;
-        layout_.curves.push_back({static_cast<std::uint32_t>(local_.size()), per_ring, true});
-        for (std::uint32_t j = 0; j < per_ring; ++j) {
-          const double phi = 2.0 * M_PI * j / per_ring;
-          local_.push_back(centre + r * (std::cos(phi) * e1 + std::sin(phi) * e2));
+      // A ring of radius rr around `centre`, points at most one spacing apart (a lone point for 0).
+      const auto ring = [&](const Eigen::Vector3d& centre, double rr) {
+        const auto n = rr > 0.0 ? static_cast<std::uint32_t>(std::max(8.0, std::ceil(2.0 * M_PI * rr / spacing_m))) : 1U;
+        layout_.curves.push_back({static_cast<std::uint32_t>(local_.size()), n, n > 1});
+        for (std::uint32_t j = 0; j < n; ++j) {
+          const double phi = 2.0 * M_PI * j / n;
+          local_.push_back(centre + rr * (std::cos(phi) * e1 + std::sin(phi) * e2));
           body_.push_back(static_cast<std::uint8_t>(b));
           layout_.labels.push_back(robot_label(b));
         }
-      }
+      };
+      const auto rings = static_cast<std::uint32_t>(std::ceil(len / spacing_m - 1e-9)) + 1;
+      for (std::uint32_t k = 0; k < rings; ++k) ring(a + (len * k / (rings - 1)) * e, r);
+      // Both ends closed by concentric rings down to the axis: a hand coming at a link end-on
+      // (the tool flange, say) must meet a surface, not an open tube.
+      const auto steps = static_cast<std::uint32_t>(std::ceil(r / spacing_m - 1e-9));
+      for (const Eigen::Vector3d& end : {a, c})
+        for (std::uint32_t k = 0; k < steps; ++k) ring(end, r * k / steps);
     }
   }
   layout_.points.assign(local_.size(), Eigen::Vector3d::Zero());

@@ -40,15 +40,15 @@ bool mean_of_observed(const SkeletonFrame& f, Joint a, Joint b, Eigen::Vector3d&
 
 RepairResult repair(SkeletonFrame& frame, const BodyProfile& profile) noexcept {
   RepairResult r;
-  if (!frame[Joint::Neck].observed()) {
+  if (frame[Joint::Neck].missing()) {
     r.status = RepairStatus::NeckMissing;
     return r;
   }
-  if (!frame[Joint::RHip].observed()) {
+  if (frame[Joint::RHip].missing()) {
     r.status = RepairStatus::RHipMissing;
     return r;
   }
-  if (!frame[Joint::LHip].observed()) {
+  if (frame[Joint::LHip].missing()) {
     r.status = RepairStatus::LHipMissing;
     return r;
   }

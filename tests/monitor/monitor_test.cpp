@@ -142,6 +142,7 @@ TEST(Monitor, RejectedFramesHoldTheVerdictThenStop) {
   StillRobot r;
   MonitorSettings settings;
   settings.stale_timeout_s = 0.1;
+  settings.carry_hidden_s = 0.0;  // the paper's per-frame rules only
   Monitor m(settings, r.robot);
   EXPECT_EQ(m.process(walk_frame(0, 1.0)).verdict, Verdict::Clear);
   EXPECT_EQ(m.process(walk_frame(4, 1.033)).verdict, Verdict::Clear);
@@ -160,6 +161,28 @@ TEST(Monitor, RejectedFramesHoldTheVerdictThenStop) {
   headless.clear(Joint::Neck);
   EXPECT_EQ(m.process(headless).verdict, Verdict::Stop);
   EXPECT_EQ(m.process(walk_frame(16, 1.3)).verdict, Verdict::Clear);  // sees again
+}
+
+TEST(Monitor, HiddenJointKeepsItsOffsetForTheCarryTimeThenFallsBackToItsParent) {
+  StillRobot r;
+  MonitorSettings settings;
+  settings.carry_hidden_s = 0.1;
+  Monitor m(settings, r.robot);
+  const SkeletonFrame seen = walk_frame(0, 1.0);
+  m.process(seen);
+  const Eigen::Vector3d offset = seen[Joint::RWrist].position - seen[Joint::RElbow].position;
+  SkeletonFrame hidden = walk_frame(4, 1.037);
+  hidden.clear(Joint::RWrist);
+  const MonitorEvent& carried = m.process(hidden);
+  ASSERT_TRUE(carried.frame_accepted);
+  EXPECT_TRUE(carried.repaired[Joint::RWrist].repaired());
+  EXPECT_EQ(carried.repaired[Joint::RWrist].mapped_to, Joint::RWrist);
+  EXPECT_TRUE(carried.repaired[Joint::RWrist].position.isApprox(hidden[Joint::RElbow].position + offset, 1e-12));
+  hidden = walk_frame(8, 1.15);  // 150 ms after it was last seen: §3.4's mapping again
+  hidden.clear(Joint::RWrist);
+  const MonitorEvent& mapped = m.process(hidden);
+  EXPECT_EQ(mapped.repaired[Joint::RWrist].mapped_to, Joint::RElbow);
+  EXPECT_EQ(mapped.repaired[Joint::RWrist].position, hidden[Joint::RElbow].position);
 }
 
 TEST(Monitor, TimeGoingBackwardsIsDropped) {

@@ -34,8 +34,11 @@ TEST(RobotCurves, RingsLieOnEachLinksTubeAndAreDense) {
       double d = 1e9;
       for (std::size_t s = 0; s + 1 < path.size(); ++s)
         d = std::min(d, distance_to_segment(p, pose.body[body] * path[s], pose.body[body] * path[s + 1]));
-      ASSERT_NEAR(d, ur.link_radius_m[body], 1e-9);
-      ASSERT_LE((p - c.points[ring.first + (k + 1) % ring.count]).norm(), h + 1e-12);
+      // On the tube, or on one of the discs that close its ends: never outside it.
+      ASSERT_LE(d, ur.link_radius_m[body] + 1e-9);
+      if (ring.count > 1) {
+        ASSERT_LE((p - c.points[ring.first + (k + 1) % ring.count]).norm(), h + 1e-12);
+      }
     }
   }
   EXPECT_GT(builder.ring_count(), 100U);
@@ -63,7 +66,7 @@ TEST(RobotSweep, StillRobotOccupiesItsTubesForTheWholeTask) {
     double d = 1e9;
     for (std::size_t s = 0; s + 1 < path.size(); ++s)
       d = std::min(d, distance_to_segment(voxel_center(key, h), pose.body[body] * path[s], pose.body[body] * path[s + 1]));
-    ASSERT_NEAR(d, ur.link_radius_m[body], 0.5 * std::sqrt(3.0) * h + 1e-9);
+    ASSERT_LE(d, ur.link_radius_m[body] + 0.5 * std::sqrt(3.0) * h + 1e-9);
   });
 }
 
@@ -73,6 +76,25 @@ RobotTask real_task(double start) {
   t.trajectory = read_joint_trajectory_csv(test::shared_data("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
   t.start_time_s = start;
   return t;
+}
+
+TEST(RobotCurves, LinkEndsAreClosed) {
+  // Every link's two end discs: the voxel on the axis at each end of each path is occupied.
+  const double h = 0.01;
+  const RobotModel ur = ur5();
+  RobotTask still;
+  still.trajectory.t = {0.0, 1.0};
+  still.trajectory.q = {kPose, kPose};
+  SweptVolume v(h);
+  ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur, h), still, {}, v), SweepStatus::Ok);
+  RobotPose pose;
+  forward_kinematics(ur, kPose, pose);
+  for (std::size_t b = 0; b < kRobotDof; ++b)
+    for (const Eigen::Vector3d& end : {ur.link_paths[b].front(), ur.link_paths[b].back()}) {
+      VoxelKey k = 0;
+      ASSERT_TRUE(voxel_of(pose.body[b] * end, h, k));
+      EXPECT_NE(v.first(k), SweptVolume::kNone) << "link " << b + 1;
+    }
 }
 
 TEST(RobotSweep, RealTrajectoryTimesAreOnTheMonitorsClock) {

@@ -65,6 +65,12 @@ struct MonitorSettings {
   double velocity_time_constant_s = 0.1;  ///< ConstantVelocity: smoothing of the velocity estimate
   double stale_timeout_s = 0.111;   ///< no accepted frame for longer → Stop (default: 3 periods at 27 Hz)
   double stop_horizon_s = 0.3;      ///< predicted contact sooner than this → Stop, later → Warning
+  /// Beyond the paper's per-frame repair: a joint that disappears keeps its last observed offset
+  /// from its parent for up to this long (then §3.4's mapping onto the ancestor takes over). A
+  /// hand hidden behind the robot stays a hand instead of collapsing onto the elbow. The trunk too:
+  /// a hidden hip keeps its offset from the neck, a hidden neck from the hips' midpoint. Such
+  /// joints are Repaired with mapped_to = themselves. 0 disables.
+  double carry_hidden_s = 0.3;
   CollisionOptions collision{};
   BodyProfile profile = default_adult_profile();
   SweepOptions sweep{};
@@ -125,6 +131,8 @@ class Monitor {
   void begin_event(double time, bool has_frame) noexcept;
   void apply_staleness(VerdictReason held_reason) noexcept;
   void predict_constant_velocity(double t) noexcept;
+  std::uint8_t carry_hidden_joints(double t) noexcept;
+  void remember_observed_joints(double t) noexcept;
 
   MonitorSettings settings_;
   const SweptVolume& robot_;
@@ -135,6 +143,8 @@ class Monitor {
   CurveSet predicted_;
   SkeletonFrame previous_frame_{};
   std::array<Eigen::Vector3d, kJointCount> velocity_{};  // smoothed joint velocities, m/s
+  std::array<Eigen::Vector3d, kJointCount> last_offset_{};  // last observed joint − parent
+  std::array<double, kJointCount> last_seen_{};             // when, s (−inf: never)
   bool have_velocity_ = false;
   SkeletonFrame predicted_frame_{};
   std::vector<VoxelKey>* colliding_ = nullptr;

@@ -2,7 +2,8 @@
 /// \file
 /// The robot's boundary curves and its swept volume over a task (§4, offline part): every link
 /// is a tube of its radius around its path, drawn as rings no farther apart than the grid
-/// spacing, each ring a closed curve of points no farther apart than the grid spacing. The rings
+/// spacing, each ring a closed curve of points no farther apart than the grid spacing, and both
+/// ends of every tube closed by concentric rings down to its axis. The rings
 /// of consecutive poses are swept by the same routine as the human (sweep.hpp).
 
 #include <cstddef>

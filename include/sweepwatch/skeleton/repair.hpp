@@ -26,7 +26,8 @@ struct RepairResult {
   [[nodiscard]] bool ok() const noexcept { return status == RepairStatus::Repaired; }
 };
 
-/// Repairs `frame` in place. Requires the neck and both hips; otherwise leaves the frame
+/// Repairs `frame` in place. Requires the neck and both hips (observed, or already filled in by
+/// the caller, e.g. the monitor's carrying of briefly hidden joints); otherwise leaves the frame
 /// unchanged and reports why. Then:
 /// - a missing nose is approximated (§3.3) from the observed eyes (their mean), else the observed
 ///   ears (their mean, moved `nose_ahead_of_ears_m` forward along u_z), else the neck (moved
