@@ -287,6 +287,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
       s.camera = simulate_tracker(s.human, s.robot, s.schedule, m, &s.tracker_stats);
       std::vector<std::pair<double, bool>> seen;  // (true distance, not clear)
       bool seeing = false;
+      VerdictReason last_before_contact = VerdictReason::NoCollision;
       ReplayOptions o;
       o.on_event = [&](const MonitorEvent& e, const Monitor&) {
         seeing = seeing || e.frame_accepted;
@@ -297,6 +298,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
         f.transform(Eigen::Translation3d(P - d * gap - wrist0) * Eigen::Isometry3d(R));
         for (Joint j : kAllJoints) p[index(j)] = f[j].position;
         const double dist = human_robot_distance(p, ur, pose, HumanCapsuleRadii{});
+        if (dist >= 0.0) last_before_contact = e.reason;
         // Blind frames (no data) say nothing about distance; after contact the test is over.
         if (e.reason == VerdictReason::NoData || dist < 0.0) return;
         seen.emplace_back(dist, e.verdict != Verdict::Clear);
@@ -314,6 +316,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
       res.flicker_start_m.push_back(flicker);
       res.solid_m.push_back(solid);
       res.band_m.push_back(std::max(0.0, flicker - solid));
+      if (last_before_contact == VerdictReason::NoData) ++res.blind_at_contact;
       if (progress) progress(++done, kDitherPoints * runs);
     }
   }
@@ -393,17 +396,17 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
     dcsv << "point,run,flicker_start_m,solid_m,band_m\n";
     md << "\n## Dither test (Table I)\n\nRobot still at home; an outstretched hand approaches each point at 5 cm/s through the "
           "simulated tracker; distances are the ground truth's surface distances, in mm.\n\n"
-          "| location | flicker starts at (mean ± sd) | solid from (mean ± sd) | dither band (mean ± sd) | paper: band mean ± sd |\n"
-          "|---|---|---|---|---|\n";
+          "| location | flicker starts at (mean ± sd) | solid from (mean ± sd) | dither band (mean ± sd) | runs blind at contact | "
+          "paper: band mean ± sd |\n|---|---|---|---|---|---|\n";
     std::vector<std::string> labels;
     std::vector<double> values, errors;
     for (std::size_t k = 0; k < kDitherPoints; ++k) {
       const DitherResult& d = (*dither)[k];
       for (std::size_t i = 0; i < d.band_m.size(); ++i)
         dcsv << '"' << to_string(d.point) << "\"," << i << ',' << d.flicker_start_m[i] << ',' << d.solid_m[i] << ',' << d.band_m[i] << '\n';
-      std::snprintf(buf, sizeof buf, "| %s | %.1f ± %.1f | %.1f ± %.1f | %.1f ± %.1f | %.2f ± %.2f |\n", to_string(d.point),
+      std::snprintf(buf, sizeof buf, "| %s | %.1f ± %.1f | %.1f ± %.1f | %.1f ± %.1f | %zu of %zu | %.2f ± %.2f |\n", to_string(d.point),
                     1e3 * mean(d.flicker_start_m), 1e3 * stddev(d.flicker_start_m), 1e3 * mean(d.solid_m), 1e3 * stddev(d.solid_m),
-                    1e3 * mean(d.band_m), 1e3 * stddev(d.band_m), kPaperMean[k], kPaperStd[k]);
+                    1e3 * mean(d.band_m), 1e3 * stddev(d.band_m), d.blind_at_contact, d.band_m.size(), kPaperMean[k], kPaperStd[k]);
       md << buf;
       labels.push_back(std::string(to_string(d.point)) + " (sweepwatch)");
       values.push_back(1e3 * mean(d.band_m));

@@ -83,6 +83,7 @@ struct DitherResult {
   std::vector<double> solid_m;          ///< per run: below this every frame before contact is non-clear
   // Frames without data (NoData) and frames after contact are left out.
   std::vector<double> band_m;           ///< per run: flicker_start − solid (the paper's "error")
+  std::size_t blind_at_contact = 0;     ///< runs whose last verdict before contact was a "no data" stop
 };
 
 /// Table I: the robot of `base` still at the first pose of its schedule; the first frame of
