@@ -63,6 +63,19 @@ bool CollisionChecker::may_collide(const Eigen::Vector3i& voxel) const noexcept 
   return (mask_[bit / 64] >> (bit % 64)) & 1U;
 }
 
+bool CollisionChecker::robot_within(const Eigen::Vector3d& p, double radius_m) const noexcept {
+  VoxelKey key = 0;
+  if (prepared_ == nullptr || !voxel_of(p, spacing_, key)) return false;
+  const Eigen::Vector3i c = unpack_voxel(key);
+  const int r = static_cast<int>(std::ceil(radius_m / spacing_));
+  const double limit = radius_m / spacing_ + 1.0;
+  for (int x = -r; x <= r; ++x)
+    for (int y = -r; y <= r; ++y)
+      for (int z = -r; z <= r; ++z)
+        if (std::sqrt(double(x * x + y * y + z * z)) <= limit && may_collide(c + Eigen::Vector3i(x, y, z))) return true;
+  return false;
+}
+
 CheckStatus CollisionChecker::check(const SweptVolume& human, const SweptVolume& robot, CollisionResult& result,
                                     std::vector<VoxelKey>* colliding) const noexcept {
   result = CollisionResult{};

@@ -33,6 +33,7 @@ Monitor::Monitor(const MonitorSettings& settings, const SweptVolume& robot)
       current_(make_human_curve_set()),
       predicted_(make_human_curve_set()) {
   last_seen_.fill(-std::numeric_limits<double>::infinity());
+  near_checked_at_.fill(std::numeric_limits<double>::quiet_NaN());
   if (std::abs(robot.spacing() - settings.grid_spacing_m) > 1e-12)
     throw std::invalid_argument("robot sweep grid " + std::to_string(robot.spacing()) + " m differs from the monitor grid " +
                                 std::to_string(settings.grid_spacing_m) + " m");
@@ -135,7 +136,16 @@ std::uint8_t Monitor::carry_hidden_joints(double t) noexcept {
     ++carried;
   };
   // The trunk first: a hidden hip from the neck, a hidden neck from the hips' midpoint.
-  const auto recent = [&](Joint j) { return t - last_seen_[index(j)] <= settings_.carry_hidden_s; };
+  const auto recent = [&](Joint j) {
+    const std::size_t i = index(j);
+    if (t - last_seen_[i] <= settings_.carry_hidden_s) return true;
+    if (!(settings_.carry_near_robot_m > 0.0) || last_seen_[i] == -std::numeric_limits<double>::infinity()) return false;
+    if (near_checked_at_[i] != last_seen_[i]) {  // once per disappearance
+      vanished_near_robot_[i] = checker_.robot_within(last_position_[i], settings_.carry_near_robot_m);
+      near_checked_at_[i] = last_seen_[i];
+    }
+    return vanished_near_robot_[i];
+  };
   if (f[Joint::Neck].observed()) {
     for (Joint hip : {Joint::RHip, Joint::LHip})
       if (f[hip].missing() && recent(hip)) carry(hip, f[Joint::Neck].position);
@@ -154,6 +164,8 @@ std::uint8_t Monitor::carry_hidden_joints(double t) noexcept {
 
 void Monitor::remember_observed_joints(double t) noexcept {
   const SkeletonFrame& f = event_.repaired;
+  for (Joint j : kAllJoints)
+    if (f[j].observed()) last_position_[index(j)] = f[j].position;
   if (f[Joint::Neck].observed()) {
     for (Joint hip : {Joint::RHip, Joint::LHip})
       if (f[hip].observed()) {

@@ -49,6 +49,10 @@ class CollisionChecker {
   /// and not change; a check against another volume ignores the mask.
   void prepare(const SweptVolume& robot);
 
+  /// Whether any voxel of the prepared robot sweep (at any time, within the safety margin) lies
+  /// within `radius_m` of p (world). False when prepare() was not called.
+  [[nodiscard]] bool robot_within(const Eigen::Vector3d& p, double radius_m) const noexcept;
+
   /// Fills `result`. When `colliding` is given, the colliding human voxels are appended to it.
   CheckStatus check(const SweptVolume& human, const SweptVolume& robot, CollisionResult& result,
                     std::vector<VoxelKey>* colliding = nullptr) const noexcept;

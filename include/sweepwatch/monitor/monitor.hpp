@@ -71,6 +71,10 @@ struct MonitorSettings {
   /// a hidden hip keeps its offset from the neck, a hidden neck from the hips' midpoint. Such
   /// joints are Repaired with mapped_to = themselves. 0 disables.
   double carry_hidden_s = 0.3;
+  /// A joint that vanished within this of the robot's sweep (any time of its schedule) is carried
+  /// for as long as it stays hidden: a hand hidden by the very link it reaches for must not be
+  /// repaired away onto the elbow (the dither test's miss, EVALUATION.md). 0 disables.
+  double carry_near_robot_m = 0.15;
   CollisionOptions collision{};
   BodyProfile profile = default_adult_profile();
   SweepOptions sweep{};
@@ -145,6 +149,9 @@ class Monitor {
   std::array<Eigen::Vector3d, kJointCount> velocity_{};  // smoothed joint velocities, m/s
   std::array<Eigen::Vector3d, kJointCount> last_offset_{};  // last observed joint − parent
   std::array<double, kJointCount> last_seen_{};             // when, s (−inf: never)
+  std::array<Eigen::Vector3d, kJointCount> last_position_{};  // where it was last observed
+  std::array<bool, kJointCount> vanished_near_robot_{};      // ... was that near the robot's sweep
+  std::array<double, kJointCount> near_checked_at_{};        // last_seen_ the answer is for
   bool have_velocity_ = false;
   SkeletonFrame predicted_frame_{};
   std::vector<VoxelKey>* colliding_ = nullptr;
