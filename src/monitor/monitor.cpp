@@ -139,6 +139,9 @@ std::uint8_t Monitor::carry_hidden_joints(double t) noexcept {
   const auto recent = [&](Joint j) {
     const std::size_t i = index(j);
     if (t - last_seen_[i] <= settings_.carry_hidden_s) return true;
+    if (settings_.carry_hands_while_hidden && (j == Joint::RWrist || j == Joint::LWrist) &&
+        last_seen_[i] > -std::numeric_limits<double>::infinity())
+      return true;
     if (!(settings_.carry_near_robot_m > 0.0) || last_seen_[i] == -std::numeric_limits<double>::infinity()) return false;
     if (near_checked_at_[i] != last_seen_[i]) {  // once per disappearance
       vanished_near_robot_[i] = checker_.robot_within(last_position_[i], settings_.carry_near_robot_m);

@@ -142,6 +142,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
     m.velocity_time_constant_s = y.positive_or(mon, "velocity_time_constant", "monitor.velocity_time_constant", m.velocity_time_constant_s);
     m.carry_hidden_s = y.number_or(mon, "carry_hidden", "monitor.carry_hidden", m.carry_hidden_s);
     if (m.carry_hidden_s < 0.0) throw InputError(file, Yaml::line(mon["carry_hidden"]), "monitor.carry_hidden", "must be >= 0 s");
+    if (mon["carry_hands"]) m.carry_hands_while_hidden = y.as<bool>(mon["carry_hands"], "monitor.carry_hands", "true or false");
     m.carry_near_robot_m = y.number_or(mon, "carry_near_robot", "monitor.carry_near_robot", m.carry_near_robot_m);
     m.limb_horizon_s = y.positive_or(mon, "limb_horizon", "monitor.limb_horizon", m.limb_horizon_s);
     m.stale_timeout_s = y.positive_or(mon, "stale_timeout", "monitor.stale_timeout", m.stale_timeout_s);

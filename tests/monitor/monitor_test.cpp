@@ -167,6 +167,7 @@ TEST(Monitor, HiddenJointKeepsItsOffsetForTheCarryTimeThenFallsBackToItsParent) 
   StillRobot r;
   MonitorSettings settings;
   settings.carry_hidden_s = 0.1;
+  settings.carry_hands_while_hidden = false;  // the hand as any other joint
   Monitor m(settings, r.robot);
   const SkeletonFrame seen = walk_frame(0, 1.0);
   m.process(seen);
@@ -183,6 +184,13 @@ TEST(Monitor, HiddenJointKeepsItsOffsetForTheCarryTimeThenFallsBackToItsParent) 
   const MonitorEvent& mapped = m.process(hidden);
   EXPECT_EQ(mapped.repaired[Joint::RWrist].mapped_to, Joint::RElbow);
   EXPECT_EQ(mapped.repaired[Joint::RWrist].position, hidden[Joint::RElbow].position);
+  // By default a hand stays a hand for as long as it is hidden.
+  settings.carry_hands_while_hidden = true;
+  Monitor kept(settings, r.robot);
+  kept.process(seen);
+  const MonitorEvent& late = kept.process(hidden);  // 150 ms later, still hidden
+  EXPECT_EQ(late.repaired[Joint::RWrist].mapped_to, Joint::RWrist);
+  EXPECT_TRUE(late.repaired[Joint::RWrist].position.isApprox(hidden[Joint::RElbow].position + offset, 1e-12));
 }
 
 TEST(Monitor, TimeGoingBackwardsIsDropped) {

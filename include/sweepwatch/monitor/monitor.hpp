@@ -75,6 +75,9 @@ struct MonitorSettings {
   /// for as long as it stays hidden: a hand hidden by the very link it reaches for must not be
   /// repaired away onto the elbow (the dither test's miss, EVALUATION.md). 0 disables.
   double carry_near_robot_m = 0.15;
+  /// A hidden hand keeps its last offset from the elbow for as long as it stays hidden (stale,
+  /// but never shorter than the arm) instead of collapsing onto the elbow after carry_hidden_s.
+  bool carry_hands_while_hidden = true;
   CollisionOptions collision{};
   BodyProfile profile = default_adult_profile();
   SweepOptions sweep{};
