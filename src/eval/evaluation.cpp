@@ -288,6 +288,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
       std::vector<std::pair<double, bool>> seen;  // (true distance, not clear)
       bool seeing = false;
       VerdictReason last_before_contact = VerdictReason::NoCollision;
+      VerdictReason fresh = VerdictReason::NoData;
       ReplayOptions o;
       o.on_event = [&](const MonitorEvent& e, const Monitor&) {
         seeing = seeing || e.frame_accepted;
@@ -298,9 +299,12 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
         f.transform(Eigen::Translation3d(P - d * gap - wrist0) * Eigen::Isometry3d(R));
         for (Joint j : kAllJoints) p[index(j)] = f[j].position;
         const double dist = human_robot_distance(p, ur, pose, HumanCapsuleRadii{});
-        if (dist >= 0.0) last_before_contact = e.reason;
-        // Blind frames (no data) say nothing about distance; after contact the test is over.
-        if (e.reason == VerdictReason::NoData || dist < 0.0) return;
+        // A held verdict is what the last fresh one said: blind if that was "no data".
+        if (e.reason != VerdictReason::HeldAfterRejection && e.reason != VerdictReason::TimeNotIncreasing) fresh = e.reason;
+        const VerdictReason why = e.reason == VerdictReason::HeldAfterRejection ? fresh : e.reason;
+        if (dist >= 0.0) last_before_contact = why;
+        // Blind frames say nothing about distance; after contact the test is over.
+        if (why == VerdictReason::NoData || dist < 0.0) return;
         seen.emplace_back(dist, e.verdict != Verdict::Clear);
       };
       replay(s, robot, o);

@@ -68,6 +68,7 @@ void Monitor::apply_staleness(VerdictReason held_reason) noexcept {
   if (event_.since_accepted_s > settings_.stale_timeout_s) {
     event_.verdict = Verdict::Stop;
     event_.reason = VerdictReason::NoData;
+    recovering_ = have_previous_;  // the first frame after seeing again must not clear alone
   } else {
     event_.verdict = last_verdict_;
     event_.reason = held_reason;
@@ -283,10 +284,16 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
     event_.time_to_contact_s = std::max(0.0, event_.collision.time - t);
     event_.reason = VerdictReason::CollisionPredicted;
     event_.verdict = event_.time_to_contact_s <= settings_.stop_horizon_s ? Verdict::Stop : Verdict::Warning;
+  } else if (recovering_) {
+    // The first accepted frame after a blind stretch: its sweep starts from a stale pose and
+    // velocity, so it may not clear the robot on its own; the next frame can.
+    event_.reason = VerdictReason::NoData;
+    event_.verdict = Verdict::Stop;
   } else {
     event_.reason = VerdictReason::NoCollision;
     event_.verdict = Verdict::Clear;
   }
+  recovering_ = false;
   last_verdict_ = event_.verdict;
   last_reason_ = event_.reason;
   event_.timing.total_ms = ms_since(start);

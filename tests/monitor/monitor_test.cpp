@@ -160,7 +160,13 @@ TEST(Monitor, RejectedFramesHoldTheVerdictThenStop) {
   SkeletonFrame headless = walk_frame(12, 1.25);
   headless.clear(Joint::Neck);
   EXPECT_EQ(m.process(headless).verdict, Verdict::Stop);
-  EXPECT_EQ(m.process(walk_frame(16, 1.3)).verdict, Verdict::Clear);  // sees again
+  // Seeing again: the first accepted frame after the blind stretch cannot clear on its own (its
+  // sweep starts from a stale pose); the next one can.
+  const MonitorEvent& first = m.process(walk_frame(16, 1.3));
+  EXPECT_TRUE(first.frame_accepted);
+  EXPECT_EQ(first.verdict, Verdict::Stop);
+  EXPECT_EQ(first.reason, VerdictReason::NoData);
+  EXPECT_EQ(m.process(walk_frame(20, 1.333)).verdict, Verdict::Clear);
 }
 
 TEST(Monitor, HiddenJointKeepsItsOffsetForTheCarryTimeThenFallsBackToItsParent) {

@@ -122,7 +122,8 @@ class Monitor {
   /// Processes one frame (positions in the world frame). Allocation-free in steady state.
   const MonitorEvent& process(const SkeletonFrame& frame) noexcept;
   /// A clock tick without a frame: Stop with NoData when the last accepted frame is older than
-  /// the stale timeout, otherwise the previous verdict and reason hold.
+  /// the stale timeout, otherwise the previous verdict and reason hold. After such a stop, the
+  /// first accepted frame cannot give Clear on its own (its sweep starts from a stale pose).
   const MonitorEvent& tick(double now) noexcept;
 
   [[nodiscard]] const MonitorEvent& last_event() const noexcept { return event_; }
@@ -164,6 +165,7 @@ class Monitor {
   double last_accepted_time_ = -std::numeric_limits<double>::infinity();
   Verdict last_verdict_ = Verdict::Stop;
   VerdictReason last_reason_ = VerdictReason::NoData;
+  bool recovering_ = false;  // a "no data" stop was given since the last accepted frame
   std::uint64_t sequence_ = 0;
   MonitorEvent event_;
 };
