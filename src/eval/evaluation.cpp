@@ -270,10 +270,8 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
     clean.source = "dither approach";
     for (std::size_t i = 0; i <= static_cast<std::size_t>(duration * kClip); ++i) {
       const double t = static_cast<double>(i) / kClip;
-      const double gap = kStart - kSpeed * t;
-      SkeletonFrame f = pose0;
+      SkeletonFrame f = posed(d, kStart - kSpeed * t, R, wrist0);
       f.timestamp = t;
-      f.transform(Eigen::Translation3d(P - d * gap - wrist0) * Eigen::Isometry3d(R));
       clean.frames.push_back(f);
     }
     s.human = clean;
@@ -294,10 +292,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
         seeing = seeing || e.frame_accepted;
         if (!e.has_frame || !seeing) return;  // before the first accepted frame the stop says nothing of distance
         std::array<Eigen::Vector3d, kJointCount> p;
-        const double gap = kStart - kSpeed * e.time;
-        SkeletonFrame f = pose0;
-        f.transform(Eigen::Translation3d(P - d * gap - wrist0) * Eigen::Isometry3d(R));
-        for (Joint j : kAllJoints) p[index(j)] = f[j].position;
+        joint_positions_at(s.human, e.time, p);  // the clean pose the tracker saw
         const double dist = human_robot_distance(p, ur, pose, HumanCapsuleRadii{});
         // A held verdict is what the last fresh one said: blind if that was "no data".
         if (e.reason != VerdictReason::HeldAfterRejection && e.reason != VerdictReason::TimeNotIncreasing) fresh = e.reason;

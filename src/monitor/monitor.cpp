@@ -107,13 +107,11 @@ void Monitor::predict_constant_velocity(double t) noexcept {
     const double n = d.norm();
     return n > reach ? Eigen::Vector3d(d * (reach / n)) : d;
   };
-  const Eigen::Vector3d body_velocity =
-      (velocity_[index(Joint::Neck)] + velocity_[index(Joint::RHip)] + velocity_[index(Joint::LHip)]) / 3.0;
-  const Eigen::Vector3d body_shift = capped(body_velocity * shift);
+  const Eigen::Vector3d body_shift = capped(trunk_velocity * shift);
   const double limb_time = std::min(shift, settings_.limb_horizon_s);
   for (Joint j : kAllJoints) {
     const bool trunk = j == Joint::Neck || j == Joint::RHip || j == Joint::LHip;
-    predicted_frame_[j].position += trunk ? body_shift : capped(body_shift + (velocity_[index(j)] - body_velocity) * limb_time);
+    predicted_frame_[j].position += trunk ? body_shift : capped(body_shift + (velocity_[index(j)] - trunk_velocity) * limb_time);
   }
 }
 
@@ -277,8 +275,7 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   }
 
   const Clock::time_point t_check = Clock::now();
-  if (colliding_ != nullptr) colliding_->clear();
-  checker_.check(human_, robot_, event_.collision, colliding_);
+  checker_.check(human_, robot_, event_.collision);
   event_.timing.check_ms = ms_since(t_check);
   if (event_.collision.collision) {
     event_.time_to_contact_s = std::max(0.0, event_.collision.time - t);

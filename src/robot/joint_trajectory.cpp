@@ -36,6 +36,13 @@ std::uint64_t JointTrajectory::hash() const noexcept {
   return h;
 }
 
+JointVector joints_at(const TaskSchedule& schedule, double t) noexcept {
+  const RobotTask* task = &schedule.front();
+  for (const RobotTask& k : schedule)
+    if (t >= k.start_time_s) task = &k;
+  return task->trajectory.at(task->trajectory.start() + (t - task->start_time_s));
+}
+
 CsvTable read_numeric_csv(const std::filesystem::path& path, std::size_t columns) {
   const std::string file = path.string();
   std::ifstream in(path, std::ios::binary);

@@ -42,30 +42,6 @@ constexpr HumanCapsule kCapsules[] = {
     {J::LAnkle, J::LAnkle, &R::foot, B::LFoot},
 };
 
-// Joint positions of the recording at time t (linear between frames, held at the ends).
-void human_at(const Recording& rec, double t, std::array<Eigen::Vector3d, kJointCount>& out) {
-  const auto& f = rec.frames;
-  const auto it = std::upper_bound(f.begin(), f.end(), t, [](double v, const SkeletonFrame& s) { return v < s.timestamp; });
-  if (it == f.begin() || it == f.end()) {
-    const SkeletonFrame& s = it == f.begin() ? f.front() : f.back();
-    for (Joint j : kAllJoints) out[index(j)] = s[j].position;
-    return;
-  }
-  const SkeletonFrame& b = *it;
-  const SkeletonFrame& a = *(it - 1);
-  const double w = (t - a.timestamp) / (b.timestamp - a.timestamp);
-  for (Joint j : kAllJoints) out[index(j)] = (1.0 - w) * a[j].position + w * b[j].position;
-}
-
-// Joint angles of the schedule at time t.
-JointVector robot_at(const TaskSchedule& schedule, double t) {
-  const RobotTask* task = &schedule.front();
-  for (const RobotTask& k : schedule)
-    if (t >= k.start_time_s) task = &k;
-  const JointTrajectory& tr = task->trajectory;
-  return tr.at(tr.start() + (t - task->start_time_s));
-}
-
 }  // namespace
 
 double human_robot_distance(const std::array<Eigen::Vector3d, kJointCount>& p, const RobotModel& robot, const RobotPose& pose,
@@ -104,8 +80,8 @@ GroundTruth ground_truth(const Recording& human, const RobotModel& robot, const 
   const auto steps = static_cast<std::size_t>(std::floor((t_end - t_begin) / step_s + 1e-9));
   for (std::size_t i = 0; i <= steps; ++i) {
     const double t = t_begin + static_cast<double>(i) * step_s;
-    human_at(human, t, p);
-    forward_kinematics(robot, robot_at(schedule, t), pose);
+    joint_positions_at(human, t, p);
+    forward_kinematics(robot, joints_at(schedule, t), pose);
     BodyPart best_part = B::Torso;
     std::size_t best_link = 0;
     const double best = human_robot_distance(p, robot, pose, radii, &best_part, &best_link);

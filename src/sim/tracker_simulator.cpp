@@ -42,13 +42,6 @@ constexpr std::array<BodyCapsule, 11> kBody = {{
 
 bool touches(Joint j, const BodyCapsule& c) { return j == c.a || j == c.b || parent(j) == c.a || parent(j) == c.b; }
 
-JointVector robot_at(const TaskSchedule& schedule, double t) {
-  const RobotTask* task = &schedule.front();
-  for (const RobotTask& k : schedule)
-    if (t >= k.start_time_s) task = &k;
-  return task->trajectory.at(task->trajectory.start() + (t - task->start_time_s));
-}
-
 }  // namespace
 
 Recording simulate_tracker(const Recording& clean, const RobotModel& robot, const TaskSchedule& schedule,
@@ -69,15 +62,9 @@ Recording simulate_tracker(const Recording& clean, const RobotModel& robot, cons
   const double t1 = clean.frames.back().timestamp;
   std::size_t k = 0;
   for (double t = t0; t <= t1 + 1e-9; t = t0 + static_cast<double>(++k) / m.rate_hz) {
-    // The true pose at t, linear between the clean frames.
-    const auto it = std::lower_bound(clean.frames.begin(), clean.frames.end(), t,
-                                     [](const SkeletonFrame& f, double v) { return f.timestamp < v; });
-    const SkeletonFrame& b = it == clean.frames.end() ? clean.frames.back() : *it;
-    const SkeletonFrame& a = it == clean.frames.begin() || it == clean.frames.end() ? b : *(it - 1);
-    const double w = b.timestamp > a.timestamp ? (t - a.timestamp) / (b.timestamp - a.timestamp) : 0.0;
     std::array<Eigen::Vector3d, kJointCount> truth;
-    for (Joint j : kAllJoints) truth[index(j)] = (1.0 - w) * a[j].position + w * b[j].position;
-    if (!schedule.empty()) forward_kinematics(robot, robot_at(schedule, t), pose);
+    joint_positions_at(clean, t, truth);
+    if (!schedule.empty()) forward_kinematics(robot, joints_at(schedule, t), pose);
 
     SkeletonFrame f;
     f.timestamp = t;

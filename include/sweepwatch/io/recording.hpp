@@ -2,6 +2,7 @@
 /// \file
 /// A recording: the frames read from one source, and what the reader had to say about it.
 
+#include <array>
 #include <cstddef>
 #include <map>
 #include <string>
@@ -34,5 +35,10 @@ struct Recording {
   std::vector<SkeletonFrame> frames;
   ReadStats stats;
 };
+
+/// Joint positions of `recording` at time t: linear between the two frames around t, the first or
+/// last frame's outside its span. Meant for clean recordings (missing joints stay NaN).
+/// Requires at least one frame.
+void joint_positions_at(const Recording& recording, double t, std::array<Eigen::Vector3d, kJointCount>& out) noexcept;
 
 }  // namespace sweepwatch

@@ -129,11 +129,7 @@ class Monitor {
   [[nodiscard]] const MonitorEvent& last_event() const noexcept { return event_; }
   /// The human sweep of the last accepted frame.
   [[nodiscard]] const SweptVolume& human_sweep() const noexcept { return human_; }
-  [[nodiscard]] const CurveSet& current_curves() const noexcept { return current_; }
   [[nodiscard]] const MonitorSettings& settings() const noexcept { return settings_; }
-  /// Lists the colliding human voxels of every following check into `keys` (cleared per
-  /// frame); nullptr stops listing. The vector should have capacity reserved.
-  void list_colliding_voxels(std::vector<VoxelKey>* keys) noexcept { colliding_ = keys; }
 
  private:
   void begin_event(double time, bool has_frame) noexcept;
@@ -158,7 +154,6 @@ class Monitor {
   std::array<double, kJointCount> near_checked_at_{};        // last_seen_ the answer is for
   bool have_velocity_ = false;
   SkeletonFrame predicted_frame_{};
-  std::vector<VoxelKey>* colliding_ = nullptr;
   bool have_previous_ = false;
   double previous_time_ = 0.0;
   double last_frame_time_ = -std::numeric_limits<double>::infinity();

@@ -55,4 +55,8 @@ struct RobotTask {
 /// Tasks in execution order; task k+1 starts when task k ends unless given its own start.
 using TaskSchedule = std::vector<RobotTask>;
 
+/// Joint angles of the schedule at monitor time t: the last task started by t (the first before
+/// any has), its trajectory held at its ends. Requires a non-empty schedule.
+JointVector joints_at(const TaskSchedule& schedule, double t) noexcept;
+
 }  // namespace sweepwatch
