@@ -1,10 +1,14 @@
 #include "demo.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <csignal>
+#include <thread>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -14,6 +18,9 @@
 #include "sweepwatch/monitor/replay.hpp"
 #include "sweepwatch/monitor/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
+#include "sweepwatch/viewer/live_feed.hpp"
+#include "sweepwatch/viewer/run_report.hpp"
+#include "sweepwatch/viewer/viewer_server.hpp"
 
 namespace sweepwatch::app {
 namespace {
@@ -47,6 +54,33 @@ class Progress {
   std::string label_;
   std::size_t total_;
   bool enabled_;
+};
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_interrupt(int) { g_interrupted = true; }
+
+// The live viewer of one scenario: its feed (published after every event) and its server.
+class LiveView {
+ public:
+  LiveView(const Scenario& s, const SweptVolume& robot, const ViewerArgs& a) : feed_(s, robot), server_(feed_, {a.host, a.port}) {
+    std::fprintf(stderr, "sweepwatch viewer: %s (%s)\n", server_.url().c_str(), s.name.c_str());
+  }
+  void publish(const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) { feed_.publish(e, m, input); }
+  [[nodiscard]] int port() const { return server_.port(); }
+  // Keeps serving after the run: `seconds` < 0 until SIGINT / SIGTERM.
+  void hold(double seconds) const {
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+    if (seconds < 0) std::fprintf(stderr, "sweepwatch viewer: run finished; serving until interrupted (Ctrl-C)\n");
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!g_interrupted && (seconds < 0 || std::chrono::steady_clock::now() < until))
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+
+ private:
+  viewer::LiveFeed feed_;
+  viewer::ViewerServer server_;
 };
 
 // The paper's Table II layout: one row per run, mean / std of each submodule, then its mean row.
@@ -105,19 +139,32 @@ int run_scenario(const RunArgs& a) {
   }
   Progress progress(s.name, s.camera.frames.size(), a.progress && a.events != "-");
   std::size_t frames = 0;
-  o.on_event = [&](const MonitorEvent& e, const Monitor&) {
+  std::optional<LiveView> view;
+  if (a.viewer.enabled) view.emplace(s, robot, a.viewer);
+  std::optional<viewer::RunRecorder> recorder;
+  if (!a.report.empty()) recorder.emplace(s, robot);
+  o.on_event = [&](const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
     if (e.has_frame) progress.update(++frames);
+    if (view) view->publish(e, m, input);
+    if (recorder) recorder->record(e, m, input);
   };
   const ReplaySummary r = replay(s, robot, o);
+  if (recorder) {
+    recorder->write(a.report);
+    spdlog::info("wrote run report {} ({} keyframes)", a.report, recorder->keyframes());
+  }
   std::ostream& out = a.events == "-" ? std::cerr : std::cout;
   out << s.name << ": " << r.frames << " frames, " << r.frames_accepted << " accepted, " << r.stops << " stop, " << r.warnings
       << " warning events\n";
   if (r.first_stop_s) out << "first stop for a predicted collision at " << *r.first_stop_s << " s\n";
   out << format_timing_summary(r.timing);
+  if (!a.report.empty()) out << "run report: " << a.report << "\n";
+  out.flush();
+  if (view) view->hold(a.viewer.hold_s);
   return 0;
 }
 
-int run_demo(const std::filesystem::path& dir, const std::filesystem::path& output) {
+int run_demo(const std::filesystem::path& dir, const std::filesystem::path& output, const ViewerArgs& viewer_args_in) {
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".yaml") files.push_back(e.path());
@@ -127,6 +174,7 @@ int run_demo(const std::filesystem::path& dir, const std::filesystem::path& outp
     return 2;
   }
   std::filesystem::create_directories(output);
+  ViewerArgs viewer_args = viewer_args_in;
   const auto wall0 = std::chrono::steady_clock::now();
   std::ostringstream md;
   md << "# sweepwatch demo\n\n| scenario | ground truth | first stop (predicted contact) | lead before contact | warnings | "
@@ -144,13 +192,22 @@ int run_demo(const std::filesystem::path& dir, const std::filesystem::path& outp
     ReplayOptions o;
     o.events = &events;
     o.timing_csv = &timing;
+    o.realtime = viewer_args.enabled;  // watched live: at the camera's pace
+    std::optional<LiveView> view;
+    if (viewer_args.enabled) {
+      view.emplace(s, robot, viewer_args);
+      viewer_args.port = view->port();  // the next scenario is served on the same port
+    }
+    viewer::RunRecorder recorder(s, robot);
     bool saved = false;
     std::vector<VoxelKey> colliding;
     colliding.reserve(1 << 16);
     Progress progress(s.name, s.camera.frames.size(), true);
     std::size_t frames = 0;
-    o.on_event = [&](const MonitorEvent& e, const Monitor& m) {
+    o.on_event = [&](const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
       if (e.has_frame) progress.update(++frames);
+      if (view) view->publish(e, m, input);
+      recorder.record(e, m, input);
       if (saved || e.verdict != Verdict::Stop || e.reason != VerdictReason::CollisionPredicted) return;
       // The first predicted collision: the human sweep (collisions red) and the robot's sweep
       // over the same window, for Figs 8–10.
@@ -162,6 +219,8 @@ int run_demo(const std::filesystem::path& dir, const std::filesystem::path& outp
       write_sweep_ply(output / (s.name + ".collision-robot.ply"), slice_in_time(robot, e.window_begin_s, e.window_end_s));
     };
     const ReplaySummary r = replay(s, robot, o);
+    recorder.write(output / (s.name + ".html"));
+    if (view) view->hold(1.0);  // a moment to see the end before the next scenario
     std::string stop = "none";
     std::string lead = "-";
     std::string outcome;
@@ -190,11 +249,12 @@ int run_demo(const std::filesystem::path& dir, const std::filesystem::path& outp
   std::printf("\nTable II (ms per frame, mean / std; the paper's mean row last):\n%s", table.c_str());
   md << "\n## Table II (ms per frame, mean / std)\n\n```\n" << table << "```\n";
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  md << "\nEvents (`*.events.jsonl`), per-frame timings (`*.timing.csv`) and, for every scenario with a predicted collision, "
+  md << "\nA run report per scenario (`*.html`: the 3D view scrubbable along time, timing and verdict plots; opens from disk), "
+        "events (`*.events.jsonl`), per-frame timings (`*.timing.csv`) and, for every scenario with a predicted collision, "
         "the human sweep at that moment with the colliding voxels in red (`*.collision-human.ply`) and the robot's sweep over the "
         "same window (`*.collision-robot.ply`) are beside this file.\n";
   std::ofstream(output / "summary.md") << md.str();
-  std::printf("\nwrote events, timings, PLY sweeps and summary.md to %s (%.1f s)\n", output.string().c_str(), seconds);
+  std::printf("\nwrote HTML run reports, events, timings, PLY sweeps and summary.md to %s (%.1f s)\n", output.string().c_str(), seconds);
   return missed > 0 ? 3 : 0;
 }
 

@@ -153,6 +153,17 @@ int main(int argc, char** argv) {
   run->add_flag("--realtime", run_args.realtime, "feed frames at their recorded times instead of as fast as possible");
   run->add_option("--robot-sweep", run_args.robot_sweep,
                   "robot sweep cache: loaded when it matches the scenario, written when absent, refused otherwise");
+  run->add_option("--report", run_args.report, "write a self-contained HTML report of the run (3D view along time, plots)");
+  // The live viewer, for run and demo alike.
+  const auto add_viewer_options = [](CLI::App& cmd, sw::app::ViewerArgs& v) {
+    cmd.add_flag("--viewer", v.enabled, "serve the live web viewer while the scenario runs");
+    cmd.add_option("--viewer-host", v.host, "address the viewer binds (another than 127.0.0.1 exposes it beyond this machine)")
+        ->capture_default_str();
+    cmd.add_option("--viewer-port", v.port, "TCP port of the viewer (0: a free one, printed)")->check(CLI::Range(0, 65535))->capture_default_str();
+    cmd.add_option("--viewer-hold", v.hold_s, "keep serving this many seconds after the run (negative: until interrupted)")
+        ->capture_default_str();
+  };
+  add_viewer_options(*run, run_args.viewer);
   auto* truth = app.add_subcommand("truth", "print a scenario's ground-truth contacts (capsules, 2 ms steps)");
   std::string truth_scenario;
   truth->add_option("SCENARIO", truth_scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
@@ -161,6 +172,8 @@ int main(int argc, char** argv) {
   std::string demo_out = "sweepwatch-demo";
   demo->add_option("--scenarios", demo_dir, "folder of scenarios")->capture_default_str()->check(CLI::ExistingDirectory);
   demo->add_option("-o,--output", demo_out, "output folder")->capture_default_str();
+  sw::app::ViewerArgs demo_viewer;
+  add_viewer_options(*demo, demo_viewer);
 
   auto* eval = app.add_subcommand("eval", "run an evaluation suite against ground truth and write a report (Markdown, CSV, SVG plots)");
   std::string eval_suite;
@@ -207,7 +220,7 @@ int main(int argc, char** argv) {
     } else if (*eval) {
       return sw::app::run_eval(eval_suite, eval_out, eval_stand);
     } else if (*demo) {
-      return sw::app::run_demo(demo_dir, demo_out);
+      return sw::app::run_demo(demo_dir, demo_out, demo_viewer);
     } else if (*sweep_robot && !sweep_scenario.empty()) {
       const sw::Scenario s = sw::load_scenario(sweep_scenario);
       if (std::filesystem::exists(cache_out) && !force) {

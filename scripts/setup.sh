@@ -8,7 +8,9 @@ PACKAGES=(
   cmake g++ make pkg-config
   libeigen3-dev nlohmann-json3-dev libyaml-cpp-dev robin-map-dev liburdfdom-dev
   libcli11-dev libspdlog-dev
+  libcpp-httplib-dev libssl-dev zlib1g-dev libbrotli-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  chromium
 )
 
 root_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -29,6 +31,20 @@ if ((${#missing[@]})); then
   fi
   $SUDO apt-get update
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+# The web viewer's packages (three.js, uPlot, esbuild; playwright-core for its browser test) from
+# the npm registry, exactly as package-lock.json pins them; only when the lock file changed.
+if ! command -v npm >/dev/null; then
+  echo "sweepwatch setup: npm (Node.js 18 or newer) is needed for the web viewer" >&2
+  exit 1
+fi
+web_dir="${root_dir}/web"
+stamp="${web_dir}/node_modules/.sweepwatch-installed-lock.json"
+if ! cmp -s "${web_dir}/package-lock.json" "${stamp}" 2>/dev/null; then
+  echo "sweepwatch setup: installing the viewer's npm packages (npm ci in web/)"
+  (cd "${web_dir}" && npm ci --no-audit --no-fund)
+  cp "${web_dir}/package-lock.json" "${stamp}"
 fi
 
 cmake -S "${root_dir}" -B "${build_dir}" -DCMAKE_BUILD_TYPE=Release

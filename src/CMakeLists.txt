@@ -49,3 +49,42 @@ install(TARGETS sweepwatch_core EXPORT sweepwatchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The web viewer and run report: not part of the installed package (it links an HTTP server and
+# carries the page bundled from web/ by esbuild).
+if(SWEEPWATCH_BUILD_VIEWER)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  find_package(Threads REQUIRED)
+  set(web_dir ${PROJECT_SOURCE_DIR}/web)
+  set(esbuild ${web_dir}/node_modules/.bin/esbuild)
+  if(NOT EXISTS ${esbuild} OR NOT EXISTS ${web_dir}/node_modules/three OR NOT EXISTS ${web_dir}/node_modules/uplot)
+    message(FATAL_ERROR "The viewer's npm packages are not installed in ${web_dir}/node_modules: run scripts/setup.sh "
+                        "(it runs 'npm ci' there), or configure with -DSWEEPWATCH_BUILD_VIEWER=OFF")
+  endif()
+  set(viewer_script ${CMAKE_CURRENT_BINARY_DIR}/viewer/viewer.js)
+  add_custom_command(OUTPUT ${viewer_script}
+    COMMAND ${esbuild} src/viewer.js --bundle --minify --format=iife --target=es2020 --loader:.css=text
+            --log-level=warning --outfile=${viewer_script}
+    WORKING_DIRECTORY ${web_dir}
+    DEPENDS ${web_dir}/src/viewer.js ${web_dir}/package-lock.json
+    COMMENT "Bundling the viewer (three.js, uPlot) with esbuild"
+    VERBATIM)
+  add_custom_target(sweepwatch_viewer_bundle DEPENDS ${viewer_script})
+  add_library(sweepwatch_viewer STATIC
+    viewer/display_cloud.cpp
+    viewer/frame_snapshot.cpp
+    viewer/live_feed.cpp
+    viewer/scene_json.cpp
+    viewer/viewer_server.cpp
+    viewer/run_report.cpp)
+  add_library(sweepwatch::viewer ALIAS sweepwatch_viewer)
+  add_dependencies(sweepwatch_viewer sweepwatch_viewer_bundle)
+  set_source_files_properties(viewer/viewer_server.cpp PROPERTIES
+    OBJECT_DEPENDS "${viewer_script};${web_dir}/index.html")
+  target_compile_definitions(sweepwatch_viewer PRIVATE
+    SWEEPWATCH_VIEWER_PAGE="${web_dir}/index.html" SWEEPWATCH_VIEWER_SCRIPT="${viewer_script}")
+  target_link_libraries(sweepwatch_viewer
+    PUBLIC sweepwatch::core Threads::Threads
+    PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json sweepwatch_warnings)
+endif()

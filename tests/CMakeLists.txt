@@ -59,3 +59,20 @@ add_test(NAME package.find_package_consumer
     -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+
+# The viewer in a real browser: headless Chromium (Debian) driven by playwright-core (npm).
+# Screenshots and the reports it opens are left in test-output/viewer.
+if(SWEEPWATCH_BUILD_APPS AND SWEEPWATCH_BUILD_VIEWER)
+  find_program(NODE_EXECUTABLE node REQUIRED)
+  find_program(CHROMIUM_EXECUTABLE chromium)
+  if(NOT CHROMIUM_EXECUTABLE)
+    message(FATAL_ERROR "chromium not found: scripts/setup.sh installs it (Debian package chromium) for the viewer's browser test")
+  endif()
+  add_test(NAME viewer.browser
+    COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec test/viewer.test.mjs
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+  set_tests_properties(viewer.browser PROPERTIES
+    TIMEOUT 400
+    RUN_SERIAL TRUE
+    ENVIRONMENT "SWEEPWATCH_BIN=$<TARGET_FILE:sweepwatch>;SWEEPWATCH_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios;SWEEPWATCH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/viewer;CHROMIUM=${CHROMIUM_EXECUTABLE}")
+endif()

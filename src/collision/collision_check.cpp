@@ -113,7 +113,7 @@ CheckStatus CollisionChecker::check(const SweptVolume& human, const SweptVolume&
     }
     if (hit) {
       ++result.colliding_voxels;
-      if (colliding != nullptr) colliding->push_back(key);
+      if (colliding != nullptr && colliding->size() < colliding->capacity()) colliding->push_back(key);
     }
   });
   if (result.collision) result.location = voxel_center(result.human_voxel, spacing_);

@@ -82,7 +82,7 @@ RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot) {
   m.min_distance_m = gt.min_distance_m;
   ReplayOptions o;
   Verdict at_contact = Verdict::Clear;
-  o.on_event = [&](const MonitorEvent& e, const Monitor&) {
+  o.on_event = [&](const MonitorEvent& e, const Monitor&, const SkeletonFrame*) {
     if (m.true_contact && e.time <= m.first_contact_s) at_contact = e.verdict;
     if (e.reason == VerdictReason::NoData) ++m.no_data_events;
     if (e.verdict == Verdict::Warning) ++m.warning_frames;
@@ -288,7 +288,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
       VerdictReason last_before_contact = VerdictReason::NoCollision;
       VerdictReason fresh = VerdictReason::NoData;
       ReplayOptions o;
-      o.on_event = [&](const MonitorEvent& e, const Monitor&) {
+      o.on_event = [&](const MonitorEvent& e, const Monitor&, const SkeletonFrame*) {
         seeing = seeing || e.frame_accepted;
         if (!e.has_frame || !seeing) return;  // before the first accepted frame the stop says nothing of distance
         std::array<Eigen::Vector3d, kJointCount> p;

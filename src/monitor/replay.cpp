@@ -197,7 +197,7 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
   if (o.timing_csv != nullptr) *o.timing_csv << "seq,t,filter_repair_ms,curves_ms,sweep_ms,check_ms,total_ms\n";
   const auto wall0 = std::chrono::steady_clock::now();
   const double t0 = scenario.camera.frames.front().timestamp;
-  auto emit = [&](const MonitorEvent& e) {
+  auto emit = [&](const MonitorEvent& e, const SkeletonFrame* input) {
     ++sum.events;
     if (e.verdict == Verdict::Stop) {
       ++sum.stops;
@@ -212,13 +212,13 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
       if (!sum.first_warning_s) sum.first_warning_s = e.time;
     }
     if (o.events != nullptr) *o.events << format_event(e) << '\n';
-    if (o.on_event) o.on_event(e, monitor);
+    if (o.on_event) o.on_event(e, monitor, input);
   };
   double last_time = -std::numeric_limits<double>::infinity();
   for (const SkeletonFrame& f : scenario.camera.frames) {
     // Clock ticks across a gap in the data, one camera period apart.
     for (double tick = last_time + period; std::isfinite(last_time) && tick < f.timestamp - 0.5 * period; tick += period)
-      emit(monitor.tick(tick));
+      emit(monitor.tick(tick), nullptr);
     if (o.realtime) std::this_thread::sleep_until(wall0 + std::chrono::duration<double>(f.timestamp - t0));
     const MonitorEvent& e = monitor.process(f);
     last_time = f.timestamp;
@@ -239,7 +239,7 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
     if (o.timing_csv != nullptr)
       *o.timing_csv << e.sequence << ',' << e.time << ',' << e.timing.filter_repair_ms << ',' << e.timing.curves_ms << ','
                     << e.timing.sweep_ms << ',' << e.timing.check_ms << ',' << e.timing.total_ms << '\n';
-    emit(e);
+    emit(e, &f);
   }
   TimingSummary& t = sum.timing;
   t.filter_repair = timing_stats(filter_repair);

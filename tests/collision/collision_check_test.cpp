@@ -75,6 +75,7 @@ TEST(CollisionCheck, AgreesWithBruteForceOnRandomClouds) {
       random_fill(robot, rng, 150, 8);
       CollisionResult got;
       std::vector<VoxelKey> listed;
+      listed.reserve(human.voxel_count());
       ASSERT_EQ(checker.check(human, robot, got, &listed), CheckStatus::Ok);
       const CollisionResult want = brute_force(human, robot, o);
       ASSERT_EQ(got.collision, want.collision);
@@ -86,6 +87,14 @@ TEST(CollisionCheck, AgreesWithBruteForceOnRandomClouds) {
       ASSERT_EQ(got.human_label, want.human_label);
       ASSERT_EQ(got.robot_label, want.robot_label);
       ASSERT_TRUE(got.location.isApprox(voxel_center(want.human_voxel, h)));
+      // A list without room for all of them holds what fits, and the count stays whole.
+      std::vector<VoxelKey> short_list;
+      short_list.reserve(1);
+      CollisionResult counted;
+      ASSERT_EQ(checker.check(human, robot, counted, &short_list), CheckStatus::Ok);
+      ASSERT_EQ(short_list.size(), 1U);
+      ASSERT_EQ(short_list.capacity(), 1U);
+      ASSERT_EQ(counted.colliding_voxels, want.colliding_voxels);
       // The same answer through the robot's bit mask.
       CollisionChecker prepared(h, o);
       prepared.prepare(robot);

@@ -99,7 +99,7 @@ TEST(Replay, StaleInputStopsWithNoData) {
   const SweptVolume robot = sweep_schedule(s);
   std::vector<MonitorEvent> events;
   ReplayOptions o;
-  o.on_event = [&](const MonitorEvent& e, const Monitor&) { events.push_back(e); };
+  o.on_event = [&](const MonitorEvent& e, const Monitor&, const SkeletonFrame*) { events.push_back(e); };
   const ReplaySummary r = replay(s, robot, o);
   ASSERT_TRUE(r.first_no_data_stop_s.has_value());
   EXPECT_GT(*r.first_no_data_stop_s, gap_begin);

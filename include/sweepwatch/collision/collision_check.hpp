@@ -35,8 +35,7 @@ enum class CheckStatus : std::uint8_t {
 };
 
 /// Checks human sweeps against a robot sweep. Holds the neighbour offsets of the safety margin,
-/// computed once. `check` allocates nothing unless asked to list colliding voxels into a vector
-/// that lacks capacity.
+/// computed once. `check` allocates nothing.
 class CollisionChecker {
  public:
   CollisionChecker(double spacing_m, const CollisionOptions& options);
@@ -53,7 +52,8 @@ class CollisionChecker {
   /// within `radius_m` of p (world). False when prepare() was not called.
   [[nodiscard]] bool robot_within(const Eigen::Vector3d& p, double radius_m) const noexcept;
 
-  /// Fills `result`. When `colliding` is given, the colliding human voxels are appended to it.
+  /// Fills `result`. When `colliding` is given, colliding human voxels are appended to it while
+  /// its capacity lasts (reserve() it; result.colliding_voxels counts them all).
   CheckStatus check(const SweptVolume& human, const SweptVolume& robot, CollisionResult& result,
                     std::vector<VoxelKey>* colliding = nullptr) const noexcept;
 

@@ -129,6 +129,13 @@ class Monitor {
   [[nodiscard]] const MonitorEvent& last_event() const noexcept { return event_; }
   /// The human sweep of the last accepted frame.
   [[nodiscard]] const SweptVolume& human_sweep() const noexcept { return human_; }
+  /// Boundary curves of the last accepted frame (world, m); empty layout before the first.
+  [[nodiscard]] const CurveSet& newest_curves() const noexcept { return previous_; }
+  /// ConstantVelocity: the curves of the predicted pose the last sweep ran to; nullptr in the
+  /// other modes or before the first accepted frame.
+  [[nodiscard]] const CurveSet* predicted_curves() const noexcept {
+    return settings_.prediction == PredictionMode::ConstantVelocity && have_previous_ ? &predicted_ : nullptr;
+  }
   [[nodiscard]] const MonitorSettings& settings() const noexcept { return settings_; }
 
  private:

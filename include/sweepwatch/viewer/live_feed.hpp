@@ -1,0 +1,84 @@
+#pragma once
+/// \file
+/// The hand-over from the monitor's thread to the viewer's: the monitor publishes after each
+/// event and never waits — it builds the snapshot in a buffer of its own and swaps it in only
+/// when no reader holds the lock (try_lock); readers copy out under the lock and serialise
+/// outside it. A busy, slow or absent browser costs the monitor at most one skipped hand-over.
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <mutex>
+#include <vector>
+
+#include "sweepwatch/viewer/frame_snapshot.hpp"
+
+namespace sweepwatch::viewer {
+
+struct LiveFeedOptions {
+  /// A full snapshot (sweep, curves) is built at most this often, in monitor time: 20 Hz is as
+  /// fast as a browser polls it. History rows are kept for every event.
+  double snapshot_period_s = 0.05;
+  std::size_t history_capacity = 1 << 16;  ///< rows kept for the plots (oldest dropped)
+  /// Snapshots are only built while someone looked in the last this-many seconds (wall clock).
+  double idle_after_s = 2.0;
+  SnapshotLimits limits{};
+};
+
+/// Counters of the hand-over (for the benchmark and the log).
+struct FeedStats {
+  std::uint64_t published = 0;  ///< snapshots swapped in
+  std::uint64_t skipped = 0;    ///< hand-overs given up because a reader held the lock
+  std::uint64_t history_dropped = 0;
+};
+
+class LiveFeed {
+ public:
+  /// `robot_sweep` must outlive the feed.
+  LiveFeed(const Scenario& scenario, const SweptVolume& robot_sweep, const LiveFeedOptions& options = {});
+
+  /// Monitor thread, after every event. Never blocks; allocation-free in steady state.
+  void publish(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input) noexcept;
+
+  /// Reader threads. The latest snapshot when it is newer than `after_version`: copied into
+  /// `out`, its version returned; 0 (out untouched) when there is none newer.
+  std::uint64_t latest(std::uint64_t after_version, FrameSnapshot& out) const;
+  /// History rows with sequence ≥ `from_sequence`, oldest first.
+  void history(std::uint64_t from_sequence, std::vector<HistoryRecord>& out) const;
+  /// The static scene (immutable: no lock).
+  [[nodiscard]] const SceneInfo& scene() const noexcept { return scene_; }
+  [[nodiscard]] FeedStats stats() const;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  [[nodiscard]] bool someone_watching() const noexcept;
+
+  LiveFeedOptions options_;
+  SceneInfo scene_;
+  SnapshotBuilder builder_;
+
+  // Monitor thread only.
+  FrameSnapshot staging_;
+  std::vector<HistoryRecord> pending_;  // rows not yet handed over (capacity: history_capacity)
+  double last_snapshot_time_ = -1e300;
+  Verdict last_verdict_ = Verdict::Stop;
+  bool fresh_ = false;  // staging_ holds a snapshot not yet handed over
+  std::uint64_t frames_ = 0;
+  std::uint64_t rejected_ = 0;
+
+  // Shared, under mutex_.
+  mutable std::mutex mutex_;
+  FrameSnapshot shared_;
+  std::uint64_t version_ = 0;
+  std::vector<HistoryRecord> ring_;  // history_capacity rows, ring_head_ = next to write
+  std::size_t ring_head_ = 0;
+  std::size_t ring_size_ = 0;
+  FeedStats stats_;
+  std::uint64_t skipped_ = 0;  // monitor thread only, copied into stats_ on hand-over
+  std::uint64_t history_dropped_ = 0;  // likewise
+
+  mutable std::atomic<Clock::rep> last_read_{0};  // wall time of the last reader, Clock ticks
+};
+
+}  // namespace sweepwatch::viewer

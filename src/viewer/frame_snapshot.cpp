@@ -1,0 +1,134 @@
+#include "sweepwatch/viewer/frame_snapshot.hpp"
+
+#include <algorithm>
+
+#include "sweepwatch/human/boundary_curves.hpp"
+#include "sweepwatch/monitor/replay.hpp"
+
+namespace sweepwatch::viewer {
+namespace {
+
+constexpr std::size_t kMaxRobotSegments = 32;
+
+// Copies `from` into `to` within to's capacity (a layout never grows past the human curve set's).
+void copy_curves(const CurveSet& from, CurveSet& to) noexcept {
+  const std::size_t points = std::min(from.points.size(), to.points.capacity());
+  to.points.assign(from.points.begin(), from.points.begin() + static_cast<std::ptrdiff_t>(points));
+  to.labels.clear();
+  to.curves.clear();
+  for (const Curve& c : from.curves)
+    if (c.first + c.count <= points && to.curves.size() < to.curves.capacity()) to.curves.push_back(c);
+}
+
+}  // namespace
+
+SceneInfo make_scene_info(const Scenario& s, const SweptVolume& robot_sweep, const SnapshotLimits& limits) {
+  SceneInfo info;
+  info.scenario = s.name;
+  info.grid_spacing_m = s.monitor.grid_spacing_m;
+  info.camera_rate_hz = s.camera_rate_hz;
+  info.t_begin_s = s.t_begin;
+  info.t_end_s = s.t_end;
+  info.stop_horizon_s = s.monitor.stop_horizon_s;
+  info.prediction_shift_s = s.monitor.prediction_shift_s;
+  info.prediction = to_string(s.monitor.prediction);
+  info.robot = s.robot.name;
+  info.link_radius_m = s.robot.link_radius_m;
+  info.robot_margin_m = s.robot_margin_m;
+  Decimator d(limits.max_robot_cells);
+  info.robot_sweep.cells.reserve(limits.max_robot_cells);
+  d.decimate(robot_sweep, limits.robot_cell_voxels, robot_sweep.merge_gap(), info.robot_sweep);
+  return info;
+}
+
+SnapshotBuilder::SnapshotBuilder(const Scenario& s, const SweptVolume& robot_sweep, const SnapshotLimits& limits)
+    : limits_(limits),
+      robot_(s.robot),
+      schedule_(s.schedule),
+      robot_sweep_(robot_sweep),
+      checker_(s.monitor.grid_spacing_m, s.monitor.collision),
+      decimator_(limits.max_sweep_cells) {
+  checker_.prepare(robot_sweep_);
+  colliding_.reserve(limits.max_collision_points);
+}
+
+void SnapshotBuilder::reserve(FrameSnapshot& snap) const {
+  const CurveSet layout = make_human_curve_set();
+  for (CurveSet* c : {&snap.curves, &snap.predicted_curves}) {
+    c->points.reserve(layout.points.size());
+    c->curves.reserve(layout.curves.size());
+  }
+  snap.human_sweep.cells.reserve(limits_.max_sweep_cells);
+  snap.collision_points.reserve(limits_.max_collision_points);
+  snap.robot.reserve(kMaxRobotSegments);
+}
+
+void SnapshotBuilder::build(const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input, FrameSnapshot& out) noexcept {
+  out.sequence = e.sequence;
+  out.time = e.time;
+  out.has_frame = e.has_frame;
+  out.accepted = e.frame_accepted;
+  out.verdict = e.verdict;
+  out.reason = e.reason;
+  out.time_to_contact_s = e.time_to_contact_s;
+  out.window_begin_s = e.window_begin_s;
+  out.window_end_s = e.window_end_s;
+  out.collision = e.collision;
+  out.timing = e.timing;
+  if (input != nullptr) {
+    for (Joint j : kAllJoints) {
+      JointView& v = out.joints[index(j)];
+      v.sensed = (*input)[j].position.cast<float>();
+      v.position = e.repaired[j].position.cast<float>();
+      v.status = e.repaired[j].status;
+      v.mapped_to = e.repaired[j].mapped_to;
+    }
+  }
+  // The sweep and curves are the last accepted frame's: they stand while a rejected frame's
+  // verdict holds.
+  copy_curves(m.newest_curves(), out.curves);
+  if (const CurveSet* predicted = m.predicted_curves()) {
+    copy_curves(*predicted, out.predicted_curves);
+  } else {
+    out.predicted_curves.points.clear();
+    out.predicted_curves.curves.clear();
+  }
+  decimator_.decimate(m.human_sweep(), limits_.sweep_cell_voxels, 0.0, out.human_sweep);
+
+  out.collision_points.clear();
+  if (e.reason == VerdictReason::CollisionPredicted) {
+    colliding_.clear();
+    CollisionResult r;
+    checker_.check(m.human_sweep(), robot_sweep_, r, &colliding_);
+    const double h = m.human_sweep().spacing();
+    for (VoxelKey k : colliding_) {
+      if (out.collision_points.size() >= limits_.max_collision_points) break;
+      out.collision_points.push_back(voxel_center(k, h).cast<float>());
+    }
+  }
+
+  out.robot.clear();
+  forward_kinematics(robot_, joints_at(schedule_, e.time), pose_);
+  for (std::size_t b = 0; b < kRobotDof; ++b) {
+    const auto& path = robot_.link_paths[b];
+    for (std::size_t p = 0; p + 1 < path.size() && out.robot.size() < kMaxRobotSegments; ++p)
+      out.robot.push_back({(pose_.body[b] * path[p]).cast<float>(), (pose_.body[b] * path[p + 1]).cast<float>(),
+                           static_cast<std::uint8_t>(b)});
+  }
+}
+
+HistoryRecord history_record(const MonitorEvent& e, std::uint64_t frames_rejected) noexcept {
+  HistoryRecord r;
+  r.sequence = e.sequence;
+  r.time = e.time;
+  r.timing = e.timing;
+  r.verdict = e.verdict;
+  r.reason = e.reason;
+  r.has_frame = e.has_frame;
+  r.accepted = e.frame_accepted;
+  r.time_to_contact_s = e.time_to_contact_s;
+  r.frames_rejected = frames_rejected;
+  return r;
+}
+
+}  // namespace sweepwatch::viewer

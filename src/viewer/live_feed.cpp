@@ -1,0 +1,91 @@
+#include "sweepwatch/viewer/live_feed.hpp"
+
+#include <algorithm>
+
+namespace sweepwatch::viewer {
+
+LiveFeed::LiveFeed(const Scenario& scenario, const SweptVolume& robot_sweep, const LiveFeedOptions& options)
+    : options_(options),
+      scene_(make_scene_info(scenario, robot_sweep, options.limits)),
+      builder_(scenario, robot_sweep, options.limits) {
+  options_.history_capacity = std::max<std::size_t>(options_.history_capacity, 1);
+  builder_.reserve(staging_);
+  builder_.reserve(shared_);
+  pending_.reserve(options_.history_capacity);
+  ring_.resize(options_.history_capacity);
+}
+
+bool LiveFeed::someone_watching() const noexcept {
+  const Clock::rep last = last_read_.load(std::memory_order_relaxed);
+  if (last == 0) return false;
+  const auto idle = Clock::now() - Clock::time_point(Clock::duration(last));
+  return idle < std::chrono::duration<double>(options_.idle_after_s);
+}
+
+void LiveFeed::publish(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input) noexcept {
+  if (event.has_frame) {
+    ++frames_;
+    if (!event.frame_accepted) ++rejected_;
+  }
+  if (pending_.size() == pending_.capacity()) {
+    pending_.erase(pending_.begin());  // the reader is far behind: the oldest row goes
+    ++history_dropped_;
+  }
+  pending_.push_back(history_record(event, rejected_));
+
+  const bool due = event.time >= last_snapshot_time_ + options_.snapshot_period_s || event.verdict != last_verdict_;
+  if (due && someone_watching()) {
+    builder_.build(event, monitor, input, staging_);
+    staging_.frames = frames_;
+    staging_.frames_rejected = rejected_;
+    last_snapshot_time_ = event.time;
+    last_verdict_ = event.verdict;
+    fresh_ = true;
+  }
+
+  std::unique_lock lock(mutex_, std::try_to_lock);
+  if (!lock.owns_lock()) {
+    ++skipped_;
+    return;
+  }
+  for (const HistoryRecord& r : pending_) {
+    ring_[ring_head_] = r;
+    ring_head_ = (ring_head_ + 1) % ring_.size();
+    ring_size_ = std::min(ring_size_ + 1, ring_.size());
+  }
+  pending_.clear();
+  if (fresh_) {
+    std::swap(staging_, shared_);  // buffers swap: no copy, no allocation
+    ++version_;
+    ++stats_.published;
+    fresh_ = false;
+  }
+  stats_.skipped = skipped_;
+  stats_.history_dropped = history_dropped_;
+}
+
+std::uint64_t LiveFeed::latest(std::uint64_t after_version, FrameSnapshot& out) const {
+  last_read_.store(Clock::now().time_since_epoch().count(), std::memory_order_relaxed);
+  const std::lock_guard lock(mutex_);
+  if (version_ <= after_version) return 0;
+  out = shared_;
+  return version_;
+}
+
+void LiveFeed::history(std::uint64_t from_sequence, std::vector<HistoryRecord>& out) const {
+  last_read_.store(Clock::now().time_since_epoch().count(), std::memory_order_relaxed);
+  out.clear();
+  const std::lock_guard lock(mutex_);
+  const std::size_t start = (ring_head_ + ring_.size() - ring_size_) % ring_.size();
+  for (std::size_t n = 0; n < ring_size_; ++n) {
+    const HistoryRecord& r = ring_[(start + n) % ring_.size()];
+    if (r.sequence >= from_sequence) out.push_back(r);
+  }
+}
+
+FeedStats LiveFeed::stats() const {
+  const std::lock_guard lock(mutex_);
+  return stats_;
+}
+
+}  // namespace sweepwatch::viewer

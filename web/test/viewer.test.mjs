@@ -1,0 +1,183 @@
+// The viewer in a real browser: Debian's Chromium, headless, driven by playwright-core, against a
+// running sweepwatch (live) and against a report file opened from disk. Screenshots are saved in
+// SWEEPWATCH_TEST_OUTPUT. Run by ctest (viewer.browser) with:
+//   SWEEPWATCH_BIN      the sweepwatch program
+//   SWEEPWATCH_SCENARIOS the bundled scenarios folder
+//   SWEEPWATCH_TEST_OUTPUT where screenshots and reports go
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawn, execFileSync } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const bin = process.env.SWEEPWATCH_BIN;
+const scenarios = process.env.SWEEPWATCH_SCENARIOS;
+const out = process.env.SWEEPWATCH_TEST_OUTPUT;
+assert.ok(bin && scenarios && out, 'SWEEPWATCH_BIN, SWEEPWATCH_SCENARIOS and SWEEPWATCH_TEST_OUTPUT must be set');
+mkdirSync(out, { recursive: true });
+const collisionScenario = path.join(scenarios, 'fig7-still-robot-touched.yaml');
+const clearScenario = path.join(scenarios, 'task3-walks-out-of-the-way-clear.yaml');
+
+let browser;
+before(async () => {
+  browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  });
+});
+after(async () => { await browser?.close(); });
+
+// A page that records console errors, uncaught exceptions and every request it makes.
+async function openPage(url) {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 850 } });
+  const problems = [];
+  const requests = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`exception: ${e.message}`));
+  page.on('request', (r) => requests.push(r.url()));
+  await page.goto(url);
+  await page.waitForFunction(() => window.sweepwatch && window.sweepwatch.ready, null, { timeout: 20000 });
+  return { page, problems, requests };
+}
+
+const summary = (page) => page.evaluate(() => window.sweepwatch.summary());
+
+// Starts `sweepwatch run` with the live viewer on a free port; resolves with the process and port.
+function startLive(scenario, extra = []) {
+  const child = spawn(bin, ['run', scenario, '--realtime', '--viewer', '--viewer-port', '0', '--viewer-hold', '60', ...extra],
+    { stdio: ['ignore', 'ignore', 'pipe'] });
+  return new Promise((resolve, reject) => {
+    let err = '';
+    const timer = setTimeout(() => reject(new Error(`no viewer address from sweepwatch: ${err}`)), 20000);
+    child.stderr.on('data', (d) => {
+      err += d;
+      const m = /sweepwatch viewer: http:\/\/127\.0\.0\.1:(\d+)\//.exec(err);
+      if (m) { clearTimeout(timer); resolve({ child, port: Number(m[1]) }); }
+    });
+    child.on('exit', (code) => reject(new Error(`sweepwatch exited (${code}): ${err}`)));
+  });
+}
+
+// A raw GET (the path sent exactly as given, no normalisation of '..').
+function rawGet(port, rawPath) {
+  return new Promise((resolve, reject) => {
+    const req = http.request({ host: '127.0.0.1', port, path: rawPath, method: 'GET' }, (res) => {
+      let body = '';
+      res.on('data', (d) => { body += d; });
+      res.on('end', () => resolve({ status: res.statusCode, body }));
+    });
+    req.on('error', reject);
+    req.end();
+  });
+}
+
+test('live viewer: scene, skeleton, sweeps, robot; the collision shows red points and STOP', { timeout: 90000 }, async () => {
+  const { child, port } = await startLive(collisionScenario);
+  try {
+    const url = `http://127.0.0.1:${port}/`;
+    const { page, problems, requests } = await openPage(url);
+    await page.waitForFunction(() => window.sweepwatch.summary().humanSweepPoints > 0, null, { timeout: 20000 });
+    let s = await summary(page);
+    assert.equal(s.mode, 'live');
+    assert.equal(s.webgl, true, 'WebGL (SwiftShader) must be available for the 3D view');
+    assert.ok(s.robotSweepPoints > 100, `robot sweep drawn (${s.robotSweepPoints} cells)`);
+    assert.ok(s.sensedJoints >= 13, `sensed joints drawn (${s.sensedJoints})`);
+    assert.ok(s.skeletonBones >= 12, `skeleton bones drawn (${s.skeletonBones})`);
+    assert.ok(s.curveSegments > 50, `boundary curves drawn (${s.curveSegments} segments)`);
+    assert.ok(s.robotLinks >= 6, `robot links drawn (${s.robotLinks})`);
+    await page.screenshot({ path: path.join(out, 'live-before-contact.png') });
+
+    // Three more clients at once: each gets frames too.
+    const others = await Promise.all([1, 2, 3].map(() => openPage(url)));
+    for (const o of others) await o.page.waitForFunction(() => window.sweepwatch.summary().humanSweepPoints > 0, null, { timeout: 20000 });
+
+    // fig7: the still robot is touched at ~6.4 s; a stop for the predicted collision comes first.
+    await page.waitForFunction(() => { const x = window.sweepwatch.summary(); return x.verdict === 'stop' && x.collisionPoints > 0; },
+      null, { timeout: 40000 });
+    s = await summary(page);
+    assert.ok(s.collisionPoints > 0);
+    assert.equal(await page.textContent('#verdict'), 'STOP');
+    assert.match(await page.textContent('#detail'), /contact in \d+\.\d\d s .*link \d/);
+    const red = await page.evaluate(() => {
+      const c = window.sweepwatch.summary();
+      return c.verdictColour;
+    });
+    assert.equal(red, '#b3261e');
+    await page.waitForFunction(() => window.sweepwatch.summary().historyRows > 20, null, { timeout: 10000 });
+    await page.screenshot({ path: path.join(out, 'live-stop.png') });
+    for (const o of others) assert.deepEqual(o.problems, []);
+    assert.deepEqual(problems, []);
+    assert.ok(requests.every((r) => r.startsWith(url)), `only the viewer's own server is asked: ${requests.filter((r) => !r.startsWith(url))}`);
+    await Promise.all(others.map((o) => o.page.close()));
+    await page.close();
+  } finally {
+    child.kill('SIGTERM');
+  }
+});
+
+test('viewer serves only its own files: traversal, unknown paths and other methods are refused', { timeout: 60000 }, async () => {
+  const { child, port } = await startLive(collisionScenario);
+  try {
+    for (const p of ['/../CMakeLists.txt', '/..%2f..%2fetc%2fpasswd', '/%2e%2e/%2e%2e/etc/passwd', '/viewer.js/../../README.md',
+      '//etc/passwd', '/index.html/..', '/api/../../scenarios/fig7-still-robot-touched.yaml', '/scenarios/fig7-still-robot-touched.yaml']) {
+      const r = await rawGet(port, p);
+      assert.equal(r.status, 404, `${p} → ${r.status}`);
+      assert.equal(r.body, 'not found\n', `${p} must not return a file`);
+    }
+    assert.equal((await rawGet(port, '/')).status, 200);
+    assert.equal((await rawGet(port, '/api/frame?after=x')).status, 400);
+    const post = await fetch(`http://127.0.0.1:${port}/api/frame`, { method: 'POST', body: 'x' });
+    assert.equal(post.status, 405);
+  } finally {
+    child.kill('SIGTERM');
+  }
+});
+
+test('run report: opens from disk, nothing from the network, scrubs to the stop with red points', { timeout: 90000 }, async () => {
+  const html = path.join(out, 'fig7-report.html');
+  execFileSync(bin, ['run', collisionScenario, '--report', html], { stdio: 'ignore' });
+  const { page, problems, requests } = await openPage(pathToFileURL(html).href);
+  let s = await summary(page);
+  assert.equal(s.mode, 'report');
+  assert.equal(s.webgl, true);
+  // It opens at the first stop for a predicted collision.
+  assert.equal(s.verdict, 'stop');
+  assert.ok(s.collisionPoints > 0);
+  assert.ok(s.humanSweepPoints > 0 && s.robotSweepPoints > 100 && s.robotLinks >= 6 && s.skeletonBones >= 12, JSON.stringify(s));
+  assert.equal(await page.textContent('#verdict'), 'STOP');
+  await page.screenshot({ path: path.join(out, 'report-stop.png') });
+  // Scrubbing to the start: no collision yet at t = 0.
+  s = await page.evaluate(() => window.sweepwatch.showKeyframe(0));
+  assert.equal(s.collisionPoints, 0);
+  assert.ok(s.time < 0.5);
+  await page.screenshot({ path: path.join(out, 'report-start.png') });
+  assert.ok(s.historyRows > 100, `timing plot rows (${s.historyRows})`);
+  assert.deepEqual(problems, []);
+  assert.ok(requests.every((r) => r.startsWith('file:') || r.startsWith('data:')), `requests: ${requests}`);
+  await page.close();
+});
+
+test('run report of a clear scenario: never a collision point, never a stop', { timeout: 90000 }, async () => {
+  const html = path.join(out, 'clear-report.html');
+  execFileSync(bin, ['run', clearScenario, '--report', html], { stdio: 'ignore' });
+  const { page, problems } = await openPage(pathToFileURL(html).href);
+  const all = await page.evaluate(() => {
+    const seen = [];
+    for (let i = 0; i < window.sweepwatch.keyframes; ++i) seen.push(window.sweepwatch.showKeyframe(i));
+    return seen;
+  });
+  assert.ok(all.length >= 10, `${all.length} keyframes`);
+  for (const s of all) {
+    assert.equal(s.collisionPoints, 0, `t = ${s.time}`);
+    assert.notEqual(s.verdict, 'warning', `t = ${s.time}`);
+  }
+  assert.ok(all.some((s) => s.verdict === 'clear'));
+  await page.screenshot({ path: path.join(out, 'report-clear.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
