@@ -27,6 +27,11 @@ find_package(urdfdom REQUIRED)
 add_library(sweepwatch_warnings INTERFACE)
 target_compile_options(sweepwatch_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
+if(SWEEPWATCH_BUILD_APPS AND NOT SWEEPWATCH_BUILD_VIEWER)
+  message(FATAL_ERROR "The sweepwatch program serves the viewer and writes reports: SWEEPWATCH_BUILD_APPS needs SWEEPWATCH_BUILD_VIEWER "
+                      "(or turn both off to build only the library)")
+endif()
+
 add_subdirectory(src)
 if(SWEEPWATCH_BUILD_APPS)
   add_subdirectory(apps)

@@ -267,8 +267,11 @@ int run_demo(const std::filesystem::path& dir, const std::filesystem::path& outp
 
 namespace sweepwatch::app {
 
-int run_eval(const std::filesystem::path& suite_file, const std::filesystem::path& output, const std::filesystem::path& standing_clip) {
+int run_eval(const std::filesystem::path& suite_file, const std::filesystem::path& output, const std::filesystem::path& standing_clip,
+             bool html_reports) {
   const Suite suite = load_suite(suite_file);
+  const std::filesystem::path reports = output / "reports";
+  if (html_reports) std::filesystem::create_directories(reports);
   const auto wall0 = std::chrono::steady_clock::now();
   std::map<std::string, SweptVolume> robots;  // one robot sweep per scenario file
   std::vector<RunMetrics> runs;
@@ -287,7 +290,15 @@ int run_eval(const std::filesystem::path& suite_file, const std::filesystem::pat
     place_human(s, Eigen::Isometry3d(Eigen::Translation3d(run.offset_m.x(), run.offset_m.y(), 0.0)));
     auto it = robots.find(run.scenario.string());
     if (it == robots.end()) it = robots.emplace(run.scenario.string(), sweep_schedule(s)).first;
-    runs.push_back(evaluate_run(s, it->second));
+    if (html_reports) {
+      viewer::RunRecorder recorder(s, it->second);
+      runs.push_back(evaluate_run(s, it->second, [&](const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
+        recorder.record(e, m, input);
+      }));
+      recorder.write(reports / (run.name + ".html"));
+    } else {
+      runs.push_back(evaluate_run(s, it->second));
+    }
     spdlog::info("{}: contact {} stop {}", run.name, runs.back().true_contact, runs.back().first_stop_s.value_or(-1.0));
   }
   if (tty) std::fprintf(stderr, "\n");
@@ -303,7 +314,8 @@ int run_eval(const std::filesystem::path& suite_file, const std::filesystem::pat
   const std::string md = write_report(output, suite.name, runs, dither);
   std::cout << md;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  std::printf("\nwrote report.md, runs.csv, dither.csv and plots to %s (%zu runs, %.1f s)\n", output.string().c_str(), runs.size(), seconds);
+  std::printf("\nwrote report.md, runs.csv, dither.csv, plots%s to %s (%zu runs, %.1f s)\n", html_reports ? " and reports/*.html" : "",
+              output.string().c_str(), runs.size(), seconds);
   return 0;
 }
 

@@ -36,6 +36,8 @@ int run_demo(const std::filesystem::path& scenarios, const std::filesystem::path
 }  // namespace sweepwatch::app
 
 namespace sweepwatch::app {
-/// Runs an evaluation suite (and the dither test) and writes the report into `output`.
-int run_eval(const std::filesystem::path& suite, const std::filesystem::path& output, const std::filesystem::path& standing_clip);
+/// Runs an evaluation suite (and the dither test) and writes the report into `output`, with an
+/// HTML run report per run in output/reports when `html_reports`.
+int run_eval(const std::filesystem::path& suite, const std::filesystem::path& output, const std::filesystem::path& standing_clip,
+             bool html_reports);
 }  // namespace sweepwatch::app

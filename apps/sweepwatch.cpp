@@ -182,6 +182,8 @@ int main(int argc, char** argv) {
   eval->add_option("SUITE", eval_suite, "suite file (YAML)")->required()->check(CLI::ExistingFile);
   eval->add_option("-o,--output", eval_out, "report folder")->capture_default_str();
   eval->add_option("--standing-clip", eval_stand, "BVH whose first frame is the dither test's standing pose")->check(CLI::ExistingFile);
+  bool eval_no_reports = false;
+  eval->add_flag("--no-reports", eval_no_reports, "skip the HTML run report of every run (reports/*.html, ~2 MB each)");
 
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::from_str(log_level));
@@ -218,7 +220,7 @@ int main(int argc, char** argv) {
     } else if (*truth) {
       return sw::app::print_truth(truth_scenario);
     } else if (*eval) {
-      return sw::app::run_eval(eval_suite, eval_out, eval_stand);
+      return sw::app::run_eval(eval_suite, eval_out, eval_stand, !eval_no_reports);
     } else if (*demo) {
       return sw::app::run_demo(demo_dir, demo_out, demo_viewer);
     } else if (*sweep_robot && !sweep_scenario.empty()) {

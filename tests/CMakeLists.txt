@@ -35,10 +35,22 @@ sweepwatch_test(test_sim
   sim/tracker_simulator_test.cpp)
 target_compile_definitions(test_sim PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_alloc
+  alloc/counting_new.cpp
   alloc/hot_path_alloc_test.cpp)
+if(SWEEPWATCH_BUILD_VIEWER)
+  target_sources(test_alloc PRIVATE alloc/live_feed_alloc_test.cpp)
+  target_link_libraries(test_alloc PRIVATE sweepwatch::viewer)
+  target_compile_definitions(test_alloc PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 sweepwatch_test(test_sweep
   sweep/sweep_test.cpp
   collision/collision_check_test.cpp)
+
+if(SWEEPWATCH_BUILD_VIEWER)
+  sweepwatch_test(test_viewer viewer/viewer_test.cpp)
+  target_link_libraries(test_viewer PRIVATE sweepwatch::viewer nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_viewer PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 
 if(SWEEPWATCH_BUILD_APPS)
   add_test(NAME cli.inspect_real_clip COMMAND sweepwatch inspect ${SWEEPWATCH_SHARED_DATA_DIR}/mocap/cmu/07_01.bvh)

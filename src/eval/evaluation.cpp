@@ -72,7 +72,7 @@ void write(const std::filesystem::path& p, const std::string& text) {
 
 }  // namespace
 
-RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot) {
+RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot, const EventCallback& also_on_event) {
   RunMetrics m;
   m.name = s.name;
   m.tracker = s.tracker_stats;
@@ -82,7 +82,8 @@ RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot) {
   m.min_distance_m = gt.min_distance_m;
   ReplayOptions o;
   Verdict at_contact = Verdict::Clear;
-  o.on_event = [&](const MonitorEvent& e, const Monitor&, const SkeletonFrame*) {
+  o.on_event = [&](const MonitorEvent& e, const Monitor& monitor, const SkeletonFrame* input) {
+    if (also_on_event) also_on_event(e, monitor, input);
     if (m.true_contact && e.time <= m.first_contact_s) at_contact = e.verdict;
     if (e.reason == VerdictReason::NoData) ++m.no_data_events;
     if (e.verdict == Verdict::Warning) ++m.warning_frames;

@@ -2,9 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sweepwatch::viewer {
 namespace {
+
+constexpr float kDeadBegin = std::numeric_limits<float>::infinity();  // an entry absorbed into another
+
+bool dead(const DisplayCell& c) noexcept { return c.t_begin == kDeadBegin; }
+
+bool overlaps(const DisplayCell& a, const DisplayCell& b, float gap) noexcept {
+  return a.t_begin <= b.t_end + gap && a.t_end + gap >= b.t_begin;
+}
 
 std::int32_t floor_div(std::int32_t a, std::int32_t b) noexcept {
   const std::int32_t q = a / b;
@@ -26,6 +35,7 @@ void Decimator::decimate(const SweptVolume& volume, int factor, double merge_gap
   out.source_voxels = volume.voxel_count();
   first_.clear();
   next_.clear();
+  dead_ = 0;
   const auto gap = static_cast<float>(merge_gap_s);
   volume.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
     const Eigen::Vector3i v = unpack_voxel(key);
@@ -40,17 +50,30 @@ void Decimator::decimate(const SweptVolume& volume, int factor, double merge_gap
       c.t_end = static_cast<float>(iv.t_end);
       c.label = iv.label;
       const auto it = first_.find(cell_key);
-      std::uint32_t e = it == first_.end() ? SweptVolume::kNone : it->second;
+      const std::uint32_t head_entry = it == first_.end() ? SweptVolume::kNone : it->second;
+      std::uint32_t e = head_entry;
       std::uint32_t last = SweptVolume::kNone;
-      for (; e != SweptVolume::kNone; last = e, e = next_[e]) {
+      for (; e != SweptVolume::kNone; last = e, e = next_[e])
+        if (!dead(out.cells[e]) && overlaps(c, out.cells[e], gap)) break;
+      if (e != SweptVolume::kNone) {
+        // Merged; the grown entry may now reach others of the cell: absorb them until none does.
         DisplayCell& d = out.cells[e];
-        if (c.t_begin <= d.t_end + gap && c.t_end + gap >= d.t_begin) {
-          d.t_begin = std::min(d.t_begin, c.t_begin);
-          d.t_end = std::max(d.t_end, c.t_end);
-          break;
+        d.t_begin = std::min(d.t_begin, c.t_begin);
+        d.t_end = std::max(d.t_end, c.t_end);
+        for (bool grew = true; grew;) {
+          grew = false;
+          for (std::uint32_t o = head_entry; o != SweptVolume::kNone; o = next_[o]) {
+            DisplayCell& other = out.cells[o];
+            if (o == e || dead(other) || !overlaps(other, d, gap)) continue;
+            d.t_begin = std::min(d.t_begin, other.t_begin);
+            d.t_end = std::max(d.t_end, other.t_end);
+            other.t_begin = kDeadBegin;
+            grew = true;
+            ++dead_;
+          }
         }
+        continue;
       }
-      if (e != SweptVolume::kNone) continue;  // merged
       if (out.cells.size() >= max_cells_) {
         out.truncated = true;
         continue;
@@ -65,6 +88,7 @@ void Decimator::decimate(const SweptVolume& volume, int factor, double merge_gap
       }
     }
   });
+  if (dead_ > 0) out.cells.erase(std::remove_if(out.cells.begin(), out.cells.end(), dead), out.cells.end());
 }
 
 }  // namespace sweepwatch::viewer

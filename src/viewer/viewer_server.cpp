@@ -57,6 +57,12 @@ struct ViewerServer::Impl {
 ViewerServer::ViewerServer(const LiveFeed& feed, const ViewerOptions& options) : impl_(std::make_unique<Impl>(feed, options.host)) {
   httplib::Server& s = impl_->server;
   Impl* impl = impl_.get();
+  // SO_REUSEADDR only: cpp-httplib's default SO_REUSEPORT would let a second sweepwatch bind the
+  // same port and the kernel split the browser's requests between two different runs.
+  s.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   s.set_default_headers({{"Cache-Control", "no-store"}, {"X-Content-Type-Options", "nosniff"}});
   s.set_keep_alive_timeout(2);
   s.set_read_timeout(5, 0);

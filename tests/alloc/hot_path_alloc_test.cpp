@@ -2,10 +2,6 @@
 // curves, sweep into a reused volume, and the collision check, over real frames, with every
 // global operator new counted.
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include <gtest/gtest.h>
 
 #include "sweepwatch/collision/collision_check.hpp"
@@ -14,22 +10,9 @@
 #include "sweepwatch/robot/robot_sweep.hpp"
 #include "sweepwatch/skeleton/frame_cleaning.hpp"
 #include "sweepwatch/sweep/sweep.hpp"
+#include "counting_new.hpp"
 #include "test_support.hpp"
 
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace sweepwatch {
 namespace {
@@ -84,9 +67,9 @@ TEST(HotPath, NoAllocationPerFrameInSteadyState) {
   };
   const std::size_t period = 2 * frames.size() - 2;
   for (std::size_t k = 0; k < period; ++k) cycle(k);  // warm-up: buffers reach their size
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = test::allocation_count();
   for (std::size_t k = period; k < 3 * period; ++k) cycle(k);
-  EXPECT_EQ(g_allocations.load() - before, 0U);
+  EXPECT_EQ(test::allocation_count() - before, 0U);
   EXPECT_GT(frames.size(), 50U);
   EXPECT_GT(collisions, 0U);  // the path really ran: the walk passes through the robot's sweep
 }
@@ -121,9 +104,9 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
       }
     };
     run(160);  // warm-up: one period of the ping-pong and more
-    const std::size_t before = g_allocations.load();
+    const std::size_t before = test::allocation_count();
     run(160);
-    EXPECT_EQ(g_allocations.load() - before, 0U) << to_string(mode);
+    EXPECT_EQ(test::allocation_count() - before, 0U) << to_string(mode);
     EXPECT_GT(collisions, 0U) << to_string(mode);
   }
 }

@@ -43,7 +43,7 @@ struct RunMetrics {
 };
 
 /// Runs the scenario and measures it against its ground truth.
-RunMetrics evaluate_run(const Scenario& scenario, const SweptVolume& robot);
+RunMetrics evaluate_run(const Scenario& scenario, const SweptVolume& robot, const EventCallback& also_on_event = {});
 
 /// One tracker variant of a suite; `seeds` empty means clean frames (no tracker).
 struct TrackerVariant {

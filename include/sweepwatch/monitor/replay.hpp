@@ -72,13 +72,16 @@ struct ReplaySummary {
   TimingSummary timing;
 };
 
+/// Called for every event of a replay with the monitor and the frame as the camera delivered it
+/// (nullptr for a clock tick).
+using EventCallback = std::function<void(const MonitorEvent&, const Monitor&, const SkeletonFrame* input)>;
+
 struct ReplayOptions {
   bool realtime = false;               ///< sleep so that frames arrive at their recorded times
   std::ostream* events = nullptr;      ///< JSON Lines events (README.md "Events")
   std::ostream* timing_csv = nullptr;  ///< per-frame milliseconds per submodule
-  /// Called for every event (after it is written), e.g. for progress, a viewer or to save a
-  /// sweep, with the frame as the camera delivered it (nullptr for a clock tick).
-  std::function<void(const MonitorEvent&, const Monitor&, const SkeletonFrame* input)> on_event;
+  /// Called for every event (after it is written), e.g. for progress, a viewer or to save a sweep.
+  EventCallback on_event;
 };
 
 /// Runs the scenario's camera frames through a monitor over `robot`.

@@ -51,6 +51,7 @@ class Decimator {
   std::size_t max_cells_;
   tsl::robin_map<VoxelKey, std::uint32_t, VoxelKeyHash> first_;  // cell → first entry in out.cells
   std::vector<std::uint32_t> next_;                                // entry → next entry of its cell
+  std::size_t dead_ = 0;                                           // entries absorbed by a merge
 };
 
 }  // namespace sweepwatch::viewer

@@ -1,0 +1,40 @@
+// The viewer's hand-over on the monitor's thread allocates nothing in steady state either: the
+// monitor's loop stays allocation-free with a browser watching.
+
+#include <gtest/gtest.h>
+
+#include "counting_new.hpp"
+#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/viewer/live_feed.hpp"
+
+namespace sweepwatch::viewer {
+namespace {
+
+TEST(HotPath, LiveFeedPublishAllocatesNothingInSteadyState) {
+  const Scenario s = load_scenario(std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios" / "task1-mixing-across-collision.yaml");
+  const SweptVolume robot = sweep_schedule(s);
+  LiveFeedOptions o;
+  o.idle_after_s = 1e9;  // one look keeps it watched for the whole test
+  o.snapshot_period_s = 0.0;  // a full snapshot every event: the most work the feed can do
+  LiveFeed feed(s, robot, o);
+  Monitor monitor(s.monitor, robot);
+  FrameSnapshot snapshot;
+  feed.latest(0, snapshot);
+  const std::size_t half = s.camera.frames.size() / 2;
+  std::size_t published_collisions = 0;
+  std::size_t allocations = 0;
+  for (std::size_t i = 0; i < s.camera.frames.size(); ++i) {
+    const SkeletonFrame& f = s.camera.frames[i];
+    const MonitorEvent& e = monitor.process(f);
+    const std::size_t before = test::allocation_count();
+    feed.publish(e, monitor, &f);
+    if (i >= half) allocations += test::allocation_count() - before;  // the first half warms up
+    published_collisions += e.reason == VerdictReason::CollisionPredicted ? 1 : 0;
+  }
+  EXPECT_EQ(allocations, 0U);
+  EXPECT_GT(published_collisions, 0U);  // collision points were listed too
+  EXPECT_EQ(feed.stats().published, s.camera.frames.size());
+}
+
+}  // namespace
+}  // namespace sweepwatch::viewer
