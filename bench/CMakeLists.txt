@@ -1,7 +1,13 @@
 find_package(benchmark REQUIRED)
+# The peers of the comparison (Debian 12: libfcl-dev 0.7, liboctomap-dev, libnanoflann-dev).
+find_package(fcl 0.7 REQUIRED)
+find_package(octomap REQUIRED)
+find_package(nanoflann REQUIRED)
 
-add_executable(sweepwatch_bench pipeline_bench.cpp)
-target_link_libraries(sweepwatch_bench PRIVATE sweepwatch::core benchmark::benchmark sweepwatch_warnings)
+add_executable(sweepwatch_bench pipeline_bench.cpp peer_bench.cpp)
+target_link_libraries(sweepwatch_bench PRIVATE sweepwatch::core benchmark::benchmark fcl ${OCTOMAP_LIBRARIES} nanoflann::nanoflann
+                                               sweepwatch_warnings)
+target_include_directories(sweepwatch_bench SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(sweepwatch_bench PRIVATE SWEEPWATCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                    SWEEPWATCH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 add_custom_target(bench DEPENDS sweepwatch_bench

@@ -7,11 +7,99 @@
 #include <string>
 #include <vector>
 
+#include <random>
+
 #include <benchmark/benchmark.h>
+
+#include "sweepwatch/human/boundary_curves.hpp"
+#include "sweepwatch/io/bvh.hpp"
+#include "sweepwatch/robot/robot_sweep.hpp"
+#include "sweepwatch/skeleton/frame_cleaning.hpp"
+#include "sweepwatch/sweep/sweep.hpp"
 
 namespace sweepwatch::bench {
 
 inline std::string data_path(const std::string& relative) { return std::string(SWEEPWATCH_DATA_DIR) + "/" + relative; }
+
+inline constexpr double kGrid = 0.010;
+inline constexpr double kRobotMergeGap = 0.1;  // the `sweepwatch sweep-robot` default
+inline constexpr std::size_t kFramesPerCameraFrame = 4;  // 120 Hz mocap → ~30 Hz camera: 33 ms apart
+
+// The CMU walk placed so that the person walks past a UR5 at the cell origin.
+inline const Recording& walk() {
+  static const Recording r = [] {
+    BvhImportOptions o;
+    o.T_world_mocap = Eigen::Translation3d(0.2, -0.6, 0.0) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
+    return read_bvh(data_path("mocap/cmu/07_01.bvh"), o);
+  }();
+  return r;
+}
+
+// Camera-like frames: every 4th mocap frame, with one random arm or leg joint lost per frame so
+// that repair has work to do.
+inline std::vector<SkeletonFrame> camera_frames() {
+  std::vector<SkeletonFrame> out;
+  std::mt19937 rng(1);
+  const Joint lose[] = {Joint::RWrist, Joint::LElbow, Joint::RAnkle, Joint::LKnee, Joint::REar, Joint::Nose};
+  for (std::size_t i = 0; i < walk().frames.size(); i += kFramesPerCameraFrame) {
+    SkeletonFrame f = walk().frames[i];
+    f.clear(lose[rng() % std::size(lose)]);
+    out.push_back(f);
+  }
+  return out;
+}
+
+inline std::vector<CurveSet> human_curves() {
+  std::vector<CurveSet> out;
+  for (SkeletonFrame f : camera_frames()) {
+    clean_frame(f, default_adult_profile());
+    CurveSet c = make_human_curve_set();
+    build_human_curves(f, default_adult_profile(), c);
+    out.push_back(c);
+  }
+  return out;
+}
+
+inline RobotTask ur5_task() {
+  RobotTask t;
+  t.trajectory = read_joint_trajectory_csv(data_path("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
+  return t;
+}
+
+inline const SweptVolume& robot_sweep() {
+  static const SweptVolume v = [] {
+    SweptVolume s(kGrid, kRobotMergeGap);
+    sweep_robot_task(RobotCurveBuilder(ur5(), kGrid), ur5_task(), {}, s);
+    return s;
+  }();
+  return v;
+}
+
+/// One human sweep of the paper's setting: two consecutive camera frames, caps on.
+struct FrameSweep {
+  SweptVolume volume;
+  double t0 = 0.0;  ///< window, s on the robot sweep's clock
+  double t1 = 0.0;
+};
+
+/// The walk's consecutive frame pairs, pair k swept over [t_min + 0.1 k, + 0.033] of the robot's
+/// task: the person walks past the moving UR5, and some pairs meet it.
+inline const std::vector<FrameSweep>& frame_sweeps() {
+  static const std::vector<FrameSweep> sweeps = [] {
+    const std::vector<CurveSet> curves = human_curves();
+    std::vector<FrameSweep> out;
+    for (std::size_t k = 0; k + 1 < curves.size(); ++k) {
+      FrameSweep f{SweptVolume(kGrid), robot_sweep().t_min() + 0.1 * static_cast<double>(k), 0.0};
+      f.t1 = f.t0 + 0.033;
+      const CurveSet poses[2] = {curves[k], curves[k + 1]};
+      const double times[2] = {f.t0, f.t1};
+      sweep_sequence(poses, times, {}, f.volume);
+      out.push_back(std::move(f));
+    }
+    return out;
+  }();
+  return sweeps;
+}
 
 /// Records the wall time of each timed section and publishes p50 / p99 / max (µs) as counters.
 class Latency {
@@ -21,13 +109,14 @@ class Latency {
   void stop() noexcept {
     samples_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0_).count());
   }
-  void publish(benchmark::State& state) {
+  /// Counters `<prefix>p50_us`, `<prefix>p99_us`, `<prefix>max_us`.
+  void publish(benchmark::State& state, const std::string& prefix = "") {
     if (samples_.empty()) return;
     std::sort(samples_.begin(), samples_.end());
     const auto at = [&](double q) { return samples_[std::min(samples_.size() - 1, static_cast<std::size_t>(q * static_cast<double>(samples_.size())))]; };
-    state.counters["p50_us"] = at(0.50);
-    state.counters["p99_us"] = at(0.99);
-    state.counters["max_us"] = samples_.back();
+    state.counters[prefix + "p50_us"] = at(0.50);
+    state.counters[prefix + "p99_us"] = at(0.99);
+    state.counters[prefix + "max_us"] = samples_.back();
   }
 
  private:

@@ -19,60 +19,6 @@
 namespace sweepwatch::bench {
 namespace {
 
-constexpr double kGrid = 0.010;
-constexpr double kRobotMergeGap = 0.1;  // the `sweepwatch sweep-robot` default
-constexpr std::size_t kFramesPerCameraFrame = 4;  // 120 Hz mocap → ~30 Hz camera: 33 ms apart
-
-// The CMU walk placed so that the person walks past a UR5 at the cell origin.
-const Recording& walk() {
-  static const Recording r = [] {
-    BvhImportOptions o;
-    o.T_world_mocap = Eigen::Translation3d(0.2, -0.6, 0.0) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
-    return read_bvh(data_path("mocap/cmu/07_01.bvh"), o);
-  }();
-  return r;
-}
-
-// Camera-like frames: every 4th mocap frame, with one random arm or leg joint lost per frame so
-// that repair has work to do.
-std::vector<SkeletonFrame> camera_frames() {
-  std::vector<SkeletonFrame> out;
-  std::mt19937 rng(1);
-  const Joint lose[] = {Joint::RWrist, Joint::LElbow, Joint::RAnkle, Joint::LKnee, Joint::REar, Joint::Nose};
-  for (std::size_t i = 0; i < walk().frames.size(); i += kFramesPerCameraFrame) {
-    SkeletonFrame f = walk().frames[i];
-    f.clear(lose[rng() % std::size(lose)]);
-    out.push_back(f);
-  }
-  return out;
-}
-
-std::vector<CurveSet> human_curves() {
-  std::vector<CurveSet> out;
-  for (SkeletonFrame f : camera_frames()) {
-    clean_frame(f, default_adult_profile());
-    CurveSet c = make_human_curve_set();
-    build_human_curves(f, default_adult_profile(), c);
-    out.push_back(c);
-  }
-  return out;
-}
-
-RobotTask ur5_task() {
-  RobotTask t;
-  t.trajectory = read_joint_trajectory_csv(data_path("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
-  return t;
-}
-
-const SweptVolume& robot_sweep() {
-  static const SweptVolume v = [] {
-    SweptVolume s(kGrid, kRobotMergeGap);
-    sweep_robot_task(RobotCurveBuilder(ur5(), kGrid), ur5_task(), {}, s);
-    return s;
-  }();
-  return v;
-}
-
 void BM_FilterAndRepair(benchmark::State& state) {
   const std::vector<SkeletonFrame> frames = camera_frames();
   const BodyProfile profile = default_adult_profile();
@@ -106,6 +52,7 @@ void BM_BoundaryCurves(benchmark::State& state) {
 }
 BENCHMARK(BM_BoundaryCurves);
 
+
 // The paper's setting: a sweep between the last two frames (33 ms apart), caps on, 10 mm grid.
 void BM_HumanSweepTwoFrames(benchmark::State& state) {
   const std::vector<CurveSet> curves = human_curves();
@@ -134,17 +81,8 @@ void BM_HumanSweepTwoFrames(benchmark::State& state) {
 BENCHMARK(BM_HumanSweepTwoFrames)->ArgName("caps")->Arg(1)->Arg(0);
 
 void BM_CollisionCheck(benchmark::State& state) {
-  const std::vector<CurveSet> curves = human_curves();
   const SweptVolume& robot = robot_sweep();
-  std::vector<SweptVolume> humans;
-  for (std::size_t k = 0; k + 1 < curves.size(); ++k) {
-    SweptVolume v(kGrid);
-    const CurveSet poses[2] = {curves[k], curves[k + 1]};
-    const double t0 = robot.t_min() + 0.1 * static_cast<double>(k);
-    const double times[2] = {t0, t0 + 0.033};
-    sweep_sequence(poses, times, {}, v);
-    humans.push_back(std::move(v));
-  }
+  const std::vector<FrameSweep>& humans = frame_sweeps();
   CollisionChecker checker(kGrid, {});
   if (state.range(0) != 0) checker.prepare(robot);
   Latency lat;
@@ -153,7 +91,7 @@ void BM_CollisionCheck(benchmark::State& state) {
   for (auto _ : state) {
     CollisionResult r;
     lat.start();
-    checker.check(humans[i++ % humans.size()], robot, r);
+    checker.check(humans[i++ % humans.size()].volume, robot, r);
     lat.stop();
     hits += r.collision ? 1 : 0;
   }

@@ -10,6 +10,7 @@ PACKAGES=(
   libcli11-dev libspdlog-dev
   libcpp-httplib-dev libssl-dev zlib1g-dev libbrotli-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libfcl-dev liboctomap-dev libnanoflann-dev
   chromium
 )
 
