@@ -51,7 +51,76 @@ void CollisionChecker::prepare(const SweptVolume& robot) {
       mask_[bit / 64] |= std::uint64_t{1} << (bit % 64);
     }
   });
+  build_time_slabs(robot);
   prepared_ = &robot;
+}
+
+void CollisionChecker::build_time_slabs(const SweptVolume& robot) {
+  slabs_.clear();
+  slab_count_ = 0;
+  slab_t0_ = robot.t_min() - options_.time_tolerance_s;
+  const double span = robot.t_max() + options_.time_tolerance_s - slab_t0_;
+  slab_blocks_ = (mask_size_ + Eigen::Vector3i::Constant(kSlabBlockVoxels - 1)) / kSlabBlockVoxels;
+  const std::size_t blocks = static_cast<std::size_t>(slab_blocks_.x()) * static_cast<std::size_t>(slab_blocks_.y()) *
+                             static_cast<std::size_t>(slab_blocks_.z());
+  slab_words_ = (blocks + 63) / 64;
+  const auto count = static_cast<std::size_t>(std::floor(span / kSlabDuration_s)) + 1;
+  if (!std::isfinite(span) || count * slab_words_ * sizeof(std::uint64_t) > kMaxSlabBytes) return;  // the spatial mask alone
+  slab_count_ = count;
+  slabs_.assign(slab_count_ * slab_words_, 0);
+  const double tol = options_.time_tolerance_s;
+  robot.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+    const Eigen::Vector3i v = unpack_voxel(k) - mask_origin_;
+    for (std::uint32_t n = head; n != SweptVolume::kNone; n = robot.node(n).next) {
+      const OccupancyInterval& iv = robot.node(n).interval;
+      const std::size_t s0 = slab_of(iv.t_begin - tol);
+      const std::size_t s1 = slab_of(iv.t_end + tol);
+      for (const Eigen::Vector3i& o : offsets_) {
+        const std::size_t b = block_index((v - o) / kSlabBlockVoxels);
+        for (std::size_t s = s0; s <= s1; ++s) slabs_[s * slab_words_ + b / 64] |= std::uint64_t{1} << (b % 64);
+      }
+    }
+  });
+}
+
+bool CollisionChecker::robot_near_in_slabs(const SweptVolume& human, std::size_t s0, std::size_t s1) const noexcept {
+  Eigen::Vector3i lo, hi;
+  if (!human.bounds(lo, hi)) return false;
+  // The human's bounding box in blocks, clipped to the masks (outside them the robot never is).
+  const auto floor_div = [](int a) { return a >= 0 ? a / kSlabBlockVoxels : -((-a + kSlabBlockVoxels - 1) / kSlabBlockVoxels); };
+  Eigen::Vector3i b0, b1;
+  for (int a = 0; a < 3; ++a) {
+    b0[a] = std::max(floor_div(lo[a] - mask_origin_[a]), 0);
+    b1[a] = std::min(floor_div(hi[a] - mask_origin_[a]), slab_blocks_[a] - 1);
+    if (b0[a] > b1[a]) return false;
+  }
+  for (std::size_t s = s0; s <= s1; ++s) {
+    const std::uint64_t* slab = &slabs_[s * slab_words_];
+    for (int z = b0.z(); z <= b1.z(); ++z)
+      for (int y = b0.y(); y <= b1.y(); ++y) {
+        const std::size_t first = block_index({b0.x(), y, z});
+        const std::size_t last = block_index({b1.x(), y, z});
+        for (std::size_t w = first / 64; w <= last / 64; ++w) {
+          std::uint64_t bits = slab[w];
+          if (w == first / 64) bits &= ~std::uint64_t{0} << (first % 64);
+          if (w == last / 64 && last % 64 != 63) bits &= (std::uint64_t{1} << (last % 64 + 1)) - 1;
+          if (bits != 0) return true;
+        }
+      }
+  }
+  return false;
+}
+
+std::size_t CollisionChecker::slab_of(double t) const noexcept {
+  const double x = std::floor((t - slab_t0_) / kSlabDuration_s);
+  if (!(x > 0.0)) return 0;
+  return std::min(static_cast<std::size_t>(x), slab_count_ - 1);
+}
+
+std::size_t CollisionChecker::block_index(const Eigen::Vector3i& b) const noexcept {
+  return static_cast<std::size_t>(b.x()) +
+         static_cast<std::size_t>(slab_blocks_.x()) *
+             (static_cast<std::size_t>(b.y()) + static_cast<std::size_t>(slab_blocks_.y()) * static_cast<std::size_t>(b.z()));
 }
 
 bool CollisionChecker::may_collide(const Eigen::Vector3i& voxel) const noexcept {
@@ -84,9 +153,23 @@ CheckStatus CollisionChecker::check(const SweptVolume& human, const SweptVolume&
   const double tol = options_.time_tolerance_s;
   double best_time = 0.0;
   const bool masked = prepared_ == &robot;
+  // The robot's time slabs that the human's window (with the tolerance) reaches.
+  const bool slabbed = masked && slab_count_ > 0;
+  const std::size_t s0 = slabbed ? slab_of(human.t_min() - tol) : 0;
+  const std::size_t s1 = slabbed ? slab_of(human.t_max() + tol) : 0;
+  const bool window_outside = slabbed && (human.t_max() + tol < slab_t0_ ||
+                                          human.t_min() - tol > slab_t0_ + kSlabDuration_s * static_cast<double>(slab_count_));
+  if (window_outside) return CheckStatus::Ok;  // the robot sweep holds no time near the window
+  if (slabbed && !robot_near_in_slabs(human, s0, s1)) return CheckStatus::Ok;  // nowhere near the human's box then
   human.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
     const Eigen::Vector3i base = unpack_voxel(key);
     if (masked && !may_collide(base)) return;
+    if (slabbed) {
+      const std::size_t b = block_index((base - mask_origin_) / kSlabBlockVoxels);
+      bool near_in_time = false;
+      for (std::size_t s = s0; s <= s1 && !near_in_time; ++s) near_in_time = (slabs_[s * slab_words_ + b / 64] >> (b % 64)) & 1U;
+      if (!near_in_time) return;
+    }
     bool hit = false;
     for (const Eigen::Vector3i& o : offsets_) {
       const Eigen::Vector3i k = base + o;

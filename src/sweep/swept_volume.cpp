@@ -29,6 +29,8 @@ void SweptVolume::clear() noexcept {
   std::fill(cache_.begin(), cache_.end(), CacheSlot{});
   samples_ = 0;
   rejected_ = 0;
+  lo_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
+  hi_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
   t_min_ = std::numeric_limits<double>::infinity();
   t_max_ = -std::numeric_limits<double>::infinity();
 }
@@ -48,7 +50,8 @@ void SweptVolume::add_interval(VoxelKey key, const OccupancyInterval& iv) noexce
 void SweptVolume::append_interval(VoxelKey key, const OccupancyInterval& iv) {
   t_min_ = std::min(t_min_, iv.t_begin);
   t_max_ = std::max(t_max_, iv.t_end);
-  auto it = index_.try_emplace(key, kNone).first;
+  const auto [it, inserted] = index_.try_emplace(key, kNone);
+  if (inserted) grow_bounds(key);
   nodes_.push_back({iv, it->second});
   it.value() = static_cast<std::uint32_t>(nodes_.size() - 1);
 }
@@ -67,7 +70,9 @@ void SweptVolume::merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept
   }
   slot.key = key;
   auto [it, inserted] = index_.try_emplace(key, kNone);
-  if (!inserted) {
+  if (inserted) {
+    grow_bounds(key);
+  } else {
     for (std::uint32_t i = it->second; i != kNone; i = nodes_[i].next) {
       OccupancyInterval& cur = nodes_[i].interval;
       if (iv.t_begin <= cur.t_end + gap && cur.t_begin <= iv.t_end + gap) {
@@ -84,6 +89,12 @@ void SweptVolume::merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept
   nodes_.push_back({iv, it->second});
   it.value() = static_cast<std::uint32_t>(nodes_.size() - 1);
   slot.node = it.value();
+}
+
+void SweptVolume::grow_bounds(VoxelKey key) noexcept {
+  const Eigen::Vector3i v = unpack_voxel(key);
+  lo_ = lo_.cwiseMin(v);
+  hi_ = hi_.cwiseMax(v);
 }
 
 std::size_t SweptVolume::memory_bytes() const noexcept {

@@ -52,15 +52,48 @@ CollisionResult brute_force(const SweptVolume& human, const SweptVolume& robot, 
   return r;
 }
 
-void random_fill(SweptVolume& v, std::mt19937& rng, int voxels, int extent) {
-  std::uniform_int_distribution<int> c(0, extent - 1);
-  std::uniform_real_distribution<double> t(0.0, 10.0);
-  std::uniform_real_distribution<double> len(0.0, 1.5);
+void random_fill(SweptVolume& v, std::mt19937& rng, int voxels, int extent, double t_from = 0.0, double t_to = 10.0,
+                 double max_len = 1.5, int origin = 0) {
+  std::uniform_int_distribution<int> c(origin, origin + extent - 1);
+  std::uniform_real_distribution<double> t(t_from, t_to);
+  std::uniform_real_distribution<double> len(0.0, max_len);
   std::uniform_int_distribution<std::uint32_t> label(0, 50);
   for (int n = 0; n < voxels; ++n) {
     const double t0 = t(rng);
     v.add_interval(pack_voxel(c(rng), c(rng), c(rng)), {t0, t0 + len(rng), label(rng)});
   }
+}
+
+// Short human windows against a long robot schedule: the time slabs and the bounding-box early-out
+// decide most checks; they must never change an answer.
+TEST(CollisionCheck, TimeSlabsAgreeWithBruteForceOnShortWindows) {
+  std::mt19937 rng(99);
+  const double h = 0.01;
+  std::size_t collisions = 0, trials = 0;
+  for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.02, 0.05}}) {
+    SweptVolume robot(h);
+    random_fill(robot, rng, 3000, 30, 0.0, 20.0, 0.2);
+    CollisionChecker prepared(h, o);
+    prepared.prepare(robot);
+    std::uniform_real_distribution<double> window(-1.0, 21.0);
+    std::uniform_int_distribution<int> place(-10, 30);
+    for (int trial = 0; trial < 300; ++trial, ++trials) {
+      SweptVolume human(h);
+      const double w = window(rng);
+      random_fill(human, rng, 80, 6, w, w + 0.1, 0.05, place(rng));
+      const CollisionResult want = brute_force(human, robot, o);
+      CollisionResult got;
+      ASSERT_EQ(prepared.check(human, robot, got), CheckStatus::Ok);
+      ASSERT_EQ(got.collision, want.collision) << "trial " << trial;
+      ASSERT_EQ(got.colliding_voxels, want.colliding_voxels);
+      if (!want.collision) continue;
+      ++collisions;
+      ASSERT_EQ(got.time, want.time);
+      ASSERT_EQ(got.human_voxel, want.human_voxel);
+    }
+  }
+  EXPECT_GT(collisions, trials / 20);  // both answers occur
+  EXPECT_LT(collisions, trials * 9 / 10);
 }
 
 TEST(CollisionCheck, AgreesWithBruteForceOnRandomClouds) {

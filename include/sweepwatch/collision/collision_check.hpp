@@ -43,10 +43,20 @@ class CollisionChecker {
   [[nodiscard]] const CollisionOptions& options() const noexcept { return options_; }
 
   /// Builds, once, a dense bit mask over `robot`'s bounding box with a bit set wherever a robot
-  /// voxel lies within the safety margin. Later checks against this same volume reject most
-  /// human voxels with one bit test instead of hash lookups. `robot` must outlive the checker
-  /// and not change; a check against another volume ignores the mask.
+  /// voxel lies within the safety margin, and time slabs: per kSlabDuration_s of the robot's
+  /// schedule a coarse mask (blocks of kSlabBlockVoxels³ voxels) of where the robot is (within
+  /// the margin and time tolerance) during that slab. Later checks against this same volume
+  /// reject most human voxels with bit tests instead of hash lookups: the robot's whole schedule
+  /// fills much of the cell, its next half second does not. `robot` must outlive the checker and
+  /// not change; a check against another volume ignores the masks. The slabs are skipped when
+  /// they would take more than kMaxSlabBytes.
   void prepare(const SweptVolume& robot);
+
+  static constexpr double kSlabDuration_s = 0.25;
+  static constexpr int kSlabBlockVoxels = 2;
+  static constexpr std::size_t kMaxSlabBytes = std::size_t{256} << 20;
+  /// Bytes held by the masks (for memory budgets).
+  [[nodiscard]] std::size_t mask_bytes() const noexcept { return (mask_.capacity() + slabs_.capacity()) * sizeof(std::uint64_t); }
 
   /// Whether any voxel of the prepared robot sweep (at any time, within the safety margin) lies
   /// within `radius_m` of p (world). False when prepare() was not called.
@@ -59,6 +69,10 @@ class CollisionChecker {
 
  private:
   [[nodiscard]] bool may_collide(const Eigen::Vector3i& voxel) const noexcept;
+  void build_time_slabs(const SweptVolume& robot);
+  [[nodiscard]] bool robot_near_in_slabs(const SweptVolume& human, std::size_t s0, std::size_t s1) const noexcept;
+  [[nodiscard]] std::size_t slab_of(double t) const noexcept;
+  [[nodiscard]] std::size_t block_index(const Eigen::Vector3i& block) const noexcept;
 
   double spacing_;
   CollisionOptions options_;
@@ -67,6 +81,13 @@ class CollisionChecker {
   Eigen::Vector3i mask_origin_ = Eigen::Vector3i::Zero();
   Eigen::Vector3i mask_size_ = Eigen::Vector3i::Zero();
   std::vector<std::uint64_t> mask_;  // bit (x, y, z) at x + size_x·(y + size_y·z)
+  // Time slabs: slab s covers [slab_t0_ + s·Δ, slab_t0_ + (s+1)·Δ); its blocks (mask coordinates
+  // / kSlabBlockVoxels) at slabs_[s·slab_words_ + block / 64].
+  double slab_t0_ = 0.0;
+  std::size_t slab_count_ = 0;
+  std::size_t slab_words_ = 0;
+  Eigen::Vector3i slab_blocks_ = Eigen::Vector3i::Zero();
+  std::vector<std::uint64_t> slabs_;
 };
 
 }  // namespace sweepwatch

@@ -86,6 +86,12 @@ class SweptVolume {
   /// Earliest t_begin and latest t_end over all intervals (0, 0 when empty).
   [[nodiscard]] double t_min() const noexcept { return empty() ? 0.0 : t_min_; }
   [[nodiscard]] double t_max() const noexcept { return empty() ? 0.0 : t_max_; }
+  /// Smallest and largest voxel index per axis over all occupied voxels; false when empty.
+  bool bounds(Eigen::Vector3i& lo, Eigen::Vector3i& hi) const noexcept {
+    lo = lo_;
+    hi = hi_;
+    return !empty();
+  }
   /// Bytes held (hash buckets and interval nodes), for memory budgets.
   [[nodiscard]] std::size_t memory_bytes() const noexcept;
 
@@ -97,6 +103,7 @@ class SweptVolume {
 
  private:
   void merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept;
+  void grow_bounds(VoxelKey key) noexcept;
 
   double spacing_;
   double merge_gap_;
@@ -112,6 +119,8 @@ class SweptVolume {
   std::vector<CacheSlot> cache_ = std::vector<CacheSlot>(kCacheSlots);
   std::size_t samples_ = 0;
   std::size_t rejected_ = 0;
+  Eigen::Vector3i lo_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
+  Eigen::Vector3i hi_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
   double t_min_ = std::numeric_limits<double>::infinity();
   double t_max_ = -std::numeric_limits<double>::infinity();
 };
