@@ -7,6 +7,10 @@ find_package(nanoflann REQUIRED)
 add_executable(sweepwatch_bench pipeline_bench.cpp peer_bench.cpp)
 target_link_libraries(sweepwatch_bench PRIVATE sweepwatch::core benchmark::benchmark fcl ${OCTOMAP_LIBRARIES} nanoflann::nanoflann
                                                sweepwatch_warnings)
+if(SWEEPWATCH_BUILD_VIEWER)
+  target_sources(sweepwatch_bench PRIVATE viewer_bench.cpp)
+  target_link_libraries(sweepwatch_bench PRIVATE sweepwatch::viewer PkgConfig::HTTPLIB)
+endif()
 target_include_directories(sweepwatch_bench SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(sweepwatch_bench PRIVATE SWEEPWATCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                    SWEEPWATCH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

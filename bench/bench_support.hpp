@@ -66,6 +66,18 @@ inline RobotTask ur5_task() {
   return t;
 }
 
+/// The first `seconds` of Movement_No1 (the "10 s UR5 task").
+inline RobotTask ur5_task_seconds(double seconds) {
+  RobotTask t = ur5_task();
+  JointTrajectory& tr = t.trajectory;
+  const double end = tr.start() + seconds;
+  std::size_t n = 0;
+  while (n < tr.t.size() && tr.t[n] <= end) ++n;
+  tr.t.resize(n);
+  tr.q.resize(n);
+  return t;
+}
+
 inline const SweptVolume& robot_sweep() {
   static const SweptVolume v = [] {
     SweptVolume s(kGrid, kRobotMergeGap);
@@ -109,6 +121,8 @@ class Latency {
   void stop() noexcept {
     samples_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0_).count());
   }
+  /// A sample measured elsewhere (µs), e.g. the monitor's own per-submodule timing.
+  void add(double us) { samples_.push_back(us); }
   /// Counters `<prefix>p50_us`, `<prefix>p99_us`, `<prefix>max_us`.
   void publish(benchmark::State& state, const std::string& prefix = "") {
     if (samples_.empty()) return;

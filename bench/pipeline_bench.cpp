@@ -57,7 +57,9 @@ BENCHMARK(BM_BoundaryCurves);
 void BM_HumanSweepTwoFrames(benchmark::State& state) {
   const std::vector<CurveSet> curves = human_curves();
   SweptVolume v(kGrid);
-  v.reserve(1 << 15, 1 << 15);
+  v.reserve(1 << 16, 1 << 16);
+  v.reserve_dense(std::size_t{1} << 22);
+  const bool dense = state.range(1) != 0;
   Latency lat;
   std::size_t i = 0;
   std::size_t voxels = 0;
@@ -69,6 +71,11 @@ void BM_HumanSweepTwoFrames(benchmark::State& state) {
     const double times[2] = {0.0, 0.033};
     lat.start();
     v.clear();
+    if (dense) {
+      const CurveSet* sets[2] = {&poses[0], &poses[1]};
+      Eigen::Vector3i lo, hi;
+      if (curve_box(sets, kGrid, lo, hi)) v.set_dense_box(lo, hi);
+    }
     sweep_sequence(poses, times, options, v);
     lat.stop();
     voxels += v.voxel_count();
@@ -78,7 +85,7 @@ void BM_HumanSweepTwoFrames(benchmark::State& state) {
   state.counters["samples"] = benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kAvgIterations);
   lat.publish(state);
 }
-BENCHMARK(BM_HumanSweepTwoFrames)->ArgName("caps")->Arg(1)->Arg(0);
+BENCHMARK(BM_HumanSweepTwoFrames)->ArgNames({"caps", "dense"})->Args({1, 1})->Args({1, 0})->Args({0, 1})->Args({0, 0});
 
 void BM_CollisionCheck(benchmark::State& state) {
   const SweptVolume& robot = robot_sweep();
@@ -139,6 +146,105 @@ void BM_MonitorCycleDemoScenarios(benchmark::State& state) {
   total.publish(state);
 }
 BENCHMARK(BM_MonitorCycleDemoScenarios)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The target setting: the whole Monitor::process with the sweep between the last two
+// frames (prediction none), 10 mm grid, one person (the CMU walk at 30 Hz past the robot), a 10 s
+// UR5 task. Per-submodule p50 / p99 / max (µs) besides the total.
+void BM_FullCyclePaperSetting(benchmark::State& state) {
+  static const RobotTask task = ur5_task_seconds(10.0);
+  static const SweptVolume robot = [] {
+    SweptVolume v(kGrid, kRobotMergeGap);
+    sweep_robot_task(RobotCurveBuilder(ur5(), kGrid), task, {}, v);
+    return v;
+  }();
+  const std::vector<SkeletonFrame> frames = camera_frames();
+  MonitorSettings settings;
+  settings.prediction = PredictionMode::None;
+  Latency total, filter, curves, sweep, check;
+  std::size_t stops = 0, n = 0;
+  for (auto _ : state) {
+    Monitor monitor(settings, robot);
+    // The walk played forwards and backwards across the task, 30 frames a second.
+    const std::size_t period = 2 * frames.size() - 2;
+    for (std::size_t k = 0; k < 300; ++k, ++n) {
+      const std::size_t i = k % period;
+      SkeletonFrame f = frames[i < frames.size() ? i : period - i];
+      f.timestamp = robot.t_min() + static_cast<double>(k) / 30.0;
+      total.start();
+      const MonitorEvent& e = monitor.process(f);
+      total.stop();
+      filter.add(e.timing.filter_repair_ms * 1e3);
+      curves.add(e.timing.curves_ms * 1e3);
+      sweep.add(e.timing.sweep_ms * 1e3);
+      check.add(e.timing.check_ms * 1e3);
+      stops += e.verdict == Verdict::Stop ? 1 : 0;
+    }
+  }
+  total.publish(state);
+  filter.publish(state, "filter_");
+  curves.publish(state, "curves_");
+  sweep.publish(state, "sweep_");
+  check.publish(state, "check_");
+  state.counters["frames"] = static_cast<double>(n);
+  state.counters["stop_rate"] = static_cast<double>(stops) / static_cast<double>(std::max<std::size_t>(n, 1));
+  state.counters["robot_voxels"] = static_cast<double>(robot.voxel_count());
+}
+BENCHMARK(BM_FullCyclePaperSetting)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// How cost grows with work: grid spacing (mm), prediction horizon (frames swept ahead, 33 ms
+// each) and people (each a phase-shifted copy of the walk), one at a time around 10 mm / 1 / 1.
+// One iteration: every person's curves, sweep (caps on) and check against a 10 s UR5 task.
+void BM_CostGrowth(benchmark::State& state) {
+  const double grid = 1e-3 * static_cast<double>(state.range(0));
+  const auto horizon = static_cast<std::size_t>(state.range(1));
+  const auto people = static_cast<std::size_t>(state.range(2));
+  const RobotTask task = ur5_task_seconds(10.0);
+  SweptVolume robot(grid, kRobotMergeGap);
+  sweep_robot_task(RobotCurveBuilder(ur5(), grid), task, {}, robot);
+  CollisionChecker checker(grid, {});
+  checker.prepare(robot);
+  std::vector<SkeletonFrame> frames = camera_frames();
+  for (SkeletonFrame& f : frames) clean_frame(f, default_adult_profile());
+  std::vector<CurveSet> poses(horizon + 1, make_human_curve_set());
+  std::vector<double> times(horizon + 1);
+  SweptVolume human(grid);
+  human.reserve(1 << 18, 1 << 18);
+  Latency lat;
+  std::size_t k = 0, voxels = 0, hits = 0;
+  for (auto _ : state) {
+    const double t = robot.t_min() + 0.1 * static_cast<double>(k % 90);
+    lat.start();
+    for (std::size_t p = 0; p < people; ++p) {
+      for (std::size_t h = 0; h <= horizon; ++h) {
+        build_human_curves(frames[(k + 37 * p + h) % frames.size()], default_adult_profile(), poses[h]);
+        times[h] = t + 0.033 * static_cast<double>(h);
+      }
+      human.clear();
+      sweep_sequence(poses, times, {}, human);
+      CollisionResult r;
+      checker.check(human, robot, r);
+      voxels += human.voxel_count();
+      hits += r.collision ? 1 : 0;
+    }
+    lat.stop();
+    ++k;
+  }
+  lat.publish(state);
+  state.counters["voxels_per_person"] = static_cast<double>(voxels) / static_cast<double>(std::max<std::size_t>(k * people, 1));
+  state.counters["robot_voxels"] = static_cast<double>(robot.voxel_count());
+  state.counters["robot_MiB"] = static_cast<double>(robot.memory_bytes()) / (1024.0 * 1024.0);
+  state.counters["collision_rate"] = static_cast<double>(hits) / static_cast<double>(std::max<std::size_t>(k * people, 1));
+}
+BENCHMARK(BM_CostGrowth)
+    ->ArgNames({"grid_mm", "horizon", "people"})
+    ->Args({10, 1, 1})
+    ->Args({5, 1, 1})
+    ->Args({20, 1, 1})
+    ->Args({10, 5, 1})
+    ->Args({10, 15, 1})
+    ->Args({10, 1, 2})
+    ->Args({10, 1, 4})
+    ->Unit(benchmark::kMillisecond);
 
 // Offline: the whole robot sweep of the real UR5 Movement_No1 (35.8 s) at 10 mm.
 void BM_RobotSweepPrecompute(benchmark::State& state) {

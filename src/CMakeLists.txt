@@ -54,7 +54,7 @@ install(TARGETS sweepwatch_core EXPORT sweepwatchTargets
 # carries the page bundled from web/ by esbuild).
 if(SWEEPWATCH_BUILD_VIEWER)
   find_package(PkgConfig REQUIRED)
-  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
   find_package(Threads REQUIRED)
   set(web_dir ${PROJECT_SOURCE_DIR}/web)
   set(esbuild ${web_dir}/node_modules/.bin/esbuild)

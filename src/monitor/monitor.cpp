@@ -17,6 +17,10 @@ double ms_since(Clock::time_point t0) noexcept {
 
 // Workspace for a human sweep: at 10 mm two poses with caps take ~32 k voxels, a walker
 // predicted 0.5 s ahead up to ~140 k; room for 256 k, scaled with the grid (area ∝ 1/h²).
+// The dense index of the human sweep: 2^22 cells (32 MiB), a 1.6 m cube at 10 mm — a person and
+// half a second of motion. A larger box (a finer grid, a faster person) falls back to hashing.
+constexpr std::size_t kDenseCells = std::size_t{1} << 22;
+
 std::size_t expected_voxels(double spacing) noexcept {
   const double scale = (0.01 / spacing) * (0.01 / spacing);
   return static_cast<std::size_t>(262144.0 * std::max(1.0, scale));
@@ -45,6 +49,7 @@ Monitor::Monitor(const MonitorSettings& settings, const SweptVolume& robot)
   if (!(settings.carry_hidden_s >= 0.0)) throw std::invalid_argument("carry time must be >= 0 s");
   const std::size_t n = expected_voxels(settings.grid_spacing_m);
   human_.reserve(n, n);
+  human_.reserve_dense(kDenseCells);
   checker_.prepare(robot_);
 }
 
@@ -250,6 +255,11 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
     build_human_curves(predicted_frame_, settings_.profile, predicted_);
     from = &current_;
     to = &predicted_;
+  }
+  {
+    const CurveSet* sets[2] = {from, to};
+    Eigen::Vector3i lo, hi;
+    if (curve_box(sets, settings_.grid_spacing_m, lo, hi)) human_.set_dense_box(lo, hi);
   }
   SweepStatus status = SweepStatus::Ok;
   if (t1 > t0) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sweepwatch {
 namespace {
@@ -22,6 +23,21 @@ bool add_patch(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen
 }
 
 }  // namespace
+
+bool curve_box(std::span<const CurveSet* const> sets, double spacing, Eigen::Vector3i& lo, Eigen::Vector3i& hi) noexcept {
+  Eigen::Vector3d min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d max = -min;
+  for (const CurveSet* c : sets)
+    for (const Eigen::Vector3d& p : c->points) {
+      min = min.cwiseMin(p);
+      max = max.cwiseMax(p);
+    }
+  VoxelKey a = 0, b = 0;
+  if (!min.allFinite() || !max.allFinite() || !voxel_of(min, spacing, a) || !voxel_of(max, spacing, b)) return false;
+  lo = unpack_voxel(a) - Eigen::Vector3i::Ones();
+  hi = unpack_voxel(b) + Eigen::Vector3i::Ones();
+  return true;
+}
 
 PatchResolution patch_resolution(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen::Vector3d& a1,
                                  const Eigen::Vector3d& b1, double spacing) noexcept {

@@ -7,15 +7,42 @@
 
 namespace sweepwatch {
 
-SweptVolume::SweptVolume(double spacing_m, double merge_gap_s) : spacing_(spacing_m), merge_gap_(merge_gap_s) {
+SweptVolume::SweptVolume(double spacing_m, double merge_gap_s) : spacing_(spacing_m), inv_spacing_(1.0 / spacing_m), merge_gap_(merge_gap_s) {
   if (!(spacing_m >= kMinGridSpacing_m - 1e-12 && spacing_m <= kMaxGridSpacing_m + 1e-12))
     throw std::invalid_argument("grid spacing " + std::to_string(spacing_m) + " m outside 0.005-0.050 m");
   if (!(merge_gap_s >= 0.0) || !std::isfinite(merge_gap_s)) throw std::invalid_argument("merge gap must be >= 0 s");
 }
 
+namespace {
+
+// floor() for |x| within the voxel index range, without a libm call (x86-64's baseline has no
+// SSE4.1 round instruction). Gives exactly std::floor's value there.
+inline int floor_to_int(double x) noexcept {
+  const auto i = static_cast<int>(x);
+  return i - static_cast<int>(x < static_cast<double>(i));
+}
+
+}  // namespace
+
 void SweptVolume::reserve(std::size_t voxels, std::size_t intervals) {
   index_.reserve(voxels);
   nodes_.reserve(intervals);
+  dense_voxels_.reserve(voxels);
+}
+
+void SweptVolume::reserve_dense(std::size_t cells) {
+  if (cells > dense_.size()) dense_.resize(cells);
+}
+
+bool SweptVolume::set_dense_box(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) noexcept {
+  if (!empty() || (hi.array() < lo.array()).any()) return false;
+  const Eigen::Vector3i dims = hi - lo + Eigen::Vector3i::Ones();
+  const double cells = static_cast<double>(dims.x()) * static_cast<double>(dims.y()) * static_cast<double>(dims.z());
+  if (cells > static_cast<double>(dense_.size())) return false;
+  dense_lo_ = lo;
+  dense_dims_ = dims;
+  dense_on_ = true;
+  return true;
 }
 
 void SweptVolume::shrink_to_fit() {
@@ -24,9 +51,15 @@ void SweptVolume::shrink_to_fit() {
 }
 
 void SweptVolume::clear() noexcept {
-  index_.clear();
+  if (!index_.empty()) index_.clear();  // robin_map's clear visits every bucket, even of an empty table
   nodes_.clear();
   std::fill(cache_.begin(), cache_.end(), CacheSlot{});
+  dense_voxels_.clear();
+  dense_on_ = false;
+  if (++generation_ == 0) {  // wrapped: no stamp may look current
+    for (DenseCell& c : dense_) c.stamp = 0;
+    generation_ = 1;
+  }
   samples_ = 0;
   rejected_ = 0;
   lo_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
@@ -36,24 +69,86 @@ void SweptVolume::clear() noexcept {
 }
 
 void SweptVolume::add(const Eigen::Vector3d& p, double t_begin, double t_end, std::uint32_t label) noexcept {
-  VoxelKey key = 0;
-  if (!voxel_of(p, spacing_, key) || !std::isfinite(t_begin) || !std::isfinite(t_end)) {
-    ++rejected_;
+  const double x = p.x() * inv_spacing_;
+  const double y = p.y() * inv_spacing_;
+  const double z = p.z() * inv_spacing_;
+  constexpr auto lim = static_cast<double>(kVoxelIndexLimit);
+  if (!(std::abs(x) <= lim && std::abs(y) <= lim && std::abs(z) <= lim) || !std::isfinite(t_begin) || !std::isfinite(t_end)) {
+    ++rejected_;  // also NaN
     return;
   }
   ++samples_;
-  merge_into(key, {t_begin, t_end, label});
+  const Eigen::Vector3i v(floor_to_int(x), floor_to_int(y), floor_to_int(z));  // = voxel_of()
+  if (dense_on_) {
+    if (const std::size_t c = dense_index(v); c != kOutside) {
+      merge_dense(c, v, {t_begin, t_end, label}, true);
+      return;
+    }
+  }
+  merge_into(pack_voxel(v.x(), v.y(), v.z()), {t_begin, t_end, label});
 }
 
-void SweptVolume::add_interval(VoxelKey key, const OccupancyInterval& iv) noexcept { merge_into(key, iv); }
+void SweptVolume::add_interval(VoxelKey key, const OccupancyInterval& iv) noexcept {
+  if (dense_on_) {
+    const Eigen::Vector3i v = unpack_voxel(key);
+    if (const std::size_t c = dense_index(v); c != kOutside) {
+      merge_dense(c, v, iv, true);
+      return;
+    }
+  }
+  merge_into(key, iv);
+}
 
 void SweptVolume::append_interval(VoxelKey key, const OccupancyInterval& iv) {
+  if (dense_on_) {
+    const Eigen::Vector3i v = unpack_voxel(key);
+    if (const std::size_t c = dense_index(v); c != kOutside) {
+      merge_dense(c, v, iv, false);
+      return;
+    }
+  }
   t_min_ = std::min(t_min_, iv.t_begin);
   t_max_ = std::max(t_max_, iv.t_end);
   const auto [it, inserted] = index_.try_emplace(key, kNone);
-  if (inserted) grow_bounds(key);
+  if (inserted) grow_bounds(unpack_voxel(key));
   nodes_.push_back({iv, it->second});
   it.value() = static_cast<std::uint32_t>(nodes_.size() - 1);
+}
+
+std::uint32_t SweptVolume::merge_list(std::uint32_t& head, const OccupancyInterval& iv) noexcept {
+  const double gap = merge_gap_ + kTouchTolerance_s;
+  for (std::uint32_t i = head; i != kNone; i = nodes_[i].next) {
+    OccupancyInterval& cur = nodes_[i].interval;
+    if (iv.t_begin <= cur.t_end + gap && cur.t_begin <= iv.t_end + gap) {
+      if (iv.t_begin < cur.t_begin) {
+        cur.t_begin = iv.t_begin;
+        cur.label = iv.label;
+      }
+      cur.t_end = std::max(cur.t_end, iv.t_end);
+      return i;
+    }
+  }
+  nodes_.push_back({iv, head});
+  head = static_cast<std::uint32_t>(nodes_.size() - 1);
+  return head;
+}
+
+void SweptVolume::merge_dense(std::size_t c, const Eigen::Vector3i& v, const OccupancyInterval& iv, bool merge) noexcept {
+  t_min_ = std::min(t_min_, iv.t_begin);
+  t_max_ = std::max(t_max_, iv.t_end);
+  DenseCell& cell = dense_[c];
+  if (cell.stamp != generation_) {
+    cell.stamp = generation_;
+    cell.head = kNone;
+    dense_voxels_.push_back({pack_voxel(v.x(), v.y(), v.z()), static_cast<std::uint32_t>(c)});
+    grow_bounds(v);
+  }
+  if (merge) {
+    merge_list(cell.head, iv);
+  } else {
+    nodes_.push_back({iv, cell.head});
+    cell.head = static_cast<std::uint32_t>(nodes_.size() - 1);
+  }
 }
 
 void SweptVolume::merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept {
@@ -70,29 +165,13 @@ void SweptVolume::merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept
   }
   slot.key = key;
   auto [it, inserted] = index_.try_emplace(key, kNone);
-  if (inserted) {
-    grow_bounds(key);
-  } else {
-    for (std::uint32_t i = it->second; i != kNone; i = nodes_[i].next) {
-      OccupancyInterval& cur = nodes_[i].interval;
-      if (iv.t_begin <= cur.t_end + gap && cur.t_begin <= iv.t_end + gap) {
-        if (iv.t_begin < cur.t_begin) {
-          cur.t_begin = iv.t_begin;
-          cur.label = iv.label;
-        }
-        cur.t_end = std::max(cur.t_end, iv.t_end);
-        slot.node = i;
-        return;
-      }
-    }
-  }
-  nodes_.push_back({iv, it->second});
-  it.value() = static_cast<std::uint32_t>(nodes_.size() - 1);
-  slot.node = it.value();
+  if (inserted) grow_bounds(unpack_voxel(key));
+  std::uint32_t head = it->second;
+  slot.node = merge_list(head, iv);
+  it.value() = head;
 }
 
-void SweptVolume::grow_bounds(VoxelKey key) noexcept {
-  const Eigen::Vector3i v = unpack_voxel(key);
+void SweptVolume::grow_bounds(const Eigen::Vector3i& v) noexcept {
   lo_ = lo_.cwiseMin(v);
   hi_ = hi_.cwiseMax(v);
 }
@@ -101,7 +180,8 @@ std::size_t SweptVolume::memory_bytes() const noexcept {
   // A tsl::robin_map bucket holds an int16 probe distance, a flag and the 8-aligned
   // pair<uint64, uint32>: 24 bytes.
   constexpr std::size_t kBucketBytes = 24;
-  return index_.bucket_count() * kBucketBytes + nodes_.capacity() * sizeof(Node);
+  return index_.bucket_count() * kBucketBytes + nodes_.capacity() * sizeof(Node) + dense_.capacity() * sizeof(DenseCell) +
+         dense_voxels_.capacity() * sizeof(DenseVoxel);
 }
 
 }  // namespace sweepwatch

@@ -1,6 +1,7 @@
 #include "sweepwatch/viewer/viewer_server.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <charconv>
 #include <stdexcept>
 #include <thread>
@@ -50,6 +51,7 @@ struct ViewerServer::Impl {
   std::thread thread;
   int port = 0;
   std::atomic<std::uint64_t> requests{0};
+  std::atomic<bool> finished{false};  // the listening thread has returned
 
   Impl(const LiveFeed& f, const std::string& h) : feed(f), host(h), scene(scene_json(f.scene())) {}
 };
@@ -125,7 +127,17 @@ ViewerServer::ViewerServer(const LiveFeed& feed, const ViewerOptions& options) :
   if (impl_->port <= 0)
     throw std::runtime_error("viewer: cannot listen on " + options.host + ":" + std::to_string(options.port) +
                              " (address in use, or not an address of this machine)");
-  impl_->thread = std::thread([impl] { impl->server.listen_after_bind(); });
+  impl_->thread = std::thread([impl] {
+    impl->server.listen_after_bind();
+    impl->finished = true;
+  });
+  // httplib's stop() does nothing before the listening loop has begun: a server stopped right
+  // after it started would never end. Wait for the loop (it starts within microseconds).
+  while (!impl_->server.is_running() && !impl_->finished) std::this_thread::sleep_for(std::chrono::microseconds(100));
+  if (impl_->finished) {
+    impl_->thread.join();
+    throw std::runtime_error("viewer: the server on " + options.host + ":" + std::to_string(impl_->port) + " stopped at once");
+  }
 }
 
 ViewerServer::~ViewerServer() {

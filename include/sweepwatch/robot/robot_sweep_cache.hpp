@@ -16,7 +16,7 @@
 
 namespace sweepwatch {
 
-inline constexpr std::uint32_t kRobotSweepCacheVersion = 1;
+inline constexpr std::uint32_t kRobotSweepCacheVersion = 2;  // 2: voxel_of multiplies by 1/h
 
 /// What a robot sweep depends on.
 struct RobotSweepKey {

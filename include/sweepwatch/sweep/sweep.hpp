@@ -103,6 +103,11 @@ bool sample_triangle(const Eigen::Vector3d& c, const Eigen::Vector3d& a, const E
   return true;
 }
 
+/// The voxel box holding every point of the given curve sets, grown by one voxel: every sample
+/// of a sweep between them (patches and caps lie in their points' convex hull) falls inside it,
+/// the box to give SweptVolume::set_dense_box(). False when a point is not finite.
+bool curve_box(std::span<const CurveSet* const> sets, double spacing, Eigen::Vector3i& lo, Eigen::Vector3i& hi) noexcept;
+
 /// Sweeps every segment of c0 (at t0) to the matching segment of c1 (at t1) into `out`.
 SweepStatus sweep_between(const CurveSet& c0, double t0, const CurveSet& c1, double t1, const SweepOptions& options,
                           SweptVolume& out) noexcept;

@@ -58,6 +58,14 @@ class SweptVolume {
 
   /// Pre-sizes for this many voxels and intervals so that filling allocates nothing.
   void reserve(std::size_t voxels, std::size_t intervals);
+  /// Reserves a dense index of up to `cells` voxels (8 bytes each) for set_dense_box().
+  void reserve_dense(std::size_t cells);
+  /// From now until clear(), indexes the voxels of the box [lo, hi] (voxel indices, inclusive)
+  /// through a dense, generation-stamped array instead of the hash table: a person's sweep fills
+  /// its bounding box densely, and an array lookup is far cheaper than a hash probe (and iterates
+  /// in fill order). Voxels outside the box still go to the hash table. Returns false, changing
+  /// nothing, when the volume is not empty or the box holds more cells than reserved.
+  bool set_dense_box(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) noexcept;
   /// Releases spare capacity (for volumes built once and kept, like a robot task's sweep).
   void shrink_to_fit();
   /// Empties the volume, keeping its memory.
@@ -73,16 +81,20 @@ class SweptVolume {
 
   /// First node of a voxel's interval list, or kNone when the voxel is free.
   [[nodiscard]] std::uint32_t first(VoxelKey key) const noexcept {
+    if (dense_on_) {
+      const std::size_t c = dense_index(unpack_voxel(key));
+      if (c != kOutside) return dense_[c].stamp == generation_ ? dense_[c].head : kNone;
+    }
     const auto it = index_.find(key);
     return it == index_.end() ? kNone : it->second;
   }
   [[nodiscard]] const Node& node(std::uint32_t i) const noexcept { return nodes_[i]; }
 
-  [[nodiscard]] std::size_t voxel_count() const noexcept { return index_.size(); }
+  [[nodiscard]] std::size_t voxel_count() const noexcept { return index_.size() + dense_voxels_.size(); }
   [[nodiscard]] std::size_t interval_count() const noexcept { return nodes_.size(); }
   [[nodiscard]] std::size_t samples() const noexcept { return samples_; }
   [[nodiscard]] std::size_t rejected_samples() const noexcept { return rejected_; }
-  [[nodiscard]] bool empty() const noexcept { return index_.empty(); }
+  [[nodiscard]] bool empty() const noexcept { return voxel_count() == 0; }
   /// Earliest t_begin and latest t_end over all intervals (0, 0 when empty).
   [[nodiscard]] double t_min() const noexcept { return empty() ? 0.0 : t_min_; }
   [[nodiscard]] double t_max() const noexcept { return empty() ? 0.0 : t_max_; }
@@ -95,17 +107,39 @@ class SweptVolume {
   /// Bytes held (hash buckets and interval nodes), for memory budgets.
   [[nodiscard]] std::size_t memory_bytes() const noexcept;
 
-  /// Calls f(VoxelKey, first_node) for every occupied voxel, in unspecified order.
+  /// Calls f(VoxelKey, first_node) for every occupied voxel, in unspecified order (the dense
+  /// box's voxels in the order they were first filled, then the rest).
   template <typename F>
   void for_each_voxel(F&& f) const {
+    for (const DenseVoxel& v : dense_voxels_) f(v.key, dense_[v.cell].head);
     for (const auto& [key, head] : index_) f(key, head);
   }
 
  private:
+  static constexpr std::size_t kOutside = std::numeric_limits<std::size_t>::max();
+  struct DenseCell {
+    std::uint32_t stamp = 0;  // == generation_: occupied in this fill
+    std::uint32_t head = kNone;
+  };
+  struct DenseVoxel {
+    VoxelKey key;
+    std::uint32_t cell;
+  };
+
   void merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept;
-  void grow_bounds(VoxelKey key) noexcept;
+  void merge_dense(std::size_t cell, const Eigen::Vector3i& v, const OccupancyInterval& iv, bool merge) noexcept;
+  /// Merges iv into the list starting at head (or prepends it); returns the node that holds it.
+  std::uint32_t merge_list(std::uint32_t& head, const OccupancyInterval& iv) noexcept;
+  void grow_bounds(const Eigen::Vector3i& v) noexcept;
+  [[nodiscard]] std::size_t dense_index(const Eigen::Vector3i& v) const noexcept {
+    const Eigen::Vector3i d = v - dense_lo_;
+    if ((d.array() < 0).any() || (d.array() >= dense_dims_.array()).any()) return kOutside;
+    return static_cast<std::size_t>(d.x()) +
+           static_cast<std::size_t>(dense_dims_.x()) * (static_cast<std::size_t>(d.y()) + static_cast<std::size_t>(dense_dims_.y()) * static_cast<std::size_t>(d.z()));
+  }
 
   double spacing_;
+  double inv_spacing_;
   double merge_gap_;
   tsl::robin_map<VoxelKey, std::uint32_t, VoxelKeyHash> index_;
   std::vector<Node> nodes_;
@@ -117,6 +151,12 @@ class SweptVolume {
   };
   static constexpr std::size_t kCacheSlots = 4096;
   std::vector<CacheSlot> cache_ = std::vector<CacheSlot>(kCacheSlots);
+  std::vector<DenseCell> dense_;
+  std::vector<DenseVoxel> dense_voxels_;
+  std::uint32_t generation_ = 1;
+  bool dense_on_ = false;
+  Eigen::Vector3i dense_lo_ = Eigen::Vector3i::Zero();
+  Eigen::Vector3i dense_dims_ = Eigen::Vector3i::Zero();
   std::size_t samples_ = 0;
   std::size_t rejected_ = 0;
   Eigen::Vector3i lo_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());

@@ -37,17 +37,22 @@ inline Eigen::Vector3i unpack_voxel(VoxelKey key) noexcept {
           static_cast<int>(static_cast<std::int64_t>(key & kMask) - kOffset)};
 }
 
-/// Voxel containing p (world, metres) for spacing h; false when p is not finite or outside the
-/// representable range.
-inline bool voxel_of(const Eigen::Vector3d& p, double h, VoxelKey& key) noexcept {
-  const double x = std::floor(p.x() / h);
-  const double y = std::floor(p.y() / h);
-  const double z = std::floor(p.z() / h);
+/// Voxel containing p (world, metres) for inverse spacing 1/h (a multiply, not a divide, per
+/// axis: the sweep calls this for every sample); false when p is not finite or outside the
+/// representable range. Every caller derives inv_h as 1.0 / h, so all agree on boundaries.
+inline bool voxel_of_scaled(const Eigen::Vector3d& p, double inv_h, VoxelKey& key) noexcept {
+  const double x = std::floor(p.x() * inv_h);
+  const double y = std::floor(p.y() * inv_h);
+  const double z = std::floor(p.z() * inv_h);
   constexpr auto lim = static_cast<double>(kVoxelIndexLimit);
   if (!(std::abs(x) <= lim && std::abs(y) <= lim && std::abs(z) <= lim)) return false;  // also rejects NaN
   key = pack_voxel(static_cast<std::int64_t>(x), static_cast<std::int64_t>(y), static_cast<std::int64_t>(z));
   return true;
 }
+
+/// Voxel containing p (world, metres) for spacing h; false when p is not finite or outside the
+/// representable range.
+inline bool voxel_of(const Eigen::Vector3d& p, double h, VoxelKey& key) noexcept { return voxel_of_scaled(p, 1.0 / h, key); }
 
 /// Centre of a voxel, world metres.
 inline Eigen::Vector3d voxel_center(VoxelKey key, double h) noexcept {

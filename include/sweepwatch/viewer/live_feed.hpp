@@ -17,9 +17,10 @@
 namespace sweepwatch::viewer {
 
 struct LiveFeedOptions {
-  /// A full snapshot (sweep, curves) is built at most this often, in monitor time: 20 Hz is as
-  /// fast as a browser polls it. History rows are kept for every event.
-  double snapshot_period_s = 0.05;
+  /// A full snapshot (sweep, curves) is built at most this often, in monitor time: 10 Hz is as
+  /// fast as the page polls. Building one costs the monitor's thread ~1.5 ms (BENCHMARKS.md,
+  /// MonitorWithViewer). History rows are kept for every event.
+  double snapshot_period_s = 0.1;
   std::size_t history_capacity = 1 << 16;  ///< rows kept for the plots (oldest dropped)
   /// Snapshots are only built while someone looked in the last this-many seconds (wall clock).
   double idle_after_s = 2.0;
