@@ -17,3 +17,8 @@ target_compile_definitions(sweepwatch_bench PRIVATE SWEEPWATCH_DATA_DIR="${PROJE
 add_custom_target(bench DEPENDS sweepwatch_bench
   COMMAND sweepwatch_bench --benchmark_counters_tabular=true
   COMMENT "Running the sweepwatch benchmarks")
+
+# The benchmark program runs (timings are not judged: speed lives in BENCHMARKS.md).
+if(SWEEPWATCH_BUILD_TESTS)
+  add_test(NAME bench.smoke COMMAND sweepwatch_bench --benchmark_filter=^BM_FilterAndRepair$|^BM_BoundaryCurves$ --benchmark_min_time=0.01)
+endif()

@@ -87,6 +87,15 @@ inline const SweptVolume& robot_sweep() {
   return v;
 }
 
+/// Index k of a sequence of n played forwards, then backwards, and so on: consecutive indices are
+/// always neighbours (a jump from the last frame back to the first would teleport the person).
+inline std::size_t ping_pong(std::size_t k, std::size_t n) {
+  if (n < 2) return 0;
+  const std::size_t period = 2 * n - 2;
+  const std::size_t i = k % period;
+  return i < n ? i : period - i;
+}
+
 /// One human sweep of the paper's setting: two consecutive camera frames, caps on.
 struct FrameSweep {
   SweptVolume volume;
@@ -131,6 +140,9 @@ class Latency {
     state.counters[prefix + "p50_us"] = at(0.50);
     state.counters[prefix + "p99_us"] = at(0.99);
     state.counters[prefix + "max_us"] = samples_.back();
+    double sum = 0.0;
+    for (double s : samples_) sum += s;
+    state.counters[prefix + "mean_us"] = sum / static_cast<double>(samples_.size());
   }
 
  private:

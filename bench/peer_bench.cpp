@@ -51,7 +51,8 @@ const std::vector<Answer>& reference() {
   return answers;
 }
 
-// Agreement of a peer's verdicts with sweepwatch's, published as counters.
+// Agreement of a peer's verdicts with sweepwatch's, published as counters. Every peer checks whole
+// passes over the same frames (brute force: every 8th), so its mean is over the same work.
 struct Agreement {
   std::size_t agree = 0, peer_only = 0, sweepwatch_only = 0, frames_with_contact = 0;
   void add(std::size_t frame, bool peer) {
@@ -91,19 +92,19 @@ void BM_PeerSweepwatch(benchmark::State& state) {
   checker.prepare(robot_sweep());
   Latency lat;
   Agreement agreement;
-  std::size_t i = 0;
   for (auto _ : state) {
-    const std::size_t k = i++ % frames.size();
-    CollisionResult r;
-    lat.start();
-    checker.check(frames[k].volume, robot_sweep(), r);
-    lat.stop();
-    agreement.add(k, r.collision);
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      CollisionResult r;
+      lat.start();
+      checker.check(frames[k].volume, robot_sweep(), r);
+      lat.stop();
+      agreement.add(k, r.collision);
+    }
   }
   lat.publish(state);
   agreement.publish(state);
 }
-BENCHMARK(BM_PeerSweepwatch)->Name("Peer/sweepwatch");
+BENCHMARK(BM_PeerSweepwatch)->Name("Peer/sweepwatch")->Unit(benchmark::kMillisecond)->Iterations(20);
 
 // The robot's voxels as a nanoflann point cloud (adaptor: no copy of the sweep's intervals).
 struct RobotCloud {
@@ -140,30 +141,30 @@ void BM_PeerNanoflann(benchmark::State& state) {
   const nanoflann::SearchParams params(32, 0.0F, false);
   Latency lat;
   Agreement agreement;
-  std::size_t i = 0;
   double worst_time_error = 0.0;
   for (auto _ : state) {
-    const std::size_t k = i++ % frames.size();
-    const SweptVolume& human = frames[k].volume;
-    double earliest = std::numeric_limits<double>::infinity();
-    lat.start();
-    human.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
-      const Eigen::Vector3f q = voxel_center(key, kGrid).cast<float>();
-      matches.clear();
-      tree->radiusSearch(q.data(), radius_sq, matches, params);
-      for (const auto& [index, d2] : matches) earliest = std::min(earliest, earliest_overlap(human, head, robot_sweep(), cloud.heads[index]));
-    });
-    lat.stop();
-    const bool hit = std::isfinite(earliest);
-    agreement.add(k, hit);
-    if (hit && reference()[k].collision) worst_time_error = std::max(worst_time_error, std::abs(earliest - reference()[k].time));
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const SweptVolume& human = frames[k].volume;
+      double earliest = std::numeric_limits<double>::infinity();
+      lat.start();
+      human.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
+        const Eigen::Vector3f q = voxel_center(key, kGrid).cast<float>();
+        matches.clear();
+        tree->radiusSearch(q.data(), radius_sq, matches, params);
+        for (const auto& [index, d2] : matches) earliest = std::min(earliest, earliest_overlap(human, head, robot_sweep(), cloud.heads[index]));
+      });
+      lat.stop();
+      const bool hit = std::isfinite(earliest);
+      agreement.add(k, hit);
+      if (hit && reference()[k].collision) worst_time_error = std::max(worst_time_error, std::abs(earliest - reference()[k].time));
+    }
   }
   lat.publish(state);
   agreement.publish(state);
   state.counters["tree_build_ms"] = build_ms;
   state.counters["worst_time_error_s"] = worst_time_error;
 }
-BENCHMARK(BM_PeerNanoflann)->Name("Peer/nanoflann")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PeerNanoflann)->Name("Peer/nanoflann")->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // The UR5's links as FCL capsules (one per straight piece of a link path, at the link's radius).
 struct LinkPiece {
@@ -192,57 +193,58 @@ void BM_PeerFclOctree(benchmark::State& state) {
   const std::vector<FrameSweep>& frames = frame_sweeps();
   Latency lat, build;
   Agreement agreement;
-  std::size_t i = 0, slices = 0, octree_nodes = 0;
+  std::size_t slices = 0, octree_nodes = 0, checked = 0;
   RobotPose pose;
   for (auto _ : state) {
-    const std::size_t k = i++ % frames.size();
-    const FrameSweep& f = frames[k];
-    lat.start();
-    build.start();
-    auto tree = std::make_shared<octomap::OcTree>(kGrid);
-    f.volume.for_each_voxel([&](VoxelKey key, std::uint32_t) {
-      const Eigen::Vector3d c = voxel_center(key, kGrid);
-      tree->updateNode(octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())), true, true);
-    });
-    tree->updateInnerOccupancy();
-    fcl::CollisionObjectd human(std::make_shared<fcl::OcTreed>(tree), fcl::Transform3d::Identity());
-    build.stop();
-    // The robot at its sampled times in the window (the window's start, then every logged waypoint).
-    std::vector<double> times{f.t0};
-    for (double t : task.trajectory.t)
-      if (clock0 + t > f.t0 && clock0 + t <= f.t1) times.push_back(clock0 + t);
-    bool hit = false;
-    for (double t : times) {
-      forward_kinematics(model, joints_at(schedule, t), pose);
-      for (const LinkPiece& p : pieces) {
-        const Eigen::Vector3d a = pose.body[p.body] * p.a;
-        const Eigen::Vector3d b = pose.body[p.body] * p.b;
-        fcl::Transform3d T = fcl::Transform3d::Identity();
-        T.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b - a).toRotationMatrix();
-        T.translation() = 0.5 * (a + b);
-        const fcl::CollisionObjectd link(p.capsule, T);
-        fcl::CollisionRequestd request;
-        fcl::CollisionResultd result;
-        fcl::collide(&human, &link, request, result);
-        if (result.isCollision()) {
-          hit = true;
-          break;
+    for (std::size_t k = 0; k < frames.size(); ++k, ++checked) {
+      const FrameSweep& f = frames[k];
+      lat.start();
+      build.start();
+      auto tree = std::make_shared<octomap::OcTree>(kGrid);
+      f.volume.for_each_voxel([&](VoxelKey key, std::uint32_t) {
+        const Eigen::Vector3d c = voxel_center(key, kGrid);
+        tree->updateNode(octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())), true, true);
+      });
+      tree->updateInnerOccupancy();
+      fcl::CollisionObjectd human(std::make_shared<fcl::OcTreed>(tree), fcl::Transform3d::Identity());
+      build.stop();
+      // The robot at its sampled times in the window (the window's start, then every logged waypoint).
+      std::vector<double> times{f.t0};
+      for (double t : task.trajectory.t)
+        if (clock0 + t > f.t0 && clock0 + t <= f.t1) times.push_back(clock0 + t);
+      bool hit = false;
+      for (double t : times) {
+        forward_kinematics(model, joints_at(schedule, t), pose);
+        for (const LinkPiece& p : pieces) {
+          const Eigen::Vector3d a = pose.body[p.body] * p.a;
+          const Eigen::Vector3d b = pose.body[p.body] * p.b;
+          fcl::Transform3d T = fcl::Transform3d::Identity();
+          T.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b - a).toRotationMatrix();
+          T.translation() = 0.5 * (a + b);
+          const fcl::CollisionObjectd link(p.capsule, T);
+          fcl::CollisionRequestd request;
+          fcl::CollisionResultd result;
+          fcl::collide(&human, &link, request, result);
+          if (result.isCollision()) {
+            hit = true;
+            break;
+          }
         }
+        ++slices;
+        if (hit) break;
       }
-      ++slices;
-      if (hit) break;
+      lat.stop();
+      octree_nodes += tree->size();
+      agreement.add(k, hit);
     }
-    lat.stop();
-    octree_nodes += tree->size();
-    agreement.add(k, hit);
   }
   lat.publish(state);
   build.publish(state, "octree_build_");
   agreement.publish(state);
-  state.counters["slices_per_frame"] = benchmark::Counter(static_cast<double>(slices), benchmark::Counter::kAvgIterations);
-  state.counters["octree_nodes"] = benchmark::Counter(static_cast<double>(octree_nodes), benchmark::Counter::kAvgIterations);
+  state.counters["slices_per_frame"] = static_cast<double>(slices) / static_cast<double>(checked);
+  state.counters["octree_nodes"] = static_cast<double>(octree_nodes) / static_cast<double>(checked);
 }
-BENCHMARK(BM_PeerFclOctree)->Name("Peer/fcl_octree")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PeerFclOctree)->Name("Peer/fcl_octree")->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // Small cases: the robot sweep cut to the window (± 0.2 s), every pair compared.
 void BM_PeerBruteForce(benchmark::State& state) {
@@ -263,24 +265,25 @@ void BM_PeerBruteForce(benchmark::State& state) {
   }();
   Latency lat;
   Agreement agreement;
-  std::size_t i = 0, pairs = 0;
+  std::size_t pairs = 0, checked = 0;
   for (auto _ : state) {
-    const std::size_t n = i++ % cases.size();
-    const Case& c = cases[n];
-    double earliest = std::numeric_limits<double>::infinity();
-    lat.start();
-    for (const auto& [hk, hh] : c.human)
-      for (const auto& [rk, rh] : c.robot)
-        if (hk == rk) earliest = std::min(earliest, earliest_overlap(frames[8 * n].volume, hh, c.robot_slice, rh));
-    lat.stop();
-    pairs += c.human.size() * c.robot.size();
-    agreement.add(8 * n, std::isfinite(earliest));
+    for (std::size_t n = 0; n < cases.size(); ++n, ++checked) {
+      const Case& c = cases[n];
+      double earliest = std::numeric_limits<double>::infinity();
+      lat.start();
+      for (const auto& [hk, hh] : c.human)
+        for (const auto& [rk, rh] : c.robot)
+          if (hk == rk) earliest = std::min(earliest, earliest_overlap(frames[8 * n].volume, hh, c.robot_slice, rh));
+      lat.stop();
+      pairs += c.human.size() * c.robot.size();
+      agreement.add(8 * n, std::isfinite(earliest));
+    }
   }
   lat.publish(state);
   agreement.publish(state);
-  state.counters["pairs"] = benchmark::Counter(static_cast<double>(pairs), benchmark::Counter::kAvgIterations);
+  state.counters["pairs"] = static_cast<double>(pairs) / static_cast<double>(checked);
 }
-BENCHMARK(BM_PeerBruteForce)->Name("Peer/brute_force")->Unit(benchmark::kMillisecond)->Iterations(12);
+BENCHMARK(BM_PeerBruteForce)->Name("Peer/brute_force")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace sweepwatch::bench

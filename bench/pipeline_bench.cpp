@@ -165,10 +165,8 @@ void BM_FullCyclePaperSetting(benchmark::State& state) {
   for (auto _ : state) {
     Monitor monitor(settings, robot);
     // The walk played forwards and backwards across the task, 30 frames a second.
-    const std::size_t period = 2 * frames.size() - 2;
     for (std::size_t k = 0; k < 300; ++k, ++n) {
-      const std::size_t i = k % period;
-      SkeletonFrame f = frames[i < frames.size() ? i : period - i];
+      SkeletonFrame f = frames[ping_pong(k, frames.size())];
       f.timestamp = robot.t_min() + static_cast<double>(k) / 30.0;
       total.start();
       const MonitorEvent& e = monitor.process(f);
@@ -209,6 +207,9 @@ void BM_CostGrowth(benchmark::State& state) {
   std::vector<double> times(horizon + 1);
   SweptVolume human(grid);
   human.reserve(1 << 18, 1 << 18);
+  human.reserve_dense(std::size_t{1} << 22);  // as the monitor does (a 5 mm person overflows it: hashing)
+  std::vector<const CurveSet*> pose_ptrs;
+  for (const CurveSet& c : poses) pose_ptrs.push_back(&c);
   Latency lat;
   std::size_t k = 0, voxels = 0, hits = 0;
   for (auto _ : state) {
@@ -216,10 +217,12 @@ void BM_CostGrowth(benchmark::State& state) {
     lat.start();
     for (std::size_t p = 0; p < people; ++p) {
       for (std::size_t h = 0; h <= horizon; ++h) {
-        build_human_curves(frames[(k + 37 * p + h) % frames.size()], default_adult_profile(), poses[h]);
+        build_human_curves(frames[ping_pong(k + 37 * p + h, frames.size())], default_adult_profile(), poses[h]);
         times[h] = t + 0.033 * static_cast<double>(h);
       }
       human.clear();
+      Eigen::Vector3i lo, hi;
+      if (curve_box(pose_ptrs, grid, lo, hi)) human.set_dense_box(lo, hi);
       sweep_sequence(poses, times, {}, human);
       CollisionResult r;
       checker.check(human, robot, r);
@@ -246,9 +249,10 @@ BENCHMARK(BM_CostGrowth)
     ->Args({10, 1, 4})
     ->Unit(benchmark::kMillisecond);
 
-// Offline: the whole robot sweep of the real UR5 Movement_No1 (35.8 s) at 10 mm.
+// Offline: the robot sweep of the first 30 s of the real UR5 Movement_No1 at 10 mm (the issue's
+// "30 s task" memory target).
 void BM_RobotSweepPrecompute(benchmark::State& state) {
-  const RobotTask task = ur5_task();
+  const RobotTask task = ur5_task_seconds(30.0);
   const RobotCurveBuilder builder(ur5(), kGrid);
   std::size_t bytes = 0;
   Latency lat;

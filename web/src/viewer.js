@@ -341,16 +341,16 @@ async function live() {
   applyScene(await getJson('api/scene'));
   let version = 0, lastHistory = 0, failures = 0;
   const poll = async () => {
+    let f = null, h = null;
     try {
-      const f = await getJson(`api/frame?after=${version}`);
-      if (f) { version = f.version; applyFrame(f); }
+      f = await getJson(`api/frame?after=${version}`);
       const now = performance.now();
       if (now - lastHistory > 400) {
         lastHistory = now;
-        appendHistory(await getJson(`api/history?from=${history.seq + 1}`));
+        h = await getJson(`api/history?from=${history.seq + 1}`);
       }
+      if (failures >= 3 && renderer) $('message').textContent = '';  // answering again
       failures = 0;
-      $('message').textContent = renderer ? '' : $('message').textContent;
     } catch (e) {
       // The run may have ended and its server gone: say so, and never show a stale 'clear'.
       if (++failures === 3) {
@@ -359,6 +359,12 @@ async function live() {
         v.textContent = 'NO DATA';
         v.className = 'none';
       }
+    }
+    try {
+      if (f) { version = f.version; applyFrame(f); }
+      if (h) appendHistory(h);
+    } catch (e) {
+      console.error('sweepwatch viewer: cannot show a frame:', e);  // a fault of the page, not of the network
     }
     setTimeout(poll, 100);
   };

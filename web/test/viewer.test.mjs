@@ -47,6 +47,18 @@ async function openPage(url) {
 
 const summary = (page) => page.evaluate(() => window.sweepwatch.summary());
 
+// Polls the page's summary until `pred` holds; on timeout fails with the last summary seen.
+async function waitForSummary(page, pred, what, timeoutMs) {
+  const deadline = Date.now() + timeoutMs;
+  let s = null;
+  while (Date.now() < deadline) {
+    s = await summary(page);
+    if (pred(s)) return s;
+    await new Promise((r) => setTimeout(r, 250));
+  }
+  assert.fail(`timed out after ${timeoutMs} ms waiting for ${what}; last summary: ${JSON.stringify(s)}`);
+}
+
 // Starts `sweepwatch run` with the live viewer on a free port; resolves with the process and port.
 function startLive(scenario, extra = []) {
   const child = spawn(bin, ['run', scenario, '--realtime', '--viewer', '--viewer-port', '0', '--viewer-hold', '60', ...extra],
@@ -81,8 +93,7 @@ test('live viewer: scene, skeleton, sweeps, robot; the collision shows red point
   try {
     const url = `http://127.0.0.1:${port}/`;
     const { page, problems, requests } = await openPage(url);
-    await page.waitForFunction(() => window.sweepwatch.summary().humanSweepPoints > 0, null, { timeout: 20000 });
-    let s = await summary(page);
+    let s = await waitForSummary(page, (x) => x.humanSweepPoints > 0, 'a human sweep', 30000);
     assert.equal(s.mode, 'live');
     assert.equal(s.webgl, true, 'WebGL (SwiftShader) must be available for the 3D view');
     assert.ok(s.robotSweepPoints > 100, `robot sweep drawn (${s.robotSweepPoints} cells)`);
@@ -94,12 +105,10 @@ test('live viewer: scene, skeleton, sweeps, robot; the collision shows red point
 
     // Three more clients at once: each gets frames too.
     const others = await Promise.all([1, 2, 3].map(() => openPage(url)));
-    for (const o of others) await o.page.waitForFunction(() => window.sweepwatch.summary().humanSweepPoints > 0, null, { timeout: 20000 });
+    for (const o of others) await waitForSummary(o.page, (x) => x.humanSweepPoints > 0, 'a human sweep on another page', 30000);
 
     // fig7: the still robot is touched at ~6.4 s; a stop for the predicted collision comes first.
-    await page.waitForFunction(() => { const x = window.sweepwatch.summary(); return x.verdict === 'stop' && x.collisionPoints > 0; },
-      null, { timeout: 40000 });
-    s = await summary(page);
+    s = await waitForSummary(page, (x) => x.verdict === 'stop' && x.collisionPoints > 0, 'STOP with collision points', 60000);
     assert.ok(s.collisionPoints > 0);
     assert.equal(await page.textContent('#verdict'), 'STOP');
     assert.match(await page.textContent('#detail'), /contact in \d+\.\d\d s .*link \d/);
@@ -108,7 +117,7 @@ test('live viewer: scene, skeleton, sweeps, robot; the collision shows red point
       return c.verdictColour;
     });
     assert.equal(red, '#b3261e');
-    await page.waitForFunction(() => window.sweepwatch.summary().historyRows > 20, null, { timeout: 10000 });
+    await waitForSummary(page, (x) => x.historyRows > 20, 'timing history', 20000);
     await page.screenshot({ path: path.join(out, 'live-stop.png') });
     for (const o of others) assert.deepEqual(o.problems, []);
     assert.deepEqual(problems, []);

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Runs every benchmark (about 6 minutes on the 2-core machine) and regenerates the measured tables
+# of BENCHMARKS.md from its results:   scripts/bench.sh [BUILD_DIR]   (default BUILD_DIR: build)
+set -euo pipefail
+root_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${1:-${root_dir}/build}"
+"${root_dir}/scripts/setup.sh" "${build_dir}"
+results="${build_dir}/bench/results.json"
+"${build_dir}/bench/sweepwatch_bench" --benchmark_counters_tabular=true --benchmark_out="${results}" --benchmark_out_format=json
+node "${root_dir}/bench/report.mjs" "${results}" "${root_dir}/BENCHMARKS.md"
