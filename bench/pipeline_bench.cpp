@@ -128,7 +128,7 @@ void BM_MonitorCycleDemoScenarios(benchmark::State& state) {
     }
     return r;
   }();
-  Latency total;
+  Latency total, filter, curves, sweep, check;
   std::size_t frames = 0;
   for (auto _ : state) {
     for (const Run& run : runs) {
@@ -137,13 +137,20 @@ void BM_MonitorCycleDemoScenarios(benchmark::State& state) {
         total.start();
         const MonitorEvent& e = monitor.process(f);
         total.stop();
-        benchmark::DoNotOptimize(e.verdict);
+        filter.add(e.timing.filter_repair_ms * 1e3);
+        curves.add(e.timing.curves_ms * 1e3);
+        sweep.add(e.timing.sweep_ms * 1e3);
+        check.add(e.timing.check_ms * 1e3);
         ++frames;
       }
     }
   }
   state.counters["frames"] = static_cast<double>(frames);
   total.publish(state);
+  filter.publish(state, "filter_");
+  curves.publish(state, "curves_");
+  sweep.publish(state, "sweep_");
+  check.publish(state, "check_");
 }
 BENCHMARK(BM_MonitorCycleDemoScenarios)->Unit(benchmark::kMillisecond)->Iterations(2);
 

@@ -58,8 +58,14 @@ out.push(table(['submodule', 'p50', 'p99', 'max', 'paper, Table II mean'], [
 ]));
 
 const demo = get('BM_MonitorCycleDemoScenarios/iterations:2');
-out.push(`\nThe bundled scenarios (\`MonitorCycleDemoScenarios\`: constant-velocity prediction 0.5 s ahead, ${n(demo.frames)} frames): `
-  + `\`Monitor::process\` p50 ${us(demo.p50_us)}, p99 ${us(demo.p99_us)}, max ${us(demo.max_us)}.`);
+out.push(`\nThe bundled scenarios replayed twice (\`MonitorCycleDemoScenarios\`: constant-velocity prediction 0.5 s ahead, the robot's whole schedule, ${n(demo.frames)} frames):\n`);
+out.push(table(['submodule', 'p50', 'p99', 'max'], [
+  ['filter + repair', us(demo.filter_p50_us), us(demo.filter_p99_us), us(demo.filter_max_us)],
+  ['boundary curves', us(demo.curves_p50_us), us(demo.curves_p99_us), us(demo.curves_max_us)],
+  ['surface sweep', us(demo.sweep_p50_us), us(demo.sweep_p99_us), us(demo.sweep_max_us)],
+  ['collision check', us(demo.check_p50_us), us(demo.check_p99_us), us(demo.check_max_us)],
+  ['**whole `Monitor::process`**', `**${us(demo.p50_us)}**`, `**${us(demo.p99_us)}**`, us(demo.max_us)],
+]));
 
 // Peers
 const sw = get('Peer/sweepwatch/iterations:20');
