@@ -150,4 +150,30 @@ class Latency {
   std::chrono::steady_clock::time_point t0_;
 };
 
+/// The Table II columns of a run of monitor cycles: the whole process() timed here, the
+/// submodules as the monitor timed them; published as `p50_us` … and `<submodule>_p50_us` ….
+class CycleLatency {
+ public:
+  void start() noexcept { total_.start(); }
+  /// After process() returned `e`.
+  template <typename Event>
+  void stop(const Event& e) {
+    total_.stop();
+    filter_.add(e.timing.filter_repair_ms * 1e3);
+    curves_.add(e.timing.curves_ms * 1e3);
+    sweep_.add(e.timing.sweep_ms * 1e3);
+    check_.add(e.timing.check_ms * 1e3);
+  }
+  void publish(benchmark::State& state) {
+    total_.publish(state);
+    filter_.publish(state, "filter_");
+    curves_.publish(state, "curves_");
+    sweep_.publish(state, "sweep_");
+    check_.publish(state, "check_");
+  }
+
+ private:
+  Latency total_, filter_, curves_, sweep_, check_;
+};
+
 }  // namespace sweepwatch::bench

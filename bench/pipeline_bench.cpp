@@ -128,29 +128,20 @@ void BM_MonitorCycleDemoScenarios(benchmark::State& state) {
     }
     return r;
   }();
-  Latency total, filter, curves, sweep, check;
+  CycleLatency latency;
   std::size_t frames = 0;
   for (auto _ : state) {
     for (const Run& run : runs) {
       Monitor monitor(run.scenario.monitor, run.robot);
       for (const SkeletonFrame& f : run.scenario.camera.frames) {
-        total.start();
-        const MonitorEvent& e = monitor.process(f);
-        total.stop();
-        filter.add(e.timing.filter_repair_ms * 1e3);
-        curves.add(e.timing.curves_ms * 1e3);
-        sweep.add(e.timing.sweep_ms * 1e3);
-        check.add(e.timing.check_ms * 1e3);
+        latency.start();
+        latency.stop(monitor.process(f));
         ++frames;
       }
     }
   }
   state.counters["frames"] = static_cast<double>(frames);
-  total.publish(state);
-  filter.publish(state, "filter_");
-  curves.publish(state, "curves_");
-  sweep.publish(state, "sweep_");
-  check.publish(state, "check_");
+  latency.publish(state);
 }
 BENCHMARK(BM_MonitorCycleDemoScenarios)->Unit(benchmark::kMillisecond)->Iterations(2);
 
@@ -167,7 +158,7 @@ void BM_FullCyclePaperSetting(benchmark::State& state) {
   const std::vector<SkeletonFrame> frames = camera_frames();
   MonitorSettings settings;
   settings.prediction = PredictionMode::None;
-  Latency total, filter, curves, sweep, check;
+  CycleLatency latency;
   std::size_t stops = 0, n = 0;
   for (auto _ : state) {
     Monitor monitor(settings, robot);
@@ -175,21 +166,13 @@ void BM_FullCyclePaperSetting(benchmark::State& state) {
     for (std::size_t k = 0; k < 300; ++k, ++n) {
       SkeletonFrame f = frames[ping_pong(k, frames.size())];
       f.timestamp = robot.t_min() + static_cast<double>(k) / 30.0;
-      total.start();
+      latency.start();
       const MonitorEvent& e = monitor.process(f);
-      total.stop();
-      filter.add(e.timing.filter_repair_ms * 1e3);
-      curves.add(e.timing.curves_ms * 1e3);
-      sweep.add(e.timing.sweep_ms * 1e3);
-      check.add(e.timing.check_ms * 1e3);
+      latency.stop(e);
       stops += e.verdict == Verdict::Stop ? 1 : 0;
     }
   }
-  total.publish(state);
-  filter.publish(state, "filter_");
-  curves.publish(state, "curves_");
-  sweep.publish(state, "sweep_");
-  check.publish(state, "check_");
+  latency.publish(state);
   state.counters["frames"] = static_cast<double>(n);
   state.counters["stop_rate"] = static_cast<double>(stops) / static_cast<double>(std::max<std::size_t>(n, 1));
   state.counters["robot_voxels"] = static_cast<double>(robot.voxel_count());

@@ -32,13 +32,17 @@ std::string_view viewer_script() noexcept {
 
 namespace {
 
-// Unsigned query parameter, 0 when absent; false when present but not a number.
-bool unsigned_param(const httplib::Request& req, const char* name, std::uint64_t& value) {
+// Unsigned query parameter, 0 when absent. When present but not a number: false, with the 400
+// answer written into `res`.
+bool unsigned_param(const httplib::Request& req, httplib::Response& res, const char* name, std::uint64_t& value) {
   value = 0;
   if (!req.has_param(name)) return true;
   const std::string s = req.get_param_value(name);
   const auto r = std::from_chars(s.data(), s.data() + s.size(), value);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+  if (r.ec == std::errc() && r.ptr == s.data() + s.size()) return true;
+  res.status = 400;
+  res.set_content(std::string(name) + ": not an unsigned integer\n", "text/plain");
+  return false;
 }
 
 }  // namespace
@@ -94,11 +98,7 @@ ViewerServer::ViewerServer(const LiveFeed& feed, const ViewerOptions& options) :
   s.Get("/api/scene", [impl](const httplib::Request&, httplib::Response& res) { res.set_content(impl->scene, "application/json"); });
   s.Get("/api/frame", [impl](const httplib::Request& req, httplib::Response& res) {
     std::uint64_t after = 0;
-    if (!unsigned_param(req, "after", after)) {
-      res.status = 400;
-      res.set_content("after: not an unsigned integer\n", "text/plain");
-      return;
-    }
+    if (!unsigned_param(req, res, "after", after)) return;
     FrameSnapshot snap;
     const std::uint64_t version = impl->feed.latest(after, snap);
     if (version == 0) {
@@ -109,11 +109,7 @@ ViewerServer::ViewerServer(const LiveFeed& feed, const ViewerOptions& options) :
   });
   s.Get("/api/history", [impl](const httplib::Request& req, httplib::Response& res) {
     std::uint64_t from = 0;
-    if (!unsigned_param(req, "from", from)) {
-      res.status = 400;
-      res.set_content("from: not an unsigned integer\n", "text/plain");
-      return;
-    }
+    if (!unsigned_param(req, res, "from", from)) return;
     std::vector<HistoryRecord> rows;
     impl->feed.history(from, rows);
     res.set_content(history_json(rows), "application/json");
