@@ -20,11 +20,14 @@ namespace sweepwatch::bench {
 namespace {
 
 void BM_MonitorWithViewer(benchmark::State& state) {
+  // polling < 0: watched (one look at the start) but nobody reads: the capture's own cost.
   const auto polling = static_cast<int>(state.range(0));
   const auto stalled = static_cast<int>(state.range(1));
   static const Scenario scenario = load_scenario(std::string(SWEEPWATCH_SCENARIO_DIR) + "/task2-hammering-in-front-collision.yaml");
   static const SweptVolume robot = sweep_schedule(scenario);
-  viewer::LiveFeed feed(scenario, robot);
+  viewer::LiveFeedOptions options;
+  options.idle_after_s = 60.0;  // one look keeps it watched for the run
+  viewer::LiveFeed feed(scenario, robot, options);
   const viewer::ViewerServer server(feed, {"127.0.0.1", 0});
   std::atomic<bool> stop{false};
   std::atomic<std::uint64_t> frames_served{0};
@@ -57,7 +60,7 @@ void BM_MonitorWithViewer(benchmark::State& state) {
       while (!stop) std::this_thread::sleep_for(std::chrono::milliseconds(20));
       ::close(fd);
     });
-  if (polling > 0) {
+  if (polling != 0) {
     viewer::FrameSnapshot snap;
     feed.latest(0, snap);  // somebody looks from the start
   }
@@ -90,6 +93,7 @@ void BM_MonitorWithViewer(benchmark::State& state) {
 BENCHMARK(BM_MonitorWithViewer)
     ->ArgNames({"polling", "stalled"})
     ->Args({0, 0})
+    ->Args({-1, 0})
     ->Args({1, 0})
     ->Args({4, 0})
     ->Args({0, 4})

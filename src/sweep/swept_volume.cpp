@@ -139,15 +139,16 @@ void SweptVolume::merge_dense(std::size_t c, const Eigen::Vector3i& v, const Occ
   DenseCell& cell = dense_[c];
   if (cell.stamp != generation_) {
     cell.stamp = generation_;
-    cell.head = kNone;
-    dense_voxels_.push_back({pack_voxel(v.x(), v.y(), v.z()), static_cast<std::uint32_t>(c)});
+    cell.voxel = static_cast<std::uint32_t>(dense_voxels_.size());
+    dense_voxels_.push_back({pack_voxel(v.x(), v.y(), v.z()), kNone});
     grow_bounds(v);
   }
+  std::uint32_t& head = dense_voxels_[cell.voxel].head;
   if (merge) {
-    merge_list(cell.head, iv);
+    merge_list(head, iv);
   } else {
-    nodes_.push_back({iv, cell.head});
-    cell.head = static_cast<std::uint32_t>(nodes_.size() - 1);
+    nodes_.push_back({iv, head});
+    head = static_cast<std::uint32_t>(nodes_.size() - 1);
   }
 }
 

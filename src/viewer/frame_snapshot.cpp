@@ -46,10 +46,8 @@ SnapshotBuilder::SnapshotBuilder(const Scenario& s, const SweptVolume& robot_swe
       robot_(s.robot),
       schedule_(s.schedule),
       robot_sweep_(robot_sweep),
-      checker_(s.monitor.grid_spacing_m, s.monitor.collision),
-      decimator_(limits.max_sweep_cells) {
+      checker_(s.monitor.grid_spacing_m, s.monitor.collision) {
   checker_.prepare(robot_sweep_);
-  colliding_.reserve(limits.max_collision_points);
 }
 
 void SnapshotBuilder::reserve(FrameSnapshot& snap) const {
@@ -58,12 +56,12 @@ void SnapshotBuilder::reserve(FrameSnapshot& snap) const {
     c->points.reserve(layout.points.size());
     c->curves.reserve(layout.curves.size());
   }
-  snap.human_sweep.cells.reserve(limits_.max_sweep_cells);
-  snap.collision_points.reserve(limits_.max_collision_points);
+  snap.raw_sweep.resize(limits_.max_raw_intervals);  // touched now: no page faults on the monitor's thread later
+  snap.raw_sweep.clear();
   snap.robot.reserve(kMaxRobotSegments);
 }
 
-void SnapshotBuilder::build(const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input, FrameSnapshot& out) noexcept {
+void SnapshotBuilder::capture(const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input, FrameSnapshot& out) noexcept {
   out.sequence = e.sequence;
   out.time = e.time;
   out.has_frame = e.has_frame;
@@ -93,19 +91,22 @@ void SnapshotBuilder::build(const MonitorEvent& e, const Monitor& m, const Skele
     out.predicted_curves.points.clear();
     out.predicted_curves.curves.clear();
   }
-  decimator_.decimate(m.human_sweep(), limits_.sweep_cell_voxels, 0.0, out.human_sweep);
-
-  out.collision_points.clear();
-  if (e.reason == VerdictReason::CollisionPredicted) {
-    colliding_.clear();
-    CollisionResult r;
-    checker_.check(m.human_sweep(), robot_sweep_, r, &colliding_);
-    const double h = m.human_sweep().spacing();
-    for (VoxelKey k : colliding_) {
-      if (out.collision_points.size() >= limits_.max_collision_points) break;
-      out.collision_points.push_back(voxel_center(k, h).cast<float>());
+  const SweptVolume& sweep = m.human_sweep();
+  out.sweep_spacing_m = sweep.spacing();
+  out.raw_sweep.clear();
+  out.raw_truncated = false;
+  sweep.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
+    for (std::uint32_t n = head; n != SweptVolume::kNone; n = sweep.node(n).next) {
+      if (out.raw_sweep.size() == out.raw_sweep.capacity()) {
+        out.raw_truncated = true;
+        return;
+      }
+      const OccupancyInterval& iv = sweep.node(n).interval;
+      out.raw_sweep.push_back({key, static_cast<float>(iv.t_begin), static_cast<float>(iv.t_end), iv.label});
     }
-  }
+  });
+  out.human_sweep.cells.clear();
+  out.collision_points.clear();
 
   out.robot.clear();
   forward_kinematics(robot_, joints_at(schedule_, e.time), pose_);
@@ -115,6 +116,23 @@ void SnapshotBuilder::build(const MonitorEvent& e, const Monitor& m, const Skele
       out.robot.push_back({(pose_.body[b] * path[p]).cast<float>(), (pose_.body[b] * path[p + 1]).cast<float>(),
                            static_cast<std::uint8_t>(b)});
   }
+}
+
+void SnapshotBuilder::complete(FrameSnapshot& snap) const {
+  if (snap.sweep_spacing_m <= 0.0) return;  // nothing captured
+  SweptVolume human(snap.sweep_spacing_m);
+  human.reserve(snap.raw_sweep.size(), snap.raw_sweep.size());
+  for (const RawInterval& r : snap.raw_sweep) human.append_interval(r.key, {r.t_begin, r.t_end, r.label});
+  Decimator decimator(limits_.max_sweep_cells);
+  snap.human_sweep.cells.reserve(limits_.max_sweep_cells);
+  decimator.decimate(human, limits_.sweep_cell_voxels, 0.0, snap.human_sweep);
+  snap.collision_points.clear();
+  if (snap.reason != VerdictReason::CollisionPredicted) return;
+  std::vector<VoxelKey> colliding;
+  colliding.reserve(limits_.max_collision_points);
+  CollisionResult r;
+  checker_.check(human, robot_sweep_, r, &colliding);
+  for (VoxelKey k : colliding) snap.collision_points.push_back(voxel_center(k, snap.sweep_spacing_m).cast<float>());
 }
 
 HistoryRecord history_record(const MonitorEvent& e, std::uint64_t frames_rejected) noexcept {

@@ -35,7 +35,7 @@ void LiveFeed::publish(const MonitorEvent& event, const Monitor& monitor, const 
 
   const bool due = event.time >= last_snapshot_time_ + options_.snapshot_period_s || event.verdict != last_verdict_;
   if (due && someone_watching()) {
-    builder_.build(event, monitor, input, staging_);
+    builder_.capture(event, monitor, input, staging_);
     staging_.frames = frames_;
     staging_.frames_rejected = rejected_;
     last_snapshot_time_ = event.time;
@@ -66,10 +66,15 @@ void LiveFeed::publish(const MonitorEvent& event, const Monitor& monitor, const 
 
 std::uint64_t LiveFeed::latest(std::uint64_t after_version, FrameSnapshot& out) const {
   last_read_.store(Clock::now().time_since_epoch().count(), std::memory_order_relaxed);
-  const std::lock_guard lock(mutex_);
-  if (version_ <= after_version) return 0;
-  out = shared_;
-  return version_;
+  std::uint64_t version = 0;
+  {
+    const std::lock_guard lock(mutex_);
+    if (version_ <= after_version) return 0;
+    out = shared_;
+    version = version_;
+  }
+  builder_.complete(out);  // the expensive part, on the reader's thread
+  return version;
 }
 
 void LiveFeed::history(std::uint64_t from_sequence, std::vector<HistoryRecord>& out) const {

@@ -26,7 +26,9 @@ constexpr std::string_view kScriptTag = R"(<script src="viewer.js"></script>)";
 }  // namespace
 
 RunRecorder::RunRecorder(const Scenario& scenario, const SweptVolume& robot_sweep, const RunReportOptions& options)
-    : options_(options), scene_(make_scene_info(scenario, robot_sweep, options.limits)), builder_(scenario, robot_sweep, options.limits) {}
+    : options_(options), scene_(make_scene_info(scenario, robot_sweep, options.limits)), builder_(scenario, robot_sweep, options.limits) {
+  builder_.reserve(scratch_);
+}
 
 void RunRecorder::record(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input) {
   if (event.has_frame) {
@@ -37,9 +39,12 @@ void RunRecorder::record(const MonitorEvent& event, const Monitor& monitor, cons
   const bool first = keyframes_.empty();
   if (!first && event.time < last_keyframe_time_ + options_.keyframe_period_s && event.verdict == last_verdict_) return;
   if (input == nullptr && !first && event.verdict == last_verdict_) return;  // ticks only when the verdict changes
-  FrameSnapshot& snap = keyframes_.emplace_back();
-  builder_.reserve(snap);
-  builder_.build(event, monitor, input, snap);
+  builder_.capture(event, monitor, input, scratch_);
+  builder_.complete(scratch_);
+  std::vector<RawInterval> raw;  // the raw sweep stays in the scratch snapshot; the report keeps the display cloud
+  std::swap(raw, scratch_.raw_sweep);
+  FrameSnapshot& snap = keyframes_.emplace_back(scratch_);
+  std::swap(raw, scratch_.raw_sweep);
   if (input == nullptr && keyframes_.size() > 1) snap.joints = keyframes_[keyframes_.size() - 2].joints;  // a tick shows the last pose
   snap.frames = frames_;
   snap.frames_rejected = rejected_;

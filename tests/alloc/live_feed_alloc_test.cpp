@@ -15,7 +15,7 @@ TEST(HotPath, LiveFeedPublishAllocatesNothingInSteadyState) {
   const SweptVolume robot = sweep_schedule(s);
   LiveFeedOptions o;
   o.idle_after_s = 1e9;  // one look keeps it watched for the whole test
-  o.snapshot_period_s = 0.0;  // a full snapshot every event: the most work the feed can do
+  o.snapshot_period_s = 0.0;  // a capture every event: the most work the feed does on this thread
   LiveFeed feed(s, robot, o);
   Monitor monitor(s.monitor, robot);
   FrameSnapshot snapshot;
@@ -32,7 +32,7 @@ TEST(HotPath, LiveFeedPublishAllocatesNothingInSteadyState) {
     published_collisions += e.reason == VerdictReason::CollisionPredicted ? 1 : 0;
   }
   EXPECT_EQ(allocations, 0U);
-  EXPECT_GT(published_collisions, 0U);  // collision points were listed too
+  EXPECT_GT(published_collisions, 0U);  // the run meets the robot: collision frames were captured too
   EXPECT_EQ(feed.stats().published, s.camera.frames.size());
 }
 

@@ -83,7 +83,7 @@ class SweptVolume {
   [[nodiscard]] std::uint32_t first(VoxelKey key) const noexcept {
     if (dense_on_) {
       const std::size_t c = dense_index(unpack_voxel(key));
-      if (c != kOutside) return dense_[c].stamp == generation_ ? dense_[c].head : kNone;
+      if (c != kOutside) return dense_[c].stamp == generation_ ? dense_voxels_[dense_[c].voxel].head : kNone;
     }
     const auto it = index_.find(key);
     return it == index_.end() ? kNone : it->second;
@@ -111,7 +111,7 @@ class SweptVolume {
   /// box's voxels in the order they were first filled, then the rest).
   template <typename F>
   void for_each_voxel(F&& f) const {
-    for (const DenseVoxel& v : dense_voxels_) f(v.key, dense_[v.cell].head);
+    for (const DenseVoxel& v : dense_voxels_) f(v.key, v.head);
     for (const auto& [key, head] : index_) f(key, head);
   }
 
@@ -119,11 +119,13 @@ class SweptVolume {
   static constexpr std::size_t kOutside = std::numeric_limits<std::size_t>::max();
   struct DenseCell {
     std::uint32_t stamp = 0;  // == generation_: occupied in this fill
-    std::uint32_t head = kNone;
+    std::uint32_t voxel = 0;  // its entry in dense_voxels_
   };
+  // The box's voxels in fill order, with their interval lists: iterating them (the check, a
+  // viewer's capture) reads this array in order instead of the box's cells at random.
   struct DenseVoxel {
     VoxelKey key;
-    std::uint32_t cell;
+    std::uint32_t head;
   };
 
   void merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept;

@@ -42,6 +42,15 @@ struct SnapshotLimits {
   std::size_t max_collision_points = 4000;  ///< colliding human voxels listed
   int robot_cell_voxels = 3;                ///< robot sweep cells (SceneInfo::robot_sweep)
   std::size_t max_robot_cells = 150000;
+  std::size_t max_raw_intervals = std::size_t{1} << 19;  ///< human sweep intervals copied per capture
+};
+
+/// One interval of one voxel of the human sweep, copied as it is (the raw sweep of a capture).
+struct RawInterval {
+  VoxelKey key = 0;
+  float t_begin = 0.0F;
+  float t_end = 0.0F;
+  std::uint32_t label = 0;
 };
 
 /// One joint as sensed and as repaired (world, m; NaN where absent).
@@ -74,8 +83,11 @@ struct FrameSnapshot {
   std::array<JointView, kJointCount> joints{};
   CurveSet curves;            ///< boundary curves of the newest accepted frame
   CurveSet predicted_curves;  ///< of the predicted pose (constant-velocity mode), else empty
-  DisplayCloud human_sweep;
-  std::vector<Eigen::Vector3f> collision_points;  ///< centres of colliding human voxels
+  std::vector<RawInterval> raw_sweep;  ///< the human sweep as captured (SnapshotBuilder::capture)
+  bool raw_truncated = false;          ///< ... the capture's budget ran out
+  double sweep_spacing_m = 0.0;
+  DisplayCloud human_sweep;                        ///< made from raw_sweep by complete()
+  std::vector<Eigen::Vector3f> collision_points;  ///< centres of colliding human voxels (complete())
   std::vector<RobotSegment> robot;
   FrameTiming timing{};
   std::uint64_t frames = 0;           ///< camera frames so far
@@ -98,17 +110,23 @@ struct HistoryRecord {
 /// The static scene of a scenario: its settings and the robot's sweep, coarsened.
 SceneInfo make_scene_info(const Scenario& scenario, const SweptVolume& robot_sweep, const SnapshotLimits& limits = {});
 
-/// Fills snapshots from monitor events. Workspaces sized at construction: allocation-free once
-/// warmed up, for frames within the limits. `robot_sweep` must outlive the builder.
+/// Fills snapshots from monitor events in two steps: capture() on the monitor's thread copies
+/// what the event and monitor hold (scalars, joints, curves, the robot's pose, the raw human
+/// sweep) — cheap, and allocation-free into a snapshot sized by reserve(); complete() on any
+/// other thread coarsens the sweep for display and lists the collision points (the expensive
+/// part, kept off the monitor's thread). `robot_sweep` must outlive the builder.
 class SnapshotBuilder {
  public:
   SnapshotBuilder(const Scenario& scenario, const SweptVolume& robot_sweep, const SnapshotLimits& limits = {});
 
   /// `input` is the frame as the camera delivered it (nullptr for a tick). Counters
-  /// (frames, frames_rejected) are the caller's.
-  void build(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input, FrameSnapshot& out) noexcept;
+  /// (frames, frames_rejected) are the caller's. Allocation-free into a reserved snapshot.
+  void capture(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input, FrameSnapshot& out) noexcept;
+  /// Fills human_sweep and collision_points from the captured raw sweep. Thread-safe (const;
+  /// allocates its own workspace).
+  void complete(FrameSnapshot& snapshot) const;
 
-  /// Sizes a snapshot's buffers to the limits (so that filling it allocates nothing).
+  /// Sizes a snapshot's buffers to the limits (so that capturing into it allocates nothing).
   void reserve(FrameSnapshot& snapshot) const;
 
   [[nodiscard]] const SnapshotLimits& limits() const noexcept { return limits_; }
@@ -119,8 +137,6 @@ class SnapshotBuilder {
   TaskSchedule schedule_;
   const SweptVolume& robot_sweep_;
   CollisionChecker checker_;
-  Decimator decimator_;
-  std::vector<VoxelKey> colliding_;
   RobotPose pose_;
 };
 

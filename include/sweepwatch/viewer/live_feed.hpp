@@ -1,9 +1,9 @@
 #pragma once
 /// \file
 /// The hand-over from the monitor's thread to the viewer's: the monitor publishes after each
-/// event and never waits — it builds the snapshot in a buffer of its own and swaps it in only
-/// when no reader holds the lock (try_lock); readers copy out under the lock and serialise
-/// outside it. A busy, slow or absent browser costs the monitor at most one skipped hand-over.
+/// event and never waits — it captures the snapshot (a copy, no coarsening) in a buffer of its
+/// own and swaps it in only when no reader holds the lock (try_lock); readers copy out under the
+/// lock, then coarsen, list collision points and serialise outside it. A busy, slow or absent browser costs the monitor at most one skipped hand-over.
 
 #include <atomic>
 #include <chrono>
@@ -17,9 +17,8 @@
 namespace sweepwatch::viewer {
 
 struct LiveFeedOptions {
-  /// A full snapshot (sweep, curves) is built at most this often, in monitor time: 10 Hz is as
-  /// fast as the page polls. Building one costs the monitor's thread ~1.5 ms (BENCHMARKS.md,
-  /// MonitorWithViewer). History rows are kept for every event.
+  /// A full snapshot (sweep, curves) is captured at most this often, in monitor time: 10 Hz is
+  /// as fast as the page polls. History rows are kept for every event.
   double snapshot_period_s = 0.1;
   std::size_t history_capacity = 1 << 16;  ///< rows kept for the plots (oldest dropped)
   /// Snapshots are only built while someone looked in the last this-many seconds (wall clock).
@@ -43,7 +42,8 @@ class LiveFeed {
   void publish(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input) noexcept;
 
   /// Reader threads. The latest snapshot when it is newer than `after_version`: copied into
-  /// `out`, its version returned; 0 (out untouched) when there is none newer.
+  /// `out` and completed there (display cloud, collision points: SnapshotBuilder::complete), its
+  /// version returned; 0 (out untouched) when there is none newer.
   std::uint64_t latest(std::uint64_t after_version, FrameSnapshot& out) const;
   /// History rows with sequence ≥ `from_sequence`, oldest first.
   void history(std::uint64_t from_sequence, std::vector<HistoryRecord>& out) const;

@@ -36,6 +36,7 @@ class RunRecorder {
   RunReportOptions options_;
   SceneInfo scene_;
   SnapshotBuilder builder_;
+  FrameSnapshot scratch_;  // captured into, then copied without its raw sweep
   std::vector<FrameSnapshot> keyframes_;
   std::vector<HistoryRecord> history_;
   double last_keyframe_time_ = -1e300;
