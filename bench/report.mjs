@@ -103,10 +103,10 @@ out.push(`${pre.ms_per_trajectory_s.toFixed(1)} ms per second of trajectory (p50
 
 // Viewer
 out.push('\n### The monitor with the viewer serving (`MonitorWithViewer`: `task2-hammering-in-front-collision` at 4× its pace)\n');
-const viewer = [[0, 0], [1, 0], [4, 0], [0, 4]];
+const viewer = [[0, 0], [-1, 0], [1, 0], [4, 0], [0, 4]];
 out.push(table(['polling browsers', 'stalled connections', 'process p50', 'process p99', 'process max', 'hand-over p50', 'hand-over p99', 'snapshots', 'skipped hand-overs', 'frames served'], viewer.map(([p, s]) => {
   const b = get(`BM_MonitorWithViewer/polling:${p}/stalled:${s}/iterations:1/real_time`);
-  return [p, s, us(b.p50_us), us(b.p99_us), us(b.max_us), us(b.publish_p50_us), us(b.publish_p99_us), b.snapshots, b.skipped, b.frames_served];
+  return [p < 0 ? '0, but watched (one look at the start)' : p, s, us(b.p50_us), us(b.p99_us), us(b.max_us), us(b.publish_p50_us), us(b.publish_p99_us), b.snapshots, b.skipped, b.frames_served];
 })));
 
 // Targets
