@@ -65,6 +65,9 @@ class LiveView {
  public:
   LiveView(const Scenario& s, const SweptVolume& robot, const ViewerArgs& a) : feed_(s, robot), server_(feed_, {a.host, a.port}) {
     std::fprintf(stderr, "sweepwatch viewer: %s (%s)\n", server_.url().c_str(), s.name.c_str());
+    if (a.host != "127.0.0.1" && a.host != "::1" && a.host != "localhost")
+      spdlog::warn("the viewer listens on {}: anyone who can reach this address can watch (it serves no files, takes no commands)",
+                   a.host);
   }
   void publish(const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) { feed_.publish(e, m, input); }
   [[nodiscard]] int port() const { return server_.port(); }
