@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every benchmark (about 6 minutes on the 2-core machine) and regenerates the measured tables
+# Runs every benchmark (about 1.5 minutes on the 2-core machine) and regenerates the measured tables
 # of BENCHMARKS.md from its results:   scripts/bench.sh [BUILD_DIR]   (default BUILD_DIR: build)
 set -euo pipefail
 root_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
