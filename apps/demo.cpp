@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <unistd.h>
@@ -63,13 +64,15 @@ extern "C" void on_interrupt(int) { g_interrupted = true; }
 // The live viewer of one scenario: its feed (published after every event) and its server.
 class LiveView {
  public:
-  LiveView(const Scenario& s, const SweptVolume& robot, const ViewerArgs& a) : feed_(s, robot), server_(feed_, {a.host, a.port}) {
-    std::fprintf(stderr, "sweepwatch viewer: %s (%s)\n", server_.url().c_str(), s.name.c_str());
+  // The feed is made first (it coarsens the robot's sweep, sizes its buffers): a server being
+  // replaced is down only while the new one binds.
+  LiveView(std::unique_ptr<viewer::LiveFeed> feed, const ViewerArgs& a) : feed_(std::move(feed)), server_(*feed_, {a.host, a.port}) {
+    std::fprintf(stderr, "sweepwatch viewer: %s (%s)\n", server_.url().c_str(), feed_->scene().scenario.c_str());
     if (a.host != "127.0.0.1" && a.host != "::1" && a.host != "localhost")
       spdlog::warn("the viewer listens on {}: anyone who can reach this address can watch (it serves no files, takes no commands)",
                    a.host);
   }
-  void publish(const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) { feed_.publish(e, m, input); }
+  void publish(const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) { feed_->publish(e, m, input); }
   [[nodiscard]] int port() const { return server_.port(); }
   // Keeps serving after the run: `seconds` < 0 until SIGINT / SIGTERM.
   void hold(double seconds) const {
@@ -82,7 +85,7 @@ class LiveView {
   }
 
  private:
-  viewer::LiveFeed feed_;
+  std::unique_ptr<viewer::LiveFeed> feed_;
   viewer::ViewerServer server_;
 };
 
@@ -143,7 +146,7 @@ int run_scenario(const RunArgs& a) {
   Progress progress(s.name, s.camera.frames.size(), a.progress && a.events != "-");
   std::size_t frames = 0;
   std::optional<LiveView> view;
-  if (a.viewer.enabled) view.emplace(s, robot, a.viewer);
+  if (a.viewer.enabled) view.emplace(std::make_unique<viewer::LiveFeed>(s, robot), a.viewer);
   std::optional<viewer::RunRecorder> recorder;
   if (!a.report.empty()) recorder.emplace(s, robot);
   o.on_event = [&](const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
@@ -185,10 +188,17 @@ int run_demo(const std::filesystem::path& dir, const std::filesystem::path& outp
   std::vector<std::pair<std::string, TimingSummary>> tables;
   int missed = 0;
   std::printf("%-36s %-44s %-26s %-10s %s\n", "scenario", "ground truth (capsules, 2 ms)", "first stop (pred. contact)", "lead", "outcome");
+  // The scenario being served and what its feed refers to: kept until the next one is ready, so
+  // that a watching page sees no gap between scenarios (only the server's swap, microseconds).
+  std::unique_ptr<const Scenario> served_scenario;
+  std::unique_ptr<const SweptVolume> served_robot;
+  std::optional<LiveView> view;
   for (const auto& file : files) {
-    const Scenario s = load_scenario(file);
+    auto scenario = std::make_unique<const Scenario>(load_scenario(file));
+    const Scenario& s = *scenario;
     const GroundTruth gt = truth_of(s);
-    const SweptVolume robot = sweep_schedule(s);
+    auto robot_sweep = std::make_unique<const SweptVolume>(sweep_schedule(s));
+    const SweptVolume& robot = *robot_sweep;
     for (const char* stale : {".collision-human.ply", ".collision-robot.ply"}) std::filesystem::remove(output / (s.name + stale));
     std::ofstream events(output / (s.name + ".events.jsonl"));
     std::ofstream timing(output / (s.name + ".timing.csv"));
@@ -196,10 +206,13 @@ int run_demo(const std::filesystem::path& dir, const std::filesystem::path& outp
     o.events = &events;
     o.timing_csv = &timing;
     o.realtime = viewer_args.enabled;  // watched live: at the camera's pace
-    std::optional<LiveView> view;
     if (viewer_args.enabled) {
-      view.emplace(s, robot, viewer_args);
+      auto feed = std::make_unique<viewer::LiveFeed>(s, robot);
+      view.reset();  // frees the port; the previous scenario outlives its feed
+      view.emplace(std::move(feed), viewer_args);
       viewer_args.port = view->port();  // the next scenario is served on the same port
+      served_scenario = std::move(scenario);
+      served_robot = std::move(robot_sweep);
     }
     viewer::RunRecorder recorder(s, robot);
     bool saved = false;

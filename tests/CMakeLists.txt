@@ -48,7 +48,7 @@ sweepwatch_test(test_sweep
 
 if(SWEEPWATCH_BUILD_VIEWER)
   sweepwatch_test(test_viewer viewer/viewer_test.cpp)
-  target_link_libraries(test_viewer PRIVATE sweepwatch::viewer nlohmann_json::nlohmann_json)
+  target_link_libraries(test_viewer PRIVATE sweepwatch::viewer nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
   target_compile_definitions(test_viewer PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -1,6 +1,7 @@
 #include "sweepwatch/viewer/frame_snapshot.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include "sweepwatch/human/boundary_curves.hpp"
 #include "sweepwatch/monitor/replay.hpp"
@@ -25,6 +26,8 @@ void copy_curves(const CurveSet& from, CurveSet& to) noexcept {
 SceneInfo make_scene_info(const Scenario& s, const SweptVolume& robot_sweep, const SnapshotLimits& limits) {
   SceneInfo info;
   info.scenario = s.name;
+  info.run_id = static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
   info.grid_spacing_m = s.monitor.grid_spacing_m;
   info.camera_rate_hz = s.camera_rate_hz;
   info.t_begin_s = s.t_begin;

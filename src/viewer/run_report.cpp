@@ -61,7 +61,7 @@ void RunRecorder::write(const std::filesystem::path& html) const {
   data += R"(,"keyframes":[)";
   for (std::size_t i = 0; i < keyframes_.size(); ++i) {
     if (i > 0) data += ',';
-    data += snapshot_json(keyframes_[i], i + 1);
+    data += snapshot_json(keyframes_[i], i + 1, scene_.run_id);
   }
   data += R"(],"history":)";
   data += history_json(history_);

@@ -78,6 +78,7 @@ std::string scene_json(const SceneInfo& s) {
   json bone_list = json::array();
   for (const Bone& b : bones()) bone_list.push_back({index(b.from), index(b.to)});
   const json j = {{"scenario", s.scenario},
+                  {"run", s.run_id},
                   {"grid_spacing_m", s.grid_spacing_m},
                   {"camera_rate_hz", s.camera_rate_hz},
                   {"t_begin", s.t_begin_s},
@@ -94,7 +95,7 @@ std::string scene_json(const SceneInfo& s) {
   return j.dump();
 }
 
-std::string snapshot_json(const FrameSnapshot& f, std::uint64_t version) {
+std::string snapshot_json(const FrameSnapshot& f, std::uint64_t version, std::uint64_t run_id) {
   json joints = json::array();
   for (const JointView& v : f.joints)
     joints.push_back({{"sensed", point(v.sensed)},
@@ -119,6 +120,7 @@ std::string snapshot_json(const FrameSnapshot& f, std::uint64_t version) {
   json robot = json::array();
   for (const RobotSegment& r : f.robot) robot.push_back({{"a", point(r.a)}, {"b", point(r.b)}, {"link", r.link + 1}});
   const json j = {{"version", version},
+                  {"run", run_id},
                   {"seq", f.sequence},
                   {"t", f.time},
                   {"has_frame", f.has_frame},

@@ -97,19 +97,21 @@ ViewerServer::ViewerServer(const LiveFeed& feed, const ViewerOptions& options) :
   });
   s.Get("/api/scene", [impl](const httplib::Request&, httplib::Response& res) { res.set_content(impl->scene, "application/json"); });
   s.Get("/api/frame", [impl](const httplib::Request& req, httplib::Response& res) {
-    std::uint64_t after = 0;
-    if (!unsigned_param(req, res, "after", after)) return;
+    std::uint64_t after = 0, run = 0;
+    if (!unsigned_param(req, res, "after", after) || !unsigned_param(req, res, "run", run)) return;
+    if (run != 0 && run != impl->feed.scene().run_id) after = 0;  // the page knew another run: everything is new
     FrameSnapshot snap;
     const std::uint64_t version = impl->feed.latest(after, snap);
     if (version == 0) {
       res.status = 204;
       return;
     }
-    res.set_content(snapshot_json(snap, version), "application/json");
+    res.set_content(snapshot_json(snap, version, impl->feed.scene().run_id), "application/json");
   });
   s.Get("/api/history", [impl](const httplib::Request& req, httplib::Response& res) {
-    std::uint64_t from = 0;
-    if (!unsigned_param(req, res, "from", from)) return;
+    std::uint64_t from = 0, run = 0;
+    if (!unsigned_param(req, res, "from", from) || !unsigned_param(req, res, "run", run)) return;
+    if (run != 0 && run != impl->feed.scene().run_id) from = 0;
     std::vector<HistoryRecord> rows;
     impl->feed.history(from, rows);
     res.set_content(history_json(rows), "application/json");

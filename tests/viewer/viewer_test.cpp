@@ -15,6 +15,9 @@
 #include "sweepwatch/viewer/viewer_server.hpp"
 #include "test_support.hpp"
 
+// After Eigen: <resolv.h>, which cpp-httplib pulls in, defines a macro `_res` that Eigen uses as a name.
+#include <httplib.h>
+
 namespace sweepwatch::viewer {
 namespace {
 
@@ -166,7 +169,8 @@ TEST_F(LiveFeedTest, JsonHoldsWhatThePageDraws) {
     if (e.reason != VerdictReason::CollisionPredicted) continue;
     const std::uint64_t v = feed.latest(0, snap);
     if (v == 0 || snap.reason != VerdictReason::CollisionPredicted) continue;
-    const nlohmann::json j = nlohmann::json::parse(snapshot_json(snap, v));
+    const nlohmann::json j = nlohmann::json::parse(snapshot_json(snap, v, feed.scene().run_id));
+    EXPECT_EQ(j["run"], feed.scene().run_id);
     ASSERT_EQ(j["joints"].size(), kJointCount);
     EXPECT_TRUE(j["joints"][index(Joint::LEar)]["sensed"].is_null());
     EXPECT_EQ(j["joints"][index(Joint::LEar)]["status"], "repaired");
@@ -222,6 +226,37 @@ TEST_F(LiveFeedTest, ServerRefusesAPortInUse) {
   EXPECT_EQ(first.url(), "http://127.0.0.1:" + std::to_string(first.port()) + "/");
   EXPECT_THROW(ViewerServer(feed, {"127.0.0.1", first.port()}), std::runtime_error);
   EXPECT_THROW(ViewerServer(feed, {"203.0.113.1", 0}), std::runtime_error);  // not an address of this machine
+}
+
+// A page that knew another run (the previous scenario of a demo) gets this run's frame whatever
+// version it asks after; a page of this run gets nothing new until there is something new.
+TEST_F(LiveFeedTest, FrameRouteTellsRunsApart) {
+  LiveFeed feed(*scenario_, *robot_);
+  FrameSnapshot snap;
+  feed.latest(0, snap);  // watched
+  Monitor monitor(scenario_->monitor, *robot_);
+  for (std::size_t i = 0; i < 10; ++i) feed.publish(monitor.process(scenario_->camera.frames[i]), monitor, &scenario_->camera.frames[i]);
+  const ViewerServer server(feed, {"127.0.0.1", 0});
+  httplib::Client client("127.0.0.1", server.port());
+  const std::string run = std::to_string(feed.scene().run_id);
+  const auto first = client.Get("/api/frame?after=0&run=" + run);
+  ASSERT_TRUE(first);
+  ASSERT_EQ(first->status, 200);
+  const nlohmann::json j = nlohmann::json::parse(first->body);
+  const std::string version = std::to_string(j["version"].get<std::uint64_t>());
+  const auto same = client.Get("/api/frame?after=" + version + "&run=" + run);
+  ASSERT_TRUE(same);
+  EXPECT_EQ(same->status, 204);
+  const auto other = client.Get("/api/frame?after=" + version + "&run=12345");
+  ASSERT_TRUE(other);
+  EXPECT_EQ(other->status, 200);
+  const auto bad = client.Get("/api/frame?after=1&run=-3");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 400);
+  EXPECT_EQ(bad->body, "run: not an unsigned integer\n");
+  const auto history = client.Get("/api/history?from=100000&run=12345");
+  ASSERT_TRUE(history);
+  EXPECT_EQ(nlohmann::json::parse(history->body)["seq"].size(), 10U);  // another run's "from" does not count
 }
 
 }  // namespace

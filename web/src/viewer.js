@@ -285,6 +285,10 @@ function makePlots() {
       { label: 'stop', scale: 'stop', stroke: '#b3261e', fill: 'rgba(179,38,30,0.25)', points: { show: false } }] },
   [[], [], []], $('rejected'));
 }
+function resetHistory() {
+  for (const k of ['t', 'filter_repair', 'curves', 'sweep', 'check', 'total', 'frames_rejected', 'stop']) history[k] = [];
+  history.seq = -1;
+}
 function appendHistory(h) {
   for (let i = 0; i < h.seq.length; ++i) {
     if (h.seq[i] <= history.seq) continue;
@@ -343,11 +347,15 @@ async function live() {
   const poll = async () => {
     let f = null, h = null;
     try {
-      f = await getJson(`api/frame?after=${version}`);
+      f = await getJson(`api/frame?after=${version}&run=${sceneInfo.run}`);
+      if (f && f.run !== sceneInfo.run) {  // the next scenario of a demo: a new scene, new numbering
+        applyScene(await getJson('api/scene'));
+        resetHistory();
+      }
       const now = performance.now();
       if (now - lastHistory > 400) {
         lastHistory = now;
-        h = await getJson(`api/history?from=${history.seq + 1}`);
+        h = await getJson(`api/history?from=${history.seq + 1}&run=${sceneInfo.run}`);
       }
       if (failures >= 3 && renderer) $('message').textContent = '';  // answering again
       failures = 0;

@@ -22,6 +22,9 @@ namespace sweepwatch::viewer {
 /// Everything about the run that does not change per frame.
 struct SceneInfo {
   std::string scenario;
+  /// Tells one run from another (µs since the epoch at its start): a page watching `demo` sees
+  /// the scenario change, and versions and sequence numbers start again.
+  std::uint64_t run_id = 0;
   double grid_spacing_m = 0.0;
   double camera_rate_hz = 0.0;
   double t_begin_s = 0.0;

@@ -11,7 +11,7 @@
 namespace sweepwatch::viewer {
 
 std::string scene_json(const SceneInfo& scene);
-std::string snapshot_json(const FrameSnapshot& snapshot, std::uint64_t version);
+std::string snapshot_json(const FrameSnapshot& snapshot, std::uint64_t version, std::uint64_t run_id);
 std::string history_json(std::span<const HistoryRecord> rows);
 
 }  // namespace sweepwatch::viewer

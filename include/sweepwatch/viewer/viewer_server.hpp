@@ -17,8 +17,9 @@ struct ViewerOptions {
   int port = 8765;                 ///< TCP port; 0 picks a free one (see ViewerServer::port())
 };
 
-/// Routes: `/` (the page), `/viewer.js`, `/api/scene`, `/api/frame?after=V`,
-/// `/api/history?from=S`. Any other path or method: 404 / 405.
+/// Routes: `/` (the page), `/viewer.js`, `/api/scene`, `/api/frame?after=V&run=R`,
+/// `/api/history?from=S&run=R` (R: the scene's run id the page knows; another run's V and S do
+/// not count). Any other path or method: 404 / 405; a malformed number: 400.
 class ViewerServer {
  public:
   /// Binds and starts serving. Throws std::runtime_error naming host and port when it cannot bind.
