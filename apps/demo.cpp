@@ -76,6 +76,7 @@ class LiveView {
   [[nodiscard]] int port() const { return server_.port(); }
   // Keeps serving after the run: `seconds` < 0 until SIGINT / SIGTERM.
   void hold(double seconds) const {
+    feed_->flush();  // the run's last verdict, whatever hand-overs a busy reader made the monitor skip
     std::signal(SIGINT, on_interrupt);
     std::signal(SIGTERM, on_interrupt);
     if (seconds < 0) std::fprintf(stderr, "sweepwatch viewer: run finished; serving until interrupted (Ctrl-C)\n");

@@ -33,8 +33,12 @@ void LiveFeed::publish(const MonitorEvent& event, const Monitor& monitor, const 
   }
   pending_.push_back(history_record(event, rejected_));
 
-  const bool due = event.time >= last_snapshot_time_ + options_.snapshot_period_s || event.verdict != last_verdict_;
-  if (due && someone_watching()) {
+  // While somebody watches, at the snapshot rate and at every change of verdict; while nobody
+  // does, at changes of verdict only — so that a page that comes late (or whose browser stalled
+  // past idle_after_s) never shows a verdict the monitor has left, even after the run's end.
+  const bool verdict_changed = event.verdict != last_verdict_;
+  const bool due = event.time >= last_snapshot_time_ + options_.snapshot_period_s;
+  if (verdict_changed || (due && someone_watching())) {
     builder_.capture(event, monitor, input, staging_);
     staging_.frames = frames_;
     staging_.frames_rejected = rejected_;
@@ -48,6 +52,15 @@ void LiveFeed::publish(const MonitorEvent& event, const Monitor& monitor, const 
     ++skipped_;
     return;
   }
+  hand_over();
+}
+
+void LiveFeed::flush() noexcept {
+  const std::lock_guard lock(mutex_);
+  hand_over();
+}
+
+void LiveFeed::hand_over() noexcept {
   for (const HistoryRecord& r : pending_) {
     ring_[ring_head_] = r;
     ring_head_ = (ring_head_ + 1) % ring_.size();
@@ -56,7 +69,7 @@ void LiveFeed::publish(const MonitorEvent& event, const Monitor& monitor, const 
   pending_.clear();
   if (fresh_) {
     std::swap(staging_, shared_);  // buffers swap: no copy, no allocation
-    ++version_;
+    version_.fetch_add(1, std::memory_order_release);
     ++stats_.published;
     fresh_ = false;
   }
@@ -65,20 +78,20 @@ void LiveFeed::publish(const MonitorEvent& event, const Monitor& monitor, const 
 }
 
 std::uint64_t LiveFeed::latest(std::uint64_t after_version, FrameSnapshot& out) const {
-  last_read_.store(Clock::now().time_since_epoch().count(), std::memory_order_relaxed);
+  mark_watched();
   std::uint64_t version = 0;
   {
     const std::lock_guard lock(mutex_);
-    if (version_ <= after_version) return 0;
+    version = version_.load(std::memory_order_relaxed);
+    if (version <= after_version) return 0;
     out = shared_;
-    version = version_;
   }
   builder_.complete(out);  // the expensive part, on the reader's thread
   return version;
 }
 
 void LiveFeed::history(std::uint64_t from_sequence, std::vector<HistoryRecord>& out) const {
-  last_read_.store(Clock::now().time_since_epoch().count(), std::memory_order_relaxed);
+  mark_watched();
   out.clear();
   const std::lock_guard lock(mutex_);
   const std::size_t start = (ring_head_ + ring_.size() - ring_size_) % ring_.size();

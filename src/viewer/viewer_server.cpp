@@ -3,6 +3,8 @@
 #include <atomic>
 #include <chrono>
 #include <charconv>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -56,6 +58,26 @@ struct ViewerServer::Impl {
   int port = 0;
   std::atomic<std::uint64_t> requests{0};
   std::atomic<bool> finished{false};  // the listening thread has returned
+  // The newest frame as JSON, made once per version whoever asks first: many browsers cost the
+  // feed one copy per snapshot, not one per request (copies hold the feed's lock, and a held
+  // lock makes the monitor skip a hand-over).
+  std::mutex frame_mutex;
+  std::uint64_t frame_version = 0;
+  std::shared_ptr<const std::string> frame_json;
+
+  /// The newest frame's JSON and version (version 0: none yet).
+  std::pair<std::uint64_t, std::shared_ptr<const std::string>> newest_frame() {
+    feed.mark_watched();
+    const std::lock_guard lock(frame_mutex);
+    if (feed.version() > frame_version) {
+      FrameSnapshot snap;
+      if (const std::uint64_t v = feed.latest(frame_version, snap); v != 0) {
+        frame_json = std::make_shared<const std::string>(snapshot_json(snap, v, feed.scene().run_id));
+        frame_version = v;
+      }
+    }
+    return {frame_version, frame_json};
+  }
 
   Impl(const LiveFeed& f, const std::string& h) : feed(f), host(h), scene(scene_json(f.scene())) {}
 };
@@ -100,13 +122,12 @@ ViewerServer::ViewerServer(const LiveFeed& feed, const ViewerOptions& options) :
     std::uint64_t after = 0, run = 0;
     if (!unsigned_param(req, res, "after", after) || !unsigned_param(req, res, "run", run)) return;
     if (run != 0 && run != impl->feed.scene().run_id) after = 0;  // the page knew another run: everything is new
-    FrameSnapshot snap;
-    const std::uint64_t version = impl->feed.latest(after, snap);
-    if (version == 0) {
+    const auto [version, json] = impl->newest_frame();
+    if (version <= after) {
       res.status = 204;
       return;
     }
-    res.set_content(snapshot_json(snap, version, impl->feed.scene().run_id), "application/json");
+    res.set_content(*json, "application/json");
   });
   s.Get("/api/history", [impl](const httplib::Request& req, httplib::Response& res) {
     std::uint64_t from = 0, run = 0;

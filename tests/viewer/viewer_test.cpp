@@ -127,15 +127,24 @@ class LiveFeedTest : public ::testing::Test {
 Scenario* LiveFeedTest::scenario_ = nullptr;
 SweptVolume* LiveFeedTest::robot_ = nullptr;
 
-TEST_F(LiveFeedTest, HistoryKeepsTheNewestRowsInOrderAndSnapshotsOnlyWhileWatched) {
+TEST_F(LiveFeedTest, HistoryKeepsTheNewestRowsInOrderAndSnapshotsFollowTheRateOnlyWhileWatched) {
   LiveFeedOptions o;
   o.history_capacity = 8;
   LiveFeed feed(*scenario_, *robot_, o);
   Monitor monitor(scenario_->monitor, *robot_);
   FrameSnapshot snap;
-  // Nobody has looked yet: no snapshot is built.
-  for (std::size_t i = 0; i < 5; ++i) feed.publish(monitor.process(scenario_->camera.frames[i]), monitor, &scenario_->camera.frames[i]);
-  EXPECT_EQ(feed.latest(0, snap), 0U);  // ... and now somebody looks
+  // Nobody has looked yet: a snapshot only where the verdict changes (from the initial stop).
+  std::uint64_t changes = 0;
+  Verdict last = Verdict::Stop;
+  for (std::size_t i = 0; i < 5; ++i) {
+    const MonitorEvent& e = monitor.process(scenario_->camera.frames[i]);
+    changes += e.verdict != last ? 1 : 0;
+    last = e.verdict;
+    feed.publish(e, monitor, &scenario_->camera.frames[i]);
+  }
+  EXPECT_EQ(feed.stats().published, changes);
+  EXPECT_LE(changes, 2U);
+  feed.latest(0, snap);  // ... and now somebody looks
   for (std::size_t i = 5; i < 20; ++i) feed.publish(monitor.process(scenario_->camera.frames[i]), monitor, &scenario_->camera.frames[i]);
   const std::uint64_t v = feed.latest(0, snap);
   ASSERT_GT(v, 0U);

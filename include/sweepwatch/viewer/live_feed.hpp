@@ -21,7 +21,8 @@ struct LiveFeedOptions {
   /// as fast as the page polls. History rows are kept for every event.
   double snapshot_period_s = 0.1;
   std::size_t history_capacity = 1 << 16;  ///< rows kept for the plots (oldest dropped)
-  /// Snapshots are only built while someone looked in the last this-many seconds (wall clock).
+  /// Snapshots are taken at the snapshot rate only while someone looked in the last this-many
+  /// seconds (wall clock); otherwise at changes of verdict only.
   double idle_after_s = 2.0;
   SnapshotLimits limits{};
 };
@@ -40,6 +41,14 @@ class LiveFeed {
 
   /// Monitor thread, after every event. Never blocks; allocation-free in steady state.
   void publish(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input) noexcept;
+  /// Monitor thread, when the run has ended: hands over what publish() could not (it waits for
+  /// the lock), so that the last verdict is what a page shows.
+  void flush() noexcept;
+  /// Somebody is looking: snapshots are captured for the next idle_after_s. Any thread, lock-free
+  /// (latest() and history() call it too).
+  void mark_watched() const noexcept { last_read_.store(Clock::now().time_since_epoch().count(), std::memory_order_relaxed); }
+  /// Version of the newest snapshot handed over (0: none yet). Any thread, lock-free.
+  [[nodiscard]] std::uint64_t version() const noexcept { return version_.load(std::memory_order_acquire); }
 
   /// Reader threads. The latest snapshot when it is newer than `after_version`: copied into
   /// `out` and completed there (display cloud, collision points: SnapshotBuilder::complete), its
@@ -54,6 +63,7 @@ class LiveFeed {
  private:
   using Clock = std::chrono::steady_clock;
   [[nodiscard]] bool someone_watching() const noexcept;
+  void hand_over() noexcept;  // with mutex_ held
 
   LiveFeedOptions options_;
   SceneInfo scene_;
@@ -71,7 +81,7 @@ class LiveFeed {
   // Shared, under mutex_.
   mutable std::mutex mutex_;
   FrameSnapshot shared_;
-  std::uint64_t version_ = 0;
+  std::atomic<std::uint64_t> version_{0};  // written under mutex_
   std::vector<HistoryRecord> ring_;  // history_capacity rows, ring_head_ = next to write
   std::size_t ring_head_ = 0;
   std::size_t ring_size_ = 0;
