@@ -102,12 +102,13 @@ out.push(`\n### Robot precompute (\`RobotSweepPrecompute\`: the first ${pre.traj
 out.push(`${pre.ms_per_trajectory_s.toFixed(1)} ms per second of trajectory (p50 ${us(pre.p50_us)} in all), ${pre.MiB.toFixed(1)} MiB.`);
 
 // Viewer
-out.push('\n### The monitor with the viewer serving (`MonitorWithViewer`: `task2-hammering-in-front-collision` at 4× its pace)\n');
-const viewer = [[0, 0], [-1, 0], [1, 0], [4, 0], [0, 4]];
-out.push(table(['polling browsers', 'stalled connections', 'process p50', 'process p99', 'process max', 'hand-over p50', 'hand-over p99', 'snapshots', 'skipped hand-overs', 'frames served'], viewer.map(([p, s]) => {
-  const b = get(`BM_MonitorWithViewer/polling:${p}/stalled:${s}/iterations:1/real_time`);
-  return [p < 0 ? '0, but watched (one look at the start)' : p, s, us(b.p50_us), us(b.p99_us), us(b.max_us), us(b.publish_p50_us), us(b.publish_p99_us), b.snapshots, b.skipped, b.frames_served];
-})));
+out.push('\n### The monitor with the viewer serving (`MonitorWithViewer`: `task2-hammering-in-front-collision` at 4× its pace, the loads interleaved over three rounds)\n');
+const vb = get('BM_MonitorWithViewer/iterations:1/real_time');
+const loads = [['none', 'nobody watching'], ['watched', 'watched (one look at the start), nobody reading'], ['polling1', '1 browser polling'],
+  ['polling4', '4 browsers polling'], ['stalled4', '4 connections stalled mid-request']];
+out.push(table(['load', 'process p50', 'process p99', 'process max', 'hand-over p50', 'hand-over p99', 'snapshots', 'skipped hand-overs', 'frames served'],
+  loads.map(([k, what]) => [what, us(vb[`${k}_p50_us`]), us(vb[`${k}_p99_us`]), us(vb[`${k}_max_us`]), us(vb[`${k}_handover_p50_us`]),
+    us(vb[`${k}_handover_p99_us`]), vb[`${k}_snapshots`], vb[`${k}_skipped`], vb[`${k}_frames_served`]])));
 
 // Targets
 const fclRatio = fcl.mean_us / sw.mean_us;

@@ -19,12 +19,20 @@
 namespace sweepwatch::bench {
 namespace {
 
-void BM_MonitorWithViewer(benchmark::State& state) {
-  // polling < 0: watched (one look at the start) but nobody reads: the capture's own cost.
-  const auto polling = static_cast<int>(state.range(0));
-  const auto stalled = static_cast<int>(state.range(1));
-  static const Scenario scenario = load_scenario(std::string(SWEEPWATCH_SCENARIO_DIR) + "/task2-hammering-in-front-collision.yaml");
-  static const SweptVolume robot = sweep_schedule(scenario);
+// One load on the viewer while the monitor replays the scenario once.
+struct ViewerLoad {
+  const char* name;
+  int polling;  // browsers polling as the page does; < 0: watched (one look at the start), nobody reads
+  int stalled;  // connections that sent half a request and hold it
+};
+
+// The samples of one load over all rounds.
+struct LoadResult {
+  Latency process, hand_over;
+  std::uint64_t snapshots = 0, skipped = 0, frames_served = 0;
+};
+
+void run_load(const ViewerLoad& load, const Scenario& scenario, const SweptVolume& robot, LoadResult& out) {
   viewer::LiveFeedOptions options;
   options.idle_after_s = 60.0;  // one look keeps it watched for the run
   viewer::LiveFeed feed(scenario, robot, options);
@@ -32,7 +40,7 @@ void BM_MonitorWithViewer(benchmark::State& state) {
   std::atomic<bool> stop{false};
   std::atomic<std::uint64_t> frames_served{0};
   std::vector<std::thread> clients;
-  for (int c = 0; c < polling; ++c)
+  for (int c = 0; c < load.polling; ++c)
     clients.emplace_back([&] {
       httplib::Client client("127.0.0.1", server.port());
       std::uint64_t version = 0;
@@ -45,7 +53,7 @@ void BM_MonitorWithViewer(benchmark::State& state) {
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
       }
     });
-  for (int c = 0; c < stalled; ++c)
+  for (int c = 0; c < load.stalled; ++c)
     clients.emplace_back([&] {
       // A raw socket with half a request line, held until the end.
       const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
@@ -60,46 +68,49 @@ void BM_MonitorWithViewer(benchmark::State& state) {
       while (!stop) std::this_thread::sleep_for(std::chrono::milliseconds(20));
       ::close(fd);
     });
-  if (polling != 0) {
-    viewer::FrameSnapshot snap;
-    feed.latest(0, snap);  // somebody looks from the start
-  }
-  Latency process, publish;
-  for (auto _ : state) {
-    Monitor monitor(scenario.monitor, robot);
-    const auto wall0 = std::chrono::steady_clock::now();
-    const double t0 = scenario.camera.frames.front().timestamp;
-    for (const SkeletonFrame& f : scenario.camera.frames) {
-      // At the camera's pace: browsers see a live run, not a burst.
-      std::this_thread::sleep_until(wall0 + std::chrono::duration<double>(0.25 * (f.timestamp - t0)));
-      process.start();
-      const MonitorEvent& e = monitor.process(f);
-      process.stop();
-      publish.start();
-      feed.publish(e, monitor, &f);
-      publish.stop();
-    }
+  if (load.polling != 0) feed.mark_watched();
+  Monitor monitor(scenario.monitor, robot);
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double t0 = scenario.camera.frames.front().timestamp;
+  for (const SkeletonFrame& f : scenario.camera.frames) {
+    // At 4× the camera's pace: browsers see a live run, not a burst.
+    std::this_thread::sleep_until(wall0 + std::chrono::duration<double>(0.25 * (f.timestamp - t0)));
+    out.process.start();
+    const MonitorEvent& e = monitor.process(f);
+    out.process.stop();
+    out.hand_over.start();
+    feed.publish(e, monitor, &f);
+    out.hand_over.stop();
   }
   stop = true;
   for (std::thread& t : clients) t.join();
-  process.publish(state);
-  publish.publish(state, "publish_");
   const viewer::FeedStats stats = feed.stats();
-  state.counters["snapshots"] = static_cast<double>(stats.published);
-  state.counters["skipped"] = static_cast<double>(stats.skipped);
-  state.counters["frames_served"] = static_cast<double>(frames_served.load());
-  state.counters["requests"] = static_cast<double>(server.requests());
+  out.snapshots += stats.published;
+  out.skipped += stats.skipped;
+  out.frames_served += frames_served.load();
 }
-BENCHMARK(BM_MonitorWithViewer)
-    ->ArgNames({"polling", "stalled"})
-    ->Args({0, 0})
-    ->Args({-1, 0})
-    ->Args({1, 0})
-    ->Args({4, 0})
-    ->Args({0, 4})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->UseRealTime();
+
+// The loads interleaved over three rounds, so that the VM's drift (up to ~1.6× within minutes,
+// the same load measured twice) falls on all of them alike. Counters per load: `<load>_p50_us` …
+// for Monitor::process, `<load>_handover_p50_us` … for the hand-over.
+void BM_MonitorWithViewer(benchmark::State& state) {
+  static const Scenario scenario = load_scenario(std::string(SWEEPWATCH_SCENARIO_DIR) + "/task2-hammering-in-front-collision.yaml");
+  static const SweptVolume robot = sweep_schedule(scenario);
+  constexpr ViewerLoad kLoads[] = {{"none", 0, 0}, {"watched", -1, 0}, {"polling1", 1, 0}, {"polling4", 4, 0}, {"stalled4", 0, 4}};
+  std::vector<LoadResult> results(std::size(kLoads));
+  for (auto _ : state)
+    for (int round = 0; round < 3; ++round)
+      for (std::size_t l = 0; l < std::size(kLoads); ++l) run_load(kLoads[l], scenario, robot, results[l]);
+  for (std::size_t l = 0; l < std::size(kLoads); ++l) {
+    const std::string name = kLoads[l].name;
+    results[l].process.publish(state, name + "_");
+    results[l].hand_over.publish(state, name + "_handover_");
+    state.counters[name + "_snapshots"] = static_cast<double>(results[l].snapshots);
+    state.counters[name + "_skipped"] = static_cast<double>(results[l].skipped);
+    state.counters[name + "_frames_served"] = static_cast<double>(results[l].frames_served);
+  }
+}
+BENCHMARK(BM_MonitorWithViewer)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 }  // namespace sweepwatch::bench
