@@ -44,10 +44,7 @@ void CollisionChecker::prepare(const SweptVolume& robot) {
   robot.for_each_voxel([&](VoxelKey k, std::uint32_t) {
     const Eigen::Vector3i v = unpack_voxel(k) - mask_origin_;
     for (const Eigen::Vector3i& o : offsets_) {  // a human voxel at v − o has this robot voxel within the margin
-      const Eigen::Vector3i m = v - o;
-      const std::size_t bit = static_cast<std::size_t>(m.x()) +
-                              static_cast<std::size_t>(mask_size_.x()) *
-                                  (static_cast<std::size_t>(m.y()) + static_cast<std::size_t>(mask_size_.y()) * static_cast<std::size_t>(m.z()));
+      const std::size_t bit = box_index(v - o, mask_size_);
       mask_[bit / 64] |= std::uint64_t{1} << (bit % 64);
     }
   });
@@ -76,7 +73,7 @@ void CollisionChecker::build_time_slabs(const SweptVolume& robot) {
       const std::size_t s0 = slab_of(iv.t_begin - tol);
       const std::size_t s1 = slab_of(iv.t_end + tol);
       for (const Eigen::Vector3i& o : offsets_) {
-        const std::size_t b = block_index((v - o) / kSlabBlockVoxels);
+        const std::size_t b = box_index((v - o) / kSlabBlockVoxels, slab_blocks_);
         for (std::size_t s = s0; s <= s1; ++s) slabs_[s * slab_words_ + b / 64] |= std::uint64_t{1} << (b % 64);
       }
     }
@@ -98,8 +95,8 @@ bool CollisionChecker::robot_near_in_slabs(const SweptVolume& human, std::size_t
     const std::uint64_t* slab = &slabs_[s * slab_words_];
     for (int z = b0.z(); z <= b1.z(); ++z)
       for (int y = b0.y(); y <= b1.y(); ++y) {
-        const std::size_t first = block_index({b0.x(), y, z});
-        const std::size_t last = block_index({b1.x(), y, z});
+        const std::size_t first = box_index({b0.x(), y, z}, slab_blocks_);
+        const std::size_t last = box_index({b1.x(), y, z}, slab_blocks_);
         for (std::size_t w = first / 64; w <= last / 64; ++w) {
           std::uint64_t bits = slab[w];
           if (w == first / 64) bits &= ~std::uint64_t{0} << (first % 64);
@@ -117,18 +114,11 @@ std::size_t CollisionChecker::slab_of(double t) const noexcept {
   return std::min(static_cast<std::size_t>(x), slab_count_ - 1);
 }
 
-std::size_t CollisionChecker::block_index(const Eigen::Vector3i& b) const noexcept {
-  return static_cast<std::size_t>(b.x()) +
-         static_cast<std::size_t>(slab_blocks_.x()) *
-             (static_cast<std::size_t>(b.y()) + static_cast<std::size_t>(slab_blocks_.y()) * static_cast<std::size_t>(b.z()));
-}
 
 bool CollisionChecker::may_collide(const Eigen::Vector3i& voxel) const noexcept {
   const Eigen::Vector3i m = voxel - mask_origin_;
   if ((m.array() < 0).any() || (m.array() >= mask_size_.array()).any()) return false;
-  const std::size_t bit = static_cast<std::size_t>(m.x()) +
-                          static_cast<std::size_t>(mask_size_.x()) *
-                              (static_cast<std::size_t>(m.y()) + static_cast<std::size_t>(mask_size_.y()) * static_cast<std::size_t>(m.z()));
+  const std::size_t bit = box_index(m, mask_size_);
   return (mask_[bit / 64] >> (bit % 64)) & 1U;
 }
 
@@ -165,7 +155,7 @@ CheckStatus CollisionChecker::check(const SweptVolume& human, const SweptVolume&
     const Eigen::Vector3i base = unpack_voxel(key);
     if (masked && !may_collide(base)) return;
     if (slabbed) {
-      const std::size_t b = block_index((base - mask_origin_) / kSlabBlockVoxels);
+      const std::size_t b = box_index((base - mask_origin_) / kSlabBlockVoxels, slab_blocks_);
       bool near_in_time = false;
       for (std::size_t s = s0; s <= s1 && !near_in_time; ++s) near_in_time = (slabs_[s * slab_words_ + b / 64] >> (b % 64)) & 1U;
       if (!near_in_time) return;

@@ -41,7 +41,6 @@ bool SweptVolume::set_dense_box(const Eigen::Vector3i& lo, const Eigen::Vector3i
   if (cells > static_cast<double>(dense_.size())) return false;
   dense_lo_ = lo;
   dense_dims_ = dims;
-  dense_on_ = true;
   return true;
 }
 
@@ -55,7 +54,7 @@ void SweptVolume::clear() noexcept {
   nodes_.clear();
   std::fill(cache_.begin(), cache_.end(), CacheSlot{});
   dense_voxels_.clear();
-  dense_on_ = false;
+  dense_dims_ = Eigen::Vector3i::Zero();
   if (++generation_ == 0) {  // wrapped: no stamp may look current
     for (DenseCell& c : dense_) c.stamp = 0;
     generation_ = 1;
@@ -79,38 +78,32 @@ void SweptVolume::add(const Eigen::Vector3d& p, double t_begin, double t_end, st
   }
   ++samples_;
   const Eigen::Vector3i v(floor_to_int(x), floor_to_int(y), floor_to_int(z));  // = voxel_of()
-  if (dense_on_) {
-    if (const std::size_t c = dense_index(v); c != kOutside) {
-      merge_dense(c, v, {t_begin, t_end, label}, true);
-      return;
-    }
+  if (const std::size_t c = dense_index(v); c != kOutside) {
+    merge_dense(c, v, {t_begin, t_end, label}, true);
+    return;
   }
   merge_into(pack_voxel(v.x(), v.y(), v.z()), {t_begin, t_end, label});
 }
 
 void SweptVolume::add_interval(VoxelKey key, const OccupancyInterval& iv) noexcept {
-  if (dense_on_) {
-    const Eigen::Vector3i v = unpack_voxel(key);
-    if (const std::size_t c = dense_index(v); c != kOutside) {
-      merge_dense(c, v, iv, true);
-      return;
-    }
+  const Eigen::Vector3i v = unpack_voxel(key);
+  if (const std::size_t c = dense_index(v); c != kOutside) {
+    merge_dense(c, v, iv, true);
+    return;
   }
   merge_into(key, iv);
 }
 
 void SweptVolume::append_interval(VoxelKey key, const OccupancyInterval& iv) {
-  if (dense_on_) {
-    const Eigen::Vector3i v = unpack_voxel(key);
-    if (const std::size_t c = dense_index(v); c != kOutside) {
-      merge_dense(c, v, iv, false);
-      return;
-    }
+  const Eigen::Vector3i v = unpack_voxel(key);
+  if (const std::size_t c = dense_index(v); c != kOutside) {
+    merge_dense(c, v, iv, false);
+    return;
   }
   t_min_ = std::min(t_min_, iv.t_begin);
   t_max_ = std::max(t_max_, iv.t_end);
   const auto [it, inserted] = index_.try_emplace(key, kNone);
-  if (inserted) grow_bounds(unpack_voxel(key));
+  if (inserted) grow_bounds(v);
   nodes_.push_back({iv, it->second});
   it.value() = static_cast<std::uint32_t>(nodes_.size() - 1);
 }

@@ -55,17 +55,21 @@ TEST(BundledScenarios, EachPairHasOneContactAndOneClearRun) {
   }
 }
 
+// The events of one replay, as the JSON Lines `run --events` writes.
+std::string replay_events(const Scenario& s, const SweptVolume& robot) {
+  std::ostringstream out;
+  ReplayOptions o;
+  o.events = &out;
+  replay(s, robot, o);
+  return out.str();
+}
+
 TEST(Replay, SameInputTwiceGivesByteIdenticalEvents) {
   const Scenario s = load_scenario(scenario_file("task2-hammering-in-front-collision"));
   const SweptVolume robot = sweep_schedule(s);
-  std::ostringstream a, b;
-  ReplayOptions o;
-  o.events = &a;
-  replay(s, robot, o);
-  o.events = &b;
-  replay(s, robot, o);
-  EXPECT_FALSE(a.str().empty());
-  EXPECT_EQ(a.str(), b.str());
+  const std::string a = replay_events(s, robot);
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, replay_events(s, robot));
 }
 
 TEST(Replay, ScheduleSweepCacheIsWrittenLoadedAndRefused) {
@@ -78,13 +82,7 @@ TEST(Replay, ScheduleSweepCacheIsWrittenLoadedAndRefused) {
   EXPECT_EQ(loaded.voxel_count(), made.voxel_count());
   EXPECT_EQ(loaded.interval_count(), made.interval_count());
   // Replaying with the loaded sweep gives the same events as with the computed one.
-  std::ostringstream x, y;
-  ReplayOptions o;
-  o.events = &x;
-  replay(a, made, o);
-  o.events = &y;
-  replay(a, loaded, o);
-  EXPECT_EQ(x.str(), y.str());
+  EXPECT_EQ(replay_events(a, made), replay_events(a, loaded));
   EXPECT_THROW(cached_schedule_sweep(b, dir / "a.sweep"), InputError);
   Scenario wider = a;
   wider.robot_margin_m += 0.01;

@@ -72,7 +72,6 @@ class CollisionChecker {
   void build_time_slabs(const SweptVolume& robot);
   [[nodiscard]] bool robot_near_in_slabs(const SweptVolume& human, std::size_t s0, std::size_t s1) const noexcept;
   [[nodiscard]] std::size_t slab_of(double t) const noexcept;
-  [[nodiscard]] std::size_t block_index(const Eigen::Vector3i& block) const noexcept;
 
   double spacing_;
   CollisionOptions options_;

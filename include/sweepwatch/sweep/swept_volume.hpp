@@ -81,10 +81,8 @@ class SweptVolume {
 
   /// First node of a voxel's interval list, or kNone when the voxel is free.
   [[nodiscard]] std::uint32_t first(VoxelKey key) const noexcept {
-    if (dense_on_) {
-      const std::size_t c = dense_index(unpack_voxel(key));
-      if (c != kOutside) return dense_[c].stamp == generation_ ? dense_voxels_[dense_[c].voxel].head : kNone;
-    }
+    if (const std::size_t c = dense_index(unpack_voxel(key)); c != kOutside)
+      return dense_[c].stamp == generation_ ? dense_voxels_[dense_[c].voxel].head : kNone;
     const auto it = index_.find(key);
     return it == index_.end() ? kNone : it->second;
   }
@@ -136,8 +134,7 @@ class SweptVolume {
   [[nodiscard]] std::size_t dense_index(const Eigen::Vector3i& v) const noexcept {
     const Eigen::Vector3i d = v - dense_lo_;
     if ((d.array() < 0).any() || (d.array() >= dense_dims_.array()).any()) return kOutside;
-    return static_cast<std::size_t>(d.x()) +
-           static_cast<std::size_t>(dense_dims_.x()) * (static_cast<std::size_t>(d.y()) + static_cast<std::size_t>(dense_dims_.y()) * static_cast<std::size_t>(d.z()));
+    return box_index(d, dense_dims_);
   }
 
   double spacing_;
@@ -156,9 +153,8 @@ class SweptVolume {
   std::vector<DenseCell> dense_;
   std::vector<DenseVoxel> dense_voxels_;
   std::uint32_t generation_ = 1;
-  bool dense_on_ = false;
   Eigen::Vector3i dense_lo_ = Eigen::Vector3i::Zero();
-  Eigen::Vector3i dense_dims_ = Eigen::Vector3i::Zero();
+  Eigen::Vector3i dense_dims_ = Eigen::Vector3i::Zero();  // zero: no dense box (every voxel hashes)
   std::size_t samples_ = 0;
   std::size_t rejected_ = 0;
   Eigen::Vector3i lo_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());

@@ -4,6 +4,7 @@
 /// Voxel (i, j, k) covers [i·h, (i+1)·h) × [j·h, (j+1)·h) × [k·h, (k+1)·h) in the world frame.
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -53,6 +54,12 @@ inline bool voxel_of_scaled(const Eigen::Vector3d& p, double inv_h, VoxelKey& ke
 /// Voxel containing p (world, metres) for spacing h; false when p is not finite or outside the
 /// representable range.
 inline bool voxel_of(const Eigen::Vector3d& p, double h, VoxelKey& key) noexcept { return voxel_of_scaled(p, 1.0 / h, key); }
+
+/// Index of cell v (each coordinate in [0, dims)) in a dense box stored x fastest, then y, then z.
+inline std::size_t box_index(const Eigen::Vector3i& v, const Eigen::Vector3i& dims) noexcept {
+  return static_cast<std::size_t>(v.x()) +
+         static_cast<std::size_t>(dims.x()) * (static_cast<std::size_t>(v.y()) + static_cast<std::size_t>(dims.y()) * static_cast<std::size_t>(v.z()));
+}
 
 /// Centre of a voxel, world metres.
 inline Eigen::Vector3d voxel_center(VoxelKey key, double h) noexcept {
