@@ -12,8 +12,6 @@ option(SWEEPWATCH_BUILD_APPS "Build the sweepwatch command line program" ON)
 option(SWEEPWATCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWEEPWATCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SWEEPWATCH_BUILD_VIEWER "Build the web viewer and HTML run reports (needs web/node_modules: scripts/setup.sh)" ON)
-set(SWEEPWATCH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Folder of the shared real recordings (CMU mocap, OpenPose/RealSense, UR5 logs) used by tests and benchmarks")
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -16,8 +16,8 @@
 #include <spdlog/spdlog.h>
 
 #include "sweepwatch/io/ply.hpp"
-#include "sweepwatch/monitor/replay.hpp"
-#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/scenario/replay.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
 #include "sweepwatch/viewer/live_feed.hpp"
 #include "sweepwatch/viewer/run_report.hpp"

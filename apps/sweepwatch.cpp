@@ -13,9 +13,9 @@
 #include <chrono>
 
 #include "demo.hpp"
-#include "sweepwatch/monitor/replay.hpp"
-#include "sweepwatch/monitor/scenario.hpp"
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/scenario/replay.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
+#include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/io/ply.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
 #include "sweepwatch/robot/robot_sweep_cache.hpp"

@@ -25,7 +25,7 @@
 
 #include "bench_support.hpp"
 #include "sweepwatch/collision/collision_check.hpp"
-#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/scenario/replay.hpp"
 
 namespace sweepwatch::bench {
 namespace {

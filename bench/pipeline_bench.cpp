@@ -10,8 +10,8 @@
 #include "sweepwatch/collision/collision_check.hpp"
 #include "sweepwatch/human/boundary_curves.hpp"
 #include "sweepwatch/io/bvh.hpp"
-#include "sweepwatch/monitor/replay.hpp"
-#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/scenario/replay.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
 #include "sweepwatch/skeleton/frame_cleaning.hpp"
 #include "sweepwatch/sweep/sweep.hpp"
@@ -157,7 +157,7 @@ void BM_FullCyclePaperSetting(benchmark::State& state) {
   }();
   const std::vector<SkeletonFrame> frames = camera_frames();
   MonitorSettings settings;
-  settings.prediction = PredictionMode::None;
+  settings.prediction.mode = PredictionMode::None;
   CycleLatency latency;
   std::size_t stops = 0, n = 0;
   for (auto _ : state) {

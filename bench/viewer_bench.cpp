@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "bench_support.hpp"
-#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/scenario/replay.hpp"
 #include "sweepwatch/viewer/viewer_server.hpp"
 
 // After Eigen: <resolv.h>, which cpp-httplib pulls in, defines a macro `_res` that Eigen uses as a name.

@@ -14,6 +14,11 @@ PACKAGES=(
   chromium
 )
 
+# Node.js and npm bundle the web viewer at build time: Debian's when the machine has none.
+if ! command -v npm >/dev/null; then
+  PACKAGES+=(nodejs npm)
+fi
+
 root_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${1:-${root_dir}/build}"
 
@@ -36,10 +41,6 @@ fi
 
 # The web viewer's packages (three.js, uPlot, esbuild; playwright-core for its browser test) from
 # the npm registry, exactly as package-lock.json pins them; only when the lock file changed.
-if ! command -v npm >/dev/null; then
-  echo "sweepwatch setup: npm (Node.js 18 or newer) is needed for the web viewer" >&2
-  exit 1
-fi
 web_dir="${root_dir}/web"
 stamp="${web_dir}/node_modules/.sweepwatch-installed-lock.json"
 if ! cmp -s "${web_dir}/package-lock.json" "${stamp}" 2>/dev/null; then

@@ -1,32 +1,17 @@
 add_library(sweepwatch_core
+  # in the module order of cmake/check_module_order.cmake
+  core/input_error.cpp
   skeleton/joint.cpp
   skeleton/skeleton_frame.cpp
   skeleton/body_profile.cpp
+  skeleton/torso_frame.cpp
   skeleton/plausibility_filter.cpp
   skeleton/repair.cpp
   skeleton/frame_cleaning.cpp
   skeleton/calibration.cpp
-  human/torso_frame.cpp
-  human/head_frame.cpp
-  human/boundary_curves.cpp
   sweep/swept_volume.cpp
   sweep/curve_set.cpp
   sweep/sweep.cpp
-  robot/robot_model.cpp
-  robot/urdf_robot.cpp
-  robot/joint_trajectory.cpp
-  robot/robot_sweep.cpp
-  robot/robot_sweep_cache.cpp
-  collision/collision_check.cpp
-  collision/segment_distance.cpp
-  monitor/monitor.cpp
-  monitor/scenario.cpp
-  monitor/replay.cpp
-  sim/ground_truth.cpp
-  sim/tracker_simulator.cpp
-  eval/evaluation.cpp
-  io/ply.cpp
-  io/input_error.cpp
   io/recording.cpp
   io/recording_jsonl.cpp
   io/keypoint_json.cpp
@@ -34,13 +19,33 @@ add_library(sweepwatch_core
   io/upper_body_text.cpp
   io/source.cpp
   io/inspection.cpp
+  io/ply.cpp
+  human/head_frame.cpp
+  human/boundary_curves.cpp
+  robot/robot_model.cpp
+  robot/urdf_robot.cpp
+  robot/joint_trajectory.cpp
+  robot/robot_sweep.cpp
+  robot/robot_sweep_cache.cpp
+  collision/collision_check.cpp
+  collision/segment_distance.cpp
+  prediction/prediction_settings.cpp
+  prediction/hidden_joint_carry.cpp
+  prediction/constant_velocity_predictor.cpp
+  monitor/monitor.cpp
+  sim/ground_truth.cpp
+  sim/tracker_simulator.cpp
+  scenario/scenario.cpp
+  scenario/replay.cpp
+  eval/evaluation.cpp
 )
 add_library(sweepwatch::core ALIAS sweepwatch_core)
 set_target_properties(sweepwatch_core PROPERTIES EXPORT_NAME core OUTPUT_NAME sweepwatch POSITION_INDEPENDENT_CODE ON)
 target_compile_features(sweepwatch_core PUBLIC cxx_std_20)
-target_include_directories(sweepwatch_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(sweepwatch_core
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the library's private headers: "core/…"
+
 target_link_libraries(sweepwatch_core
   PUBLIC Eigen3::Eigen tsl::robin_map
   PRIVATE nlohmann_json::nlohmann_json yaml-cpp urdfdom::urdfdom_model $<BUILD_INTERFACE:sweepwatch_warnings>)

@@ -6,7 +6,7 @@ function(sweepwatch_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE sweepwatch::core GTest::gtest_main sweepwatch_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_compile_definitions(${name} PRIVATE SWEEPWATCH_SHARED_DATA_DIR="${SWEEPWATCH_SHARED_DATA_DIR}")
+  target_compile_definitions(${name} PRIVATE SWEEPWATCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -15,7 +15,8 @@ sweepwatch_test(test_skeleton
   skeleton/plausibility_filter_test.cpp
   skeleton/repair_test.cpp
   skeleton/calibration_test.cpp
-  skeleton/body_profile_test.cpp)
+  skeleton/body_profile_test.cpp
+  skeleton/torso_frame_test.cpp)
 sweepwatch_test(test_io
   io/bvh_test.cpp
   io/recording_jsonl_test.cpp
@@ -23,11 +24,13 @@ sweepwatch_test(test_io
   io/upper_body_text_test.cpp
   io/source_test.cpp)
 sweepwatch_test(test_human
-  human/torso_frame_test.cpp
   human/boundary_curves_test.cpp)
 sweepwatch_test(test_robot
   robot/robot_model_test.cpp
   robot/robot_sweep_test.cpp)
+sweepwatch_test(test_prediction
+  prediction/constant_velocity_predictor_test.cpp
+  prediction/hidden_joint_carry_test.cpp)
 sweepwatch_test(test_monitor
   monitor/monitor_test.cpp)
 target_compile_definitions(test_monitor PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -53,16 +56,26 @@ if(SWEEPWATCH_BUILD_VIEWER)
 endif()
 
 if(SWEEPWATCH_BUILD_APPS)
-  add_test(NAME cli.inspect_real_clip COMMAND sweepwatch inspect ${SWEEPWATCH_SHARED_DATA_DIR}/mocap/cmu/07_01.bvh)
+  add_test(NAME cli.inspect_real_clip COMMAND sweepwatch inspect ${PROJECT_SOURCE_DIR}/data/mocap/cmu/07_01.bvh)
   set_tests_properties(cli.inspect_real_clip PROPERTIES PASS_REGULAR_EXPRESSION "frames: +316 over 2.625 s")
   add_test(NAME cli.bad_input_names_file_and_line
            COMMAND sweepwatch inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/truncated.jsonl)
   set_tests_properties(cli.bad_input_names_file_and_line PROPERTIES
     PASS_REGULAR_EXPRESSION "error: .*truncated.jsonl:3: not valid JSON")
   add_test(NAME cli.text_format_requires_rate
-           COMMAND sweepwatch inspect ${SWEEPWATCH_SHARED_DATA_DIR}/skeleton/openpose_realsense_assembly/Task1/Human1/trial1.txt)
+           COMMAND sweepwatch inspect ${PROJECT_SOURCE_DIR}/data/skeleton/openpose_realsense_assembly/Task1/Human1/trial1.txt)
   set_tests_properties(cli.text_format_requires_rate PROPERTIES PASS_REGULAR_EXPRESSION "rate: .*--rate HZ")
 endif()
+
+# Every include between modules points down their one-way order (docs/DESIGN.md, "Modules"); the
+# second test proves the check fails on a tree that breaks it.
+add_test(NAME structure.module_order
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_module_order.cmake)
+add_test(NAME structure.module_order_catches_an_upward_include
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/module_order_violation
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_module_order.cmake)
+set_tests_properties(structure.module_order_catches_an_upward_include PROPERTIES
+  PASS_REGULAR_EXPRESSION "src/core/bad.cpp \\(core\\): \"sweepwatch/viewer/live_feed.hpp\" points up to viewer")
 
 # Builds a tiny consumer against the installed package: find_package(sweepwatch) + sweepwatch::core.
 add_test(NAME package.find_package_consumer

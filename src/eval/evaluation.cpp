@@ -9,10 +9,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "../io/yaml_file.hpp"
+#include "core/yaml_reader.hpp"
 
-#include "sweepwatch/human/torso_frame.hpp"
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/skeleton/torso_frame.hpp"
+#include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
 namespace {

@@ -18,7 +18,7 @@ struct PointSpec {
 using J = Joint;
 using B = BodyPart;
 
-// Fig. 2 as read in DESIGN.md; entry k is BP(k+1).
+// Fig. 2 as read in docs/DESIGN.md; entry k is BP(k+1).
 constexpr std::array<PointSpec, kPrimaryCurvePoints> kPrimary = {{
     {Rule::Inner, J::RShoulder, B::RUpperArm},  // BP1 right armpit
     {Rule::Inner, J::RElbow, B::RForearm},

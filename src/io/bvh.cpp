@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
 namespace {

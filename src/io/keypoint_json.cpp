@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
 namespace {

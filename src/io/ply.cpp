@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
 namespace {

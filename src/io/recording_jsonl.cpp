@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "line_reader.hpp"
-#include "sweepwatch/io/input_error.hpp"
+#include "core/line_reader.hpp"
+#include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/io/keypoint_json.hpp"
 #include "sweepwatch/io/recording_jsonl.hpp"
 #include "sweepwatch/io/upper_body_text.hpp"

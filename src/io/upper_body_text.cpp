@@ -6,8 +6,8 @@
 #include <fstream>
 #include <string>
 
-#include "line_reader.hpp"
-#include "sweepwatch/io/input_error.hpp"
+#include "core/line_reader.hpp"
+#include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
 namespace {

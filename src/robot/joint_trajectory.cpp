@@ -6,7 +6,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
 

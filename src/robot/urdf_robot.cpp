@@ -4,7 +4,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/robot/robot_model.hpp"
 
 namespace sweepwatch {

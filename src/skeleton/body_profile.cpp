@@ -5,9 +5,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "../io/yaml_file.hpp"
+#include "core/yaml_reader.hpp"
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
 namespace {

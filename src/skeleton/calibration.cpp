@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
 

@@ -1,6 +1,6 @@
 #include "sweepwatch/skeleton/repair.hpp"
 
-#include "sweepwatch/human/torso_frame.hpp"
+#include "sweepwatch/skeleton/torso_frame.hpp"
 
 namespace sweepwatch {
 namespace {

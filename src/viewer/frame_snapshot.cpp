@@ -4,7 +4,7 @@
 #include <chrono>
 
 #include "sweepwatch/human/boundary_curves.hpp"
-#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/scenario/replay.hpp"
 
 namespace sweepwatch::viewer {
 namespace {
@@ -33,8 +33,8 @@ SceneInfo make_scene_info(const Scenario& s, const SweptVolume& robot_sweep, con
   info.t_begin_s = s.t_begin;
   info.t_end_s = s.t_end;
   info.stop_horizon_s = s.monitor.stop_horizon_s;
-  info.prediction_shift_s = s.monitor.prediction_shift_s;
-  info.prediction = to_string(s.monitor.prediction);
+  info.prediction_shift_s = s.monitor.prediction.shift_s;
+  info.prediction = to_string(s.monitor.prediction.mode);
   info.robot = s.robot.name;
   info.link_radius_m = s.robot.link_radius_m;
   info.robot_margin_m = s.robot_margin_m;

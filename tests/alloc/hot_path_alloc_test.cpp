@@ -28,7 +28,7 @@ TEST(HotPath, NoAllocationPerFrameInSteadyState) {
     frames.push_back(f);
   }
   RobotTask task;
-  task.trajectory = read_joint_trajectory_csv(test::shared_data("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
+  task.trajectory = read_joint_trajectory_csv(test::data_file("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
   SweptVolume robot(h);
   ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur5(), h), task, {}, robot), SweepStatus::Ok);
 
@@ -77,13 +77,13 @@ TEST(HotPath, NoAllocationPerFrameInSteadyState) {
 TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
   const double h = 0.01;
   RobotTask task;
-  task.trajectory = read_joint_trajectory_csv(test::shared_data("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
+  task.trajectory = read_joint_trajectory_csv(test::data_file("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
   SweptVolume robot(h, 0.1);
   ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur5(), h), task, {}, robot), SweepStatus::Ok);
   const Recording& walk = test::cmu_walk();
   for (PredictionMode mode : {PredictionMode::Paper, PredictionMode::ConstantVelocity, PredictionMode::None}) {
     MonitorSettings settings;
-    settings.prediction = mode;
+    settings.prediction.mode = mode;
     Monitor monitor(settings, robot);
     std::size_t collisions = 0;
     double t = task.trajectory.start();

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "counting_new.hpp"
-#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/scenario/replay.hpp"
 #include "sweepwatch/viewer/live_feed.hpp"
 
 namespace sweepwatch::viewer {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 #include "test_support.hpp"
 
 namespace sweepwatch {
@@ -22,7 +22,7 @@ std::string bvh_error(const std::string& text, const BvhImportOptions& o = {}) {
 }
 
 const std::string& walk_text() {
-  static const std::string t = test::read_file(test::shared_data("mocap/cmu/07_01.bvh"));
+  static const std::string t = test::read_file(test::data_file("mocap/cmu/07_01.bvh"));
   return t;
 }
 
@@ -50,7 +50,7 @@ TEST(Bvh, CmuWalkHasRigidAdultBones) {
 
 TEST(Bvh, ZIsUpAndLeftIsLeft) {
   for (const char* clip : {"mocap/cmu/07_01.bvh", "mocap/bvh11/scaled_131_01.bvh"}) {
-    const Recording r = read_bvh(test::shared_data(clip));
+    const Recording r = read_bvh(test::data_file(clip));
     for (const SkeletonFrame& f : r.frames) {
       ASSERT_GT(f[Joint::Nose].position.z(), f[Joint::Neck].position.z() - 0.05) << clip;
       ASSERT_GT(f[Joint::Neck].position.z(), f[Joint::RHip].position.z() + 0.3) << clip;
@@ -65,15 +65,15 @@ TEST(Bvh, ZIsUpAndLeftIsLeft) {
 }
 
 TEST(Bvh, Bvh11NamingIsInMetresAndKeepsFirstFrame) {
-  const Recording r = read_bvh(test::shared_data("mocap/bvh11/scaled_131_01.bvh"));
+  const Recording r = read_bvh(test::data_file("mocap/bvh11/scaled_131_01.bvh"));
   EXPECT_EQ(r.frames.size(), 995U);
   const double thigh = length(r.frames[0], Joint::LHip, Joint::LKnee);
   EXPECT_NEAR(thigh, std::hypot(0.140731, 0.386656), 1e-6);  // the file's own LeftKnee OFFSET
 }
 
 TEST(Bvh, SameClipReadTwiceIsIdentical) {
-  const Recording a = read_bvh(test::shared_data("mocap/cmu/62_08.bvh"));
-  const Recording b = read_bvh(test::shared_data("mocap/cmu/62_08.bvh"));
+  const Recording a = read_bvh(test::data_file("mocap/cmu/62_08.bvh"));
+  const Recording b = read_bvh(test::data_file("mocap/cmu/62_08.bvh"));
   ASSERT_EQ(a.frames.size(), b.frames.size());
   for (std::size_t i = 0; i < a.frames.size(); ++i) {
     ASSERT_EQ(a.frames[i].timestamp, b.frames[i].timestamp);
@@ -84,7 +84,7 @@ TEST(Bvh, SameClipReadTwiceIsIdentical) {
 TEST(Bvh, PlacementIsARigidMotionOfTheClip) {
   BvhImportOptions o;
   o.T_world_mocap = Eigen::Translation3d(1.0, -2.0, 0.5) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ());
-  const Recording moved = read_bvh(test::shared_data("mocap/cmu/07_01.bvh"), o);
+  const Recording moved = read_bvh(test::data_file("mocap/cmu/07_01.bvh"), o);
   const Recording& base = test::cmu_walk();
   for (std::size_t i = 0; i < base.frames.size(); i += 50)
     for (Joint j : kAllJoints)

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 #include "test_support.hpp"
 
 namespace sweepwatch {

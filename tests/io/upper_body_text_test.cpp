@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 #include "test_support.hpp"
 
 namespace sweepwatch {
@@ -13,7 +13,7 @@ const char* kTrial = "skeleton/openpose_realsense_assembly/Task1/Human1/trial1.t
 TEST(UpperBodyText, RealTrialHasConstantBoneLengthsPerColumnMapping) {
   // The data set was post-processed to constant bone lengths: only the right column mapping
   // gives constant shoulder–elbow and elbow–wrist distances.
-  const Recording r = read_upper_body_text(test::shared_data(kTrial), {30.0, 0});
+  const Recording r = read_upper_body_text(test::data_file(kTrial), {30.0, 0});
   ASSERT_EQ(r.frames.size(), 925U);
   const SkeletonFrame& f0 = r.frames.front();
   const auto len = [](const SkeletonFrame& f, Joint a, Joint b) { return (f[a].position - f[b].position).norm(); };

@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "sweepwatch/collision/segment_distance.hpp"
-#include "sweepwatch/io/input_error.hpp"
-#include "sweepwatch/monitor/replay.hpp"
-#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/core/input_error.hpp"
+#include "sweepwatch/scenario/replay.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
 #include "test_support.hpp"
 
@@ -140,7 +140,7 @@ TEST(Monitor, RejectedFramesHoldTheVerdictThenStop) {
   StillRobot r;
   MonitorSettings settings;
   settings.stale_timeout_s = 0.1;
-  settings.carry_hidden_s = 0.0;  // the paper's per-frame rules only
+  settings.carry.hidden_s = 0.0;  // the paper's per-frame rules only
   Monitor m(settings, r.robot);
   EXPECT_EQ(m.process(walk_frame(0, 1.0)).verdict, Verdict::Clear);
   EXPECT_EQ(m.process(walk_frame(4, 1.033)).verdict, Verdict::Clear);
@@ -170,8 +170,8 @@ TEST(Monitor, RejectedFramesHoldTheVerdictThenStop) {
 TEST(Monitor, HiddenJointKeepsItsOffsetForTheCarryTimeThenFallsBackToItsParent) {
   StillRobot r;
   MonitorSettings settings;
-  settings.carry_hidden_s = 0.1;
-  settings.carry_hands_while_hidden = false;  // the hand as any other joint
+  settings.carry.hidden_s = 0.1;
+  settings.carry.hands_while_hidden = false;  // the hand as any other joint
   Monitor m(settings, r.robot);
   const SkeletonFrame seen = walk_frame(0, 1.0);
   m.process(seen);
@@ -189,7 +189,7 @@ TEST(Monitor, HiddenJointKeepsItsOffsetForTheCarryTimeThenFallsBackToItsParent) 
   EXPECT_EQ(mapped.repaired[Joint::RWrist].mapped_to, Joint::RElbow);
   EXPECT_EQ(mapped.repaired[Joint::RWrist].position, hidden[Joint::RElbow].position);
   // By default a hand stays a hand for as long as it is hidden.
-  settings.carry_hands_while_hidden = true;
+  settings.carry.hands_while_hidden = true;
   Monitor kept(settings, r.robot);
   kept.process(seen);
   const MonitorEvent& late = kept.process(hidden);  // 150 ms later, still hidden
@@ -212,7 +212,7 @@ TEST(Monitor, PredictionModesCoverTheirWindows) {
   StillRobot r;
   for (PredictionMode mode : {PredictionMode::Paper, PredictionMode::None, PredictionMode::ConstantVelocity}) {
     MonitorSettings settings;
-    settings.prediction = mode;
+    settings.prediction.mode = mode;
     Monitor m(settings, r.robot);
     m.process(walk_frame(0, 1.0));
     const MonitorEvent& e = m.process(walk_frame(4, 1.033));
@@ -240,8 +240,8 @@ TEST(Monitor, GradedVerdictByTimeToContact) {
   SweptVolume robot(0.01);
   sweep_robot_task(RobotCurveBuilder(ur, 0.01), still, {}, robot);
   MonitorSettings settings;
-  settings.prediction = PredictionMode::ConstantVelocity;
-  settings.prediction_shift_s = 1.0;
+  settings.prediction.mode = PredictionMode::ConstantVelocity;
+  settings.prediction.shift_s = 1.0;
   settings.stop_horizon_s = 0.3;
   Monitor m(settings, robot);
   bool warned = false, stopped = false;

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/robot/joint_trajectory.hpp"
 #include "test_support.hpp"
 
@@ -23,8 +23,8 @@ TEST(RobotModel, Ur5ForwardKinematicsMatchesTheControllersLoggedTcp) {
   for (const char* m : kMovements) {
     std::string dir = "robot/ur5_recorded/";
     dir.append(m).append("/");
-    const CsvTable q = read_numeric_csv(test::shared_data(dir + "log_q_actual.csv"), 7);
-    const CsvTable tcp = read_numeric_csv(test::shared_data(dir + "log_tool_vector.csv"), 7);
+    const CsvTable q = read_numeric_csv(test::data_file(dir + "log_q_actual.csv"), 7);
+    const CsvTable tcp = read_numeric_csv(test::data_file(dir + "log_tool_vector.csv"), 7);
     // The two logs are sampled together (timestamps agree to well under a period) but may have
     // different lengths: pair rows by nearest time.
     std::size_t j = 0;
@@ -46,8 +46,8 @@ TEST(RobotModel, Ur5ForwardKinematicsMatchesTheControllersLoggedTcp) {
 
 TEST(RobotModel, Ur5OrientationMatchesTheLoggedAxisAngle) {
   const RobotModel ur = ur5();
-  const CsvTable q = read_numeric_csv(test::shared_data("robot/ur5_recorded/Movement_No2/log_q_actual.csv"), 7);
-  const CsvTable tcp = read_numeric_csv(test::shared_data("robot/ur5_recorded/Movement_No2/log_tool_vector.csv"), 7);
+  const CsvTable q = read_numeric_csv(test::data_file("robot/ur5_recorded/Movement_No2/log_q_actual.csv"), 7);
+  const CsvTable tcp = read_numeric_csv(test::data_file("robot/ur5_recorded/Movement_No2/log_tool_vector.csv"), 7);
   ASSERT_EQ(q.rows.size(), tcp.rows.size());
   for (std::size_t i = 0; i < q.rows.size(); i += 50) {
     JointVector qv;
@@ -62,10 +62,10 @@ TEST(RobotModel, Ur5OrientationMatchesTheLoggedAxisAngle) {
 TEST(RobotModel, CutShortLastLineIsReportedNotCrashedOn) {
   const std::string dir = "robot/ur5_recorded/Movement_No9_Singularity_Free_NoDist/";
   std::size_t cut = 0;
-  const JointTrajectory tr = read_joint_trajectory_csv(test::shared_data(dir + "log_q_actual.csv"), &cut);
+  const JointTrajectory tr = read_joint_trajectory_csv(test::data_file(dir + "log_q_actual.csv"), &cut);
   EXPECT_EQ(cut, 2736U);  // "21.880000, 2.084700, -2.199496, -1.647819, 0.14930" (no newline)
   EXPECT_EQ(tr.t.size(), 2735U);
-  const CsvTable tcp = read_numeric_csv(test::shared_data(dir + "log_tool_vector.csv"), 7);
+  const CsvTable tcp = read_numeric_csv(test::data_file(dir + "log_tool_vector.csv"), 7);
   EXPECT_TRUE(tcp.last_line_cut_short);
   EXPECT_EQ(tcp.last_line, 2723U);  // seven numbers, the last cut to "-0.70640": still dropped
   EXPECT_EQ(tcp.rows.size(), 2722U);

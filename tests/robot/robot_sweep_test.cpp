@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/io/ply.hpp"
 #include "sweepwatch/robot/robot_sweep_cache.hpp"
 #include "test_support.hpp"
@@ -73,7 +73,7 @@ TEST(RobotSweep, StillRobotOccupiesItsTubesForTheWholeTask) {
 RobotTask real_task(double start) {
   RobotTask t;
   t.name = "Movement_No1";
-  t.trajectory = read_joint_trajectory_csv(test::shared_data("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
+  t.trajectory = read_joint_trajectory_csv(test::data_file("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
   t.start_time_s = start;
   return t;
 }

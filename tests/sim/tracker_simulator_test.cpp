@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sweepwatch/monitor/replay.hpp"
-#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/scenario/replay.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
 #include "test_support.hpp"
 
@@ -121,7 +121,7 @@ TEST(TrackerSimulator, NoisyScenariosStillAgreeWithTheGroundTruth) {
 }  // namespace sweepwatch
 
 #include "sweepwatch/eval/evaluation.hpp"
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
 namespace {

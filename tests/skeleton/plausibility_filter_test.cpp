@@ -104,7 +104,7 @@ TEST(PlausibilityFilter, NonFinitePositionIsRejected) {
 TEST(PlausibilityFilter, RealCmuClipsPassTheDefaultProfile) {
   const BodyProfile p = default_adult_profile();
   for (const char* clip : {"mocap/cmu/07_01.bvh", "mocap/cmu/79_13.bvh", "mocap/cmu/62_08.bvh", "mocap/bvh11/scaled_131_01.bvh"}) {
-    const Recording r = read_bvh(test::shared_data(clip));
+    const Recording r = read_bvh(test::data_file(clip));
     std::size_t rejected = 0;
     for (const SkeletonFrame& f : r.frames) rejected += check_plausibility(f, p).accepted() ? 0 : 1;
     EXPECT_EQ(rejected, 0U) << clip;

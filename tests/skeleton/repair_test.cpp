@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sweepwatch/human/torso_frame.hpp"
+#include "sweepwatch/skeleton/torso_frame.hpp"
 #include "test_support.hpp"
 
 namespace sweepwatch {

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers shared by the tests: where the real recordings are, temporary folders, file writing.
+// Helpers of the tests: where the real recordings are, temporary folders, file writing.
 
 #include <unistd.h>
 
@@ -15,10 +15,10 @@
 
 namespace sweepwatch::test {
 
-/// A file of ../shared/data (the real recordings). Fails the test when it is absent: tests that
-/// need real data must not pass without it.
-inline std::filesystem::path shared_data(const std::string& relative) {
-  const std::filesystem::path p = std::filesystem::path(SWEEPWATCH_SHARED_DATA_DIR) / relative;
+/// A file of the repository's data/ (the real recordings, data/README.md). Fails the test when it
+/// is absent: tests that need real data must not pass without it.
+inline std::filesystem::path data_file(const std::string& relative) {
+  const std::filesystem::path p = std::filesystem::path(SWEEPWATCH_DATA_DIR) / relative;
   EXPECT_TRUE(std::filesystem::exists(p)) << "real data missing: " << p;
   return p;
 }
@@ -57,7 +57,7 @@ inline std::string read_file(const std::filesystem::path& p) {
 
 /// The real CMU walk (07_01), all 18 joints, in metres, Z up.
 inline const Recording& cmu_walk() {
-  static const Recording r = read_bvh(shared_data("mocap/cmu/07_01.bvh"));
+  static const Recording r = read_bvh(data_file("mocap/cmu/07_01.bvh"));
   return r;
 }
 

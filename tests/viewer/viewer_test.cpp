@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/scenario/replay.hpp"
 #include "sweepwatch/viewer/live_feed.hpp"
 #include "sweepwatch/viewer/run_report.hpp"
 #include "sweepwatch/viewer/scene_json.hpp"

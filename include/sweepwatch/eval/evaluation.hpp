@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "sweepwatch/monitor/replay.hpp"
-#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/scenario/replay.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
 
 namespace sweepwatch {

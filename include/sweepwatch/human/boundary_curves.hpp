@@ -5,7 +5,7 @@
 /// side-profile curves offset along the chest normal u_z (right/left arm, right/left leg, and
 /// torso–neck–head).
 ///
-/// Primary curve, in order (DESIGN.md): right arm (armpit → elbow → hand → back up the outer
+/// Primary curve, in order (docs/DESIGN.md): right arm (armpit → elbow → hand → back up the outer
 /// side, BP1–BP6), right neck BP7, head BP8, BP9, left neck BP10, left arm (BP11–BP16), left leg
 /// (outer side down, inner side up, BP17–BP21), crotch BP22, right leg (inner down, outer up,
 /// BP23–BP27), closed back to BP1. A joint contributes its two points on the bisector b of the
@@ -17,7 +17,7 @@
 
 #include "sweepwatch/human/body_part.hpp"
 #include "sweepwatch/human/head_frame.hpp"
-#include "sweepwatch/human/torso_frame.hpp"
+#include "sweepwatch/skeleton/torso_frame.hpp"
 #include "sweepwatch/skeleton/body_profile.hpp"
 #include "sweepwatch/skeleton/skeleton_frame.hpp"
 #include "sweepwatch/sweep/curve_set.hpp"

@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "sweepwatch/human/torso_frame.hpp"
+#include "sweepwatch/skeleton/torso_frame.hpp"
 #include "sweepwatch/skeleton/body_profile.hpp"
 #include "sweepwatch/skeleton/skeleton_frame.hpp"
 

@@ -50,7 +50,7 @@ struct RobotModel {
 /// along x), so each body's tube runs where the real link is, to within its radius.
 RobotModel robot_from_dh(std::string name, const DhParameters& dh, const std::array<double, kRobotDof>& link_radius_m);
 
-/// Built-in models with Universal Robots' published DH parameters (shared/data/README.md) and
+/// Built-in models with Universal Robots' published DH parameters (data/README.md) and
 /// link radii (m): UR5 0.075, 0.060, 0.050, 0.045, 0.045, 0.045; UR5e the same; UR10e 0.090,
 /// 0.075, 0.060, 0.050, 0.050, 0.050 — each the radius of the link's housing, rounded up.
 RobotModel ur5();

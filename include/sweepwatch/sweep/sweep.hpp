@@ -5,7 +5,7 @@
 /// samples are farther apart than the grid spacing, each sample carrying its occupancy time, and
 /// resolved to the grid. One routine for human and robot.
 ///
-/// With straight boundary lines between matching end points (DESIGN.md), the Coons patch between
+/// With straight boundary lines between matching end points (docs/DESIGN.md), the Coons patch between
 /// segment c0(s) = (1−s)·a0 + s·b0 at t0 and c1(s) = (1−s)·a1 + s·b1 at t1 is the bilinear ruled
 /// surface S(s, v) = (1−v)·c0(s) + v·c1(s), occupied at t(v) = t0 + v·(t1 − t0).
 

@@ -14,7 +14,7 @@
 
 #include "sweepwatch/collision/collision_check.hpp"
 #include "sweepwatch/monitor/monitor.hpp"
-#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/viewer/display_cloud.hpp"
 
 namespace sweepwatch::viewer {

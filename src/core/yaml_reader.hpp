@@ -7,7 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch::detail {
 

@@ -1,13 +1,13 @@
-#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <yaml-cpp/yaml.h>
 
-#include "../io/yaml_file.hpp"
+#include "core/yaml_reader.hpp"
 
-#include "sweepwatch/io/input_error.hpp"
+#include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/io/source.hpp"
 
 namespace sweepwatch {
@@ -134,17 +134,18 @@ Scenario load_scenario(const std::filesystem::path& path) {
       throw InputError(file, Yaml::line(mon["grid"]), "monitor.grid", "must lie in 0.005-0.050 m");
     if (mon["prediction"]) {
       const auto mode = y.as<std::string>(mon["prediction"], "monitor.prediction", "paper, none or constant-velocity");
-      if (!prediction_mode_from_name(mode, m.prediction))
+      if (!prediction_mode_from_name(mode, m.prediction.mode))
         throw InputError(file, Yaml::line(mon["prediction"]), "monitor.prediction", "expected paper, none or constant-velocity");
     }
-    m.prediction_shift_s = y.positive_or(mon, "prediction_shift", "monitor.prediction_shift", m.prediction_shift_s);
-    m.max_prediction_speed_mps = y.positive_or(mon, "max_prediction_speed", "monitor.max_prediction_speed", m.max_prediction_speed_mps);
-    m.velocity_time_constant_s = y.positive_or(mon, "velocity_time_constant", "monitor.velocity_time_constant", m.velocity_time_constant_s);
-    m.carry_hidden_s = y.number_or(mon, "carry_hidden", "monitor.carry_hidden", m.carry_hidden_s);
-    if (m.carry_hidden_s < 0.0) throw InputError(file, Yaml::line(mon["carry_hidden"]), "monitor.carry_hidden", "must be >= 0 s");
-    if (mon["carry_hands"]) m.carry_hands_while_hidden = y.as<bool>(mon["carry_hands"], "monitor.carry_hands", "true or false");
-    m.carry_near_robot_m = y.number_or(mon, "carry_near_robot", "monitor.carry_near_robot", m.carry_near_robot_m);
-    m.limb_horizon_s = y.positive_or(mon, "limb_horizon", "monitor.limb_horizon", m.limb_horizon_s);
+    m.prediction.shift_s = y.positive_or(mon, "prediction_shift", "monitor.prediction_shift", m.prediction.shift_s);
+    m.prediction.max_speed_mps = y.positive_or(mon, "max_prediction_speed", "monitor.max_prediction_speed", m.prediction.max_speed_mps);
+    m.prediction.velocity_time_constant_s =
+        y.positive_or(mon, "velocity_time_constant", "monitor.velocity_time_constant", m.prediction.velocity_time_constant_s);
+    m.carry.hidden_s = y.number_or(mon, "carry_hidden", "monitor.carry_hidden", m.carry.hidden_s);
+    if (m.carry.hidden_s < 0.0) throw InputError(file, Yaml::line(mon["carry_hidden"]), "monitor.carry_hidden", "must be >= 0 s");
+    if (mon["carry_hands"]) m.carry.hands_while_hidden = y.as<bool>(mon["carry_hands"], "monitor.carry_hands", "true or false");
+    m.carry.near_robot_m = y.number_or(mon, "carry_near_robot", "monitor.carry_near_robot", m.carry.near_robot_m);
+    m.prediction.limb_horizon_s = y.positive_or(mon, "limb_horizon", "monitor.limb_horizon", m.prediction.limb_horizon_s);
     m.stale_timeout_s = y.positive_or(mon, "stale_timeout", "monitor.stale_timeout", m.stale_timeout_s);
     m.stop_horizon_s = y.number_or(mon, "stop_horizon", "monitor.stop_horizon", m.stop_horizon_s);
     m.collision.safety_margin_m = y.number_or(mon, "safety_margin", "monitor.safety_margin", 0.0);
@@ -203,7 +204,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
   s.camera = at_camera_rate(s.human, s.camera_rate_hz);
   if (!root["monitor"] || !root["monitor"]["stale_timeout"]) m.stale_timeout_s = 3.0 / s.camera_rate_hz;
   s.t_begin = s.camera.frames.front().timestamp;
-  s.t_end = s.camera.frames.back().timestamp + (m.prediction != PredictionMode::None ? m.prediction_shift_s : 0.0) + 0.1;
+  s.t_end = s.camera.frames.back().timestamp + (m.prediction.mode != PredictionMode::None ? m.prediction.shift_s : 0.0) + 0.1;
 
   // Robot.
   const YAML::Node r = y.require(root, "robot", "robot");

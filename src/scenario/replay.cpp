@@ -1,4 +1,4 @@
-#include "sweepwatch/monitor/replay.hpp"
+#include "sweepwatch/scenario/replay.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "sweepwatch/human/torso_frame.hpp"
+#include "sweepwatch/skeleton/torso_frame.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@ namespace sweepwatch {
 namespace {
 
 TEST(TorsoFrame, UprightPersonFacingPlusX) {
-  // Neck above the hips' midpoint, right hip at −y: facing +x, left is +y (DESIGN.md).
+  // Neck above the hips' midpoint, right hip at −y: facing +x, left is +y (docs/DESIGN.md).
   const TorsoFrame f = torso_frame({0, 0, 1.5}, {0, -0.1, 1.0}, {0, 0.1, 1.0});
   EXPECT_FALSE(f.degenerate);
   EXPECT_TRUE(f.u_x().isApprox(Eigen::Vector3d(0, 0, -1)));

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "sweepwatch/monitor/monitor.hpp"
-#include "sweepwatch/monitor/scenario.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
 
 namespace sweepwatch {

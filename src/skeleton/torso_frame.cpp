@@ -1,4 +1,4 @@
-#include "sweepwatch/human/torso_frame.hpp"
+#include "sweepwatch/skeleton/torso_frame.hpp"
 
 namespace sweepwatch {
 namespace {
