@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <random>
+#include <stdexcept>
 
 #include <benchmark/benchmark.h>
 
@@ -24,6 +25,19 @@ inline std::string data_path(const std::string& relative) { return std::string(S
 inline constexpr double kGrid = 0.010;
 inline constexpr double kRobotMergeGap = 0.1;  // the `sweepwatch sweep-robot` default
 inline constexpr std::size_t kFramesPerCameraFrame = 4;  // 120 Hz mocap → ~30 Hz camera: 33 ms apart
+
+/// A stage that fails makes a figure meaningless: fixtures throw (setup code may), timed loops end
+/// the benchmark with an error instead of timing a failure.
+template <typename Status>
+void require_ok(Status status, const char* stage) {
+  if (status != Status::Ok) throw std::runtime_error(std::string("benchmark fixture: ") + stage + " failed");
+}
+template <typename Status>
+[[nodiscard]] bool ok_or_skip(benchmark::State& state, Status status, const char* stage) {
+  if (status == Status::Ok) return true;
+  state.SkipWithError((std::string(stage) + " failed").c_str());
+  return false;
+}
 
 // The CMU walk placed so that the person walks past a UR5 at the cell origin.
 inline const Recording& walk() {
@@ -52,9 +66,9 @@ inline std::vector<SkeletonFrame> camera_frames() {
 inline std::vector<CurveSet> human_curves() {
   std::vector<CurveSet> out;
   for (SkeletonFrame f : camera_frames()) {
-    clean_frame(f, default_adult_profile());
+    if (!clean_frame(f, default_adult_profile()).accepted()) throw std::runtime_error("benchmark fixture: a walk frame was rejected");
     CurveSet c = make_human_curve_set();
-    build_human_curves(f, default_adult_profile(), c);
+    require_ok(build_human_curves(f, default_adult_profile(), c), "human curves");
     out.push_back(c);
   }
   return out;
@@ -81,7 +95,7 @@ inline RobotTask ur5_task_seconds(double seconds) {
 inline const SweptVolume& robot_sweep() {
   static const SweptVolume v = [] {
     SweptVolume s(kGrid, kRobotMergeGap);
-    sweep_robot_task(RobotCurveBuilder(ur5(), kGrid), ur5_task(), {}, s);
+    require_ok(sweep_robot_task(RobotCurveBuilder(ur5(), kGrid), ur5_task(), {}, s), "robot sweep");
     return s;
   }();
   return v;
@@ -114,7 +128,7 @@ inline const std::vector<FrameSweep>& frame_sweeps() {
       f.t1 = f.t0 + 0.033;
       const CurveSet poses[2] = {curves[k], curves[k + 1]};
       const double times[2] = {f.t0, f.t1};
-      sweep_sequence(poses, times, {}, f.volume);
+      require_ok(sweep_sequence(poses, times, {}, f.volume), "human sweep");
       out.push_back(std::move(f));
     }
     return out;

@@ -43,7 +43,7 @@ const std::vector<Answer>& reference() {
     std::vector<Answer> out;
     for (const FrameSweep& f : frame_sweeps()) {
       CollisionResult r;
-      checker.check(f.volume, robot_sweep(), r);
+      require_ok(checker.check(f.volume, robot_sweep(), r), "check");
       out.push_back({r.collision, r.time});
     }
     return out;
@@ -96,8 +96,9 @@ void BM_PeerSweepwatch(benchmark::State& state) {
     for (std::size_t k = 0; k < frames.size(); ++k) {
       CollisionResult r;
       lat.start();
-      checker.check(frames[k].volume, robot_sweep(), r);
+      const CheckStatus checked = checker.check(frames[k].volume, robot_sweep(), r);
       lat.stop();
+      if (!ok_or_skip(state, checked, "check")) return;
       agreement.add(k, r.collision);
     }
   }

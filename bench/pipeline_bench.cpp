@@ -37,15 +37,17 @@ BENCHMARK(BM_FilterAndRepair);
 
 void BM_BoundaryCurves(benchmark::State& state) {
   std::vector<SkeletonFrame> frames = camera_frames();
-  for (SkeletonFrame& f : frames) clean_frame(f, default_adult_profile());
+  for (SkeletonFrame& f : frames)
+    if (!clean_frame(f, default_adult_profile()).accepted()) throw std::runtime_error("benchmark fixture: a walk frame was rejected");
   const BodyProfile profile = default_adult_profile();
   CurveSet c = make_human_curve_set();
   Latency lat;
   std::size_t i = 0;
   for (auto _ : state) {
     lat.start();
-    build_human_curves(frames[i++ % frames.size()], profile, c);
+    const CurveStatus built = build_human_curves(frames[i++ % frames.size()], profile, c);
     lat.stop();
+    if (!ok_or_skip(state, built, "human curves")) return;
     benchmark::DoNotOptimize(c.points.data());
   }
   lat.publish(state);
@@ -76,8 +78,9 @@ void BM_HumanSweepTwoFrames(benchmark::State& state) {
       Eigen::Vector3i lo, hi;
       if (curve_box(sets, kGrid, lo, hi)) v.set_dense_box(lo, hi);
     }
-    sweep_sequence(poses, times, options, v);
+    const SweepStatus swept = sweep_sequence(poses, times, options, v);
     lat.stop();
+    if (!ok_or_skip(state, swept, "human sweep")) return;
     voxels += v.voxel_count();
     samples += v.samples();
   }
@@ -98,8 +101,9 @@ void BM_CollisionCheck(benchmark::State& state) {
   for (auto _ : state) {
     CollisionResult r;
     lat.start();
-    checker.check(humans[i++ % humans.size()].volume, robot, r);
+    const CheckStatus checked = checker.check(humans[i++ % humans.size()].volume, robot, r);
     lat.stop();
+    if (!ok_or_skip(state, checked, "check")) return;
     hits += r.collision ? 1 : 0;
   }
   state.counters["collision_rate"] = benchmark::Counter(static_cast<double>(hits), benchmark::Counter::kAvgIterations);
@@ -152,7 +156,7 @@ void BM_FullCyclePaperSetting(benchmark::State& state) {
   static const RobotTask task = ur5_task_seconds(10.0);
   static const SweptVolume robot = [] {
     SweptVolume v(kGrid, kRobotMergeGap);
-    sweep_robot_task(RobotCurveBuilder(ur5(), kGrid), task, {}, v);
+    require_ok(sweep_robot_task(RobotCurveBuilder(ur5(), kGrid), task, {}, v), "robot sweep");
     return v;
   }();
   const std::vector<SkeletonFrame> frames = camera_frames();
@@ -188,11 +192,12 @@ void BM_CostGrowth(benchmark::State& state) {
   const auto people = static_cast<std::size_t>(state.range(2));
   const RobotTask task = ur5_task_seconds(10.0);
   SweptVolume robot(grid, kRobotMergeGap);
-  sweep_robot_task(RobotCurveBuilder(ur5(), grid), task, {}, robot);
+  require_ok(sweep_robot_task(RobotCurveBuilder(ur5(), grid), task, {}, robot), "robot sweep");
   CollisionChecker checker(grid, {});
   checker.prepare(robot);
   std::vector<SkeletonFrame> frames = camera_frames();
-  for (SkeletonFrame& f : frames) clean_frame(f, default_adult_profile());
+  for (SkeletonFrame& f : frames)
+    if (!clean_frame(f, default_adult_profile()).accepted()) throw std::runtime_error("benchmark fixture: a walk frame was rejected");
   std::vector<CurveSet> poses(horizon + 1, make_human_curve_set());
   std::vector<double> times(horizon + 1);
   SweptVolume human(grid);
@@ -207,15 +212,17 @@ void BM_CostGrowth(benchmark::State& state) {
     lat.start();
     for (std::size_t p = 0; p < people; ++p) {
       for (std::size_t h = 0; h <= horizon; ++h) {
-        build_human_curves(frames[ping_pong(k + 37 * p + h, frames.size())], default_adult_profile(), poses[h]);
+        if (!ok_or_skip(state, build_human_curves(frames[ping_pong(k + 37 * p + h, frames.size())], default_adult_profile(), poses[h]),
+                        "human curves"))
+          return;
         times[h] = t + 0.033 * static_cast<double>(h);
       }
       human.clear();
       Eigen::Vector3i lo, hi;
       if (curve_box(pose_ptrs, grid, lo, hi)) human.set_dense_box(lo, hi);
-      sweep_sequence(poses, times, {}, human);
+      if (!ok_or_skip(state, sweep_sequence(poses, times, {}, human), "human sweep")) return;
       CollisionResult r;
-      checker.check(human, robot, r);
+      if (!ok_or_skip(state, checker.check(human, robot, r), "check")) return;
       voxels += human.voxel_count();
       hits += r.collision ? 1 : 0;
     }
@@ -249,8 +256,9 @@ void BM_RobotSweepPrecompute(benchmark::State& state) {
   for (auto _ : state) {
     SweptVolume v(kGrid, kRobotMergeGap);
     lat.start();
-    sweep_robot_task(builder, task, {}, v);
+    const SweepStatus swept = sweep_robot_task(builder, task, {}, v);
     lat.stop();
+    if (!ok_or_skip(state, swept, "robot sweep")) return;
     bytes = v.memory_bytes();
     benchmark::DoNotOptimize(v.voxel_count());
   }

@@ -34,6 +34,10 @@ sweepwatch_test(test_prediction
 sweepwatch_test(test_monitor
   monitor/monitor_test.cpp)
 target_compile_definitions(test_monitor PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+sweepwatch_test(test_scenario
+  scenario/golden_events_test.cpp)
+target_link_libraries(test_scenario PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(test_scenario PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_sim
   sim/tracker_simulator_test.cpp)
 target_compile_definitions(test_sim PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -134,7 +134,7 @@ void SnapshotBuilder::complete(FrameSnapshot& snap) const {
   std::vector<VoxelKey> colliding;
   colliding.reserve(limits_.max_collision_points);
   CollisionResult r;
-  checker_.check(human, robot_sweep_, r, &colliding);
+  if (checker_.check(human, robot_sweep_, r, &colliding) != CheckStatus::Ok) return;  // grids differ: no points to show
   for (VoxelKey k : colliding) snap.collision_points.push_back(voxel_center(k, snap.sweep_spacing_m).cast<float>());
 }
 

@@ -173,17 +173,17 @@ TEST(BoundaryCurves, HeadFrameFallBacksInOrder) {
   SkeletonFrame f = standing();
   f.clear(Joint::REye);
   ASSERT_TRUE(repair(f, p).ok());
-  build_human_curves(f, p, c, &frames);
+  ASSERT_EQ(build_human_curves(f, p, c, &frames), CurveStatus::Ok);
   EXPECT_EQ(frames.head.source, HeadFrameSource::Ears);
   f.clear(Joint::REar);
   f.clear(Joint::REye);
   ASSERT_TRUE(repair(f, p).ok());
-  build_human_curves(f, p, c, &frames);
+  ASSERT_EQ(build_human_curves(f, p, c, &frames), CurveStatus::Ok);
   EXPECT_EQ(frames.head.source, HeadFrameSource::NoseLeftEar);
   SkeletonFrame g = standing();
   for (Joint j : {Joint::REye, Joint::LEye, Joint::REar, Joint::LEar}) g.clear(j);
   ASSERT_TRUE(repair(g, p).ok());
-  build_human_curves(g, p, c, &frames);
+  ASSERT_EQ(build_human_curves(g, p, c, &frames), CurveStatus::Ok);
   EXPECT_EQ(frames.head.source, HeadFrameSource::NeckPoints);
   // With the neck points the head frame's x axis is the torso's left axis.
   EXPECT_TRUE(frames.head.T.linear().col(0).isApprox(Eigen::Vector3d(0, 1, 0), 1e-12));

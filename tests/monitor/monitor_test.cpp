@@ -118,7 +118,7 @@ struct StillRobot {
     still.trajectory.q = {JointVector::Zero(), JointVector::Zero()};
     RobotModel ur = ur5();
     ur.T_world_base = Eigen::Translation3d(5.0, 5.0, 0.0) * Eigen::Isometry3d::Identity();  // far from the person
-    sweep_robot_task(RobotCurveBuilder(ur, 0.01), still, {}, robot);
+    EXPECT_EQ(sweep_robot_task(RobotCurveBuilder(ur, 0.01), still, {}, robot), SweepStatus::Ok);
   }
 };
 
@@ -238,7 +238,7 @@ TEST(Monitor, GradedVerdictByTimeToContact) {
   still.trajectory.t = {0.0, 100.0};
   still.trajectory.q = {JointVector::Zero(), JointVector::Zero()};
   SweptVolume robot(0.01);
-  sweep_robot_task(RobotCurveBuilder(ur, 0.01), still, {}, robot);
+  ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur, 0.01), still, {}, robot), SweepStatus::Ok);
   MonitorSettings settings;
   settings.prediction.mode = PredictionMode::ConstantVelocity;
   settings.prediction.shift_s = 1.0;

@@ -142,16 +142,26 @@ TEST(Evaluation, SuiteExpandsToEveryCombination) {
   EXPECT_THROW(load_suite(dir / "none.yaml"), InputError);
 }
 
-TEST(Evaluation, RunMetricsFollowTheGroundTruth) {
+TEST(Evaluation, RunMetricsOfTheCleanHammeringContactRun) {
+  // The figures of this run as reviewed in evaluation/results/runs.csv and EVALUATION.md: the
+  // ground truth's first contact (`sweepwatch truth`: 2.956 s, right hand on link 6, 2 ms steps)
+  // and the first stop for a predicted collision at the camera frame of 1.116662 s, so the lead is
+  // 2.956 − 1.116662 = 1.839338 s.
   const Scenario hit = load_scenario(std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios/task2-hammering-in-front-collision.yaml");
   const RunMetrics m = evaluate_run(hit, sweep_schedule(hit));
   EXPECT_TRUE(m.true_contact);
-  EXPECT_FALSE(m.missed);
+  EXPECT_NEAR(m.first_contact_s, 2.956, 1e-9);
   ASSERT_TRUE(m.first_stop_s.has_value());
-  EXPECT_NEAR(m.lead_time_s, m.first_contact_s - *m.first_stop_s, 1e-12);
-  EXPECT_GT(m.stop_frames, 0U);
-  EXPECT_LE(m.false_alarm_frames, m.stop_frames);
-  EXPECT_EQ(m.frames, hit.camera.frames.size());
+  EXPECT_NEAR(*m.first_stop_s, 1.116662, 1e-6);
+  EXPECT_NEAR(m.lead_time_s, 1.839338, 1e-6);
+  EXPECT_TRUE(m.predicted);
+  EXPECT_FALSE(m.stopped_blind);
+  EXPECT_FALSE(m.missed);
+  EXPECT_EQ(m.frames, 202U);
+  EXPECT_EQ(m.stop_frames, 117U);
+  EXPECT_EQ(m.warning_frames, 10U);
+  EXPECT_EQ(m.false_alarm_frames, 9U);
+  EXPECT_EQ(m.frames_rejected, 0U);
 }
 
 }  // namespace

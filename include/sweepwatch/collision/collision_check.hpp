@@ -29,7 +29,7 @@ struct CollisionResult {
   VoxelKey human_voxel = 0;
 };
 
-enum class CheckStatus : std::uint8_t {
+enum class [[nodiscard]] CheckStatus : std::uint8_t {
   Ok = 0,
   GridMismatch,  ///< the two volumes do not share one grid spacing
 };

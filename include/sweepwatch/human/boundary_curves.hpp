@@ -35,7 +35,7 @@ inline constexpr std::uint32_t kSideCurvePoints = 6;
 /// then fill with build_human_curves() every frame.
 CurveSet make_human_curve_set();
 
-enum class CurveStatus : std::uint8_t {
+enum class [[nodiscard]] CurveStatus : std::uint8_t {
   Ok = 0,
   NotRepaired,  ///< a joint is missing: run repair() first
   NonFinite,    ///< a joint position is NaN or infinite

@@ -11,7 +11,7 @@
 namespace sweepwatch {
 
 /// Outcome of cleaning one frame.
-struct CleanResult {
+struct [[nodiscard]] CleanResult {
   FilterResult filter;
   RepairResult repair;  ///< only meaningful when the filter accepted
 

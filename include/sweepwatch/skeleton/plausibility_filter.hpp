@@ -11,14 +11,14 @@
 namespace sweepwatch {
 
 /// Outcome of the filter for one frame.
-enum class FilterStatus : std::uint8_t {
+enum class [[nodiscard]] FilterStatus : std::uint8_t {
   Accepted = 0,
   SegmentOutOfTolerance,  ///< a measured segment length is outside nominal ± tolerance
   NonFinitePosition,      ///< an observed joint has a NaN or infinite coordinate
 };
 
 /// The filter's verdict and, when rejected, why. Lengths in metres.
-struct FilterResult {
+struct [[nodiscard]] FilterResult {
   FilterStatus status = FilterStatus::Accepted;
   Segment segment = Segment::Neck;  ///< the segment furthest outside its tolerance (when rejected for length)
   Joint joint = Joint::Nose;        ///< the joint with a non-finite position (NonFinitePosition)

@@ -11,7 +11,7 @@
 namespace sweepwatch {
 
 /// Outcome of repairing one frame.
-enum class RepairStatus : std::uint8_t {
+enum class [[nodiscard]] RepairStatus : std::uint8_t {
   Repaired = 0,  ///< every joint now has a position (possibly none needed repair)
   NeckMissing,   ///< the root of the hierarchy is missing: nothing to map onto
   RHipMissing,   ///< the torso frame (eqs 1–7) needs both hips
@@ -19,7 +19,7 @@ enum class RepairStatus : std::uint8_t {
 };
 
 /// Result of repair(). `joints_repaired` counts joints changed from Missing to Repaired.
-struct RepairResult {
+struct [[nodiscard]] RepairResult {
   RepairStatus status = RepairStatus::Repaired;
   std::uint8_t joints_repaired = 0;
 

@@ -20,7 +20,7 @@
 namespace sweepwatch {
 
 /// Outcome of a sweep call.
-enum class SweepStatus : std::uint8_t {
+enum class [[nodiscard]] SweepStatus : std::uint8_t {
   Ok = 0,
   LayoutMismatch,     ///< consecutive curve sets do not have the same curves
   NonFinite,          ///< a curve point or a time is NaN or infinite
