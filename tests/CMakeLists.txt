@@ -10,6 +10,9 @@ function(sweepwatch_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+sweepwatch_test(test_core
+  core/text_reader_test.cpp)
+target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the private headers "core/…"
 sweepwatch_test(test_skeleton
   skeleton/joint_test.cpp
   skeleton/plausibility_filter_test.cpp

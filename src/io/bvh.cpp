@@ -1,14 +1,13 @@
 #include "sweepwatch/io/bvh.hpp"
 
 #include <array>
-#include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/text_reader.hpp"
 #include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
@@ -17,6 +16,8 @@ namespace {
 constexpr double kCmuMetresPerUnit = 0.056444;
 constexpr double kMinThigh_m = 0.25;
 constexpr double kMaxThigh_m = 0.70;
+// Fields are separated by any C-locale white space; numbers may carry a '+'.
+constexpr detail::FieldFormat kFields{'\0', " \t\n\v\f\r", true};
 
 enum class Channel : std::uint8_t { Xpos, Ypos, Zpos, Xrot, Yrot, Zrot };
 
@@ -39,6 +40,7 @@ std::string quoted(std::string_view text) {
 struct Token {
   std::string_view text;
   std::size_t line;
+  std::size_t column;  // 1-based index of the token in its line
 };
 
 class Parser {
@@ -56,6 +58,7 @@ class Parser {
 
   std::vector<BvhJoint> joints;
   std::size_t channel_count = 0;
+  std::vector<std::string> channel_fields;  // "Joint.Channel" of each value of a motion line
   double frame_time = 0.0;
   std::vector<std::vector<double>> motion;  // one row per frame
 
@@ -66,18 +69,9 @@ class Parser {
 
   void tokenize_hierarchy() {
     for (motion_line_ = 0; motion_line_ < lines_.size(); ++motion_line_) {
-      const std::string& l = lines_[motion_line_];
-      std::size_t i = 0;
-      while (i < l.size()) {
-        while (i < l.size() && std::isspace(static_cast<unsigned char>(l[i]))) ++i;
-        std::size_t j = i;
-        while (j < l.size() && !std::isspace(static_cast<unsigned char>(l[j]))) ++j;
-        if (j > i) {
-          const std::string_view t(l.data() + i, j - i);
-          if (t == "MOTION") return;
-          tokens_.push_back({t, motion_line_ + 1});
-        }
-        i = j;
+      for (detail::FieldReader f(lines_[motion_line_], kFields); f.next();) {
+        if (f.text() == "MOTION") return;
+        tokens_.push_back({f.text(), motion_line_ + 1, f.column()});
       }
     }
     error(lines_.size(), "MOTION", "missing: no motion section");
@@ -98,11 +92,7 @@ class Parser {
   }
   double number(const Token& t, const std::string& field) const {
     double v = 0.0;
-    std::string_view s = t.text;
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (res.ec != std::errc() || res.ptr != s.data() + s.size()) error(t.line, field, quoted(t.text) + " is not a number");
-    if (!std::isfinite(v)) error(t.line, field, "not finite");
+    if (!detail::parse_finite(t.text, kFields, v)) detail::throw_not_a_finite_number(file_, t.line, field, t.column, t.text);
     return v;
   }
   Eigen::Vector3d offset(const std::string& owner) {
@@ -136,6 +126,7 @@ class Parser {
       for (const auto& [word, ch] : kNames) {
         if (c.text == word) {
           j.channels.push_back(ch);
+          channel_fields.push_back(j.name + "." + std::string(word));
           known = true;
         }
       }
@@ -160,8 +151,8 @@ class Parser {
     }
   }
 
-  // "KEY: value" header line of the motion section.
-  std::string_view header(std::size_t& li, std::string_view key) {
+  // The value of the "KEY: value" header line of the motion section, the key's words before it.
+  Token header(std::size_t& li, std::string_view key) {
     while (li < lines_.size() && lines_[li].find_first_not_of(" \t") == std::string::npos) ++li;
     if (li >= lines_.size()) error(li, std::string(key), "missing");
     std::string_view l = lines_[li];
@@ -170,20 +161,22 @@ class Parser {
     if (l.substr(0, key.size()) != key) error(li + 1, std::string(key), "expected " + quoted(key));
     l.remove_prefix(key.size());
     ++li;
+    std::size_t column = 1;
+    for (detail::FieldReader k(key, kFields); k.next();) ++column;
     const auto b = l.find_first_not_of(" \t");
     const auto e = l.find_last_not_of(" \t");
-    return b == std::string_view::npos ? std::string_view{} : l.substr(b, e - b + 1);
+    return {b == std::string_view::npos ? std::string_view{} : l.substr(b, e - b + 1), li, column};
   }
 
   void parse_motion() {
     std::size_t li = motion_line_ + 1;
-    const std::size_t frames_line = li + 1;
-    const std::string_view frames_text = header(li, "Frames:");
-    const double frames = number({frames_text, frames_line}, "Frames");
+    const Token frames_value = header(li, "Frames:");
+    const std::size_t frames_line = frames_value.line;
+    const double frames = number(frames_value, "Frames");
     if (frames < 1 || frames != std::floor(frames)) error(frames_line, "Frames", "expected a positive frame count");
-    const std::size_t time_line = li + 1;
-    frame_time = number({header(li, "Frame Time:"), time_line}, "Frame Time");
-    if (!(frame_time > 0.0)) error(time_line, "Frame Time", "must be > 0");
+    const Token time_value = header(li, "Frame Time:");
+    frame_time = number(time_value, "Frame Time");
+    if (!(frame_time > 0.0)) error(time_value.line, "Frame Time", "must be > 0");
     const auto expected = static_cast<std::size_t>(frames);
     motion.reserve(expected);
     std::vector<double> row;
@@ -191,13 +184,9 @@ class Parser {
       const std::string& l = lines_[li];
       if (l.find_first_not_of(" \t") == std::string::npos) continue;
       row.clear();
-      std::size_t i = 0;
-      while (i < l.size()) {
-        while (i < l.size() && std::isspace(static_cast<unsigned char>(l[i]))) ++i;
-        std::size_t j = i;
-        while (j < l.size() && !std::isspace(static_cast<unsigned char>(l[j]))) ++j;
-        if (j > i) row.push_back(number({std::string_view(l.data() + i, j - i), li + 1}, "value " + std::to_string(row.size() + 1)));
-        i = j;
+      for (detail::FieldReader f(l, kFields); f.next();) {
+        static const std::string kNoChannel;  // a value beyond the channels: named by its column alone
+        row.push_back(number({f.text(), li + 1, f.column()}, row.size() < channel_fields.size() ? channel_fields[row.size()] : kNoChannel));
       }
       if (row.size() != channel_count)
         error(li + 1, "", "expected " + std::to_string(channel_count) + " channel values, found " + std::to_string(row.size()) +
@@ -215,15 +204,12 @@ class Parser {
   std::size_t motion_line_ = 0;  // 0-based index of the MOTION line
 };
 
+// Every line, blank ones too (the parser indexes them by number). A last line without a final
+// newline is read as it stands (issue 16: a number cut there is read cut).
 std::vector<std::string> read_lines(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "", "cannot open");
+  detail::LineReader in(path, detail::LineReader::Blank::Keep);
   std::vector<std::string> lines;
-  std::string l;
-  while (std::getline(in, l)) {
-    if (!l.empty() && l.back() == '\r') l.pop_back();
-    lines.push_back(std::move(l));
-  }
+  while (in.next()) lines.emplace_back(in.text());
   if (lines.empty()) throw InputError(path.string(), 0, "", "empty file");
   return lines;
 }

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/line_reader.hpp"
+#include "core/text_reader.hpp"
 #include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
@@ -83,16 +83,15 @@ bool parse_recording_line(std::string_view line, SkeletonFrame& out, LineError& 
 
 Recording read_recording_jsonl(const std::filesystem::path& path, ReadPolicy policy) {
   const std::string file = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(file, 0, "", "cannot open");
+  detail::LineReader in(path, detail::LineReader::Blank::Skip);
   Recording rec;
   rec.source = file;
   rec.format = "sweepwatch-jsonl";
   std::map<std::pair<std::uint32_t, std::uint32_t>, double> last_time;
-  detail::for_each_nonblank_line(in, [&](std::string_view line, std::size_t line_no) {
+  while (in.next()) {
     SkeletonFrame f;
     LineError err;
-    bool ok = parse_recording_line(line, f, err);
+    bool ok = parse_recording_line(in.text(), f, err);
     if (ok) {
       const auto key = std::make_pair(f.camera_id, f.person_id);
       const auto it = last_time.find(key);
@@ -106,12 +105,12 @@ Recording read_recording_jsonl(const std::filesystem::path& path, ReadPolicy pol
       }
     }
     if (!ok) {
-      if (policy == ReadPolicy::Strict) throw InputError(file, line_no, err.field, err.message);
+      if (policy == ReadPolicy::Strict) throw InputError(file, in.number(), err.field, err.message);
       rec.stats.reject((err.field.empty() ? "" : err.field + ": ") + err.message);
-      return;
+      continue;
     }
     rec.frames.push_back(f);
-  });
+  }
   if (rec.frames.empty() && rec.stats.rejected() == 0) throw InputError(file, 0, "", "empty: no frames");
   return rec;
 }

@@ -1,11 +1,9 @@
 #include "sweepwatch/robot/joint_trajectory.hpp"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <cstring>
-#include <fstream>
 
+#include "core/text_reader.hpp"
 #include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
@@ -45,57 +43,23 @@ JointVector joints_at(const TaskSchedule& schedule, double t) noexcept {
 
 CsvTable read_numeric_csv(const std::filesystem::path& path, std::size_t columns) {
   const std::string file = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(file, 0, "", "cannot open");
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  detail::LineReader in(path, detail::LineReader::Blank::Skip);
   CsvTable table;
-  std::size_t pos = 0;
-  std::size_t line_no = 0;
   std::vector<double> row;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    const bool has_newline = end != std::string::npos;
-    if (!has_newline) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
-    pos = has_newline ? end + 1 : end;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.find_first_not_of(" \t") == std::string_view::npos) continue;
-    row.clear();
-    std::size_t i = 0;
-    bool bad = false;
-    std::string bad_field;
-    while (i <= line.size()) {
-      std::size_t j = line.find(',', i);
-      if (j == std::string_view::npos) j = line.size();
-      std::string_view cell = line.substr(i, j - i);
-      while (!cell.empty() && (cell.front() == ' ' || cell.front() == '\t')) cell.remove_prefix(1);
-      while (!cell.empty() && (cell.back() == ' ' || cell.back() == '\t')) cell.remove_suffix(1);
-      double v = 0.0;
-      const auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-      if (cell.empty() || res.ec != std::errc() || res.ptr != cell.data() + cell.size() || !std::isfinite(v)) {
-        bad = true;
-        bad_field = "column " + std::to_string(row.size() + 1);
-        if (!cell.empty() && res.ec == std::errc() && res.ptr == cell.data() + cell.size()) bad_field += " (not finite)";
-        break;
-      }
-      row.push_back(v);
-      i = j + 1;
-    }
-    if (!has_newline) {
+  while (in.next()) {
+    if (!in.terminated()) {
       // The logger ends every row with a newline: a last line without one was cut short, even
       // when it happens to hold enough numbers (its last number may have lost digits).
       table.last_line_cut_short = true;
-      table.last_line = line_no;
+      table.last_line = in.number();
       break;
     }
-    if (!bad && row.size() == columns) {
-      table.rows.push_back(row);
-      table.line_of_row.push_back(line_no);
-      continue;
-    }
-    if (bad) throw InputError(file, line_no, bad_field, "not a finite number");
-    throw InputError(file, line_no, "", "expected " + std::to_string(columns) + " values, found " + std::to_string(row.size()));
+    row.clear();
+    for (detail::FieldReader cells(in.text(), {','}); cells.next();) row.push_back(cells.number(file, in.number(), ""));
+    if (row.size() != columns)
+      throw InputError(file, in.number(), "", "expected " + std::to_string(columns) + " values, found " + std::to_string(row.size()));
+    table.rows.push_back(row);
+    table.line_of_row.push_back(in.number());
   }
   if (table.rows.empty()) throw InputError(file, 0, "", "empty: no complete rows");
   return table;

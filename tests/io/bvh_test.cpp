@@ -112,7 +112,7 @@ TEST(Bvh, NonFiniteValueNamesLineAndField) {
   const auto line = t.find('\n', motion) + 1;  // first motion line (line 188)
   t.replace(line, t.find(' ', line) - line, "nan");
   const std::string e = bvh_error(t);
-  EXPECT_NE(e.find("clip.bvh:188: value 1: not finite"), std::string::npos) << e;
+  EXPECT_NE(e.find("clip.bvh:188: Hips.Xposition: column 1: 'nan' is not a finite number"), std::string::npos) << e;
 }
 
 TEST(Bvh, UnknownNamingEmptyFileAndBadScaleAreRefused) {

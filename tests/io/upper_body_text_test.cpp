@@ -44,9 +44,9 @@ std::string error_of(const std::string& text, double rate = 30.0) {
 TEST(UpperBodyText, BadInputNamesLineAndField) {
   const std::string row = "1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18\n";
   EXPECT_NE(error_of(row + "1 2 3 4 5\n").find("t.txt:2: expected 18 values, found 5 (truncated line?)"), std::string::npos);
-  EXPECT_NE(error_of(row + "1 2 3 4 nan 6 7 8 9 10 11 12 13 14 15 16 17 18\n").find("t.txt:2: r_wrist.y: not finite"), std::string::npos)
+  EXPECT_NE(error_of(row + "1 2 3 4 nan 6 7 8 9 10 11 12 13 14 15 16 17 18\n").find("t.txt:2: r_wrist.y: column 5: 'nan' is not a finite number"), std::string::npos)
       << error_of(row + "1 2 3 4 nan 6 7 8 9 10 11 12 13 14 15 16 17 18\n");
-  EXPECT_NE(error_of("1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 x\n").find("r_shoulder.z: 'x' is not a number"), std::string::npos);
+  EXPECT_NE(error_of("1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 x\n").find("t.txt:1: r_shoulder.z: column 18: 'x' is not a finite number"), std::string::npos);
   EXPECT_NE(error_of(row + row.substr(0, row.size() - 1) + " 19\n").find("more than 18 values"), std::string::npos);
   EXPECT_NE(error_of("").find("empty: no frames"), std::string::npos);
   EXPECT_NE(error_of(row, 0.0).find("--rate HZ"), std::string::npos);

@@ -182,12 +182,12 @@ TEST(JointTrajectory, BadCsvNamesLineAndColumn) {
     return std::string();
   };
   const std::string row0 = "0.0, 1, 2, 3, 4, 5, 6\n";
-  EXPECT_NE(err(row0 + "0.008, 1, 2, nan, 4, 5, 6\n").find("q.csv:2: column 4 (not finite)"), std::string::npos)
+  EXPECT_NE(err(row0 + "0.008, 1, 2, nan, 4, 5, 6\n").find("q.csv:2: column 4: 'nan' is not a finite number"), std::string::npos)
       << err(row0 + "0.008, 1, 2, nan, 4, 5, 6\n");
   EXPECT_NE(err(row0 + "0.008, 1, 2, 3\n0.016, 1, 2, 3, 4, 5, 6\n").find("q.csv:2: expected 7 values, found 4"), std::string::npos);
   EXPECT_NE(err(row0 + "0.0, 1, 2, 3, 4, 5, 6\n").find("q.csv:2: t: time does not increase"), std::string::npos);
   EXPECT_NE(err("").find("empty"), std::string::npos);
-  EXPECT_NE(err(row0 + "0.008, 1, x, 3, 4, 5, 6\n").find("column 3"), std::string::npos);
+  EXPECT_NE(err(row0 + "0.008, 1, x, 3, 4, 5, 6\n").find("q.csv:2: column 3: 'x' is not a finite number"), std::string::npos);
   std::size_t cut = 0;
   test::write_file(dir / "cut.csv", row0 + "0.008, 1, 2, 3, 4, 5, 6\n0.016, 1, 2, 3, 4, 5, 6\n0.024, 1, 2, 3, 4.2");
   EXPECT_EQ(read_joint_trajectory_csv(dir / "cut.csv", &cut).t.size(), 3U);
