@@ -2,6 +2,7 @@ add_library(sweepwatch_core
   # in the module order of cmake/check_module_order.cmake
   core/input_error.cpp
   core/text_reader.cpp
+  core/yaml_reader.cpp
   skeleton/joint.cpp
   skeleton/skeleton_frame.cpp
   skeleton/body_profile.cpp

@@ -11,8 +11,10 @@ function(sweepwatch_test name)
 endfunction()
 
 sweepwatch_test(test_core
-  core/text_reader_test.cpp)
+  core/text_reader_test.cpp
+  core/yaml_reader_test.cpp)
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the private headers "core/…"
+target_link_libraries(test_core PRIVATE yaml-cpp)
 sweepwatch_test(test_skeleton
   skeleton/joint_test.cpp
   skeleton/plausibility_filter_test.cpp

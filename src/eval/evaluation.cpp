@@ -7,8 +7,6 @@
 #include <numeric>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
-
 #include "core/yaml_reader.hpp"
 
 #include "sweepwatch/skeleton/torso_frame.hpp"
@@ -110,78 +108,69 @@ RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot, const Event
 
 Suite load_suite(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YAML::Node root = detail::load_yaml_file(file);
-  const auto line = detail::yaml_line;
-  auto need = [&](const YAML::Node& parent, const char* key) {
-    if (!parent[key]) throw InputError(file, line(parent), key, "missing");
-    return parent[key];
-  };
-  auto vec3 = [&](const YAML::Node& n, const std::string& field) {
-    if (!n.IsSequence() || n.size() != 3) throw InputError(file, line(n), field, "expected [x, y, z]");
-    return Eigen::Vector3d(n[0].as<double>(), n[1].as<double>(), n[2].as<double>());
-  };
-  if (!root["sweepwatch_suite"] || root["sweepwatch_suite"].as<int>() != 1)
-    throw InputError(file, line(root), "sweepwatch_suite", "missing or unsupported version (expected 1)");
+  const detail::YamlReader y(file);
+  const YAML::Node root = y.load();
+  const YAML::Node version = y.require(root, "sweepwatch_suite", "sweepwatch_suite");
+  if (y.as<int>(version, "sweepwatch_suite", "an integer") != 1)
+    throw InputError(file, y.line(version), "sweepwatch_suite", "unsupported version (expected 1)");
   Suite suite;
-  suite.name = root["name"] ? root["name"].as<std::string>() : path.stem().string();
-  try {
-    const YAML::Node scenarios = need(root, "scenarios");
-    std::vector<Eigen::Vector2d> placements{Eigen::Vector2d::Zero()};
-    if (const YAML::Node p = root["placements"]) {
-      placements.clear();
-      for (const YAML::Node& q : p) {
-        if (!q.IsSequence() || q.size() != 2) throw InputError(file, line(q), "placements", "expected [dx, dy] in metres");
-        placements.emplace_back(q[0].as<double>(), q[1].as<double>());
-      }
+  suite.name = root["name"] ? y.as<std::string>(root["name"], "name", "a string") : path.stem().string();
+  const YAML::Node scenarios = y.list(y.require(root, "scenarios", "scenarios"), "scenarios");
+  std::vector<Eigen::Vector2d> placements{Eigen::Vector2d::Zero()};
+  if (const YAML::Node p = y.list(root["placements"], "placements")) {
+    placements.clear();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const std::vector<double> q = y.numbers(p[i], "placements[" + std::to_string(i) + "]", 2);
+      placements.emplace_back(q[0], q[1]);
     }
-    std::vector<TrackerVariant> trackers{TrackerVariant{}};
-    if (const YAML::Node t = root["trackers"]) {
-      trackers.clear();
-      for (const YAML::Node& v : t) {
-        TrackerVariant tv;
-        tv.name = need(v, "name").as<std::string>();
-        if (v["seeds"]) {
-          TrackerModel m;
-          if (v["camera"]) m.camera_position = vec3(v["camera"], "trackers.camera");
-          if (v["look_at"]) m.look_at = vec3(v["look_at"], "trackers.look_at");
-          const double scale = v["noise_scale"] ? v["noise_scale"].as<double>() : 1.0;
-          m.noise_torso_m *= scale;
-          m.noise_limb_m *= scale;
-          m.noise_extremity_m *= scale;
-          if (v["dropout"]) m.dropout_probability = v["dropout"].as<double>();
-          if (v["wild"]) m.wild_probability = v["wild"].as<double>();
-          tv.model = m;
-          for (const YAML::Node& s : v["seeds"]) tv.seeds.push_back(s.as<std::uint64_t>());
-          if (tv.seeds.empty()) throw InputError(file, line(v), "trackers.seeds", "give at least one seed");
+  }
+  std::vector<TrackerVariant> trackers{TrackerVariant{}};
+  if (const YAML::Node t = y.list(root["trackers"], "trackers")) {
+    trackers.clear();
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const std::string base = "trackers[" + std::to_string(i) + "]";
+      const YAML::Node v = y.section(t[i], base);
+      TrackerVariant tv;
+      tv.name = y.as<std::string>(y.require(v, "name", base + ".name"), base + ".name", "a string");
+      if (const YAML::Node seeds = y.list(v["seeds"], base + ".seeds")) {
+        TrackerModel m;
+        if (v["camera"]) m.camera_position = y.vec3(v["camera"], base + ".camera");
+        if (v["look_at"]) m.look_at = y.vec3(v["look_at"], base + ".look_at");
+        const double scale = y.number_or(v, "noise_scale", base + ".noise_scale", 1.0);
+        m.noise_torso_m *= scale;
+        m.noise_limb_m *= scale;
+        m.noise_extremity_m *= scale;
+        m.dropout_probability = y.number_or(v, "dropout", base + ".dropout", m.dropout_probability);
+        m.wild_probability = y.number_or(v, "wild", base + ".wild", m.wild_probability);
+        tv.model = m;
+        for (std::size_t k = 0; k < seeds.size(); ++k)
+          tv.seeds.push_back(y.as<std::uint64_t>(seeds[k], base + ".seeds[" + std::to_string(k) + "]", "a non-negative integer"));
+        if (tv.seeds.empty()) throw InputError(file, y.line(v), base + ".seeds", "give at least one seed");
+      }
+      trackers.push_back(tv);
+    }
+  }
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const std::filesystem::path p = y.relative_path(scenarios[i], "scenarios[" + std::to_string(i) + "]");
+    for (const Eigen::Vector2d& off : placements)
+      for (const TrackerVariant& tv : trackers) {
+        const std::vector<std::uint64_t> seeds = tv.model ? tv.seeds : std::vector<std::uint64_t>{0};
+        for (std::uint64_t seed : seeds) {
+          SuiteRun r{p, off, tv, seed, ""};
+          char buf[96];
+          std::snprintf(buf, sizeof buf, "%+.2f%+.2f", off.x(), off.y());
+          r.name = p.stem().string() + " @" + buf + " " + tv.name + (tv.model ? " s" + std::to_string(seed) : "");
+          suite.runs.push_back(r);
         }
-        trackers.push_back(tv);
       }
+  }
+  if (const YAML::Node d = root["dither"]) {
+    if (d.IsScalar()) {
+      suite.dither = y.as<bool>(d, "dither", "true or false");
+    } else {
+      suite.dither = true;
+      if (d["runs"]) suite.dither_runs = y.as<std::size_t>(d["runs"], "dither.runs", "a positive integer");
     }
-    for (const YAML::Node& sc : scenarios) {
-      std::filesystem::path p = sc.as<std::string>();
-      if (p.is_relative()) p = path.parent_path() / p;
-      for (const Eigen::Vector2d& off : placements)
-        for (const TrackerVariant& tv : trackers) {
-          const std::vector<std::uint64_t> seeds = tv.model ? tv.seeds : std::vector<std::uint64_t>{0};
-          for (std::uint64_t seed : seeds) {
-            SuiteRun r{p, off, tv, seed, ""};
-            char buf[96];
-            std::snprintf(buf, sizeof buf, "%+.2f%+.2f", off.x(), off.y());
-            r.name = p.stem().string() + " @" + buf + " " + tv.name + (tv.model ? " s" + std::to_string(seed) : "");
-            suite.runs.push_back(r);
-          }
-        }
-    }
-    if (const YAML::Node d = root["dither"]) {
-      if (d.IsScalar()) {
-        suite.dither = d.as<bool>();
-      } else {
-        suite.dither = true;
-        if (d["runs"]) suite.dither_runs = d["runs"].as<std::size_t>();
-      }
-    }
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, static_cast<std::size_t>(e.mark.line + 1), "", e.msg);
   }
   if (suite.runs.empty()) throw InputError(file, 0, "scenarios", "no runs");
   return suite;

@@ -15,59 +15,18 @@ namespace {
 
 constexpr int kFormatVersion = 1;
 
-struct Yaml {
-  std::string file;
+using Yaml = detail::YamlReader;
 
-  static std::size_t line(const YAML::Node& n) { return detail::yaml_line(n); }
-
-  YAML::Node require(const YAML::Node& parent, const char* key, const std::string& path) const {
-    YAML::Node n = parent[key];
-    if (!n) throw InputError(file, line(parent), path, "missing");
-    return n;
-  }
-  template <typename T>
-  T as(const YAML::Node& n, const std::string& path, const char* what) const {
-    try {
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      throw InputError(file, line(n), path, std::string("expected ") + what);
-    }
-  }
-  double number(const YAML::Node& n, const std::string& path) const {
-    const double v = as<double>(n, path, "a number");
-    if (!std::isfinite(v)) throw InputError(file, line(n), path, "not finite");
-    return v;
-  }
-  double number_or(const YAML::Node& parent, const char* key, const std::string& path, double fallback) const {
-    return parent[key] ? number(parent[key], path) : fallback;
-  }
-  double positive_or(const YAML::Node& parent, const char* key, const std::string& path, double fallback) const {
-    const double v = number_or(parent, key, path, fallback);
-    if (!(v > 0.0)) throw InputError(file, line(parent[key]), path, "must be > 0");
-    return v;
-  }
-  std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::size_t count) const {
-    if (!n.IsSequence() || n.size() != count)
-      throw InputError(file, line(n), path, "expected a list of " + std::to_string(count) + " numbers");
-    std::vector<double> v;
-    for (std::size_t i = 0; i < count; ++i) v.push_back(number(n[i], path + "[" + std::to_string(i) + "]"));
-    return v;
-  }
-  // {xyz: [x, y, z], yaw_deg: a} → a placement (rotation about z, then translation).
-  Eigen::Isometry3d placement(const YAML::Node& parent, const char* key, const std::string& path) const {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    const YAML::Node n = parent[key];
-    if (!n) return T;
-    const std::vector<double> xyz = n["xyz"] ? numbers(n["xyz"], path + ".xyz", 3) : std::vector<double>{0, 0, 0};
-    const double yaw = number_or(n, "yaw_deg", path + ".yaw_deg", 0.0);
-    T = Eigen::Translation3d(xyz[0], xyz[1], xyz[2]) * Eigen::AngleAxisd(yaw * M_PI / 180.0, Eigen::Vector3d::UnitZ());
-    return T;
-  }
-  std::filesystem::path relative_path(const YAML::Node& n, const std::string& path) const {
-    const std::filesystem::path p = as<std::string>(n, path, "a path");
-    return p.is_absolute() ? p : std::filesystem::path(file).parent_path() / p;
-  }
-};
+// {xyz: [x, y, z], yaw_deg: a} → a placement (rotation about z, then translation).
+Eigen::Isometry3d placement(const Yaml& y, const YAML::Node& parent, const char* key, const std::string& path) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  const YAML::Node n = y.section(parent[key], path);
+  if (!n) return T;
+  const std::vector<double> xyz = n["xyz"] ? y.numbers(n["xyz"], path + ".xyz", 3) : std::vector<double>{0, 0, 0};
+  const double yaw = y.number_or(n, "yaw_deg", path + ".yaw_deg", 0.0);
+  T = Eigen::Translation3d(xyz[0], xyz[1], xyz[2]) * Eigen::AngleAxisd(yaw * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+  return T;
+}
 
 // The waypoints of `tr` within [t0, t1] of its own clock (interpolated at both ends).
 JointTrajectory clip(const JointTrajectory& tr, double t0, double t1) {
@@ -116,9 +75,8 @@ void place_human(Scenario& s, const Eigen::Isometry3d& T_world_new_world) {
 
 Scenario load_scenario(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YAML::Node root = detail::load_yaml_file(file);
   const Yaml y{file};
-  if (!root.IsMap()) throw InputError(file, 0, "", "expected a YAML mapping");
+  const YAML::Node root = y.load();
   const double version = y.number(y.require(root, "sweepwatch_scenario", "sweepwatch_scenario"), "sweepwatch_scenario");
   if (version != kFormatVersion) throw InputError(file, Yaml::line(root["sweepwatch_scenario"]), "sweepwatch_scenario", "unsupported version");
   Scenario s;
@@ -128,7 +86,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
 
   // Monitor settings first: the prediction shift sets the scenario's end.
   MonitorSettings& m = s.monitor;
-  if (const YAML::Node mon = root["monitor"]) {
+  if (const YAML::Node mon = y.section(root["monitor"], "monitor")) {
     m.grid_spacing_m = y.number_or(mon, "grid", "monitor.grid", m.grid_spacing_m);
     if (m.grid_spacing_m < kMinGridSpacing_m - 1e-12 || m.grid_spacing_m > kMaxGridSpacing_m + 1e-12)
       throw InputError(file, Yaml::line(mon["grid"]), "monitor.grid", "must lie in 0.005-0.050 m");
@@ -157,10 +115,10 @@ Scenario load_scenario(const std::filesystem::path& path) {
   }
 
   // Human.
-  const YAML::Node h = y.require(root, "human", "human");
+  const YAML::Node h = y.section(y.require(root, "human", "human"), "human");
   SourceOptions so;
   if (h["rate"]) so.rate_hz = y.positive_or(h, "rate", "human.rate", 30.0);
-  so.T_world_source = y.placement(h, "placement", "human.placement");
+  so.T_world_source = placement(y, h, "placement", "human.placement");
   Recording rec = read_source(y.relative_path(y.require(h, "source", "human.source"), "human.source"), so);
   const double first = rec.frames.front().timestamp;
   double clip0 = first;
@@ -182,11 +140,11 @@ Scenario load_scenario(const std::filesystem::path& path) {
   }
   if (s.human.frames.size() < 2) throw InputError(file, Yaml::line(h), "human.clip", "fewer than two frames");
   s.camera_rate_hz = y.positive_or(h, "camera_rate", "human.camera_rate", rec.nominal_rate_hz > 0 ? rec.nominal_rate_hz : 30.0);
-  if (const YAML::Node tr = h["tracker"]) {
+  if (const YAML::Node tr = y.section(h["tracker"], "human.tracker")) {
     TrackerModel t;
     t.rate_hz = s.camera_rate_hz;
-    if (tr["camera"]) t.camera_position = Eigen::Vector3d(y.numbers(tr["camera"], "human.tracker.camera", 3).data());
-    if (tr["look_at"]) t.look_at = Eigen::Vector3d(y.numbers(tr["look_at"], "human.tracker.look_at", 3).data());
+    if (tr["camera"]) t.camera_position = y.vec3(tr["camera"], "human.tracker.camera");
+    if (tr["look_at"]) t.look_at = y.vec3(tr["look_at"], "human.tracker.look_at");
     t.noise_torso_m = y.number_or(tr, "noise_torso", "human.tracker.noise_torso", t.noise_torso_m);
     t.noise_limb_m = y.number_or(tr, "noise_limb", "human.tracker.noise_limb", t.noise_limb_m);
     t.noise_extremity_m = y.number_or(tr, "noise_extremity", "human.tracker.noise_extremity", t.noise_extremity_m);
@@ -207,7 +165,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
   s.t_end = s.camera.frames.back().timestamp + (m.prediction.mode != PredictionMode::None ? m.prediction.shift_s : 0.0) + 0.1;
 
   // Robot.
-  const YAML::Node r = y.require(root, "robot", "robot");
+  const YAML::Node r = y.section(y.require(root, "robot", "robot"), "robot");
   if (r["urdf"]) {
     s.robot = load_urdf_robot(y.relative_path(r["urdf"], "robot.urdf"),
                               r["base_link"] ? y.as<std::string>(r["base_link"], "robot.base_link", "a link name") : "base_link",
@@ -220,7 +178,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
       throw InputError(file, Yaml::line(r["model"]), "robot.model", e.what());
     }
   }
-  s.robot.T_world_base = y.placement(r, "base", "robot.base");
+  s.robot.T_world_base = placement(y, r, "base", "robot.base");
   s.robot_margin_m = y.number_or(r, "margin", "robot.margin", 0.0);
   if (s.robot_margin_m < 0.0) throw InputError(file, Yaml::line(r["margin"]), "robot.margin", "must be >= 0 m");
   const YAML::Node tasks = y.require(r, "tasks", "robot.tasks");
@@ -228,8 +186,8 @@ Scenario load_scenario(const std::filesystem::path& path) {
   TaskSchedule planned;
   double cursor = s.t_begin;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
-    const YAML::Node t = tasks[i];
     const std::string base = "robot.tasks[" + std::to_string(i) + "]";
+    const YAML::Node t = y.section(tasks[i], base);
     RobotTask task;
     task.name = t["name"] ? y.as<std::string>(t["name"], base + ".name", "a string") : "task " + std::to_string(i + 1);
     task.start_time_s = y.number_or(t, "start_time", base + ".start_time", cursor);

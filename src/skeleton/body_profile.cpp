@@ -3,8 +3,6 @@
 #include <cmath>
 #include <fstream>
 
-#include <yaml-cpp/yaml.h>
-
 #include "core/yaml_reader.hpp"
 
 #include "sweepwatch/core/input_error.hpp"
@@ -13,51 +11,6 @@ namespace sweepwatch {
 namespace {
 
 constexpr int kFormatVersion = 1;
-
-std::size_t line_of(const YAML::Node& n) { return detail::yaml_line(n); }
-
-struct Reader {
-  std::string file;
-
-  YAML::Node require(const YAML::Node& parent, const std::string& key, const std::string& path) const {
-    YAML::Node n = parent[key];
-    if (!n) throw InputError(file, line_of(parent), path, "missing");
-    return n;
-  }
-
-  double number(const YAML::Node& parent, const std::string& key, const std::string& path) const {
-    YAML::Node n = require(parent, key, path);
-    double v = 0.0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(file, line_of(n), path, "not a number");
-    }
-    if (!std::isfinite(v)) throw InputError(file, line_of(n), path, "not finite");
-    return v;
-  }
-
-  double positive(const YAML::Node& parent, const std::string& key, const std::string& path) const {
-    double v = number(parent, key, path);
-    if (v <= 0.0) throw InputError(file, line_of(parent[key]), path, "must be > 0");
-    return v;
-  }
-
-  Eigen::Vector3d vec3(const YAML::Node& parent, const std::string& key, const std::string& path) const {
-    YAML::Node n = require(parent, key, path);
-    if (!n.IsSequence() || n.size() != 3) throw InputError(file, line_of(n), path, "expected [x, y, z]");
-    Eigen::Vector3d v;
-    for (std::size_t i = 0; i < 3; ++i) {
-      try {
-        v[static_cast<Eigen::Index>(i)] = n[i].as<double>();
-      } catch (const YAML::Exception&) {
-        throw InputError(file, line_of(n), path, "not a number");
-      }
-      if (!std::isfinite(v[static_cast<Eigen::Index>(i)])) throw InputError(file, line_of(n), path, "not finite");
-    }
-    return v;
-  }
-};
 
 }  // namespace
 
@@ -83,47 +36,45 @@ BodyProfile default_adult_profile() {
 
 BodyProfile load_body_profile(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YAML::Node root = detail::load_yaml_file(file);
-  Reader r{file};
-  if (!root.IsMap()) throw InputError(file, 0, "", "expected a YAML mapping");
-  const double version = r.number(root, "sweepwatch_body_profile", "sweepwatch_body_profile");
-  if (version != kFormatVersion)
-    throw InputError(file, line_of(root["sweepwatch_body_profile"]), "sweepwatch_body_profile",
+  const detail::YamlReader y(file);
+  const YAML::Node root = y.load();
+  if (y.number(root, "sweepwatch_body_profile", "sweepwatch_body_profile") != kFormatVersion)
+    throw InputError(file, y.line(root["sweepwatch_body_profile"]), "sweepwatch_body_profile",
                      "unsupported version (this build reads version " + std::to_string(kFormatVersion) + ")");
   BodyProfile p;
-  if (root["name"]) p.name = root["name"].as<std::string>();
-  YAML::Node segments = r.require(root, "segments", "segments");
+  if (root["name"]) p.name = y.as<std::string>(root["name"], "name", "a string");
+  const YAML::Node segments = y.section(y.require(root, "segments", "segments"), "segments");
   for (Segment s : kAllSegments) {
     const std::string key{segment_name(s)};
     const std::string base = "segments." + key;
-    YAML::Node n = r.require(segments, key, base);
-    p[s].nominal_m = r.positive(n, "nominal", base + ".nominal");
-    p[s].tolerance_m = r.positive(n, "tolerance", base + ".tolerance");
-    if (n["stddev"]) p[s].stddev_m = r.number(n, "stddev", base + ".stddev");
-    if (n["samples"]) p[s].samples = static_cast<std::size_t>(r.number(n, "samples", base + ".samples"));
+    const YAML::Node n = y.section(y.require(segments, key, base), base);
+    p[s].nominal_m = y.positive(n, "nominal", base + ".nominal");
+    p[s].tolerance_m = y.positive(n, "tolerance", base + ".tolerance");
+    if (n["stddev"]) p[s].stddev_m = y.number(n["stddev"], base + ".stddev");
+    if (n["samples"]) p[s].samples = static_cast<std::size_t>(y.number(n["samples"], base + ".samples"));
   }
   for (auto it = segments.begin(); it != segments.end(); ++it) {
-    const auto key = it->first.as<std::string>();
-    if (!segment_from_name(key)) throw InputError(file, line_of(it->first), "segments." + key, "unknown segment");
+    const auto key = y.as<std::string>(it->first, "segments", "a segment name");
+    if (!segment_from_name(key)) throw InputError(file, y.line(it->first), "segments." + key, "unknown segment");
   }
-  if (YAML::Node d = root["dimensions"]) {
+  if (const YAML::Node d = y.section(root["dimensions"], "dimensions")) {
     BodyDimensions& dim = p.dimensions;
-    dim.neck_right_torso = r.vec3(d, "neck_right_torso", "dimensions.neck_right_torso");
-    dim.neck_left_torso = r.vec3(d, "neck_left_torso", "dimensions.neck_left_torso");
-    dim.crotch_torso = r.vec3(d, "crotch_torso", "dimensions.crotch_torso");
-    dim.head_right_head = r.vec3(d, "head_right_head", "dimensions.head_right_head");
-    dim.head_left_head = r.vec3(d, "head_left_head", "dimensions.head_left_head");
-    dim.arm_half_width_m = r.positive(d, "arm_half_width", "dimensions.arm_half_width");
-    dim.hand_half_width_m = r.positive(d, "hand_half_width", "dimensions.hand_half_width");
-    if (d["hand_length"]) dim.hand_length_m = r.number(d, "hand_length", "dimensions.hand_length");
-    if (dim.hand_length_m < 0.0) throw InputError(file, line_of(d["hand_length"]), "dimensions.hand_length", "must be >= 0");
-    dim.leg_half_width_m = r.positive(d, "leg_half_width", "dimensions.leg_half_width");
-    dim.foot_half_width_m = r.positive(d, "foot_half_width", "dimensions.foot_half_width");
-    dim.torso_half_depth_m = r.positive(d, "torso_half_depth", "dimensions.torso_half_depth");
-    dim.head_half_depth_m = r.positive(d, "head_half_depth", "dimensions.head_half_depth");
-    dim.nose_ahead_of_ears_m = r.number(d, "nose_ahead_of_ears", "dimensions.nose_ahead_of_ears");
-    dim.nose_above_neck_m = r.number(d, "nose_above_neck", "dimensions.nose_above_neck");
-    dim.nose_ahead_of_neck_m = r.number(d, "nose_ahead_of_neck", "dimensions.nose_ahead_of_neck");
+    dim.neck_right_torso = y.vec3(y.require(d, "neck_right_torso", "dimensions.neck_right_torso"), "dimensions.neck_right_torso");
+    dim.neck_left_torso = y.vec3(y.require(d, "neck_left_torso", "dimensions.neck_left_torso"), "dimensions.neck_left_torso");
+    dim.crotch_torso = y.vec3(y.require(d, "crotch_torso", "dimensions.crotch_torso"), "dimensions.crotch_torso");
+    dim.head_right_head = y.vec3(y.require(d, "head_right_head", "dimensions.head_right_head"), "dimensions.head_right_head");
+    dim.head_left_head = y.vec3(y.require(d, "head_left_head", "dimensions.head_left_head"), "dimensions.head_left_head");
+    dim.arm_half_width_m = y.positive(d, "arm_half_width", "dimensions.arm_half_width");
+    dim.hand_half_width_m = y.positive(d, "hand_half_width", "dimensions.hand_half_width");
+    dim.hand_length_m = y.number_or(d, "hand_length", "dimensions.hand_length", dim.hand_length_m);
+    if (dim.hand_length_m < 0.0) throw InputError(file, y.line(d["hand_length"]), "dimensions.hand_length", "must be >= 0");
+    dim.leg_half_width_m = y.positive(d, "leg_half_width", "dimensions.leg_half_width");
+    dim.foot_half_width_m = y.positive(d, "foot_half_width", "dimensions.foot_half_width");
+    dim.torso_half_depth_m = y.positive(d, "torso_half_depth", "dimensions.torso_half_depth");
+    dim.head_half_depth_m = y.positive(d, "head_half_depth", "dimensions.head_half_depth");
+    dim.nose_ahead_of_ears_m = y.number(d, "nose_ahead_of_ears", "dimensions.nose_ahead_of_ears");
+    dim.nose_above_neck_m = y.number(d, "nose_above_neck", "dimensions.nose_above_neck");
+    dim.nose_ahead_of_neck_m = y.number(d, "nose_ahead_of_neck", "dimensions.nose_ahead_of_neck");
   }
   return p;
 }

@@ -74,5 +74,18 @@ TEST(BodyProfile, UnknownSegmentVersionAndSyntaxAreRefused) {
   EXPECT_NE(load_error("").find("expected a YAML mapping"), std::string::npos) << load_error("");
 }
 
+TEST(BodyProfile, WrongKindsOfNodeNameTheirField) {
+  // yaml-cpp's own exceptions (BadSubscript, TypedBadConversion) never escape.
+  std::string scalar_segment = valid_profile_text();
+  const auto at = scalar_segment.find("  r_thigh:");
+  scalar_segment.replace(at, scalar_segment.find('\n', at) - at, "  r_thigh: 0.42");
+  EXPECT_NE(load_error(scalar_segment).find("segments.r_thigh: expected a mapping"), std::string::npos) << load_error(scalar_segment);
+  std::string list_name = valid_profile_text();
+  list_name.replace(list_name.find("name: "), 6, "name: [a, b]\nx: ");  // line 3, after the comment and the version
+  EXPECT_NE(load_error(list_name).find("p.yaml:3: name: expected a string"), std::string::npos) << load_error(list_name);
+  EXPECT_NE(load_error("sweepwatch_body_profile: 1\nsegments: 5\n").find("p.yaml:2: segments: expected a mapping"), std::string::npos)
+      << load_error("sweepwatch_body_profile: 1\nsegments: 5\n");
+}
+
 }  // namespace
 }  // namespace sweepwatch
