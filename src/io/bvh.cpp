@@ -186,7 +186,8 @@ class Parser {
       row.clear();
       for (detail::FieldReader f(l, kFields); f.next();) {
         static const std::string kNoChannel;  // a value beyond the channels: named by its column alone
-        row.push_back(number({f.text(), li + 1, f.column()}, row.size() < channel_fields.size() ? channel_fields[row.size()] : kNoChannel));
+        const std::string& field = row.size() < channel_fields.size() ? channel_fields[row.size()] : kNoChannel;
+        row.push_back(number({f.text(), li + 1, f.column()}, field));
       }
       if (row.size() != channel_count)
         error(li + 1, "", "expected " + std::to_string(channel_count) + " channel values, found " + std::to_string(row.size()) +

@@ -47,10 +47,10 @@ void expect_error(const InputError& e, const YamlReader& y, std::size_t line, co
 }
 
 TEST(YamlReader, LoadNamesFileAndLineOfASyntaxError) {
-  const YamlFile f("a: 1\nb: [1, 2\nc: 3\n");
+  const YamlFile f("a: 1\nb: 2\n- 3\n");  // a list item where line 3 should hold a key
   const InputError e = error_of([&] { (void)f.reader().load(); });
   EXPECT_EQ(e.file(), f.reader().file());
-  EXPECT_GT(e.line(), 1U) << e.what();  // yaml-cpp marks where it noticed: after the open list
+  EXPECT_EQ(e.line(), 3U) << e.what();
   EXPECT_EQ(e.field(), "");
   const YamlFile scalar("just text\n");
   EXPECT_EQ(std::string(error_of([&] { (void)scalar.reader().load(); }).what()), scalar.reader().file() + ": expected a YAML mapping");
