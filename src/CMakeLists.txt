@@ -1,6 +1,7 @@
 add_library(sweepwatch_core
   # in the module order of cmake/check_module_order.cmake
   core/input_error.cpp
+  core/number_format.cpp
   skeleton/joint.cpp
   skeleton/skeleton_frame.cpp
   skeleton/body_profile.cpp
@@ -36,7 +37,9 @@ add_library(sweepwatch_core
   sim/ground_truth.cpp
   sim/tracker_simulator.cpp
   scenario/scenario.cpp
+  scenario/timing_summary.cpp
   scenario/replay.cpp
+  eval/run_outcome.cpp
   eval/evaluation.cpp
 )
 add_library(sweepwatch::core ALIAS sweepwatch_core)

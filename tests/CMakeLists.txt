@@ -10,6 +10,8 @@ function(sweepwatch_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+sweepwatch_test(test_core
+  core/number_format_test.cpp)
 sweepwatch_test(test_skeleton
   skeleton/joint_test.cpp
   skeleton/plausibility_filter_test.cpp
@@ -37,6 +39,10 @@ target_compile_definitions(test_monitor PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT
 sweepwatch_test(test_sim
   sim/tracker_simulator_test.cpp)
 target_compile_definitions(test_sim PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+sweepwatch_test(test_scenario
+  scenario/format_event_test.cpp)
+sweepwatch_test(test_eval
+  eval/run_outcome_test.cpp)
 sweepwatch_test(test_alloc
   alloc/counting_new.cpp
   alloc/hot_path_alloc_test.cpp)
@@ -56,15 +62,43 @@ if(SWEEPWATCH_BUILD_VIEWER)
 endif()
 
 if(SWEEPWATCH_BUILD_APPS)
-  add_test(NAME cli.inspect_real_clip COMMAND sweepwatch inspect ${PROJECT_SOURCE_DIR}/data/mocap/cmu/07_01.bvh)
-  set_tests_properties(cli.inspect_real_clip PROPERTIES PASS_REGULAR_EXPRESSION "frames: +316 over 2.625 s")
-  add_test(NAME cli.bad_input_names_file_and_line
-           COMMAND sweepwatch inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/truncated.jsonl)
-  set_tests_properties(cli.bad_input_names_file_and_line PROPERTIES
-    PASS_REGULAR_EXPRESSION "error: .*truncated.jsonl:3: not valid JSON")
-  add_test(NAME cli.text_format_requires_rate
-           COMMAND sweepwatch inspect ${PROJECT_SOURCE_DIR}/data/skeleton/openpose_realsense_assembly/Task1/Human1/trial1.txt)
-  set_tests_properties(cli.text_format_requires_rate PROPERTIES PASS_REGULAR_EXPRESSION "rate: .*--rate HZ")
+  # sweepwatch_cli_test(NAME STATUS OUTPUT_REGEX ARG...): `sweepwatch ARG...` exits with STATUS and
+  # prints (on standard output or error) something that matches OUTPUT_REGEX.
+  function(sweepwatch_cli_test name status output)
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DEXPECT_STATUS=${status} -DEXPECT_OUTPUT=${output}
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake -- $<TARGET_FILE:sweepwatch> ${ARGN})
+  endfunction()
+  set(scenario ${PROJECT_SOURCE_DIR}/scenarios/task3-walks-out-of-the-way-clear.yaml)
+  set(missing /nonexistent/sweepwatch-missing)
+  sweepwatch_cli_test(cli.inspect_real_clip 0 "frames: +316 over 2.625 s" inspect ${PROJECT_SOURCE_DIR}/data/mocap/cmu/07_01.bvh)
+  sweepwatch_cli_test(cli.bad_input_names_file_and_line 2 "error: .*truncated.jsonl:3: not valid JSON"
+                      inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/truncated.jsonl)
+  sweepwatch_cli_test(cli.text_format_requires_rate 2 "rate: .*--rate HZ"
+                      inspect ${PROJECT_SOURCE_DIR}/data/skeleton/openpose_realsense_assembly/Task1/Human1/trial1.txt)
+  # Bad input exits 2 in every command, with a message naming what is wrong.
+  sweepwatch_cli_test(cli.run_missing_scenario_exits_2 2 "${missing}.yaml" run ${missing}.yaml)
+  sweepwatch_cli_test(cli.truth_missing_scenario_exits_2 2 "${missing}.yaml" truth ${missing}.yaml)
+  sweepwatch_cli_test(cli.eval_missing_suite_exits_2 2 "${missing}.yaml" eval ${missing}.yaml)
+  sweepwatch_cli_test(cli.demo_missing_folder_exits_2 2 "${missing}" demo --scenarios ${missing})
+  sweepwatch_cli_test(cli.inspect_missing_source_exits_2 2 "${missing}.bvh" inspect ${missing}.bvh)
+  sweepwatch_cli_test(cli.inspect_missing_profile_exits_2 2 "${missing}.yaml" inspect ${PROJECT_SOURCE_DIR}/data/mocap/cmu/07_01.bvh
+                      --profile ${missing}.yaml)
+  sweepwatch_cli_test(cli.convert_missing_source_exits_2 2 "${missing}.bvh" convert ${missing}.bvh ${CMAKE_CURRENT_BINARY_DIR}/never.jsonl)
+  sweepwatch_cli_test(cli.calibrate_missing_source_exits_2 2 "${missing}.bvh" calibrate ${missing}.bvh -o ${CMAKE_CURRENT_BINARY_DIR}/never.yaml)
+  sweepwatch_cli_test(cli.sweep_robot_missing_trajectory_exits_2 2 "${missing}.csv"
+                      sweep-robot --trajectory ${missing}.csv -o ${CMAKE_CURRENT_BINARY_DIR}/never.sweep)
+  sweepwatch_cli_test(cli.sweep_robot_without_trajectory_exits_2 2 "--trajectory" sweep-robot -o ${CMAKE_CURRENT_BINARY_DIR}/never.sweep)
+  # Argument errors: CLI11's message, exit 2.
+  sweepwatch_cli_test(cli.unknown_option_exits_2 2 "--no-such-option" run ${scenario} --no-such-option)
+  sweepwatch_cli_test(cli.bad_option_value_exits_2 2 "--viewer-port" run ${scenario} --viewer-port 70000)
+  sweepwatch_cli_test(cli.no_command_exits_2 2 "subcommand")
+  sweepwatch_cli_test(cli.unknown_command_exits_2 2 "frobnicate" frobnicate)
+  # --help exits 0 and lists every option; README's usage lists them all too.
+  sweepwatch_cli_test(cli.help_exits_0_and_lists_log_level 0 "--log-level" --help)
+  sweepwatch_cli_test(cli.calibrate_help_lists_histogram_paths 0 "--histograms-csv.*--histograms-svg" calibrate --help)
+  add_test(NAME cli.readme_lists_every_option
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:sweepwatch> -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_lists_every_option.cmake)
 endif()
 
 # Every include between modules points down their one-way order (docs/DESIGN.md, "Modules"); the

@@ -13,6 +13,7 @@
 
 #include "sweepwatch/skeleton/torso_frame.hpp"
 #include "sweepwatch/core/input_error.hpp"
+#include "sweepwatch/core/number_format.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -72,18 +73,19 @@ void write(const std::filesystem::path& p, const std::string& text) {
 
 }  // namespace
 
-RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot, const EventCallback& also_on_event) {
+GroundTruth scenario_ground_truth(const Scenario& s) { return ground_truth(s.human, s.robot, s.schedule, s.t_begin, s.t_end); }
+
+RunMetrics evaluate_run(const Scenario& s, const GroundTruth& gt, const SweptVolume& robot, const ReplayOptions& options) {
   RunMetrics m;
   m.name = s.name;
   m.tracker = s.tracker_stats;
-  const GroundTruth gt = ground_truth(s.human, s.robot, s.schedule, s.t_begin, s.t_end);
   m.true_contact = gt.collides();
   m.first_contact_s = gt.first_contact();
   m.min_distance_m = gt.min_distance_m;
-  ReplayOptions o;
+  ReplayOptions o = options;
   Verdict at_contact = Verdict::Clear;
   o.on_event = [&](const MonitorEvent& e, const Monitor& monitor, const SkeletonFrame* input) {
-    if (also_on_event) also_on_event(e, monitor, input);
+    if (options.on_event) options.on_event(e, monitor, input);
     if (m.true_contact && e.time <= m.first_contact_s) at_contact = e.verdict;
     if (e.reason == VerdictReason::NoData) ++m.no_data_events;
     if (e.verdict == Verdict::Warning) ++m.warning_frames;
@@ -99,13 +101,15 @@ RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot, const Event
   m.frames_rejected = r.frames - r.frames_accepted;
   m.joints_repaired = r.joints_repaired;
   m.timing = r.timing;
-  if (m.true_contact) {
-    m.predicted = m.first_stop_s && *m.first_stop_s < m.first_contact_s;
-    m.stopped_blind = !m.predicted && at_contact == Verdict::Stop;
-    m.missed = !m.predicted && !m.stopped_blind;
-    if (m.first_stop_s) m.lead_time_s = m.first_contact_s - *m.first_stop_s;
-  }
+  m.outcome = classify_run({.first_contact_s = m.true_contact ? std::optional<double>(m.first_contact_s) : std::nullopt,
+                            .first_stop_s = m.first_stop_s,
+                            .stop_in_force_at_contact = at_contact == Verdict::Stop});
+  if (m.true_contact && m.first_stop_s) m.lead_time_s = m.first_contact_s - *m.first_stop_s;
   return m;
+}
+
+RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot, const ReplayOptions& options) {
+  return evaluate_run(s, scenario_ground_truth(s), robot, options);
 }
 
 Suite load_suite(const std::filesystem::path& path) {
@@ -336,7 +340,7 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
   for (const RunMetrics& r : runs) {
     csv << '"' << r.name << "\"," << r.true_contact << ',' << r.first_contact_s << ',' << r.min_distance_m << ','
         << (r.first_stop_s ? std::to_string(*r.first_stop_s) : "") << ',' << (r.true_contact && r.first_stop_s ? std::to_string(r.lead_time_s) : "")
-        << ',' << r.missed << ',' << r.stopped_blind << ',' << r.frames << ',' << r.stop_frames << ',' << r.false_alarm_frames << ',' << r.warning_frames << ','
+        << ',' << (r.outcome == RunOutcome::Missed) << ',' << (r.outcome == RunOutcome::StoppedBlind) << ',' << r.frames << ',' << r.stop_frames << ',' << r.false_alarm_frames << ',' << r.warning_frames << ','
         << r.no_data_events << ',' << r.frames_rejected << ',' << r.joints_repaired << ',' << r.tracker.joints_occluded << ','
         << r.tracker.joints_wild << ',' << r.timing.total.mean << ',' << r.timing.total.p99 << '\n';
     frames += r.frames;
@@ -345,12 +349,12 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
     repaired += r.joints_repaired;
     if (r.true_contact) {
       ++contacts;
-      missed += r.missed ? 1 : 0;
-      blind += r.stopped_blind ? 1 : 0;
-      if (r.predicted) leads.push_back(r.lead_time_s);
+      missed += r.outcome == RunOutcome::Missed ? 1 : 0;
+      blind += r.outcome == RunOutcome::StoppedBlind ? 1 : 0;
+      if (r.outcome == RunOutcome::PredictedInTime) leads.push_back(r.lead_time_s);
     } else {
       ++clear_runs;
-      clear_with_stop += r.first_stop_s ? 1 : 0;
+      clear_with_stop += r.outcome == RunOutcome::FalseAlarm ? 1 : 0;
     }
   }
   char buf[512];
@@ -358,20 +362,24 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
                 "| runs | with true contact | predicted in time | stopped blind (no data) | missed | lead time mean / min (s) | "
                 "runs without contact | of those with a stop | false-alarm frames | frames | rejected | joints repaired |\n"
                 "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
-                "| %zu | %zu | %zu | %zu | %zu | %.3f / %.3f | %zu | %zu | %zu | %zu | %zu | %zu |\n\n",
-                runs.size(), contacts, contacts - missed - blind, blind, missed, mean(leads), leads.empty() ? 0.0 : *std::min_element(leads.begin(), leads.end()), clear_runs,
+                "| %zu | %zu | %zu | %zu | %zu | %s / %s | %zu | %zu | %zu | %zu | %zu | %zu |\n\n",
+                runs.size(), contacts, contacts - missed - blind, blind, missed, format_fixed(mean(leads), 3).c_str(),
+                format_fixed(leads.empty() ? 0.0 : *std::min_element(leads.begin(), leads.end()), 3).c_str(), clear_runs,
                 clear_with_stop, false_frames, frames, rejected, repaired);
   md << "## Totals\n\n" << buf;
   md << "## Runs\n\n| run | ground truth | first stop | lead (s) | false-alarm frames | rejected | repaired | total ms mean / p99 |\n"
         "|---|---|---|---|---|---|---|---|\n";
   for (const RunMetrics& r : runs) {
-    std::string gt = r.true_contact ? "contact " + std::to_string(r.first_contact_s).substr(0, 5) + " s"
-                                    : "clear, closest " + std::to_string(r.min_distance_m).substr(0, 5) + " m";
-    std::string stop = r.first_stop_s ? std::to_string(*r.first_stop_s).substr(0, 5) + " s" : "none";
+    const std::string gt = r.true_contact ? "contact " + format_fixed(r.first_contact_s, 3) + " s"
+                                          : "clear, closest " + format_fixed(r.min_distance_m, 3) + " m";
+    const std::string stop = r.first_stop_s ? format_fixed(*r.first_stop_s, 3) + " s" : "none";
     std::string lead = "-";
-    if (r.true_contact) lead = r.predicted ? std::to_string(r.lead_time_s).substr(0, 5) : r.stopped_blind ? "not predicted; stopped blind" : "**MISSED**";
-    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %zu | %zu | %zu | %.2f / %.2f |\n", r.name.c_str(), gt.c_str(), stop.c_str(),
-                  lead.c_str(), r.false_alarm_frames, r.frames_rejected, r.joints_repaired, r.timing.total.mean, r.timing.total.p99);
+    if (r.outcome == RunOutcome::PredictedInTime) lead = format_fixed(r.lead_time_s, 3);
+    if (r.outcome == RunOutcome::StoppedBlind) lead = "not predicted; stopped blind";
+    if (r.outcome == RunOutcome::Missed) lead = "**MISSED**";
+    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %zu | %zu | %zu | %s / %s |\n", r.name.c_str(), gt.c_str(), stop.c_str(),
+                  lead.c_str(), r.false_alarm_frames, r.frames_rejected, r.joints_repaired, format_fixed(r.timing.total.mean, 2).c_str(),
+                  format_fixed(r.timing.total.p99, 2).c_str());
     md << buf;
   }
   // Plots.
@@ -380,8 +388,9 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
   for (const RunMetrics& r : runs) {
     if (r.true_contact) {
       lead_labels.push_back(r.name);
-      lead_values.push_back(r.predicted ? r.lead_time_s : 0.0);
-      colours.push_back(r.predicted ? "steelblue" : "red");
+      const bool predicted = r.outcome == RunOutcome::PredictedInTime;
+      lead_values.push_back(predicted ? r.lead_time_s : 0.0);
+      colours.push_back(predicted ? "steelblue" : "red");
     }
     alarm_labels.push_back(r.name);
     alarm_values.push_back(static_cast<double>(r.false_alarm_frames));
@@ -404,9 +413,10 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
       const DitherResult& d = (*dither)[k];
       for (std::size_t i = 0; i < d.band_m.size(); ++i)
         dcsv << '"' << to_string(d.point) << "\"," << i << ',' << d.flicker_start_m[i] << ',' << d.solid_m[i] << ',' << d.band_m[i] << '\n';
-      std::snprintf(buf, sizeof buf, "| %s | %.1f ± %.1f | %.1f ± %.1f | %.1f ± %.1f | %zu of %zu | %.2f ± %.2f |\n", to_string(d.point),
-                    1e3 * mean(d.flicker_start_m), 1e3 * stddev(d.flicker_start_m), 1e3 * mean(d.solid_m), 1e3 * stddev(d.solid_m),
-                    1e3 * mean(d.band_m), 1e3 * stddev(d.band_m), d.blind_at_contact, d.band_m.size(), kPaperMean[k], kPaperStd[k]);
+      const auto mm = [](const std::vector<double>& v) { return format_fixed(1e3 * mean(v), 1) + " ± " + format_fixed(1e3 * stddev(v), 1); };
+      std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %zu of %zu | %s ± %s |\n", to_string(d.point), mm(d.flicker_start_m).c_str(),
+                    mm(d.solid_m).c_str(), mm(d.band_m).c_str(), d.blind_at_contact, d.band_m.size(),
+                    format_fixed(kPaperMean[k], 2).c_str(), format_fixed(kPaperStd[k], 2).c_str());
       md << buf;
       labels.push_back(std::string(to_string(d.point)) + " (sweepwatch)");
       values.push_back(1e3 * mean(d.band_m));

@@ -34,11 +34,14 @@ bool read_index(const json& doc, const char* key, std::uint32_t& out, LineError&
   return true;
 }
 
-template <typename Real>
-void append_number(std::string& s, Real v) {
+// A confidence (a float) as the double of its shortest decimal form, so that 0.9f is written
+// "0.9" and reads back as 0.9f, not as 0.89999997615814209.
+double shortest_decimal(float v) {
   char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  s.append(buf, res.ptr);
+  const auto written = std::to_chars(buf, buf + sizeof buf, v);
+  double d = 0.0;
+  std::from_chars(buf, written.ptr, d);
+  return d;
 }
 
 }  // namespace
@@ -117,28 +120,21 @@ Recording read_recording_jsonl(const std::filesystem::path& path, ReadPolicy pol
 }
 
 std::string format_recording_line(const SkeletonFrame& f) {
-  std::string s;
-  s.reserve(1024);
-  s += "{\"t\":";
-  append_number(s, f.timestamp);
-  s += ",\"camera\":" + std::to_string(f.camera_id) + ",\"person\":" + std::to_string(f.person_id) + ",\"joints\":[";
+  nlohmann::ordered_json joints = nlohmann::ordered_json::array();
   for (Joint j : kAllJoints) {
-    if (index(j) > 0) s += ',';
     const JointState& js = f[j];
     if (js.missing()) {
-      s += "null";
-      continue;
+      joints.push_back(nullptr);
+    } else {
+      joints.push_back({js.position.x(), js.position.y(), js.position.z(), shortest_decimal(js.confidence)});
     }
-    s += '[';
-    for (Eigen::Index k = 0; k < 3; ++k) {
-      append_number(s, js.position[k]);
-      s += ',';
-    }
-    append_number(s, js.confidence);
-    s += ']';
   }
-  s += "]}";
-  return s;
+  nlohmann::ordered_json line;
+  line["t"] = f.timestamp;
+  line["camera"] = f.camera_id;
+  line["person"] = f.person_id;
+  line["joints"] = std::move(joints);
+  return line.dump();
 }
 
 void write_recording_jsonl(const Recording& recording, const std::filesystem::path& path) {

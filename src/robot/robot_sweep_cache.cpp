@@ -213,4 +213,15 @@ SweptVolume load_robot_sweep(const std::filesystem::path& path, const RobotSweep
   return v;
 }
 
+std::optional<SweptVolume> load_current_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& expected,
+                                                    std::string& why_not) {
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  try {
+    return load_robot_sweep(path, expected);
+  } catch (const InputError& e) {
+    why_not = e.what();
+    return std::nullopt;
+  }
+}
+
 }  // namespace sweepwatch

@@ -1,16 +1,15 @@
 #include "sweepwatch/scenario/replay.hpp"
 
-#include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <numeric>
+#include <limits>
 #include <ostream>
+#include <stdexcept>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "sweepwatch/human/body_part.hpp"
-#include "sweepwatch/robot/robot_sweep_cache.hpp"
 
 namespace sweepwatch {
 
@@ -20,8 +19,12 @@ RobotModel swept_robot_model(const Scenario& s) {
   return inflated;
 }
 
+RobotSweepKey schedule_sweep_key(const Scenario& s, double merge_gap_s) {
+  return robot_sweep_key(swept_robot_model(s), s.schedule, s.monitor.grid_spacing_m, merge_gap_s);
+}
+
 SweptVolume cached_schedule_sweep(const Scenario& s, const std::filesystem::path& cache, double merge_gap_s) {
-  const RobotSweepKey key = robot_sweep_key(swept_robot_model(s), s.schedule, s.monitor.grid_spacing_m, merge_gap_s);
+  const RobotSweepKey key = schedule_sweep_key(s, merge_gap_s);
   if (std::filesystem::exists(cache)) return load_robot_sweep(cache, key);
   SweptVolume v = sweep_schedule(s, merge_gap_s);
   save_robot_sweep(cache, key, v);
@@ -49,143 +52,40 @@ SweptVolume slice_in_time(const SweptVolume& volume, double t0, double t1) {
   return out;
 }
 
-TimingStats timing_stats(std::vector<double> x) {
-  TimingStats s;
-  s.count = x.size();
-  if (x.empty()) return s;
-  s.mean = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
-  double var = 0.0;
-  for (double v : x) var += (v - s.mean) * (v - s.mean);
-  s.stddev = x.size() > 1 ? std::sqrt(var / static_cast<double>(x.size() - 1)) : 0.0;
-  std::sort(x.begin(), x.end());
-  s.median = x[x.size() / 2];
-  s.p99 = x[std::min(x.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(x.size())))];
-  s.max = x.back();
-  return s;
-}
-
-namespace {
-
-void number(std::string& s, double v) {
-  if (!std::isfinite(v)) {
-    s += "null";
-    return;
-  }
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  s.append(buf, r.ptr);
-}
-
-void key(std::string& s, const char* k) {
-  s += '"';
-  s += k;
-  s += "\":";
-}
-
-void text(std::string& s, std::string_view v) {
-  s += '"';
-  for (char c : v) {
-    if (c == '"' || c == '\\') s += '\\';
-    s += c;
-  }
-  s += '"';
-}
-
-}  // namespace
-
 std::string format_event(const MonitorEvent& e) {
-  std::string s;
-  s.reserve(512);
-  s += '{';
-  key(s, "seq");
-  s += std::to_string(e.sequence);
-  s += ',';
-  key(s, "t");
-  number(s, e.time);
-  s += ',';
-  key(s, "kind");
-  text(s, e.has_frame ? "frame" : "tick");
-  s += ',';
-  key(s, "camera");
-  s += std::to_string(e.camera_id);
-  s += ',';
-  key(s, "verdict");
-  text(s, to_string(e.verdict));
-  s += ',';
-  key(s, "reason");
-  text(s, to_string(e.reason));
-  s += ',';
-  key(s, "accepted");
-  s += e.frame_accepted ? "true" : "false";
-  s += ',';
-  key(s, "since_accepted");
-  number(s, e.since_accepted_s);
-  if (e.has_frame && !e.clean.accepted() && e.reason != VerdictReason::TimeNotIncreasing) {
-    s += ',';
-    key(s, "rejection");
-    text(s, rejection_detail(e.clean));
-  }
+  // Keys in this order; a NaN or infinite number is written as null.
+  nlohmann::ordered_json j;
+  j["seq"] = e.sequence;
+  j["t"] = e.time;
+  j["kind"] = e.has_frame ? "frame" : "tick";
+  j["camera"] = e.camera_id;
+  j["verdict"] = to_string(e.verdict);
+  j["reason"] = to_string(e.reason);
+  j["accepted"] = e.frame_accepted;
+  j["since_accepted"] = e.since_accepted_s;
+  if (e.has_frame && !e.clean.accepted() && e.reason != VerdictReason::TimeNotIncreasing) j["rejection"] = rejection_detail(e.clean);
   if (e.frame_accepted) {
-    s += ',';
-    key(s, "repaired");
-    s += '[';
-    bool first = true;
-    for (Joint j : kAllJoints) {
-      if (!e.repaired[j].repaired()) continue;
-      if (!first) s += ',';
-      first = false;
-      std::string m(joint_name(j));
-      m += "->";
-      m += joint_name(e.repaired[j].mapped_to);
-      text(s, m);
-    }
-    s += "],";
-    key(s, "window");
-    s += '[';
-    number(s, e.window_begin_s);
-    s += ',';
-    number(s, e.window_end_s);
-    s += ']';
+    nlohmann::ordered_json repaired = nlohmann::ordered_json::array();
+    for (Joint joint : kAllJoints)
+      if (e.repaired[joint].repaired())
+        repaired.push_back(std::string(joint_name(joint)) + "->" + std::string(joint_name(e.repaired[joint].mapped_to)));
+    j["repaired"] = std::move(repaired);
+    j["window"] = {e.window_begin_s, e.window_end_s};
   }
-  s += ',';
-  key(s, "collision");
   if (e.reason == VerdictReason::CollisionPredicted && e.collision.collision) {
     const CollisionResult& c = e.collision;
-    s += '{';
-    key(s, "t");
-    number(s, c.time);
-    s += ',';
-    key(s, "time_to_contact");
-    number(s, e.time_to_contact_s);
-    s += ',';
-    key(s, "location");
-    s += '[';
-    number(s, c.location.x());
-    s += ',';
-    number(s, c.location.y());
-    s += ',';
-    number(s, c.location.z());
-    s += "],";
-    key(s, "body_part");
-    text(s, body_part_name(label_body_part(c.human_label)));
-    s += ',';
-    key(s, "curve");
-    s += std::to_string(label_curve(c.human_label));
-    s += ',';
-    key(s, "segment");
-    s += std::to_string(label_segment(c.human_label));
-    s += ',';
-    key(s, "link");
-    s += std::to_string(c.robot_label + 1);
-    s += ',';
-    key(s, "voxels");
-    s += std::to_string(c.colliding_voxels);
-    s += '}';
+    j["collision"] = {{"t", c.time},
+                      {"time_to_contact", e.time_to_contact_s},
+                      {"location", {c.location.x(), c.location.y(), c.location.z()}},
+                      {"body_part", std::string(body_part_name(label_body_part(c.human_label)))},
+                      {"curve", label_curve(c.human_label)},
+                      {"segment", label_segment(c.human_label)},
+                      {"link", c.robot_label + 1},
+                      {"voxels", c.colliding_voxels}};
   } else {
-    s += "null";
+    j["collision"] = nullptr;
   }
-  s += '}';
-  return s;
+  return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const ReplayOptions& o) {
@@ -254,25 +154,6 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
   t.total_without_outliers = timing_stats(kept);
   t.frames_rejected = sum.frames - sum.frames_accepted;
   return sum;
-}
-
-std::string format_timing_summary(const TimingSummary& t) {
-  char buf[256];
-  std::string s;
-  s += "                      mean ms   std ms  median ms   p99 ms   max ms   | paper mean / std ms\n";
-  auto row = [&](const char* name, const TimingStats& x, const char* paper) {
-    std::snprintf(buf, sizeof buf, "%-20s %8.3f %8.3f %10.3f %8.3f %8.3f   | %s\n", name, x.mean, x.stddev, x.median, x.p99, x.max, paper);
-    s += buf;
-  };
-  row("filter + repair", t.filter_repair, "-");
-  row("boundary curves", t.curves, "1.33 / 2.72");
-  row("surface sweep", t.sweep, "1.45 / 3.04");
-  row("collision check", t.check, "5.60 / 4.55");
-  row("total (raw)", t.total, "14.08 / 61.53");
-  row("total (no outliers)", t.total_without_outliers, "8.56 / 4.94");
-  std::snprintf(buf, sizeof buf, "frames rejected: %zu (over %zu accepted frames timed)\n", t.frames_rejected, t.total.count);
-  s += buf;
-  return s;
 }
 
 }  // namespace sweepwatch

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sweepwatch/collision/segment_distance.hpp"
+#include "sweepwatch/core/number_format.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -95,6 +96,19 @@ GroundTruth ground_truth(const Recording& human, const RobotModel& robot, const 
     in_contact = contact;
   }
   return gt;
+}
+
+std::string describe_truth(const GroundTruth& gt) {
+  if (!gt.collides())
+    return "no contact (closest " + format_fixed(gt.min_distance_m, 3) + " m at " + format_fixed(gt.min_distance_time_s, 3) + " s)";
+  const ContactInterval& c = gt.contacts.front();
+  return "contact at " + format_fixed(c.begin_s, 3) + " s (" + std::string(body_part_name(c.body_part)) + ", link " +
+         std::to_string(c.link + 1) + ")";
+}
+
+std::string describe_contact(const ContactInterval& c) {
+  return format_fixed(c.begin_s, 3) + " - " + format_fixed(c.end_s, 3) + " s: " + std::string(body_part_name(c.body_part)) + ", link " +
+         std::to_string(c.link + 1);
 }
 
 }  // namespace sweepwatch

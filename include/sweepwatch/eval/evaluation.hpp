@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Judging the watchdog against ground truth: metrics of one run, a suite of runs generated from
+/// Judging the watchdog against ground truth: metrics of one run (with its outcome,
+/// `eval/run_outcome.hpp`), a suite of runs generated from
 /// a parameter file (scenarios × placements × tracker variants), and the dither test of the
 /// paper's Table I.
 
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sweepwatch/eval/run_outcome.hpp"
 #include "sweepwatch/scenario/replay.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
@@ -25,11 +27,7 @@ struct RunMetrics {
   double min_distance_m = 0.0;
   std::optional<double> first_stop_s;  ///< first stop for a predicted collision
   double lead_time_s = 0.0;            ///< first_contact − first stop (when both exist)
-  /// A true contact with neither a stop for a predicted collision before it nor a stop of any
-  /// kind (also "no data") in force at its moment.
-  bool missed = false;
-  bool predicted = false;              ///< a stop for a predicted collision came before the contact
-  bool stopped_blind = false;          ///< not predicted, but a "no data" stop was in force at contact
+  RunOutcome outcome = RunOutcome::Clear;
   std::size_t frames = 0;
   std::size_t stop_frames = 0;         ///< frames with a stop for a predicted collision
   /// Of those, the ones with no true contact within the prediction window plus 0.2 s.
@@ -42,8 +40,16 @@ struct RunMetrics {
   TimingSummary timing{};
 };
 
-/// Runs the scenario and measures it against its ground truth.
-RunMetrics evaluate_run(const Scenario& scenario, const SweptVolume& robot, const EventCallback& also_on_event = {});
+/// The scenario's ground truth: its clean human against its robot and schedule over
+/// [t_begin, t_end] (`ground_truth`, 2 ms steps).
+GroundTruth scenario_ground_truth(const Scenario& scenario);
+
+/// Replays the scenario with `options` (its events, timing CSV, pace and callback as given) and
+/// measures the run against `truth`, the scenario's ground truth.
+RunMetrics evaluate_run(const Scenario& scenario, const GroundTruth& truth, const SweptVolume& robot, const ReplayOptions& options = {});
+
+/// The same against the scenario's own ground truth.
+RunMetrics evaluate_run(const Scenario& scenario, const SweptVolume& robot, const ReplayOptions& options = {});
 
 /// One tracker variant of a suite; `seeds` empty means clean frames (no tracker).
 struct TrackerVariant {

@@ -34,8 +34,9 @@ enum class ReadPolicy { Strict, Lenient };
 Recording read_recording_jsonl(const std::filesystem::path& path, ReadPolicy policy = ReadPolicy::Strict);
 
 /// Writes one frame as a line (no trailing newline). Observed and repaired joints are written with
-/// their positions; missing ones as null. Numbers use the shortest exact round-trip form, so the
-/// same frame always gives the same bytes.
+/// their positions; missing ones as null. Written through nlohmann-json, numbers in a form that
+/// reads back exactly (a confidence in its float's shortest decimal form), so the same frame always
+/// gives the same bytes.
 std::string format_recording_line(const SkeletonFrame& frame);
 
 /// Writes all frames, one line each.

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "sweepwatch/robot/joint_trajectory.hpp"
@@ -46,5 +47,11 @@ void save_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& ke
 /// is not a sweepwatch robot sweep, has another version, is truncated or corrupt (checksum), or
 /// was made for something else (the differing fields are named).
 SweptVolume load_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& expected);
+
+/// The cache at `path` when it holds the sweep for `expected` (as `sweepwatch sweep-robot` keeps
+/// an up-to-date cache); nothing when there is no such file, or when it cannot be used — then
+/// `why_not` says why (what load_robot_sweep throws).
+std::optional<SweptVolume> load_current_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& expected,
+                                                    std::string& why_not);
 
 }  // namespace sweepwatch

@@ -2,7 +2,8 @@
 /// \file
 /// Replaying a scenario through the monitor: the robot's sweep computed once (offline), the
 /// camera frames fed in order (with clock ticks across gaps, so that missing data turns into a
-/// stop), events written as JSON Lines, and the Table II summary.
+/// stop), events written as JSON Lines, per-frame timings as CSV and their Table II summary
+/// (`scenario/timing_summary.hpp`).
 
 #include <cstddef>
 #include <functional>
@@ -13,8 +14,10 @@
 #include <vector>
 
 #include "sweepwatch/monitor/monitor.hpp"
-#include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
+#include "sweepwatch/robot/robot_sweep_cache.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
+#include "sweepwatch/scenario/timing_summary.hpp"
 
 namespace sweepwatch {
 
@@ -27,6 +30,10 @@ SweptVolume sweep_schedule(const Scenario& scenario, double merge_gap_s = 0.1);
 /// The robot model the scenario's sweep is built with (link radii grown by the margin).
 RobotModel swept_robot_model(const Scenario& scenario);
 
+/// The cache key of the scenario's schedule sweep: its swept robot model, schedule, grid and
+/// `merge_gap_s`.
+RobotSweepKey schedule_sweep_key(const Scenario& scenario, double merge_gap_s = 0.1);
+
 /// The robot sweep of a scenario through a cache file: loaded when `cache` holds the sweep of
 /// exactly this robot, schedule, grid and margin; computed and saved when the file does not
 /// exist. A file that exists but was made for something else (or is corrupt) is refused with
@@ -36,25 +43,6 @@ SweptVolume cached_schedule_sweep(const Scenario& scenario, const std::filesyste
 /// The voxels of `volume` occupied at some time in [t0, t1], with those intervals (for looking at
 /// one moment of a long robot sweep).
 SweptVolume slice_in_time(const SweptVolume& volume, double t0, double t1);
-
-/// Mean and standard deviation, plus the tail, of one timing column (ms).
-struct TimingStats {
-  double mean = 0.0;
-  double stddev = 0.0;
-  double median = 0.0;
-  double p99 = 0.0;
-  double max = 0.0;
-  std::size_t count = 0;
-};
-
-/// Table II of the paper for one run: boundary curve, surface sweep, collision check, total raw,
-/// total with outliers removed (samples above mean + 3σ of the raw total dropped), frames rejected.
-struct TimingSummary {
-  TimingStats filter_repair, curves, sweep, check, total, total_without_outliers;
-  std::size_t frames_rejected = 0;
-};
-
-TimingStats timing_stats(std::vector<double> samples);
 
 struct ReplaySummary {
   std::string scenario;
@@ -90,8 +78,5 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
 /// One event as a JSON line (no newline). Deterministic: the same event gives the same bytes, so
 /// timings are not in it (they go to the timing CSV).
 std::string format_event(const MonitorEvent& event);
-
-/// Table II as text, with the paper's figures beside ours.
-std::string format_timing_summary(const TimingSummary& t);
 
 }  // namespace sweepwatch

@@ -53,4 +53,11 @@ double human_robot_distance(const std::array<Eigen::Vector3d, kJointCount>& p, c
 GroundTruth ground_truth(const Recording& human, const RobotModel& robot, const TaskSchedule& schedule, double t_begin,
                          double t_end, double step_s = 0.002, const HumanCapsuleRadii& radii = {});
 
+/// The ground truth in one line: "contact at 6.364 s (r_hand, link 6)" (its first contact, link
+/// 1-based) or "no contact (closest 0.344 m at 4.592 s)".
+std::string describe_truth(const GroundTruth& truth);
+
+/// One contact: "6.364 - 6.512 s: r_hand, link 6".
+std::string describe_contact(const ContactInterval& contact);
+
 }  // namespace sweepwatch

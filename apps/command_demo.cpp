@@ -1,0 +1,144 @@
+// sweepwatch demo: every bundled scenario through the monitor beside its ground truth — the
+// outcome of each, Table II, events, timings, PLY sweeps of the colliding moments, run reports.
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "live_view.hpp"
+#include "progress.hpp"
+#include "sweepwatch/core/input_error.hpp"
+#include "sweepwatch/core/number_format.hpp"
+#include "sweepwatch/eval/evaluation.hpp"
+#include "sweepwatch/io/ply.hpp"
+#include "sweepwatch/scenario/replay.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
+#include "sweepwatch/scenario/timing_summary.hpp"
+#include "sweepwatch/sim/ground_truth.hpp"
+#include "sweepwatch/viewer/run_report.hpp"
+#include "viewer_options.hpp"
+
+namespace sweepwatch::app {
+namespace {
+
+struct Args {
+  std::string scenarios = SWEEPWATCH_SCENARIO_DIR;
+  std::string output = "sweepwatch-demo";
+  ViewerArgs viewer;
+};
+
+// Writes what the monitor saw at the run's first predicted collision, for Figs 8–10: the human
+// sweep (colliding voxels red) and the robot's sweep over the same window.
+void write_collision_plys(const std::filesystem::path& output, const std::string& name, const MonitorEvent& e, const Monitor& m,
+                          const SweptVolume& robot, std::vector<VoxelKey>& colliding) {
+  const CollisionChecker checker(m.settings().grid_spacing_m, m.settings().collision);
+  CollisionResult r;
+  checker.check(m.human_sweep(), robot, r, &colliding);
+  write_sweep_ply(output / (name + ".collision-human.ply"), m.human_sweep(), &colliding);
+  write_sweep_ply(output / (name + ".collision-robot.ply"), slice_in_time(robot, e.window_begin_s, e.window_end_s));
+}
+
+// Runs every *.yaml in `scenarios`; returns 3 when a true contact was missed.
+int run_demo(const Args& a) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(a.scenarios))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError(a.scenarios, 0, "", "no scenarios (*.yaml)");
+  const std::filesystem::path output = a.output;
+  std::filesystem::create_directories(output);
+  ViewerArgs viewer_args = a.viewer;
+  const auto wall0 = std::chrono::steady_clock::now();
+  std::ostringstream md;
+  md << "# sweepwatch demo\n\n| scenario | ground truth | first stop (predicted contact) | lead before contact | warnings | "
+        "frames (rejected) | outcome |\n|---|---|---|---|---|---|---|\n";
+  std::vector<std::pair<std::string, TimingSummary>> tables;
+  int missed = 0;
+  std::printf("%-36s %-44s %-26s %-10s %s\n", "scenario", "ground truth (capsules, 2 ms)", "first stop (pred. contact)", "lead", "outcome");
+  // The scenario being served and what its feed refers to: kept until the next one is ready, so
+  // that a watching page sees no gap between scenarios (only the server's swap, microseconds).
+  std::unique_ptr<const Scenario> served_scenario;
+  std::unique_ptr<const SweptVolume> served_robot;
+  std::optional<LiveView> view;
+  std::vector<VoxelKey> colliding;
+  colliding.reserve(1 << 16);
+  for (const auto& file : files) {
+    auto scenario = std::make_unique<const Scenario>(load_scenario(file));
+    const Scenario& s = *scenario;
+    const GroundTruth gt = scenario_ground_truth(s);
+    auto robot_sweep = std::make_unique<const SweptVolume>(sweep_schedule(s));
+    const SweptVolume& robot = *robot_sweep;
+    for (const char* stale : {".collision-human.ply", ".collision-robot.ply"}) std::filesystem::remove(output / (s.name + stale));
+    std::ofstream events(output / (s.name + ".events.jsonl"));
+    std::ofstream timing(output / (s.name + ".timing.csv"));
+    ReplayOptions o;
+    o.events = &events;
+    o.timing_csv = &timing;
+    o.realtime = viewer_args.enabled;  // watched live: at the camera's pace
+    if (viewer_args.enabled) {
+      auto feed = std::make_unique<viewer::LiveFeed>(s, robot);
+      view.reset();  // frees the port; the previous scenario outlives its feed
+      view.emplace(std::move(feed), viewer_args);
+      viewer_args.port = view->port();  // the next scenario is served on the same port
+      served_scenario = std::move(scenario);
+      served_robot = std::move(robot_sweep);
+    }
+    viewer::RunRecorder recorder(s, robot);
+    std::optional<double> predicted_contact_s;  // the contact the first stop predicted
+    Progress progress(s.name, "frame", s.camera.frames.size(), 25);
+    std::size_t frames = 0;
+    o.on_event = [&](const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
+      if (e.has_frame) progress.update(++frames);
+      if (view) view->publish(e, m, input);
+      recorder.record(e, m, input);
+      if (predicted_contact_s || e.verdict != Verdict::Stop || e.reason != VerdictReason::CollisionPredicted) return;
+      predicted_contact_s = e.collision.time;
+      write_collision_plys(output, s.name, e, m, robot, colliding);
+    };
+    const RunMetrics r = evaluate_run(s, gt, robot, o);
+    recorder.write(output / (s.name + ".html"));
+    if (view) view->hold(1.0);  // a moment to see the end before the next scenario
+    const std::string stop = r.first_stop_s ? format_fixed(*r.first_stop_s, 3) + " s (" + format_fixed(predicted_contact_s.value_or(0.0), 3) + " s)"
+                                            : "none";
+    const std::string lead = r.true_contact && r.first_stop_s ? format_fixed(r.lead_time_s, 3) + " s" : "-";
+    const char* outcome = to_string(r.outcome);
+    missed += r.outcome == RunOutcome::Missed ? 1 : 0;
+    std::printf("%-36s %-44s %-26s %-10s %s\n", s.name.c_str(), describe_truth(gt).c_str(), stop.c_str(), lead.c_str(), outcome);
+    md << "| " << s.name << " | " << describe_truth(gt) << " | " << stop << " | " << lead << " | " << r.warning_frames << " | " << r.frames
+       << " (" << r.frames_rejected << ") | " << outcome << " |\n";
+    tables.emplace_back(s.name, r.timing);
+  }
+  const std::string table = format_timing_table(tables);
+  std::printf("\nTable II (ms per frame, mean / std; the paper's mean row last):\n%s", table.c_str());
+  md << "\n## Table II (ms per frame, mean / std)\n\n```\n" << table << "```\n";
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  md << "\nA run report per scenario (`*.html`: the 3D view scrubbable along time, timing and verdict plots; opens from disk), "
+        "events (`*.events.jsonl`), per-frame timings (`*.timing.csv`) and, for every scenario with a predicted collision, "
+        "the human sweep at that moment with the colliding voxels in red (`*.collision-human.ply`) and the robot's sweep over the "
+        "same window (`*.collision-robot.ply`) are beside this file.\n";
+  std::ofstream(output / "summary.md") << md.str();
+  std::printf("\nwrote HTML run reports, events, timings, PLY sweeps and summary.md to %s (%s s)\n", output.string().c_str(),
+              format_fixed(seconds, 1).c_str());
+  return missed > 0 ? 3 : 0;
+}
+
+}  // namespace
+
+Command add_demo_command(CLI::App& program) {
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = program.add_subcommand("demo", "run the bundled scenarios: predicted collisions, true contacts, Table II");
+  cmd->add_option("--scenarios", a->scenarios, "folder of scenarios")->capture_default_str()->check(CLI::ExistingDirectory);
+  cmd->add_option("-o,--output", a->output, "output folder")->capture_default_str();
+  add_viewer_options(*cmd, a->viewer);
+  return {cmd, [a] { return run_demo(*a); }};
+}
+
+}  // namespace sweepwatch::app

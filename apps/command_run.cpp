@@ -1,0 +1,96 @@
+// sweepwatch run SCENARIO: one scenario through the monitor — events, timings, Table II summary,
+// optionally the live viewer and an HTML run report.
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <spdlog/spdlog.h>
+
+#include "command.hpp"
+#include "live_view.hpp"
+#include "progress.hpp"
+#include "sweepwatch/core/number_format.hpp"
+#include "sweepwatch/scenario/replay.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
+#include "sweepwatch/viewer/run_report.hpp"
+#include "viewer_options.hpp"
+
+namespace sweepwatch::app {
+namespace {
+
+struct Args {
+  std::string scenario;
+  std::string events;       // JSON Lines events, "-" = stdout
+  std::string timing_csv;
+  std::string robot_sweep;  // cache file: loaded when it matches, written when absent
+  std::string report;       // HTML run report to write
+  bool realtime = false;
+  ViewerArgs viewer;
+};
+
+int run_scenario(const Args& a) {
+  const Scenario s = load_scenario(a.scenario);
+  spdlog::info("scenario {}: {} camera frames at {} Hz, {} robot tasks", s.name, s.camera.frames.size(), s.camera_rate_hz,
+               s.schedule.size());
+  const SweptVolume robot = a.robot_sweep.empty() ? sweep_schedule(s) : cached_schedule_sweep(s, a.robot_sweep);
+  spdlog::info("robot sweep: {} voxels", robot.voxel_count());
+  std::ofstream events_file;
+  std::ofstream timing_file;
+  ReplayOptions o;
+  o.realtime = a.realtime;
+  if (a.events == "-") {
+    o.events = &std::cout;
+  } else if (!a.events.empty()) {
+    events_file.open(a.events);
+    o.events = &events_file;
+  }
+  if (!a.timing_csv.empty()) {
+    timing_file.open(a.timing_csv);
+    o.timing_csv = &timing_file;
+  }
+  Progress progress(s.name, "frame", s.camera.frames.size(), 25, a.events != "-");
+  std::size_t frames = 0;
+  std::optional<LiveView> view;
+  if (a.viewer.enabled) view.emplace(std::make_unique<viewer::LiveFeed>(s, robot), a.viewer);
+  std::optional<viewer::RunRecorder> recorder;
+  if (!a.report.empty()) recorder.emplace(s, robot);
+  o.on_event = [&](const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
+    if (e.has_frame) progress.update(++frames);
+    if (view) view->publish(e, m, input);
+    if (recorder) recorder->record(e, m, input);
+  };
+  const ReplaySummary r = replay(s, robot, o);
+  if (recorder) {
+    recorder->write(a.report);
+    spdlog::info("wrote run report {} ({} keyframes)", a.report, recorder->keyframes());
+  }
+  std::ostream& out = a.events == "-" ? std::cerr : std::cout;
+  out << s.name << ": " << r.frames << " frames, " << r.frames_accepted << " accepted, " << r.stops << " stop, " << r.warnings
+      << " warning events\n";
+  if (r.first_stop_s) out << "first stop for a predicted collision at " << format_fixed(*r.first_stop_s, 3) << " s\n";
+  out << format_timing_summary(r.timing);
+  if (!a.report.empty()) out << "run report: " << a.report << "\n";
+  out.flush();
+  if (view) view->hold(a.viewer.hold_s);
+  return 0;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& program) {
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = program.add_subcommand("run", "replay a scenario through the monitor: verdict per frame, Table II summary");
+  cmd->add_option("SCENARIO", a->scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--events", a->events, "write events as JSON Lines to this file ('-': standard output)");
+  cmd->add_option("--timing", a->timing_csv, "write per-frame milliseconds per submodule (CSV)");
+  cmd->add_flag("--realtime", a->realtime, "feed frames at their recorded times instead of as fast as possible");
+  cmd->add_option("--robot-sweep", a->robot_sweep, "robot sweep cache: loaded when it matches the scenario, written when absent, refused otherwise");
+  cmd->add_option("--report", a->report, "write a self-contained HTML report of the run (3D view along time, plots)");
+  add_viewer_options(*cmd, a->viewer);
+  return {cmd, [a] { return run_scenario(*a); }};
+}
+
+}  // namespace sweepwatch::app

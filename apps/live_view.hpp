@@ -1,0 +1,28 @@
+#pragma once
+// The live viewer of one scenario while it replays (`run --viewer`, `demo --viewer`).
+
+#include <memory>
+
+#include "sweepwatch/viewer/live_feed.hpp"
+#include "sweepwatch/viewer/viewer_server.hpp"
+#include "viewer_options.hpp"
+
+namespace sweepwatch::app {
+
+/// A scenario's feed (published after every event) and its server.
+class LiveView {
+ public:
+  /// The feed is made first (it coarsens the robot's sweep, sizes its buffers): a server being
+  /// replaced is down only while the new one binds. Prints the viewer's address.
+  LiveView(std::unique_ptr<viewer::LiveFeed> feed, const ViewerArgs& args);
+  void publish(const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) { feed_->publish(e, m, input); }
+  [[nodiscard]] int port() const { return server_.port(); }
+  /// Keeps serving after the run: `seconds` < 0 until SIGINT / SIGTERM.
+  void hold(double seconds) const;
+
+ private:
+  std::unique_ptr<viewer::LiveFeed> feed_;
+  viewer::ViewerServer server_;
+};
+
+}  // namespace sweepwatch::app

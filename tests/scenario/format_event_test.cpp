@@ -1,0 +1,72 @@
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/human/body_part.hpp"
+#include "sweepwatch/scenario/replay.hpp"
+
+namespace sweepwatch {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+TEST(FormatEvent, TickWithoutData) {
+  MonitorEvent e;  // a tick: no frame, stop for no data, no frame accepted yet (age infinite)
+  e.sequence = 7;
+  e.time = 1.5;
+  EXPECT_EQ(format_event(e),
+            R"({"seq":7,"t":1.5,"kind":"tick","camera":0,"verdict":"stop","reason":"no data","accepted":false,)"
+            R"("since_accepted":null,"collision":null})");
+}
+
+TEST(FormatEvent, AcceptedFrameWithAPredictedCollision) {
+  MonitorEvent e;
+  e.sequence = 3;
+  e.time = 2.25;
+  e.has_frame = true;
+  e.camera_id = 1;
+  e.verdict = Verdict::Stop;
+  e.reason = VerdictReason::CollisionPredicted;
+  e.frame_accepted = true;
+  e.since_accepted_s = 0.0;
+  e.repaired.observe(Joint::RElbow, Eigen::Vector3d(0.1, 0.2, 1.1));
+  JointState& wrist = e.repaired[Joint::RWrist];
+  wrist.status = JointStatus::Repaired;
+  wrist.mapped_to = Joint::RElbow;
+  e.window_begin_s = 2.25;
+  e.window_end_s = 2.75;
+  e.collision.collision = true;
+  e.collision.time = 2.5;
+  e.time_to_contact_s = 0.25;
+  e.collision.location = Eigen::Vector3d(0.5, kNaN, 1.0);
+  e.collision.human_label = human_label(1, 4, BodyPart::RForearm);
+  e.collision.robot_label = 5;
+  e.collision.colliding_voxels = 12;
+  EXPECT_EQ(format_event(e),
+            R"({"seq":3,"t":2.25,"kind":"frame","camera":1,"verdict":"stop","reason":"collision predicted","accepted":true,)"
+            R"("since_accepted":0.0,"repaired":["r_wrist->r_elbow"],"window":[2.25,2.75],)"
+            R"("collision":{"t":2.5,"time_to_contact":0.25,"location":[0.5,null,1.0],"body_part":"r_forearm","curve":1,)"
+            R"("segment":4,"link":6,"voxels":12}})");
+}
+
+TEST(FormatEvent, RejectedFrameNamesItsReasonAndHasNoWindow) {
+  MonitorEvent e;
+  e.sequence = 9;
+  e.time = 3.0;
+  e.has_frame = true;
+  e.verdict = Verdict::Warning;
+  e.reason = VerdictReason::HeldAfterRejection;
+  e.since_accepted_s = 0.037;
+  e.clean.filter.status = FilterStatus::SegmentOutOfTolerance;
+  e.clean.filter.segment = Segment::RForearm;
+  e.clean.filter.measured_m = 0.612;
+  e.clean.filter.nominal_m = 0.25;
+  e.clean.filter.tolerance_m = 0.15;
+  e.collision.collision = true;  // left from an earlier frame: written only with a predicted collision
+  EXPECT_EQ(format_event(e),
+            R"({"seq":9,"t":3.0,"kind":"frame","camera":0,"verdict":"warning","reason":"frame rejected, previous verdict held",)"
+            R"("accepted":false,"since_accepted":0.037,"rejection":"r_forearm 0.612 m, nominal 0.250 ± 0.150 m","collision":null})");
+}
+
+}  // namespace
+}  // namespace sweepwatch
