@@ -36,12 +36,14 @@ struct Args {
 };
 
 // Writes what the monitor saw at the run's first predicted collision, for Figs 8–10: the human
-// sweep (colliding voxels red) and the robot's sweep over the same window.
+// sweep (colliding voxels red) and the robot's sweep over the same window. `colliding` is
+// scratch space with the capacity to keep.
 void write_collision_plys(const std::filesystem::path& output, const std::string& name, const MonitorEvent& e, const Monitor& m,
                           const SweptVolume& robot, std::vector<VoxelKey>& colliding) {
   const CollisionChecker checker(m.settings().grid_spacing_m, m.settings().collision);
   CollisionResult r;
-  checker.check(m.human_sweep(), robot, r, &colliding);
+  colliding.clear();  // the check appends, while the capacity lasts
+  if (checker.check(m.human_sweep(), robot, r, &colliding) != CheckStatus::Ok) return;
   write_sweep_ply(output / (name + ".collision-human.ply"), m.human_sweep(), &colliding);
   write_sweep_ply(output / (name + ".collision-robot.ply"), slice_in_time(robot, e.window_begin_s, e.window_end_s));
 }

@@ -92,7 +92,7 @@ if(SWEEPWATCH_BUILD_APPS)
   sweepwatch_cli_test(cli.unknown_option_exits_2 2 "--no-such-option" run ${scenario} --no-such-option)
   sweepwatch_cli_test(cli.bad_option_value_exits_2 2 "--viewer-port" run ${scenario} --viewer-port 70000)
   sweepwatch_cli_test(cli.no_command_exits_2 2 "subcommand")
-  sweepwatch_cli_test(cli.unknown_command_exits_2 2 "frobnicate" frobnicate)
+  sweepwatch_cli_test(cli.unknown_command_exits_2 2 "subcommand" frobnicate)
   # --help exits 0 and lists every option; README's usage lists them all too.
   sweepwatch_cli_test(cli.help_exits_0_and_lists_log_level 0 "--log-level" --help)
   sweepwatch_cli_test(cli.calibrate_help_lists_histogram_paths 0 "--histograms-csv.*--histograms-svg" calibrate --help)

@@ -146,7 +146,7 @@ TEST(Evaluation, RunMetricsFollowTheGroundTruth) {
   const Scenario hit = load_scenario(std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios/task2-hammering-in-front-collision.yaml");
   const RunMetrics m = evaluate_run(hit, sweep_schedule(hit));
   EXPECT_TRUE(m.true_contact);
-  EXPECT_FALSE(m.missed);
+  EXPECT_EQ(m.outcome, RunOutcome::PredictedInTime);
   ASSERT_TRUE(m.first_stop_s.has_value());
   EXPECT_NEAR(m.lead_time_s, m.first_contact_s - *m.first_stop_s, 1e-12);
   EXPECT_GT(m.stop_frames, 0U);
