@@ -12,6 +12,7 @@
 #include "sweepwatch/io/bvh.hpp"
 #include "sweepwatch/scenario/replay.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
+#include "sweepwatch/scenario/timing_summary.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
 #include "sweepwatch/skeleton/frame_cleaning.hpp"
 #include "sweepwatch/sweep/sweep.hpp"
@@ -176,6 +177,12 @@ void BM_FullCyclePaperSetting(benchmark::State& state) {
   state.counters["frames"] = static_cast<double>(n);
   state.counters["stop_rate"] = static_cast<double>(stops) / static_cast<double>(std::max<std::size_t>(n, 1));
   state.counters["robot_voxels"] = static_cast<double>(robot.voxel_count());
+  // The paper's Table II means beside it, from their one place (bench/report.mjs prints them).
+  state.counters["paper_curves_ms"] = kPaperTableII.curves.mean_ms;
+  state.counters["paper_sweep_ms"] = kPaperTableII.sweep.mean_ms;
+  state.counters["paper_check_ms"] = kPaperTableII.check.mean_ms;
+  state.counters["paper_total_ms"] = kPaperTableII.total.mean_ms;
+  state.counters["paper_total_without_outliers_ms"] = kPaperTableII.total_without_outliers.mean_ms;
 }
 BENCHMARK(BM_FullCyclePaperSetting)->Unit(benchmark::kMillisecond)->Iterations(3);
 

@@ -51,10 +51,11 @@ const cyc = get('BM_FullCyclePaperSetting/iterations:3');
 out.push(`\n### Full cycle at the paper's setting (\`FullCyclePaperSetting\`: sweep between the last two frames, 10 mm, one person, a 10 s UR5 task of ${n(cyc.robot_voxels)} voxels; ${n(cyc.frames)} frames)\n`);
 out.push(table(['submodule', 'p50', 'p99', 'max', 'paper, Table II mean'], [
   ['filter + repair', us(cyc.filter_p50_us), us(cyc.filter_p99_us), us(cyc.filter_max_us), '–'],
-  ['boundary curves', us(cyc.curves_p50_us), us(cyc.curves_p99_us), us(cyc.curves_max_us), '1.33 ms'],
-  ['surface sweep', us(cyc.sweep_p50_us), us(cyc.sweep_p99_us), us(cyc.sweep_max_us), '1.45 ms'],
-  ['collision check', us(cyc.check_p50_us), us(cyc.check_p99_us), us(cyc.check_max_us), '5.60 ms'],
-  ['**whole `Monitor::process`**', `**${us(cyc.p50_us)}**`, `**${us(cyc.p99_us)}**`, us(cyc.max_us), '8.56 ms (no outliers), 14.08 ms raw'],
+  ['boundary curves', us(cyc.curves_p50_us), us(cyc.curves_p99_us), us(cyc.curves_max_us), ms(cyc.paper_curves_ms)],
+  ['surface sweep', us(cyc.sweep_p50_us), us(cyc.sweep_p99_us), us(cyc.sweep_max_us), ms(cyc.paper_sweep_ms)],
+  ['collision check', us(cyc.check_p50_us), us(cyc.check_p99_us), us(cyc.check_max_us), ms(cyc.paper_check_ms)],
+  ['**whole `Monitor::process`**', `**${us(cyc.p50_us)}**`, `**${us(cyc.p99_us)}**`, us(cyc.max_us),
+    `${ms(cyc.paper_total_without_outliers_ms)} (no outliers), ${ms(cyc.paper_total_ms)} raw`],
 ]));
 
 const demo = get('BM_MonitorCycleDemoScenarios/iterations:2');
