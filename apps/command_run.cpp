@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "live_view.hpp"
 #include "progress.hpp"
+#include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/core/number_format.hpp"
 #include "sweepwatch/scenario/replay.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
@@ -45,10 +46,12 @@ int run_scenario(const Args& a) {
     o.events = &std::cout;
   } else if (!a.events.empty()) {
     events_file.open(a.events);
+    if (!events_file) throw InputError(a.events, 0, "--events", "cannot open for writing");
     o.events = &events_file;
   }
   if (!a.timing_csv.empty()) {
     timing_file.open(a.timing_csv);
+    if (!timing_file) throw InputError(a.timing_csv, 0, "--timing", "cannot open for writing");
     o.timing_csv = &timing_file;
   }
   Progress progress(s.name, "frame", s.camera.frames.size(), 25, a.events != "-");

@@ -88,6 +88,8 @@ if(SWEEPWATCH_BUILD_APPS)
   sweepwatch_cli_test(cli.sweep_robot_missing_trajectory_exits_2 2 "${missing}.csv"
                       sweep-robot --trajectory ${missing}.csv -o ${CMAKE_CURRENT_BINARY_DIR}/never.sweep)
   sweepwatch_cli_test(cli.sweep_robot_without_trajectory_exits_2 2 "--trajectory" sweep-robot -o ${CMAKE_CURRENT_BINARY_DIR}/never.sweep)
+  sweepwatch_cli_test(cli.run_unwritable_events_exits_2 2 "${missing}/events.jsonl: --events: cannot open for writing"
+                      run ${scenario} --events ${missing}/events.jsonl)
   # Argument errors: CLI11's message, exit 2.
   sweepwatch_cli_test(cli.unknown_option_exits_2 2 "--no-such-option" run ${scenario} --no-such-option)
   sweepwatch_cli_test(cli.bad_option_value_exits_2 2 "--viewer-port" run ${scenario} --viewer-port 70000)
