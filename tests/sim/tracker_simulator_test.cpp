@@ -154,9 +154,7 @@ TEST(Evaluation, RunMetricsOfTheCleanHammeringContactRun) {
   ASSERT_TRUE(m.first_stop_s.has_value());
   EXPECT_NEAR(*m.first_stop_s, 1.116662, 1e-6);
   EXPECT_NEAR(m.lead_time_s, 1.839338, 1e-6);
-  EXPECT_TRUE(m.predicted);
-  EXPECT_FALSE(m.stopped_blind);
-  EXPECT_FALSE(m.missed);
+  EXPECT_EQ(m.outcome, RunOutcome::PredictedInTime);
   EXPECT_EQ(m.frames, 202U);
   EXPECT_EQ(m.stop_frames, 117U);
   EXPECT_EQ(m.warning_frames, 10U);
