@@ -41,14 +41,13 @@ sweepwatch_test(test_monitor
   monitor/monitor_test.cpp)
 target_compile_definitions(test_monitor PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_scenario
-  scenario/golden_events_test.cpp)
+  scenario/golden_events_test.cpp
+  scenario/format_event_test.cpp)
 target_link_libraries(test_scenario PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_scenario PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_sim
   sim/tracker_simulator_test.cpp)
 target_compile_definitions(test_sim PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-sweepwatch_test(test_scenario
-  scenario/format_event_test.cpp)
 sweepwatch_test(test_eval
   eval/run_outcome_test.cpp)
 sweepwatch_test(test_alloc
