@@ -108,6 +108,19 @@ RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot, const Event
   return m;
 }
 
+Scenario load_suite_run(const SuiteRun& run) {
+  Scenario s = load_scenario(run.scenario);
+  s.name = run.name;
+  if (run.tracker.model) {
+    TrackerModel m = *run.tracker.model;
+    m.rate_hz = s.camera_rate_hz;
+    m.seed = run.seed;
+    s.tracker = m;
+  }
+  place_human(s, Eigen::Isometry3d(Eigen::Translation3d(run.offset_m.x(), run.offset_m.y(), 0.0)));
+  return s;
+}
+
 Suite load_suite(const std::filesystem::path& path) {
   const std::string file = path.string();
   const YAML::Node root = detail::load_yaml_file(file);

@@ -72,6 +72,11 @@ struct Suite {
 /// Reads a suite file (README.md "Evaluation suite"). Throws InputError naming file, line, field.
 Suite load_suite(const std::filesystem::path& path);
 
+/// The scenario of one run of a suite, prepared as `sweepwatch eval` runs it: the scenario file
+/// loaded and named after the run, its tracker variant applied (at the scenario's camera rate,
+/// with the run's seed) and the person moved by the run's offset. Throws like load_scenario().
+Scenario load_suite_run(const SuiteRun& run);
+
 /// The five points of Table I on a UR5 at its home pose.
 enum class DitherPoint : std::uint8_t { Link2 = 0, Joint2, Joint3, Joint1, Joint5 };
 inline constexpr std::size_t kDitherPoints = 5;
