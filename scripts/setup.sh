@@ -11,6 +11,7 @@ PACKAGES=(
   libcpp-httplib-dev libssl-dev zlib1g-dev libbrotli-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfcl-dev liboctomap-dev libnanoflann-dev
+  pybind11-dev python3-pybind11 python3-numpy python3-dev
   chromium
 )
 

@@ -1,0 +1,76 @@
+// The evaluation: sweepwatch.evaluate(suite) runs every run of a suite file against its ground
+// truth, as `sweepwatch eval` does (without the dither test and the reports), and returns the
+// per-run metrics as dicts: the columns of runs.csv.
+
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+
+#include "binding.hpp"
+#include "sweepwatch/eval/evaluation.hpp"
+
+namespace sweepwatch::python {
+namespace {
+
+using namespace pybind11::literals;
+
+py::object optional_float(const std::optional<double>& v) { return v ? py::object(py::float_(*v)) : py::object(py::none()); }
+
+py::dict metrics_dict(const RunMetrics& r) {
+  py::dict d("name"_a = r.name, "true_contact"_a = r.true_contact, "first_contact"_a = r.true_contact ? py::object(py::float_(r.first_contact_s)) : py::none(),
+             "min_distance"_a = r.min_distance_m, "first_stop"_a = optional_float(r.first_stop_s),
+             "lead_time"_a = r.true_contact && r.first_stop_s ? py::object(py::float_(r.lead_time_s)) : py::none(),
+             "predicted"_a = r.predicted, "stopped_blind"_a = r.stopped_blind, "missed"_a = r.missed, "frames"_a = r.frames,
+             "stop_frames"_a = r.stop_frames, "false_alarm_frames"_a = r.false_alarm_frames, "warning_frames"_a = r.warning_frames,
+             "no_data_events"_a = r.no_data_events, "frames_rejected"_a = r.frames_rejected, "joints_repaired"_a = r.joints_repaired);
+  d["joints_occluded"] = r.tracker.joints_occluded;
+  d["joints_dropped"] = r.tracker.joints_dropped;
+  d["joints_wild"] = r.tracker.joints_wild;
+  d["total_ms_mean"] = r.timing.total.mean;
+  d["total_ms_p99"] = r.timing.total.p99;
+  return d;
+}
+
+}  // namespace
+
+void bind_eval(py::module_& m) {
+  m.def(
+      "evaluate",
+      [](const std::filesystem::path& suite_file, const std::function<void(std::size_t, std::size_t, const py::dict&)>& progress) {
+        Suite suite;
+        {
+          py::gil_scoped_release release;
+          suite = load_suite(suite_file);
+        }
+        std::map<std::filesystem::path, SweptVolume> robots;  // one robot sweep per scenario file, as `sweepwatch eval`
+        py::list out;
+        for (std::size_t i = 0; i < suite.runs.size(); ++i) {
+          RunMetrics metrics;
+          {
+            py::gil_scoped_release release;
+            const SuiteRun& run = suite.runs[i];
+            const Scenario s = load_suite_run(run);
+            auto it = robots.find(run.scenario);
+            if (it == robots.end()) it = robots.emplace(run.scenario, sweep_schedule(s)).first;
+            metrics = evaluate_run(s, it->second);
+          }
+          py::dict d = metrics_dict(metrics);
+          out.append(d);
+          if (progress) progress(i + 1, suite.runs.size(), d);
+        }
+        return out;
+      },
+      "suite"_a, "progress"_a = py::none(),
+      "Runs every run of an evaluation suite file (README.md, evaluation suite) against its ground truth, as `sweepwatch "
+      "eval` does without the dither test: a list of dicts, one per run, with the columns of runs.csv (name, true_contact, "
+      "first_contact, min_distance, first_stop, lead_time, predicted, stopped_blind, missed, frames, stop_frames, "
+      "false_alarm_frames, warning_frames, no_data_events, frames_rejected, joints_repaired, joints_occluded, "
+      "joints_dropped, joints_wild, total_ms_mean, total_ms_p99). progress(done, total, run) is called after each run.");
+}
+
+}  // namespace sweepwatch::python
