@@ -29,6 +29,14 @@ py::array_t<double> joints_array(const SkeletonFrame& f) {
   return a;
 }
 
+// One value per joint of a frame.
+template <typename T, typename F>
+py::array_t<T> per_joint(const SkeletonFrame& f, F&& value) {
+  py::array_t<T> a(static_cast<py::ssize_t>(kJointCount));
+  for (Joint j : kAllJoints) a.mutable_at(static_cast<py::ssize_t>(index(j))) = value(f[j]);
+  return a;
+}
+
 // Per-frame arrays of a recording: one column of every frame.
 template <typename T, typename F>
 py::array_t<T> per_joint(const Recording& r, F&& value) {
@@ -111,27 +119,18 @@ void bind_frames(py::module_& m) {
       .def_readwrite("person", &SkeletonFrame::person_id)
       .def_property_readonly("joints", &joints_array, "(18, 3) float64 positions, metres; NaN rows for missing joints (a copy)")
       .def_property_readonly(
-          "confidence",
-          [](const SkeletonFrame& f) {
-            py::array_t<float> a(static_cast<py::ssize_t>(kJointCount));
-            for (Joint j : kAllJoints) a.mutable_at(static_cast<py::ssize_t>(index(j))) = f[j].confidence;
-            return a;
-          },
+          "confidence", [](const SkeletonFrame& f) { return per_joint<float>(f, [](const JointState& s) { return s.confidence; }); },
           "(18,) float32 in [0, 1]; 0 for missing and repaired joints")
       .def_property_readonly(
           "status",
           [](const SkeletonFrame& f) {
-            py::array_t<std::uint8_t> a(static_cast<py::ssize_t>(kJointCount));
-            for (Joint j : kAllJoints) a.mutable_at(static_cast<py::ssize_t>(index(j))) = static_cast<std::uint8_t>(f[j].status);
-            return a;
+            return per_joint<std::uint8_t>(f, [](const JointState& s) { return static_cast<std::uint8_t>(s.status); });
           },
           "(18,) uint8: sweepwatch.MISSING, OBSERVED or REPAIRED")
       .def_property_readonly(
           "mapped_to",
           [](const SkeletonFrame& f) {
-            py::array_t<std::uint8_t> a(static_cast<py::ssize_t>(kJointCount));
-            for (Joint j : kAllJoints) a.mutable_at(static_cast<py::ssize_t>(index(j))) = static_cast<std::uint8_t>(f[j].mapped_to);
-            return a;
+            return per_joint<std::uint8_t>(f, [](const JointState& s) { return static_cast<std::uint8_t>(s.mapped_to); });
           },
           "(18,) uint8: the joint each repaired joint was given the position (or rule) of; itself otherwise")
       .def_property_readonly("mapping", &mapping_of, "{repaired joint: the joint it was mapped to}, e.g. {'r_wrist': 'r_elbow'}")
