@@ -178,7 +178,8 @@ class MonitorInput(unittest.TestCase):
 
         t = threading.Thread(target=worker)
         t.start()
-        probe = frames[-1]
+        probe = frames[0].copy()  # earlier than every frame of the worker: dropped, it never moves the clock on
+        probe.t = frames[0].t - 10.0
         while not done.is_set():
             try:
                 m.process(probe)
