@@ -33,20 +33,6 @@ struct Args {
   bool no_reports = false;
 };
 
-// The scenario of one suite run: its placement and tracker variant applied.
-Scenario scenario_of(const SuiteRun& run) {
-  Scenario s = load_scenario(run.scenario);
-  s.name = run.name;
-  if (run.tracker.model) {
-    TrackerModel m = *run.tracker.model;
-    m.rate_hz = s.camera_rate_hz;
-    m.seed = run.seed;
-    s.tracker = m;
-  }
-  place_human(s, Eigen::Isometry3d(Eigen::Translation3d(run.offset_m.x(), run.offset_m.y(), 0.0)));
-  return s;
-}
-
 int run_eval(const Args& a) {
   const Suite suite = load_suite(a.suite);
   const std::filesystem::path reports = std::filesystem::path(a.output) / "reports";
@@ -57,7 +43,7 @@ int run_eval(const Args& a) {
   Progress progress("eval", "run", suite.runs.size());
   for (const SuiteRun& run : suite.runs) {
     progress.update(runs.size(), run.name);
-    const Scenario s = scenario_of(run);
+    const Scenario s = load_suite_run(run);
     auto it = robots.find(run.scenario.string());
     if (it == robots.end()) it = robots.emplace(run.scenario.string(), sweep_schedule(s)).first;
     if (a.no_reports) {
