@@ -104,6 +104,7 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   // Filter (§3.2), carry briefly hidden joints, repair the rest (§3.4).
   event_.repaired = frame;
   event_.clean = CleanResult{};
+  event_.clean.face_points_dropped = drop_wild_face_points(event_.repaired);
   event_.clean.filter = check_plausibility(event_.repaired, settings_.profile);
   if (event_.clean.filter.accepted()) {
     const std::uint8_t carried = carry_.carry(event_.repaired, t, checker_);

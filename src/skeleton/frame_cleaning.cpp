@@ -6,6 +6,7 @@ namespace sweepwatch {
 
 CleanResult clean_frame(SkeletonFrame& frame, const BodyProfile& profile) noexcept {
   CleanResult r;
+  r.face_points_dropped = drop_wild_face_points(frame);
   r.filter = check_plausibility(frame, profile);
   if (r.filter.accepted()) r.repair = repair(frame, profile);
   return r;

@@ -36,4 +36,21 @@ FilterResult check_plausibility(const SkeletonFrame& frame, const BodyProfile& p
   return r;
 }
 
+std::uint8_t drop_wild_face_points(SkeletonFrame& frame) noexcept {
+  const JointState& neck = frame[Joint::Neck];
+  if (!neck.observed() || !neck.position.allFinite()) return 0;
+  std::uint8_t dropped = 0;
+  for (Joint j : {Joint::Nose, Joint::REye, Joint::LEye, Joint::REar, Joint::LEar}) {
+    if (!frame[j].observed()) continue;
+    // |p − neck| > limit, written so that a coordinate of 1e308 (whose squared norm overflows)
+    // is far, and a NaN is left to the filter's non-finite check.
+    const Eigen::Vector3d d = frame[j].position - neck.position;
+    if (d.cwiseAbs().maxCoeff() > kMaxHeadPointFromNeck_m || d.norm() > kMaxHeadPointFromNeck_m) {
+      frame.clear(j);
+      ++dropped;
+    }
+  }
+  return dropped;
+}
+
 }  // namespace sweepwatch

@@ -1,5 +1,6 @@
 #include "sweepwatch/monitor/monitor.hpp"
 
+#include <algorithm>
 #include <random>
 #include <sstream>
 
@@ -195,6 +196,35 @@ TEST(Monitor, HiddenJointKeepsItsOffsetForTheCarryTimeThenFallsBackToItsParent) 
   const MonitorEvent& late = kept.process(hidden);  // 150 ms later, still hidden
   EXPECT_EQ(late.repaired[Joint::RWrist].mapped_to, Joint::RWrist);
   EXPECT_TRUE(late.repaired[Joint::RWrist].position.isApprox(hidden[Joint::RElbow].position + offset, 1e-12));
+}
+
+// Verdicts of the scenario's camera frames, one per frame (ticks left out).
+std::vector<Verdict> frame_verdicts(const Scenario& s, const SweptVolume& robot) {
+  std::vector<Verdict> out;
+  ReplayOptions o;
+  o.on_event = [&](const MonitorEvent& e, const Monitor&, const SkeletonFrame*) {
+    if (e.has_frame) out.push_back(e.verdict);
+  };
+  replay(s, robot, o);
+  return out;
+}
+
+TEST(Monitor, OneWildEyeCannotTurnStopsIntoClears) {
+  // A single eye at 1e308 m was accepted (the paper's segments leave the face unjudged) and read
+  // `clear` on 16 frames where the clean run stops. Now the wild eye is dropped (the other eye
+  // still makes the head frame) and every frame's verdict is the clean run's.
+  Scenario s = load_scenario(scenario_file("fig7-still-robot-touched"));
+  const SweptVolume robot = sweep_schedule(s);
+  const std::vector<Verdict> clean = frame_verdicts(s, robot);
+  const auto first_stop = static_cast<std::size_t>(std::find(clean.begin(), clean.end(), Verdict::Stop) - clean.begin());
+  ASSERT_LT(first_stop, clean.size());
+  ASSERT_GT(first_stop, 3U);
+  const std::size_t k = first_stop - 3;
+  SkeletonFrame& f = s.camera.frames[k];
+  f.observe(Joint::REye, Eigen::Vector3d(1e308, f[Joint::REye].position.y(), f[Joint::REye].position.z()));
+  const std::vector<Verdict> wild = frame_verdicts(s, robot);
+  ASSERT_EQ(wild.size(), clean.size());
+  for (std::size_t i = 0; i < clean.size(); ++i) EXPECT_EQ(wild[i], clean[i]) << "frame " << i;
 }
 
 TEST(Monitor, TimeGoingBackwardsIsDropped) {

@@ -101,6 +101,35 @@ TEST(PlausibilityFilter, NonFinitePositionIsRejected) {
   EXPECT_EQ(r.joint, Joint::LElbow);
 }
 
+TEST(PlausibilityFilter, AFacePointOutOfReachOfTheNeckIsDropped) {
+  // The paper's segments leave the face unjudged; an eye at 1e308 m was accepted. A face point
+  // more than 0.5 m from the neck is no head: it is dropped (missing), the frame is kept.
+  const BodyProfile p = default_adult_profile();
+  for (const Eigen::Vector3d& wild : {Eigen::Vector3d(1e308, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 0.51)}) {
+    SkeletonFrame f = test::cmu_walk().frames[100];
+    f.observe(Joint::LEar, f[Joint::Neck].position + wild);
+    EXPECT_EQ(drop_wild_face_points(f), 1);
+    EXPECT_TRUE(f[Joint::LEar].missing());
+    for (Joint j : kAllJoints) {
+      if (j != Joint::LEar) {
+        EXPECT_TRUE(f[j].observed()) << joint_name(j);
+      }
+    }
+    EXPECT_TRUE(check_plausibility(f, p).accepted());
+  }
+  SkeletonFrame near = test::cmu_walk().frames[100];
+  near.observe(Joint::REar, near[Joint::Neck].position + Eigen::Vector3d(0.0, 0.3, 0.35));  // 0.461 m: still a head
+  EXPECT_EQ(drop_wild_face_points(near), 0);
+  SkeletonFrame headless = test::cmu_walk().frames[100];
+  headless.clear(Joint::Neck);  // no neck to measure from: left to repair, which needs the neck
+  headless.observe(Joint::REye, headless[Joint::REye].position + Eigen::Vector3d(0.0, 0.0, 2.0));
+  EXPECT_EQ(drop_wild_face_points(headless), 0);
+  SkeletonFrame nan = test::cmu_walk().frames[100];
+  nan.observe(Joint::Nose, Eigen::Vector3d(std::nan(""), 0.0, 0.0));  // not far: non-finite, which the filter rejects
+  EXPECT_EQ(drop_wild_face_points(nan), 0);
+  EXPECT_EQ(check_plausibility(nan, p).status, FilterStatus::NonFinitePosition);
+}
+
 TEST(PlausibilityFilter, RealCmuClipsPassTheDefaultProfile) {
   const BodyProfile p = default_adult_profile();
   for (const char* clip : {"mocap/cmu/07_01.bvh", "mocap/cmu/79_13.bvh", "mocap/cmu/62_08.bvh", "mocap/bvh11/scaled_131_01.bvh"}) {

@@ -14,11 +14,13 @@ namespace sweepwatch {
 struct [[nodiscard]] CleanResult {
   FilterResult filter;
   RepairResult repair;  ///< only meaningful when the filter accepted
+  std::uint8_t face_points_dropped = 0;  ///< wild face points removed before the filter (drop_wild_face_points)
 
   [[nodiscard]] bool accepted() const noexcept { return filter.accepted() && repair.ok(); }
 };
 
-/// Filters `frame`, and repairs it in place when the filter accepts it. Allocation-free.
+/// Drops wild face points, filters `frame`, and repairs it in place when the filter accepts it.
+/// Allocation-free.
 CleanResult clean_frame(SkeletonFrame& frame, const BodyProfile& profile) noexcept;
 
 /// Short reason for a rejected frame, grouped for counting: "r_forearm out of tolerance",
