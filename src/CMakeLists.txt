@@ -4,6 +4,7 @@ add_library(sweepwatch_core
   core/text_reader.cpp
   core/yaml_reader.cpp
   core/number_format.cpp
+  core/value_range.cpp
   skeleton/joint.cpp
   skeleton/skeleton_frame.cpp
   skeleton/body_profile.cpp
@@ -36,6 +37,7 @@ add_library(sweepwatch_core
   prediction/hidden_joint_carry.cpp
   prediction/constant_velocity_predictor.cpp
   monitor/monitor.cpp
+  monitor/setting_ranges.cpp
   sim/ground_truth.cpp
   sim/tracker_simulator.cpp
   scenario/scenario.cpp

@@ -42,7 +42,8 @@ sweepwatch_test(test_monitor
 target_compile_definitions(test_monitor PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_scenario
   scenario/golden_events_test.cpp
-  scenario/format_event_test.cpp)
+  scenario/format_event_test.cpp
+  scenario/setting_ranges_test.cpp)
 target_link_libraries(test_scenario PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_scenario PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_sim

@@ -63,6 +63,15 @@ double YamlReader::positive_or(const YAML::Node& parent, const std::string& key,
   return n ? positive(n, path) : fallback;
 }
 
+double YamlReader::number_in(const YAML::Node& parent, const std::string& key, const std::string& path, double fallback,
+                             const ValueRange& range) const {
+  const YAML::Node n = child(parent, key, path);
+  if (!n) return fallback;
+  const double v = number(n, path);
+  if (!range.contains(v)) throw InputError(file_, line(n), path, range.describe());
+  return v;
+}
+
 double YamlReader::positive(const YAML::Node& n, const std::string& path) const {
   const double v = number(n, path);
   if (!(v > 0.0)) throw InputError(file_, line(n), path, "must be > 0");

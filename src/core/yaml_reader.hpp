@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "sweepwatch/core/input_error.hpp"
+#include "sweepwatch/core/value_range.hpp"
 
 namespace sweepwatch::detail {
 
@@ -58,6 +59,10 @@ class YamlReader {
   [[nodiscard]] double positive(const YAML::Node& parent, const std::string& key, const std::string& path) const;
   /// parent[key] as a finite number > 0, `fallback` when the key is absent.
   [[nodiscard]] double positive_or(const YAML::Node& parent, const std::string& key, const std::string& path, double fallback) const;
+  /// parent[key] as a finite number inside `range` (the range's words when outside: "must lie in
+  /// [0, 0.3] m"), `fallback` when the key is absent (not checked: the caller's default).
+  [[nodiscard]] double number_in(const YAML::Node& parent, const std::string& key, const std::string& path, double fallback,
+                                 const ValueRange& range) const;
   /// A list of exactly `count` finite numbers ("expected a list of N numbers"; an element's field
   /// is "PATH[i]").
   [[nodiscard]] std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::size_t count) const;

@@ -123,6 +123,13 @@ Scenario load_suite_run(const SuiteRun& run) {
   return s;
 }
 
+namespace {
+
+constexpr ValueRange kNoiseScaleRange{0.0, 10.0, ""};
+constexpr std::size_t kMaxDitherRuns = 1000;  // per location: 1000 × 5 locations is hours already
+
+}  // namespace
+
 Suite load_suite(const std::filesystem::path& path) {
   const std::string file = path.string();
   const detail::YamlReader y(file);
@@ -153,12 +160,13 @@ Suite load_suite(const std::filesystem::path& path) {
         TrackerModel m;
         if (v["camera"]) m.camera_position = y.vec3(v["camera"], base + ".camera");
         if (v["look_at"]) m.look_at = y.vec3(v["look_at"], base + ".look_at");
-        const double scale = y.number_or(v, "noise_scale", base + ".noise_scale", 1.0);
+        // 10× the default noise (8-20 mm) is 8-20 cm: far past any tracker worth evaluating.
+        const double scale = y.number_in(v, "noise_scale", base + ".noise_scale", 1.0, kNoiseScaleRange);
         m.noise_torso_m *= scale;
         m.noise_limb_m *= scale;
         m.noise_extremity_m *= scale;
-        m.dropout_probability = y.number_or(v, "dropout", base + ".dropout", m.dropout_probability);
-        m.wild_probability = y.number_or(v, "wild", base + ".wild", m.wild_probability);
+        m.dropout_probability = y.number_in(v, "dropout", base + ".dropout", m.dropout_probability, kProbabilityRange);
+        m.wild_probability = y.number_in(v, "wild", base + ".wild", m.wild_probability, kProbabilityRange);
         tv.model = m;
         for (std::size_t k = 0; k < seeds.size(); ++k)
           tv.seeds.push_back(y.as<std::uint64_t>(seeds[k], base + ".seeds[" + std::to_string(k) + "]", "a non-negative integer"));
@@ -186,7 +194,11 @@ Suite load_suite(const std::filesystem::path& path) {
       suite.dither = y.as<bool>(d, "dither", "true or false");
     } else {
       suite.dither = true;
-      if (d["runs"]) suite.dither_runs = y.as<std::size_t>(d["runs"], "dither.runs", "a positive integer");
+      if (d["runs"]) {
+        suite.dither_runs = y.as<std::size_t>(d["runs"], "dither.runs", "a positive integer");
+        if (suite.dither_runs < 1 || suite.dither_runs > kMaxDitherRuns)
+          throw InputError(file, y.line(d["runs"]), "dither.runs", "must lie in [1, " + std::to_string(kMaxDitherRuns) + "]");
+      }
     }
   }
   if (suite.runs.empty()) throw InputError(file, 0, "scenarios", "no runs");

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sweepwatch/human/boundary_curves.hpp"
+#include "sweepwatch/monitor/setting_ranges.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -26,10 +27,17 @@ std::size_t expected_voxels(double spacing) noexcept {
   return static_cast<std::size_t>(262144.0 * std::max(1.0, scale));
 }
 
+// The settings, once every one is inside its documented range (setting_ranges.hpp): checked
+// before any member is built from them (the checker's offsets grow with the margin's cube).
+const MonitorSettings& within_ranges(const MonitorSettings& settings) {
+  if (const std::string problem = monitor_settings_problem(settings); !problem.empty()) throw std::invalid_argument(problem);
+  return settings;
+}
+
 }  // namespace
 
 Monitor::Monitor(const MonitorSettings& settings, const SweptVolume& robot)
-    : settings_(settings),
+    : settings_(within_ranges(settings)),
       robot_(robot),
       checker_(settings.grid_spacing_m, settings.collision),
       human_(settings.grid_spacing_m),
@@ -41,8 +49,6 @@ Monitor::Monitor(const MonitorSettings& settings, const SweptVolume& robot)
   if (std::abs(robot.spacing() - settings.grid_spacing_m) > 1e-12)
     throw std::invalid_argument("robot sweep grid " + std::to_string(robot.spacing()) + " m differs from the monitor grid " +
                                 std::to_string(settings.grid_spacing_m) + " m");
-  if (!(settings.stale_timeout_s > 0.0)) throw std::invalid_argument("stale timeout must be > 0 s");
-  if (!(settings.stop_horizon_s >= 0.0)) throw std::invalid_argument("stop horizon must be >= 0 s");
   const std::size_t n = expected_voxels(settings.grid_spacing_m);
   human_.reserve(n, n);
   human_.reserve_dense(kDenseCells);

@@ -89,6 +89,14 @@ std::string format_event(const MonitorEvent& e) {
 }
 
 ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const ReplayOptions& o) {
+  const std::vector<SkeletonFrame>& frames = scenario.camera.frames;
+  if (frames.empty()) throw std::invalid_argument("replay: the scenario's camera delivered no frame");
+  if (!(scenario.camera_rate_hz >= kCameraRateRange.min && scenario.camera_rate_hz <= kCameraRateRange.max))
+    throw std::invalid_argument("replay: camera rate " + std::to_string(scenario.camera_rate_hz) + " Hz " + kCameraRateRange.describe());
+  // At most kMaxScenarioSpan_s × the rate events: what a run may write is bounded.
+  if (const double span = frames.back().timestamp - frames.front().timestamp; !(span <= kMaxScenarioSpan_s))
+    throw std::invalid_argument("replay: the camera frames span " + std::to_string(span) + " s, more than a scenario may (" +
+                                std::to_string(kMaxScenarioSpan_s) + " s)");
   Monitor monitor(scenario.monitor, robot);
   ReplaySummary sum;
   sum.scenario = scenario.name;
@@ -96,7 +104,7 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
   const double period = 1.0 / scenario.camera_rate_hz;
   if (o.timing_csv != nullptr) *o.timing_csv << "seq,t,filter_repair_ms,curves_ms,sweep_ms,check_ms,total_ms\n";
   const auto wall0 = std::chrono::steady_clock::now();
-  const double t0 = scenario.camera.frames.front().timestamp;
+  const double t0 = frames.front().timestamp;
   auto emit = [&](const MonitorEvent& e, const SkeletonFrame* input) {
     ++sum.events;
     if (e.verdict == Verdict::Stop) {
@@ -115,10 +123,16 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
     if (o.on_event) o.on_event(e, monitor, input);
   };
   double last_time = -std::numeric_limits<double>::infinity();
-  for (const SkeletonFrame& f : scenario.camera.frames) {
-    // Clock ticks across a gap in the data, one camera period apart.
-    for (double tick = last_time + period; std::isfinite(last_time) && tick < f.timestamp - 0.5 * period; tick += period)
-      emit(monitor.tick(tick), nullptr);
+  for (const SkeletonFrame& f : frames) {
+    // Clock ticks across a gap in the data, one camera period apart: tick k at last + k·period,
+    // a fresh product each time, so the clock advances by construction; the span bound above
+    // caps their number.
+    if (std::isfinite(last_time))
+      for (std::uint64_t k = 1;; ++k) {
+        const double tick = last_time + static_cast<double>(k) * period;
+        if (!(tick < f.timestamp - 0.5 * period && tick > last_time)) break;
+        emit(monitor.tick(tick), nullptr);
+      }
     if (o.realtime) std::this_thread::sleep_until(wall0 + std::chrono::duration<double>(f.timestamp - t0));
     const MonitorEvent& e = monitor.process(f);
     last_time = f.timestamp;

@@ -9,6 +9,7 @@
 
 #include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/io/source.hpp"
+#include "sweepwatch/monitor/setting_ranges.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -87,37 +88,33 @@ Scenario load_scenario(const std::filesystem::path& path) {
   // Monitor settings first: the prediction shift sets the scenario's end.
   MonitorSettings& m = s.monitor;
   if (const YAML::Node mon = y.section(root["monitor"], "monitor")) {
-    m.grid_spacing_m = y.number_or(mon, "grid", "monitor.grid", m.grid_spacing_m);
-    if (m.grid_spacing_m < kMinGridSpacing_m - 1e-12 || m.grid_spacing_m > kMaxGridSpacing_m + 1e-12)
-      throw InputError(file, Yaml::line(mon["grid"]), "monitor.grid", "must lie in 0.005-0.050 m");
+    m.grid_spacing_m = y.number_in(mon, "grid", "monitor.grid", m.grid_spacing_m, kGridSpacingRange);
     if (mon["prediction"]) {
       const auto mode = y.as<std::string>(mon["prediction"], "monitor.prediction", "paper, none or constant-velocity");
       if (!prediction_mode_from_name(mode, m.prediction.mode))
         throw InputError(file, Yaml::line(mon["prediction"]), "monitor.prediction", "expected paper, none or constant-velocity");
     }
-    m.prediction.shift_s = y.positive_or(mon, "prediction_shift", "monitor.prediction_shift", m.prediction.shift_s);
-    m.prediction.max_speed_mps = y.positive_or(mon, "max_prediction_speed", "monitor.max_prediction_speed", m.prediction.max_speed_mps);
-    m.prediction.velocity_time_constant_s =
-        y.positive_or(mon, "velocity_time_constant", "monitor.velocity_time_constant", m.prediction.velocity_time_constant_s);
-    m.carry.hidden_s = y.number_or(mon, "carry_hidden", "monitor.carry_hidden", m.carry.hidden_s);
-    if (m.carry.hidden_s < 0.0) throw InputError(file, Yaml::line(mon["carry_hidden"]), "monitor.carry_hidden", "must be >= 0 s");
+    PredictionSettings& p = m.prediction;
+    p.shift_s = y.number_in(mon, "prediction_shift", "monitor.prediction_shift", p.shift_s, kPredictionShiftRange);
+    p.max_speed_mps = y.number_in(mon, "max_prediction_speed", "monitor.max_prediction_speed", p.max_speed_mps, kMaxPredictionSpeedRange);
+    p.velocity_time_constant_s = y.number_in(mon, "velocity_time_constant", "monitor.velocity_time_constant",
+                                             p.velocity_time_constant_s, kVelocityTimeConstantRange);
+    p.limb_horizon_s = y.number_in(mon, "limb_horizon", "monitor.limb_horizon", p.limb_horizon_s, kLimbHorizonRange);
+    m.carry.hidden_s = y.number_in(mon, "carry_hidden", "monitor.carry_hidden", m.carry.hidden_s, kCarryHiddenRange);
     if (mon["carry_hands"]) m.carry.hands_while_hidden = y.as<bool>(mon["carry_hands"], "monitor.carry_hands", "true or false");
-    m.carry.near_robot_m = y.number_or(mon, "carry_near_robot", "monitor.carry_near_robot", m.carry.near_robot_m);
-    m.prediction.limb_horizon_s = y.positive_or(mon, "limb_horizon", "monitor.limb_horizon", m.prediction.limb_horizon_s);
-    m.stale_timeout_s = y.positive_or(mon, "stale_timeout", "monitor.stale_timeout", m.stale_timeout_s);
-    m.stop_horizon_s = y.number_or(mon, "stop_horizon", "monitor.stop_horizon", m.stop_horizon_s);
-    m.collision.safety_margin_m = y.number_or(mon, "safety_margin", "monitor.safety_margin", 0.0);
-    m.collision.time_tolerance_s = y.number_or(mon, "time_tolerance", "monitor.time_tolerance", 0.0);
+    m.carry.near_robot_m = y.number_in(mon, "carry_near_robot", "monitor.carry_near_robot", m.carry.near_robot_m, kCarryNearRobotRange);
+    m.stale_timeout_s = y.number_in(mon, "stale_timeout", "monitor.stale_timeout", m.stale_timeout_s, kStaleTimeoutRange);
+    m.stop_horizon_s = y.number_in(mon, "stop_horizon", "monitor.stop_horizon", m.stop_horizon_s, kStopHorizonRange);
+    m.collision.safety_margin_m = y.number_in(mon, "safety_margin", "monitor.safety_margin", 0.0, kSafetyMarginRange);
+    m.collision.time_tolerance_s = y.number_in(mon, "time_tolerance", "monitor.time_tolerance", 0.0, kTimeToleranceRange);
     if (mon["caps"]) m.sweep.caps = y.as<bool>(mon["caps"], "monitor.caps", "true or false");
-    if (m.stop_horizon_s < 0 || m.collision.safety_margin_m < 0 || m.collision.time_tolerance_s < 0)
-      throw InputError(file, Yaml::line(mon), "monitor", "stop_horizon, safety_margin and time_tolerance must be >= 0");
     if (mon["profile"]) m.profile = load_body_profile(y.relative_path(mon["profile"], "monitor.profile"));
   }
 
   // Human.
   const YAML::Node h = y.section(y.require(root, "human", "human"), "human");
   SourceOptions so;
-  if (h["rate"]) so.rate_hz = y.positive_or(h, "rate", "human.rate", 30.0);
+  if (h["rate"]) so.rate_hz = y.number_in(h, "rate", "human.rate", 30.0, kSourceRateRange);
   so.T_world_source = placement(y, h, "placement", "human.placement");
   Recording rec = read_source(y.relative_path(y.require(h, "source", "human.source"), "human.source"), so);
   const double first = rec.frames.front().timestamp;
@@ -129,7 +126,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
     clip1 = first + c[1];
     if (!(clip1 > clip0)) throw InputError(file, Yaml::line(h["clip"]), "human.clip", "end must be after start");
   }
-  const double start = y.number_or(h, "start_time", "human.start_time", 0.0);
+  const double start = y.number_in(h, "start_time", "human.start_time", 0.0, kScenarioTimeRange);
   s.human.source = rec.source;
   s.human.format = rec.format;
   s.human.nominal_rate_hz = rec.nominal_rate_hz;
@@ -139,28 +136,35 @@ Scenario load_scenario(const std::filesystem::path& path) {
     s.human.frames.push_back(f);
   }
   if (s.human.frames.size() < 2) throw InputError(file, Yaml::line(h), "human.clip", "fewer than two frames");
-  s.camera_rate_hz = y.positive_or(h, "camera_rate", "human.camera_rate", rec.nominal_rate_hz > 0 ? rec.nominal_rate_hz : 30.0);
+  const double recorded_rate = rec.nominal_rate_hz > 0 ? std::clamp(rec.nominal_rate_hz, kCameraRateRange.min, kCameraRateRange.max) : 30.0;
+  s.camera_rate_hz = y.number_in(h, "camera_rate", "human.camera_rate", recorded_rate, kCameraRateRange);
+  if (const double span = s.human.frames.back().timestamp - s.human.frames.front().timestamp; !(span <= kMaxScenarioSpan_s))
+    throw InputError(file, Yaml::line(h), "human.clip",
+                     "spans " + std::to_string(span) + " s; a scenario spans at most " + std::to_string(kMaxScenarioSpan_s) + " s");
   if (const YAML::Node tr = y.section(h["tracker"], "human.tracker")) {
     TrackerModel t;
     t.rate_hz = s.camera_rate_hz;
     if (tr["camera"]) t.camera_position = y.vec3(tr["camera"], "human.tracker.camera");
     if (tr["look_at"]) t.look_at = y.vec3(tr["look_at"], "human.tracker.look_at");
-    t.noise_torso_m = y.number_or(tr, "noise_torso", "human.tracker.noise_torso", t.noise_torso_m);
-    t.noise_limb_m = y.number_or(tr, "noise_limb", "human.tracker.noise_limb", t.noise_limb_m);
-    t.noise_extremity_m = y.number_or(tr, "noise_extremity", "human.tracker.noise_extremity", t.noise_extremity_m);
-    t.dropout_probability = y.number_or(tr, "dropout", "human.tracker.dropout", t.dropout_probability);
-    t.wild_probability = y.number_or(tr, "wild", "human.tracker.wild", t.wild_probability);
-    t.occlusion_edge_m = y.number_or(tr, "occlusion_edge", "human.tracker.occlusion_edge", t.occlusion_edge_m);
+    t.noise_torso_m = y.number_in(tr, "noise_torso", "human.tracker.noise_torso", t.noise_torso_m, kTrackerNoiseRange);
+    t.noise_limb_m = y.number_in(tr, "noise_limb", "human.tracker.noise_limb", t.noise_limb_m, kTrackerNoiseRange);
+    t.noise_extremity_m = y.number_in(tr, "noise_extremity", "human.tracker.noise_extremity", t.noise_extremity_m, kTrackerNoiseRange);
+    t.dropout_probability = y.number_in(tr, "dropout", "human.tracker.dropout", t.dropout_probability, kProbabilityRange);
+    t.wild_probability = y.number_in(tr, "wild", "human.tracker.wild", t.wild_probability, kProbabilityRange);
+    t.occlusion_edge_m = y.number_in(tr, "occlusion_edge", "human.tracker.occlusion_edge", t.occlusion_edge_m, kOcclusionEdgeRange);
     if (tr["occlusion"]) t.occlusion = y.as<bool>(tr["occlusion"], "human.tracker.occlusion", "true or false");
     if (tr["seed"]) t.seed = y.as<std::uint64_t>(tr["seed"], "human.tracker.seed", "a non-negative integer");
-    for (double v : {t.noise_torso_m, t.noise_limb_m, t.noise_extremity_m, t.occlusion_edge_m})
-      if (v < 0.0) throw InputError(file, Yaml::line(tr), "human.tracker", "noise and edge widths must be >= 0 m");
-    for (double v : {t.dropout_probability, t.wild_probability})
-      if (v < 0.0 || v > 1.0) throw InputError(file, Yaml::line(tr), "human.tracker", "probabilities must lie in [0, 1]");
     s.tracker = t;
   }
   s.camera = at_camera_rate(s.human, s.camera_rate_hz);
-  if (!root["monitor"] || !root["monitor"]["stale_timeout"]) m.stale_timeout_s = 3.0 / s.camera_rate_hz;
+  if (!root["monitor"] || !root["monitor"]["stale_timeout"]) {
+    m.stale_timeout_s = 3.0 / s.camera_rate_hz;
+  } else if (m.stale_timeout_s > kMaxStaleTimeoutPeriods / s.camera_rate_hz + 1e-12) {
+    throw InputError(file, Yaml::line(root["monitor"]["stale_timeout"]), "monitor.stale_timeout",
+                     "must be at most " + std::to_string(static_cast<int>(kMaxStaleTimeoutPeriods)) + " camera periods (" +
+                         std::to_string(kMaxStaleTimeoutPeriods / s.camera_rate_hz) + " s at " + std::to_string(s.camera_rate_hz) +
+                         " Hz)");
+  }
   s.t_begin = s.camera.frames.front().timestamp;
   s.t_end = s.camera.frames.back().timestamp + (m.prediction.mode != PredictionMode::None ? m.prediction.shift_s : 0.0) + 0.1;
 
@@ -179,8 +183,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
     }
   }
   s.robot.T_world_base = placement(y, r, "base", "robot.base");
-  s.robot_margin_m = y.number_or(r, "margin", "robot.margin", 0.0);
-  if (s.robot_margin_m < 0.0) throw InputError(file, Yaml::line(r["margin"]), "robot.margin", "must be >= 0 m");
+  s.robot_margin_m = y.number_in(r, "margin", "robot.margin", 0.0, kRobotMarginRange);
   const YAML::Node tasks = y.require(r, "tasks", "robot.tasks");
   if (!tasks.IsSequence() || tasks.size() == 0) throw InputError(file, Yaml::line(tasks), "robot.tasks", "expected a list of tasks");
   TaskSchedule planned;
@@ -190,10 +193,10 @@ Scenario load_scenario(const std::filesystem::path& path) {
     const YAML::Node t = y.section(tasks[i], base);
     RobotTask task;
     task.name = t["name"] ? y.as<std::string>(t["name"], base + ".name", "a string") : "task " + std::to_string(i + 1);
-    task.start_time_s = y.number_or(t, "start_time", base + ".start_time", cursor);
+    task.start_time_s = y.number_in(t, "start_time", base + ".start_time", cursor, kScenarioTimeRange);
     if (t["hold"]) {
       const std::vector<double> q = y.numbers(t["hold"], base + ".hold", kRobotDof);
-      const double duration = y.positive_or(t, "duration", base + ".duration", 1.0);
+      const double duration = y.number_in(t, "duration", base + ".duration", 1.0, kHoldDurationRange);
       JointVector qv;
       for (std::size_t k = 0; k < kRobotDof; ++k) qv[static_cast<Eigen::Index>(k)] = q[k];
       task = hold(qv, task.start_time_s, task.start_time_s + duration, task.name);
@@ -210,6 +213,8 @@ Scenario load_scenario(const std::filesystem::path& path) {
     if (!planned.empty() && task.start_time_s < planned.back().start_time_s + planned.back().trajectory.duration() - 1e-9)
       throw InputError(file, Yaml::line(t), base + ".start_time", "overlaps the previous task");
     cursor = task.start_time_s + task.trajectory.duration();
+    if (!kScenarioTimeRange.contains(cursor))
+      throw InputError(file, Yaml::line(t), base, "ends at " + std::to_string(cursor) + " s: the schedule's clock " + kScenarioTimeRange.describe());
     planned.push_back(std::move(task));
   }
   // Fill every gap with the robot holding its pose: before the first task, between tasks, after.

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "sweepwatch/core/value_range.hpp"
 #include "sweepwatch/io/recording.hpp"
 #include "sweepwatch/monitor/monitor.hpp"
 #include "sweepwatch/robot/joint_trajectory.hpp"
@@ -15,6 +16,22 @@
 #include "sweepwatch/sim/tracker_simulator.hpp"
 
 namespace sweepwatch {
+
+/// The documented ranges of the scenario's own settings (README.md, "Settings and their ranges";
+/// the monitor's are in monitor/setting_ranges.hpp). A camera at 3e38 Hz or a clock at 1e15 s
+/// (where a camera period is below the double's resolution) would make the replay loop without
+/// end; a 10 m robot margin would take gigabytes.
+inline constexpr ValueRange kCameraRateRange{1.0, 240.0, "Hz"};
+inline constexpr ValueRange kSourceRateRange{1.0, 1000.0, "Hz"};
+inline constexpr ValueRange kRobotMarginRange{0.0, 0.30, "m"};
+/// Start times and every task's end: ±11.6 days, where a double still resolves 2e-10 s.
+inline constexpr ValueRange kScenarioTimeRange{-1e6, 1e6, "s"};
+inline constexpr ValueRange kHoldDurationRange{0.0, 3600.0, "s", true};
+/// From the first camera frame to the last: the replay emits at most span × rate events.
+inline constexpr double kMaxScenarioSpan_s = 3600.0;
+inline constexpr ValueRange kTrackerNoiseRange{0.0, 0.5, "m"};
+inline constexpr ValueRange kOcclusionEdgeRange{0.0, 1.0, "m"};
+inline constexpr ValueRange kProbabilityRange{0.0, 1.0, ""};
 
 struct Scenario {
   std::string name;

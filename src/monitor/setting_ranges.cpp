@@ -1,0 +1,36 @@
+#include "sweepwatch/monitor/setting_ranges.hpp"
+
+#include <charconv>
+#include <initializer_list>
+
+namespace sweepwatch {
+
+std::string monitor_settings_problem(const MonitorSettings& s) {
+  struct Bounded {
+    const char* field;
+    double value;
+    ValueRange range;
+  };
+  const std::initializer_list<Bounded> settings = {
+      {"monitor.grid", s.grid_spacing_m, kGridSpacingRange},
+      {"monitor.stale_timeout", s.stale_timeout_s, kStaleTimeoutRange},
+      {"monitor.stop_horizon", s.stop_horizon_s, kStopHorizonRange},
+      {"monitor.safety_margin", s.collision.safety_margin_m, kSafetyMarginRange},
+      {"monitor.time_tolerance", s.collision.time_tolerance_s, kTimeToleranceRange},
+      {"monitor.prediction_shift", s.prediction.shift_s, kPredictionShiftRange},
+      {"monitor.max_prediction_speed", s.prediction.max_speed_mps, kMaxPredictionSpeedRange},
+      {"monitor.limb_horizon", s.prediction.limb_horizon_s, kLimbHorizonRange},
+      {"monitor.velocity_time_constant", s.prediction.velocity_time_constant_s, kVelocityTimeConstantRange},
+      {"monitor.carry_hidden", s.carry.hidden_s, kCarryHiddenRange},
+      {"monitor.carry_near_robot", s.carry.near_robot_m, kCarryNearRobotRange},
+  };
+  for (const Bounded& b : settings) {
+    if (b.range.contains(b.value)) continue;
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, b.value);
+    return std::string(b.field) + ": " + b.range.describe() + " (got " + std::string(buf, r.ptr) + ")";
+  }
+  return {};
+}
+
+}  // namespace sweepwatch

@@ -1,0 +1,172 @@
+// Every setting that bears on safety has a documented range and is refused outside it, naming
+// the file, line and field (issue 16: `stale_timeout: 1e300` held `clear` through a 5 s gap,
+// `robot.margin: 10` took 6.6 GB, `camera_rate: 3e38` and `start_time: 1e15` never finished).
+
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/core/input_error.hpp"
+#include "sweepwatch/monitor/setting_ranges.hpp"
+#include "sweepwatch/scenario/replay.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
+
+#include "test_support.hpp"
+
+namespace sweepwatch {
+namespace {
+
+// A small scenario: the real CMU walk beside a UR5 holding still. `human_extra`, `robot_extra`
+// and `monitor_block` are spliced in as YAML lines; the line numbers below follow this layout.
+std::string scenario_text(const std::string& human_extra, const std::string& robot_extra, const std::string& monitor_block) {
+  return "sweepwatch_scenario: 1\n"                                                          // 1
+         "human:\n"                                                                          // 2
+         "  source: " + test::data_file("mocap/cmu/07_01.bvh").string() + "\n"               // 3
+         "  camera_rate: 27\n"                                                               // 4
+         + human_extra +                                                                     // 5
+         "robot:\n"
+         "  model: ur5\n"
+         "  base: {xyz: [1.5, 0.0, 0.8]}\n"
+         + robot_extra +
+         "  tasks:\n"
+         "    - hold: [0, -1.57, 0, -1.57, 0, 0]\n"
+         "      duration: 2\n"
+         + monitor_block;
+}
+
+struct Refusal {
+  const char* name;
+  std::string human_extra, robot_extra, monitor_block;
+  std::size_t line;   // where the bad value stands
+  const char* field;  // what the message names
+  const char* words;  // the range, as the message says it
+};
+
+void PrintTo(const Refusal& r, std::ostream* os) { *os << r.name; }
+
+std::string refusal_of(const Refusal& r) {
+  const test::TempDir dir;
+  test::write_file(dir / "s.yaml", scenario_text(r.human_extra, r.robot_extra, r.monitor_block));
+  try {
+    (void)load_scenario(dir / "s.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+class SettingOutOfRange : public ::testing::TestWithParam<Refusal> {};
+
+TEST_P(SettingOutOfRange, IsRefusedNamingFileLineAndField) {
+  const Refusal& r = GetParam();
+  const std::string message = refusal_of(r);
+  EXPECT_NE(message.find("s.yaml:" + std::to_string(r.line) + ": " + r.field + ": "), std::string::npos) << message;
+  EXPECT_NE(message.find(r.words), std::string::npos) << message;
+}
+
+// Line 5 is the spliced human line; with none, the robot's spliced line is line 8 and the monitor
+// block's first key line 12.
+INSTANTIATE_TEST_SUITE_P(
+    Scenario, SettingOutOfRange,
+    ::testing::Values(
+        Refusal{"stale_timeout_1e300", "", "", "monitor:\n  stale_timeout: 1e300\n", 12, "monitor.stale_timeout", "<= 0.5 s"},
+        Refusal{"stale_timeout_zero", "", "", "monitor:\n  stale_timeout: 0\n", 12, "monitor.stale_timeout", "must be > 0"},
+        // 0.3 s is inside the absolute range but 8 periods at 27 Hz.
+        Refusal{"stale_timeout_8_periods", "", "", "monitor:\n  stale_timeout: 0.3\n", 12, "monitor.stale_timeout",
+                "at most 5 camera periods"},
+        Refusal{"safety_margin_1m", "", "", "monitor:\n  safety_margin: 1\n", 12, "monitor.safety_margin", "[0, 0.1] m"},
+        Refusal{"negative_stop_horizon", "", "", "monitor:\n  stop_horizon: -0.1\n", 12, "monitor.stop_horizon", "[0, 2] s"},
+        Refusal{"prediction_shift_1e9", "", "", "monitor:\n  prediction_shift: 1e9\n", 12, "monitor.prediction_shift", "<= 2 s"},
+        Refusal{"prediction_speed_light", "", "", "monitor:\n  max_prediction_speed: 3e8\n", 12, "monitor.max_prediction_speed",
+                "<= 5 m/s"},
+        Refusal{"grid_1m", "", "", "monitor:\n  grid: 1\n", 12, "monitor.grid", "[0.005, 0.05] m"},
+        Refusal{"carry_hidden_hour", "", "", "monitor:\n  carry_hidden: 3600\n", 12, "monitor.carry_hidden", "[0, 2] s"},
+        Refusal{"start_time_1e15", "  start_time: 1e15\n", "", "", 5, "human.start_time", "[-1e+06, 1e+06] s"},
+        Refusal{"tracker_dropout_above_one", "  tracker: {dropout: 1.5}\n", "", "", 5, "human.tracker.dropout", "[0, 1]"},
+        Refusal{"tracker_noise_metres", "  tracker: {noise_limb: 3}\n", "", "", 5, "human.tracker.noise_limb", "[0, 0.5] m"},
+        Refusal{"robot_margin_10m", "", "  margin: 10\n", "", 8, "robot.margin", "[0, 0.3] m"}),
+    [](const ::testing::TestParamInfo<Refusal>& p) { return std::string(p.param.name); });
+
+TEST(SettingRanges, CameraRateOfThreeE38IsRefused) {
+  // Written apart from the table: the rate replaces line 4 itself.
+  const test::TempDir dir;
+  std::string text = scenario_text("", "", "");
+  text.replace(text.find("camera_rate: 27"), 15, "camera_rate: 3e38");
+  test::write_file(dir / "s.yaml", text);
+  try {
+    (void)load_scenario(dir / "s.yaml");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("s.yaml:4: human.camera_rate: must lie in [1, 240] Hz"), std::string::npos) << m;
+  }
+}
+
+TEST(SettingRanges, ValuesAtTheEdgesAreAccepted) {
+  // 5 camera periods at 27 Hz, the largest margins, the longest shift: all inside.
+  const test::TempDir dir;
+  test::write_file(dir / "s.yaml", scenario_text("  start_time: -1000000\n", "  margin: 0.3\n",
+                                                 "monitor:\n  stale_timeout: 0.185\n  safety_margin: 0.1\n"
+                                                 "  prediction_shift: 2\n  stop_horizon: 2\n"));
+  const Scenario s = load_scenario(dir / "s.yaml");
+  EXPECT_DOUBLE_EQ(s.monitor.stale_timeout_s, 0.185);
+  EXPECT_DOUBLE_EQ(s.robot_margin_m, 0.3);
+  EXPECT_DOUBLE_EQ(s.monitor.collision.safety_margin_m, 0.1);
+  EXPECT_DOUBLE_EQ(s.camera.frames.front().timestamp, -1e6);
+}
+
+TEST(SettingRanges, AClipLongerThanAnHourIsRefused) {
+  // The walk's frames stretched 2000× (2.6 s → 88 min): the replay would write ~140,000 events.
+  const test::TempDir dir;
+  Recording r = test::cmu_walk();
+  const double t0 = r.frames.front().timestamp;
+  for (SkeletonFrame& f : r.frames) f.timestamp = t0 + (f.timestamp - t0) * 2000.0;
+  Scenario s;
+  s.camera = r;
+  s.camera_rate_hz = 27.0;
+  const SweptVolume robot(0.01);
+  try {
+    (void)replay(s, robot, {});
+    FAIL() << "replayed";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("more than a scenario may (3600"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SettingRanges, TheMonitorRefusesSettingsOutsideTheirRanges) {
+  // For library and Python users, who build settings without a scenario file.
+  const SweptVolume robot(0.01);
+  MonitorSettings s;
+  s.stale_timeout_s = 1e300;
+  try {
+    const Monitor m(s, robot);
+    FAIL() << "constructed";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "monitor.stale_timeout: must be > 0 and <= 0.5 s (got 1e+300)");
+  }
+  s = MonitorSettings{};
+  s.collision.safety_margin_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(Monitor(s, robot), std::invalid_argument);
+  s = MonitorSettings{};
+  EXPECT_EQ(monitor_settings_problem(s), "");  // the defaults are inside
+}
+
+TEST(ValueRange, DescribesAndContains) {
+  constexpr ValueRange closed{0.0, 0.3, "m"};
+  constexpr ValueRange open{0.0, 0.5, "s", true};
+  EXPECT_EQ(closed.describe(), "must lie in [0, 0.3] m");
+  EXPECT_EQ(open.describe(), "must be > 0 and <= 0.5 s");
+  EXPECT_TRUE(closed.contains(0.0));
+  EXPECT_TRUE(closed.contains(0.3));
+  EXPECT_FALSE(closed.contains(0.30000000001));
+  EXPECT_FALSE(open.contains(0.0));
+  EXPECT_TRUE(open.contains(0.5));
+  EXPECT_FALSE(closed.contains(std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_FALSE(closed.contains(std::numeric_limits<double>::infinity()));
+}
+
+}  // namespace
+}  // namespace sweepwatch
