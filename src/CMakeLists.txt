@@ -12,6 +12,7 @@ add_library(sweepwatch_core
   skeleton/plausibility_filter.cpp
   skeleton/repair.cpp
   skeleton/frame_cleaning.cpp
+  skeleton/body_continuity.cpp
   skeleton/calibration.cpp
   sweep/swept_volume.cpp
   sweep/curve_set.cpp

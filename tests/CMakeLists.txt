@@ -22,7 +22,8 @@ sweepwatch_test(test_skeleton
   skeleton/repair_test.cpp
   skeleton/calibration_test.cpp
   skeleton/body_profile_test.cpp
-  skeleton/torso_frame_test.cpp)
+  skeleton/torso_frame_test.cpp
+  skeleton/body_continuity_test.cpp)
 sweepwatch_test(test_io
   io/bvh_test.cpp
   io/recording_jsonl_test.cpp

@@ -22,8 +22,8 @@ struct EventObject {
 
 PyTypeObject* g_event_type = nullptr;
 PyObject* g_kind[2] = {nullptr, nullptr};  // "tick", "frame"
-PyObject* g_verdict[3] = {};
-PyObject* g_reason[6] = {};
+PyObject* g_verdict[kVerdictCount] = {};
+PyObject* g_reason[kVerdictReasonCount] = {};
 
 const MonitorEvent& ev(PyObject* self) { return reinterpret_cast<EventObject*>(self)->event; }
 
@@ -182,7 +182,7 @@ PyGetSetDef g_getset[] = {
     {"verdict", get_verdict, nullptr, "'clear', 'warning' or 'stop'", nullptr},
     {"reason", get_reason, nullptr,
      "'no collision predicted', 'collision predicted', 'no data', 'frame rejected, previous verdict held', "
-     "'frame time not increasing, dropped' or 'sweep failed'",
+     "'frame time not increasing, dropped', 'sweep failed' or 'frames cannot be one body'",
      nullptr},
     {"accepted", get_accepted, nullptr, "the frame passed filter and repair", nullptr},
     {"since_accepted", get_since_accepted, nullptr, "age of the last accepted frame, s (inf: none yet)", nullptr},
@@ -236,8 +236,8 @@ void bind_events(py::module_& m) {
   m.add_object("Event", py::handle(reinterpret_cast<PyObject*>(g_event_type)));
   g_kind[0] = intern("tick");
   g_kind[1] = intern("frame");
-  for (int v = 0; v < 3; ++v) g_verdict[v] = intern(to_string(static_cast<Verdict>(v)));
-  for (int r = 0; r < 6; ++r) g_reason[r] = intern(to_string(static_cast<VerdictReason>(r)));
+  for (int v = 0; v < kVerdictCount; ++v) g_verdict[v] = intern(to_string(static_cast<Verdict>(v)));
+  for (int r = 0; r < kVerdictReasonCount; ++r) g_reason[r] = intern(to_string(static_cast<VerdictReason>(r)));
 }
 
 }  // namespace sweepwatch::python

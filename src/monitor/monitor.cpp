@@ -64,6 +64,7 @@ void Monitor::begin_event(double time, bool has_frame) noexcept {
   event_.clean = CleanResult{};
   event_.repaired = keep_out;
   event_.collision = CollisionResult{};
+  event_.continuity = ContinuityResult{};
   event_.time_to_contact_s = std::numeric_limits<double>::infinity();
   event_.timing = FrameTiming{};
   event_.since_accepted_s = time - last_accepted_time_;
@@ -113,6 +114,15 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   event_.clean.face_points_dropped = drop_wild_face_points(event_.repaired);
   event_.clean.filter = check_plausibility(event_.repaired, settings_.profile);
   if (event_.clean.filter.accepted()) {
+    // Another body than the last one (an identity swap, two people under one id): nothing of the
+    // last body's history may shape this one's carry, velocity or sweep.
+    event_.continuity = continuity_.judge(event_.repaired);
+    if (!event_.continuity.same_body) {
+      continuity_.reset();
+      carry_.reset();
+      predictor_.reset();
+      have_previous_ = false;
+    }
     const std::uint8_t carried = carry_.carry(event_.repaired, t, checker_);
     event_.clean.repair = repair(event_.repaired, settings_.profile);
     if (event_.clean.repair.ok()) event_.clean.repair.joints_repaired = static_cast<std::uint8_t>(event_.clean.repair.joints_repaired + carried);
@@ -134,6 +144,7 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   }
   event_.frame_accepted = true;
   carry_.remember(event_.repaired, t);
+  continuity_.remember(event_.repaired);
   last_accepted_time_ = t;
   event_.since_accepted_s = 0.0;
 
@@ -195,6 +206,11 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
     event_.time_to_contact_s = std::max(0.0, event_.collision.time - t);
     event_.reason = VerdictReason::CollisionPredicted;
     event_.verdict = event_.time_to_contact_s <= settings_.stop_horizon_s ? Verdict::Stop : Verdict::Warning;
+  } else if (!event_.continuity.same_body || new_body_) {
+    // A new body, on this frame or the one before: its motion is unknown (its velocity starts
+    // from zero), so it cannot clear the robot until two of its frames in a row have been seen.
+    event_.reason = VerdictReason::NotOneBody;
+    event_.verdict = Verdict::Stop;
   } else if (recovering_) {
     // The first accepted frame after a blind stretch: its sweep starts from a stale pose and
     // velocity, so it may not clear the robot on its own; the next frame can.
@@ -205,6 +221,7 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
     event_.verdict = Verdict::Clear;
   }
   recovering_ = false;
+  new_body_ = !event_.continuity.same_body;
   last_verdict_ = event_.verdict;
   last_reason_ = event_.reason;
   event_.timing.total_ms = ms_since(start);
@@ -228,6 +245,7 @@ const char* to_string(VerdictReason r) noexcept {
     case VerdictReason::HeldAfterRejection: return "frame rejected, previous verdict held";
     case VerdictReason::TimeNotIncreasing: return "frame time not increasing, dropped";
     case VerdictReason::SweepFailed: return "sweep failed";
+    case VerdictReason::NotOneBody: return "frames cannot be one body";
   }
   return "unknown";
 }

@@ -64,6 +64,7 @@ std::string format_event(const MonitorEvent& e) {
   j["accepted"] = e.frame_accepted;
   j["since_accepted"] = e.since_accepted_s;
   if (e.has_frame && !e.clean.accepted() && e.reason != VerdictReason::TimeNotIncreasing) j["rejection"] = rejection_detail(e.clean);
+  if (!e.continuity.same_body) j["jump"] = {{"moved", e.continuity.jump_m}, {"limit", e.continuity.limit_m}};
   if (e.frame_accepted) {
     nlohmann::ordered_json repaired = nlohmann::ordered_json::array();
     for (Joint joint : kAllJoints)

@@ -28,9 +28,15 @@ TEST_P(BundledScenario, VerdictsAgreeWithTheGroundTruth) {
   const Scenario s = load_scenario(scenario_file(GetParam()));
   const GroundTruth gt = ground_truth(s.human, s.robot, s.schedule, s.t_begin, s.t_end);
   const SweptVolume robot = sweep_schedule(s);
-  const ReplaySummary r = replay(s, robot);
+  std::size_t not_one_body = 0;
+  ReplayOptions o;
+  o.on_event = [&](const MonitorEvent& e, const Monitor&, const SkeletonFrame*) {
+    not_one_body += e.reason == VerdictReason::NotOneBody ? 1 : 0;
+  };
+  const ReplaySummary r = replay(s, robot, o);
   EXPECT_EQ(r.frames, s.camera.frames.size());
   EXPECT_FALSE(r.first_no_data_stop_s.has_value()) << "a clean recording never goes stale";
+  EXPECT_EQ(not_one_body, 0U) << "one person's recording is one body";
   if (gt.collides()) {
     ASSERT_TRUE(r.first_stop_s.has_value()) << "missed: true contact at " << gt.first_contact();
     EXPECT_LT(*r.first_stop_s, gt.first_contact());
@@ -225,6 +231,69 @@ TEST(Monitor, OneWildEyeCannotTurnStopsIntoClears) {
   const std::vector<Verdict> wild = frame_verdicts(s, robot);
   ASSERT_EQ(wild.size(), clean.size());
   for (std::size_t i = 0; i < clean.size(); ++i) EXPECT_EQ(wild[i], clean[i]) << "frame " << i;
+}
+
+TEST(Monitor, TwoPeopleAlternatingInOneStreamNeverClear) {
+  // Issue 16: one camera's frames alternating between two people read `clear` on 58 of 116
+  // frames of a true contact. Person A is the fig7 run (touches the still robot); person B the
+  // same motion moved 1.5 m away from the robot's base, which alone reads clear throughout. Interleaved,
+  // half a camera period apart, under one id and under ids 0/1: no frame may read clear.
+  const Scenario s = load_scenario(scenario_file("fig7-still-robot-touched"));
+  const SweptVolume robot = sweep_schedule(s);
+  // Away from the robot's base, horizontally.
+  Eigen::Vector3d from_base = s.camera.frames.front()[Joint::Neck].position - s.robot.T_world_base.translation();
+  from_base.z() = 0.0;
+  const Eigen::Isometry3d away(Eigen::Translation3d(1.5 * from_base.normalized()));
+  Scenario b_alone = s;
+  for (SkeletonFrame& f : b_alone.camera.frames) f.transform(away);
+  const std::vector<Verdict> b_verdicts = frame_verdicts(b_alone, robot);
+  ASSERT_EQ(std::count(b_verdicts.begin(), b_verdicts.end(), Verdict::Stop), 0) << "person B alone must read clear";
+  const double half_period = 0.5 / s.camera_rate_hz;
+  for (const std::uint32_t b_id : {0U, 1U}) {
+    Scenario mixed = s;
+    mixed.camera.frames.clear();
+    for (std::size_t i = 0; i < s.camera.frames.size(); ++i) {
+      mixed.camera.frames.push_back(s.camera.frames[i]);
+      SkeletonFrame b = b_alone.camera.frames[i];
+      b.timestamp += half_period;
+      b.person_id = b_id;
+      mixed.camera.frames.push_back(b);
+    }
+    mixed.camera_rate_hz = 2.0 * s.camera_rate_hz;
+    std::size_t clear = 0, not_one_body = 0, frames = 0;
+    ReplayOptions o;
+    o.on_event = [&](const MonitorEvent& e, const Monitor&, const SkeletonFrame*) {
+      if (!e.has_frame || e.sequence == 0) return;  // the very first frame has nothing to be compared with
+      ++frames;
+      clear += e.verdict == Verdict::Clear ? 1 : 0;
+      not_one_body += e.reason == VerdictReason::NotOneBody ? 1 : 0;
+    };
+    (void)replay(mixed, robot, o);
+    EXPECT_EQ(clear, 0U) << "person B's id " << b_id;
+    EXPECT_GT(not_one_body, frames / 2) << "person B's id " << b_id;
+  }
+}
+
+TEST(Monitor, ANewBodyCannotClearUntilItsSecondFrame) {
+  // One identity swap in a clear walk: the swapped frame and the one after it stop (its velocity
+  // is unknown), the next clears again.
+  StillRobot r;
+  Monitor m(MonitorSettings{}, r.robot);
+  for (std::size_t i = 0; i < 5; ++i) ASSERT_EQ(m.process(walk_frame(4 * i, 1.0 + 0.033 * static_cast<double>(i))).verdict, Verdict::Clear);
+  const Eigen::Isometry3d elsewhere(Eigen::Translation3d(2.0, 0.0, 0.0));
+  SkeletonFrame swapped = walk_frame(20, 1.165);
+  swapped.transform(elsewhere);
+  const MonitorEvent& jumped = m.process(swapped);
+  EXPECT_EQ(jumped.verdict, Verdict::Stop);
+  EXPECT_EQ(jumped.reason, VerdictReason::NotOneBody);
+  EXPECT_FALSE(jumped.continuity.same_body);
+  EXPECT_NEAR(jumped.continuity.jump_m, 2.0, 0.2);  // the walk moves a few cm in a frame; the swap 2 m
+  SkeletonFrame second = walk_frame(24, 1.198);
+  second.transform(elsewhere);
+  EXPECT_EQ(m.process(second).reason, VerdictReason::NotOneBody);
+  SkeletonFrame third = walk_frame(28, 1.231);
+  third.transform(elsewhere);
+  EXPECT_EQ(m.process(third).verdict, Verdict::Clear);
 }
 
 TEST(Monitor, TimeGoingBackwardsIsDropped) {

@@ -14,6 +14,7 @@
 #include "sweepwatch/prediction/constant_velocity_predictor.hpp"
 #include "sweepwatch/prediction/hidden_joint_carry.hpp"
 #include "sweepwatch/prediction/prediction_settings.hpp"
+#include "sweepwatch/skeleton/body_continuity.hpp"
 #include "sweepwatch/skeleton/body_profile.hpp"
 #include "sweepwatch/skeleton/frame_cleaning.hpp"
 #include "sweepwatch/sweep/curve_set.hpp"
@@ -37,7 +38,12 @@ enum class VerdictReason : std::uint8_t {
   HeldAfterRejection,  ///< this frame was rejected; the previous verdict stands (within the timeout)
   TimeNotIncreasing,   ///< the frame's time is not after the previous frame's: dropped
   SweepFailed,         ///< the sweep could not be built (e.g. a patch too large): treated as stop
+  /// The frame's trunk moved farther since the last accepted frame than a person can (another
+  /// person under the same id, an identity swap): stop, and the next frame cannot clear alone.
+  NotOneBody,  // the last: kVerdictReasonCount follows it
 };
+inline constexpr int kVerdictReasonCount = static_cast<int>(VerdictReason::NotOneBody) + 1;
+inline constexpr int kVerdictCount = static_cast<int>(Verdict::Stop) + 1;
 
 struct MonitorSettings {
   double grid_spacing_m = kDefaultGridSpacing_m;
@@ -69,6 +75,7 @@ struct MonitorEvent {
   VerdictReason reason = VerdictReason::NoData;
   bool frame_accepted = false;
   CleanResult clean{};           ///< filter and repair outcome of this frame
+  ContinuityResult continuity{};  ///< this frame's trunk against the last accepted frame's
   SkeletonFrame repaired{};      ///< the frame after repair (joints mapped as recorded)
   CollisionResult collision{};   ///< valid when reason == CollisionPredicted
   double time_to_contact_s = std::numeric_limits<double>::infinity();
@@ -118,6 +125,7 @@ class Monitor {
   CurveSet current_;
   CurveSet predicted_;
   HiddenJointCarry carry_;
+  BodyContinuity continuity_;
   ConstantVelocityPredictor predictor_;
   SkeletonFrame predicted_frame_{};
   bool have_previous_ = false;
@@ -127,6 +135,7 @@ class Monitor {
   Verdict last_verdict_ = Verdict::Stop;
   VerdictReason last_reason_ = VerdictReason::NoData;
   bool recovering_ = false;  // a "no data" stop was given since the last accepted frame
+  bool new_body_ = false;    // the last accepted frame was a new body (NotOneBody)
   std::uint64_t sequence_ = 0;
   MonitorEvent event_;
 };
