@@ -16,6 +16,7 @@ add_library(sweepwatch_core
   sweep/curve_set.cpp
   sweep/sweep.cpp
   io/recording.cpp
+  io/json_reader.cpp
   io/recording_jsonl.cpp
   io/keypoint_json.cpp
   io/bvh.cpp

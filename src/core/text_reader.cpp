@@ -7,8 +7,8 @@
 
 namespace sweepwatch::detail {
 
-LineReader::LineReader(const std::filesystem::path& path, Blank blank)
-    : file_(path.string()), in_(path, std::ios::binary), blank_(blank) {
+LineReader::LineReader(const std::filesystem::path& path, Blank blank, LastLine last)
+    : file_(path.string()), in_(path, std::ios::binary), blank_(blank), last_(last) {
   if (!in_) throw InputError(file_, 0, "", "cannot open");
 }
 
@@ -17,7 +17,15 @@ bool LineReader::next() {
     ++number_;
     terminated_ = !in_.eof();  // getline stops at the end of the file only when no '\n' came first
     if (!line_.empty() && line_.back() == '\r') line_.pop_back();
-    if (blank_ == Blank::Skip && line_.find_first_not_of(" \t") == std::string::npos) continue;
+    const bool blank = line_.find_first_not_of(" \t") == std::string::npos;
+    if (!terminated_ && !blank) {  // a blank unterminated line holds nothing that could be cut
+      if (last_ == LastLine::Refuse) throw InputError(file_, number_, "", "last line has no final newline: file cut short?");
+      if (last_ == LastLine::Drop) {
+        cut_line_ = number_;
+        return false;
+      }
+    }
+    if (blank_ == Blank::Skip && blank) continue;
     return true;
   }
   return false;

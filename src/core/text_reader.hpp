@@ -14,20 +14,32 @@
 namespace sweepwatch::detail {
 
 /// The lines of a file, numbered from 1, each without its '\n' and trailing '\r' (CRLF files).
+///
+/// A last line without a final newline (and not blank) is a file cut short: its last number may
+/// have lost digits ("4.9170" read as "4.91"). What happens to it is the reader's `LastLine`:
+/// `Refuse` (the default, for every format whose lines end in a number) throws InputError
+/// "FILE:LINE: last line has no final newline: file cut short?"; `Drop` ends the file before it
+/// and reports it in `cut_line()` (the numeric CSV reader, whose logger's last row is often cut);
+/// `Accept` returns it as it stands, for formats whose records are self-delimiting (a JSONL
+/// record cut anywhere is not valid JSON).
 class LineReader {
  public:
   enum class Blank : std::uint8_t { Keep, Skip };  ///< Skip: lines of only spaces and tabs are passed over
+  enum class LastLine : std::uint8_t { Refuse, Drop, Accept };  ///< an unterminated last line (see above)
 
   /// Opens `path` (binary); throws InputError "cannot open".
-  LineReader(const std::filesystem::path& path, Blank blank);
+  LineReader(const std::filesystem::path& path, Blank blank, LastLine last = LastLine::Refuse);
 
-  /// Moves to the next line; false at the end of the file.
+  /// Moves to the next line; false at the end of the file (or before a dropped cut-short line).
+  /// Throws InputError on a cut-short last line under `LastLine::Refuse`.
   [[nodiscard]] bool next();
   [[nodiscard]] const std::string& file() const noexcept { return file_; }
   [[nodiscard]] std::string_view text() const noexcept { return line_; }
   [[nodiscard]] std::size_t number() const noexcept { return number_; }
   /// False when this line is the file's last and has no final newline: a file cut short.
   [[nodiscard]] bool terminated() const noexcept { return terminated_; }
+  /// Under `LastLine::Drop`: the number of the cut-short last line that was dropped, 0 if none.
+  [[nodiscard]] std::size_t cut_line() const noexcept { return cut_line_; }
 
  private:
   std::string file_;
@@ -35,7 +47,9 @@ class LineReader {
   std::string line_;
   std::size_t number_ = 0;
   bool terminated_ = true;
+  std::size_t cut_line_ = 0;
   Blank blank_;
+  LastLine last_;
 };
 
 /// How a line splits into fields and what a number may look like.

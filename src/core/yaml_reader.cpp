@@ -1,8 +1,44 @@
 #include "core/yaml_reader.hpp"
 
 #include <cmath>
+#include <map>
+#include <set>
+#include <utility>
+#include <vector>
 
 namespace sweepwatch::detail {
+namespace {
+
+// Throws at the second of two equal keys in any mapping of the document (yaml-cpp keeps both in
+// a map's iteration and answers a lookup with one of them). Iterative, and each node is visited
+// once however often aliases repeat it (a node is known by where it is written).
+void refuse_duplicate_keys(const std::string& file, const YAML::Node& root) {
+  std::vector<std::pair<YAML::Node, std::string>> todo{{root, std::string()}};
+  std::set<std::pair<int, int>> visited;  // (Mark().pos, type) of the mappings and lists walked
+  while (!todo.empty()) {
+    auto [node, path] = std::move(todo.back());
+    todo.pop_back();
+    if (!node.IsMap() && !node.IsSequence()) continue;
+    const int pos = node.Mark().pos;
+    if (pos >= 0 && !visited.emplace(pos, static_cast<int>(node.Type())).second) continue;  // an alias of one walked
+    if (node.IsMap()) {
+      std::map<std::string, std::size_t> seen;  // key → its line
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        if (!it->first.IsScalar()) continue;  // a complex key: nothing in sweepwatch reads one
+        const std::string& key = it->first.Scalar();
+        const std::string child = path.empty() ? key : path + "." + key;
+        const std::size_t line = YamlReader::line(it->first);
+        if (const auto [first, inserted] = seen.emplace(key, line); !inserted)
+          throw InputError(file, line, child, "duplicate key (first at line " + std::to_string(first->second) + ")");
+        todo.emplace_back(it->second, child);
+      }
+    } else if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i) todo.emplace_back(node[i], path + "[" + std::to_string(i) + "]");
+    }
+  }
+}
+
+}  // namespace
 
 YAML::Node YamlReader::load() const {
   YAML::Node root;
@@ -14,6 +50,7 @@ YAML::Node YamlReader::load() const {
     throw InputError(file_, static_cast<std::size_t>(e.mark.line + 1), "", e.msg);
   }
   if (!root.IsMap()) throw InputError(file_, 0, "", "expected a YAML mapping");
+  refuse_duplicate_keys(file_, root);
   return root;
 }
 

@@ -21,8 +21,9 @@ class YamlReader {
 
   [[nodiscard]] const std::string& file() const noexcept { return file_; }
 
-  /// The file's root mapping; "cannot open", parse errors (with their line) and a root that is not
-  /// a mapping throw.
+  /// The file's root mapping; "cannot open", parse errors (with their line), a root that is not
+  /// a mapping and a key given twice in any mapping ("duplicate key (first at line N)", at the
+  /// second one, its dotted path as the field) throw.
   [[nodiscard]] YAML::Node load() const;
 
   /// 1-based line of a node, 0 when unknown (or the node is absent).

@@ -1,5 +1,6 @@
 #include "sweepwatch/io/bvh.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -16,6 +17,10 @@ namespace {
 constexpr double kCmuMetresPerUnit = 0.056444;
 constexpr double kMinThigh_m = 0.25;
 constexpr double kMaxThigh_m = 0.70;
+// Deepest JOINT nesting read (the root is depth 1). The joint parser recurses once per level; a
+// real skeleton is under 30 deep (CMU: 10), so 256 refuses only hostile or broken files, long
+// before the stack could overflow (50,000 levels did: issue 16).
+constexpr std::size_t kMaxJointDepth = 256;
 // Fields are separated by any C-locale white space; numbers may carry a '+'.
 constexpr detail::FieldFormat kFields{'\0', " \t\n\v\f\r", true};
 
@@ -51,7 +56,7 @@ class Parser {
     tokenize_hierarchy();
     expect("HIERARCHY");
     expect("ROOT");
-    parse_joint(-1);
+    parse_joint(-1, 1);
     if (pos_ != tokens_.size()) error(peek().line, "", "unexpected " + quoted(peek().text) + " after the root joint");
     parse_motion();
   }
@@ -102,8 +107,11 @@ class Parser {
     return o;
   }
 
-  void parse_joint(int parent) {
+  void parse_joint(int parent, std::size_t depth) {
     const Token& name = next();
+    if (depth > kMaxJointDepth)
+      error(name.line, std::string(name.text),
+            "joints nested deeper than " + std::to_string(kMaxJointDepth) + " levels (a real skeleton is under 30)");
     BvhJoint j;
     j.name = std::string(name.text);
     j.parent = parent;
@@ -139,7 +147,7 @@ class Parser {
       const Token& t = next();
       if (t.text == "}") return;
       if (t.text == "JOINT") {
-        parse_joint(me);
+        parse_joint(me, depth + 1);
       } else if (t.text == "End") {
         expect("Site");
         expect("{");
@@ -174,11 +182,14 @@ class Parser {
     const std::size_t frames_line = frames_value.line;
     const double frames = number(frames_value, "Frames");
     if (frames < 1 || frames != std::floor(frames)) error(frames_line, "Frames", "expected a positive frame count");
+    if (frames > static_cast<double>(lines_.size()))  // one line a frame; also keeps the cast below defined
+      error(frames_line, "Frames", "says " + std::string(frames_value.text) + " frames, the file has only " +
+                                       std::to_string(lines_.size()) + " lines");
     const Token time_value = header(li, "Frame Time:");
     frame_time = number(time_value, "Frame Time");
     if (!(frame_time > 0.0)) error(time_value.line, "Frame Time", "must be > 0");
     const auto expected = static_cast<std::size_t>(frames);
-    motion.reserve(expected);
+    motion.reserve(std::min(expected, lines_.size() - li));  // never sized by the file's own count alone
     std::vector<double> row;
     for (; li < lines_.size(); ++li) {
       const std::string& l = lines_[li];
@@ -206,7 +217,7 @@ class Parser {
 };
 
 // Every line, blank ones too (the parser indexes them by number). A last line without a final
-// newline is read as it stands (issue 16: a number cut there is read cut).
+// newline is refused (LineReader's default): a number cut there would be read cut.
 std::vector<std::string> read_lines(const std::filesystem::path& path) {
   detail::LineReader in(path, detail::LineReader::Blank::Keep);
   std::vector<std::string> lines;

@@ -4,10 +4,13 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <optional>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "io/json_reader.hpp"
 #include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
@@ -34,8 +37,11 @@ constexpr std::array<Joint, 17> kCoco17ToCoco18 = {
 json parse_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), 0, "", "cannot open");
-  json doc = json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) throw InputError(path.string(), 0, "", "not valid JSON (truncated file?)");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  json doc;
+  detail::JsonError e;
+  if (!detail::parse_json(text, doc, e))
+    throw InputError(path.string(), e.line, e.key, "column " + std::to_string(e.column) + ": " + e.message);
   return doc;
 }
 

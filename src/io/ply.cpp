@@ -55,9 +55,15 @@ void write_sweep_ply(const std::filesystem::path& path, const SweptVolume& volum
     }
     vertices.push_back(v);
   });
-  // Deterministic output: voxels in key order.
+  // Deterministic output: voxels in position order. The fields of the packed vertex are
+  // misaligned: they are copied into aligned locals, never bound to a reference (std::tie on
+  // them was undefined behaviour, issue 16).
   std::sort(vertices.begin(), vertices.end(), [](const PlyVertex& a, const PlyVertex& b) {
-    return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    const float ax = a.x, ay = a.y, az = a.z;
+    const float bx = b.x, by = b.y, bz = b.z;
+    if (ax != bx) return ax < bx;
+    if (ay != by) return ay < by;
+    return az < bz;
   });
   std::ofstream out(path, std::ios::binary);
   if (!out) throw InputError(path.string(), 0, "", "cannot open for writing");

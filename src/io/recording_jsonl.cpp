@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/text_reader.hpp"
+#include "io/json_reader.hpp"
 #include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
@@ -47,8 +48,13 @@ double shortest_decimal(float v) {
 }  // namespace
 
 bool parse_recording_line(std::string_view line, SkeletonFrame& out, LineError& e) {
-  const json doc = json::parse(line.begin(), line.end(), nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) return fail(e, "", "not valid JSON (truncated line?)");
+  json doc;
+  detail::JsonError je;
+  if (!detail::parse_json(line, doc, je)) {
+    e.column = je.column;  // a line is one record: its line within the record is always 1
+    return fail(e, je.key, je.message);
+  }
+  e.column = 0;
   if (!doc.is_object()) return fail(e, "", "expected a JSON object");
   const auto t = doc.find("t");
   if (t == doc.end()) return fail(e, "t", "missing");
@@ -86,7 +92,9 @@ bool parse_recording_line(std::string_view line, SkeletonFrame& out, LineError& 
 
 Recording read_recording_jsonl(const std::filesystem::path& path, ReadPolicy policy) {
   const std::string file = path.string();
-  detail::LineReader in(path, detail::LineReader::Blank::Skip);
+  // A record is self-delimiting (one cut anywhere is not valid JSON): a last line without a
+  // final newline is read as it stands.
+  detail::LineReader in(path, detail::LineReader::Blank::Skip, detail::LineReader::LastLine::Accept);
   Recording rec;
   rec.source = file;
   rec.format = "sweepwatch-jsonl";
@@ -108,7 +116,9 @@ Recording read_recording_jsonl(const std::filesystem::path& path, ReadPolicy pol
       }
     }
     if (!ok) {
-      if (policy == ReadPolicy::Strict) throw InputError(file, in.number(), err.field, err.message);
+      if (policy == ReadPolicy::Strict)
+        throw InputError(file, in.number(), err.field,
+                         err.column > 0 ? "column " + std::to_string(err.column) + ": " + err.message : err.message);
       rec.stats.reject((err.field.empty() ? "" : err.field + ": ") + err.message);
       continue;
     }

@@ -23,7 +23,7 @@ Recording read_upper_body_text(const std::filesystem::path& path, const UpperBod
   rec.source = file;
   rec.format = "upper-body-text";
   rec.nominal_rate_hz = o.rate_hz;
-  // A last line without a final newline is read as it stands (issue 16: a number cut there is read cut).
+  // A last line without a final newline is refused (LineReader's default): a number cut there would be read cut.
   while (in.next()) {
     const std::size_t line_no = in.number();
     std::array<double, 18> v{};

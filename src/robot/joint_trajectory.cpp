@@ -43,23 +43,22 @@ JointVector joints_at(const TaskSchedule& schedule, double t) noexcept {
 
 CsvTable read_numeric_csv(const std::filesystem::path& path, std::size_t columns) {
   const std::string file = path.string();
-  detail::LineReader in(path, detail::LineReader::Blank::Skip);
+  // The logger ends every row with a newline: a last line without one was cut short, even when
+  // it happens to hold enough numbers (its last number may have lost digits); it is dropped.
+  detail::LineReader in(path, detail::LineReader::Blank::Skip, detail::LineReader::LastLine::Drop);
   CsvTable table;
   std::vector<double> row;
   while (in.next()) {
-    if (!in.terminated()) {
-      // The logger ends every row with a newline: a last line without one was cut short, even
-      // when it happens to hold enough numbers (its last number may have lost digits).
-      table.last_line_cut_short = true;
-      table.last_line = in.number();
-      break;
-    }
     row.clear();
     for (detail::FieldReader cells(in.text(), {','}); cells.next();) row.push_back(cells.number(file, in.number(), ""));
     if (row.size() != columns)
       throw InputError(file, in.number(), "", "expected " + std::to_string(columns) + " values, found " + std::to_string(row.size()));
     table.rows.push_back(row);
     table.line_of_row.push_back(in.number());
+  }
+  if (in.cut_line() > 0) {
+    table.last_line_cut_short = true;
+    table.last_line = in.cut_line();
   }
   if (table.rows.empty()) throw InputError(file, 0, "", "empty: no complete rows");
   return table;

@@ -1,5 +1,7 @@
 #include "sweepwatch/robot/robot_sweep_cache.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -12,6 +14,14 @@ namespace sweepwatch {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'W', 'R', 'S', 'W', 'E', 'E', 'P'};
+// Bytes of one voxel record without its intervals (u64 key, u32 n) and of one interval
+// (f64 t_begin, f64 t_end, u32 link): the counts in a file must fit its size at these sizes.
+constexpr std::size_t kVoxelRecordBytes = sizeof(VoxelKey) + sizeof(std::uint32_t);
+constexpr std::size_t kIntervalRecordBytes = 2 * sizeof(double) + sizeof(std::uint32_t);
+// How far outside the schedule's time span an interval may reach: sweep intervals are clipped to
+// their poses' times, so only round-off (≪ 1 µs on hour-long clocks) can put one outside; 1 ms
+// still refuses any shifted or foreign sweep.
+constexpr double kCacheTimeTolerance_s = 1e-3;
 
 std::uint64_t fnv1a(const unsigned char* data, std::size_t n, std::uint64_t h = 1469598103934665603ULL) {
   for (std::size_t i = 0; i < n; ++i) {
@@ -82,6 +92,16 @@ void put_key(Writer& w, const RobotSweepKey& k) {
   w.put(k.start_time_s);
 }
 
+RobotSweepBounds sweep_bounds(const RobotModel& m, double spacing_m, double t_begin_s, double t_end_s) {
+  RobotSweepBounds b;
+  b.base_world = m.T_world_base.translation();
+  const double radius = *std::max_element(m.link_radius_m.begin(), m.link_radius_m.end());
+  b.reach_m = robot_reach_m(m) + std::max(radius, 0.0) + std::sqrt(3.0) * spacing_m;
+  b.t_begin_s = t_begin_s;
+  b.t_end_s = t_end_s;
+  return b;
+}
+
 }  // namespace
 
 std::string RobotSweepKey::differences(const RobotSweepKey& o) const {
@@ -99,6 +119,18 @@ std::string RobotSweepKey::differences(const RobotSweepKey& o) const {
   if (trajectory_hash != o.trajectory_hash) note("trajectory hash", trajectory_hash, o.trajectory_hash);
   if (start_time_s != o.start_time_s) note("task start (s)", start_time_s, o.start_time_s);
   return s.str();
+}
+
+double robot_reach_m(const RobotModel& m) noexcept {
+  double along = 0.0;  // the joint origins' lengths up to the current body
+  double reach = 0.0;
+  for (std::size_t i = 0; i < kRobotDof; ++i) {
+    along += m.joints[i].origin.translation().norm();
+    double farthest = 0.0;
+    for (const Eigen::Vector3d& p : m.link_paths[i]) farthest = std::max(farthest, p.norm());
+    reach = std::max(reach, along + farthest);
+  }
+  return std::max(reach, along + m.tip.translation().norm());
 }
 
 RobotSweepKey robot_sweep_key(const RobotModel& m, const RobotTask& task, double spacing_m, double merge_gap_s) {
@@ -119,6 +151,7 @@ RobotSweepKey robot_sweep_key(const RobotModel& m, const RobotTask& task, double
   k.geometry_hash = h;
   k.trajectory_hash = task.trajectory.hash();
   k.start_time_s = task.start_time_s;
+  k.bounds = sweep_bounds(m, spacing_m, task.start_time_s, task.start_time_s + task.trajectory.duration());
   return k;
 }
 
@@ -133,6 +166,10 @@ RobotSweepKey robot_sweep_key(const RobotModel& model, const TaskSchedule& sched
   }
   k.trajectory_hash = h;
   k.start_time_s = schedule.front().start_time_s;
+  for (const RobotTask& task : schedule) {
+    k.bounds.t_begin_s = std::min(k.bounds.t_begin_s, task.start_time_s);
+    k.bounds.t_end_s = std::max(k.bounds.t_end_s, task.start_time_s + task.trajectory.duration());
+  }
   return k;
 }
 
@@ -164,6 +201,8 @@ void save_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& ke
 }
 
 SweptVolume load_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& expected) {
+  const RobotSweepBounds& bounds = expected.bounds;
+  if (!(bounds.reach_m > 0.0)) throw std::invalid_argument("robot sweep key without bounds: make it with robot_sweep_key");
   const std::string file = path.string();
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(file, 0, "", "cannot open robot sweep cache (compute it with `sweepwatch sweep-robot`)");
@@ -196,20 +235,51 @@ SweptVolume load_robot_sweep(const std::filesystem::path& path, const RobotSweep
                                       "): recompute with `sweepwatch sweep-robot`");
   const auto voxels = r.get<std::uint64_t>("voxel_count");
   const auto intervals = r.get<std::uint64_t>("interval_count");
+  // The counts against the bytes that are left, before they size anything: the records take
+  // exactly voxels × 12 + intervals × 20 bytes (each bound first, so the sum cannot overflow).
+  const std::size_t left = bytes.size() - sizeof(std::uint64_t) - r.position();
+  if (voxels == 0) throw InputError(file, 0, "voxel_count", "0: an empty robot sweep");
+  if (voxels > left / kVoxelRecordBytes)
+    throw InputError(file, 0, "voxel_count", std::to_string(voxels) + " voxels do not fit in the " + std::to_string(left) + " bytes left");
+  if (intervals < voxels || intervals > left / kIntervalRecordBytes || intervals >= SweptVolume::kNone ||
+      voxels * kVoxelRecordBytes + intervals * kIntervalRecordBytes != left)
+    throw InputError(file, 0, "interval_count",
+                     std::to_string(intervals) + " intervals in " + std::to_string(voxels) + " voxels do not fill the " +
+                         std::to_string(left) + " bytes left");
   SweptVolume v(key.spacing_m, key.merge_gap_s);
   v.reserve(voxels, intervals);
+  const double t_lo = bounds.t_begin_s - kCacheTimeTolerance_s;
+  const double t_hi = bounds.t_end_s + kCacheTimeTolerance_s;
   for (std::uint64_t i = 0; i < voxels; ++i) {
     const auto k = r.get<VoxelKey>("voxel");
+    const std::string at = "voxel[" + std::to_string(i) + "]";
+    const Eigen::Vector3i idx = unpack_voxel(k);
+    if (pack_voxel(idx.x(), idx.y(), idx.z()) != k) throw InputError(file, 0, at, "not a voxel key");
+    const double distance = (voxel_center(k, key.spacing_m) - bounds.base_world).norm();
+    if (!(distance <= bounds.reach_m))
+      throw InputError(file, 0, at, "centre " + std::to_string(distance) + " m from the robot's base, beyond its reach of " +
+                                        std::to_string(bounds.reach_m) + " m");
     const auto n = r.get<std::uint32_t>("interval_count");
+    if (n == 0) throw InputError(file, 0, at + ".interval_count", "0: a voxel without an interval");
     for (std::uint32_t j = 0; j < n; ++j) {
       OccupancyInterval iv;
       iv.t_begin = r.get<double>("t_begin");
       iv.t_end = r.get<double>("t_end");
       iv.label = r.get<std::uint32_t>("label");
+      const std::string field = at + ".intervals[" + std::to_string(j) + "]";
+      if (!std::isfinite(iv.t_begin) || !std::isfinite(iv.t_end)) throw InputError(file, 0, field, "time not finite");
+      if (!(iv.t_begin <= iv.t_end))
+        throw InputError(file, 0, field, "inverted: t_begin " + std::to_string(iv.t_begin) + " s after t_end " + std::to_string(iv.t_end) + " s");
+      if (iv.t_begin < t_lo || iv.t_end > t_hi)
+        throw InputError(file, 0, field,
+                         "[" + std::to_string(iv.t_begin) + ", " + std::to_string(iv.t_end) + "] s outside the schedule's [" +
+                             std::to_string(bounds.t_begin_s) + ", " + std::to_string(bounds.t_end_s) + "] s");
+      if (iv.label >= kRobotDof) throw InputError(file, 0, field + ".link", std::to_string(iv.label) + ": no such link");
       v.append_interval(k, iv);
     }
   }
   if (r.position() != bytes.size() - sizeof(std::uint64_t)) throw InputError(file, 0, "", "trailing bytes: corrupt cache");
+  if (v.voxel_count() != voxels) throw InputError(file, 0, "voxel", "a voxel comes twice: corrupt cache");
   return v;
 }
 

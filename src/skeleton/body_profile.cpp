@@ -11,6 +11,7 @@ namespace sweepwatch {
 namespace {
 
 constexpr int kFormatVersion = 1;
+constexpr double kMaxSamples = 9007199254740992.0;  // 2^53
 
 }  // namespace
 
@@ -51,7 +52,13 @@ BodyProfile load_body_profile(const std::filesystem::path& path) {
     p[s].nominal_m = y.positive(n, "nominal", base + ".nominal");
     p[s].tolerance_m = y.positive(n, "tolerance", base + ".tolerance");
     if (n["stddev"]) p[s].stddev_m = y.number(n["stddev"], base + ".stddev");
-    if (n["samples"]) p[s].samples = static_cast<std::size_t>(y.number(n["samples"], base + ".samples"));
+    if (const YAML::Node c = n["samples"]) {
+      // A count: a whole number >= 0 that a double holds exactly (the cast of anything else is undefined).
+      const double v = y.number(c, base + ".samples");
+      if (!(v >= 0.0 && v == std::floor(v) && v <= kMaxSamples))
+        throw InputError(file, y.line(c), base + ".samples", "must be a whole number >= 0");
+      p[s].samples = static_cast<std::size_t>(v);
+    }
   }
   for (auto it = segments.begin(); it != segments.end(); ++it) {
     const auto key = y.as<std::string>(it->first, "segments", "a segment name");

@@ -22,10 +22,11 @@ struct Line {
   bool operator==(const Line&) const = default;
 };
 
-std::vector<Line> lines_of(const std::string& content, LineReader::Blank blank) {
+std::vector<Line> lines_of(const std::string& content, LineReader::Blank blank,
+                           LineReader::LastLine last = LineReader::LastLine::Accept) {
   test::TempDir dir;
   test::write_file(dir / "t.txt", content);
-  LineReader in(dir / "t.txt", blank);
+  LineReader in(dir / "t.txt", blank, last);
   EXPECT_EQ(in.file(), (dir / "t.txt").string());
   std::vector<Line> lines;
   while (in.next()) lines.push_back({std::string(in.text()), in.number(), in.terminated()});
@@ -53,6 +54,49 @@ TEST(LineReader, ReportsALastLineWithoutFinalNewline) {
   const std::vector<Line> whole = {{"1 2", 1, true}};
   EXPECT_EQ(lines_of("1 2\n", LineReader::Blank::Skip), whole);
   EXPECT_TRUE(lines_of("", LineReader::Blank::Keep).empty());
+}
+
+// The error a cut-short file gives under the default rule (empty when it reads).
+std::string refusal_of(const std::string& content, LineReader::Blank blank) {
+  test::TempDir dir;
+  test::write_file(dir / "t.txt", content);
+  try {
+    LineReader in(dir / "t.txt", blank);
+    while (in.next()) {
+    }
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(LineReader, RefusesACutShortLastLineByDefault) {
+  EXPECT_NE(refusal_of("1 2\n3 4.91", LineReader::Blank::Skip).find("t.txt:2: last line has no final newline: file cut short?"),
+            std::string::npos)
+      << refusal_of("1 2\n3 4.91", LineReader::Blank::Skip);
+  EXPECT_NE(refusal_of("1 2\n\n3 4.91\r", LineReader::Blank::Keep).find("t.txt:3: last line has no final newline"),
+            std::string::npos);
+  // Whole files, and a blank unterminated tail (nothing there could be cut), read.
+  EXPECT_EQ(refusal_of("1 2\n3 4.9170\n", LineReader::Blank::Skip), "");
+  EXPECT_EQ(refusal_of("1 2\n  \t", LineReader::Blank::Skip), "");
+  EXPECT_EQ(refusal_of("1 2\n  \t", LineReader::Blank::Keep), "");
+  EXPECT_EQ(refusal_of("", LineReader::Blank::Keep), "");
+}
+
+TEST(LineReader, DropsACutShortLastLineAndSaysWhich) {
+  test::TempDir dir;
+  test::write_file(dir / "t.csv", "1,2\n\n3,4\n5,4.91");
+  LineReader in(dir / "t.csv", LineReader::Blank::Skip, LineReader::LastLine::Drop);
+  std::vector<std::string> read;
+  while (in.next()) read.emplace_back(in.text());
+  EXPECT_EQ(read, (std::vector<std::string>{"1,2", "3,4"}));
+  EXPECT_EQ(in.cut_line(), 4U);
+  test::write_file(dir / "whole.csv", "1,2\n3,4\n");
+  LineReader whole(dir / "whole.csv", LineReader::Blank::Skip, LineReader::LastLine::Drop);
+  std::size_t n = 0;
+  while (whole.next()) ++n;
+  EXPECT_EQ(n, 2U);
+  EXPECT_EQ(whole.cut_line(), 0U);
 }
 
 TEST(LineReader, MissingFileIsNamed) {

@@ -128,5 +128,20 @@ TEST(YamlReader, AScalarWhereAMappingBelongsIsNamed) {
   EXPECT_EQ(y.number_or(root["absent"], "x", "absent.x", 3.0), 3.0);  // an absent section has no keys
 }
 
+TEST(YamlReader, ADuplicateKeyIsRefusedAtItsSecondLine) {
+  // A second `monitor:` block: yaml-cpp keeps both, and a lookup answers with one of them.
+  const YamlFile top("monitor:\n  grid: 0.02\nname: x\nmonitor:\n  grid: 0.5\n");
+  expect_error(error_of([&] { (void)top.reader().load(); }), top.reader(), 4, "monitor", "duplicate key (first at line 1)");
+  // Nested, and inside a list: the field is the dotted path.
+  const YamlFile nested("robot:\n  tasks:\n    - clip: a\n      start: 1\n      clip: b\n");
+  expect_error(error_of([&] { (void)nested.reader().load(); }), nested.reader(), 5, "robot.tasks[0].clip",
+               "duplicate key (first at line 3)");
+  const YamlFile flow("a: {x: 1, y: 2, x: 3}\n");
+  expect_error(error_of([&] { (void)flow.reader().load(); }), flow.reader(), 1, "a.x", "duplicate key (first at line 1)");
+  // The same key in two mappings, and a mapping repeated by an alias, are no duplicates.
+  const YamlFile apart("a: {x: 1}\nb: {x: 2}\nc: &m {k: 1}\nd: *m\ne: [*m, *m]\n");
+  EXPECT_NO_THROW((void)apart.reader().load());
+}
+
 }  // namespace
 }  // namespace sweepwatch

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+
 #include "sweepwatch/core/input_error.hpp"
 #include "test_support.hpp"
 
@@ -95,8 +98,61 @@ TEST(Bvh, TruncatedLastLineNamesTheLine) {
   std::string t = walk_text();
   t.resize(t.size() - 200);
   const std::string e = bvh_error(t);
-  EXPECT_NE(e.find("clip.bvh:504: expected 96 channel values"), std::string::npos) << e;
-  EXPECT_NE(e.find("truncated"), std::string::npos) << e;
+  EXPECT_NE(e.find("clip.bvh:504: last line has no final newline: file cut short?"), std::string::npos) << e;
+}
+
+TEST(Bvh, ShortLineInsideTheFileNamesTheLine) {
+  std::string t = walk_text();
+  const auto space = t.rfind(' ', t.size() - 2);  // before the last value of the last line (504)
+  t.erase(space, t.size() - 1 - space);           // that value removed, the final newline kept
+  const std::string e = bvh_error(t);
+  EXPECT_NE(e.find("clip.bvh:504: expected 96 channel values, found 95 (truncated line?)"), std::string::npos) << e;
+}
+
+TEST(Bvh, LastNumberCutWithoutFinalNewlineIsRefused) {
+  std::string t = walk_text();
+  ASSERT_EQ(t.back(), '\n');
+  const auto lines = static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n'));  // the last line's number
+  t.pop_back();
+  if (t.back() == '\r') t.pop_back();  // the CMU file has CRLF line ends
+  // Cut two characters off the last number: it still parses, as a different number.
+  const std::string last_value = t.substr(t.rfind(' ') + 1);
+  ASSERT_GE(last_value.size(), 4U) << last_value;
+  t.resize(t.size() - 2);
+  const std::string e = bvh_error(t);
+  EXPECT_NE(e.find("clip.bvh:" + std::to_string(lines) + ": last line has no final newline: file cut short?"), std::string::npos)
+      << e;
+  // Without the final newline alone (nothing cut), it is refused the same way.
+  std::string whole = walk_text();
+  whole.pop_back();
+  EXPECT_NE(bvh_error(whole).find("clip.bvh:" + std::to_string(lines) + ": last line has no final newline"), std::string::npos);
+}
+
+// HIERARCHY, then a chain of `depth` joints (the root, J1..J{depth-1}, 4 lines each), then one frame.
+std::string nested_bvh(std::size_t depth) {
+  std::string t = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n";  // lines 1-5
+  for (std::size_t k = 1; k < depth; ++k) t += "JOINT J" + std::to_string(k) + "\n{\nOFFSET 0 0 1\nCHANNELS 0\n";
+  for (std::size_t k = 0; k < depth; ++k) t += "}\n";
+  return t + "MOTION\nFrames: 1\nFrame Time: 0.01\n0\n";
+}
+
+TEST(Bvh, DeepNestingIsRefusedWithTheLineNotACrash) {
+  // 50,000 levels overflowed the stack of the recursive parser. The root is depth 1, so joint
+  // J256 is depth 257, the first one refused; J_k's name is on line 6 + 4 (k - 1).
+  const std::string e = bvh_error(nested_bvh(50000));
+  EXPECT_NE(e.find("clip.bvh:1026: J256: joints nested deeper than 256 levels"), std::string::npos) << e.substr(0, 300);
+  // 256 levels are read (and refused later, for what they are: not a human skeleton).
+  const std::string ok_depth = bvh_error(nested_bvh(256));
+  EXPECT_EQ(ok_depth.find("nested"), std::string::npos) << ok_depth;
+  EXPECT_NE(ok_depth.find("unknown joint naming"), std::string::npos) << ok_depth;
+}
+
+TEST(Bvh, HugeFrameCountIsRefusedBeforeAnyAllocation) {
+  std::string t = walk_text();
+  const auto at = t.find("Frames:");
+  t.replace(at, t.find('\n', at) - at, "Frames: 100000000000000");
+  const std::string e = bvh_error(t);
+  EXPECT_NE(e.find("Frames: says 100000000000000 frames, the file has only"), std::string::npos) << e;
 }
 
 TEST(Bvh, FrameCountMismatchIsReported) {

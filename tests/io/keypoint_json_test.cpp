@@ -126,10 +126,24 @@ TEST(OpenPoseJson, BadInputNamesFileAndField) {
   EXPECT_NE(error_of([&] { read_openpose_json(dir / "text.json", k30Hz); }).find("people[0].pose_keypoints_3d[5]: not a number"),
             std::string::npos);
   test::write_file(dir / "cut.json", R"({"version":1.3,"people":[{"pose_keypoints_3d":[0.1,)");
-  EXPECT_NE(error_of([&] { read_openpose_json(dir / "cut.json", k30Hz); }).find("cut.json: not valid JSON"), std::string::npos);
+  const std::string cut = error_of([&] { read_openpose_json(dir / "cut.json", k30Hz); });
+  EXPECT_NE(cut.find("cut.json:1: column 52: not valid JSON: "), std::string::npos) << cut;  // one past its 51 bytes
+  EXPECT_NE(cut.find("unexpected end of input"), std::string::npos) << cut;
   EXPECT_NE(error_of([&] { read_openpose_json(dir / "text.json", {}); }).find("--rate HZ"), std::string::npos);
   std::filesystem::create_directory(dir / "empty");
   EXPECT_NE(error_of([&] { read_openpose_json(dir / "empty", k30Hz); }).find("folder holds no .json files"), std::string::npos);
+}
+
+TEST(OpenPoseJson, ErrorsAndDuplicateKeysGiveLineAndColumn) {
+  test::TempDir dir;
+  // A pretty-printed file: line 3 holds the error.
+  test::write_file(dir / "bad.json", "{\n  \"version\": 1.3,\n  \"people\": [1,, 2]\n}\n");
+  const std::string bad = error_of([&] { read_openpose_json(dir / "bad.json", k30Hz); });
+  EXPECT_NE(bad.find("bad.json:3: column 16: not valid JSON: "), std::string::npos) << bad;
+  // A second "people" (nlohmann keeps one silently): refused at the second key.
+  test::write_file(dir / "twice.json", "{\n  \"people\": [],\n  \"version\": 1.3,\n  \"people\": []\n}\n");
+  const std::string twice = error_of([&] { read_openpose_json(dir / "twice.json", k30Hz); });
+  EXPECT_NE(twice.find("twice.json:4: people: column 3: duplicate key"), std::string::npos) << twice;
 }
 
 // MMPose-style COCO-17 prediction entry from a real frame.

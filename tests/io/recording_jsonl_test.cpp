@@ -52,8 +52,39 @@ TEST(RecordingJsonl, RealFramesRoundTripExactly) {
 }
 
 TEST(RecordingJsonl, TruncatedLine) {
-  const std::string e = error_of(line(0.0) + line(0.1) + "{\"t\":0.2,\"joints\":[null,nu");
-  EXPECT_NE(e.find("r.jsonl:3: not valid JSON"), std::string::npos) << e;
+  // Cut after a comma: the error is at the end of the record, one past its 24 bytes.
+  const std::string e = error_of(line(0.0) + line(0.1) + "{\"t\":0.2,\"joints\":[null,");
+  EXPECT_NE(e.find("r.jsonl:3: column 25: not valid JSON: "), std::string::npos) << e;
+  EXPECT_NE(e.find("unexpected end of input"), std::string::npos) << e;
+  // Cut inside a literal: "nu" is no literal, found when the record ends (byte 27).
+  const std::string lit = error_of(line(0.0) + line(0.1) + "{\"t\":0.2,\"joints\":[null,nu");
+  EXPECT_NE(lit.find("r.jsonl:3: column 27: not valid JSON: "), std::string::npos) << lit;
+}
+
+TEST(RecordingJsonl, SyntaxErrorGivesItsColumn) {
+  // "t" misspelt as a bare word: the parser stops at its first letter, byte 6 of the record.
+  const std::string bad = std::string("{\"t\":oops,\"joints\":[") + kNulls18 + "]}\n";
+  const std::string e = error_of(line(0.0) + bad);
+  EXPECT_NE(e.find("r.jsonl:2: column 6: not valid JSON: "), std::string::npos) << e;
+}
+
+TEST(RecordingJsonl, DuplicateKeysAreRefused) {
+  // nlohmann's parser keeps one of the two; which one the monitor saw would be an accident.
+  const std::string twice = std::string("{\"t\":99,\"t\":0,\"joints\":[") + kNulls18 + "]}\n";
+  const std::string e = error_of(line(0.0) + twice);
+  EXPECT_NE(e.find("r.jsonl:2: t: column 9: duplicate key"), std::string::npos) << e;
+  // In a nested object too, and with an escaped quote inside the key (the column is the key's).
+  const std::string nested = std::string("{\"t\":1,\"x\":{\"a\\\"b\":1,\"a\\\"b\":2},\"joints\":[") + kNulls18 + "]}\n";
+  const std::string n = error_of(line(0.0) + nested);
+  EXPECT_NE(n.find("r.jsonl:2: a\"b: column 22: duplicate key"), std::string::npos) << n;
+  // The same key in two different objects is no duplicate.
+  const std::string apart = std::string("{\"t\":1,\"x\":{\"t\":2},\"joints\":[") + kNulls18 + "]}\n";
+  EXPECT_EQ(error_of(line(0.0) + apart), "");
+  SkeletonFrame f;
+  LineError le;
+  EXPECT_FALSE(parse_recording_line(twice, f, le));
+  EXPECT_EQ(le.field, "t");
+  EXPECT_EQ(le.column, 9U);
 }
 
 TEST(RecordingJsonl, WrongJointCount) {
@@ -77,7 +108,9 @@ TEST(RecordingJsonl, NanAndInfAreRefused) {
   std::string inf = kNulls18;
   inf.replace(0, 4, "[1e999,0,0,1]");
   // JSON has no Inf; an overflowing literal is refused by the parser.
-  EXPECT_NE(error_of(line(0.0, inf)).find("r.jsonl:1: not valid JSON"), std::string::npos) << error_of(line(0.0, inf));
+  const std::string e = error_of(line(0.0, inf));
+  EXPECT_NE(e.find("r.jsonl:1: column "), std::string::npos) << e;
+  EXPECT_NE(e.find(": not valid JSON: number overflow parsing '1e999'"), std::string::npos) << e;
 }
 
 TEST(RecordingJsonl, TimestampGoingBackwards) {
@@ -99,7 +132,13 @@ TEST(RecordingJsonl, LenientPolicyCountsRejectionsByReason) {
   const Recording r = read_recording_jsonl(dir / "r.jsonl", ReadPolicy::Lenient);
   EXPECT_EQ(r.frames.size(), 2U);
   EXPECT_EQ(r.stats.rejected(), 3U);
-  EXPECT_EQ(r.stats.rejected_by_reason.at("not valid JSON (truncated line?)"), 1U);
+  EXPECT_EQ(r.stats.rejected_by_reason.size(), 3U);
+  std::size_t syntax = 0;  // reasons group by message: the column is left out of them
+  for (const auto& [reason, count] : r.stats.rejected_by_reason) {
+    if (reason.rfind("not valid JSON: ", 0) == 0) syntax += count;
+    EXPECT_EQ(reason.find("column"), std::string::npos) << reason;
+  }
+  EXPECT_EQ(syntax, 1U);
 }
 
 TEST(RecordingJsonl, ParseLineReportsField) {

@@ -52,5 +52,16 @@ TEST(UpperBodyText, BadInputNamesLineAndField) {
   EXPECT_NE(error_of(row, 0.0).find("--rate HZ"), std::string::npos);
 }
 
+TEST(UpperBodyText, LastNumberCutWithoutFinalNewlineIsRefused) {
+  // "... 17 4.9170" cut to "... 17 4.91": 18 values that parse, one of them wrong.
+  const std::string row = "1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 4.9170\n";
+  const std::string cut = row.substr(0, row.size() - 3);
+  ASSERT_EQ(cut.substr(cut.size() - 4), "4.91");
+  EXPECT_EQ(error_of(row + row), "");
+  EXPECT_NE(error_of(row + cut).find("t.txt:2: last line has no final newline: file cut short?"), std::string::npos)
+      << error_of(row + cut);
+  EXPECT_NE(error_of(row + "\n" + cut).find("t.txt:3: last line has no final newline"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sweepwatch

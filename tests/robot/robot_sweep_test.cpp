@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cstring>
+
 #include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/io/ply.hpp"
 #include "sweepwatch/robot/robot_sweep_cache.hpp"
@@ -163,10 +167,183 @@ TEST(RobotSweepCache, RoundTripAndRefusals) {
   EXPECT_NE(err(dir / "none.bin", key).find("sweep-robot"), std::string::npos);
 }
 
+// --- Corrupted caches with a valid checksum, made after README.md's "Robot sweep cache" format
+// (not with the code under test): the checksum proves the bytes, not their meaning.
+
+template <typename T>
+T get_at(const std::string& b, std::size_t at) {
+  T v;
+  std::memcpy(&v, b.data() + at, sizeof v);
+  return v;
+}
+template <typename T>
+void put_at(std::string& b, std::size_t at, T v) {
+  std::memcpy(b.data() + at, &v, sizeof v);
+}
+
+// FNV-1a 64 (offset basis 0xcbf29ce484222325, prime 0x100000001b3) of all but the last 8 bytes,
+// written into them.
+void reseal(std::string& b) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (std::size_t i = 0; i + 8 < b.size(); ++i) {
+    h ^= static_cast<unsigned char>(b[i]);
+    h *= 0x100000001b3ULL;
+  }
+  put_at(b, b.size() - 8, h);
+}
+
+// Offsets in a cache file: magic 8, u32 version, f64 grid, f64 merge gap, u32 n + name, 6 f64
+// radii, u64 geometry hash, u64 trajectory hash, f64 start, then the two u64 counts.
+struct CacheLayout {
+  std::size_t voxel_count_at = 0;
+  std::size_t interval_count_at = 0;
+  std::size_t records_at = 0;
+};
+CacheLayout layout_of(const std::string& b) {
+  const std::size_t name_at = 8 + 4 + 8 + 8;
+  const auto name_len = get_at<std::uint32_t>(b, name_at);
+  CacheLayout l;
+  l.voxel_count_at = name_at + 4 + name_len + 6 * 8 + 8 + 8 + 8;
+  l.interval_count_at = l.voxel_count_at + 8;
+  l.records_at = l.interval_count_at + 8;
+  return l;
+}
+
+// Where each interval record (f64 t_begin, f64 t_end, u32 link) starts, walking the voxel
+// records (u64 key, u32 n, n intervals).
+std::vector<std::size_t> interval_offsets(const std::string& b) {
+  const CacheLayout l = layout_of(b);
+  const auto voxels = get_at<std::uint64_t>(b, l.voxel_count_at);
+  std::vector<std::size_t> out;
+  std::size_t at = l.records_at;
+  for (std::uint64_t v = 0; v < voxels; ++v) {
+    const auto n = get_at<std::uint32_t>(b, at + 8);
+    at += 12;
+    for (std::uint32_t j = 0; j < n; ++j, at += 20) out.push_back(at);
+  }
+  EXPECT_EQ(at, b.size() - 8);
+  return out;
+}
+
+class CorruptCache : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const RobotTask task = real_task(0.0);
+    SweptVolume v(kGrid);
+    ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur5(), kGrid), task, {}, v), SweepStatus::Ok);
+    key_ = robot_sweep_key(ur5(), task, kGrid, 0.0);
+    save_robot_sweep(dir_ / "clean.bin", key_, v);
+    clean_ = test::read_file(dir_ / "clean.bin");
+    span_end_ = task.trajectory.duration();
+  }
+  // The InputError loading `bytes` gives (after resealing them).
+  InputError refusal(std::string bytes) {
+    reseal(bytes);
+    test::write_file(dir_ / "bad.bin", bytes);
+    try {
+      (void)load_robot_sweep(dir_ / "bad.bin", key_);
+    } catch (const InputError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "a corrupt cache with a valid checksum was loaded";
+    return {"", 0, "", ""};
+  }
+  static constexpr double kGrid = 0.02;
+  test::TempDir dir_;
+  RobotSweepKey key_;
+  std::string clean_;
+  double span_end_ = 0.0;
+};
+
+TEST_F(CorruptCache, TheTestsChecksumIsTheFormatsAndTheCleanCacheLoads) {
+  std::string again = clean_;
+  reseal(again);
+  EXPECT_EQ(again, clean_);  // the independent checksum agrees with the file's
+  const SweptVolume v = load_robot_sweep(dir_ / "clean.bin", key_);
+  EXPECT_EQ(v.voxel_count(), get_at<std::uint64_t>(clean_, layout_of(clean_).voxel_count_at));
+}
+
+TEST_F(CorruptCache, HugeCountsAreRefusedBeforeAllocating) {
+  const CacheLayout l = layout_of(clean_);
+  std::string voxels = clean_;
+  put_at<std::uint64_t>(voxels, l.voxel_count_at, std::uint64_t{1} << 60);
+  const InputError a = refusal(voxels);
+  EXPECT_EQ(a.file(), (dir_ / "bad.bin").string());
+  EXPECT_EQ(a.field(), "voxel_count") << a.what();
+  std::string intervals = clean_;
+  put_at<std::uint64_t>(intervals, l.interval_count_at, std::uint64_t{1} << 40);
+  EXPECT_EQ(refusal(intervals).field(), "interval_count") << refusal(intervals).what();
+  std::string one_more = clean_;  // off by one, as small as it gets
+  put_at<std::uint64_t>(one_more, l.interval_count_at, get_at<std::uint64_t>(clean_, l.interval_count_at) + 1);
+  EXPECT_EQ(refusal(one_more).field(), "interval_count");
+  std::string zero = clean_;
+  put_at<std::uint64_t>(zero, l.voxel_count_at, 0);
+  EXPECT_EQ(refusal(zero).field(), "voxel_count");
+}
+
+TEST_F(CorruptCache, AnInvertedIntervalIsRefused) {
+  std::string b = clean_;
+  const std::vector<std::size_t> at = interval_offsets(b);
+  std::size_t k = 0;  // the first interval that is not a single instant
+  while (k < at.size() && !(get_at<double>(b, at[k]) < get_at<double>(b, at[k] + 8))) ++k;
+  ASSERT_LT(k, at.size());
+  const double t0 = get_at<double>(b, at[k]);
+  put_at(b, at[k], get_at<double>(b, at[k] + 8));
+  put_at(b, at[k] + 8, t0);
+  const InputError e = refusal(b);
+  EXPECT_NE(std::string(e.what()).find("inverted"), std::string::npos) << e.what();
+  EXPECT_NE(e.field().find(".intervals["), std::string::npos) << e.what();
+}
+
+TEST_F(CorruptCache, IntervalsShiftedOutOfTheScheduleAreRefused) {
+  std::string b = clean_;
+  for (std::size_t at : interval_offsets(b)) {  // every interval 1,000 s later, as in issue 16
+    put_at(b, at, get_at<double>(b, at) + 1000.0);
+    put_at(b, at + 8, get_at<double>(b, at + 8) + 1000.0);
+  }
+  const InputError e = refusal(b);
+  EXPECT_EQ(e.field(), "voxel[0].intervals[0]") << e.what();
+  EXPECT_NE(std::string(e.what()).find("outside the schedule's [0.000000, " + std::to_string(span_end_) + "] s"), std::string::npos)
+      << e.what();
+  std::string early = clean_;  // one interval 10 ms before the schedule starts
+  const std::size_t first = interval_offsets(early).front();
+  put_at(early, first, -0.01);
+  EXPECT_NE(std::string(refusal(early).what()).find("outside the schedule"), std::string::npos);
+}
+
+TEST_F(CorruptCache, AVoxelBeyondTheRobotsReachIsRefused) {
+  std::string b = clean_;
+  const std::size_t at = layout_of(b).records_at;  // the first voxel's key
+  const Eigen::Vector3i v = unpack_voxel(get_at<VoxelKey>(b, at));
+  put_at<VoxelKey>(b, at, pack_voxel(v.x() + static_cast<int>(20.0 / kGrid), v.y(), v.z()));  // 20 m along x
+  const InputError e = refusal(b);
+  EXPECT_EQ(e.field(), "voxel[0]") << e.what();
+  EXPECT_NE(std::string(e.what()).find("beyond its reach"), std::string::npos) << e.what();
+  // The UR5 reaches 0.85 m from its shoulder: every voxel of the clean sweep is within the bound,
+  // and the bound is under 2 m.
+  EXPECT_GT(key_.bounds.reach_m, 0.85);
+  EXPECT_LT(key_.bounds.reach_m, 2.0);
+}
+
+TEST_F(CorruptCache, ALinkThatDoesNotExistIsRefused) {
+  std::string b = clean_;
+  put_at<std::uint32_t>(b, interval_offsets(b).front() + 16, 6);  // links are 0..5
+  EXPECT_EQ(refusal(b).field(), "voxel[0].intervals[0].link");
+}
+
+TEST(RobotSweepCache, AScheduleKeysBoundsSpanEveryTask) {
+  RobotTask a = real_task(2.0);
+  RobotTask b = real_task(30.0);
+  const RobotSweepKey k = robot_sweep_key(ur5(), TaskSchedule{a, b}, 0.02, 0.1);
+  EXPECT_DOUBLE_EQ(k.bounds.t_begin_s, 2.0);
+  EXPECT_DOUBLE_EQ(k.bounds.t_end_s, 30.0 + b.trajectory.t.back() - b.trajectory.t.front());
+}
+
 // Reads the vertices of a binary PLY written by write_sweep_ply (independent parser for the test).
 struct PlyRead {
   std::size_t count = 0;
   std::vector<float> times;
+  std::vector<std::array<float, 3>> positions;
   std::size_t red = 0;
   bool has_time = false;
 };
@@ -187,6 +364,9 @@ PlyRead read_ply(const std::filesystem::path& p) {
     float t = 0;
     std::memcpy(&t, v + 15, 4);
     r.times.push_back(t);
+    std::array<float, 3> p{};
+    std::memcpy(p.data(), v, 12);
+    r.positions.push_back(p);
     if (static_cast<unsigned char>(v[12]) == 255 && v[13] == 0 && v[14] == 0) ++r.red;
   }
   return r;
@@ -209,6 +389,9 @@ TEST(Ply, RoundTripsPointCountAndTimes) {
   std::vector<float> got = r.times;
   std::sort(got.begin(), got.end());
   EXPECT_EQ(got, expected);
+  // Deterministic order: by x, then y, then z (the sort that read misaligned packed fields).
+  EXPECT_TRUE(std::is_sorted(r.positions.begin(), r.positions.end()));
+  EXPECT_EQ(std::adjacent_find(r.positions.begin(), r.positions.end()), r.positions.end());
 }
 
 }  // namespace

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "sweepwatch/core/input_error.hpp"
 #include "test_support.hpp"
 
@@ -85,6 +90,58 @@ TEST(BodyProfile, WrongKindsOfNodeNameTheirField) {
   EXPECT_NE(load_error(list_name).find("p.yaml:3: name: expected a string"), std::string::npos) << load_error(list_name);
   EXPECT_NE(load_error("sweepwatch_body_profile: 1\nsegments: 5\n").find("p.yaml:2: segments: expected a mapping"), std::string::npos)
       << load_error("sweepwatch_body_profile: 1\nsegments: 5\n");
+}
+
+TEST(BodyProfile, SamplesMustBeAWholeNumberAtLeastZero) {
+  const std::string text = valid_profile_text();
+  const std::string good = "samples: 0";
+  ASSERT_NE(text.find(good, text.find("l_shin:")), std::string::npos) << text;
+  for (const char* bad : {"samples: -1", "samples: 2.5", "samples: 1e300", "samples: many"}) {
+    std::string t = text;
+    t.replace(t.find(good, t.find("l_shin:")), good.size(), bad);
+    const std::string e = load_error(t);
+    const std::string line = std::to_string(1 + std::count(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(t.find(bad)), '\n'));
+    EXPECT_NE(e.find("p.yaml:" + line + ": segments.l_shin.samples: "), std::string::npos) << bad << ": " << e;
+  }
+  std::string many = text;
+  many.replace(many.find(good, many.find("l_shin:")), good.size(), "samples: 12");
+  EXPECT_EQ(load_error(many), "");
+}
+
+TEST(BodyProfile, EveryMalformedShapeIsAnInputErrorWithItsField) {
+  // Each a node of the wrong kind where the loader looks: only InputError may come out (load_error
+  // lets anything else escape and fail the test), naming the file and a field.
+  const std::string v = "sweepwatch_body_profile: 1\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {v + "segments: [1, 2]\n", "segments.neck: missing"},
+      {v + "segments:\n", "segments.neck: missing"},
+      {v + "segments: {neck: [1, 2]}\n", "segments.neck.nominal: missing"},
+      {v + "segments: {neck: {nominal: {a: 1}, tolerance: 1}}\n", "segments.neck.nominal: expected a number"},
+      {v + "segments: {neck: {nominal: [1], tolerance: 1}}\n", "segments.neck.nominal: expected a number"},
+      {"sweepwatch_body_profile: [1]\n", "sweepwatch_body_profile: expected a number"},
+      {"sweepwatch_body_profile: {a: 1}\n", "sweepwatch_body_profile: expected a number"},
+  };
+  for (const auto& [text, expected] : cases) EXPECT_NE(load_error(text).find(expected), std::string::npos) << text << load_error(text);
+  std::string dims = valid_profile_text();
+  const auto at = dims.find("dimensions:");
+  dims.replace(at, dims.size() - at, "dimensions: 5\n");
+  EXPECT_NE(load_error(dims).find(": dimensions: expected a mapping"), std::string::npos) << load_error(dims);
+  std::string dim_list = valid_profile_text();
+  dim_list.replace(dim_list.find("arm_half_width: "), 16, "arm_half_width: [1, 2]\n  x: ");
+  EXPECT_NE(load_error(dim_list).find("dimensions.arm_half_width: expected a number"), std::string::npos) << load_error(dim_list);
+  std::string key_list = valid_profile_text();
+  key_list.insert(key_list.find("  neck:"), "  ? [a, b]\n  : 1\n");
+  EXPECT_NE(load_error(key_list).find("segments: expected a segment name"), std::string::npos) << load_error(key_list);
+}
+
+TEST(BodyProfile, ASegmentGivenTwiceIsRefused) {
+  std::string text = valid_profile_text();
+  const auto at = text.find("  l_shin:");
+  const std::string entry = text.substr(at, text.find('\n', at) - at + 1);
+  text.insert(text.find("  neck:"), entry);
+  const std::string line = std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("  l_shin:", text.find("  l_shin:") + 1)), '\n'));
+  const std::string e = load_error(text);
+  EXPECT_NE(e.find("p.yaml:" + line + ": segments.l_shin: duplicate key (first at line "), std::string::npos) << e;
 }
 
 }  // namespace

@@ -18,19 +18,22 @@ namespace sweepwatch {
 struct LineError {
   std::string field;
   std::string message;
+  std::size_t column = 0;  ///< 1-based byte column of a JSON syntax error or duplicate key; 0 if none
 };
 
 /// Parses one line into `out` (joints observed or missing; never Repaired). Returns false and
-/// fills `error` when the line is malformed, truncated, has the wrong number of joints or
-/// values, a non-finite number or a confidence outside [0, 1].
+/// fills `error` when the line is not valid JSON (`column` says where), has a key twice (`field`
+/// is the key), is truncated, has the wrong number of joints or values, a non-finite number or a
+/// confidence outside [0, 1].
 bool parse_recording_line(std::string_view line, SkeletonFrame& out, LineError& error);
 
 /// Reading policy: strict for files (first bad line throws), lenient for streams.
 enum class ReadPolicy { Strict, Lenient };
 
 /// Reads a whole .jsonl file. Blank lines are skipped. Strict: throws InputError naming file,
-/// line and field for the first bad line, or a timestamp not increasing for a (camera, person).
-/// Lenient: drops such lines and counts them in stats.rejected_by_reason.
+/// line and field (and "column C: " before the message when the line has one) for the first bad
+/// line, or a timestamp not increasing for a (camera, person). Lenient: drops such lines and
+/// counts them in stats.rejected_by_reason (by field and message, without the column).
 Recording read_recording_jsonl(const std::filesystem::path& path, ReadPolicy policy = ReadPolicy::Strict);
 
 /// Writes one frame as a line (no trailing newline). Observed and repaired joints are written with

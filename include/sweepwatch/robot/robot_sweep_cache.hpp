@@ -19,6 +19,23 @@ namespace sweepwatch {
 
 inline constexpr std::uint32_t kRobotSweepCacheVersion = 2;  // 2: voxel_of multiplies by 1/h
 
+/// Where and when a robot sweep's content can lie: a loaded cache is checked against it (a
+/// checksum proves only that the bytes are the ones written). Not stored in the file: it comes
+/// from the same model and schedule as the key's hashes.
+struct RobotSweepBounds {
+  Eigen::Vector3d base_world = Eigen::Vector3d::Zero();  ///< the robot's base origin, world frame
+  /// Farthest a voxel centre can be from the base: the chain's reach over all joint angles
+  /// (robot_reach_m), plus the largest link radius (margin included) and one voxel diagonal.
+  double reach_m = 0.0;
+  double t_begin_s = 0.0;  ///< the schedule's (task's) time span on the monitor's clock
+  double t_end_s = 0.0;
+};
+
+/// An upper bound, over all joint angles, on the distance from the base origin of any point of
+/// the robot's link paths and flange: for each body, the lengths of the joint origins up to it
+/// plus its farthest path point (the flange: all origins plus the tool transform).
+[[nodiscard]] double robot_reach_m(const RobotModel& model) noexcept;
+
 /// What a robot sweep depends on.
 struct RobotSweepKey {
   double spacing_m = 0.0;
@@ -28,8 +45,11 @@ struct RobotSweepKey {
   std::uint64_t geometry_hash = 0;    ///< kinematics, link paths and base pose
   std::uint64_t trajectory_hash = 0;  ///< JointTrajectory::hash()
   double start_time_s = 0.0;
+  /// What the content must lie within (see RobotSweepBounds); set by robot_sweep_key, not
+  /// written to the file and not compared by differences().
+  RobotSweepBounds bounds;
 
-  /// Empty when equal; otherwise which fields differ, with both values.
+  /// Empty when equal; otherwise which fields differ, with both values (bounds left out).
   [[nodiscard]] std::string differences(const RobotSweepKey& other) const;
 };
 
@@ -45,7 +65,12 @@ void save_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& ke
 
 /// Loads a cache made for `expected`. Throws InputError naming the file when it cannot be read,
 /// is not a sweepwatch robot sweep, has another version, is truncated or corrupt (checksum), or
-/// was made for something else (the differing fields are named).
+/// was made for something else (the differing fields are named); and, checksum or not, naming
+/// the field, when a count does not fit the file's size (checked before anything is allocated),
+/// the sweep is empty, a voxel has no interval or comes twice, an interval is inverted or not
+/// finite, lies outside `expected.bounds`' time span (beyond 1 ms), names no robot link, or a
+/// voxel lies beyond `expected.bounds.reach_m` from the base. Throws std::invalid_argument when
+/// `expected` has no bounds (reach_m <= 0: a key not made by robot_sweep_key).
 SweptVolume load_robot_sweep(const std::filesystem::path& path, const RobotSweepKey& expected);
 
 /// The cache at `path` when it holds the sweep for `expected` (as `sweepwatch sweep-robot` keeps
