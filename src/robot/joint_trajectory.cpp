@@ -18,13 +18,13 @@ JointVector JointTrajectory::at(double time) const noexcept {
 }
 
 std::uint64_t JointTrajectory::hash() const noexcept {
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = 0xcbf29ce484222325ULL;
   auto mix = [&h](double v) {
     unsigned char bytes[sizeof v];
     std::memcpy(bytes, &v, sizeof v);
     for (unsigned char b : bytes) {
       h ^= b;
-      h *= 1099511628211ULL;
+      h *= 0x100000001b3ULL;
     }
   };
   for (std::size_t i = 0; i < t.size(); ++i) {

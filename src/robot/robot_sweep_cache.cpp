@@ -23,10 +23,12 @@ constexpr std::size_t kIntervalRecordBytes = 2 * sizeof(double) + sizeof(std::ui
 // still refuses any shifted or foreign sweep.
 constexpr double kCacheTimeTolerance_s = 1e-3;
 
-std::uint64_t fnv1a(const unsigned char* data, std::size_t n, std::uint64_t h = 1469598103934665603ULL) {
+// FNV-1a, 64 bit (offset basis 0xcbf29ce484222325, prime 0x100000001b3). Version 2 files used a
+// basis one digit short (1469598103934665603): not the documented FNV-1a, hence version 3.
+std::uint64_t fnv1a(const unsigned char* data, std::size_t n, std::uint64_t h = 0xcbf29ce484222325ULL) {
   for (std::size_t i = 0; i < n; ++i) {
     h ^= data[i];
-    h *= 1099511628211ULL;
+    h *= 0x100000001b3ULL;
   }
   return h;
 }
@@ -139,7 +141,7 @@ RobotSweepKey robot_sweep_key(const RobotModel& m, const RobotTask& task, double
   k.merge_gap_s = merge_gap_s;
   k.robot = m.name;
   k.link_radius_m = m.link_radius_m;
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = 0xcbf29ce484222325ULL;
   for (const ChainJoint& j : m.joints) {
     h = hash_isometry(j.origin, h);
     h = hash_doubles(j.axis.data(), 3, h);
@@ -158,7 +160,7 @@ RobotSweepKey robot_sweep_key(const RobotModel& m, const RobotTask& task, double
 RobotSweepKey robot_sweep_key(const RobotModel& model, const TaskSchedule& schedule, double spacing_m, double merge_gap_s) {
   if (schedule.empty()) throw std::invalid_argument("robot sweep key of an empty schedule");
   RobotSweepKey k = robot_sweep_key(model, schedule.front(), spacing_m, merge_gap_s);
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = 0xcbf29ce484222325ULL;
   for (const RobotTask& task : schedule) {
     h = hash_doubles(&task.start_time_s, 1, h);
     const std::uint64_t th = task.trajectory.hash();

@@ -229,12 +229,16 @@ class CorruptCache : public ::testing::Test {
  protected:
   void SetUp() override {
     const RobotTask task = real_task(0.0);
-    SweptVolume v(kGrid);
-    ASSERT_EQ(sweep_robot_task(RobotCurveBuilder(ur5(), kGrid), task, {}, v), SweepStatus::Ok);
     key_ = robot_sweep_key(ur5(), task, kGrid, 0.0);
-    save_robot_sweep(dir_ / "clean.bin", key_, v);
-    clean_ = test::read_file(dir_ / "clean.bin");
     span_end_ = task.trajectory.duration();
+    static const std::string clean = [&] {  // swept once for all the tests of the suite
+      SweptVolume v(kGrid);
+      EXPECT_EQ(sweep_robot_task(RobotCurveBuilder(ur5(), kGrid), task, {}, v), SweepStatus::Ok);
+      save_robot_sweep(dir_ / "clean.bin", key_, v);
+      return test::read_file(dir_ / "clean.bin");
+    }();
+    clean_ = clean;
+    test::write_file(dir_ / "clean.bin", clean_);
   }
   // The InputError loading `bytes` gives (after resealing them).
   InputError refusal(std::string bytes) {
@@ -258,7 +262,8 @@ class CorruptCache : public ::testing::Test {
 TEST_F(CorruptCache, TheTestsChecksumIsTheFormatsAndTheCleanCacheLoads) {
   std::string again = clean_;
   reseal(again);
-  EXPECT_EQ(again, clean_);  // the independent checksum agrees with the file's
+  EXPECT_TRUE(again == clean_);  // the independent checksum agrees with the file's (not printed: megabytes)
+  EXPECT_EQ(get_at<std::uint32_t>(clean_, 8), 3U);  // version
   const SweptVolume v = load_robot_sweep(dir_ / "clean.bin", key_);
   EXPECT_EQ(v.voxel_count(), get_at<std::uint64_t>(clean_, layout_of(clean_).voxel_count_at));
 }

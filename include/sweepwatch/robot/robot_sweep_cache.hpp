@@ -17,7 +17,9 @@
 
 namespace sweepwatch {
 
-inline constexpr std::uint32_t kRobotSweepCacheVersion = 2;  // 2: voxel_of multiplies by 1/h
+// 2: voxel_of multiplies by 1/h; 3: the hashes and the checksum are FNV-1a with its standard
+// offset basis (version 2's was a digit short).
+inline constexpr std::uint32_t kRobotSweepCacheVersion = 3;
 
 /// Where and when a robot sweep's content can lie: a loaded cache is checked against it (a
 /// checksum proves only that the bytes are the ones written). Not stored in the file: it comes
