@@ -78,8 +78,17 @@ if(SWEEPWATCH_BUILD_APPS)
   set(scenario ${PROJECT_SOURCE_DIR}/scenarios/task3-walks-out-of-the-way-clear.yaml)
   set(missing /nonexistent/sweepwatch-missing)
   sweepwatch_cli_test(cli.inspect_real_clip 0 "frames: +316 over 2.625 s" inspect ${PROJECT_SOURCE_DIR}/data/mocap/cmu/07_01.bvh)
-  sweepwatch_cli_test(cli.bad_input_names_file_and_line 2 "error: .*truncated.jsonl:3: not valid JSON"
+  sweepwatch_cli_test(cli.bad_input_names_file_and_line 2 "error: .*truncated.jsonl:3: column [0-9]+: not valid JSON"
                       inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/truncated.jsonl)
+  # Loaders (issue 16): duplicate keys, a cut-short last line, deep nesting exit 2 with file and line.
+  sweepwatch_cli_test(cli.duplicate_json_key_exits_2 2 "duplicate_key.jsonl:2: t: column 9: duplicate key"
+                      inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/duplicate_key.jsonl)
+  sweepwatch_cli_test(cli.duplicate_yaml_key_exits_2 2 "duplicate_monitor.yaml:5: monitor: duplicate key .first at line 3."
+                      run ${CMAKE_CURRENT_SOURCE_DIR}/data/duplicate_monitor.yaml)
+  sweepwatch_cli_test(cli.cut_last_line_exits_2 2 "cut_last_number.txt:2: last line has no final newline"
+                      inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/cut_last_number.txt --rate 30)
+  sweepwatch_cli_test(cli.deep_bvh_nesting_exits_2 2 "nested_300.bvh:1026: J256: joints nested deeper than 256 levels"
+                      inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/nested_300.bvh)
   sweepwatch_cli_test(cli.text_format_requires_rate 2 "rate: .*--rate HZ"
                       inspect ${PROJECT_SOURCE_DIR}/data/skeleton/openpose_realsense_assembly/Task1/Human1/trial1.txt)
   # Bad input exits 2 in every command, with a message naming what is wrong.
