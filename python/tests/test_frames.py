@@ -107,7 +107,7 @@ class BadInput(unittest.TestCase):
             sw.read(path)
         e = c.exception
         self.assertIsInstance(e, ValueError)
-        self.assertRegex(str(e), r"truncated\.jsonl:3: not valid JSON")
+        self.assertRegex(str(e), r"truncated\.jsonl:3: column \d+: not valid JSON")
         self.assertEqual(e.line, 3)
         self.assertTrue(e.file.endswith("truncated.jsonl"))
         self.assertTrue(str(e).startswith(e.file + ":3: "))
