@@ -369,9 +369,9 @@ PlyRead read_ply(const std::filesystem::path& p) {
     float t = 0;
     std::memcpy(&t, v + 15, 4);
     r.times.push_back(t);
-    std::array<float, 3> p{};
-    std::memcpy(p.data(), v, 12);
-    r.positions.push_back(p);
+    std::array<float, 3> xyz{};
+    std::memcpy(xyz.data(), v, 12);
+    r.positions.push_back(xyz);
     if (static_cast<unsigned char>(v[12]) == 255 && v[13] == 0 && v[14] == 0) ++r.red;
   }
   return r;
