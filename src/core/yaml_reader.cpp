@@ -61,7 +61,9 @@ std::size_t YamlReader::line(const YAML::Node& n) noexcept {
 }
 
 YAML::Node YamlReader::section(const YAML::Node& n, const std::string& path) const {
-  if (n && n.IsScalar()) throw InputError(file_, line(n), path, "expected a mapping");
+  // A list is refused too: looking keys up in it finds none, so `monitor: [1, 2]` read as all
+  // defaults (issue 16).
+  if (n && !n.IsMap() && !n.IsNull()) throw InputError(file_, line(n), path, "expected a mapping");
   return n;
 }
 

@@ -29,8 +29,8 @@ class YamlReader {
   /// 1-based line of a node, 0 when unknown (or the node is absent).
   [[nodiscard]] static std::size_t line(const YAML::Node& n) noexcept;
 
-  /// `n` when its keys can be looked up: a scalar throws "expected a mapping" (yaml-cpp would throw
-  /// BadSubscript); absent, null, mapping and sequence nodes pass.
+  /// `n` when its keys can be looked up: a scalar (yaml-cpp would throw BadSubscript) or a list
+  /// (every key would read absent) throws "expected a mapping"; absent, null and mapping nodes pass.
   [[nodiscard]] YAML::Node section(const YAML::Node& n, const std::string& path) const;
 
   /// `n` when it is a list (a sequence) or absent; anything else throws "expected a list".

@@ -125,6 +125,12 @@ TEST(YamlReader, AScalarWhereAMappingBelongsIsNamed) {
   const YAML::Node human = y.section(root["human"], "human");
   expect_error(error_of([&] { (void)y.section(human["tracker"], "human.tracker"); }), y, 3, "human.tracker", "expected a mapping");
   EXPECT_FALSE(y.section(root["absent"], "absent"));
+  // A list where a mapping belongs: its keys would all read absent, so defaults, silently.
+  const YamlFile list("monitor: [1, 2]\nempty:\n");
+  const YAML::Node lroot = list.reader().load();
+  expect_error(error_of([&] { (void)list.reader().number_or(lroot["monitor"], "grid", "monitor.grid", 0.01); }), list.reader(), 1,
+               "monitor", "expected a mapping");
+  EXPECT_EQ(list.reader().number_or(lroot["empty"], "x", "empty.x", 3.0), 3.0);  // an empty section has no keys
   EXPECT_EQ(y.number_or(root["absent"], "x", "absent.x", 3.0), 3.0);  // an absent section has no keys
 }
 

@@ -113,9 +113,9 @@ TEST(BodyProfile, EveryMalformedShapeIsAnInputErrorWithItsField) {
   // lets anything else escape and fail the test), naming the file and a field.
   const std::string v = "sweepwatch_body_profile: 1\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {v + "segments: [1, 2]\n", "segments.neck: missing"},
+      {v + "segments: [1, 2]\n", "p.yaml:2: segments: expected a mapping"},
       {v + "segments:\n", "segments.neck: missing"},
-      {v + "segments: {neck: [1, 2]}\n", "segments.neck.nominal: missing"},
+      {v + "segments: {neck: [1, 2]}\n", "p.yaml:2: segments.neck: expected a mapping"},
       {v + "segments: {neck: {nominal: {a: 1}, tolerance: 1}}\n", "segments.neck.nominal: expected a number"},
       {v + "segments: {neck: {nominal: [1], tolerance: 1}}\n", "segments.neck.nominal: expected a number"},
       {"sweepwatch_body_profile: [1]\n", "sweepwatch_body_profile: expected a number"},
