@@ -18,13 +18,13 @@ JointVector JointTrajectory::at(double time) const noexcept {
 }
 
 std::uint64_t JointTrajectory::hash() const noexcept {
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = 0xcbf29ce484222325ULL;
   auto mix = [&h](double v) {
     unsigned char bytes[sizeof v];
     std::memcpy(bytes, &v, sizeof v);
     for (unsigned char b : bytes) {
       h ^= b;
-      h *= 1099511628211ULL;
+      h *= 0x100000001b3ULL;
     }
   };
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -43,23 +43,22 @@ JointVector joints_at(const TaskSchedule& schedule, double t) noexcept {
 
 CsvTable read_numeric_csv(const std::filesystem::path& path, std::size_t columns) {
   const std::string file = path.string();
-  detail::LineReader in(path, detail::LineReader::Blank::Skip);
+  // The logger ends every row with a newline: a last line without one was cut short, even when
+  // it happens to hold enough numbers (its last number may have lost digits); it is dropped.
+  detail::LineReader in(path, detail::LineReader::Blank::Skip, detail::LineReader::LastLine::Drop);
   CsvTable table;
   std::vector<double> row;
   while (in.next()) {
-    if (!in.terminated()) {
-      // The logger ends every row with a newline: a last line without one was cut short, even
-      // when it happens to hold enough numbers (its last number may have lost digits).
-      table.last_line_cut_short = true;
-      table.last_line = in.number();
-      break;
-    }
     row.clear();
     for (detail::FieldReader cells(in.text(), {','}); cells.next();) row.push_back(cells.number(file, in.number(), ""));
     if (row.size() != columns)
       throw InputError(file, in.number(), "", "expected " + std::to_string(columns) + " values, found " + std::to_string(row.size()));
     table.rows.push_back(row);
     table.line_of_row.push_back(in.number());
+  }
+  if (in.cut_line() > 0) {
+    table.last_line_cut_short = true;
+    table.last_line = in.cut_line();
   }
   if (table.rows.empty()) throw InputError(file, 0, "", "empty: no complete rows");
   return table;
