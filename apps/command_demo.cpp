@@ -89,7 +89,7 @@ int run_demo(const Args& a) {
       auto feed = std::make_unique<viewer::LiveFeed>(s, robot);
       view.reset();  // frees the port; the previous scenario outlives its feed
       view.emplace(std::move(feed), viewer_args);
-      viewer_args.port = view->port();  // the next scenario is served on the same port
+      viewer_args.server.port = view->port();  // the next scenario is served on the same port
       served_scenario = std::move(scenario);
       served_robot = std::move(robot_sweep);
     }

@@ -17,10 +17,11 @@ extern "C" void on_interrupt(int) { g_interrupted = true; }
 
 }  // namespace
 
-LiveView::LiveView(std::unique_ptr<viewer::LiveFeed> feed, const ViewerArgs& a) : feed_(std::move(feed)), server_(*feed_, {a.host, a.port}) {
+LiveView::LiveView(std::unique_ptr<viewer::LiveFeed> feed, const ViewerArgs& a) : feed_(std::move(feed)), server_(*feed_, a.server) {
   std::fprintf(stderr, "sweepwatch viewer: %s (%s)\n", server_.url().c_str(), feed_->scene().scenario.c_str());
-  if (a.host != "127.0.0.1" && a.host != "::1" && a.host != "localhost")
-    spdlog::warn("the viewer listens on {}: anyone who can reach this address can watch (it serves no files, takes no commands)", a.host);
+  const std::string& host = a.server.host;
+  if (host != "127.0.0.1" && host != "::1" && host != "localhost")
+    spdlog::warn("the viewer listens on {}: anyone who can reach this address can watch (it serves no files, takes no commands)", host);
 }
 
 void LiveView::hold(double seconds) const {

@@ -1,9 +1,9 @@
 #pragma once
 // The live viewer's options, for `run` and `demo` alike.
 
-#include <string>
-
 #include <CLI/CLI.hpp>
+
+#include "sweepwatch/viewer/viewer_server.hpp"
 
 namespace sweepwatch::app {
 
@@ -11,12 +11,13 @@ namespace sweepwatch::app {
 /// (negative: until interrupted).
 struct ViewerArgs {
   bool enabled = false;
-  std::string host = "127.0.0.1";
-  int port = 8765;
+  viewer::ViewerOptions server;  ///< address, port, timeouts and connection bounds
   double hold_s = -1.0;
 };
 
-/// Registers --viewer, --viewer-host, --viewer-port and --viewer-hold on `command`.
+/// Registers --viewer, --viewer-host, --viewer-port, --viewer-hold and the server's limits
+/// (--viewer-read-timeout, --viewer-write-timeout, --viewer-idle-timeout,
+/// --viewer-max-per-client, --viewer-threads) on `command`.
 void add_viewer_options(CLI::App& command, ViewerArgs& args);
 
 }  // namespace sweepwatch::app

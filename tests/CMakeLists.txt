@@ -100,6 +100,7 @@ if(SWEEPWATCH_BUILD_APPS)
   # Argument errors: CLI11's message, exit 2.
   sweepwatch_cli_test(cli.unknown_option_exits_2 2 "--no-such-option" run ${scenario} --no-such-option)
   sweepwatch_cli_test(cli.bad_option_value_exits_2 2 "--viewer-port" run ${scenario} --viewer-port 70000)
+  sweepwatch_cli_test(cli.viewer_limit_out_of_range_exits_2 2 "--viewer-read-timeout" run ${scenario} --viewer-read-timeout 0)
   sweepwatch_cli_test(cli.no_command_exits_2 2 "subcommand")
   sweepwatch_cli_test(cli.unknown_command_exits_2 2 "subcommand" frobnicate)
   # --help exits 0 and lists every option; README's usage lists them all too.
