@@ -11,20 +11,20 @@ void add_viewer_options(CLI::App& cmd, ViewerArgs& v) {
   cmd.add_option("--viewer-hold", v.hold_s, "keep serving this many seconds after the run (negative: until interrupted)")
       ->capture_default_str();
   // The ranges are the library's (viewer::validate); CLI11 refuses outside them with exit 2.
-  cmd.add_option("--viewer-read-timeout", s.read_timeout_s, "seconds a request may take to arrive, however slowly it trickles in (0.05-300)")
+  cmd.add_option("--viewer-read-timeout", s.read_timeout_s, "seconds a request may take to arrive, however slowly it trickles in")
       ->check(CLI::Range(0.05, 300.0))
       ->capture_default_str();
-  cmd.add_option("--viewer-write-timeout", s.write_timeout_s, "seconds an answer may take to be sent to a client (0.05-300)")
+  cmd.add_option("--viewer-write-timeout", s.write_timeout_s, "seconds an answer may take to be sent to a client")
       ->check(CLI::Range(0.05, 300.0))
       ->capture_default_str();
-  cmd.add_option("--viewer-idle-timeout", s.idle_timeout_s, "seconds an idle connection is kept open for its next request (0.05-300)")
+  cmd.add_option("--viewer-idle-timeout", s.idle_timeout_s, "seconds an idle connection is kept open for its next request")
       ->check(CLI::Range(0.05, 300.0))
       ->capture_default_str();
   cmd.add_option("--viewer-max-per-client", s.max_connections_per_client,
-                 "connections one client address may hold at once; more are closed at once (1-256)")
+                 "connections one client address may hold at once; more are closed at once")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
-  cmd.add_option("--viewer-threads", s.threads, "connections served at once, a thread each; more are closed at once (2-256)")
+  cmd.add_option("--viewer-threads", s.threads, "connections served at once, a thread each; more are closed at once")
       ->check(CLI::Range(2, 256))
       ->capture_default_str();
 }
