@@ -193,6 +193,7 @@ Suite load_suite(const std::filesystem::path& path) {
     if (d.IsScalar()) {
       suite.dither = y.as<bool>(d, "dither", "true or false");
     } else {
+      (void)y.section(d, "dither");  // a mapping: a list is refused
       suite.dither = true;
       if (d["runs"]) {
         suite.dither_runs = y.as<std::size_t>(d["runs"], "dither.runs", "a positive integer");
