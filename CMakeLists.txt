@@ -14,6 +14,30 @@ option(SWEEPWATCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SWEEPWATCH_BUILD_VIEWER "Build the web viewer and HTML run reports (needs web/node_modules: scripts/setup.sh)" ON)
 option(SWEEPWATCH_BUILD_PYTHON "Build the Python module `sweepwatch` (pybind11, NumPy: scripts/setup.sh)" ON)
 
+option(SWEEPWATCH_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang++ only; needs SWEEPWATCH_SANITIZE with address: ROBUSTNESS.md)" OFF)
+set(SWEEPWATCH_SANITIZE "" CACHE STRING
+    "Sanitizers for the library, program and tests, e.g. address,undefined (clang++ or g++; any UB is fatal): ROBUSTNESS.md")
+
+# The sanitizer build (scripts/test_sanitized.sh): every target of the tree, third-party headers
+# included, is compiled and linked with the same sanitizers; undefined behaviour aborts the
+# process instead of printing and going on, so any UB fails its test.
+if(SWEEPWATCH_SANITIZE)
+  add_compile_options(-fsanitize=${SWEEPWATCH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${SWEEPWATCH_SANITIZE})
+endif()
+if(SWEEPWATCH_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SWEEPWATCH_BUILD_FUZZERS needs clang++ (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  if(NOT SWEEPWATCH_SANITIZE MATCHES "address")
+    message(FATAL_ERROR "SWEEPWATCH_BUILD_FUZZERS lives in the sanitizer tree: configure with -DSWEEPWATCH_SANITIZE=address,undefined")
+  endif()
+  # Coverage instrumentation for libFuzzer in everything the harnesses link; the harnesses alone
+  # link libFuzzer's main (fuzz/CMakeLists.txt). Other programs get the counters from the
+  # sanitizer runtime and run as usual.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -44,6 +68,10 @@ if(SWEEPWATCH_BUILD_BENCHMARKS)
 endif()
 if(SWEEPWATCH_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+if(SWEEPWATCH_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
 
 install(DIRECTORY include/sweepwatch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -126,6 +126,7 @@ add_test(NAME package.find_package_consumer
     -DSWEEPWATCH_BINARY_DIR=${PROJECT_BINARY_DIR}
     -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
+    -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER} "-DCONSUMER_SANITIZE=${SWEEPWATCH_SANITIZE}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
 
 # The viewer in a real browser: headless Chromium (Debian) driven by playwright-core (npm).

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The sanitizer job: configures a clang++ tree with AddressSanitizer and UndefinedBehaviorSanitizer
+# (any UB aborts its test), the libFuzzer harnesses of fuzz/ included, builds it and runs the whole
+# ctest suite in it: GoogleTest, CLI, structure and package tests, the fuzz regression corpus and
+# the short bounded fuzz runs (label `fuzz`). ROBUSTNESS.md says what is covered and how long it takes.
+#   scripts/test_sanitized.sh [BUILD_DIR] [CTEST_ARG...]   (default BUILD_DIR: build-sanitize)
+# e.g. scripts/test_sanitized.sh build-sanitize -LE fuzz   (everything but the bounded fuzz runs)
+set -euo pipefail
+root_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${1:-${root_dir}/build-sanitize}"
+shift $(($# > 0 ? 1 : 0))
+jobs=2  # the CI machine and the shared development machine have 2 cores
+
+# Release's optimisation with line tables, so that a report names file and line.
+cmake -S "${root_dir}" -B "${build_dir}" \
+  -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+  -DSWEEPWATCH_SANITIZE=address,undefined \
+  -DSWEEPWATCH_BUILD_FUZZERS=ON \
+  -DSWEEPWATCH_BUILD_PYTHON=OFF \
+  -DSWEEPWATCH_BUILD_BENCHMARKS=OFF
+cmake --build "${build_dir}" -j"${jobs}"
+
+# detect_leaks: LeakSanitizer on (the default on x86-64 Linux, said here so that it stays on);
+# halt_on_error and print_stacktrace so that the first report fails the test with its stack.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+
+# Excluded: nothing yet (each exclusion is listed here with its reason).
+exclude=()
+cd "${build_dir}"
+ctest --output-on-failure -j"${jobs}" --timeout 600 "${exclude[@]}" "$@"
