@@ -38,12 +38,16 @@ set(generated_seeds keypoint_json recording_jsonl robot_sweep_cache body_profile
 set(max_len_bvh 16384)
 set(max_len_upper_body_text 8192)
 set(max_len_trajectory_csv 8192)
+set(max_len_recording_jsonl 4096)
 
 # Open findings: regression inputs of bugs fixed on another branch (ROBUSTNESS.md, "Found"). Their
 # tests are registered but disabled; remove a file from this list once its fix is merged.
-set(open_findings)
+set(open_findings
+  robot_sweep_cache/voxel-count-sizes-reserve.sweep)
 
 set(fuzz_options -rss_limit_mb=2048 -timeout=10)
+# A third-party leak is suppressed (the file says which and why); the harnesses' own are findings.
+set(fuzz_env LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp)
 
 add_executable(fuzz_make_seeds make_seeds.cpp)
 target_link_libraries(fuzz_make_seeds PRIVATE sweepwatch::core nlohmann_json::nlohmann_json sweepwatch_warnings)
@@ -84,19 +88,19 @@ foreach(h IN LISTS harnesses)
 
   add_test(NAME fuzz.run.${h} COMMAND fuzz_${h} -max_total_time=${SWEEPWATCH_FUZZ_SECONDS} ${run_options} ${corpora})
   math(EXPR test_timeout "${SWEEPWATCH_FUZZ_SECONDS} + 120")
-  set_tests_properties(fuzz.run.${h} PROPERTIES LABELS fuzz TIMEOUT ${test_timeout})
+  set_tests_properties(fuzz.run.${h} PROPERTIES LABELS fuzz TIMEOUT ${test_timeout} ENVIRONMENT "${fuzz_env}")
 
   file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${h}/*)
   foreach(r IN LISTS regressions)
     get_filename_component(name ${r} NAME)
     add_test(NAME fuzz.regression.${h}.${name} COMMAND fuzz_${h} ${fuzz_options} ${r})
-    set_tests_properties(fuzz.regression.${h}.${name} PROPERTIES LABELS fuzz-regression TIMEOUT 120)
+    set_tests_properties(fuzz.regression.${h}.${name} PROPERTIES LABELS fuzz-regression TIMEOUT 120 ENVIRONMENT "${fuzz_env}")
     if("${h}/${name}" IN_LIST open_findings)
       set_tests_properties(fuzz.regression.${h}.${name} PROPERTIES DISABLED TRUE)
     endif()
   endforeach()
 
-  list(APPEND long_commands COMMAND fuzz_${h} -max_total_time=${SWEEPWATCH_FUZZ_LONG_SECONDS} ${run_options} ${corpora})
+  list(APPEND long_commands COMMAND ${CMAKE_COMMAND} -E env ${fuzz_env} $<TARGET_FILE:fuzz_${h}> -max_total_time=${SWEEPWATCH_FUZZ_LONG_SECONDS} ${run_options} ${corpora})
 endforeach()
 
 # cmake --build BUILD --target fuzz-long [-DSWEEPWATCH_FUZZ_LONG_SECONDS=... at configure time]:

@@ -1,5 +1,6 @@
 /// \file
-/// libFuzzer harness: the bytes as a body profile (YAML) through load_body_profile (skeleton/body_profile.hpp). ROBUSTNESS.md.
+/// libFuzzer harness: the bytes as a body profile (YAML) through load_body_profile
+/// (skeleton/body_profile.hpp). ROBUSTNESS.md.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,6 @@
 /// \file
-/// libFuzzer harness: the bytes as a BVH file through read_bvh (io/bvh.hpp), default import options. ROBUSTNESS.md.
+/// libFuzzer harness: the bytes as a BVH file through read_bvh (io/bvh.hpp), default import
+/// options. ROBUSTNESS.md.
 
 #include <cstddef>
 #include <cstdint>

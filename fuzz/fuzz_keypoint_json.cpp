@@ -1,5 +1,7 @@
 /// \file
-/// libFuzzer harness: the bytes as a keypoint JSON file through read_source (io/source.hpp), which reads it as OpenPose when it has "people", else as COCO-17 (io/keypoint_json.hpp), at 30 Hz. ROBUSTNESS.md.
+/// libFuzzer harness: the bytes as a keypoint JSON file through read_source (io/source.hpp),
+/// which reads it as OpenPose when it has "people", else as COCO-17 (io/keypoint_json.hpp), at
+/// 30 Hz. ROBUSTNESS.md.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,6 @@
 /// \file
-/// libFuzzer harness: the bytes as a sweepwatch JSONL recording through read_recording_jsonl (io/recording_jsonl.hpp), strict and lenient. ROBUSTNESS.md.
+/// libFuzzer harness: the bytes as a sweepwatch JSONL recording through read_recording_jsonl
+/// (io/recording_jsonl.hpp), strict and lenient. ROBUSTNESS.md.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,7 @@
 /// \file
-/// libFuzzer harness: the bytes as a robot joint trajectory CSV (t, q1..q6) through read_joint_trajectory_csv (robot/joint_trajectory.hpp), which reads it with read_numeric_csv. ROBUSTNESS.md.
+/// libFuzzer harness: the bytes as a robot joint trajectory CSV (t, q1..q6) through
+/// read_joint_trajectory_csv (robot/joint_trajectory.hpp), which reads it with
+/// read_numeric_csv. ROBUSTNESS.md.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,6 @@
 /// \file
-/// libFuzzer harness: the bytes as an upper-body text file through read_upper_body_text (io/upper_body_text.hpp) at 30 Hz. ROBUSTNESS.md.
+/// libFuzzer harness: the bytes as an upper-body text file through read_upper_body_text
+/// (io/upper_body_text.hpp) at 30 Hz. ROBUSTNESS.md.
 
 #include <cstddef>
 #include <cstdint>

@@ -40,10 +40,14 @@ RobotModel load_urdf_robot(const std::filesystem::path& path, const std::string&
   if (!link) throw InputError(file, 0, "link " + tip_link, "no such link (tip)");
 
   // Walk from the tip to the base, collecting the joints in between.
+  // urdfdom accepts a loop of links beside the root (each with a parent joint): a walk longer than
+  // the file's joints went round it (found by fuzz/fuzz_urdf; ROBUSTNESS.md).
   std::vector<urdf::JointConstSharedPtr> chain;
   while (link->name != base_link) {
     const urdf::JointConstSharedPtr j = link->parent_joint;
     if (!j) throw InputError(file, 0, "link " + tip_link, "is not below link " + base_link);
+    if (chain.size() == model->joints_.size())
+      throw InputError(file, 0, "joint " + j->name, "the links above link " + tip_link + " form a loop");
     chain.push_back(j);
     link = model->getLink(j->parent_link_name);
   }
