@@ -43,6 +43,7 @@ set(max_len_recording_jsonl 4096)
 # Open findings: regression inputs of bugs fixed on another branch (ROBUSTNESS.md, "Found"). Their
 # tests are registered but disabled; remove a file from this list once its fix is merged.
 set(open_findings
+  bvh/joint-nesting-5000.bvh
   robot_sweep_cache/voxel-count-sizes-reserve.sweep)
 
 set(fuzz_options -rss_limit_mb=2048 -timeout=10)

@@ -13,6 +13,7 @@ PACKAGES=(
   libfcl-dev liboctomap-dev libnanoflann-dev
   pybind11-dev python3-pybind11 python3-numpy python3-dev
   chromium
+  clang libclang-rt-14-dev
 )
 
 # Node.js and npm bundle the web viewer at build time: Debian's when the machine has none.

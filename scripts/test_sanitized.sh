@@ -3,6 +3,7 @@
 # (any UB aborts its test), the libFuzzer harnesses of fuzz/ included, builds it and runs the whole
 # ctest suite in it: GoogleTest, CLI, structure and package tests, the fuzz regression corpus and
 # the short bounded fuzz runs (label `fuzz`). ROBUSTNESS.md says what is covered and how long it takes.
+# Needs the packages of scripts/setup.sh (clang and libclang-rt-14-dev among them).
 #   scripts/test_sanitized.sh [BUILD_DIR] [CTEST_ARG...]   (default BUILD_DIR: build-sanitize)
 # e.g. scripts/test_sanitized.sh build-sanitize -LE fuzz   (everything but the bounded fuzz runs)
 set -euo pipefail
@@ -25,6 +26,7 @@ cmake --build "${build_dir}" -j"${jobs}"
 # halt_on_error and print_stacktrace so that the first report fails the test with its stack.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=${root_dir}/fuzz/lsan.supp}"  # urdfdom's own leak: see the file
 
 # Excluded: nothing yet (each exclusion is listed here with its reason).
 exclude=()

@@ -1,5 +1,6 @@
 #include "sweepwatch/io/bvh.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -177,6 +178,12 @@ class Parser {
     const Token time_value = header(li, "Frame Time:");
     frame_time = number(time_value, "Frame Time");
     if (!(frame_time > 0.0)) error(time_value.line, "Frame Time", "must be > 0");
+    // Each frame takes a line: a count beyond the lines left is wrong, and is neither cast (1e30 to
+    // size_t is undefined) nor reserved (Frames: 1e15 asked for 24 PB); found in review, UBSan confirms.
+    const std::size_t lines_left = lines_.size() - std::min(li, lines_.size());
+    if (frames > static_cast<double>(lines_left))
+      error(frames_line, "Frames", "says " + std::string(frames_value.text) + " frames, the file has " + std::to_string(lines_left) +
+                                       " lines after it");
     const auto expected = static_cast<std::size_t>(frames);
     motion.reserve(expected);
     std::vector<double> row;

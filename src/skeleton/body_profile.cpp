@@ -51,7 +51,8 @@ BodyProfile load_body_profile(const std::filesystem::path& path) {
     p[s].nominal_m = y.positive(n, "nominal", base + ".nominal");
     p[s].tolerance_m = y.positive(n, "tolerance", base + ".tolerance");
     if (n["stddev"]) p[s].stddev_m = y.number(n["stddev"], base + ".stddev");
-    if (n["samples"]) p[s].samples = static_cast<std::size_t>(y.number(n["samples"], base + ".samples"));
+    // An integer, not a number cast to one: 1e30 or -1 cast to size_t is undefined (found by UBSan).
+    if (n["samples"]) p[s].samples = y.as<std::size_t>(n["samples"], base + ".samples", "a non-negative integer");
   }
   for (auto it = segments.begin(); it != segments.end(); ++it) {
     const auto key = y.as<std::string>(it->first, "segments", "a segment name");
