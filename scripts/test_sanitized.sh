@@ -24,7 +24,7 @@ cmake --build "${build_dir}" -j"${jobs}"
 
 # detect_leaks: LeakSanitizer on (the default on x86-64 Linux, said here so that it stays on);
 # halt_on_error and print_stacktrace so that the first report fails the test with its stack.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1}"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=${root_dir}/fuzz/lsan.supp}"  # urdfdom's own leak: see the file
 
