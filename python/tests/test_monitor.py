@@ -137,7 +137,7 @@ class MonitorInput(unittest.TestCase):
             sw.Settings(prediction="magic")
         with self.assertRaisesRegex(ValueError, r"robot sweep grid 0\.01.* differs from the monitor grid 0\.02"):
             sw.Monitor(s, self.robot)
-        with self.assertRaisesRegex(ValueError, "stale timeout"):
+        with self.assertRaisesRegex(ValueError, "stale_timeout"):
             sw.Monitor(sw.Settings(stale_timeout=0.0), self.robot)
         with self.assertRaisesRegex(ValueError, "robot Sweep is needed"):
             sw.Monitor(sw.Settings())
