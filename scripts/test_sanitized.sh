@@ -28,7 +28,7 @@ export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_err
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=${root_dir}/fuzz/lsan.supp}"  # urdfdom's own leak: see the file
 
-# Excluded: nothing yet (each exclusion is listed here with its reason).
-exclude=()
+# Nothing is excluded. The timeout is longer than the Release suite's: under the sanitizers the
+# replay-heavy tests (HotPath.*, the bundled scenarios) run several times slower.
 cd "${build_dir}"
-ctest --output-on-failure -j"${jobs}" --timeout 600 "${exclude[@]}" "$@"
+ctest --output-on-failure -j"${jobs}" --timeout 1800 "$@"
