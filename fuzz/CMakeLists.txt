@@ -28,10 +28,14 @@ set(seeds_scenario
   scenarios/task2-hammering-in-front-collision.yaml
   scenarios/task3-walks-out-of-the-way-clear.yaml)
 set(seeds_suite evaluation/suite.yaml)
-# Formats the repository has no file of get seeds written by fuzz_make_seeds at build time
-# (make_seeds.cpp): keypoint_json, recording_jsonl (a recording besides the files above),
-# robot_sweep_cache, body_profile, urdf.
-set(generated_seeds keypoint_json recording_jsonl robot_sweep_cache body_profile urdf)
+# Written once from the first frames of data/mocap/cmu/07_01.bvh and the built-in UR5 (they do not
+# change with the code): fuzz/seeds/.
+set(seeds_keypoint_json fuzz/seeds/keypoint_json/openpose.json fuzz/seeds/keypoint_json/coco17.json)
+set(seeds_urdf fuzz/seeds/urdf/ur5.urdf)
+# Formats that follow the code's own version get seeds written by fuzz_make_seeds at build time
+# (make_seeds.cpp): recording_jsonl (a recording besides the files above), robot_sweep_cache,
+# body_profile.
+set(generated_seeds recording_jsonl robot_sweep_cache body_profile)
 
 # libFuzzer truncates longer seeds to -max_len: the bundled recordings are 0.1–1 MB, their heads
 # (hierarchy, first rows) are what the mutations work on; 0 leaves libFuzzer's choice.
@@ -45,7 +49,7 @@ set(fuzz_options -rss_limit_mb=2048 -timeout=10)
 set(fuzz_env LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp)
 
 add_executable(fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(fuzz_make_seeds PRIVATE sweepwatch::core nlohmann_json::nlohmann_json sweepwatch_warnings)
+target_link_libraries(fuzz_make_seeds PRIVATE sweepwatch::core sweepwatch_warnings)
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated_seeds)
 add_custom_command(OUTPUT ${generated_dir}/stamp
   COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1 $<TARGET_FILE:fuzz_make_seeds> ${generated_dir} ${PROJECT_SOURCE_DIR}/data
