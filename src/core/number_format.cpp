@@ -46,4 +46,11 @@ std::string format_fixed(double value, int decimals, int width) {
   return s;
 }
 
+std::string format_shortest(double value) {
+  char buf[32];  // the longest shortest form: "-2.2250738585072014e-308"
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, value);
+  if (r.ec != std::errc{}) throw std::logic_error("format_shortest: buffer too small");
+  return {buf, r.ptr};
+}
+
 }  // namespace sweepwatch

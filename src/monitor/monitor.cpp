@@ -85,6 +85,11 @@ void Monitor::apply_staleness(VerdictReason held_reason) noexcept {
   last_reason_ = event_.reason;
 }
 
+void Monitor::stop_because_not_one_body() noexcept {
+  event_.reason = last_reason_ = VerdictReason::NotOneBody;
+  event_.verdict = last_verdict_ = Verdict::Stop;
+}
+
 void Monitor::stop_because_sweep_failed() noexcept {
   event_.reason = last_reason_ = VerdictReason::SweepFailed;
   event_.verdict = last_verdict_ = Verdict::Stop;
@@ -107,6 +112,9 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
     return event_;
   }
   last_frame_time_ = t;
+  // Blind for longer than the timeout without a tick having said so (a caller that only calls
+  // process()): the first accepted frame cannot clear alone, as after a `no data` stop.
+  if (event_.since_accepted_s > settings_.stale_timeout_s && have_previous_) recovering_ = true;
 
   // Filter (§3.2), carry briefly hidden joints, repair the rest (§3.4).
   event_.repaired = frame;
@@ -122,6 +130,7 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
       carry_.reset();
       predictor_.reset();
       have_previous_ = false;
+      new_body_ = true;  // until one of its frames has been accepted after this one
     }
     const std::uint8_t carried = carry_.carry(event_.repaired, t, checker_);
     event_.clean.repair = repair(event_.repaired, settings_.profile);
@@ -130,6 +139,7 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   event_.timing.filter_repair_ms = ms_since(start);
   if (!event_.clean.accepted()) {
     apply_staleness(VerdictReason::HeldAfterRejection);
+    if (!event_.continuity.same_body) stop_because_not_one_body();  // the held verdict was another body's
     event_.timing.total_ms = ms_since(start);
     return event_;
   }
@@ -206,9 +216,9 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
     event_.time_to_contact_s = std::max(0.0, event_.collision.time - t);
     event_.reason = VerdictReason::CollisionPredicted;
     event_.verdict = event_.time_to_contact_s <= settings_.stop_horizon_s ? Verdict::Stop : Verdict::Warning;
-  } else if (!event_.continuity.same_body || new_body_) {
-    // A new body, on this frame or the one before: its motion is unknown (its velocity starts
-    // from zero), so it cannot clear the robot until two of its frames in a row have been seen.
+  } else if (new_body_) {
+    // A new body, on this frame or the last accepted one: its motion is unknown (its velocity
+    // starts from zero), so it cannot clear the robot until two of its frames have been accepted.
     event_.reason = VerdictReason::NotOneBody;
     event_.verdict = Verdict::Stop;
   } else if (recovering_) {
@@ -221,7 +231,7 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
     event_.verdict = Verdict::Clear;
   }
   recovering_ = false;
-  new_body_ = !event_.continuity.same_body;
+  new_body_ = !event_.continuity.same_body;  // the jump frame itself: the next one stops too
   last_verdict_ = event_.verdict;
   last_reason_ = event_.reason;
   event_.timing.total_ms = ms_since(start);

@@ -1,7 +1,8 @@
 #include "sweepwatch/monitor/setting_ranges.hpp"
 
-#include <charconv>
 #include <initializer_list>
+
+#include "sweepwatch/core/number_format.hpp"
 
 namespace sweepwatch {
 
@@ -26,9 +27,7 @@ std::string monitor_settings_problem(const MonitorSettings& s) {
   };
   for (const Bounded& b : settings) {
     if (b.range.contains(b.value)) continue;
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, b.value);
-    return std::string(b.field) + ": " + b.range.describe() + " (got " + std::string(buf, r.ptr) + ")";
+    return std::string(b.field) + ": " + b.range.describe() + " (got " + format_shortest(b.value) + ")";
   }
   return {};
 }

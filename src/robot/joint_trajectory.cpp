@@ -1,8 +1,8 @@
 #include "sweepwatch/robot/joint_trajectory.hpp"
 
 #include <algorithm>
-#include <cstring>
 
+#include "core/fnv1a.hpp"
 #include "core/text_reader.hpp"
 #include "sweepwatch/core/input_error.hpp"
 
@@ -18,18 +18,10 @@ JointVector JointTrajectory::at(double time) const noexcept {
 }
 
 std::uint64_t JointTrajectory::hash() const noexcept {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  auto mix = [&h](double v) {
-    unsigned char bytes[sizeof v];
-    std::memcpy(bytes, &v, sizeof v);
-    for (unsigned char b : bytes) {
-      h ^= b;
-      h *= 0x100000001b3ULL;
-    }
-  };
+  std::uint64_t h = detail::kFnv1aOffsetBasis;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    mix(t[i]);
-    for (Eigen::Index k = 0; k < q[i].size(); ++k) mix(q[i][k]);
+    h = detail::fnv1a(&t[i], sizeof(double), h);
+    for (Eigen::Index k = 0; k < q[i].size(); ++k) h = detail::fnv1a(&q[i][k], sizeof(double), h);
   }
   return h;
 }

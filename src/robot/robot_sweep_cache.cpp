@@ -8,6 +8,8 @@
 #include <sstream>
 #include <vector>
 
+#include "core/fnv1a.hpp"
+
 #include "sweepwatch/core/input_error.hpp"
 
 namespace sweepwatch {
@@ -23,18 +25,12 @@ constexpr std::size_t kIntervalRecordBytes = 2 * sizeof(double) + sizeof(std::ui
 // still refuses any shifted or foreign sweep.
 constexpr double kCacheTimeTolerance_s = 1e-3;
 
-// FNV-1a, 64 bit (offset basis 0xcbf29ce484222325, prime 0x100000001b3). Version 2 files used a
-// basis one digit short (1469598103934665603): not the documented FNV-1a, hence version 3.
-std::uint64_t fnv1a(const unsigned char* data, std::size_t n, std::uint64_t h = 0xcbf29ce484222325ULL) {
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= data[i];
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
+// The checksum and key hashes are FNV-1a (core/fnv1a.hpp). Version 2 files used a basis one
+// digit short (1469598103934665603): not the documented FNV-1a, hence version 3.
+using detail::fnv1a;
 
 std::uint64_t hash_doubles(const double* v, std::size_t n, std::uint64_t h) {
-  return fnv1a(reinterpret_cast<const unsigned char*>(v), n * sizeof(double), h);
+  return fnv1a(v, n * sizeof(double), h);
 }
 
 std::uint64_t hash_isometry(const Eigen::Isometry3d& T, std::uint64_t h) {
@@ -164,7 +160,7 @@ RobotSweepKey robot_sweep_key(const RobotModel& model, const TaskSchedule& sched
   for (const RobotTask& task : schedule) {
     h = hash_doubles(&task.start_time_s, 1, h);
     const std::uint64_t th = task.trajectory.hash();
-    h = fnv1a(reinterpret_cast<const unsigned char*>(&th), sizeof th, h);
+    h = fnv1a(&th, sizeof th, h);
   }
   k.trajectory_hash = h;
   k.start_time_s = schedule.front().start_time_s;

@@ -136,7 +136,11 @@ Scenario load_scenario(const std::filesystem::path& path) {
     s.human.frames.push_back(f);
   }
   if (s.human.frames.size() < 2) throw InputError(file, Yaml::line(h), "human.clip", "fewer than two frames");
-  const double recorded_rate = rec.nominal_rate_hz > 0 ? std::clamp(rec.nominal_rate_hz, kCameraRateRange.min, kCameraRateRange.max) : 30.0;
+  const double recorded_rate = rec.nominal_rate_hz > 0 ? rec.nominal_rate_hz : 30.0;
+  if (!h["camera_rate"] && !kCameraRateRange.contains(recorded_rate))
+    throw InputError(file, Yaml::line(h), "human.camera_rate",
+                     "the recording's " + std::to_string(recorded_rate) + " Hz is no camera rate (" + kCameraRateRange.describe() +
+                         "): give camera_rate");
   s.camera_rate_hz = y.number_in(h, "camera_rate", "human.camera_rate", recorded_rate, kCameraRateRange);
   if (const double span = s.human.frames.back().timestamp - s.human.frames.front().timestamp; !(span <= kMaxScenarioSpan_s))
     throw InputError(file, Yaml::line(h), "human.clip",

@@ -28,9 +28,10 @@ ContinuityResult BodyContinuity::judge(const SkeletonFrame& frame) const noexcep
 
 void BodyContinuity::remember(const SkeletonFrame& frame) noexcept {
   for (std::size_t i = 0; i < kTrunkJoints.size(); ++i) {
+    // Only what this frame observed: a joint hidden for a second would be allowed metres of
+    // motion, and the least-moved joint would let a swap through.
     const JointState& j = frame[kTrunkJoints[i]];
-    if (j.status != JointStatus::Observed || !j.position.allFinite()) continue;
-    seen_[i] = {j.position, frame.timestamp};
+    seen_[i] = j.status == JointStatus::Observed && j.position.allFinite() ? Seen{j.position, frame.timestamp} : Seen{};
   }
 }
 

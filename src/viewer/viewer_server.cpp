@@ -22,6 +22,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "sweepwatch/core/number_format.hpp"
 #include "sweepwatch/viewer/scene_json.hpp"
 
 // The page and its script, bundled at build time (web/, CMake's viewer_bundle): placed in the
@@ -371,21 +372,20 @@ class GuardedServer final : public httplib::Server {
   std::atomic<std::uint64_t> open_{0}, accepted_{0}, refused_per_client_{0}, refused_busy_{0}, timed_out_{0};
 };
 
-void check_range(const char* field, double v, double lo, double hi) {
-  if (!(v >= lo && v <= hi))
-    throw std::invalid_argument(std::string("viewer: ") + field + ": " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
-                                std::to_string(hi) + "]");
+void check_range(const char* field, double v, const ValueRange& range) {
+  if (!range.contains(v))
+    throw std::invalid_argument(std::string("viewer: ") + field + ": " + range.describe() + " (got " + format_shortest(v) + ")");
 }
 
 }  // namespace
 
 void validate(const ViewerOptions& o) {
-  check_range("port", o.port, 0, 65535);
-  check_range("read_timeout_s", o.read_timeout_s, 0.05, 300);
-  check_range("write_timeout_s", o.write_timeout_s, 0.05, 300);
-  check_range("idle_timeout_s", o.idle_timeout_s, 0.05, 300);
-  check_range("max_connections_per_client", o.max_connections_per_client, 1, 256);
-  check_range("threads", o.threads, 2, 256);
+  check_range("port", o.port, kViewerPortRange);
+  check_range("read_timeout_s", o.read_timeout_s, kViewerTimeoutRange);
+  check_range("write_timeout_s", o.write_timeout_s, kViewerTimeoutRange);
+  check_range("idle_timeout_s", o.idle_timeout_s, kViewerTimeoutRange);
+  check_range("max_connections_per_client", o.max_connections_per_client, kViewerConnectionsPerClientRange);
+  check_range("threads", o.threads, kViewerThreadsRange);
 }
 
 struct ViewerServer::Impl {

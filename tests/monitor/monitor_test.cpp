@@ -296,6 +296,37 @@ TEST(Monitor, ANewBodyCannotClearUntilItsSecondFrame) {
   EXPECT_EQ(m.process(third).verdict, Verdict::Clear);
 }
 
+TEST(Monitor, ASwapWhoseFrameIsThenRejectedStillCannotClear) {
+  // The swapped frame loses both hips (the carry that covered them is the last body's, and is
+  // forgotten): whatever repair makes of it, neither it nor the next frame of the new body reads
+  // clear, and the held verdict is never the last body's `clear`.
+  StillRobot r;
+  Monitor m(MonitorSettings{}, r.robot);
+  for (std::size_t i = 0; i < 5; ++i) ASSERT_EQ(m.process(walk_frame(4 * i, 1.0 + 0.033 * static_cast<double>(i))).verdict, Verdict::Clear);
+  const Eigen::Isometry3d elsewhere(Eigen::Translation3d(2.0, 0.0, 0.0));
+  SkeletonFrame swapped = walk_frame(20, 1.165);
+  swapped.transform(elsewhere);
+  swapped.clear(Joint::RHip);
+  swapped.clear(Joint::LHip);
+  EXPECT_EQ(m.process(swapped).verdict, Verdict::Stop);
+  SkeletonFrame second = walk_frame(24, 1.198);
+  second.transform(elsewhere);
+  EXPECT_EQ(m.process(second).verdict, Verdict::Stop);
+}
+
+TEST(Monitor, AFrameAfterASilentGapCannotClearAlone) {
+  // No tick came between (a library caller that only calls process()): the first frame after 5 s
+  // of nothing is judged as after a `no data` stop.
+  StillRobot r;
+  Monitor m(MonitorSettings{}, r.robot);
+  ASSERT_EQ(m.process(walk_frame(0, 1.0)).verdict, Verdict::Clear);
+  ASSERT_EQ(m.process(walk_frame(4, 1.033)).verdict, Verdict::Clear);
+  const MonitorEvent& after = m.process(walk_frame(8, 6.0));
+  EXPECT_EQ(after.verdict, Verdict::Stop);
+  EXPECT_EQ(after.reason, VerdictReason::NoData);
+  EXPECT_EQ(m.process(walk_frame(12, 6.033)).verdict, Verdict::Clear);
+}
+
 TEST(Monitor, TimeGoingBackwardsIsDropped) {
   StillRobot r;
   Monitor m(MonitorSettings{}, r.robot);

@@ -101,7 +101,7 @@ TEST(SettingRanges, CameraRateOfThreeE38IsRefused) {
     FAIL() << "accepted";
   } catch (const InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("s.yaml:4: human.camera_rate: must lie in [1, 240] Hz"), std::string::npos) << m;
+    EXPECT_NE(m.find("s.yaml:4: human.camera_rate: must lie in [10, 240] Hz"), std::string::npos) << m;
   }
 }
 

@@ -64,6 +64,20 @@ TEST(BodyContinuity, OneWildJointCannotMakeAJump) {
   EXPECT_FALSE(c.judge(other).same_body);
 }
 
+TEST(BodyContinuity, AJointHiddenOnTheLastFrameCannotHideASwap) {
+  // The right hip was last seen a second ago: against that sighting it could have moved 3.15 m.
+  // Only the last accepted frame's joints are compared, so the 2 m jump of the rest is found.
+  const SkeletonFrame& f = test::cmu_walk().frames[0];
+  BodyContinuity c;
+  c.remember(at(f, 0.0, Eigen::Vector3d::Zero()));
+  SkeletonFrame hidden = at(f, 1.0, Eigen::Vector3d::Zero());
+  hidden[Joint::RHip].status = JointStatus::Missing;
+  c.remember(hidden);
+  const ContinuityResult r = c.judge(at(f, 1.033, Eigen::Vector3d(2.0, 0.0, 0.0)));
+  EXPECT_FALSE(r.same_body);
+  EXPECT_EQ(r.compared, kTrunkJoints.size() - 1);
+}
+
 TEST(BodyContinuity, OnlyObservedTrunkJointsAreJudgedAndRemembered) {
   const SkeletonFrame& f = test::cmu_walk().frames[0];
   BodyContinuity c;

@@ -15,4 +15,8 @@ namespace sweepwatch {
 /// std::invalid_argument when `decimals` is negative.
 [[nodiscard]] std::string format_fixed(double value, int decimals, int width = 0);
 
+/// The shortest text that reads back as `value` ("0.3", "1e+300", "inf", "nan"): a setting's
+/// bound or a refused value, as written or as close as a double gets.
+[[nodiscard]] std::string format_shortest(double value);
+
 }  // namespace sweepwatch

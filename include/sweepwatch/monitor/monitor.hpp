@@ -116,6 +116,7 @@ class Monitor {
   void begin_event(double time, bool has_frame) noexcept;
   void apply_staleness(VerdictReason held_reason) noexcept;
   void stop_because_sweep_failed() noexcept;
+  void stop_because_not_one_body() noexcept;
 
   MonitorSettings settings_;
   const SweptVolume& robot_;
@@ -135,7 +136,7 @@ class Monitor {
   Verdict last_verdict_ = Verdict::Stop;
   VerdictReason last_reason_ = VerdictReason::NoData;
   bool recovering_ = false;  // a "no data" stop was given since the last accepted frame
-  bool new_body_ = false;    // the last accepted frame was a new body (NotOneBody)
+  bool new_body_ = false;    // a new body was seen and has not had two frames accepted (NotOneBody)
   std::uint64_t sequence_ = 0;
   MonitorEvent event_;
 };

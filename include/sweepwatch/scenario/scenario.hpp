@@ -21,7 +21,8 @@ namespace sweepwatch {
 /// the monitor's are in monitor/setting_ranges.hpp). A camera at 3e38 Hz or a clock at 1e15 s
 /// (where a camera period is below the double's resolution) would make the replay loop without
 /// end; a 10 m robot margin would take gigabytes.
-inline constexpr ValueRange kCameraRateRange{1.0, 240.0, "Hz"};
+/// From 10 Hz: the default stale timeout of three periods must stay within kStaleTimeoutRange.
+inline constexpr ValueRange kCameraRateRange{10.0, 240.0, "Hz"};
 inline constexpr ValueRange kSourceRateRange{1.0, 1000.0, "Hz"};
 inline constexpr ValueRange kRobotMarginRange{0.0, 0.30, "m"};
 /// Start times and every task's end: ±11.6 days, where a double still resolves 2e-10 s.

@@ -5,9 +5,9 @@
 /// interleaved under one id, moves the whole trunk farther in one frame period than a person can.
 /// Such a frame must not produce `clear` (issue 16: alternating frames read `clear` on 58 of 116
 /// frames of a true contact). Judged on trunk joints the tracker observed in both frames, never on
-/// carried or repaired ones (those follow the body by construction). The joint that moved least
-/// (against what it could have moved since it was last seen) decides: a single wild joint cannot
-/// make a jump; a swap is found whenever the whole trunk moved.
+/// carried or repaired ones (those follow the body by construction), against the last accepted
+/// frame's. The joint that moved least (against what it could have moved in that time) decides:
+/// a single wild joint cannot make a jump; a swap is found whenever the whole trunk moved.
 /// Fixed size: allocation-free.
 
 #include <array>
@@ -43,7 +43,8 @@ class BodyContinuity {
 
   /// Judges `frame` (its observed trunk joints, at frame.timestamp) against what was remembered.
   [[nodiscard]] ContinuityResult judge(const SkeletonFrame& frame) const noexcept;
-  /// Remembers the observed trunk joints of an accepted frame (each with the frame's time).
+  /// Remembers the trunk joints an accepted frame observed, with its time, and forgets the others:
+  /// the next frame is judged against this one alone.
   void remember(const SkeletonFrame& frame) noexcept;
   /// Forgets everything: the next frame starts a new body.
   void reset() noexcept;

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "sweepwatch/core/value_range.hpp"
 #include "sweepwatch/viewer/live_feed.hpp"
 
 namespace sweepwatch::viewer {
@@ -17,6 +18,12 @@ namespace sweepwatch::viewer {
 /// a connection beyond `threads`, or beyond `max_connections_per_client` from one address, is
 /// closed at once (a best-effort 503 first) and counted. Out of range: std::invalid_argument
 /// naming the field. docs/DESIGN.md, "Viewer hand-over" and README's viewer section.
+/// The ranges of ViewerOptions' numbers: validate() and the CLI's options refuse outside them.
+inline constexpr ValueRange kViewerPortRange{0.0, 65535.0, ""};
+inline constexpr ValueRange kViewerTimeoutRange{0.05, 300.0, "s"};
+inline constexpr ValueRange kViewerConnectionsPerClientRange{1.0, 256.0, ""};
+inline constexpr ValueRange kViewerThreadsRange{2.0, 256.0, ""};
+
 struct ViewerOptions {
   std::string host = "127.0.0.1";  ///< address to bind; another address exposes the viewer beyond this machine
   int port = 8765;                 ///< TCP port; 0 picks a free one (see ViewerServer::port())
