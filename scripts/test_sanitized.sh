@@ -28,7 +28,11 @@ export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_err
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=${root_dir}/fuzz/lsan.supp}"  # urdfdom's own leak: see the file
 
-# Nothing is excluded. The timeout is longer than the Release suite's: under the sanitizers the
-# replay-heavy tests (HotPath.*, the bundled scenarios) run several times slower.
+# One test is left out: viewer.browser plays a scenario in real time through the live viewer and
+# waits 60 s of wall time for its stop; the sanitized monitor runs slower than real time (measured:
+# 3.9 of the 6.4 scenario seconds in 60 s), so it cannot pass for a reason that is not a bug. The
+# server and feed code it drives run under the sanitizers in test_viewer and test_alloc. The
+# timeout is longer than the Release suite's: the replay-heavy tests run several times slower
+# (HotPath.NoAllocationPerFrameInSteadyState took 763 s).
 cd "${build_dir}"
-ctest --output-on-failure -j"${jobs}" --timeout 1800 "$@"
+ctest --output-on-failure -j"${jobs}" --timeout 1800 -E '^viewer\.browser$' "$@"
