@@ -274,26 +274,30 @@ TEST(Monitor, TwoPeopleAlternatingInOneStreamNeverClear) {
   }
 }
 
+// Five clear frames of the walk past the far robot, then frame `i` of the walk at time t as
+// another person would be: the same motion 2 m away.
+void walk_clear_five_frames(Monitor& m) {
+  for (std::size_t i = 0; i < 5; ++i) ASSERT_EQ(m.process(walk_frame(4 * i, 1.0 + 0.033 * static_cast<double>(i))).verdict, Verdict::Clear);
+}
+SkeletonFrame walk_frame_elsewhere(std::size_t i, double t) {
+  SkeletonFrame f = walk_frame(i, t);
+  f.transform(Eigen::Isometry3d(Eigen::Translation3d(2.0, 0.0, 0.0)));
+  return f;
+}
+
 TEST(Monitor, ANewBodyCannotClearUntilItsSecondFrame) {
   // One identity swap in a clear walk: the swapped frame and the one after it stop (its velocity
   // is unknown), the next clears again.
   StillRobot r;
   Monitor m(MonitorSettings{}, r.robot);
-  for (std::size_t i = 0; i < 5; ++i) ASSERT_EQ(m.process(walk_frame(4 * i, 1.0 + 0.033 * static_cast<double>(i))).verdict, Verdict::Clear);
-  const Eigen::Isometry3d elsewhere(Eigen::Translation3d(2.0, 0.0, 0.0));
-  SkeletonFrame swapped = walk_frame(20, 1.165);
-  swapped.transform(elsewhere);
-  const MonitorEvent& jumped = m.process(swapped);
+  walk_clear_five_frames(m);
+  const MonitorEvent& jumped = m.process(walk_frame_elsewhere(20, 1.165));
   EXPECT_EQ(jumped.verdict, Verdict::Stop);
   EXPECT_EQ(jumped.reason, VerdictReason::NotOneBody);
   EXPECT_FALSE(jumped.continuity.same_body);
   EXPECT_NEAR(jumped.continuity.jump_m, 2.0, 0.2);  // the walk moves a few cm in a frame; the swap 2 m
-  SkeletonFrame second = walk_frame(24, 1.198);
-  second.transform(elsewhere);
-  EXPECT_EQ(m.process(second).reason, VerdictReason::NotOneBody);
-  SkeletonFrame third = walk_frame(28, 1.231);
-  third.transform(elsewhere);
-  EXPECT_EQ(m.process(third).verdict, Verdict::Clear);
+  EXPECT_EQ(m.process(walk_frame_elsewhere(24, 1.198)).reason, VerdictReason::NotOneBody);
+  EXPECT_EQ(m.process(walk_frame_elsewhere(28, 1.231)).verdict, Verdict::Clear);
 }
 
 TEST(Monitor, ASwapWhoseFrameIsThenRejectedStillCannotClear) {
@@ -302,16 +306,12 @@ TEST(Monitor, ASwapWhoseFrameIsThenRejectedStillCannotClear) {
   // clear, and the held verdict is never the last body's `clear`.
   StillRobot r;
   Monitor m(MonitorSettings{}, r.robot);
-  for (std::size_t i = 0; i < 5; ++i) ASSERT_EQ(m.process(walk_frame(4 * i, 1.0 + 0.033 * static_cast<double>(i))).verdict, Verdict::Clear);
-  const Eigen::Isometry3d elsewhere(Eigen::Translation3d(2.0, 0.0, 0.0));
-  SkeletonFrame swapped = walk_frame(20, 1.165);
-  swapped.transform(elsewhere);
+  walk_clear_five_frames(m);
+  SkeletonFrame swapped = walk_frame_elsewhere(20, 1.165);
   swapped.clear(Joint::RHip);
   swapped.clear(Joint::LHip);
   EXPECT_EQ(m.process(swapped).verdict, Verdict::Stop);
-  SkeletonFrame second = walk_frame(24, 1.198);
-  second.transform(elsewhere);
-  EXPECT_EQ(m.process(second).verdict, Verdict::Stop);
+  EXPECT_EQ(m.process(walk_frame_elsewhere(24, 1.198)).verdict, Verdict::Stop);
 }
 
 TEST(Monitor, AFrameAfterASilentGapCannotClearAlone) {
