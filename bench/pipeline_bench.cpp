@@ -104,7 +104,7 @@ void BM_HumanSweepTwoFrames(benchmark::State& state) {
   std::size_t i = 0;
   std::size_t voxels = 0;
   std::size_t samples = 0;
-  const SweepOptions options{.caps = state.range(0) != 0};
+  const SweepOptions options{.interior = state.range(0) != 0};
   for (auto _ : state) {
     const std::size_t k = i++ % (curves.size() - 1);
     const CurveSet poses[2] = {curves[k], curves[k + 1]};

@@ -84,6 +84,7 @@ endif()
 sweepwatch_test(test_sweep
   sweep/sweep_test.cpp
   sweep/check_driven_sweep_test.cpp
+  sweep/solid_sweep_test.cpp
   collision/collision_check_test.cpp)
 
 if(SWEEPWATCH_BUILD_VIEWER)

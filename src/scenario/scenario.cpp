@@ -127,7 +127,12 @@ void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings
     }
     m.collision.safety_margin_m = y.number_in(mon, "safety_margin", "monitor.safety_margin", 0.0, kSafetyMarginRange);
     m.collision.time_tolerance_s = y.number_in(mon, "time_tolerance", "monitor.time_tolerance", 0.0, kTimeToleranceRange);
-    if (mon["caps"]) m.sweep.caps = y.as<bool>(mon["caps"], "monitor.caps", "true or false");
+    if (mon["caps"])
+      throw InputError(file, Yaml::line(mon["caps"]), "monitor.caps",
+                       "replaced by monitor.interior: the body's interior is swept as a solid moving with its curves "
+                       "(docs/DESIGN.md 6.3), not as split caps");
+    if (mon["interior"]) m.sweep.interior = y.as<bool>(mon["interior"], "monitor.interior", "true or false");
+    m.sweep.max_substep_s = y.number_in(mon, "max_substep", "monitor.max_substep", m.sweep.max_substep_s, kMaxSubstepRange);
     if (mon["profile"]) m.profile = load_body_profile(y.relative_path(mon["profile"], "monitor.profile"));
   }
 }

@@ -64,7 +64,6 @@ TEST(HotPath, NoAllocationPerFrameInSteadyState) {
     const CurveSet* pair[2] = {&previous, &current};
     const double t = task.trajectory.start() + 0.033 * static_cast<double>(k);
     if (sweep_between(*pair[0], t, *pair[1], t + 0.033, options, human) != SweepStatus::Ok) return;
-    if (sweep_caps(current, t + 0.0165, t + 0.033, options, human) != SweepStatus::Ok) return;
     colliding.clear();
     CollisionResult r;
     if (checker.check(human, robot, r, &colliding) != CheckStatus::Ok) return;

@@ -162,7 +162,7 @@ TEST(CollisionCheck, HandSweptThroughAStillLinkHitsAtTheRightTimeAndLink) {
   SweptVolume human(h);
   const CurveSet poses[2] = {hand_at(start), hand_at(-start)};
   const double times[2] = {t0, t1};
-  ASSERT_EQ(sweep_sequence(poses, times, {.caps = false}, human), SweepStatus::Ok);
+  ASSERT_EQ(sweep_sequence(poses, times, {.interior = false}, human), SweepStatus::Ok);
 
   RobotTask still;
   still.trajectory.t = {0.0, 1.0, 2.0};

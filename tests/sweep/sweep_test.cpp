@@ -77,7 +77,7 @@ std::set<VoxelKey> keys_of(const SweptVolume& v) {
 }
 
 TEST(Sweep, StaticPoseSweepsOnlyItsOwnSurface) {
-  const SweepOptions no_caps{.caps = false};
+  const SweepOptions no_caps{.interior = false};
   const CurveSet c = curves_of_walk();
   SweptVolume still(0.01);
   const CurveSet poses[2] = {c, c};
@@ -141,7 +141,7 @@ TEST(Sweep, CapsCloseFirstAndLastPose) {
   const CurveSet poses[2] = {square(0.0), square(0.2)};
   const double times[2] = {0.0, 1.0};
   ASSERT_EQ(sweep_sequence(poses, times, {}, capped), SweepStatus::Ok);
-  ASSERT_EQ(sweep_sequence(poses, times, {.caps = false}, open), SweepStatus::Ok);
+  ASSERT_EQ(sweep_sequence(poses, times, {.interior = false}, open), SweepStatus::Ok);
   // The centre of the first square is covered only with caps, at t = 0.
   const VoxelKey centre = pack_voxel(0, 5, 5);
   EXPECT_EQ(open.first(centre), SweptVolume::kNone);
@@ -158,7 +158,7 @@ TEST(Sweep, BadInputIsAStatusNotACrash) {
   CurveSet other = square(0.0);
   other.curves[0].count = 3;
   EXPECT_EQ(sweep_between(square(0.0), 0.0, other, 1.0, {}, v), SweepStatus::LayoutMismatch);
-  EXPECT_EQ(sweep_between(square(0.0), 0.0, square(500.0), 1.0, {}, v), SweepStatus::PatchTooLarge);
+  EXPECT_EQ(sweep_between(square(0.0), 0.0, square(5000.0), 1.0, {}, v), SweepStatus::PatchTooLarge);
   EXPECT_TRUE(v.empty());
 }
 

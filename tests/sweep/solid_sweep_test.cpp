@@ -1,0 +1,194 @@
+// The body swept as a solid (issue 12, part 1): every voxel's interval holds every instant the
+// body (surface and interior) is there, and exceeds those instants by at most one sub-step.
+// Oracles: the solid sampled densely in space and time, independently of the sweep's grids, and a
+// closed-form slab.
+#include <array>
+#include <bitset>
+#include <cmath>
+#include <unordered_map>
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/human/boundary_curves.hpp"
+#include "sweepwatch/sweep/sweep.hpp"
+#include "test_support.hpp"
+
+namespace sweepwatch {
+namespace {
+
+// Calls f(point) for points of the body `c` spaced at most `step` apart: every closed curve filled
+// as the fan from its centroid, every open curve's segments, every lone point — the solid the
+// sweep stands for, sampled on its own grid (barycentric rows), not the sweep's.
+template <typename F>
+void sample_solid(const CurveSet& c, double step, F&& f) {
+  for (const Curve& curve : c.curves) {
+    if (curve.closed && curve.count >= 3) {
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (std::uint32_t k = 0; k < curve.count; ++k) centre += c.points[curve.first + k];
+      centre /= curve.count;
+      for (std::uint32_t k = 0; k < curve.count; ++k) {
+        const Eigen::Vector3d& a = c.points[curve.first + k];
+        const Eigen::Vector3d& b = c.points[curve.first + (k + 1) % curve.count];
+        const double longest = std::max({(a - centre).norm(), (b - centre).norm(), (b - a).norm()});
+        const int n = std::max(1, static_cast<int>(std::ceil(longest / step)));
+        for (int i = 0; i <= n; ++i)
+          for (int j = 0; i + j <= n; ++j) f(centre + (a - centre) * (double(i) / n) + (b - centre) * (double(j) / n));
+      }
+      continue;
+    }
+    for (std::uint32_t k = 0; k < std::max<std::uint32_t>(curve.segments(), 1); ++k) {
+      const Eigen::Vector3d& a = c.points[curve.first + k];
+      const Eigen::Vector3d& b = c.points[curve.first + std::min(k + 1, curve.count - 1)];
+      const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+      for (int i = 0; i <= n; ++i) f(a + (b - a) * (double(i) / n));
+    }
+  }
+}
+
+CurveSet lerp(const CurveSet& c0, const CurveSet& c1, double v) {
+  CurveSet c = c0;
+  for (std::size_t i = 0; i < c.points.size(); ++i) c.points[i] = (1.0 - v) * c0.points[i] + v * c1.points[i];
+  return c;
+}
+
+// Distance from p to the box of voxel `key` (0 inside).
+double distance_to_voxel(const Eigen::Vector3d& p, VoxelKey key, double h) {
+  const Eigen::Vector3d lo = unpack_voxel(key).cast<double>() * h;
+  const Eigen::Vector3d d = (lo - p).cwiseMax(p - (lo + Eigen::Vector3d::Constant(h))).cwiseMax(0.0);
+  return d.norm();
+}
+
+bool any_interval_holds(const SweptVolume& v, VoxelKey key, double t) {
+  for (std::uint32_t n = v.first(key); n != SweptVolume::kNone; n = v.node(n).next)
+    if (v.node(n).interval.t_begin <= t + 1e-12 && t <= v.node(n).interval.t_end + 1e-12) return true;
+  return false;
+}
+
+TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndAtMostOneSubStepMore) {
+  // Two real poses of the CMU walk half a second apart (the monitor's prediction shift), swept at
+  // 20 mm with the default sub-step. The oracle: the solid at 61 instants, each sampled 6 mm apart.
+  const double h = 0.02;
+  const Recording& walk = test::cmu_walk();
+  const SkeletonFrame& f0 = walk.frames[100];
+  std::size_t k1 = 100;
+  while (walk.frames[k1].timestamp < f0.timestamp + 0.5) ++k1;
+  CurveSet c0 = make_human_curve_set(), c1 = make_human_curve_set();
+  ASSERT_EQ(build_human_curves(f0, default_adult_profile(), c0), CurveStatus::Ok);
+  ASSERT_EQ(build_human_curves(walk.frames[k1], default_adult_profile(), c1), CurveStatus::Ok);
+  const double t0 = 3.0, t1 = 3.5;
+  const SweepOptions options{};
+  SweptVolume v(h);
+  ASSERT_EQ(sweep_between(c0, t0, c1, t1, options, v), SweepStatus::Ok);
+
+  // (a) Contains: every point of the solid at every instant lies within half a voxel diagonal of
+  // a voxel whose interval holds that instant (the sweep resolves samples, not exact points).
+  constexpr int kInstants = 61;
+  const double step = 0.006;
+  const double reach = 0.5 * std::sqrt(3.0) * h;
+  std::unordered_map<VoxelKey, std::bitset<kInstants>> seen;  // instants the solid is within `step` of the voxel
+  std::size_t points = 0, uncovered = 0;
+  for (int k = 0; k < kInstants; ++k) {
+    const double v_k = double(k) / (kInstants - 1);
+    const double t = t0 + v_k * (t1 - t0);
+    sample_solid(lerp(c0, c1, v_k), step, [&](const Eigen::Vector3d& p) {
+      ++points;
+      const Eigen::Vector3i centre = (p / h).array().floor().cast<int>();
+      bool covered = false;
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            const VoxelKey key = pack_voxel(centre.x() + dx, centre.y() + dy, centre.z() + dz);
+            const double d = distance_to_voxel(p, key, h);
+            if (d <= step) seen[key].set(k);
+            if (!covered && d <= reach && any_interval_holds(v, key, t)) covered = true;
+          }
+      if (!covered) ++uncovered;
+    });
+  }
+  EXPECT_GT(points, 100000U);
+  EXPECT_EQ(uncovered, 0U) << "of " << points << " points of the solid";
+
+  // (b) Honest: every interval begins at most one sub-step before, and ends at most one sub-step
+  // after, an instant at which the solid is at the voxel (to within the oracle's spacing in space
+  // and its instants' spacing in time).
+  const double dt = (t1 - t0) / (kInstants - 1);
+  const double slack = options.max_substep_s + dt + 1e-9;
+  std::size_t intervals = 0, early = 0, late = 0;
+  v.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
+    const auto it = seen.find(key);
+    for (std::uint32_t n = head; n != SweptVolume::kNone; n = v.node(n).next) {
+      ++intervals;
+      const OccupancyInterval& iv = v.node(n).interval;
+      bool begin_ok = false, end_ok = false;
+      for (int k = 0; it != seen.end() && k < kInstants; ++k) {
+        if (!it->second.test(k)) continue;
+        const double t = t0 + k * dt;
+        begin_ok = begin_ok || (t >= iv.t_begin - 1e-9 && t <= iv.t_begin + slack);
+        end_ok = end_ok || (t <= iv.t_end + 1e-9 && t >= iv.t_end - slack);
+      }
+      early += begin_ok ? 0 : 1;
+      late += end_ok ? 0 : 1;
+    }
+  });
+  EXPECT_GT(intervals, 10000U);
+  EXPECT_EQ(early, 0U) << "of " << intervals << " intervals begin more than a sub-step before the body is there";
+  EXPECT_EQ(late, 0U) << "of " << intervals << " intervals end more than a sub-step after the body left";
+}
+
+TEST(SolidSweep, ASquareMovingAcrossItsPlaneFillsTheBoxItPassesAtTheInstantsItPasses) {
+  // Closed form: the square [0, 0.2]² in the plane x = 0 moves to x = 0.3 over 1 s, so the slab
+  // x ∈ [x0, x0 + h] holds it during [x0 / 0.3, (x0 + h) / 0.3]. A voxel's interval is that to
+  // within one sub-step at either end (its samples stand for the rows around them). Split caps
+  // (the first pose's interior, then the last one's) would leave the box's inside empty.
+  const double h = 0.01;
+  CurveSet c0;
+  c0.points = {{0.0, 0.0, 0.0}, {0.0, 0.2, 0.0}, {0.0, 0.2, 0.2}, {0.0, 0.0, 0.2}};
+  c0.labels = {1, 2, 3, 4};
+  c0.curves = {{0, 4, true}};
+  CurveSet c1 = c0;
+  for (Eigen::Vector3d& p : c1.points) p.x() = 0.3;
+  const SweepOptions options{};
+  SweptVolume v(h);
+  ASSERT_EQ(sweep_between(c0, 0.0, c1, 1.0, options, v), SweepStatus::Ok);
+  for (int i = 1; i < 29; ++i)
+    for (int j = 2; j < 18; j += 5)
+      for (int k = 2; k < 18; k += 5) {
+        const VoxelKey key = pack_voxel(i, j, k);
+        ASSERT_NE(v.first(key), SweptVolume::kNone) << i << " " << j << " " << k;
+        const OccupancyInterval& iv = v.node(v.first(key)).interval;
+        EXPECT_EQ(v.node(v.first(key)).next, SweptVolume::kNone);
+        const double enter = i * h / 0.3, leave = (i + 1) * h / 0.3;
+        EXPECT_NEAR(iv.t_begin, enter, options.max_substep_s + 1e-9) << i;
+        EXPECT_NEAR(iv.t_end, leave, options.max_substep_s + 1e-9) << i;
+      }
+  // Nothing outside the box the square passes (grown by a voxel for rounding).
+  v.for_each_voxel([&](VoxelKey key, std::uint32_t) {
+    const Eigen::Vector3i c = unpack_voxel(key);
+    EXPECT_TRUE(c.x() >= -1 && c.x() <= 30 && c.y() >= -1 && c.y() <= 20 && c.z() >= -1 && c.z() <= 20) << c.transpose();
+  });
+}
+
+TEST(SolidSweep, RowsAreNoFartherApartInTimeThanTheSubStep) {
+  // A still body: no motion asks for rows, the sub-step alone does. Every voxel holds the whole
+  // window; each sample's interval is at most one sub-step long (counted through a sink).
+  CurveSet c;
+  c.points = {{0.0, 0.0, 0.0}, {0.0, 0.05, 0.0}, {0.0, 0.05, 0.05}};
+  c.labels = {1, 2, 3};
+  c.curves = {{0, 3, true}};
+  WedgeGrid g{};
+  ASSERT_TRUE(wedge_grid(Eigen::Vector3d(0.0, 0.1 / 3, 0.05 / 3), c.points[0], c.points[1], Eigen::Vector3d(0.0, 0.1 / 3, 0.05 / 3),
+                         c.points[0], c.points[1], 0.0, 0.5, 0.01, 0.04, 1U << 22, g));
+  EXPECT_EQ(g.n_v, 14U);  // ceil(0.5 / 0.04) = 13 intervals
+  double longest = 0.0;
+  g.sample([&](const PatchSample& s) { longest = std::max(longest, s.t_end - s.t_begin); });
+  EXPECT_LE(longest, 0.04 + 1e-12);
+  SweptVolume v(0.01);
+  ASSERT_EQ(sweep_between(c, 0.0, c, 0.5, SweepOptions{.max_substep_s = 0.04}, v), SweepStatus::Ok);
+  v.for_each_voxel([&](VoxelKey, std::uint32_t head) {
+    EXPECT_EQ(v.node(head).interval.t_begin, 0.0);
+    EXPECT_EQ(v.node(head).interval.t_end, 0.5);
+  });
+}
+
+}  // namespace
+}  // namespace sweepwatch
