@@ -231,8 +231,6 @@ void bind_monitor(py::module_& m) {
           [](MonitorSettings& s, double v) { s.collision.time_tolerance_s = v; }, "s");
   settings_class.def_property("interior", [](const MonitorSettings& s) { return s.sweep.interior; },
           [](MonitorSettings& s, bool v) { s.sweep.interior = v; }, "sweep the body's interior as a solid, not its surface alone");
-  settings_class.def_property("max_substep", [](const MonitorSettings& s) { return s.sweep.max_substep_s; },
-          [](MonitorSettings& s, double v) { s.sweep.max_substep_s = v; }, "s, sweep rows at most this far apart in time");
   settings_class.def_readwrite("profile", &MonitorSettings::profile, "the body profile (sweepwatch.Profile)");
   settings_class.def("__repr__", [](const MonitorSettings& s) {
     return "Settings(grid=" + std::to_string(s.grid_spacing_m) + ", prediction='" + to_string(s.prediction.mode) +

@@ -269,7 +269,7 @@ void bind_stages(py::module_& m) {
 
   m.def(
       "sweep",
-      [](const py::sequence& poses, const std::vector<double>& times, double grid, bool interior, double max_substep, double merge_gap,
+      [](const py::sequence& poses, const std::vector<double>& times, double grid, bool interior, double merge_gap,
          const BodyProfile* profile, std::uint32_t max_samples_per_primitive) {
         if (poses.size() != times.size())
           throw py::value_error("poses and times differ in length: " + std::to_string(poses.size()) + " and " +
@@ -289,7 +289,6 @@ void bind_stages(py::module_& m) {
         auto out = std::make_shared<SweptVolume>(grid, merge_gap);
         SweepOptions o;
         o.interior = interior;
-        o.max_substep_s = max_substep;
         o.max_samples_per_primitive = max_samples_per_primitive;
         SweepStatus s;
         {
@@ -299,12 +298,11 @@ void bind_stages(py::module_& m) {
         if (s != SweepStatus::Ok) throw py::value_error(std::string("sweep failed: ") + to_string(s));
         return out;
       },
-      "poses"_a, "times"_a, "grid"_a = kDefaultGridSpacing_m, "interior"_a = true,
-      "max_substep"_a = SweepOptions{}.max_substep_s, "merge_gap"_a = 0.0, "profile"_a = py::none(),
+      "poses"_a, "times"_a, "grid"_a = kDefaultGridSpacing_m, "interior"_a = true, "merge_gap"_a = 0.0, "profile"_a = py::none(),
       "max_samples_per_primitive"_a = SweepOptions{}.max_samples_per_primitive,
       "The sweep of §3.5 over a pose sequence: poses are repaired Frames (their boundary curves are built) or Curves, "
       "at increasing times (s); patches between consecutive poses and, with interior, each closed curve's solid moving "
-      "with it, rows at most max_substep s apart. Returns a Sweep.");
+      "with it. Returns a Sweep.");
 
   py::class_<Collision>(m, "Collision", "The spatio-temporal check's answer (§4): the earliest contact, if any.")
       .def_property_readonly("collision", [](const Collision& c) { return c.result.collision; })

@@ -29,7 +29,6 @@ std::string monitor_settings_problem(const MonitorSettings& s) {
       {"monitor.prediction_shift", s.prediction.shift_s, kPredictionShiftRange},
       {"monitor.max_prediction_speed", s.prediction.max_speed_mps, kMaxPredictionSpeedRange},
       {"monitor.limb_horizon", s.prediction.limb_horizon_s, kLimbHorizonRange},
-      {"monitor.max_substep", s.sweep.max_substep_s, kMaxSubstepRange},
       {"monitor.velocity_time_constant", s.prediction.velocity_time_constant_s, kVelocityTimeConstantRange},
       {"monitor.carry_hidden", s.carry.hidden_s, kCarryHiddenRange},
       {"monitor.carry_near_robot", s.carry.near_robot_m, kCarryNearRobotRange},

@@ -132,7 +132,6 @@ void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings
                        "replaced by monitor.interior: the body's interior is swept as a solid moving with its curves "
                        "(docs/DESIGN.md 6.3), not as split caps");
     if (mon["interior"]) m.sweep.interior = y.as<bool>(mon["interior"], "monitor.interior", "true or false");
-    m.sweep.max_substep_s = y.number_in(mon, "max_substep", "monitor.max_substep", m.sweep.max_substep_s, kMaxSubstepRange);
     if (mon["profile"]) m.profile = load_body_profile(y.relative_path(mon["profile"], "monitor.profile"));
   }
 }

@@ -1,6 +1,7 @@
 #include "sweepwatch/sweep/swept_volume.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -87,6 +88,54 @@ void SweptVolume::add(const Eigen::Vector3d& p, double t_begin, double t_end, st
   }
   if (drop_outside_dense_) return;
   merge_into(pack_voxel(v.x(), v.y(), v.z()), {t_begin, t_end, label});
+}
+
+void SweptVolume::add_voxel(const Eigen::Vector3i& v, const OccupancyInterval& iv) noexcept {
+  ++samples_;
+  if (const std::size_t c = dense_index(v); c != kOutside) {
+    merge_dense(c, v, iv, true);
+    return;
+  }
+  if (drop_outside_dense_) return;
+  merge_into(pack_voxel(v.x(), v.y(), v.z()), iv);
+}
+
+void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double t0, double t1, std::uint32_t label) noexcept {
+  const Eigen::Vector3d x0 = p0 * inv_spacing_;
+  const Eigen::Vector3d x1 = p1 * inv_spacing_;
+  constexpr auto lim = static_cast<double>(kVoxelIndexLimit);
+  if (!((x0.array().abs() <= lim).all() && (x1.array().abs() <= lim).all()) || !std::isfinite(t0) || !std::isfinite(t1) || !(t1 >= t0)) {
+    ++rejected_;  // also NaN
+    return;
+  }
+  Eigen::Vector3i v(floor_to_int(x0.x()), floor_to_int(x0.y()), floor_to_int(x0.z()));  // = voxel_of(p0)
+  const Eigen::Vector3i end(floor_to_int(x1.x()), floor_to_int(x1.y()), floor_to_int(x1.z()));
+  // Per axis: the steps left to the end voxel, the direction, and the line parameter u ∈ [0, 1]
+  // at which the line crosses the next voxel face (infinite once the axis has arrived).
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  std::array<int, 3> left{}, step{};
+  std::array<double, 3> next{}, delta{};
+  for (int a = 0; a < 3; ++a) {
+    const double d = x1[a] - x0[a];
+    left[a] = std::abs(end[a] - v[a]);
+    step[a] = end[a] > v[a] ? 1 : -1;
+    delta[a] = left[a] > 0 ? 1.0 / std::abs(d) : kNever;
+    next[a] = left[a] == 0 ? kNever : (step[a] > 0 ? (static_cast<double>(v[a] + 1) - x0[a]) / d : (static_cast<double>(v[a]) - x0[a]) / d);
+  }
+  const double span = t1 - t0;
+  double u = 0.0;
+  for (;;) {
+    const int a = next[0] <= next[1] ? (next[0] <= next[2] ? 0 : 2) : (next[1] <= next[2] ? 1 : 2);
+    if (next[a] == kNever) {
+      add_voxel(v, {t0 + u * span, t1, label});  // the end voxel, to the end
+      return;
+    }
+    const double leave = std::clamp(next[a], u, 1.0);
+    add_voxel(v, {t0 + u * span, leave == 1.0 ? t1 : t0 + leave * span, label});
+    u = leave;
+    v[a] += step[a];
+    next[a] = --left[a] == 0 ? kNever : next[a] + delta[a];
+  }
 }
 
 void SweptVolume::add_interval(VoxelKey key, const OccupancyInterval& iv) noexcept {

@@ -210,7 +210,7 @@ TEST(Evaluation, RunMetricsOfTheCleanHammeringContactRun) {
   EXPECT_EQ(m.outcome, RunOutcome::PredictedInTime);
   EXPECT_EQ(m.frames, 202U);
   EXPECT_EQ(m.stop_frames, 110U);
-  EXPECT_EQ(m.slow_frames, 52U);
+  EXPECT_EQ(m.slow_frames, 49U);  // 52 with split caps: three frames slowed for their 0.25 s artefact
   EXPECT_EQ(m.false_alarm_frames, 5U);
   EXPECT_EQ(m.frames_rejected, 0U);
 }

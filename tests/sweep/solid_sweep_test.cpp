@@ -1,11 +1,11 @@
 // The body swept as a solid (issue 12, part 1): every voxel's interval holds every instant the
-// body (surface and interior) is there, and exceeds those instants by at most one sub-step.
+// body (surface and interior) is there, and no more than those instants.
 // Oracles: the solid sampled densely in space and time, independently of the sweep's grids, and a
 // closed-form slab.
 #include <array>
-#include <bitset>
 #include <cmath>
-#include <unordered_map>
+#include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -64,9 +64,9 @@ bool any_interval_holds(const SweptVolume& v, VoxelKey key, double t) {
   return false;
 }
 
-TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndAtMostOneSubStepMore) {
+TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
   // Two real poses of the CMU walk half a second apart (the monitor's prediction shift), swept at
-  // 20 mm with the default sub-step. The oracle: the solid at 61 instants, each sampled 6 mm apart.
+  // 20 mm. The oracle: the solid at 61 instants, each sampled 6 mm apart.
   const double h = 0.02;
   const Recording& walk = test::cmu_walk();
   const SkeletonFrame& f0 = walk.frames[100];
@@ -85,7 +85,6 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndAtMostOneSubSte
   constexpr int kInstants = 61;
   const double step = 0.006;
   const double reach = 0.5 * std::sqrt(3.0) * h;
-  std::unordered_map<VoxelKey, std::bitset<kInstants>> seen;  // instants the solid is within `step` of the voxel
   std::size_t points = 0, uncovered = 0;
   for (int k = 0; k < kInstants; ++k) {
     const double v_k = double(k) / (kInstants - 1);
@@ -99,7 +98,6 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndAtMostOneSubSte
           for (int dz = -1; dz <= 1; ++dz) {
             const VoxelKey key = pack_voxel(centre.x() + dx, centre.y() + dy, centre.z() + dz);
             const double d = distance_to_voxel(p, key, h);
-            if (d <= step) seen[key].set(k);
             if (!covered && d <= reach && any_interval_holds(v, key, t)) covered = true;
           }
       if (!covered) ++uncovered;
@@ -108,38 +106,34 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndAtMostOneSubSte
   EXPECT_GT(points, 100000U);
   EXPECT_EQ(uncovered, 0U) << "of " << points << " points of the solid";
 
-  // (b) Honest: every interval begins at most one sub-step before, and ends at most one sub-step
-  // after, an instant at which the solid is at the voxel (to within the oracle's spacing in space
-  // and its instants' spacing in time).
-  const double dt = (t1 - t0) / (kInstants - 1);
-  const double slack = options.max_substep_s + dt + 1e-9;
-  std::size_t intervals = 0, early = 0, late = 0;
+  // (b) Honest: at the very instant an interval begins, and at the instant it ends, the solid is
+  // at its voxel (a point of it within the oracle's spacing), for 300 intervals drawn at random.
+  std::vector<std::pair<VoxelKey, OccupancyInterval>> all;
   v.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
-    const auto it = seen.find(key);
-    for (std::uint32_t n = head; n != SweptVolume::kNone; n = v.node(n).next) {
-      ++intervals;
-      const OccupancyInterval& iv = v.node(n).interval;
-      bool begin_ok = false, end_ok = false;
-      for (int k = 0; it != seen.end() && k < kInstants; ++k) {
-        if (!it->second.test(k)) continue;
-        const double t = t0 + k * dt;
-        begin_ok = begin_ok || (t >= iv.t_begin - 1e-9 && t <= iv.t_begin + slack);
-        end_ok = end_ok || (t <= iv.t_end + 1e-9 && t >= iv.t_end - slack);
-      }
-      early += begin_ok ? 0 : 1;
-      late += end_ok ? 0 : 1;
-    }
+    for (std::uint32_t n = head; n != SweptVolume::kNone; n = v.node(n).next) all.emplace_back(key, v.node(n).interval);
   });
-  EXPECT_GT(intervals, 10000U);
-  EXPECT_EQ(early, 0U) << "of " << intervals << " intervals begin more than a sub-step before the body is there";
-  EXPECT_EQ(late, 0U) << "of " << intervals << " intervals end more than a sub-step after the body left";
+  ASSERT_GT(all.size(), 10000U);
+  std::mt19937 rng(17);
+  const double fine = 0.004;
+  const auto solid_at_voxel = [&](VoxelKey key, double t) {
+    bool near = false;
+    sample_solid(lerp(c0, c1, (t - t0) / (t1 - t0)), fine, [&](const Eigen::Vector3d& p) { near = near || distance_to_voxel(p, key, h) <= fine; });
+    return near;
+  };
+  std::size_t early = 0, late = 0;
+  for (int k = 0; k < 300; ++k) {
+    const auto& [key, iv] = all[std::uniform_int_distribution<std::size_t>(0, all.size() - 1)(rng)];
+    early += solid_at_voxel(key, iv.t_begin) ? 0 : 1;
+    late += solid_at_voxel(key, iv.t_end) ? 0 : 1;
+  }
+  EXPECT_EQ(early, 0U) << "of 300 intervals begin before the body is there";
+  EXPECT_EQ(late, 0U) << "of 300 intervals end after the body left";
 }
 
 TEST(SolidSweep, ASquareMovingAcrossItsPlaneFillsTheBoxItPassesAtTheInstantsItPasses) {
   // Closed form: the square [0, 0.2]² in the plane x = 0 moves to x = 0.3 over 1 s, so the slab
-  // x ∈ [x0, x0 + h] holds it during [x0 / 0.3, (x0 + h) / 0.3]. A voxel's interval is that to
-  // within one sub-step at either end (its samples stand for the rows around them). Split caps
-  // (the first pose's interior, then the last one's) would leave the box's inside empty.
+  // x ∈ [x0, x0 + h] holds it during exactly [x0 / 0.3, (x0 + h) / 0.3]. Split caps (the first
+  // pose's interior, then the last one's) would leave the box's inside empty.
   const double h = 0.01;
   CurveSet c0;
   c0.points = {{0.0, 0.0, 0.0}, {0.0, 0.2, 0.0}, {0.0, 0.2, 0.2}, {0.0, 0.0, 0.2}};
@@ -158,8 +152,8 @@ TEST(SolidSweep, ASquareMovingAcrossItsPlaneFillsTheBoxItPassesAtTheInstantsItPa
         const OccupancyInterval& iv = v.node(v.first(key)).interval;
         EXPECT_EQ(v.node(v.first(key)).next, SweptVolume::kNone);
         const double enter = i * h / 0.3, leave = (i + 1) * h / 0.3;
-        EXPECT_NEAR(iv.t_begin, enter, options.max_substep_s + 1e-9) << i;
-        EXPECT_NEAR(iv.t_end, leave, options.max_substep_s + 1e-9) << i;
+        EXPECT_NEAR(iv.t_begin, enter, 1e-9) << i;
+        EXPECT_NEAR(iv.t_end, leave, 1e-9) << i;
       }
   // Nothing outside the box the square passes (grown by a voxel for rounding).
   v.for_each_voxel([&](VoxelKey key, std::uint32_t) {
@@ -168,23 +162,17 @@ TEST(SolidSweep, ASquareMovingAcrossItsPlaneFillsTheBoxItPassesAtTheInstantsItPa
   });
 }
 
-TEST(SolidSweep, RowsAreNoFartherApartInTimeThanTheSubStep) {
-  // A still body: no motion asks for rows, the sub-step alone does. Every voxel holds the whole
-  // window; each sample's interval is at most one sub-step long (counted through a sink).
+TEST(SolidSweep, AStillBodyHoldsItsVoxelsForTheWholeWindowAndItsInteriorToo) {
+  // A still triangle: each voxel it holds, one interval, the whole window — its inside as well.
   CurveSet c;
-  c.points = {{0.0, 0.0, 0.0}, {0.0, 0.05, 0.0}, {0.0, 0.05, 0.05}};
+  c.points = {{0.005, 0.005, 0.005}, {0.005, 0.105, 0.005}, {0.005, 0.005, 0.105}};
   c.labels = {1, 2, 3};
   c.curves = {{0, 3, true}};
-  WedgeGrid g{};
-  ASSERT_TRUE(wedge_grid(Eigen::Vector3d(0.0, 0.1 / 3, 0.05 / 3), c.points[0], c.points[1], Eigen::Vector3d(0.0, 0.1 / 3, 0.05 / 3),
-                         c.points[0], c.points[1], 0.0, 0.5, 0.01, 0.04, 1U << 22, g));
-  EXPECT_EQ(g.n_v, 14U);  // ceil(0.5 / 0.04) = 13 intervals
-  double longest = 0.0;
-  g.sample([&](const PatchSample& s) { longest = std::max(longest, s.t_end - s.t_begin); });
-  EXPECT_LE(longest, 0.04 + 1e-12);
   SweptVolume v(0.01);
-  ASSERT_EQ(sweep_between(c, 0.0, c, 0.5, SweepOptions{.max_substep_s = 0.04}, v), SweepStatus::Ok);
+  ASSERT_EQ(sweep_between(c, 0.0, c, 0.5, SweepOptions{}, v), SweepStatus::Ok);
+  EXPECT_NE(v.first(pack_voxel(0, 3, 3)), SweptVolume::kNone);  // inside the triangle
   v.for_each_voxel([&](VoxelKey, std::uint32_t head) {
+    EXPECT_EQ(v.node(head).next, SweptVolume::kNone);
     EXPECT_EQ(v.node(head).interval.t_begin, 0.0);
     EXPECT_EQ(v.node(head).interval.t_end, 0.5);
   });

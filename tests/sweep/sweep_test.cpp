@@ -1,5 +1,6 @@
 #include "sweepwatch/sweep/sweep.hpp"
 
+#include <map>
 #include <random>
 #include <set>
 
@@ -16,43 +17,72 @@ Eigen::Vector3d bilinear(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, c
   return (1 - v) * ((1 - s) * a0 + s * b0) + v * ((1 - s) * a1 + s * b1);
 }
 
-TEST(Sweep, PatchSamplesLieOnTheBilinearSurfaceWithExactCorners) {
+TEST(Sweep, PatchPointsAreLessThanASpacingApartAtEveryInstantWithExactEnds) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-0.5, 0.5);
   auto rnd = [&] { return Eigen::Vector3d(u(rng), u(rng), u(rng)); };
   for (int n = 0; n < 50; ++n) {
     const Eigen::Vector3d a0 = rnd(), b0 = rnd(), a1 = rnd(), b1 = rnd();
     const double h = 0.01;
-    const double t0 = 3.0, t1 = 3.04;
-    const PatchResolution res = patch_resolution(a0, b0, a1, b1, h);
-    std::vector<PatchSample> samples;
-    sample_patch(a0, b0, a1, b1, t0, t1, res, [&](const PatchSample& s) { samples.push_back(s); });
-    ASSERT_EQ(samples.size(), std::size_t{res.n_s} * res.n_v);
-    for (std::uint32_t iv = 0; iv < res.n_v; ++iv) {
-      for (std::uint32_t is = 0; is < res.n_s; ++is) {
-        const PatchSample& s = samples[iv * res.n_s + is];
-        const double sv = double(is) / (res.n_s - 1), vv = double(iv) / (res.n_v - 1);
-        ASSERT_TRUE(s.p.isApprox(bilinear(a0, b0, a1, b1, sv, vv), 1e-12));
-        ASSERT_NEAR(s.t, t0 + vv * (t1 - t0), 1e-15);
-        ASSERT_LE(s.t_begin, s.t);
-        ASSERT_GE(s.t_end, s.t);
-        // Neighbours no farther apart than the grid spacing.
-        if (is > 0) {
-          ASSERT_LE((s.p - samples[iv * res.n_s + is - 1].p).norm(), h + 1e-12);
-        }
-        if (iv > 0) {
-          ASSERT_LE((s.p - samples[(iv - 1) * res.n_s + is].p).norm(), h + 1e-12);
-        }
+    const PatchGrid g{a0, b0, a1, b1, samples_for(std::max((b0 - a0).norm(), (b1 - a1).norm()), h)};
+    for (const double v : {0.0, 0.3, 0.5, 1.0})
+      for (std::uint32_t is = 0; is < g.n_s; ++is) {
+        const double s = double(is) / (g.n_s - 1);
+        const Eigen::Vector3d p = (1 - v) * g.point(is, false) + v * g.point(is, true);
+        ASSERT_TRUE(p.isApprox(bilinear(a0, b0, a1, b1, s, v), 1e-12) || p.isZero(1e-12));
+        if (is > 0) ASSERT_LT((p - ((1 - v) * g.point(is - 1, false) + v * g.point(is - 1, true))).norm(), h);
       }
+    EXPECT_EQ(g.point(0, false), a0);
+    EXPECT_EQ(g.point(g.n_s - 1, false), b0);
+    EXPECT_EQ(g.point(0, true), a1);
+    EXPECT_EQ(g.point(g.n_s - 1, true), b1);
+  }
+}
+
+TEST(SweptVolume, APathOccupiesEveryVoxelItCrossesExactlyWhileItIsThere) {
+  // Brute force: the path sampled at 200,001 instants. Every instant's voxel holds that instant;
+  // every traced voxel is one the samples visit (or a corner the path grazes between two of
+  // them), and its interval begins and ends within one sample step of the samples' first and
+  // last instant there.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.4, 0.4);
+  const double h = 0.01;
+  for (int trial = 0; trial < 30; ++trial) {
+    const Eigen::Vector3d p0(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d p1 = trial % 5 == 0 ? p0 + Eigen::Vector3d(0.0, 0.0, u(rng) * 0.1) : Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const double t0 = 2.0, t1 = 2.0 + 0.5 * (1.0 + u(rng));
+    SweptVolume v(h);
+    v.add_path(p0, p1, t0, t1, 7);
+    constexpr int kSteps = 200000;
+    std::map<VoxelKey, std::pair<double, double>> seen;
+    for (int k = 0; k <= kSteps; ++k) {
+      const double s = double(k) / kSteps;
+      const double t = k == kSteps ? t1 : t0 + s * (t1 - t0);
+      VoxelKey key = 0;
+      ASSERT_TRUE(voxel_of((1 - s) * p0 + s * p1, h, key));
+      auto [it, fresh] = seen.try_emplace(key, t, t);
+      it->second.second = t;
+      const std::uint32_t head = v.first(key);
+      ASSERT_NE(head, SweptVolume::kNone) << trial << " " << k;
+      ASSERT_LE(v.node(head).interval.t_begin, t + 1e-9);
+      ASSERT_GE(v.node(head).interval.t_end, t - 1e-9);
     }
-    EXPECT_EQ(samples.front().p, a0);
-    EXPECT_EQ(samples[res.n_s - 1].p, b0);
-    EXPECT_EQ(samples[(res.n_v - 1) * res.n_s].p, a1);
-    EXPECT_EQ(samples.back().p, b1);
-    EXPECT_EQ(samples.front().t, t0);
-    EXPECT_EQ(samples.front().t_begin, t0);
-    EXPECT_EQ(samples.back().t, t1);
-    EXPECT_EQ(samples.back().t_end, t1);
+    const double step = (t1 - t0) / kSteps;
+    std::size_t grazed = 0;
+    v.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
+      EXPECT_EQ(v.node(head).next, SweptVolume::kNone);
+      EXPECT_EQ(v.node(head).interval.label, 7U);
+      const auto it = seen.find(key);
+      if (it == seen.end()) {
+        ++grazed;
+        EXPECT_LE(v.node(head).interval.t_end - v.node(head).interval.t_begin, step);
+        return;
+      }
+      EXPECT_NEAR(v.node(head).interval.t_begin, it->second.first, step + 1e-12);
+      EXPECT_NEAR(v.node(head).interval.t_end, it->second.second, step + 1e-12);
+    });
+    EXPECT_LE(grazed, 2U);
+    EXPECT_EQ(v.voxel_count(), seen.size() + grazed);
   }
 }
 

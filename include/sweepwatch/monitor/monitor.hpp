@@ -69,7 +69,7 @@ struct MonitorSettings {
   CollisionOptions collision{};
   BodyProfile profile = default_adult_profile();
   SweepOptions sweep{};
-  /// The check-driven sweep (docs/DESIGN.md 6.3): only the patches and cap triangles whose
+  /// The check-driven sweep (docs/DESIGN.md 6.3): only the patches and wedges whose
   /// space-time box may meet the robot sweep are sampled; every answer (verdict, contact time,
   /// body part, link, colliding voxel count) equals the full sweep's. False samples everything.
   bool check_driven_sweep = true;

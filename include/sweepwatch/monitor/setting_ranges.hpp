@@ -38,9 +38,6 @@ inline constexpr ValueRange kPredictionShiftRange{0.0, 2.0, "s", true};
 /// ISO 13855's approach speed is 1.6 m/s (walking) to 2.0 m/s (hand); 5 m/s is a sprint.
 inline constexpr ValueRange kMaxPredictionSpeedRange{0.0, 5.0, "m/s", true};
 inline constexpr ValueRange kLimbHorizonRange{0.0, 2.0, "s", true};
-/// Sweep rows at most this far apart in time (SweepOptions::max_substep_s): a millisecond up to
-/// a tenth of a second (beyond it a voxel's time says little).
-inline constexpr ValueRange kMaxSubstepRange{0.001, 0.1, "s"};
 inline constexpr ValueRange kVelocityTimeConstantRange{0.0, 1.0, "s", true};
 inline constexpr ValueRange kCarryHiddenRange{0.0, 2.0, "s"};
 inline constexpr ValueRange kCarryNearRobotRange{0.0, 1.0, "m"};

@@ -92,6 +92,12 @@ class SweptVolume {
   /// Marks the voxel containing p_world occupied during [t_begin, t_end]. Points that are not
   /// finite or outside the grid's range are counted (rejected_samples()) and otherwise ignored.
   void add(const Eigen::Vector3d& p_world, double t_begin, double t_end, std::uint32_t label) noexcept;
+  /// A point moving on a straight line from p0 (at t0) to p1 (at t1 ≥ t0): every voxel the line
+  /// passes through is occupied while the point is in it, [the instant it enters, the instant it
+  /// leaves], each instant from the line's own parametrisation (a 3-D DDA, Amanatides & Woo 1987;
+  /// it steps exactly the voxels between the two ends' voxels, so it always ends). One add() per
+  /// voxel in samples(); a path with a non-finite or out-of-range end is rejected whole.
+  void add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double t0, double t1, std::uint32_t label) noexcept;
   /// Adds an interval to a voxel directly (tests, other producers), merging like add().
   void add_interval(VoxelKey key, const OccupancyInterval& interval) noexcept;
   /// Appends an interval to a voxel's list as it is, without merging (restoring a saved volume).
@@ -146,6 +152,7 @@ class SweptVolume {
   };
 
   void merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept;
+  void add_voxel(const Eigen::Vector3i& v, const OccupancyInterval& iv) noexcept;
   void merge_dense(std::size_t cell, const Eigen::Vector3i& v, const OccupancyInterval& iv, bool merge) noexcept;
   /// Merges iv into the list starting at head (or prepends it); returns the node that holds it.
   std::uint32_t merge_list(std::uint32_t& head, const OccupancyInterval& iv) noexcept;
