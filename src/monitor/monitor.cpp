@@ -47,6 +47,8 @@ class ReachesVoxel final : public SweepFilter {
   [[nodiscard]] bool keep(const SpaceTimeBox& box) const noexcept override {
     return ((box.lo.array() - slack_) <= hi_.array()).all() && ((box.hi.array() + slack_) >= lo_.array()).all();
   }
+  // A voxel's list does not depend on the order its intervals arrive in: tiles will do.
+  [[nodiscard]] std::uint32_t tile_samples() const noexcept override { return CollisionChecker::kBroadPhaseTileSamples; }
 
  private:
   Eigen::Vector3d lo_;
@@ -243,9 +245,9 @@ void Monitor::react_to_contact(double t) noexcept {
 // can meet the robot, so the verdict, contact time, contact voxel, link and colliding-voxel count
 // are the full sweep's (docs/DESIGN.md 6.3); but the full sweep merges a refused patch's interval
 // into a neighbouring kept one's where they share a voxel, and the merged interval carries the
-// label of whichever began first. The contact voxel's intervals are therefore replayed exactly:
-// every primitive whose box reaches that voxel, in the full sweep's order, into a one-voxel probe;
-// its check names the body part the full sweep's check names.
+// label of whichever began first. The contact voxel's intervals are therefore swept again: every
+// tile whose box reaches that voxel, into a one-voxel probe (a voxel's list does not depend on
+// the order its intervals arrive in); its check names the body part the full sweep's check names.
 void Monitor::name_contact_as_full_sweep(const ScheduleReach& reach) noexcept {
   const VoxelKey voxel = event_.collision.human_voxel;
   label_probe_.clear();

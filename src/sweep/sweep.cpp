@@ -21,25 +21,22 @@ SpaceTimeBox box_of(std::initializer_list<Eigen::Vector3d> points, double t_begi
 
 // A block of a primitive's material points, at the first pose (corners0) and the last (corners1):
 // a block of a bilinear or multilinear map lies in the hull of its corners at every v, and at v
-// between v_a and v_b in the hull of its corners at both. Kept when the filter keeps the box of
-// some span of the window, the window cut into spans over which no corner moves more than
-// `reach` (the tile's own size): the union of their boxes hugs a moving block far closer than
-// one box of the whole window.
-bool block_kept(const SweepFilter& f, const std::array<Eigen::Vector3d, 4>& corners0, const std::array<Eigen::Vector3d, 4>& corners1,
-                double t0, double t1, double reach) noexcept {
+// between v_a and v_b in the hull of its corners at both. The window is cut into spans over which
+// no corner moves more than `reach` (the tile's own size), each judged by its own box: the spans
+// kept (PathSpans), none when the filter refuses every one.
+PathSpans block_spans(const SweepFilter& f, const std::array<Eigen::Vector3d, 4>& corners0, const std::array<Eigen::Vector3d, 4>& corners1,
+                      double t0, double t1, double reach) noexcept {
   double travel = 0.0;
   for (std::size_t k = 0; k < 4; ++k) travel = std::max(travel, (corners1[k] - corners0[k]).norm());
-  const int spans = static_cast<int>(std::min(std::ceil(travel / reach), 64.0));
+  PathSpans spans{static_cast<std::uint32_t>(std::clamp(std::ceil(travel / reach), 1.0, 64.0)), 0};
   const auto at = [&](std::size_t k, double v) -> Eigen::Vector3d { return (1.0 - v) * corners0[k] + v * corners1[k]; };
-  if (spans <= 1) {
-    return f.keep(box_of({corners0[0], corners0[1], corners0[2], corners0[3], corners1[0], corners1[1], corners1[2], corners1[3]}, t0, t1));
+  for (std::uint32_t k = 0; k < spans.count; ++k) {
+    const double va = static_cast<double>(k) / spans.count, vb = static_cast<double>(k + 1) / spans.count;
+    const double ta = k == 0 ? t0 : t0 + va * (t1 - t0), tb = k + 1 == spans.count ? t1 : t0 + vb * (t1 - t0);
+    if (f.keep(box_of({at(0, va), at(1, va), at(2, va), at(3, va), at(0, vb), at(1, vb), at(2, vb), at(3, vb)}, ta, tb)))
+      spans.kept |= std::uint64_t{1} << k;
   }
-  for (int k = 0; k < spans; ++k) {
-    const double va = static_cast<double>(k) / spans, vb = static_cast<double>(k + 1) / spans;
-    const double ta = k == 0 ? t0 : t0 + va * (t1 - t0), tb = k + 1 == spans ? t1 : t0 + vb * (t1 - t0);
-    if (f.keep(box_of({at(0, va), at(1, va), at(2, va), at(3, va), at(0, vb), at(1, vb), at(2, vb), at(3, vb)}, ta, tb))) return true;
-  }
-  return false;
+  return spans;
 }
 
 // Traces the points [is0, is1) of a patch if the filter keeps them, splitting them while there are
@@ -48,9 +45,10 @@ template <typename Trace>
 void trace_patch_tiles(const PatchGrid& g, const SweepFilter& f, std::uint32_t tile, double reach, double t0, double t1,
                        std::uint32_t is0, std::uint32_t is1, Trace& trace) noexcept {
   const Eigen::Vector3d a0 = g.point(is0, false), b0 = g.point(is1 - 1, false), a1 = g.point(is0, true), b1 = g.point(is1 - 1, true);
-  if (!block_kept(f, {a0, b0, a0, b0}, {a1, b1, a1, b1}, t0, t1, reach)) return;
+  const PathSpans spans = block_spans(f, {a0, b0, a0, b0}, {a1, b1, a1, b1}, t0, t1, reach);
+  if (spans.kept == 0) return;
   if (is1 - is0 <= tile) {
-    for (std::uint32_t is = is0; is < is1; ++is) trace(g.point(is, false), g.point(is, true));
+    for (std::uint32_t is = is0; is < is1; ++is) trace(g.point(is, false), g.point(is, true), spans);
     return;
   }
   const std::uint32_t mid = is0 + (is1 - is0) / 2;
@@ -73,9 +71,10 @@ template <typename Trace>
 void trace_wedge_tiles(const WedgeGrid& g, const SweepFilter& f, std::uint32_t tile, double reach, double t0, double t1,
                        std::uint32_t il0, std::uint32_t il1, double sigma0, double sigma1, Trace& trace) noexcept {
   const double l0 = g.lambda(il0), l1 = g.lambda(il1 - 1);
-  if (!block_kept(f, {g.point(l0, sigma0, false), g.point(l0, sigma1, false), g.point(l1, sigma0, false), g.point(l1, sigma1, false)},
-                  {g.point(l0, sigma0, true), g.point(l0, sigma1, true), g.point(l1, sigma0, true), g.point(l1, sigma1, true)}, t0, t1, reach))
-    return;
+  const PathSpans spans =
+      block_spans(f, {g.point(l0, sigma0, false), g.point(l0, sigma1, false), g.point(l1, sigma0, false), g.point(l1, sigma1, false)},
+                  {g.point(l0, sigma0, true), g.point(l0, sigma1, true), g.point(l1, sigma0, true), g.point(l1, sigma1, true)}, t0, t1, reach);
+  if (spans.kept == 0) return;
   const double widest = (sigma1 - sigma0) * static_cast<double>(g.ring_samples(il1 - 1));
   const std::uint32_t rings = il1 - il0;
   if (rings <= tile && widest <= static_cast<double>(tile)) {
@@ -86,7 +85,7 @@ void trace_wedge_tiles(const WedgeGrid& g, const SweepFilter& f, std::uint32_t t
       ring_columns(n_s, sigma0, sigma1, is0, is1);
       for (std::uint32_t is = is0; is < is1; ++is) {
         const double s = static_cast<double>(is) / static_cast<double>(n_s - 1);
-        trace(g.point(lam, s, false), g.point(lam, s, true));
+        trace(g.point(lam, s, false), g.point(lam, s, true), spans);
       }
     }
   } else if (widest >= static_cast<double>(rings)) {
@@ -112,7 +111,9 @@ bool add_patch(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen
   const PatchGrid g{a0, b0, a1, b1, samples_for(std::max((b0 - a0).norm(), (b1 - a1).norm()), h)};
   if (work_of(g.n_s, std::max((a1 - a0).norm(), (b1 - b0).norm()), h) > o.max_samples_per_primitive) return false;
   const std::uint32_t first = 0, end = trace_end ? g.n_s : g.n_s - 1;
-  auto trace = [&out, label, t0, t1](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) { out.add_path(p0, p1, t0, t1, label); };
+  auto trace = [&out, label, t0, t1, &o](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, PathSpans spans = PathSpans{}) {
+    out.add_path(p0, p1, t0, t1, label, o.max_stretch_s, spans);
+  };
   if (filter != nullptr && filter->tile_samples() > 0) {
     trace_patch_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * h, t0, t1, first, end, trace);
   } else if (filter == nullptr || filter->keep(box_of({a0, b0, a1, b1}, t0, t1))) {
@@ -140,7 +141,9 @@ bool add_solid(const CurveSet& c0, const CurveSet& c1, const Curve& curve, doubl
     if (!wedge_grid(centre0, c0.points[i], c0.points[j], centre1, c1.points[i], c1.points[j], out.spacing(), o.max_samples_per_primitive, g))
       return false;
     const std::uint32_t label = c0.labels[i];
-    auto trace = [&out, label, t0, t1](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) { out.add_path(p0, p1, t0, t1, label); };
+    auto trace = [&out, label, t0, t1, &o](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, PathSpans spans = PathSpans{}) {
+    out.add_path(p0, p1, t0, t1, label, o.max_stretch_s, spans);
+  };
     if (filter != nullptr && filter->tile_samples() > 0) {
       trace_wedge_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * out.spacing(), t0, t1, 0, g.n_l, 0.0, 1.0, trace);
     } else if (filter == nullptr || filter->keep(box_of({centre0, c0.points[i], c0.points[j], centre1, c1.points[i], c1.points[j]}, t0, t1))) {

@@ -55,6 +55,7 @@ void SweptVolume::shrink_to_fit() {
 void SweptVolume::clear() noexcept {
   if (!index_.empty()) index_.clear();  // robin_map's clear visits every bucket, even of an empty table
   nodes_.clear();
+  intervals_ = 0;
   std::fill(cache_.begin(), cache_.end(), CacheSlot{});
   dense_voxels_.clear();
   dense_dims_ = Eigen::Vector3i::Zero();
@@ -100,7 +101,8 @@ void SweptVolume::add_voxel(const Eigen::Vector3i& v, const OccupancyInterval& i
   merge_into(pack_voxel(v.x(), v.y(), v.z()), iv);
 }
 
-void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double t0, double t1, std::uint32_t label) noexcept {
+void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double t0, double t1, std::uint32_t label,
+                           double max_stretch_s, PathSpans spans) noexcept {
   const Eigen::Vector3d x0 = p0 * inv_spacing_;
   const Eigen::Vector3d x1 = p1 * inv_spacing_;
   constexpr auto lim = static_cast<double>(kVoxelIndexLimit);
@@ -123,15 +125,32 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
     next[a] = left[a] == 0 ? kNever : (step[a] > 0 ? (static_cast<double>(v[a] + 1) - x0[a]) / d : (static_cast<double>(v[a]) - x0[a]) / d);
   }
   const double span = t1 - t0;
+  const double travel = (x1 - x0).norm();  // in grid spacings
+  const double stretch = travel > 0.0 ? std::min(0.5 * span / travel, max_stretch_s) : 0.0;
+  const std::uint64_t all = spans.count >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << spans.count) - 1;
+  const bool every_span = (spans.kept & all) == all;
+  const double stretch_u = span > 0.0 ? stretch / span : 0.0;
+  // The voxel v from u_enter to u_leave (of the line's parameter), if its stretched stay reaches a kept span.
+  const auto stay = [&](double u_enter, double u_leave, double enter, double leave) {
+    if (!every_span) {
+      const auto span_of = [&](double w) {
+        return static_cast<std::uint32_t>(std::clamp(std::floor(w * spans.count), 0.0, static_cast<double>(spans.count - 1)));
+      };
+      const std::uint32_t k0 = span_of(u_enter - stretch_u), k1 = span_of(u_leave + stretch_u);
+      const std::uint64_t reach = (k1 >= 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << (k1 + 1)) - 1) & ~((std::uint64_t{1} << k0) - 1);
+      if ((spans.kept & reach) == 0) return;
+    }
+    add_voxel(v, {std::max(t0, enter - stretch), std::min(t1, leave + stretch), label});
+  };
   double u = 0.0;
   for (;;) {
     const int a = next[0] <= next[1] ? (next[0] <= next[2] ? 0 : 2) : (next[1] <= next[2] ? 1 : 2);
     if (next[a] == kNever) {
-      add_voxel(v, {t0 + u * span, t1, label});  // the end voxel, to the end
+      stay(u, 1.0, t0 + u * span, t1);  // the end voxel, to the end
       return;
     }
     const double leave = std::clamp(next[a], u, 1.0);
-    add_voxel(v, {t0 + u * span, leave == 1.0 ? t1 : t0 + leave * span, label});
+    stay(u, leave, t0 + u * span, leave == 1.0 ? t1 : t0 + leave * span);
     u = leave;
     v[a] += step[a];
     next[a] = --left[a] == 0 ? kNever : next[a] + delta[a];
@@ -159,26 +178,56 @@ void SweptVolume::append_interval(VoxelKey key, const OccupancyInterval& iv) {
   const auto [it, inserted] = index_.try_emplace(key, kNone);
   if (inserted) grow_bounds(v);
   nodes_.push_back({iv, it->second});
+  ++intervals_;
   it.value() = static_cast<std::uint32_t>(nodes_.size() - 1);
   if (CacheSlot& slot = cache_slot(key); slot.key == key) slot.node = it->second;  // the new head
 }
 
+namespace {
+
+// Grows `into` to hold `iv`; the label is that of the earlier beginning, the smaller on a tie, so
+// that the merged list does not depend on the order intervals arrive in.
+void absorb(OccupancyInterval& into, const OccupancyInterval& iv) noexcept {
+  if (iv.t_begin < into.t_begin || (iv.t_begin == into.t_begin && iv.label < into.label)) {
+    into.t_begin = iv.t_begin;
+    into.label = iv.label;
+  }
+  into.t_end = std::max(into.t_end, iv.t_end);
+}
+
+}  // namespace
+
 std::uint32_t SweptVolume::merge_list(std::uint32_t& head, const OccupancyInterval& iv) noexcept {
   const double gap = merge_gap_ + kTouchTolerance_s;
-  for (std::uint32_t i = head; i != kNone; i = nodes_[i].next) {
-    OccupancyInterval& cur = nodes_[i].interval;
-    if (iv.t_begin <= cur.t_end + gap && cur.t_begin <= iv.t_end + gap) {
-      if (iv.t_begin < cur.t_begin) {
-        cur.t_begin = iv.t_begin;
-        cur.label = iv.label;
+  const auto meet = [gap](const OccupancyInterval& a, const OccupancyInterval& b) {
+    return a.t_begin <= b.t_end + gap && b.t_begin <= a.t_end + gap;
+  };
+  std::uint32_t hit = head;
+  while (hit != kNone && !meet(iv, nodes_[hit].interval)) hit = nodes_[hit].next;
+  if (hit == kNone) {
+    nodes_.push_back({iv, head});
+    ++intervals_;
+    head = static_cast<std::uint32_t>(nodes_.size() - 1);
+    return head;
+  }
+  absorb(nodes_[hit].interval, iv);
+  // The grown interval may now meet others of the list: they join it (and leave the list), so a
+  // voxel's list is always the union of what it was given, whatever the order.
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::uint32_t* link = &head; *link != kNone;) {
+      const std::uint32_t j = *link;
+      if (j != hit && meet(nodes_[j].interval, nodes_[hit].interval)) {
+        absorb(nodes_[hit].interval, nodes_[j].interval);
+        *link = nodes_[j].next;
+        --intervals_;
+        grew = true;
+      } else {
+        link = &nodes_[j].next;
       }
-      cur.t_end = std::max(cur.t_end, iv.t_end);
-      return i;
     }
   }
-  nodes_.push_back({iv, head});
-  head = static_cast<std::uint32_t>(nodes_.size() - 1);
-  return head;
+  return hit;
 }
 
 void SweptVolume::merge_dense(std::size_t c, const Eigen::Vector3i& v, const OccupancyInterval& iv, bool merge) noexcept {
@@ -196,6 +245,7 @@ void SweptVolume::merge_dense(std::size_t c, const Eigen::Vector3i& v, const Occ
     merge_list(head, iv);
   } else {
     nodes_.push_back({iv, head});
+    ++intervals_;
     head = static_cast<std::uint32_t>(nodes_.size() - 1);
   }
 }
@@ -207,9 +257,11 @@ void SweptVolume::merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept
   CacheSlot& slot = cache_slot(key);
   if (slot.node != kNone && slot.key == key) {
     // Fast path: this voxel was filled a moment ago and slot.node is its list's head, the node
-    // merge_list() would try first: extending it here is exactly what merge_list() would do.
+    // merge_list() would try first; when it is the list's only node, extending it here is
+    // exactly what merge_list() would do.
     OccupancyInterval& cur = nodes_[slot.node].interval;
-    if (iv.t_begin <= cur.t_end + gap && cur.t_begin <= iv.t_end + gap && iv.t_begin >= cur.t_begin) {
+    if (nodes_[slot.node].next == kNone && iv.t_begin <= cur.t_end + gap && cur.t_begin <= iv.t_end + gap &&
+        (iv.t_begin > cur.t_begin || (iv.t_begin == cur.t_begin && iv.label >= cur.label))) {
       cur.t_end = std::max(cur.t_end, iv.t_end);
       return;
     }

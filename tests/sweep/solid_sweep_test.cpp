@@ -107,7 +107,8 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
   EXPECT_EQ(uncovered, 0U) << "of " << points << " points of the solid";
 
   // (b) Honest: at the very instant an interval begins, and at the instant it ends, the solid is
-  // at its voxel (a point of it within the oracle's spacing), for 300 intervals drawn at random.
+  // within half a spacing of its voxel (a point of it within that and the oracle's spacing), and
+  // in it at most max_stretch_s later (earlier), for 300 intervals drawn at random.
   std::vector<std::pair<VoxelKey, OccupancyInterval>> all;
   v.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
     for (std::uint32_t n = head; n != SweptVolume::kNone; n = v.node(n).next) all.emplace_back(key, v.node(n).interval);
@@ -115,16 +116,22 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
   ASSERT_GT(all.size(), 10000U);
   std::mt19937 rng(17);
   const double fine = 0.004;
-  const auto solid_at_voxel = [&](VoxelKey key, double t) {
+  const auto solid_near_voxel = [&](VoxelKey key, double t, double within) {
     bool near = false;
-    sample_solid(lerp(c0, c1, (t - t0) / (t1 - t0)), fine, [&](const Eigen::Vector3d& p) { near = near || distance_to_voxel(p, key, h) <= fine; });
+    sample_solid(lerp(c0, c1, (t - t0) / (t1 - t0)), fine, [&](const Eigen::Vector3d& p) { near = near || distance_to_voxel(p, key, h) <= within; });
     return near;
+  };
+  const auto solid_in_voxel_between = [&](VoxelKey key, double ta, double tb) {
+    for (int k = 0; k <= 8; ++k)
+      if (solid_near_voxel(key, std::clamp(ta + (tb - ta) * k / 8.0, t0, t1), fine)) return true;
+    return false;
   };
   std::size_t early = 0, late = 0;
   for (int k = 0; k < 300; ++k) {
     const auto& [key, iv] = all[std::uniform_int_distribution<std::size_t>(0, all.size() - 1)(rng)];
-    early += solid_at_voxel(key, iv.t_begin) ? 0 : 1;
-    late += solid_at_voxel(key, iv.t_end) ? 0 : 1;
+    const double stretch = options.max_stretch_s;
+    early += solid_near_voxel(key, iv.t_begin, 0.5 * h + fine) && solid_in_voxel_between(key, iv.t_begin, iv.t_begin + stretch) ? 0 : 1;
+    late += solid_near_voxel(key, iv.t_end, 0.5 * h + fine) && solid_in_voxel_between(key, iv.t_end - stretch, iv.t_end) ? 0 : 1;
   }
   EXPECT_EQ(early, 0U) << "of 300 intervals begin before the body is there";
   EXPECT_EQ(late, 0U) << "of 300 intervals end after the body left";
@@ -132,8 +139,9 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
 
 TEST(SolidSweep, ASquareMovingAcrossItsPlaneFillsTheBoxItPassesAtTheInstantsItPasses) {
   // Closed form: the square [0, 0.2]² in the plane x = 0 moves to x = 0.3 over 1 s, so the slab
-  // x ∈ [x0, x0 + h] holds it during exactly [x0 / 0.3, (x0 + h) / 0.3]. Split caps (the first
-  // pose's interior, then the last one's) would leave the box's inside empty.
+  // x ∈ [x0, x0 + h] holds it during exactly [x0 / 0.3, (x0 + h) / 0.3], each voxel's interval
+  // that stretched by the time the square takes to move half a voxel (h / 2 / 0.3 s). Split caps
+  // (the first pose's interior, then the last one's) would leave the box's inside empty.
   const double h = 0.01;
   CurveSet c0;
   c0.points = {{0.0, 0.0, 0.0}, {0.0, 0.2, 0.0}, {0.0, 0.2, 0.2}, {0.0, 0.0, 0.2}};
@@ -151,7 +159,8 @@ TEST(SolidSweep, ASquareMovingAcrossItsPlaneFillsTheBoxItPassesAtTheInstantsItPa
         ASSERT_NE(v.first(key), SweptVolume::kNone) << i << " " << j << " " << k;
         const OccupancyInterval& iv = v.node(v.first(key)).interval;
         EXPECT_EQ(v.node(v.first(key)).next, SweptVolume::kNone);
-        const double enter = i * h / 0.3, leave = (i + 1) * h / 0.3;
+        const double stretch = 0.5 * h / 0.3;
+        const double enter = i * h / 0.3 - stretch, leave = (i + 1) * h / 0.3 + stretch;
         EXPECT_NEAR(iv.t_begin, enter, 1e-9) << i;
         EXPECT_NEAR(iv.t_end, leave, 1e-9) << i;
       }

@@ -52,7 +52,7 @@ TEST(SweptVolume, APathOccupiesEveryVoxelItCrossesExactlyWhileItIsThere) {
     const Eigen::Vector3d p1 = trial % 5 == 0 ? p0 + Eigen::Vector3d(0.0, 0.0, u(rng) * 0.1) : Eigen::Vector3d(u(rng), u(rng), u(rng));
     const double t0 = 2.0, t1 = 2.0 + 0.5 * (1.0 + u(rng));
     SweptVolume v(h);
-    v.add_path(p0, p1, t0, t1, 7);
+    v.add_path(p0, p1, t0, t1, 7, 0.0);
     constexpr int kSteps = 200000;
     std::map<VoxelKey, std::pair<double, double>> seen;
     for (int k = 0; k <= kSteps; ++k) {

@@ -63,6 +63,11 @@ struct SweepOptions {
   /// Sweep the body as a solid: every closed curve's interior (the fan from its centroid) moves
   /// with the curve (wedges, WedgeGrid). Without: the curves' surfaces alone.
   bool interior = true;
+  /// A material point's stay in a voxel is stretched by the time it takes to move half a grid
+  /// spacing, at most this (SweptVolume::add_path): every instant of a voxel's interval is one at
+  /// which the body is within half a spacing of the voxel, and at most this much before or after
+  /// one at which it is in it.
+  double max_stretch_s = 1.0 / 30.0;
   /// Refuse a patch or wedge that needs more work (a wild point would otherwise cost unbounded
   /// time): its material points × (the grid spacings its farthest point travels + 2).
   std::uint32_t max_samples_per_primitive = 1U << 22;

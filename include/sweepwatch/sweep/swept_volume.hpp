@@ -29,6 +29,12 @@ struct VoxelKeyHash {
   }
 };
 
+/// Which of `count` equal spans of a path's time (from its start) to keep: bit k for span k.
+struct PathSpans {
+  std::uint32_t count = 1;
+  std::uint64_t kept = 1;
+};
+
 /// Seconds on the monitor's clock, and the label of what occupied the voxel at t_begin.
 struct OccupancyInterval {
   double t_begin = 0.0;
@@ -38,7 +44,8 @@ struct OccupancyInterval {
 
 /// Voxels with occupancy intervals. Intervals of one voxel that overlap, touch (to within
 /// kTouchTolerance_s, so that round-off between sample rows never splits an interval) or come
-/// closer than `merge_gap_s` are merged into one. Sized once (reserve()), then cleared and
+/// closer than `merge_gap_s` are merged into one, labelled with the earliest beginning's label
+/// (the smaller on a tie): a voxel's list is the same whatever order its intervals arrive in. Sized once (reserve()), then cleared and
 /// refilled without allocation.
 class SweptVolume {
  public:
@@ -94,10 +101,14 @@ class SweptVolume {
   void add(const Eigen::Vector3d& p_world, double t_begin, double t_end, std::uint32_t label) noexcept;
   /// A point moving on a straight line from p0 (at t0) to p1 (at t1 ≥ t0): every voxel the line
   /// passes through is occupied while the point is in it, [the instant it enters, the instant it
-  /// leaves], each instant from the line's own parametrisation (a 3-D DDA, Amanatides & Woo 1987;
-  /// it steps exactly the voxels between the two ends' voxels, so it always ends). One add() per
-  /// voxel in samples(); a path with a non-finite or out-of-range end is rejected whole.
-  void add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double t0, double t1, std::uint32_t label) noexcept;
+  /// leaves] (a 3-D DDA, Amanatides & Woo 1987; it steps exactly the voxels between the two ends'
+  /// voxels, so it always ends), stretched at both ends by the time the point takes to move half a
+  /// grid spacing, at most `max_stretch_s`, within [t0, t1]: the point stands for the body around
+  /// it, so that its neighbours' stays join. Only the stays whose stretched interval reaches into
+  /// a kept span are added (the others, whole, not at all). One add() per voxel in samples(); a
+  /// path with a non-finite or out-of-range end is rejected whole.
+  void add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double t0, double t1, std::uint32_t label,
+                double max_stretch_s, PathSpans spans = PathSpans{}) noexcept;
   /// Adds an interval to a voxel directly (tests, other producers), merging like add().
   void add_interval(VoxelKey key, const OccupancyInterval& interval) noexcept;
   /// Appends an interval to a voxel's list as it is, without merging (restoring a saved volume).
@@ -113,7 +124,7 @@ class SweptVolume {
   [[nodiscard]] const Node& node(std::uint32_t i) const noexcept { return nodes_[i]; }
 
   [[nodiscard]] std::size_t voxel_count() const noexcept { return index_.size() + dense_voxels_.size(); }
-  [[nodiscard]] std::size_t interval_count() const noexcept { return nodes_.size(); }
+  [[nodiscard]] std::size_t interval_count() const noexcept { return intervals_; }
   [[nodiscard]] std::size_t samples() const noexcept { return samples_; }
   [[nodiscard]] std::size_t rejected_samples() const noexcept { return rejected_; }
   [[nodiscard]] bool empty() const noexcept { return voxel_count() == 0; }
@@ -167,7 +178,8 @@ class SweptVolume {
   double inv_spacing_;
   double merge_gap_;
   tsl::robin_map<VoxelKey, std::uint32_t, VoxelKeyHash> index_;
-  std::vector<Node> nodes_;
+  std::vector<Node> nodes_;  // a node merged into another stays here, in no list
+  std::size_t intervals_ = 0;  // nodes in lists
   // Direct-mapped cache in front of the hash table: neighbouring samples (along a row, and in
   // the next row) mostly land in voxels seen a moment ago, and find their interval here.
   struct CacheSlot {
