@@ -3,7 +3,11 @@
 // the full sweep and with the check-driven one, write the same events, byte for byte (verdict,
 // reason, speed scale, contact time, body part, link, location, colliding voxel count); the
 // bundled scenarios and the placements also in the closed loop (the robot on its schedule clock).
+// The full sweep of a solid body costs tens of milliseconds a frame, so ctest runs every bundled
+// scenario both ways, every sixth suite run and four placements; SWEEPWATCH_EQUIVALENCE=all runs
+// every one (42 suite runs, 12 placements: about 25 minutes on two cores).
 
+#include <cstdlib>
 #include <random>
 #include <sstream>
 #include <string>
@@ -19,6 +23,12 @@ namespace sweepwatch {
 namespace {
 
 const std::filesystem::path kSource(SWEEPWATCH_SOURCE_DIR);
+
+// Whether a case beyond the bounded set runs (SWEEPWATCH_EQUIVALENCE=all).
+bool every_case() {
+  const char* all = std::getenv("SWEEPWATCH_EQUIVALENCE");
+  return all != nullptr && std::string(all) == "all";
+}
 
 struct Replayed {
   std::vector<std::string> events;
@@ -78,6 +88,7 @@ class CheckDrivenSuiteRun : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(CheckDrivenSuiteRun, EvaluationRunGivesTheFullSweepsEvents) {
   ASSERT_EQ(suite().runs.size(), 42U) << "the suite changed: adjust the instantiation below";
+  if (GetParam() % 6 != 0 && !every_case()) GTEST_SKIP() << "every sixth run by default; SWEEPWATCH_EQUIVALENCE=all runs it";
   (void)expect_same_events(load_suite_run(suite().runs[GetParam()]));
 }
 
@@ -88,6 +99,7 @@ INSTANTIATE_TEST_SUITE_P(Suite, CheckDrivenSuiteRun, ::testing::Range<std::size_
 class CheckDrivenPlacement : public ::testing::TestWithParam<int> {};
 
 TEST_P(CheckDrivenPlacement, RandomPlacementNearTheRobotGivesTheFullSweepsEvents) {
+  if (GetParam() >= 4 && !every_case()) GTEST_SKIP() << "four placements by default; SWEEPWATCH_EQUIVALENCE=all runs it";
   std::mt19937 rng(static_cast<std::uint32_t>(1000 + GetParam()));
   std::uniform_real_distribution<double> offset(-0.35, 0.35);
   std::uniform_int_distribution<std::size_t> pick(0, suite().runs.size() - 1);
