@@ -46,6 +46,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(tsl-robin-map 1.0 REQUIRED)
 find_package(urdfdom REQUIRED)
+# The live path's DDS transport (src/CMakeLists.txt): Fast DDS and the IDL compiler fastddsgen.
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 add_library(sweepwatch_warnings INTERFACE)
 target_compile_options(sweepwatch_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)

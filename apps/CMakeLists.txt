@@ -22,5 +22,5 @@ add_executable(sweepwatch
   progress.cpp
   stop_signal.cpp)
 target_compile_definitions(sweepwatch PRIVATE SWEEPWATCH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
-target_link_libraries(sweepwatch PRIVATE sweepwatch::core sweepwatch::viewer CLI11::CLI11 spdlog::spdlog sweepwatch_warnings)
+target_link_libraries(sweepwatch PRIVATE sweepwatch::core sweepwatch::dds sweepwatch::viewer CLI11::CLI11 spdlog::spdlog sweepwatch_warnings)
 install(TARGETS sweepwatch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

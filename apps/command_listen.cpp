@@ -1,4 +1,4 @@
-// sweepwatch listen --from udp://ADDR:PORT: the robot-side reference adapter. Prints every verdict
+// sweepwatch listen --from udp://ADDR:PORT | dds[:DOMAIN]: the robot-side reference adapter. Prints every verdict
 // with its speed scale, and reports stop by itself when two heartbeat periods pass without one
 // (the watchdog or the network is gone: a robot must not run on the last verdict it heard).
 // README "Live cell" maps it to a UR controller and a ROS 2 driver.
@@ -11,10 +11,9 @@
 #include "stop_signal.hpp"
 #include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/core/number_format.hpp"
-#include "sweepwatch/live/live_transport.hpp"
-#include "sweepwatch/net/inbound_datagram.hpp"
-#include "sweepwatch/net/udp_socket.hpp"
-#include "sweepwatch/net/verdict_datagram.hpp"
+#include "sweepwatch/dds/dds_transport.hpp"
+#include "sweepwatch/live/udp_transport.hpp"
+#include "sweepwatch/net/live_endpoint.hpp"
 
 namespace sweepwatch::app {
 namespace {
@@ -33,14 +32,19 @@ void print_verdict(const VerdictMessage& m) {
 }
 
 int listen(const Args& a) {
-  UdpEndpoint from;
+  LiveEndpoint from;
   std::string problem;
-  if (!parse_udp_endpoint(a.from, from, problem)) throw InputError(a.from, 0, "--from", problem);
-  const UdpSocket socket(from);
-  std::cerr << "listening on " << to_string(socket.local()) << ", heartbeat " << format_fixed(1e3 * a.heartbeat_s, 1) << " ms"
-            << std::endl;
+  if (!parse_live_endpoint(a.from, from, problem)) throw InputError(a.from, 0, "--from", problem);
+  std::unique_ptr<VerdictInput> input;
+  if (from.transport == LiveTransport::Dds) {
+    input = std::make_unique<DdsVerdictInput>(from.dds_domain, DdsNetwork{});
+  } else {
+    auto udp = std::make_unique<UdpVerdictInput>(from.udp);
+    from.udp = udp->local();
+    input = std::move(udp);
+  }
+  std::cerr << "listening on " << to_string(from) << ", heartbeat " << format_fixed(1e3 * a.heartbeat_s, 1) << " ms" << std::endl;
   install_stop_signal_handlers();
-  std::array<char, kMaxDatagramBytes> buffer{};
   const double limit = 2.0 * a.heartbeat_s;  // two missed heartbeats
   double last_heard = shared_clock_now_s();  // silent from the start counts as missed too
   bool silent = false;
@@ -56,16 +60,12 @@ int listen(const Args& a) {
                 << " ms (two heartbeats missed)\"" << std::endl;
     }
     const double wait = silent ? 0.1 : last_heard + limit - now;
-    if (!socket.wait_readable(wait < 0.0 ? 0.0 : wait)) continue;
-    std::size_t size = 0;
-    UdpEndpoint sender;
-    if (socket.receive(buffer, size, sender) != ReceiveStatus::Datagram) {
-      ++dropped;
-      continue;
-    }
     VerdictMessage m;
+    DatagramRejection reason = DatagramRejection::BadJson;
+    const InputPoll got = input->poll(wait < 0.0 ? 0.0 : wait, m, reason);
+    if (got == InputPoll::Idle) continue;
     // A verdict older than the last one heard (reordered on the way) must not undo a newer stop.
-    if (decode_verdict_datagram(std::string_view(buffer.data(), size), m).has_value() || (have_sequence && m.sequence < last_sequence)) {
+    if (got == InputPoll::Rejected || (have_sequence && m.sequence < last_sequence)) {
       ++dropped;
       continue;
     }
@@ -85,7 +85,7 @@ int listen(const Args& a) {
 Command add_listen_command(CLI::App& program) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = program.add_subcommand("listen", "robot-side reference adapter: print verdicts and speed scales, stop when heartbeats stop");
-  cmd->add_option("--from", a->from, "where to receive verdicts: udp://ADDR:PORT")->required();
+  cmd->add_option("--from", a->from, "where to receive verdicts: udp://ADDR:PORT, dds or dds:DOMAIN (loopback)")->required();
   cmd->add_option("--heartbeat", a->heartbeat_s, "the cell's heartbeat period, s (its fastest camera's period); two missed mean stop")
       ->check(CLI::Range(0.001, 10.0))
       ->capture_default_str();

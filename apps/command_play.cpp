@@ -1,4 +1,4 @@
-// sweepwatch play SCENARIO --to udp://ADDR:PORT: plays a scenario into a live cell in real time —
+// sweepwatch play SCENARIO --to udp://ADDR:PORT | dds[:DOMAIN]: plays a scenario into a live cell in real time —
 // its camera frames (through the tracker simulator when the scenario has one) and, before each,
 // the robot's planned joint state, both stamped on the shared clock (the first frame's stamp is
 // the schedule's time 0 for a cell whose clock starts at the first robot state).
@@ -14,10 +14,9 @@
 
 #include "command.hpp"
 #include "sweepwatch/core/input_error.hpp"
-#include "sweepwatch/live/live_transport.hpp"
-#include "sweepwatch/net/joint_state_message.hpp"
-#include "sweepwatch/net/skeleton_datagram.hpp"
-#include "sweepwatch/net/udp_socket.hpp"
+#include "sweepwatch/dds/dds_transport.hpp"
+#include "sweepwatch/live/udp_transport.hpp"
+#include "sweepwatch/net/live_endpoint.hpp"
 #include "sweepwatch/robot/robot_state.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
 
@@ -29,14 +28,25 @@ struct Args {
   std::string to;
   double lead_s = 0.2;
   double robot_until_s = std::numeric_limits<double>::infinity();
+  double discovery_s = 10.0;
 };
+
+std::unique_ptr<LiveSender> open_sender(const LiveEndpoint& to) {
+  if (to.transport == LiveTransport::Dds) return std::make_unique<DdsLiveSender>(to.dds_domain, DdsNetwork{});
+  return std::make_unique<UdpLiveSender>(to.udp);
+}
 
 int play(const Args& a) {
   const Scenario s = load_scenario(a.scenario);
-  UdpEndpoint to;
+  LiveEndpoint to;
   std::string problem;
-  if (!parse_udp_endpoint(a.to, to, problem)) throw InputError(a.to, 0, "--to", problem);
-  const UdpSocket socket(UdpEndpoint{is_loopback(to) ? 0x7F000001U : 0U, 0});
+  if (!parse_live_endpoint(a.to, to, problem)) throw InputError(a.to, 0, "--to", problem);
+  const std::unique_ptr<LiveSender> sender = open_sender(to);
+  // Over DDS the monitor's readers have to be discovered first: what is written before is lost.
+  if (!sender->wait_for_receiver(a.discovery_s)) {
+    std::cerr << "play: no monitor found on " << to_string(to) << " within " << a.discovery_s << " s" << std::endl;
+    return 1;
+  }
   const auto& frames = s.camera.frames;
   const double t0 = frames.front().timestamp;
   // The scenario's time t is sent as stamp epoch + t, due at the same moment on the steady clock.
@@ -52,11 +62,11 @@ int play(const Args& a) {
     if (f.timestamp - t0 <= a.robot_until_s) {
       const RobotState planned = planned_robot_state(s.schedule, f.timestamp);
       JointStateMessage state{epoch + f.timestamp, planned.q, planned.qdot};
-      failed += socket.send_to(encode_joint_state_datagram(state, ++state_seq), to) == SendStatus::Sent ? 0 : 1;
+      failed += sender->send(state, ++state_seq) ? 0 : 1;
     }
     SkeletonFrame stamped = f;
     stamped.timestamp = epoch + f.timestamp;
-    failed += socket.send_to(encode_skeleton_datagram(stamped, ++frame_seq), to) == SendStatus::Sent ? 0 : 1;
+    failed += sender->send(stamped, ++frame_seq) ? 0 : 1;
   }
   std::cout << s.name << ": sent " << frame_seq << " frames and " << state_seq << " robot states to " << to_string(to) << ", "
             << failed << " sends failed\n";
@@ -67,12 +77,15 @@ int play(const Args& a) {
 
 Command add_play_command(CLI::App& program) {
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = program.add_subcommand("play", "play a scenario into a live cell in real time: camera frames and robot joint states over UDP");
+  CLI::App* cmd = program.add_subcommand("play", "play a scenario into a live cell in real time: camera frames and robot joint states over UDP or DDS");
   cmd->add_option("SCENARIO", a->scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--to", a->to, "where the cell listens: udp://ADDR:PORT")->required();
+  cmd->add_option("--to", a->to, "where the cell listens: udp://ADDR:PORT, dds or dds:DOMAIN (loopback)")->required();
   cmd->add_option("--lead", a->lead_s, "seconds between start and the first frame")->check(CLI::Range(0.0, 10.0))->capture_default_str();
   cmd->add_option("--robot-until", a->robot_until_s, "stop sending joint states this many seconds after the first frame (the frames go on)")
       ->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--discovery", a->discovery_s, "over DDS: how long to wait for the monitor's readers before giving up, s")
+      ->check(CLI::Range(0.1, 600.0))
+      ->capture_default_str();
   return {cmd, [a] { return play(*a); }};
 }
 

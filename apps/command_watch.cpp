@@ -1,7 +1,8 @@
-// sweepwatch watch CELL: guards a live cell — skeleton frames and joint states in over UDP, a
-// verdict out for every frame and at least every camera period (the heartbeat), until SIGINT or
+// sweepwatch watch CELL: guards a live cell — skeleton frames and joint states in over UDP or DDS,
+// a verdict out for every frame and at least every camera period (the heartbeat), until SIGINT or
 // SIGTERM; then the events are flushed, the sockets closed and a summary printed (exit 0).
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -18,6 +19,7 @@
 #include "sweepwatch/core/number_format.hpp"
 #include "sweepwatch/live/cell.hpp"
 #include "sweepwatch/live/cell_watch.hpp"
+#include "sweepwatch/dds/dds_transport.hpp"
 #include "sweepwatch/live/udp_transport.hpp"
 #include "sweepwatch/scenario/replay.hpp"
 
@@ -32,11 +34,37 @@ struct Args {
   std::string robot_sweep;
 };
 
-UdpEndpoint endpoint_option(const std::string& text, const char* option) {
-  UdpEndpoint e;
+LiveEndpoint endpoint_option(const std::string& text, const char* option) {
+  LiveEndpoint e;
   std::string problem;
-  if (!parse_udp_endpoint(text, e, problem)) throw InputError(text, 0, option, problem);
+  if (!parse_live_endpoint(text, e, problem)) throw InputError(text, 0, option, problem);
   return e;
+}
+
+struct Transport {
+  std::unique_ptr<LiveInput> input;
+  std::vector<std::unique_ptr<VerdictOutput>> outputs;
+  const UdpLiveInput* udp_input = nullptr;  ///< for the kernel's drop count
+};
+
+Transport open_transport(const Cell& cell) {
+  Transport t;
+  if (cell.input.transport == LiveTransport::Dds) {
+    t.input = std::make_unique<DdsLiveInput>(cell.input.dds_domain, cell.dds);
+  } else {
+    auto udp = std::make_unique<UdpLiveInput>(cell.input.udp, cell.allowed_senders);
+    t.udp_input = udp.get();
+    t.input = std::move(udp);
+  }
+  std::vector<UdpEndpoint> udp_outputs;
+  for (const LiveEndpoint& o : cell.outputs)
+    if (o.transport == LiveTransport::Udp) udp_outputs.push_back(o.udp);
+  // One DDS output on the cell's one domain (the verdict, stop and speed scale topics).
+  const std::optional<std::uint32_t> domain = cell.dds_domain();
+  if (domain && std::any_of(cell.outputs.begin(), cell.outputs.end(), [](const LiveEndpoint& o) { return o.transport == LiveTransport::Dds; }))
+    t.outputs.push_back(std::make_unique<DdsVerdictOutput>(*domain, cell.dds));
+  if (!udp_outputs.empty()) t.outputs.push_back(std::make_unique<UdpVerdictOutput>(std::move(udp_outputs)));
+  return t;
 }
 
 std::string offset_text(const ClockOffsetMeter& m) {
@@ -66,6 +94,10 @@ int watch(const Args& a) {
     cell.outputs.clear();
     for (const std::string& o : a.outputs) cell.outputs.push_back(endpoint_option(o, "--output"));
   }
+  if (const std::optional<std::uint32_t> domain = cell.dds_domain())
+    for (const LiveEndpoint& o : cell.outputs)
+      if (o.transport == LiveTransport::Dds && o.dds_domain != *domain)
+        throw InputError(to_string(o), 0, "--output", "a cell uses one DDS domain (dds:" + std::to_string(*domain) + " already)");
   std::ofstream events;
   if (!a.events.empty()) {
     events.open(a.events);
@@ -74,15 +106,14 @@ int watch(const Args& a) {
   const SweptVolume robot = sweep_cell_schedule(cell, a.robot_sweep);
   spdlog::info("cell {}: robot sweep {} voxels, {} cameras", cell.name, robot.voxel_count(), cell.cameras.size());
   CellWatch w(cell, robot);
-  UdpLiveInput input(cell.input, cell.allowed_senders);
-  UdpVerdictOutput output(cell.outputs);
-  std::cerr << "watching " << to_string(input.local()) << ", verdicts to";
-  for (const UdpEndpoint& o : cell.outputs) std::cerr << " " << to_string(o);
+  Transport transport = open_transport(cell);
+  std::cerr << "watching " << (transport.udp_input ? to_string(transport.udp_input->local()) : to_string(cell.input)) << ", verdicts to";
+  for (const LiveEndpoint& o : cell.outputs) std::cerr << " " << to_string(o);
   std::cerr << std::endl;
 
   install_stop_signal_handlers();
   const auto publish = [&](const MonitorEvent& e) {
-    (void)output.publish(e);  // a lost verdict is repeated by the next heartbeat
+    for (const auto& output : transport.outputs) (void)output->publish(e);  // a lost verdict is repeated by the next heartbeat
     if (events.is_open()) events << format_event(e) << '\n';
   };
   InboundMessage message;
@@ -95,7 +126,7 @@ int watch(const Args& a) {
     }
     double arrival = 0.0;
     DatagramRejection reason = DatagramRejection::BadJson;
-    switch (input.poll(due - now, message, arrival, reason)) {
+    switch (transport.input->poll(due - now, message, arrival, reason)) {
       case InputPoll::Message:
         if (const MonitorEvent* e = w.on_message(message, arrival)) publish(*e);
         break;
@@ -104,7 +135,7 @@ int watch(const Args& a) {
     }
   }
   events.flush();
-  print_summary(std::cout, cell, w, input.kernel_drops());
+  print_summary(std::cout, cell, w, transport.udp_input ? transport.udp_input->kernel_drops() : 0);
   std::cout.flush();
   return 0;
 }
@@ -113,11 +144,11 @@ int watch(const Args& a) {
 
 Command add_watch_command(CLI::App& program) {
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = program.add_subcommand("watch", "guard a live cell: skeletons and joint states in over UDP, verdicts out, until SIGINT/SIGTERM");
+  CLI::App* cmd = program.add_subcommand("watch", "guard a live cell: skeletons and joint states in over UDP or DDS, verdicts out, until SIGINT/SIGTERM");
   cmd->add_option("CELL", a->cell, "cell file (YAML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--events", a->events, "write every published verdict as JSON Lines to this file");
-  cmd->add_option("--input", a->input, "listen here instead of the cell's input (udp://ADDR:PORT)");
-  cmd->add_option("--output", a->outputs, "send verdicts here instead of the cell's outputs (udp://ADDR:PORT, repeatable)");
+  cmd->add_option("--input", a->input, "listen here instead of the cell's input (udp://ADDR:PORT, dds or dds:DOMAIN)");
+  cmd->add_option("--output", a->outputs, "send verdicts here instead of the cell's outputs (udp://ADDR:PORT, dds or dds:DOMAIN; repeatable)");
   cmd->add_option("--robot-sweep", a->robot_sweep, "robot sweep cache: loaded when it matches the cell, written when absent, refused otherwise");
   return {cmd, [a] { return watch(*a); }};
 }

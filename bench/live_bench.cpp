@@ -49,9 +49,8 @@ void BM_LiveSendToVerdictUdp(benchmark::State& state) {
     state.PauseTiming();
     const UdpSocket receiver(UdpEndpoint{0x7F000001, 0});
     const UdpSocket sender(UdpEndpoint{0x7F000001, 0});
-    cell.outputs = {receiver.local()};
     UdpLiveInput input(UdpEndpoint{0x7F000001, 0});
-    UdpVerdictOutput output(cell.outputs);
+    UdpVerdictOutput output({receiver.local()});
     CellWatch watch(cell, robot);  // the cell's clock: the first robot state is schedule time 0
     std::atomic<bool> stop{false};
     std::atomic<double> last_cycle_ms{0.0};

@@ -6,7 +6,7 @@
 # headers are included as "sweepwatch/<module>/…", the library's private headers as "<module>/…"
 # (from src/). Applies to include/sweepwatch/<module>/ and src/<module>/.
 set(SWEEPWATCH_MODULE_ORDER
-  core skeleton sweep io human robot collision prediction monitor net sim scenario live eval viewer)
+  core skeleton sweep io human robot collision prediction monitor net sim scenario live dds eval viewer)
 
 if(NOT SOURCE_DIR)
   message(FATAL_ERROR "give -DSOURCE_DIR=<repository>")

@@ -11,6 +11,7 @@ PACKAGES=(
   libcpp-httplib-dev libssl-dev zlib1g-dev libbrotli-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfcl-dev liboctomap-dev libnanoflann-dev
+  libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
   pybind11-dev python3-pybind11 python3-numpy python3-dev
   chromium
   clang libclang-rt-14-dev

@@ -53,6 +53,12 @@ sweepwatch_test(test_net
   net/sequence_gate_test.cpp
   net/udp_socket_test.cpp
   net/verdict_datagram_test.cpp)
+# The DDS transport: the CDR bytes of the ROS 2-shaped types against bytes worked out by hand,
+# and the transport in one process on loopback (DDS domain 151).
+sweepwatch_test(test_dds
+  dds/cdr_bytes_test.cpp
+  dds/dds_transport_test.cpp)
+target_link_libraries(test_dds PRIVATE sweepwatch::dds)
 sweepwatch_test(test_live
   live/cell_test.cpp
   live/cell_watch_test.cpp)
@@ -93,8 +99,8 @@ if(SWEEPWATCH_BUILD_VIEWER)
 endif()
 
 if(SWEEPWATCH_BUILD_APPS)
-  # The live path end to end over loopback UDP (play → watch → listen), against `run`.
-  sweepwatch_test(test_live_loopback live/live_loopback_test.cpp)
+  # The live path end to end over loopback UDP and DDS (play → watch → listen), against `run`.
+  sweepwatch_test(test_live_loopback live/live_loopback_test.cpp live/dds_loopback_test.cpp)
   target_link_libraries(test_live_loopback PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(test_live_loopback PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>")

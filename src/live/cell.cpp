@@ -19,12 +19,31 @@ constexpr int kFormatVersion = 1;
 
 using Yaml = detail::YamlReader;
 
-UdpEndpoint endpoint(const Yaml& y, const YAML::Node& n, const std::string& path) {
-  const auto text = y.as<std::string>(n, path, "udp://ADDR:PORT");
-  UdpEndpoint e;
+LiveEndpoint endpoint(const Yaml& y, const YAML::Node& n, const std::string& path) {
+  const auto text = y.as<std::string>(n, path, "udp://ADDR:PORT, dds or dds:DOMAIN");
+  LiveEndpoint e;
   std::string problem;
-  if (!parse_udp_endpoint(text, e, problem)) throw InputError(y.file(), Yaml::line(n), path, problem);
+  if (!parse_live_endpoint(text, e, problem)) throw InputError(y.file(), Yaml::line(n), path, problem);
   return e;
+}
+
+std::uint32_t ipv4(const Yaml& y, const YAML::Node& n, const std::string& path) {
+  std::uint32_t address = 0;
+  if (!parse_ipv4(y.as<std::string>(n, path, "an IPv4 address"), address)) throw InputError(y.file(), Yaml::line(n), path, "expected an IPv4 address");
+  return address;
+}
+
+// One participant serves a cell: its DDS input and outputs share one domain.
+void check_one_dds_domain(const Yaml& y, const YAML::Node& root, const Cell& c) {
+  std::optional<std::uint32_t> domain;
+  const auto check = [&](const LiveEndpoint& e, const YAML::Node& n, const std::string& path) {
+    if (e.transport != LiveTransport::Dds) return;
+    if (domain && *domain != e.dds_domain)
+      throw InputError(y.file(), Yaml::line(n), path, "a cell uses one DDS domain (dds:" + std::to_string(*domain) + " already)");
+    domain = e.dds_domain;
+  };
+  if (root["input"]) check(c.input, root["input"], "input");
+  for (std::size_t i = 0; i < c.outputs.size(); ++i) check(c.outputs[i], root["outputs"][i], "outputs[" + std::to_string(i) + "]");
 }
 
 // {xyz, yaw_deg} as a scenario's placements, or {xyz, rpy_deg: [roll, pitch, yaw]} (fixed axes
@@ -43,6 +62,13 @@ Eigen::Isometry3d camera_pose(const Yaml& y, const YAML::Node& cam, const std::s
 }
 
 }  // namespace
+
+std::optional<std::uint32_t> Cell::dds_domain() const noexcept {
+  if (input.transport == LiveTransport::Dds) return input.dds_domain;
+  for (const LiveEndpoint& o : outputs)
+    if (o.transport == LiveTransport::Dds) return o.dds_domain;
+  return std::nullopt;
+}
 
 const CellCamera* Cell::camera(std::uint32_t id) const noexcept {
   for (const CellCamera& c : cameras)
@@ -101,15 +127,18 @@ Cell load_cell(const std::filesystem::path& path) {
   if (const YAML::Node allow = y.list(root["allow"], "allow")) {
     for (std::size_t i = 0; i < allow.size(); ++i) {
       const std::string field = "allow[" + std::to_string(i) + "]";
-      std::uint32_t address = 0;
-      if (!parse_ipv4(y.as<std::string>(allow[i], field, "an IPv4 address"), address))
-        throw InputError(file, Yaml::line(allow[i]), field, "expected an IPv4 address");
-      c.allowed_senders.push_back(address);
+      c.allowed_senders.push_back(ipv4(y, allow[i], field));
     }
   }
   const YAML::Node outs = y.list(y.require(root, "outputs", "outputs"), "outputs");
   for (std::size_t i = 0; i < outs.size(); ++i) c.outputs.push_back(endpoint(y, outs[i], "outputs[" + std::to_string(i) + "]"));
-  if (c.outputs.empty()) throw InputError(file, Yaml::line(outs), "outputs", "expected at least one udp://ADDR:PORT");
+  if (c.outputs.empty()) throw InputError(file, Yaml::line(outs), "outputs", "expected at least one udp://ADDR:PORT, dds or dds:DOMAIN");
+  check_one_dds_domain(y, root, c);
+  if (const YAML::Node dds = y.section(root["dds"], "dds")) {
+    if (dds["interface"]) c.dds.interface_address = ipv4(y, dds["interface"], "dds.interface");
+    if (const YAML::Node peers = y.list(dds["peers"], "dds.peers"))
+      for (std::size_t i = 0; i < peers.size(); ++i) c.dds.peers.push_back(ipv4(y, peers[i], "dds.peers[" + std::to_string(i) + "]"));
+  }
 
   // Clock and timeouts.
   if (const YAML::Node clock = y.section(root["clock"], "clock"); clock && clock["epoch"]) {

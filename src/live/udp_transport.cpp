@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "sweepwatch/net/skeleton_datagram.hpp"
 #include "sweepwatch/scenario/replay.hpp"
 
 namespace sweepwatch {
@@ -49,6 +50,44 @@ bool UdpVerdictOutput::publish(const MonitorEvent& event) noexcept {
   bool all = true;
   for (const UdpEndpoint& to : outputs_) all = socket_.send_to(line_, to) == SendStatus::Sent && all;
   return all;
+}
+
+UdpLiveSender::UdpLiveSender(const UdpEndpoint& to) : socket_(UdpEndpoint{is_loopback(to) ? 0x7F000001U : 0U, 0}), to_(to) {}
+
+bool UdpLiveSender::send(const SkeletonFrame& frame, std::uint64_t sequence) noexcept {
+  try {
+    return socket_.send_to(encode_skeleton_datagram(frame, sequence), to_) == SendStatus::Sent;
+  } catch (...) {  // std::bad_alloc only
+    return false;
+  }
+}
+
+bool UdpLiveSender::send(const JointStateMessage& state, std::uint64_t sequence) noexcept {
+  try {
+    return socket_.send_to(encode_joint_state_datagram(state, sequence), to_) == SendStatus::Sent;
+  } catch (...) {  // std::bad_alloc only
+    return false;
+  }
+}
+
+UdpVerdictInput::UdpVerdictInput(const UdpEndpoint& local) : socket_(local) {}
+
+InputPoll UdpVerdictInput::poll(double timeout_s, VerdictMessage& verdict, DatagramRejection& reason) noexcept {
+  if (!socket_.wait_readable(timeout_s)) return InputPoll::Idle;
+  std::size_t size = 0;
+  UdpEndpoint sender;
+  switch (socket_.receive(buffer_, size, sender)) {
+    case ReceiveStatus::NothingWaiting: return InputPoll::Idle;
+    case ReceiveStatus::Oversize: reason = DatagramRejection::Oversize; return InputPoll::Rejected;
+    case ReceiveStatus::SenderRefused: reason = DatagramRejection::SenderRefused; return InputPoll::Rejected;
+    case ReceiveStatus::Failed: reason = DatagramRejection::SocketError; return InputPoll::Rejected;
+    case ReceiveStatus::Datagram: break;
+  }
+  if (const auto r = decode_verdict_datagram(std::string_view(buffer_.data(), size), verdict)) {
+    reason = *r;
+    return InputPoll::Rejected;
+  }
+  return InputPoll::Message;
 }
 
 }  // namespace sweepwatch

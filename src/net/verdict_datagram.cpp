@@ -12,7 +12,9 @@ namespace {
 
 using nlohmann::json;
 
-bool verdict_named(const std::string& name, Verdict& out) {
+}  // namespace
+
+bool verdict_named(std::string_view name, Verdict& out) noexcept {
   for (int v = 0; v < kVerdictCount; ++v)
     if (name == to_string(static_cast<Verdict>(v))) {
       out = static_cast<Verdict>(v);
@@ -21,7 +23,7 @@ bool verdict_named(const std::string& name, Verdict& out) {
   return false;
 }
 
-bool reason_named(const std::string& name, VerdictReason& out) {
+bool reason_named(std::string_view name, VerdictReason& out) noexcept {
   for (int r = 0; r < kVerdictReasonCount; ++r)
     if (name == to_string(static_cast<VerdictReason>(r))) {
       out = static_cast<VerdictReason>(r);
@@ -29,8 +31,6 @@ bool reason_named(const std::string& name, VerdictReason& out) {
     }
   return false;
 }
-
-}  // namespace
 
 std::optional<DatagramRejection> decode_verdict_datagram(std::string_view bytes, VerdictMessage& out) noexcept {
   if (bytes.size() > kMaxDatagramBytes) return DatagramRejection::Oversize;

@@ -19,9 +19,10 @@ TEST(Cell, TheBundledCellIsItsScenariosRobotAndMonitor) {
   ASSERT_EQ(c.cameras.size(), 1U);
   EXPECT_EQ(c.cameras[0].rate_hz, 27.0);
   EXPECT_TRUE(c.cameras[0].T_world_camera.isApprox(Eigen::Isometry3d::Identity()));
-  EXPECT_EQ(c.input, (UdpEndpoint{0x7F000001, 7400}));
+  EXPECT_EQ(c.input, (LiveEndpoint{LiveTransport::Udp, UdpEndpoint{0x7F000001, 7400}}));
   ASSERT_EQ(c.outputs.size(), 1U);
-  EXPECT_EQ(c.outputs[0].port, 7401);
+  EXPECT_EQ(c.outputs[0].udp.port, 7401);
+  EXPECT_FALSE(c.dds_domain().has_value());
   EXPECT_EQ(c.allowed_senders, std::vector<std::uint32_t>{0x7F000001});
   EXPECT_FALSE(c.epoch_s.has_value());
   EXPECT_EQ(c.heartbeat_period_s, 1.0 / 27.0);
@@ -62,7 +63,9 @@ TEST(Cell, AMinimalCellTakesTheDefaults) {
   test::TempDir dir;
   test::write_file(dir / "c.yaml", kHead + kCamera + kOutputs);
   const Cell c = load_cell(dir / "c.yaml");
-  EXPECT_EQ(c.input, (UdpEndpoint{0x7F000001, 7400}));  // loopback unless the file names another
+  EXPECT_EQ(c.input, (LiveEndpoint{LiveTransport::Udp, UdpEndpoint{0x7F000001, 7400}}));  // loopback unless the file names another
+  EXPECT_EQ(c.dds.interface_address, 0x7F000001U);  // DDS too
+  EXPECT_TRUE(c.dds.peers.empty());
   EXPECT_TRUE(c.allowed_senders.empty());
   EXPECT_EQ(c.schedule_end_s, 2.0);
   EXPECT_DOUBLE_EQ(c.monitor.stale_timeout_s, 3.0 / 30.0);
@@ -87,6 +90,30 @@ TEST(Cell, BadCellFilesNameFileLineAndField) {
   expect(kHead + kCamera + kOutputs + "monitor: {stale_timeout: 0.5}\n", "monitor.stale_timeout: must be at most");
   expect("sweepwatch_cell: 2\n", "c.yaml:1: sweepwatch_cell: unsupported version");
   expect("sweepwatch_cell: 1\n" + kCamera + kOutputs, "robot: missing");
+  // DDS endpoints and their network.
+  expect(kHead + kCamera + "outputs: [dds:233]\n", "c.yaml:9: outputs[0]: expected dds or dds:DOMAIN with DOMAIN in 0-232");
+  expect(kHead + kCamera + "outputs: [dds7]\n", "c.yaml:9: outputs[0]: expected dds or dds:DOMAIN");
+  expect(kHead + kCamera + "input: dds:3\noutputs: [dds:4]\n", "c.yaml:10: outputs[0]: a cell uses one DDS domain (dds:3 already)");
+  expect(kHead + kCamera + kOutputs + "dds: {interface: lo}\n", "c.yaml:10: dds.interface: expected an IPv4 address");
+  expect(kHead + kCamera + kOutputs + "dds: {peers: [10.0.0.1, x]}\n", "c.yaml:10: dds.peers[1]: expected an IPv4 address");
+}
+
+TEST(Cell, ADdsCellNamesItsDomainAndNetwork) {
+  test::TempDir dir;
+  test::write_file(dir / "c.yaml", kHead + kCamera +
+                                       "input: dds:7\noutputs: [dds:7, udp://127.0.0.1:7401]\n"
+                                       "dds: {interface: 10.0.0.2, peers: [10.0.0.1, 10.0.0.3]}\n");
+  const Cell c = load_cell(dir / "c.yaml");
+  EXPECT_EQ(c.input.transport, LiveTransport::Dds);
+  EXPECT_EQ(c.input.dds_domain, 7U);
+  ASSERT_EQ(c.outputs.size(), 2U);
+  EXPECT_EQ(c.outputs[0], (LiveEndpoint{LiveTransport::Dds, UdpEndpoint{}, 7}));
+  EXPECT_EQ(c.outputs[1].transport, LiveTransport::Udp);
+  EXPECT_EQ(c.dds_domain(), 7U);
+  EXPECT_EQ(c.dds.interface_address, 0x0A000002U);
+  EXPECT_EQ(c.dds.peers, (std::vector<std::uint32_t>{0x0A000001U, 0x0A000003U}));
+  test::write_file(dir / "d.yaml", kHead + kCamera + "outputs: [dds]\n");
+  EXPECT_EQ(load_cell(dir / "d.yaml").dds_domain(), 0U);  // dds alone: domain 0
 }
 
 TEST(Cell, ACameraThatLooksDownIsPlacedByRollPitchYaw) {

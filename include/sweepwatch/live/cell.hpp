@@ -16,7 +16,8 @@
 
 #include "sweepwatch/core/value_range.hpp"
 #include "sweepwatch/monitor/monitor.hpp"
-#include "sweepwatch/net/udp_endpoint.hpp"
+#include "sweepwatch/net/dds_network.hpp"
+#include "sweepwatch/net/live_endpoint.hpp"
 #include "sweepwatch/robot/joint_trajectory.hpp"
 #include "sweepwatch/robot/robot_model.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
@@ -46,9 +47,12 @@ struct Cell {
   double schedule_end_s = 0.0;
   MonitorSettings monitor;
   std::vector<CellCamera> cameras;
-  UdpEndpoint input{0x7F000001, 7400};     ///< where skeleton frames and joint states arrive
-  std::vector<std::uint32_t> allowed_senders;  ///< empty: any sender
-  std::vector<UdpEndpoint> outputs;        ///< where each verdict goes
+  /// Where skeleton frames and joint states arrive: a UDP address or a DDS domain.
+  LiveEndpoint input{LiveTransport::Udp, UdpEndpoint{0x7F000001, 7400}};
+  std::vector<std::uint32_t> allowed_senders;  ///< empty: any sender (UDP)
+  /// Where each verdict goes (UDP addresses, and at most one DDS domain: the input's, when DDS).
+  std::vector<LiveEndpoint> outputs;
+  DdsNetwork dds;  ///< the network of the DDS endpoints
   /// The shared clock's time (s) of schedule time 0; unset: the first robot state's stamp is
   /// schedule time 0 (the robot starts its schedule when it starts reporting).
   std::optional<double> epoch_s;
@@ -56,6 +60,8 @@ struct Cell {
   /// The fastest camera's period: the verdict is published at least this often (the heartbeat).
   double heartbeat_period_s = 1.0 / 30.0;
 
+  /// The DDS domain of the input or an output; none when the cell uses UDP only.
+  [[nodiscard]] std::optional<std::uint32_t> dds_domain() const noexcept;
   /// The camera with this id; nullptr when the cell has none.
   [[nodiscard]] const CellCamera* camera(std::uint32_t id) const noexcept;
 };

@@ -1,15 +1,18 @@
 #pragma once
 /// \file
-/// What a live cell's transport is to `watch`: an input that delivers decoded skeleton frames and
-/// joint states (or the reason one was dropped), and an output that publishes each verdict. UDP
-/// JSON (live/udp_transport.hpp) is one; Fast DDS with ROS 2 naming is to be the second, behind
-/// the same two interfaces (docs/DESIGN.md, "The live path").
+/// What a live cell's transport is: to `watch` an input that delivers decoded skeleton frames and
+/// joint states (or the reason one was dropped) and an output that publishes each verdict; to
+/// `play` a sender of frames and joint states; to `listen` an input of verdicts. UDP JSON
+/// (live/udp_transport.hpp) is one, Fast DDS with ROS 2 naming (dds/dds_transport.hpp) the
+/// other, behind the same interfaces (docs/DESIGN.md, "The live path").
 
 #include <cstdint>
 
 #include "sweepwatch/monitor/monitor.hpp"
 #include "sweepwatch/net/datagram_rejection.hpp"
 #include "sweepwatch/net/inbound_datagram.hpp"
+#include "sweepwatch/net/joint_state_message.hpp"
+#include "sweepwatch/net/verdict_datagram.hpp"
 
 namespace sweepwatch {
 
@@ -36,6 +39,26 @@ class VerdictOutput {
   /// Publishes the event's verdict to every receiver; false when a send failed (nobody
   /// listening, a full buffer): the next heartbeat repeats the verdict.
   [[nodiscard]] virtual bool publish(const MonitorEvent& event) noexcept = 0;
+};
+
+/// What `play` sends through: a tracker's skeleton frames and a controller's joint states, each
+/// with its sender's sequence number.
+class LiveSender {
+ public:
+  virtual ~LiveSender() = default;
+  /// Waits up to `timeout_s` until a receiver is known (DDS discovery; UDP knows its address).
+  [[nodiscard]] virtual bool wait_for_receiver(double timeout_s) noexcept = 0;
+  /// False when the send failed.
+  [[nodiscard]] virtual bool send(const SkeletonFrame& frame, std::uint64_t sequence) noexcept = 0;
+  [[nodiscard]] virtual bool send(const JointStateMessage& state, std::uint64_t sequence) noexcept = 0;
+};
+
+/// What `listen` receives verdicts through.
+class VerdictInput {
+ public:
+  virtual ~VerdictInput() = default;
+  /// Waits up to `timeout_s` for the next verdict. Never throws.
+  [[nodiscard]] virtual InputPoll poll(double timeout_s, VerdictMessage& verdict, DatagramRejection& reason) noexcept = 0;
 };
 
 }  // namespace sweepwatch

@@ -2,7 +2,8 @@
 /// \file
 /// The UDP JSON transport of a live cell: one socket receives skeleton-frame and joint-state
 /// datagrams (net/inbound_datagram.hpp), another sends each verdict as the event's JSON line
-/// (format_event(), README "Events") to every output.
+/// (format_event(), README "Events") to every output; `play` sends the datagrams, `listen`
+/// decodes the verdicts (net/verdict_datagram.hpp).
 
 #include <array>
 #include <string>
@@ -38,6 +39,30 @@ class UdpVerdictOutput final : public VerdictOutput {
   UdpSocket socket_;
   std::vector<UdpEndpoint> outputs_;
   std::string line_;
+};
+
+class UdpLiveSender final : public LiveSender {
+ public:
+  /// Sends from an ephemeral port on 127.0.0.1 when `to` is on loopback, on any interface otherwise.
+  explicit UdpLiveSender(const UdpEndpoint& to);
+  [[nodiscard]] bool wait_for_receiver(double) noexcept override { return true; }
+  [[nodiscard]] bool send(const SkeletonFrame& frame, std::uint64_t sequence) noexcept override;
+  [[nodiscard]] bool send(const JointStateMessage& state, std::uint64_t sequence) noexcept override;
+
+ private:
+  UdpSocket socket_;
+  UdpEndpoint to_;
+};
+
+class UdpVerdictInput final : public VerdictInput {
+ public:
+  explicit UdpVerdictInput(const UdpEndpoint& local);
+  [[nodiscard]] InputPoll poll(double timeout_s, VerdictMessage& verdict, DatagramRejection& reason) noexcept override;
+  [[nodiscard]] const UdpEndpoint& local() const noexcept { return socket_.local(); }
+
+ private:
+  UdpSocket socket_;
+  std::array<char, kMaxDatagramBytes> buffer_{};
 };
 
 }  // namespace sweepwatch

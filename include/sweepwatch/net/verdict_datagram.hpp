@@ -26,6 +26,11 @@ struct VerdictMessage {
   int link = 0;           ///< 1–6; 0: no contact predicted
 };
 
+/// The verdict and the reason named as to_string() names them (the events file, README
+/// "Events"); false for another name.
+[[nodiscard]] bool verdict_named(std::string_view name, Verdict& out) noexcept;
+[[nodiscard]] bool reason_named(std::string_view name, VerdictReason& out) noexcept;
+
 /// `bytes` into `out`, or why not (a speed scale outside [0, 1], an unknown verdict or reason:
 /// BadField). Bounded as the inbound decoder is.
 [[nodiscard]] std::optional<DatagramRejection> decode_verdict_datagram(std::string_view bytes, VerdictMessage& out) noexcept;

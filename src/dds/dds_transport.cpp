@@ -1,0 +1,173 @@
+#include "sweepwatch/dds/dds_transport.hpp"
+
+#include <chrono>
+#include <thread>
+
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <sensor_msgs/msg/JointState_PubSubTypes.h>
+#include <std_msgs/msg/Bool_PubSubTypes.h>
+#include <std_msgs/msg/Float64_PubSubTypes.h>
+#include <sweepwatch_msgs/msg/SkeletonFrame_PubSubTypes.h>
+#include <sweepwatch_msgs/msg/Verdict_PubSubTypes.h>
+
+#include "sweepwatch/dds/ros2_names.hpp"
+
+namespace sweepwatch {
+
+namespace dds = eprosima::fastdds::dds;
+using SteadyClock = std::chrono::steady_clock;
+
+namespace {
+
+dds::TypeSupport skeleton_frame_type() { return dds::TypeSupport(new sweepwatch_msgs::msg::dds_::SkeletonFrame_PubSubType()); }
+dds::TypeSupport joint_state_type() { return dds::TypeSupport(new sensor_msgs::msg::dds_::JointState_PubSubType()); }
+dds::TypeSupport verdict_type() { return dds::TypeSupport(new sweepwatch_msgs::msg::dds_::Verdict_PubSubType()); }
+
+// The next sample with data of `reader` into `sample`; false when none is waiting.
+bool take(dds::DataReader* reader, void* sample, dds::SampleInfo& info) noexcept {
+  while (reader->take_next_sample(sample, &info) == ReturnCode_t::RETCODE_OK)
+    if (info.valid_data) return true;  // else a writer's dispose or unregister notice
+  return false;
+}
+
+// Polls `attempt` until it gives a message or `timeout_s` passes, woken by `arrivals`.
+template <typename Attempt>
+InputPoll poll_readers(DdsArrivals& arrivals, double timeout_s, Attempt attempt) noexcept {
+  const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
+  for (;;) {
+    const std::uint64_t seen = arrivals.count();
+    if (const std::optional<InputPoll> r = attempt()) return *r;
+    const double left = std::chrono::duration<double>(deadline - SteadyClock::now()).count();
+    if (left <= 0.0 || !arrivals.wait_past(seen, left)) return InputPoll::Idle;
+  }
+}
+
+}  // namespace
+
+void DdsArrivals::on_data_available(dds::DataReader*) {
+  {
+    const std::lock_guard lock(mutex_);
+    ++count_;
+  }
+  arrived_.notify_one();
+}
+
+std::uint64_t DdsArrivals::count() noexcept {
+  const std::lock_guard lock(mutex_);
+  return count_;
+}
+
+bool DdsArrivals::wait_past(std::uint64_t seen, double timeout_s) noexcept {
+  std::unique_lock lock(mutex_);
+  return arrived_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return count_ > seen; });
+}
+
+DdsLiveInput::DdsLiveInput(std::uint32_t domain, const DdsNetwork& network)
+    : participant_(domain, network, "sweepwatch watch"),
+      joint_states_(participant_.reader(ros2::kJointStatesTopic, joint_state_type(), &arrivals_)),
+      frames_(participant_.reader(ros2::kSkeletonFramesTopic, skeleton_frame_type(), &arrivals_)) {}
+
+DdsLiveInput::~DdsLiveInput() {
+  // No listener call after this: the readers go before arrivals_.
+  (void)joint_states_->set_listener(nullptr);
+  (void)frames_->set_listener(nullptr);
+}
+
+InputPoll DdsLiveInput::poll(double timeout_s, InboundMessage& message, double& arrival_s, DatagramRejection& reason) noexcept {
+  return poll_readers(arrivals_, timeout_s, [&]() -> std::optional<InputPoll> {
+    dds::SampleInfo info;
+    std::optional<DatagramRejection> r;
+    if (take(joint_states_, &joint_state_, info)) {
+      r = from_dds(joint_state_, static_cast<std::uint64_t>(info.sample_identity.sequence_number().to64long()), message);
+    } else if (take(frames_, &frame_, info)) {
+      r = from_dds(frame_, message);
+    } else {
+      return std::nullopt;
+    }
+    arrival_s = shared_clock_now_s();
+    if (r) {
+      reason = *r;
+      return InputPoll::Rejected;
+    }
+    return InputPoll::Message;
+  });
+}
+
+DdsVerdictOutput::DdsVerdictOutput(std::uint32_t domain, const DdsNetwork& network)
+    : participant_(domain, network, "sweepwatch watch verdicts"),
+      verdict_(participant_.writer(ros2::kVerdictTopic, verdict_type())),
+      stop_(participant_.writer(ros2::kStopTopic, dds::TypeSupport(new std_msgs::msg::dds_::Bool_PubSubType()))),
+      speed_scale_(participant_.writer(ros2::kSpeedScaleTopic, dds::TypeSupport(new std_msgs::msg::dds_::Float64_PubSubType()))) {}
+
+bool DdsVerdictOutput::publish(const MonitorEvent& event) noexcept {
+  try {
+    to_dds(event, verdict_message_);
+  } catch (...) {  // std::bad_alloc only: this verdict is lost, the next heartbeat repeats it
+    return false;
+  }
+  dds_msgs::Bool stop;
+  stop.data_(event.verdict == Verdict::Stop);
+  dds_msgs::Float64 scale;
+  scale.data_(event.speed_scale);
+  const bool a = verdict_->write(&verdict_message_);
+  const bool b = stop_->write(&stop);
+  const bool c = speed_scale_->write(&scale);
+  return a && b && c;
+}
+
+DdsLiveSender::DdsLiveSender(std::uint32_t domain, const DdsNetwork& network)
+    : participant_(domain, network, "sweepwatch play"),
+      frames_(participant_.writer(ros2::kSkeletonFramesTopic, skeleton_frame_type())),
+      joint_states_(participant_.writer(ros2::kJointStatesTopic, joint_state_type())) {}
+
+bool DdsLiveSender::wait_for_receiver(double timeout_s) noexcept {
+  const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
+  const auto matched = [](dds::DataWriter* w) {
+    dds::PublicationMatchedStatus status;
+    return w->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK && status.current_count > 0;
+  };
+  while (!(matched(frames_) && matched(joint_states_))) {
+    if (SteadyClock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+bool DdsLiveSender::send(const SkeletonFrame& frame, std::uint64_t sequence) noexcept {
+  try {
+    to_dds(frame, sequence, frame_);
+  } catch (...) {  // std::bad_alloc only
+    return false;
+  }
+  return frames_->write(&frame_);
+}
+
+bool DdsLiveSender::send(const JointStateMessage& state, std::uint64_t) noexcept {
+  try {
+    to_dds(state, joint_state_);
+  } catch (...) {  // std::bad_alloc only
+    return false;
+  }
+  return joint_states_->write(&joint_state_);
+}
+
+DdsVerdictInput::DdsVerdictInput(std::uint32_t domain, const DdsNetwork& network)
+    : participant_(domain, network, "sweepwatch listen"),
+      verdicts_(participant_.reader(ros2::kVerdictTopic, verdict_type(), &arrivals_)) {}
+
+DdsVerdictInput::~DdsVerdictInput() { (void)verdicts_->set_listener(nullptr); }
+
+InputPoll DdsVerdictInput::poll(double timeout_s, VerdictMessage& verdict, DatagramRejection& reason) noexcept {
+  return poll_readers(arrivals_, timeout_s, [&]() -> std::optional<InputPoll> {
+    dds::SampleInfo info;
+    if (!take(verdicts_, &verdict_, info)) return std::nullopt;
+    if (const auto r = from_dds(verdict_, verdict)) {
+      reason = *r;
+      return InputPoll::Rejected;
+    }
+    return InputPoll::Message;
+  });
+}
+
+}  // namespace sweepwatch

@@ -1,0 +1,228 @@
+#pragma once
+// The live path's processes for the loopback tests (tests/live/*_loopback_test.cpp): `sweepwatch
+// play`, `watch` and `listen` spawned with their output to files, each bounded in time (killed
+// after kProcessLimit_s), and `sweepwatch run` as the oracle, over UDP or DDS alike.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+extern char** environ;
+
+namespace sweepwatch::live_test {
+
+inline const std::filesystem::path kRepo = SWEEPWATCH_SOURCE_DIR;
+inline const std::string kProgram = SWEEPWATCH_PROGRAM;
+inline const std::filesystem::path kCell = kRepo / "scenarios/cells/task3-stays-in-the-way.cell.yaml";
+inline const std::filesystem::path kCollision = kRepo / "scenarios/task3-stays-in-the-way-collision.yaml";
+inline const std::filesystem::path kClear = kRepo / "scenarios/task3-walks-out-of-the-way-clear.yaml";
+inline constexpr double kProcessLimit_s = 120.0;
+
+using Json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline std::vector<Json> read_events(const std::filesystem::path& p) {
+  std::vector<Json> events;
+  std::ifstream in(p);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) events.push_back(Json::parse(line));
+  return events;
+}
+
+inline std::vector<Json> frames_of(const std::vector<Json>& events) {
+  std::vector<Json> frames;
+  for (const Json& e : events)
+    if (e["kind"] == "frame") frames.push_back(e);
+  return frames;
+}
+
+// One `sweepwatch ARGS...` with standard output and error to files; killed at destruction.
+class Program {
+ public:
+  Program(const std::vector<std::string>& args, const std::filesystem::path& out, const std::filesystem::path& err)
+      : err_(err), started_(Clock::now()) {
+    std::vector<std::string> argv_text{kProgram};
+    argv_text.insert(argv_text.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : argv_text) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (posix_spawn(&pid_, kProgram.c_str(), &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~Program() {
+    if (pid_ > 0 && !status_) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+
+  [[nodiscard]] bool started() const { return pid_ > 0; }
+  /// Waits (bounded) until the program's standard error holds `text`.
+  [[nodiscard]] bool wait_for(const std::string& text) const {
+    while (std::chrono::duration<double>(Clock::now() - started_).count() < kProcessLimit_s) {
+      if (read_text(err_).find(text) != std::string::npos) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+  }
+  void signal(int sig) const { ::kill(pid_, sig); }
+  /// The exit status (bounded: killed at the limit, then -1).
+  int wait() {
+    while (!status_) {
+      int st = 0;
+      if (::waitpid(pid_, &st, WNOHANG) == pid_) {
+        status_ = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+      } else if (std::chrono::duration<double>(Clock::now() - started_).count() > kProcessLimit_s) {
+        ::kill(pid_, SIGKILL);
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+    }
+    return *status_;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  std::filesystem::path err_;
+  Clock::time_point started_;
+  std::optional<int> status_;
+};
+
+inline std::string udp(int port) { return "udp://127.0.0.1:" + std::to_string(port); }
+
+// A loopback cell: watch on `input`, verdicts to `output` (where listen runs when asked); for
+// UDP on `port` and port + 1.
+struct LiveRun {
+  test::TempDir dir;
+  std::string input;
+  std::string output;
+  std::optional<Program> listen;
+  std::optional<Program> watch;
+  LiveRun(std::string in, std::string out, bool with_listen = true) : input(std::move(in)), output(std::move(out)) {
+    if (with_listen) {
+      listen.emplace(std::vector<std::string>{"listen", "--from", output}, dir / "listen.out", dir / "listen.err");
+      EXPECT_TRUE(listen->wait_for("listening on"));
+    }
+    watch.emplace(std::vector<std::string>{"watch", kCell.string(), "--input", input, "--output", output, "--events",
+                                           (dir / "watch.events").string()},
+                  dir / "watch.out", dir / "watch.err");
+    EXPECT_TRUE(watch->wait_for("watching")) << read_text(dir / "watch.err");
+  }
+  explicit LiveRun(int port, bool with_listen = true) : LiveRun(udp(port), udp(port + 1), with_listen) {}
+  int play(const std::filesystem::path& scenario, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{"play", scenario.string(), "--to", input};
+    args.insert(args.end(), extra.begin(), extra.end());
+    Program p(args, dir / "play.out", dir / "play.err");
+    return p.wait();
+  }
+  void stop_watch() {
+    watch->signal(SIGTERM);
+    EXPECT_EQ(watch->wait(), 0) << read_text(dir / "watch.err");
+  }
+  void stop_listen() {
+    listen->signal(SIGTERM);
+    EXPECT_EQ(listen->wait(), 0) << read_text(dir / "listen.err");
+  }
+  std::vector<Json> events() const { return read_events(dir / "watch.events"); }
+};
+
+// `sweepwatch run SCENARIO --open-loop --events`: the oracle (`play` sends the robot's planned
+// states, so the robot runs its plan: run's open loop).
+inline std::vector<Json> run_events(const std::filesystem::path& scenario, const std::filesystem::path& dir) {
+  Program run({"run", scenario.string(), "--open-loop", "--events", (dir / "run.events").string()}, dir / "run.out", dir / "run.err");
+  EXPECT_EQ(run.wait(), 0);
+  return read_events(dir / "run.events");
+}
+
+inline std::optional<double> first_collision_stop(const std::vector<Json>& events) {
+  for (const Json& e : events)
+    if (e["verdict"] == "stop" && e["reason"] == "collision predicted") return e["t"].get<double>();
+  return std::nullopt;
+}
+
+// Frame by frame, the same verdict, reason and speed scale at the same time (the stamps pass
+// through the shared clock's seconds since 1970: equal to about 1e-7 s).
+inline void expect_same_verdicts(const std::vector<Json>& live, const std::vector<Json>& run) {
+  const std::vector<Json> a = frames_of(live);
+  const std::vector<Json> b = frames_of(run);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_NEAR(a[i]["t"].get<double>(), b[i]["t"].get<double>(), 1e-6) << i;
+    EXPECT_EQ(a[i]["verdict"], b[i]["verdict"]) << "frame " << i << " at " << b[i]["t"];
+    EXPECT_EQ(a[i]["reason"], b[i]["reason"]) << "frame " << i << " at " << b[i]["t"];
+    EXPECT_NEAR(a[i]["speed_scale"].get<double>(), b[i]["speed_scale"].get<double>(), 1e-6) << i;
+  }
+}
+
+// play → watch → listen on the collision scenario: watch's verdicts are run's frame by frame, the
+// first stop within one camera period, and listen heard every one.
+inline void expect_the_verdicts_of_run(LiveRun& live) {
+  ASSERT_EQ(live.play(kCollision), 0);
+  live.stop_watch();
+  live.stop_listen();
+  const std::vector<Json> run = run_events(kCollision, live.dir.path());
+  const std::vector<Json> watched = live.events();
+  expect_same_verdicts(watched, run);
+  const auto live_stop = first_collision_stop(watched);
+  const auto run_stop = first_collision_stop(run);
+  ASSERT_TRUE(run_stop.has_value());
+  ASSERT_TRUE(live_stop.has_value());
+  EXPECT_LE(std::abs(*live_stop - *run_stop), 1.0 / 27.0);
+  // The adapter heard them: every frame's verdict (and the heartbeats) reached listen.
+  const std::string heard = read_text(live.dir / "listen.out");
+  std::size_t verdict_lines = 0;
+  for (std::size_t at = heard.find("verdict seq="); at != std::string::npos; at = heard.find("verdict seq=", at + 1)) ++verdict_lines;
+  EXPECT_GE(verdict_lines, frames_of(run).size());
+  EXPECT_NE(heard.find("stop speed_scale=0.000 reason=\"collision predicted\""), std::string::npos);
+  EXPECT_NE(read_text(live.dir / "watch.out").find("150 frames, 150 robot states"), std::string::npos) << read_text(live.dir / "watch.out");
+}
+
+// watch killed while play runs: listen says stop by itself after the last verdict it heard, and
+// hears none after it.
+inline void expect_listen_stops_when_watch_dies(LiveRun& live) {
+  Program play({"play", kClear.string(), "--to", live.input}, live.dir / "play.out", live.dir / "play.err");
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  live.watch->signal(SIGKILL);
+  (void)live.watch->wait();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // more than two heartbeats of 37 ms
+  live.stop_listen();
+  (void)play.wait();
+  const std::string heard = read_text(live.dir / "listen.out");
+  const std::size_t last_verdict = heard.rfind("verdict seq=");
+  ASSERT_NE(last_verdict, std::string::npos);
+  const std::size_t stop = heard.find("stop speed_scale=0.000 reason=\"no verdict for", last_verdict);
+  EXPECT_NE(stop, std::string::npos) << heard.substr(last_verdict);
+  EXPECT_EQ(heard.find("verdict seq=", stop), std::string::npos) << "a verdict after the watchdog died";
+}
+
+}  // namespace sweepwatch::live_test
