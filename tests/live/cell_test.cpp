@@ -39,6 +39,20 @@ TEST(Cell, TheBundledCellIsItsScenariosRobotAndMonitor) {
   for (double t = 0.0; t < 6.0; t += 0.25) EXPECT_EQ(joints_at(c.schedule, t), joints_at(s.schedule, t)) << t;
 }
 
+TEST(Cell, TheBundledDdsCellIsTheUdpCellOverDds) {
+  const Cell udp = load_cell(kCell);
+  const Cell dds = load_cell(kRepo / "scenarios/cells/task3-stays-in-the-way-dds.cell.yaml");
+  EXPECT_EQ(dds.input, (LiveEndpoint{LiveTransport::Dds, UdpEndpoint{}, 0}));
+  ASSERT_EQ(dds.outputs.size(), 1U);
+  EXPECT_EQ(dds.outputs[0], (LiveEndpoint{LiveTransport::Dds, UdpEndpoint{}, 0}));
+  EXPECT_EQ(dds.dds.interface_address, 0x7F000001U);
+  EXPECT_EQ(dds.dds.peers, std::vector<std::uint32_t>{0x7F000001U});
+  EXPECT_EQ(dds.heartbeat_period_s, udp.heartbeat_period_s);
+  EXPECT_EQ(dds.schedule_end_s, udp.schedule_end_s);
+  EXPECT_EQ(dds.monitor.stale_timeout_s, udp.monitor.stale_timeout_s);
+  for (double t = 0.0; t < 10.0; t += 0.25) EXPECT_EQ(joints_at(dds.schedule, t), joints_at(udp.schedule, t)) << t;
+}
+
 std::string error_of(const std::string& text) {
   test::TempDir dir;
   test::write_file(dir / "c.yaml", text);
