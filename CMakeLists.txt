@@ -78,7 +78,9 @@ if(SWEEPWATCH_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
 
-install(DIRECTORY include/sweepwatch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The installed package is sweepwatch::core; the DDS transport (module dds, Fast DDS and the
+# generated types) is the program's and not installed.
+install(DIRECTORY include/sweepwatch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "dds" EXCLUDE)
 install(EXPORT sweepwatchTargets NAMESPACE sweepwatch:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sweepwatch)
 configure_package_config_file(cmake/sweepwatchConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/sweepwatchConfig.cmake

@@ -30,18 +30,9 @@ Locator_t udp_locator(std::uint32_t address) {
   return l;
 }
 
-// ROS 2's default QoS profile: reliable, volatile, keep last 10.
-dds::DataWriterQos writer_qos() {
-  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
-  q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
-  q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
-  q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  q.history().depth = 10;
-  return q;
-}
-
-dds::DataReaderQos reader_qos() {
-  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+// ROS 2's default QoS profile: reliable, volatile, keep last 10 (a writer's or a reader's).
+template <typename Qos>
+Qos ros2_default(Qos q) {
   q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
   q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
@@ -103,13 +94,13 @@ dds::Topic* DdsParticipant::topic(const char* name, const dds::TypeSupport& type
 }
 
 dds::DataWriter* DdsParticipant::writer(const char* name, const dds::TypeSupport& type, dds::DataWriterListener* listener) {
-  dds::DataWriter* w = publisher_->create_datawriter(topic(name, type), writer_qos(), listener);
+  dds::DataWriter* w = publisher_->create_datawriter(topic(name, type), ros2_default(dds::DATAWRITER_QOS_DEFAULT), listener);
   if (w == nullptr) throw std::runtime_error(std::string("Fast DDS could not create a writer on ") + name);
   return w;
 }
 
 dds::DataReader* DdsParticipant::reader(const char* name, const dds::TypeSupport& type, dds::DataReaderListener* listener) {
-  dds::DataReader* r = subscriber_->create_datareader(topic(name, type), reader_qos(), listener);
+  dds::DataReader* r = subscriber_->create_datareader(topic(name, type), ros2_default(dds::DATAREADER_QOS_DEFAULT), listener);
   if (r == nullptr) throw std::runtime_error(std::string("Fast DDS could not create a reader on ") + name);
   return r;
 }

@@ -1,11 +1,27 @@
 #include "sweepwatch/live/udp_transport.hpp"
 
 #include <chrono>
+#include <optional>
 
 #include "sweepwatch/net/skeleton_datagram.hpp"
 #include "sweepwatch/scenario/replay.hpp"
 
 namespace sweepwatch {
+namespace {
+
+// What a receive's status makes of a poll; nullopt when a datagram is there to decode.
+std::optional<InputPoll> poll_of(ReceiveStatus status, DatagramRejection& reason) noexcept {
+  switch (status) {
+    case ReceiveStatus::NothingWaiting: return InputPoll::Idle;
+    case ReceiveStatus::Oversize: reason = DatagramRejection::Oversize; return InputPoll::Rejected;
+    case ReceiveStatus::SenderRefused: reason = DatagramRejection::SenderRefused; return InputPoll::Rejected;
+    case ReceiveStatus::Failed: reason = DatagramRejection::SocketError; return InputPoll::Rejected;
+    case ReceiveStatus::Datagram: break;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 double shared_clock_now_s() noexcept {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -24,13 +40,7 @@ InputPoll UdpLiveInput::poll(double timeout_s, InboundMessage& message, double& 
     status = socket_.receive(buffer_, size, sender);
   }
   arrival_s = shared_clock_now_s();
-  switch (status) {
-    case ReceiveStatus::NothingWaiting: return InputPoll::Idle;
-    case ReceiveStatus::Oversize: reason = DatagramRejection::Oversize; return InputPoll::Rejected;
-    case ReceiveStatus::SenderRefused: reason = DatagramRejection::SenderRefused; return InputPoll::Rejected;
-    case ReceiveStatus::Failed: reason = DatagramRejection::SocketError; return InputPoll::Rejected;
-    case ReceiveStatus::Datagram: break;
-  }
+  if (const std::optional<InputPoll> p = poll_of(status, reason)) return *p;
   if (const auto r = decode_inbound_datagram(std::string_view(buffer_.data(), size), message)) {
     reason = *r;
     return InputPoll::Rejected;
@@ -76,13 +86,7 @@ InputPoll UdpVerdictInput::poll(double timeout_s, VerdictMessage& verdict, Datag
   if (!socket_.wait_readable(timeout_s)) return InputPoll::Idle;
   std::size_t size = 0;
   UdpEndpoint sender;
-  switch (socket_.receive(buffer_, size, sender)) {
-    case ReceiveStatus::NothingWaiting: return InputPoll::Idle;
-    case ReceiveStatus::Oversize: reason = DatagramRejection::Oversize; return InputPoll::Rejected;
-    case ReceiveStatus::SenderRefused: reason = DatagramRejection::SenderRefused; return InputPoll::Rejected;
-    case ReceiveStatus::Failed: reason = DatagramRejection::SocketError; return InputPoll::Rejected;
-    case ReceiveStatus::Datagram: break;
-  }
+  if (const std::optional<InputPoll> p = poll_of(socket_.receive(buffer_, size, sender), reason)) return *p;
   if (const auto r = decode_verdict_datagram(std::string_view(buffer_.data(), size), verdict)) {
     reason = *r;
     return InputPoll::Rejected;
