@@ -8,6 +8,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "dds_options.hpp"
 #include "stop_signal.hpp"
 #include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/core/number_format.hpp"
@@ -21,6 +22,7 @@ namespace {
 struct Args {
   std::string from;
   double heartbeat_s = 1.0 / 27.0;
+  DdsNetworkArgs dds;
 };
 
 void print_verdict(const VerdictMessage& m) {
@@ -37,7 +39,7 @@ int listen(const Args& a) {
   if (!parse_live_endpoint(a.from, from, problem)) throw InputError(a.from, 0, "--from", problem);
   std::unique_ptr<VerdictInput> input;
   if (from.transport == LiveTransport::Dds) {
-    input = std::make_unique<DdsVerdictInput>(from.dds_domain, DdsNetwork{});
+    input = std::make_unique<DdsVerdictInput>(from.dds_domain, a.dds.network());
   } else {
     auto udp = std::make_unique<UdpVerdictInput>(from.udp);
     from.udp = udp->local();
@@ -85,10 +87,11 @@ int listen(const Args& a) {
 Command add_listen_command(CLI::App& program) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = program.add_subcommand("listen", "robot-side reference adapter: print verdicts and speed scales, stop when heartbeats stop");
-  cmd->add_option("--from", a->from, "where to receive verdicts: udp://ADDR:PORT, dds or dds:DOMAIN (loopback)")->required();
+  cmd->add_option("--from", a->from, "where to receive verdicts: udp://ADDR:PORT, dds or dds:DOMAIN")->required();
   cmd->add_option("--heartbeat", a->heartbeat_s, "the cell's heartbeat period, s (its fastest camera's period); two missed mean stop")
       ->check(CLI::Range(0.001, 10.0))
       ->capture_default_str();
+  a->dds.add_to(*cmd);
   return {cmd, [a] { return listen(*a); }};
 }
 

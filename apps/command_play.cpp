@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "command.hpp"
+#include "dds_options.hpp"
 #include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/dds/dds_transport.hpp"
 #include "sweepwatch/live/udp_transport.hpp"
@@ -29,10 +30,11 @@ struct Args {
   double lead_s = 0.2;
   double robot_until_s = std::numeric_limits<double>::infinity();
   double discovery_s = 10.0;
+  DdsNetworkArgs dds;
 };
 
-std::unique_ptr<LiveSender> open_sender(const LiveEndpoint& to) {
-  if (to.transport == LiveTransport::Dds) return std::make_unique<DdsLiveSender>(to.dds_domain, DdsNetwork{});
+std::unique_ptr<LiveSender> open_sender(const LiveEndpoint& to, const DdsNetworkArgs& dds) {
+  if (to.transport == LiveTransport::Dds) return std::make_unique<DdsLiveSender>(to.dds_domain, dds.network());
   return std::make_unique<UdpLiveSender>(to.udp);
 }
 
@@ -41,7 +43,7 @@ int play(const Args& a) {
   LiveEndpoint to;
   std::string problem;
   if (!parse_live_endpoint(a.to, to, problem)) throw InputError(a.to, 0, "--to", problem);
-  const std::unique_ptr<LiveSender> sender = open_sender(to);
+  const std::unique_ptr<LiveSender> sender = open_sender(to, a.dds);
   // Over DDS the monitor's readers have to be discovered first: what is written before is lost.
   if (!sender->wait_for_receiver(a.discovery_s)) {
     std::cerr << "play: no monitor found on " << to_string(to) << " within " << a.discovery_s << " s" << std::endl;
@@ -79,13 +81,14 @@ Command add_play_command(CLI::App& program) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = program.add_subcommand("play", "play a scenario into a live cell in real time: camera frames and robot joint states over UDP or DDS");
   cmd->add_option("SCENARIO", a->scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--to", a->to, "where the cell listens: udp://ADDR:PORT, dds or dds:DOMAIN (loopback)")->required();
+  cmd->add_option("--to", a->to, "where the cell listens: udp://ADDR:PORT, dds or dds:DOMAIN")->required();
   cmd->add_option("--lead", a->lead_s, "seconds between start and the first frame")->check(CLI::Range(0.0, 10.0))->capture_default_str();
   cmd->add_option("--robot-until", a->robot_until_s, "stop sending joint states this many seconds after the first frame (the frames go on)")
       ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--discovery", a->discovery_s, "over DDS: how long to wait for the monitor's readers before giving up, s")
       ->check(CLI::Range(0.1, 600.0))
       ->capture_default_str();
+  a->dds.add_to(*cmd);
   return {cmd, [a] { return play(*a); }};
 }
 

@@ -105,6 +105,12 @@ if(SWEEPWATCH_BUILD_APPS)
   target_compile_definitions(test_live_loopback PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>")
   add_dependencies(test_live_loopback sweepwatch)
+  # Across hosts: network namespaces and veths the test creates and removes (root; skipped otherwise).
+  sweepwatch_test(test_live_netns live/netns_test.cpp)
+  target_compile_definitions(test_live_netns PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                     SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>")
+  add_dependencies(test_live_netns sweepwatch)
+  target_link_libraries(test_live_netns PRIVATE nlohmann_json::nlohmann_json)
   # sweepwatch_cli_test(NAME STATUS OUTPUT_REGEX ARG...): `sweepwatch ARG...` exits with STATUS and
   # prints (on standard output or error) something that matches OUTPUT_REGEX.
   function(sweepwatch_cli_test name status output)

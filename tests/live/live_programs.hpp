@@ -63,9 +63,12 @@ inline std::vector<Json> frames_of(const std::vector<Json>& events) {
 // One `sweepwatch ARGS...` with standard output and error to files; killed at destruction.
 class Program {
  public:
-  Program(const std::vector<std::string>& args, const std::filesystem::path& out, const std::filesystem::path& err)
+  /// With a `prefix` (e.g. {"/usr/sbin/ip", "netns", "exec", "NS"}) the program runs under it.
+  Program(const std::vector<std::string>& args, const std::filesystem::path& out, const std::filesystem::path& err,
+          const std::vector<std::string>& prefix = {})
       : err_(err), started_(Clock::now()) {
-    std::vector<std::string> argv_text{kProgram};
+    std::vector<std::string> argv_text = prefix;
+    argv_text.push_back(kProgram);
     argv_text.insert(argv_text.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& a : argv_text) argv.push_back(a.data());
@@ -74,7 +77,7 @@ class Program {
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (posix_spawn(&pid_, kProgram.c_str(), &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    if (posix_spawn(&pid_, argv_text[0].c_str(), &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
     posix_spawn_file_actions_destroy(&actions);
   }
   ~Program() {
@@ -207,6 +210,16 @@ inline void expect_the_verdicts_of_run(LiveRun& live) {
   EXPECT_NE(read_text(live.dir / "watch.out").find("150 frames, 150 robot states"), std::string::npos) << read_text(live.dir / "watch.out");
 }
 
+// What listen printed once the watchdog died: its own stop after the last verdict it heard, and
+// no verdict after that.
+inline void expect_stop_after_the_last_verdict(const std::string& heard) {
+  const std::size_t last_verdict = heard.rfind("verdict seq=");
+  ASSERT_NE(last_verdict, std::string::npos);
+  const std::size_t stop = heard.find("stop speed_scale=0.000 reason=\"no verdict for", last_verdict);
+  EXPECT_NE(stop, std::string::npos) << heard.substr(last_verdict);
+  EXPECT_EQ(heard.find("verdict seq=", stop), std::string::npos) << "a verdict after the watchdog died";
+}
+
 // watch killed while play runs: listen says stop by itself after the last verdict it heard, and
 // hears none after it.
 inline void expect_listen_stops_when_watch_dies(LiveRun& live) {
@@ -217,12 +230,7 @@ inline void expect_listen_stops_when_watch_dies(LiveRun& live) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // more than two heartbeats of 37 ms
   live.stop_listen();
   (void)play.wait();
-  const std::string heard = read_text(live.dir / "listen.out");
-  const std::size_t last_verdict = heard.rfind("verdict seq=");
-  ASSERT_NE(last_verdict, std::string::npos);
-  const std::size_t stop = heard.find("stop speed_scale=0.000 reason=\"no verdict for", last_verdict);
-  EXPECT_NE(stop, std::string::npos) << heard.substr(last_verdict);
-  EXPECT_EQ(heard.find("verdict seq=", stop), std::string::npos) << "a verdict after the watchdog died";
+  expect_stop_after_the_last_verdict(read_text(live.dir / "listen.out"));
 }
 
 }  // namespace sweepwatch::live_test

@@ -1,0 +1,129 @@
+// The live path across hosts over DDS: network namespaces this test creates — a camera host
+// (play), the monitor host (watch), the robot host (listen) — each joined by a veth pair to a
+// bridge in a fourth namespace, on 10.214.0.0/24, and removed at the end. DDS discovery goes by
+// unicast to the other hosts' addresses (the cell's dds.peers, --dds-peer). Needs root and
+// network namespaces (CI runs as root); skipped otherwise. Nothing here sends on the machine's
+// own interfaces: every participant is bound to its namespace's veth.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "live_programs.hpp"
+
+namespace sweepwatch {
+namespace {
+
+using namespace live_test;
+
+const std::string kIp = "/usr/sbin/ip";
+
+// `ip ARGS...`, its output discarded; true when it exited 0.
+bool ip(const std::vector<std::string>& args) {
+  std::vector<std::string> text{kIp};
+  text.insert(text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const bool spawned = posix_spawn(&pid, kIp.c_str(), &actions, nullptr, argv.data(), environ) == 0;
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  return spawned && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// The hosts: namespaces named after this process (two runs cannot meet), removed at destruction
+// (a namespace's veth ends and bridge go with it).
+class Hosts {
+ public:
+  Hosts() : tag_(std::to_string(::getpid())) {
+    if (!ip({"netns", "add", name("s")})) return;
+    made_.push_back(name("s"));
+    ok_ = ip({"-n", name("s"), "link", "add", "br0", "type", "bridge"}) && ip({"-n", name("s"), "link", "set", "br0", "up"});
+    for (int k = 1; ok_ && k <= 3; ++k) {
+      const std::string host = name(std::to_string(k));
+      const std::string port = "v" + std::to_string(k);
+      ok_ = ip({"netns", "add", host});
+      if (ok_) made_.push_back(host);
+      ok_ = ok_ && ip({"-n", name("s"), "link", "add", port, "type", "veth", "peer", "name", "eth0", "netns", host}) &&
+            ip({"-n", name("s"), "link", "set", port, "master", "br0", "up"}) &&
+            ip({"-n", host, "addr", "add", address(k) + "/24", "dev", "eth0"}) && ip({"-n", host, "link", "set", "eth0", "up"}) &&
+            ip({"-n", host, "link", "set", "lo", "up"});
+    }
+  }
+  ~Hosts() {
+    for (const std::string& n : made_) (void)ip({"netns", "del", n});
+  }
+  Hosts(const Hosts&) = delete;
+  Hosts& operator=(const Hosts&) = delete;
+
+  [[nodiscard]] bool ok() const { return ok_; }
+  /// Host k (1 camera, 2 monitor, 3 robot): its namespace's name and address.
+  [[nodiscard]] std::string name(const std::string& k) const { return "sw14" + k + "-" + tag_; }
+  [[nodiscard]] static std::string address(int k) { return "10.214.0." + std::to_string(k); }
+  /// What runs a program on host k.
+  [[nodiscard]] std::vector<std::string> on(int k) const { return {kIp, "netns", "exec", name(std::to_string(k))}; }
+
+ private:
+  std::string tag_;
+  std::vector<std::string> made_;
+  bool ok_ = false;
+};
+
+// The bundled DDS cell on `domain`, on the monitor host's address with the other two as peers
+// (its trajectory path made absolute: the copy lives elsewhere).
+std::filesystem::path monitor_cell(const std::filesystem::path& dir, int domain) {
+  std::string text = read_text(kRepo / "scenarios/cells/task3-stays-in-the-way-dds.cell.yaml");
+  text = std::regex_replace(text, std::regex("\\.\\./\\.\\./data/"), (kRepo / "data").string() + "/");
+  text = std::regex_replace(text, std::regex("dds:0"), "dds:" + std::to_string(domain));
+  text = std::regex_replace(text, std::regex("interface: 127\\.0\\.0\\.1\n  peers: \\[127\\.0\\.0\\.1\\]"),
+                            "interface: " + Hosts::address(2) + "\n  peers: [" + Hosts::address(1) + ", " + Hosts::address(3) + "]");
+  const std::filesystem::path cell = dir / "monitor.cell.yaml";
+  std::ofstream(cell) << text;
+  return cell;
+}
+
+TEST(LiveAcrossHosts, KillingTheMonitorHostMakesListenStop) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root: it creates network namespaces and veth pairs";
+  if (!std::filesystem::exists(kIp)) GTEST_SKIP() << kIp << " (iproute2) not found";
+  Hosts hosts;
+  if (!hosts.ok()) GTEST_SKIP() << "could not create the network namespaces and veths (no CAP_NET_ADMIN / CAP_SYS_ADMIN here?)";
+  constexpr int kDomain = 155;
+  test::TempDir dir;
+  const std::filesystem::path cell = monitor_cell(dir.path(), kDomain);
+  ASSERT_NE(read_text(cell).find("interface: 10.214.0.2"), std::string::npos) << read_text(cell);
+  const std::string domain = "dds:" + std::to_string(kDomain);
+  Program listen({"listen", "--from", domain, "--dds-interface", Hosts::address(3), "--dds-peer", Hosts::address(2)},
+                 dir / "listen.out", dir / "listen.err", hosts.on(3));
+  ASSERT_TRUE(listen.wait_for("listening on")) << read_text(dir / "listen.err");
+  Program watch({"watch", cell.string(), "--events", (dir / "watch.events").string()}, dir / "watch.out", dir / "watch.err",
+                hosts.on(2));
+  ASSERT_TRUE(watch.wait_for("watching")) << read_text(dir / "watch.err");
+  Program play({"play", kClear.string(), "--to", domain, "--dds-interface", Hosts::address(1), "--dds-peer", Hosts::address(2)},
+               dir / "play.out", dir / "play.err", hosts.on(1));
+  ASSERT_TRUE(play.wait_for("playing")) << read_text(dir / "play.err");  // play found the monitor across the bridge
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  watch.signal(SIGKILL);  // the monitor host dies
+  (void)watch.wait();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // more than two heartbeats of 37 ms
+  listen.signal(SIGTERM);
+  EXPECT_EQ(listen.wait(), 0);
+  (void)play.wait();
+  const std::string heard = read_text(dir / "listen.out");
+  // Frames crossed from the camera host to the monitor and verdicts on to the robot host.
+  EXPECT_NE(heard.find("reason=\"no collision predicted\""), std::string::npos) << heard;
+  expect_stop_after_the_last_verdict(heard);
+}
+
+}  // namespace
+}  // namespace sweepwatch
