@@ -83,8 +83,10 @@ SkeletonFrame some_frame() {
   f.timestamp = 1766570000.125;
   f.camera_id = 2;
   f.person_id = 1;
-  for (std::size_t i = 0; i < kJointCount; i += 2)
-    f.observe(static_cast<Joint>(i), Eigen::Vector3d(0.1 * i, -0.05 * i, 1.0 + 0.01 * i), static_cast<float>(i) / 20.0F);
+  for (std::size_t i = 0; i < kJointCount; i += 2) {
+    const auto x = static_cast<double>(i);
+    f.observe(static_cast<Joint>(i), Eigen::Vector3d(0.1 * x, -0.05 * x, 1.0 + 0.01 * x), static_cast<float>(i) / 20.0F);
+  }
   return f;
 }
 
