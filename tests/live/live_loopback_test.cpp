@@ -24,7 +24,6 @@ TEST(LiveLoopback, PlayWatchListenGivesTheVerdictsOfRun) {
 }
 
 TEST(LiveLoopback, KillingTheSenderGivesNoDataWithinTheStaleTimeout) {
-  const Cell cell = load_cell(kCell);
   LiveRun live(17420, false);
   Program play({"play", kClear.string(), "--to", udp(17420)}, live.dir / "play.out", live.dir / "play.err");
   std::this_thread::sleep_for(std::chrono::milliseconds(2500));
@@ -32,21 +31,7 @@ TEST(LiveLoopback, KillingTheSenderGivesNoDataWithinTheStaleTimeout) {
   (void)play.wait();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   live.stop_watch();
-  const std::vector<Json> events = live.events();
-  std::optional<double> last_frame;
-  for (const Json& e : events)
-    if (e["kind"] == "frame") last_frame = e["t"].get<double>();
-  ASSERT_TRUE(last_frame.has_value());
-  std::optional<double> no_data;
-  for (const Json& e : events) {
-    if (e["kind"] != "tick" || e["t"].get<double>() <= *last_frame) continue;
-    // Within the stale timeout the last verdict holds; past it the watchdog is blind.
-    if (e["t"].get<double>() > *last_frame + cell.monitor.stale_timeout_s) EXPECT_NE(e["verdict"], "clear") << "blind but clear at " << e["t"];
-    if (!no_data && e["reason"] == "no data") no_data = e["t"].get<double>();
-  }
-  ASSERT_TRUE(no_data.has_value()) << "no `no data` after the sender died";
-  // The first heartbeat after the stale timeout says it: ticks come one camera period apart.
-  EXPECT_LE(*no_data - *last_frame, cell.monitor.stale_timeout_s + 2.0 * cell.heartbeat_period_s);
+  expect_no_data_within_the_stale_timeout(live.events(), load_cell(kCell));
 }
 
 TEST(LiveLoopback, StoppingTheJointStatesGivesNoRobotState) {

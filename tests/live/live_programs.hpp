@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sweepwatch/live/cell.hpp"
 #include "test_support.hpp"
 
 extern char** environ;
@@ -208,6 +209,27 @@ inline void expect_the_verdicts_of_run(LiveRun& live) {
   EXPECT_GE(verdict_lines, frames_of(run).size());
   EXPECT_NE(heard.find("stop speed_scale=0.000 reason=\"collision predicted\""), std::string::npos);
   EXPECT_NE(read_text(live.dir / "watch.out").find("150 frames, 150 robot states"), std::string::npos) << read_text(live.dir / "watch.out");
+}
+
+// watch's events once the sender died: past the last frame's stale timeout never clear, and the
+// first heartbeat after it says `no data`.
+inline void expect_no_data_within_the_stale_timeout(const std::vector<Json>& events, const Cell& cell) {
+  std::optional<double> last_frame;
+  for (const Json& e : events)
+    if (e["kind"] == "frame") last_frame = e["t"].get<double>();
+  ASSERT_TRUE(last_frame.has_value());
+  std::optional<double> no_data;
+  for (const Json& e : events) {
+    if (e["kind"] != "tick" || e["t"].get<double>() <= *last_frame) continue;
+    // Within the stale timeout the last verdict holds; past it the watchdog is blind.
+    if (e["t"].get<double>() > *last_frame + cell.monitor.stale_timeout_s) {
+      EXPECT_NE(e["verdict"], "clear") << "blind but clear at " << e["t"];
+    }
+    if (!no_data && e["reason"] == "no data") no_data = e["t"].get<double>();
+  }
+  ASSERT_TRUE(no_data.has_value()) << "no `no data` after the sender died";
+  // The first heartbeat after the stale timeout says it: ticks come one camera period apart.
+  EXPECT_LE(*no_data - *last_frame, cell.monitor.stale_timeout_s + 2.0 * cell.heartbeat_period_s);
 }
 
 // What listen printed once the watchdog died: its own stop after the last verdict it heard, and

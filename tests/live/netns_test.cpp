@@ -1,4 +1,4 @@
-// The live path across hosts over DDS: network namespaces this test creates — a camera host
+// The live path across hosts over DDS: network namespaces these tests create — a camera host
 // (play), the monitor host (watch), the robot host (listen) — each joined by a veth pair to a
 // bridge in a fourth namespace, on 10.214.0.0/24, and removed at the end. DDS discovery goes by
 // unicast to the other hosts' addresses (the cell's dds.peers, --dds-peer). Needs root and
@@ -11,11 +11,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "live_programs.hpp"
+#include "sweepwatch/live/cell.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -52,7 +53,7 @@ class Hosts {
     ok_ = ip({"-n", name("s"), "link", "add", "br0", "type", "bridge"}) && ip({"-n", name("s"), "link", "set", "br0", "up"});
     for (int k = 1; ok_ && k <= 3; ++k) {
       const std::string host = name(std::to_string(k));
-      const std::string port = "v" + std::to_string(k);
+      const std::string port = std::string("v").append(std::to_string(k));
       ok_ = ip({"netns", "add", host});
       if (ok_) made_.push_back(host);
       ok_ = ok_ && ip({"-n", name("s"), "link", "add", port, "type", "veth", "peer", "name", "eth0", "netns", host}) &&
@@ -84,45 +85,74 @@ class Hosts {
 // (its trajectory path made absolute: the copy lives elsewhere).
 std::filesystem::path monitor_cell(const std::filesystem::path& dir, int domain) {
   std::string text = read_text(kRepo / "scenarios/cells/task3-stays-in-the-way-dds.cell.yaml");
-  text = std::regex_replace(text, std::regex("\\.\\./\\.\\./data/"), (kRepo / "data").string() + "/");
-  text = std::regex_replace(text, std::regex("dds:0"), "dds:" + std::to_string(domain));
-  text = std::regex_replace(text, std::regex("interface: 127\\.0\\.0\\.1\n  peers: \\[127\\.0\\.0\\.1\\]"),
-                            "interface: " + Hosts::address(2) + "\n  peers: [" + Hosts::address(1) + ", " + Hosts::address(3) + "]");
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  };
+  replace("../../data/", (kRepo / "data").string() + "/");
+  replace("dds:0", "dds:" + std::to_string(domain));
+  replace("interface: 127.0.0.1\n  peers: [127.0.0.1]",
+          "interface: " + Hosts::address(2) + "\n  peers: [" + Hosts::address(1) + ", " + Hosts::address(3) + "]");
   const std::filesystem::path cell = dir / "monitor.cell.yaml";
   std::ofstream(cell) << text;
   return cell;
 }
 
-TEST(LiveAcrossHosts, KillingTheMonitorHostMakesListenStop) {
-  if (::geteuid() != 0) GTEST_SKIP() << "needs root: it creates network namespaces and veth pairs";
-  if (!std::filesystem::exists(kIp)) GTEST_SKIP() << kIp << " (iproute2) not found";
-  Hosts hosts;
-  if (!hosts.ok()) GTEST_SKIP() << "could not create the network namespaces and veths (no CAP_NET_ADMIN / CAP_SYS_ADMIN here?)";
-  constexpr int kDomain = 155;
-  test::TempDir dir;
-  const std::filesystem::path cell = monitor_cell(dir.path(), kDomain);
-  ASSERT_NE(read_text(cell).find("interface: 10.214.0.2"), std::string::npos) << read_text(cell);
-  const std::string domain = "dds:" + std::to_string(kDomain);
-  Program listen({"listen", "--from", domain, "--dds-interface", Hosts::address(3), "--dds-peer", Hosts::address(2)},
-                 dir / "listen.out", dir / "listen.err", hosts.on(3));
-  ASSERT_TRUE(listen.wait_for("listening on")) << read_text(dir / "listen.err");
-  Program watch({"watch", cell.string(), "--events", (dir / "watch.events").string()}, dir / "watch.out", dir / "watch.err",
-                hosts.on(2));
-  ASSERT_TRUE(watch.wait_for("watching")) << read_text(dir / "watch.err");
-  Program play({"play", kClear.string(), "--to", domain, "--dds-interface", Hosts::address(1), "--dds-peer", Hosts::address(2)},
-               dir / "play.out", dir / "play.err", hosts.on(1));
-  ASSERT_TRUE(play.wait_for("playing")) << read_text(dir / "play.err");  // play found the monitor across the bridge
+// listen on the robot host, watch on the monitor host (the DDS cell), play on the camera host,
+// on a DDS domain of their own; each process bounded in time (live_programs.hpp).
+class LiveAcrossHosts : public ::testing::Test {
+ protected:
+  static constexpr int kDomain = 155;
+
+  void SetUp() override {
+    if (::geteuid() != 0) GTEST_SKIP() << "needs root: it creates network namespaces and veth pairs";
+    if (!std::filesystem::exists(kIp)) GTEST_SKIP() << kIp << " (iproute2) not found";
+    hosts_.emplace();
+    if (!hosts_->ok()) GTEST_SKIP() << "could not create the network namespaces and veths (no CAP_NET_ADMIN / CAP_SYS_ADMIN here?)";
+    const std::filesystem::path cell = monitor_cell(dir_.path(), kDomain);
+    ASSERT_NE(read_text(cell).find("interface: 10.214.0.2"), std::string::npos) << read_text(cell);
+    listen_.emplace(std::vector<std::string>{"listen", "--from", domain(), "--dds-interface", Hosts::address(3), "--dds-peer", Hosts::address(2)},
+                    dir_ / "listen.out", dir_ / "listen.err", hosts_->on(3));
+    ASSERT_TRUE(listen_->wait_for("listening on")) << read_text(dir_ / "listen.err");
+    watch_.emplace(std::vector<std::string>{"watch", cell.string(), "--events", (dir_ / "watch.events").string()}, dir_ / "watch.out",
+                   dir_ / "watch.err", hosts_->on(2));
+    ASSERT_TRUE(watch_->wait_for("watching")) << read_text(dir_ / "watch.err");
+    play_.emplace(std::vector<std::string>{"play", kClear.string(), "--to", domain(), "--dds-interface", Hosts::address(1), "--dds-peer",
+                                           Hosts::address(2)},
+                  dir_ / "play.out", dir_ / "play.err", hosts_->on(1));
+    ASSERT_TRUE(play_->wait_for("playing")) << read_text(dir_ / "play.err");  // play found the monitor across the bridge
+  }
+  static std::string domain() { return "dds:" + std::to_string(kDomain); }
+
+  std::optional<Hosts> hosts_;
+  test::TempDir dir_;
+  std::optional<Program> listen_;
+  std::optional<Program> watch_;
+  std::optional<Program> play_;
+};
+
+TEST_F(LiveAcrossHosts, KillingTheMonitorHostMakesListenStop) {
   std::this_thread::sleep_for(std::chrono::milliseconds(2000));
-  watch.signal(SIGKILL);  // the monitor host dies
-  (void)watch.wait();
+  watch_->signal(SIGKILL);  // the monitor host dies
+  (void)watch_->wait();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // more than two heartbeats of 37 ms
-  listen.signal(SIGTERM);
-  EXPECT_EQ(listen.wait(), 0);
-  (void)play.wait();
-  const std::string heard = read_text(dir / "listen.out");
+  listen_->signal(SIGTERM);
+  EXPECT_EQ(listen_->wait(), 0);
+  (void)play_->wait();
+  const std::string heard = read_text(dir_ / "listen.out");
   // Frames crossed from the camera host to the monitor and verdicts on to the robot host.
   EXPECT_NE(heard.find("reason=\"no collision predicted\""), std::string::npos) << heard;
   expect_stop_after_the_last_verdict(heard);
+}
+
+TEST_F(LiveAcrossHosts, CuttingOffTheCameraHostGivesNoDataWithinTheStaleTimeout) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  ASSERT_TRUE(ip({"-n", hosts_->name("s"), "link", "set", "v1", "down"}));  // the camera host is gone from the network
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  play_->signal(SIGKILL);
+  (void)play_->wait();
+  watch_->signal(SIGTERM);
+  EXPECT_EQ(watch_->wait(), 0) << read_text(dir_ / "watch.err");
+  expect_no_data_within_the_stale_timeout(read_events(dir_ / "watch.events"), load_cell(kRepo / "scenarios/cells/task3-stays-in-the-way-dds.cell.yaml"));
 }
 
 }  // namespace
