@@ -82,6 +82,8 @@ void print_summary(std::ostream& out, const Cell& cell, const CellWatch& w, std:
     if (c.rejected[reason] > 0) out << "  dropped, " << to_string(reason) << ": " << c.rejected[reason] << "\n";
   }
   out << "  lost in the kernel (receive buffer full): " << kernel_drops << "\n";
+  out << "  sequence numbers skipped (lost on the way or in DDS's history): " << w.frames_skipped() << " frames, "
+      << w.robot_states_skipped() << " robot states\n";
   for (std::size_t i = 0; i < cell.cameras.size(); ++i)
     out << "  clock offset (arrival - stamp), camera " << cell.cameras[i].id << ": " << offset_text(w.camera_offsets()[i]) << "\n";
   out << "  clock offset (arrival - stamp), robot: " << offset_text(w.robot_offset()) << "\n";

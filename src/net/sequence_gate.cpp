@@ -8,6 +8,7 @@ std::optional<DatagramRejection> SequenceGate::admit(std::uint64_t source, std::
     if (e.source != source) continue;
     if (sequence == e.last) return DatagramRejection::RepeatedSequence;
     if (sequence < e.last && e.last - sequence <= kRestartGap) return DatagramRejection::ReorderedSequence;
+    if (sequence > e.last + 1 && sequence - e.last <= kRestartGap) skipped_ += sequence - e.last - 1;
     e.last = sequence;
     return std::nullopt;
   }

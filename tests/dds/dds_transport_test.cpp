@@ -18,6 +18,7 @@
 
 #include "sweepwatch/dds/dds_messages.hpp"
 #include "sweepwatch/dds/dds_transport.hpp"
+#include "sweepwatch/net/sequence_gate.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -144,6 +145,31 @@ TEST(DdsTransport, FramesAndJointStatesArriveAsTheyWereSent) {
   }
   EXPECT_TRUE(frame_seen);
   EXPECT_TRUE(second_state_seen);
+}
+
+// A reader keeps the last 10 samples (ROS 2's default QoS): frames it could not keep are lost
+// without a word from Fast DDS, so they show as the numbers the sequence gate sees skipped.
+TEST(DdsTransport, FramesTheReaderCouldNotKeepAreSkippedNumbers) {
+  DdsLiveInput watch(kDomain, DdsNetwork{});
+  DdsLiveSender play(kDomain, DdsNetwork{});
+  ASSERT_TRUE(play.wait_for_receiver(kDiscovery_s));
+  SequenceGate gate;
+  InboundMessage m;
+  DatagramRejection reason = DatagramRejection::BadJson;
+  ASSERT_TRUE(play.send(some_frame(), 1));
+  ASSERT_EQ(next(watch, m, reason), InputPoll::Message);
+  ASSERT_FALSE(gate.admit(0, m.sequence).has_value());
+  for (std::uint64_t seq = 2; seq <= 30; ++seq) ASSERT_TRUE(play.send(some_frame(), seq));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // most arrive before the next take
+  std::uint64_t received = 0, last = 0;
+  while (last < 30 && next(watch, m, reason) == InputPoll::Message) {  // bounded: next() waits 20 s at most
+    EXPECT_FALSE(gate.admit(0, m.sequence).has_value());
+    last = m.sequence;
+    ++received;
+  }
+  EXPECT_EQ(last, 30U);
+  EXPECT_GE(received, 10U);                    // the history's depth at least
+  EXPECT_EQ(received + gate.skipped(), 29U);  // every number received or counted
 }
 
 TEST(DdsTransport, VerdictsReachTheListener) {

@@ -16,6 +16,20 @@ TEST(SequenceGate, RepeatsAndReorderingsAreRefusedPerSource) {
   EXPECT_FALSE(g.admit(2, 4).has_value());
 }
 
+TEST(SequenceGate, TheNumbersASourceSkippedAreCounted) {
+  SequenceGate g;
+  EXPECT_FALSE(g.admit(1, 10).has_value());  // a source's first number skips nothing
+  EXPECT_FALSE(g.admit(1, 11).has_value());
+  EXPECT_EQ(g.skipped(), 0U);
+  EXPECT_FALSE(g.admit(1, 14).has_value());  // 12, 13
+  EXPECT_FALSE(g.admit(2, 1).has_value());
+  EXPECT_FALSE(g.admit(2, 3).has_value());  // 2
+  EXPECT_EQ(g.admit(1, 12), DatagramRejection::ReorderedSequence);  // late: still counted as skipped
+  EXPECT_EQ(g.skipped(), 3U);
+  EXPECT_FALSE(g.admit(1, 14 + SequenceGate::kRestartGap + 1).has_value());  // a new start, not a loss
+  EXPECT_EQ(g.skipped(), 3U);
+}
+
 TEST(SequenceGate, ASenderThatStartsAgainIsAcceptedFromItsNewNumbers) {
   SequenceGate g;
   EXPECT_FALSE(g.admit(1, 5000).has_value());

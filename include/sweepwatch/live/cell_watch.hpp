@@ -50,6 +50,9 @@ class CellWatch {
   [[nodiscard]] const MonitorEvent& heartbeat(double now_s) noexcept;
 
   [[nodiscard]] const CellWatchCounts& counts() const noexcept { return counts_; }
+  /// Sequence numbers the frames' sources and the robot skipped (SequenceGate::skipped()).
+  [[nodiscard]] std::uint64_t frames_skipped() const noexcept { return frame_gate_.skipped(); }
+  [[nodiscard]] std::uint64_t robot_states_skipped() const noexcept { return robot_gate_.skipped(); }
   /// Per camera, in the cell's order.
   [[nodiscard]] const std::vector<ClockOffsetMeter>& camera_offsets() const noexcept { return camera_offsets_; }
   [[nodiscard]] const ClockOffsetMeter& robot_offset() const noexcept { return robot_offset_; }
