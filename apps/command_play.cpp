@@ -30,6 +30,7 @@ struct Args {
   double lead_s = 0.2;
   double robot_until_s = std::numeric_limits<double>::infinity();
   double discovery_s = 10.0;
+  std::string only;  // "cameras" or "robot": play one host's part of the cell (empty: both)
   DdsNetworkArgs dds;
 };
 
@@ -61,11 +62,12 @@ int play(const Args& a) {
   std::size_t failed = 0;
   for (const SkeletonFrame& f : frames) {
     std::this_thread::sleep_until(steady0 + std::chrono::duration<double>(f.timestamp - t0));
-    if (f.timestamp - t0 <= a.robot_until_s) {
+    if (f.timestamp - t0 <= a.robot_until_s && a.only != "cameras") {
       const RobotState planned = planned_robot_state(s.schedule, f.timestamp);
       JointStateMessage state{epoch + f.timestamp, planned.q, planned.qdot};
       failed += sender->send(state, ++state_seq) ? 0 : 1;
     }
+    if (a.only == "robot") continue;
     SkeletonFrame stamped = f;
     stamped.timestamp = epoch + f.timestamp;
     failed += sender->send(stamped, ++frame_seq) ? 0 : 1;
@@ -88,6 +90,8 @@ Command add_play_command(CLI::App& program) {
   cmd->add_option("--discovery", a->discovery_s, "over DDS: how long to wait for the monitor's readers before giving up, s")
       ->check(CLI::Range(0.1, 600.0))
       ->capture_default_str();
+  cmd->add_option("--only", a->only, "send only the camera frames or only the robot's joint states (a camera host's or the robot host's part)")
+      ->check(CLI::IsMember({"cameras", "robot"}));
   a->dds.add_to(*cmd);
   return {cmd, [a] { return play(*a); }};
 }

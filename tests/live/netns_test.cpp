@@ -116,11 +116,20 @@ class LiveAcrossHosts : public ::testing::Test {
     watch_.emplace(std::vector<std::string>{"watch", cell.string(), "--events", (dir_ / "watch.events").string()}, dir_ / "watch.out",
                    dir_ / "watch.err", hosts_->on(2));
     ASSERT_TRUE(watch_->wait_for("watching")) << read_text(dir_ / "watch.err");
-    play_.emplace(std::vector<std::string>{"play", kClear.string(), "--to", domain(), "--dds-interface", Hosts::address(1), "--dds-peer",
-                                           Hosts::address(2)},
-                  dir_ / "play.out", dir_ / "play.err", hosts_->on(1));
+    std::vector<std::string> camera{"play", kClear.string(), "--to", domain(), "--dds-interface", Hosts::address(1), "--dds-peer",
+                                    Hosts::address(2)};
+    if (split_robot()) camera.insert(camera.end(), {"--only", "cameras"});
+    play_.emplace(camera, dir_ / "play.out", dir_ / "play.err", hosts_->on(1));
+    if (split_robot()) {  // the robot's joint states from the robot host
+      robot_.emplace(std::vector<std::string>{"play", kClear.string(), "--to", domain(), "--dds-interface", Hosts::address(3),
+                                              "--dds-peer", Hosts::address(2), "--only", "robot"},
+                     dir_ / "robot.out", dir_ / "robot.err", hosts_->on(3));
+      ASSERT_TRUE(robot_->wait_for("playing")) << read_text(dir_ / "robot.err");
+    }
     ASSERT_TRUE(play_->wait_for("playing")) << read_text(dir_ / "play.err");  // play found the monitor across the bridge
   }
+  /// The robot host plays the joint states itself (the camera host only the frames).
+  [[nodiscard]] virtual bool split_robot() const { return false; }
   static std::string domain() { return "dds:" + std::to_string(kDomain); }
 
   std::optional<Hosts> hosts_;
@@ -128,6 +137,7 @@ class LiveAcrossHosts : public ::testing::Test {
   std::optional<Program> listen_;
   std::optional<Program> watch_;
   std::optional<Program> play_;
+  std::optional<Program> robot_;
 };
 
 TEST_F(LiveAcrossHosts, KillingTheMonitorHostMakesListenStop) {
@@ -153,6 +163,33 @@ TEST_F(LiveAcrossHosts, CuttingOffTheCameraHostGivesNoDataWithinTheStaleTimeout)
   watch_->signal(SIGTERM);
   EXPECT_EQ(watch_->wait(), 0) << read_text(dir_ / "watch.err");
   expect_no_data_within_the_stale_timeout(read_events(dir_ / "watch.events"), load_cell(kRepo / "scenarios/cells/task3-stays-in-the-way-dds.cell.yaml"));
+}
+
+// The cell's robot controller on a host of its own: the robot host plays the joint states.
+class LiveAcrossHostsRobotApart : public LiveAcrossHosts {
+ protected:
+  [[nodiscard]] bool split_robot() const override { return true; }
+};
+
+TEST_F(LiveAcrossHostsRobotApart, KillingTheRobotHostGivesNoRobotState) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  robot_->signal(SIGKILL);  // the robot host dies; the camera host goes on
+  (void)robot_->wait();
+  EXPECT_EQ(play_->wait(), 0);
+  watch_->signal(SIGTERM);
+  EXPECT_EQ(watch_->wait(), 0) << read_text(dir_ / "watch.err");
+  const std::vector<Json> frames = frames_of(read_events(dir_ / "watch.events"));
+  std::size_t lost = frames.size();  // the first frame without a robot state
+  for (std::size_t i = 0; i < frames.size() && lost == frames.size(); ++i)
+    if (frames[i]["reason"] == "no robot state") lost = i;
+  ASSERT_LT(lost, frames.size()) << "no `no robot state` after the robot host died";
+  bool judged_with_the_robot = false;  // while its states came, frames were judged
+  for (std::size_t i = 0; i < lost; ++i) judged_with_the_robot = judged_with_the_robot || frames[i]["reason"] == "no collision predicted";
+  EXPECT_TRUE(judged_with_the_robot);
+  for (std::size_t i = lost; i < frames.size(); ++i) {  // and from then on every frame stops
+    EXPECT_EQ(frames[i]["verdict"], "stop") << i;
+    EXPECT_TRUE(frames[i]["reason"] == "no robot state" || frames[i]["reason"] == "no data") << i << ": " << frames[i]["reason"];
+  }
 }
 
 }  // namespace
