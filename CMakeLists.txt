@@ -46,6 +46,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(tsl-robin-map 1.0 REQUIRED)
 find_package(urdfdom REQUIRED)
+# The live path's DDS transport (src/CMakeLists.txt): Fast DDS and the IDL compiler fastddsgen.
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 add_library(sweepwatch_warnings INTERFACE)
 target_compile_options(sweepwatch_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -74,7 +78,9 @@ if(SWEEPWATCH_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
 
-install(DIRECTORY include/sweepwatch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The installed package is sweepwatch::core; the DDS transport (module dds, Fast DDS and the
+# generated types) is the program's and not installed.
+install(DIRECTORY include/sweepwatch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "dds" EXCLUDE)
 install(EXPORT sweepwatchTargets NAMESPACE sweepwatch:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sweepwatch)
 configure_package_config_file(cmake/sweepwatchConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/sweepwatchConfig.cmake

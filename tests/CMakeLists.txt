@@ -53,6 +53,12 @@ sweepwatch_test(test_net
   net/sequence_gate_test.cpp
   net/udp_socket_test.cpp
   net/verdict_datagram_test.cpp)
+# The DDS transport: the CDR bytes of the ROS 2-shaped types against bytes worked out by hand,
+# and the transport in one process on loopback (DDS domain 151).
+sweepwatch_test(test_dds
+  dds/cdr_bytes_test.cpp
+  dds/dds_transport_test.cpp)
+target_link_libraries(test_dds PRIVATE sweepwatch::dds)
 sweepwatch_test(test_live
   live/cell_test.cpp
   live/cell_watch_test.cpp)
@@ -94,12 +100,18 @@ if(SWEEPWATCH_BUILD_VIEWER)
 endif()
 
 if(SWEEPWATCH_BUILD_APPS)
-  # The live path end to end over loopback UDP (play → watch → listen), against `run`.
-  sweepwatch_test(test_live_loopback live/live_loopback_test.cpp)
+  # The live path end to end over loopback UDP and DDS (play → watch → listen), against `run`.
+  sweepwatch_test(test_live_loopback live/live_loopback_test.cpp live/dds_loopback_test.cpp)
   target_link_libraries(test_live_loopback PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(test_live_loopback PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>")
   add_dependencies(test_live_loopback sweepwatch)
+  # Across hosts: network namespaces and veths the test creates and removes (root; skipped otherwise).
+  sweepwatch_test(test_live_netns live/netns_test.cpp)
+  target_compile_definitions(test_live_netns PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                     SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>")
+  add_dependencies(test_live_netns sweepwatch)
+  target_link_libraries(test_live_netns PRIVATE nlohmann_json::nlohmann_json)
   # sweepwatch_cli_test(NAME STATUS OUTPUT_REGEX ARG...): `sweepwatch ARG...` exits with STATUS and
   # prints (on standard output or error) something that matches OUTPUT_REGEX.
   function(sweepwatch_cli_test name status output)

@@ -19,9 +19,10 @@ TEST(Cell, TheBundledCellIsItsScenariosRobotAndMonitor) {
   ASSERT_EQ(c.cameras.size(), 1U);
   EXPECT_EQ(c.cameras[0].rate_hz, 27.0);
   EXPECT_TRUE(c.cameras[0].T_world_camera.isApprox(Eigen::Isometry3d::Identity()));
-  EXPECT_EQ(c.input, (UdpEndpoint{0x7F000001, 7400}));
+  EXPECT_EQ(c.input, (LiveEndpoint{LiveTransport::Udp, UdpEndpoint{0x7F000001, 7400}}));
   ASSERT_EQ(c.outputs.size(), 1U);
-  EXPECT_EQ(c.outputs[0].port, 7401);
+  EXPECT_EQ(c.outputs[0].udp.port, 7401);
+  EXPECT_FALSE(c.dds_domain().has_value());
   EXPECT_EQ(c.allowed_senders, std::vector<std::uint32_t>{0x7F000001});
   EXPECT_FALSE(c.epoch_s.has_value());
   EXPECT_EQ(c.heartbeat_period_s, 1.0 / 27.0);
@@ -36,6 +37,20 @@ TEST(Cell, TheBundledCellIsItsScenariosRobotAndMonitor) {
   EXPECT_EQ(c.monitor.prediction.shift_s, s.monitor.prediction.shift_s);
   // The scenario's task starts at its first frame, time 0, as the cell's: the plans agree.
   for (double t = 0.0; t < 6.0; t += 0.25) EXPECT_EQ(joints_at(c.schedule, t), joints_at(s.schedule, t)) << t;
+}
+
+TEST(Cell, TheBundledDdsCellIsTheUdpCellOverDds) {
+  const Cell udp = load_cell(kCell);
+  const Cell dds = load_cell(kRepo / "scenarios/cells/task3-stays-in-the-way-dds.cell.yaml");
+  EXPECT_EQ(dds.input, (LiveEndpoint{LiveTransport::Dds, UdpEndpoint{}, 0}));
+  ASSERT_EQ(dds.outputs.size(), 1U);
+  EXPECT_EQ(dds.outputs[0], (LiveEndpoint{LiveTransport::Dds, UdpEndpoint{}, 0}));
+  EXPECT_EQ(dds.dds.interface_address, 0x7F000001U);
+  EXPECT_EQ(dds.dds.peers, std::vector<std::uint32_t>{0x7F000001U});
+  EXPECT_EQ(dds.heartbeat_period_s, udp.heartbeat_period_s);
+  EXPECT_EQ(dds.schedule_end_s, udp.schedule_end_s);
+  EXPECT_EQ(dds.monitor.stale_timeout_s, udp.monitor.stale_timeout_s);
+  for (double t = 0.0; t < 10.0; t += 0.25) EXPECT_EQ(joints_at(dds.schedule, t), joints_at(udp.schedule, t)) << t;
 }
 
 std::string error_of(const std::string& text) {
@@ -62,7 +77,9 @@ TEST(Cell, AMinimalCellTakesTheDefaults) {
   test::TempDir dir;
   test::write_file(dir / "c.yaml", kHead + kCamera + kOutputs);
   const Cell c = load_cell(dir / "c.yaml");
-  EXPECT_EQ(c.input, (UdpEndpoint{0x7F000001, 7400}));  // loopback unless the file names another
+  EXPECT_EQ(c.input, (LiveEndpoint{LiveTransport::Udp, UdpEndpoint{0x7F000001, 7400}}));  // loopback unless the file names another
+  EXPECT_EQ(c.dds.interface_address, 0x7F000001U);  // DDS too
+  EXPECT_TRUE(c.dds.peers.empty());
   EXPECT_TRUE(c.allowed_senders.empty());
   EXPECT_EQ(c.schedule_end_s, 2.0);
   EXPECT_DOUBLE_EQ(c.monitor.stale_timeout_s, 3.0 / 30.0);
@@ -87,6 +104,30 @@ TEST(Cell, BadCellFilesNameFileLineAndField) {
   expect(kHead + kCamera + kOutputs + "monitor: {stale_timeout: 0.5}\n", "monitor.stale_timeout: must be at most");
   expect("sweepwatch_cell: 2\n", "c.yaml:1: sweepwatch_cell: unsupported version");
   expect("sweepwatch_cell: 1\n" + kCamera + kOutputs, "robot: missing");
+  // DDS endpoints and their network.
+  expect(kHead + kCamera + "outputs: [dds:233]\n", "c.yaml:9: outputs[0]: expected dds or dds:DOMAIN with DOMAIN in 0-232");
+  expect(kHead + kCamera + "outputs: [dds7]\n", "c.yaml:9: outputs[0]: expected dds or dds:DOMAIN");
+  expect(kHead + kCamera + "input: dds:3\noutputs: [dds:4]\n", "c.yaml:10: outputs[0]: a cell uses one DDS domain (dds:3 already)");
+  expect(kHead + kCamera + kOutputs + "dds: {interface: lo}\n", "c.yaml:10: dds.interface: expected an IPv4 address");
+  expect(kHead + kCamera + kOutputs + "dds: {peers: [10.0.0.1, x]}\n", "c.yaml:10: dds.peers[1]: expected an IPv4 address");
+}
+
+TEST(Cell, ADdsCellNamesItsDomainAndNetwork) {
+  test::TempDir dir;
+  test::write_file(dir / "c.yaml", kHead + kCamera +
+                                       "input: dds:7\noutputs: [dds:7, udp://127.0.0.1:7401]\n"
+                                       "dds: {interface: 10.0.0.2, peers: [10.0.0.1, 10.0.0.3]}\n");
+  const Cell c = load_cell(dir / "c.yaml");
+  EXPECT_EQ(c.input.transport, LiveTransport::Dds);
+  EXPECT_EQ(c.input.dds_domain, 7U);
+  ASSERT_EQ(c.outputs.size(), 2U);
+  EXPECT_EQ(c.outputs[0], (LiveEndpoint{LiveTransport::Dds, UdpEndpoint{}, 7}));
+  EXPECT_EQ(c.outputs[1].transport, LiveTransport::Udp);
+  EXPECT_EQ(c.dds_domain(), 7U);
+  EXPECT_EQ(c.dds.interface_address, 0x0A000002U);
+  EXPECT_EQ(c.dds.peers, (std::vector<std::uint32_t>{0x0A000001U, 0x0A000003U}));
+  test::write_file(dir / "d.yaml", kHead + kCamera + "outputs: [dds]\n");
+  EXPECT_EQ(load_cell(dir / "d.yaml").dds_domain(), 0U);  // dds alone: domain 0
 }
 
 TEST(Cell, ACameraThatLooksDownIsPlacedByRollPitchYaw) {

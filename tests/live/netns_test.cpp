@@ -1,0 +1,196 @@
+// The live path across hosts over DDS: network namespaces these tests create — a camera host
+// (play), the monitor host (watch), the robot host (listen) — each joined by a veth pair to a
+// bridge in a fourth namespace, on 10.214.0.0/24, and removed at the end. DDS discovery goes by
+// unicast to the other hosts' addresses (the cell's dds.peers, --dds-peer). Needs root and
+// network namespaces (CI runs as root); skipped otherwise. Nothing here sends on the machine's
+// own interfaces: every participant is bound to its namespace's veth.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "live_programs.hpp"
+#include "sweepwatch/live/cell.hpp"
+
+namespace sweepwatch {
+namespace {
+
+using namespace live_test;
+
+const std::string kIp = "/usr/sbin/ip";
+
+// `ip ARGS...`, its output discarded; true when it exited 0.
+bool ip(const std::vector<std::string>& args) {
+  std::vector<std::string> text{kIp};
+  text.insert(text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const bool spawned = posix_spawn(&pid, kIp.c_str(), &actions, nullptr, argv.data(), environ) == 0;
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  return spawned && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// The hosts: namespaces named after this process (two runs cannot meet), removed at destruction
+// (a namespace's veth ends and bridge go with it).
+class Hosts {
+ public:
+  Hosts() : tag_(std::to_string(::getpid())) {
+    if (!ip({"netns", "add", name("s")})) return;
+    made_.push_back(name("s"));
+    ok_ = ip({"-n", name("s"), "link", "add", "br0", "type", "bridge"}) && ip({"-n", name("s"), "link", "set", "br0", "up"});
+    for (int k = 1; ok_ && k <= 3; ++k) {
+      const std::string host = name(std::to_string(k));
+      const std::string port = std::string("v").append(std::to_string(k));
+      ok_ = ip({"netns", "add", host});
+      if (ok_) made_.push_back(host);
+      ok_ = ok_ && ip({"-n", name("s"), "link", "add", port, "type", "veth", "peer", "name", "eth0", "netns", host}) &&
+            ip({"-n", name("s"), "link", "set", port, "master", "br0", "up"}) &&
+            ip({"-n", host, "addr", "add", address(k) + "/24", "dev", "eth0"}) && ip({"-n", host, "link", "set", "eth0", "up"}) &&
+            ip({"-n", host, "link", "set", "lo", "up"});
+    }
+  }
+  ~Hosts() {
+    for (const std::string& n : made_) (void)ip({"netns", "del", n});
+  }
+  Hosts(const Hosts&) = delete;
+  Hosts& operator=(const Hosts&) = delete;
+
+  [[nodiscard]] bool ok() const { return ok_; }
+  /// Host k (1 camera, 2 monitor, 3 robot): its namespace's name and address.
+  [[nodiscard]] std::string name(const std::string& k) const { return "sw14" + k + "-" + tag_; }
+  [[nodiscard]] static std::string address(int k) { return "10.214.0." + std::to_string(k); }
+  /// What runs a program on host k.
+  [[nodiscard]] std::vector<std::string> on(int k) const { return {kIp, "netns", "exec", name(std::to_string(k))}; }
+
+ private:
+  std::string tag_;
+  std::vector<std::string> made_;
+  bool ok_ = false;
+};
+
+// The bundled DDS cell on `domain`, on the monitor host's address with the other two as peers
+// (its trajectory path made absolute: the copy lives elsewhere).
+std::filesystem::path monitor_cell(const std::filesystem::path& dir, int domain) {
+  std::string text = read_text(kRepo / "scenarios/cells/task3-stays-in-the-way-dds.cell.yaml");
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  };
+  replace("../../data/", (kRepo / "data").string() + "/");
+  replace("dds:0", "dds:" + std::to_string(domain));
+  replace("interface: 127.0.0.1\n  peers: [127.0.0.1]",
+          "interface: " + Hosts::address(2) + "\n  peers: [" + Hosts::address(1) + ", " + Hosts::address(3) + "]");
+  const std::filesystem::path cell = dir / "monitor.cell.yaml";
+  std::ofstream(cell) << text;
+  return cell;
+}
+
+// listen on the robot host, watch on the monitor host (the DDS cell), play on the camera host,
+// on a DDS domain of their own; each process bounded in time (live_programs.hpp).
+class LiveAcrossHosts : public ::testing::Test {
+ protected:
+  static constexpr int kDomain = 155;
+
+  void SetUp() override {
+    if (::geteuid() != 0) GTEST_SKIP() << "needs root: it creates network namespaces and veth pairs";
+    if (!std::filesystem::exists(kIp)) GTEST_SKIP() << kIp << " (iproute2) not found";
+    hosts_.emplace();
+    if (!hosts_->ok()) GTEST_SKIP() << "could not create the network namespaces and veths (no CAP_NET_ADMIN / CAP_SYS_ADMIN here?)";
+    const std::filesystem::path cell = monitor_cell(dir_.path(), kDomain);
+    ASSERT_NE(read_text(cell).find("interface: 10.214.0.2"), std::string::npos) << read_text(cell);
+    listen_.emplace(std::vector<std::string>{"listen", "--from", domain(), "--dds-interface", Hosts::address(3), "--dds-peer", Hosts::address(2)},
+                    dir_ / "listen.out", dir_ / "listen.err", hosts_->on(3));
+    ASSERT_TRUE(listen_->wait_for("listening on")) << read_text(dir_ / "listen.err");
+    watch_.emplace(std::vector<std::string>{"watch", cell.string(), "--events", (dir_ / "watch.events").string()}, dir_ / "watch.out",
+                   dir_ / "watch.err", hosts_->on(2));
+    ASSERT_TRUE(watch_->wait_for("watching")) << read_text(dir_ / "watch.err");
+    std::vector<std::string> camera{"play", kClear.string(), "--to", domain(), "--dds-interface", Hosts::address(1), "--dds-peer",
+                                    Hosts::address(2)};
+    if (split_robot()) camera.insert(camera.end(), {"--only", "cameras"});
+    play_.emplace(camera, dir_ / "play.out", dir_ / "play.err", hosts_->on(1));
+    if (split_robot()) {  // the robot's joint states from the robot host
+      robot_.emplace(std::vector<std::string>{"play", kClear.string(), "--to", domain(), "--dds-interface", Hosts::address(3),
+                                              "--dds-peer", Hosts::address(2), "--only", "robot"},
+                     dir_ / "robot.out", dir_ / "robot.err", hosts_->on(3));
+      ASSERT_TRUE(robot_->wait_for("playing")) << read_text(dir_ / "robot.err");
+    }
+    ASSERT_TRUE(play_->wait_for("playing")) << read_text(dir_ / "play.err");  // play found the monitor across the bridge
+  }
+  /// The robot host plays the joint states itself (the camera host only the frames).
+  [[nodiscard]] virtual bool split_robot() const { return false; }
+  static std::string domain() { return "dds:" + std::to_string(kDomain); }
+
+  std::optional<Hosts> hosts_;
+  test::TempDir dir_;
+  std::optional<Program> listen_;
+  std::optional<Program> watch_;
+  std::optional<Program> play_;
+  std::optional<Program> robot_;
+};
+
+TEST_F(LiveAcrossHosts, KillingTheMonitorHostMakesListenStop) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  watch_->signal(SIGKILL);  // the monitor host dies
+  (void)watch_->wait();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // more than two heartbeats of 37 ms
+  listen_->signal(SIGTERM);
+  EXPECT_EQ(listen_->wait(), 0);
+  (void)play_->wait();
+  const std::string heard = read_text(dir_ / "listen.out");
+  // Frames crossed from the camera host to the monitor and verdicts on to the robot host.
+  EXPECT_NE(heard.find("reason=\"no collision predicted\""), std::string::npos) << heard;
+  expect_stop_after_the_last_verdict(heard);
+}
+
+TEST_F(LiveAcrossHosts, CuttingOffTheCameraHostGivesNoDataWithinTheStaleTimeout) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  ASSERT_TRUE(ip({"-n", hosts_->name("s"), "link", "set", "v1", "down"}));  // the camera host is gone from the network
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  play_->signal(SIGKILL);
+  (void)play_->wait();
+  watch_->signal(SIGTERM);
+  EXPECT_EQ(watch_->wait(), 0) << read_text(dir_ / "watch.err");
+  expect_no_data_within_the_stale_timeout(read_events(dir_ / "watch.events"), load_cell(kRepo / "scenarios/cells/task3-stays-in-the-way-dds.cell.yaml"));
+}
+
+// The cell's robot controller on a host of its own: the robot host plays the joint states.
+class LiveAcrossHostsRobotApart : public LiveAcrossHosts {
+ protected:
+  [[nodiscard]] bool split_robot() const override { return true; }
+};
+
+TEST_F(LiveAcrossHostsRobotApart, KillingTheRobotHostGivesNoRobotState) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  robot_->signal(SIGKILL);  // the robot host dies; the camera host goes on
+  (void)robot_->wait();
+  EXPECT_EQ(play_->wait(), 0);
+  watch_->signal(SIGTERM);
+  EXPECT_EQ(watch_->wait(), 0) << read_text(dir_ / "watch.err");
+  const std::vector<Json> frames = frames_of(read_events(dir_ / "watch.events"));
+  std::size_t lost = frames.size();  // the first frame without a robot state
+  for (std::size_t i = 0; i < frames.size() && lost == frames.size(); ++i)
+    if (frames[i]["reason"] == "no robot state") lost = i;
+  ASSERT_LT(lost, frames.size()) << "no `no robot state` after the robot host died";
+  bool judged_with_the_robot = false;  // while its states came, frames were judged
+  for (std::size_t i = 0; i < lost; ++i) judged_with_the_robot = judged_with_the_robot || frames[i]["reason"] == "no collision predicted";
+  EXPECT_TRUE(judged_with_the_robot);
+  for (std::size_t i = lost; i < frames.size(); ++i) {  // and from then on every frame stops
+    EXPECT_EQ(frames[i]["verdict"], "stop") << i;
+    EXPECT_TRUE(frames[i]["reason"] == "no robot state" || frames[i]["reason"] == "no data") << i << ": " << frames[i]["reason"];
+  }
+}
+
+}  // namespace
+}  // namespace sweepwatch
