@@ -19,7 +19,8 @@ Command add_truth_command(CLI::App& program) {
   return {cmd, [scenario] {
             const Scenario s = load_scenario(*scenario);
             const GroundTruth gt = scenario_ground_truth(s);
-            std::cout << s.name << ": " << describe_truth(gt) << "\n  body: " << describe_truth_model(gt) << "\n";
+            std::cout << s.name << ": " << describe_truth(gt) << "\n  closest: " << describe_closest_approach(gt)
+                      << "\n  body: " << describe_truth_model(gt) << "\n";
             for (const ContactInterval& c : gt.contacts) std::cout << "  contact " << describe_contact(c) << "\n";
             return 0;
           }};

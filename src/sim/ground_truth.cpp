@@ -115,7 +115,16 @@ GroundTruth sample_truth(const RobotModel& robot, const TaskSchedule& schedule, 
   gt.step_s = step_s;
   gt.min_distance_m = std::numeric_limits<double>::infinity();
   RobotPose pose;
+  RobotPose at;
   RobotPose later;
+  // How fast link's surface point p (world, at time t) moves: where the link carries it 1 ms later.
+  const auto surface_speed = [&](double t, std::size_t link, const Eigen::Vector3d& p) {
+    robot_pose_at(robot, schedule, actual, t, at);
+    robot_pose_at(robot, schedule, actual, t + kSpeedStep_s, later);
+    const Eigen::Vector3d moved = later.body[link] * (at.body[link].inverse() * p);
+    return (moved - p).norm() / kSpeedStep_s;
+  };
+  Eigen::Vector3d closest_point = Eigen::Vector3d::Zero();
   bool in_contact = false;
   const auto steps = static_cast<std::size_t>(std::floor((t_end - t_begin) / step_s + 1e-9));
   for (std::size_t i = 0; i <= steps; ++i) {
@@ -128,18 +137,21 @@ GroundTruth sample_truth(const RobotModel& robot, const TaskSchedule& schedule, 
     if (best < gt.min_distance_m) {
       gt.min_distance_m = best;
       gt.min_distance_time_s = t;
+      gt.closest_part = best_part;
+      gt.closest_link = best_link;
+      closest_point = robot_point;
     }
     const bool contact = best <= 0.0;
     if (contact && !in_contact) gt.contacts.push_back({t, t, best_part, best_link});
     if (contact) {
       ContactInterval& c = gt.contacts.back();
       c.end_s = t;
-      robot_pose_at(robot, schedule, actual, t + kSpeedStep_s, later);
-      const Eigen::Vector3d moved = later.body[best_link] * (pose.body[best_link].inverse() * robot_point);
-      c.link_speed_mps = std::max(c.link_speed_mps, (moved - robot_point).norm() / kSpeedStep_s);
+      c.link_speed_mps = std::max(c.link_speed_mps, surface_speed(t, best_link, robot_point));
     }
     in_contact = contact;
   }
+  if (std::isfinite(gt.min_distance_m))
+    gt.closest_link_speed_mps = surface_speed(gt.min_distance_time_s, gt.closest_link, closest_point);
   return gt;
 }
 
@@ -350,6 +362,11 @@ std::string describe_truth(const GroundTruth& gt) {
 std::string describe_truth_model(const GroundTruth& gt) {
   return std::string(to_string(gt.body_model)) + ", " + std::to_string(gt.capsules) +
          (gt.body_model == TruthBodyModel::WholeBody ? " bone capsules" : " capsules");
+}
+
+std::string describe_closest_approach(const GroundTruth& gt) {
+  return std::string(body_part_name(gt.closest_part)) + " to link " + std::to_string(gt.closest_link + 1) + " (its surface point at " +
+         format_fixed(gt.closest_link_speed_mps, 3) + " m/s)";
 }
 
 std::string describe_contact(const ContactInterval& c) {

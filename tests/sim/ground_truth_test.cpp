@@ -113,6 +113,15 @@ TEST(WholeBodyTruth, AContactIsMovingWhenTheTouchingSurfacePointIsFasterThanFive
     EXPECT_NEAR(gt.contacts.front().link_speed_mps, omega * 0.05, 1e-6) << omega;
     EXPECT_EQ(gt.contacts_moving(), omega * 0.05 > kMovingContactSpeed_mps ? 1U : 0U) << omega;
     EXPECT_EQ(gt.contacts_stopped(), omega * 0.05 > kMovingContactSpeed_mps ? 0U : 1U) << omega;
+    // The 18 points never touch (the hand sphere ends 8 cm short, above); their closest approach,
+    // at the end, is the right hand to the turning post, whose surface moves at ω × 0.05 m.
+    const Recording points = read_bvh(dir / "reach.bvh");
+    const GroundTruth near_miss = ground_truth(points, robot, turning(omega), 0.0, kDuration_s);
+    ASSERT_FALSE(near_miss.collides()) << omega;
+    EXPECT_NEAR(near_miss.min_distance_time_s, kDuration_s, 1e-9) << omega;
+    EXPECT_EQ(near_miss.closest_part, BodyPart::RHand) << omega;
+    EXPECT_EQ(near_miss.closest_link, 0U) << omega;
+    EXPECT_NEAR(near_miss.closest_link_speed_mps, omega * 0.05, 1e-6) << omega;
   }
   // Closed loop: the robot came to rest at schedule time 0.2 s and stays there.
   const ScheduleClockLimits limits{1.0 / 0.53, 2.0};
@@ -122,6 +131,7 @@ TEST(WholeBodyTruth, AContactIsMovingWhenTheTouchingSurfacePointIsFasterThanFive
   ASSERT_EQ(held.contacts.size(), 1U);
   EXPECT_NEAR(held.contacts.front().link_speed_mps, 0.0, 1e-9);
   EXPECT_EQ(held.contacts_stopped(), 1U);
+  EXPECT_NEAR(held.closest_link_speed_mps, 0.0, 1e-9);  // the closest approach too is with a robot at rest
 }
 
 TEST(WholeBodyTruth, EveryBoneIsACapsuleOfItsClass) {

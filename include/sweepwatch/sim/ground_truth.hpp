@@ -119,6 +119,13 @@ struct GroundTruth {
   std::vector<ContactInterval> contacts;
   double min_distance_m = 0.0;   ///< smallest surface-to-surface distance (negative: penetration)
   double min_distance_time_s = 0.0;
+  /// At the closest approach (min_distance_time_s): the body part and 0-based robot body nearest
+  /// each other, and how fast that link's surface point closest to the person moved (m/s, the
+  /// same 1 ms forward difference as ContactInterval::link_speed_mps): a near miss of a moving
+  /// link or of one at rest.
+  BodyPart closest_part = BodyPart::Torso;
+  std::size_t closest_link = 0;
+  double closest_link_speed_mps = 0.0;
   double step_s = 0.0;
   TruthBodyModel body_model = TruthBodyModel::Points18;
   std::size_t capsules = 0;      ///< human capsules measured
@@ -169,5 +176,8 @@ std::string describe_truth_model(const GroundTruth& truth);
 
 /// One contact: "6.364 - 6.512 s: r_hand, link 6".
 std::string describe_contact(const ContactInterval& contact);
+
+/// The closest approach's parts: "r_hand to link 6 (its surface point at 0.420 m/s)".
+std::string describe_closest_approach(const GroundTruth& truth);
 
 }  // namespace sweepwatch
