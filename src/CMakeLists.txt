@@ -66,6 +66,7 @@ add_library(sweepwatch_core
   live/udp_transport.cpp
   live/cell_watch.cpp
   eval/run_outcome.cpp
+  eval/run_targets.cpp
   eval/evaluation.cpp
 )
 add_library(sweepwatch::core ALIAS sweepwatch_core)

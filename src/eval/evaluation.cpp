@@ -1,6 +1,7 @@
 #include "sweepwatch/eval/evaluation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -114,6 +115,56 @@ void closed_loop_section(std::ostringstream& md, const std::vector<RunMetrics>& 
   }
 }
 
+// The targets (run_targets.hpp) per run and in total: how many runs each applies to, met, missed.
+void targets_section(std::ostringstream& md, const std::vector<RunMetrics>& runs) {
+  struct Count {
+    const char* name;
+    const char* applies;
+    std::size_t met = 0, missed = 0;
+  };
+  std::array<Count, 4> counts{{{"0 contacts while the robot moves, closed loop", "every run made closed loop"},
+                               {"0 missed contacts, open loop", "runs whose plan touches the person"},
+                               {"no stop for a predicted collision, either loop", "closest approach (plan, no margin) ≥ margin + 5 cm"},
+                               {"productivity ≥ 0.90, closed loop", "runs whose plan does not touch the person"}}};
+  const auto add = [](Count& c, TargetVerdict v) {
+    c.met += v == TargetVerdict::Met ? 1 : 0;
+    c.missed += v == TargetVerdict::Missed ? 1 : 0;
+  };
+  for (const RunMetrics& r : runs) {
+    const RunTargets t = run_targets(r);
+    add(counts[0], t.no_contact_while_moving);
+    add(counts[1], t.no_missed_contact);
+    add(counts[2], t.no_stop_when_clear);
+    add(counts[3], t.productivity);
+  }
+  md << "\n## Targets\n\nIssue 12's targets per run (EVALUATION.md). The closest approach is the open loop's ground truth (the "
+        "robot on its plan), surface to surface without the robot's margin, with the body part and link nearest each other then "
+        "and the speed of that link's surface point; a stop is one for a predicted collision (the `no data` stops are in the "
+        "seconds stopped above).\n\n| target | applies to | runs | met | missed |\n|---|---|---|---|---|\n";
+  char buf[768];
+  for (const Count& c : counts) {
+    std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %zu | %zu |\n", c.name, c.applies, c.met + c.missed, c.met, c.missed);
+    md << buf;
+  }
+  md << "\n| run | closest (m) | beyond margin (m) | nearest, link, its speed | stop frames open / closed | first stop, closed | "
+        "contacts moving, closed | productivity | moving contact | missed | stop when clear | productivity ≥ 0.90 |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto cell = [](TargetVerdict v) { return v == TargetVerdict::NotApplicable ? std::string("-") : std::string(to_string(v)); };
+  for (const RunMetrics& r : runs) {
+    const RunTargets t = run_targets(r);
+    const RobotLoopMetrics* c = r.closed_loop ? &*r.closed_loop : nullptr;
+    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s, link %zu, %s m/s | %zu / %s | %s | %s | %s | %s | %s | %s | %s |\n", r.name.c_str(),
+                  format_fixed(r.min_distance_m, 3).c_str(), format_fixed(r.min_distance_m - r.robot_margin_m, 3).c_str(),
+                  std::string(body_part_name(r.truth.closest_part)).c_str(), r.truth.closest_link + 1,
+                  format_fixed(r.truth.closest_link_speed_mps, 2).c_str(), r.stop_frames, c ? std::to_string(c->stop_frames).c_str() : "-",
+                  c && c->first_stop_s ? (format_fixed(*c->first_stop_s, 3) + " s").c_str() : (c ? "none" : "-"),
+                  c ? std::to_string(c->contacts_moving).c_str() : "-", c ? format_fixed(c->productivity, 3).c_str() : "-",
+                  cell(t.no_contact_while_moving).c_str(), cell(t.no_missed_contact).c_str(), cell(t.no_stop_when_clear).c_str(),
+                  cell(t.productivity).c_str());
+    md << buf;
+  }
+}
+
 void write(const std::filesystem::path& p, const std::string& text) {
   std::ofstream out(p);
   if (!out) throw InputError(p.string(), 0, "", "cannot open for writing");
@@ -162,6 +213,7 @@ RunMetrics evaluate_run(const Scenario& s, const GroundTruth& plan_truth, const 
   m.first_contact_s = gt.first_contact();
   m.min_distance_m = gt.min_distance_m;
   m.truth_model = gt.body_model;
+  m.robot_margin_m = s.robot_margin_m;
   Verdict at_contact = Verdict::Clear;
   for (std::size_t i = 0; i < seen.size(); ++i) {
     const SeenEvent& e = seen[i];
@@ -183,6 +235,7 @@ RunMetrics evaluate_run(const Scenario& s, const GroundTruth& plan_truth, const 
   m.robot.contacts_stopped = gt.contacts_stopped();
   m.robot.stop_frames = m.stop_frames;
   m.robot.first_stop_s = m.first_stop_s;
+  m.robot.min_distance_m = gt.min_distance_m;
   m.robot.productivity = options.closed_loop && !seen.empty() ? r.robot_clock.productivity(s.camera.frames.back().timestamp) : 1.0;
   m.frames = r.frames;
   m.frames_rejected = r.frames - r.frames_accepted;
@@ -197,6 +250,18 @@ RunMetrics evaluate_run(const Scenario& s, const GroundTruth& plan_truth, const 
 
 RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot, const ReplayOptions& options) {
   return evaluate_run(s, scenario_ground_truth(s), robot, options);
+}
+
+RunTargets run_targets(const RunMetrics& r) noexcept {
+  TargetFacts f{.true_contact = r.true_contact,
+                .closest_approach_m = r.min_distance_m,
+                .robot_margin_m = r.robot_margin_m,
+                .outcome = r.outcome,
+                .stop_frames = r.stop_frames,
+                .closed_loop = std::nullopt};
+  if (r.closed_loop)
+    f.closed_loop = TargetFacts::ClosedLoop{r.closed_loop->contacts_moving, r.closed_loop->stop_frames, r.closed_loop->productivity};
+  return judge_targets(f);
 }
 
 Scenario load_suite_run(const SuiteRun& run) {
@@ -441,7 +506,9 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
   csv << "run,true_contact,first_contact_s,min_distance_m,truth_model,first_stop_s,lead_time_s,missed,stopped_blind,frames,stop_frames,false_alarm_frames,"
          "slow_frames,no_data_events,frames_rejected,joints_repaired,joints_occluded,joints_wild,total_ms_mean,total_ms_p99,"
          "contacts_moving,contacts_stopped,stopped_s,slowed_s,closed_contacts_moving,closed_contacts_stopped,closed_productivity,"
-         "closed_stopped_s,closed_slowed_s,closed_stop_frames,closed_first_stop_s\n";
+         "closed_stopped_s,closed_slowed_s,closed_stop_frames,closed_first_stop_s,robot_margin_m,closest_part,closest_link,"
+         "closest_link_speed_mps,closed_min_distance_m,target_no_contact_while_moving,target_no_missed_contact,"
+         "target_no_stop_when_clear,target_productivity\n";
   std::ostringstream md;
   md << "# sweepwatch evaluation: " << suite << "\n\n";
   std::size_t contacts = 0, missed = 0, blind = 0, clear_runs = 0, clear_with_stop = 0, false_frames = 0, frames = 0, rejected = 0, repaired = 0;
@@ -460,7 +527,11 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
     } else {
       csv << ",,,,,,,";
     }
-    csv << '\n';
+    const RunTargets t = run_targets(r);
+    csv << ',' << r.robot_margin_m << ',' << body_part_name(r.truth.closest_part) << ',' << r.truth.closest_link + 1 << ','
+        << r.truth.closest_link_speed_mps << ',' << (r.closed_loop ? format_fixed(r.closed_loop->min_distance_m, 6) : std::string()) << ','
+        << to_string(t.no_contact_while_moving) << ',' << to_string(t.no_missed_contact) << ',' << to_string(t.no_stop_when_clear) << ','
+        << to_string(t.productivity) << '\n';
     frames += r.frames;
     whole_body += r.truth_model == TruthBodyModel::WholeBody ? 1 : 0;
     false_frames += r.false_alarm_frames;
@@ -506,6 +577,7 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
     md << buf;
   }
   closed_loop_section(md, runs);
+  targets_section(md, runs);
   // Plots.
   std::vector<std::string> lead_labels, alarm_labels, colours;
   std::vector<double> lead_values, alarm_values;

@@ -365,7 +365,8 @@ std::string describe_truth_model(const GroundTruth& gt) {
 }
 
 std::string describe_closest_approach(const GroundTruth& gt) {
-  return std::string(body_part_name(gt.closest_part)) + " to link " + std::to_string(gt.closest_link + 1) + " (its surface point at " +
+  return format_fixed(gt.min_distance_m, 3) + " m at " + format_fixed(gt.min_distance_time_s, 3) + " s, " +
+         std::string(body_part_name(gt.closest_part)) + " to link " + std::to_string(gt.closest_link + 1) + " (its surface point at " +
          format_fixed(gt.closest_link_speed_mps, 3) + " m/s)";
 }
 

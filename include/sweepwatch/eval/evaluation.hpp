@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sweepwatch/eval/run_outcome.hpp"
+#include "sweepwatch/eval/run_targets.hpp"
 #include "sweepwatch/scenario/replay.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
@@ -32,6 +33,9 @@ struct RobotLoopMetrics {
   double slowed_s = 0.0;             ///< scenario seconds under a commanded slow
   std::size_t stop_frames = 0;       ///< frames with a stop for a predicted collision
   std::optional<double> first_stop_s;
+  /// The closest approach of this loop's ground truth (closed loop: the robot where it actually
+  /// was), surface to surface, without the margin.
+  double min_distance_m = 0.0;
 };
 
 /// Safety metrics of one run, from the ground truth.
@@ -41,6 +45,7 @@ struct RunMetrics {
   double first_contact_s = 0.0;
   double min_distance_m = 0.0;
   TruthBodyModel truth_model = TruthBodyModel::Points18;  ///< the body the ground truth measured
+  double robot_margin_m = 0.0;         ///< the scenario's robot margin (in the monitor's sweep, not in the truth)
   std::optional<double> first_stop_s;  ///< first stop for a predicted collision
   double lead_time_s = 0.0;            ///< first_contact − first stop (when both exist)
   RunOutcome outcome = RunOutcome::Clear;
@@ -59,6 +64,9 @@ struct RunMetrics {
   /// `sweepwatch eval`: the same run with the robot following the monitor, beside the open loop.
   std::optional<RobotLoopMetrics> closed_loop;
 };
+
+/// The run judged by the targets (run_targets.hpp): its open loop, and its closed loop when it has one.
+[[nodiscard]] RunTargets run_targets(const RunMetrics& run) noexcept;
 
 /// The body model of the scenario's ground truth: the whole body when its source gave every point
 /// of a hierarchy (`Scenario::human_hierarchy`: BVH), else the 18 points.

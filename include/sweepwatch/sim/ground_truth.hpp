@@ -177,7 +177,8 @@ std::string describe_truth_model(const GroundTruth& truth);
 /// One contact: "6.364 - 6.512 s: r_hand, link 6".
 std::string describe_contact(const ContactInterval& contact);
 
-/// The closest approach's parts: "r_hand to link 6 (its surface point at 0.420 m/s)".
+/// The closest approach (negative: the deepest penetration) and its parts: "0.150 m at 1.516 s,
+/// r_hand to link 6 (its surface point at 0.420 m/s)".
 std::string describe_closest_approach(const GroundTruth& truth);
 
 }  // namespace sweepwatch
