@@ -4,7 +4,7 @@ description: >
   A person standing still beside a moving arm: mixing batter on the UR5's +y side while it picks and
   places in front of them. Measured (sweepwatch truth: whole-body ground truth, the robot on its
   plan, no margin): no contact; closest approach 0.200 m at 4.100 s, l_hand to link 5, whose surface
-  point there moves at 0.51 m/s; +0.150 m beyond the 5 cm margin. Held at any of its poses of the
+  point there moves at 0.50 m/s; +0.150 m beyond the 5 cm margin. Held at any of its poses of the
   clip (every 0.2 s of it), the arm would come no closer than 0.200 m. Real motion: CMU 79_13
   "mixing batter", placed at (0.200, 1.651) m, yaw 0 deg. Robot: the real UR5 Movement 9 log,
   10-16.2 s of it.

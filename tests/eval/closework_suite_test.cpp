@@ -1,0 +1,94 @@
+// The close-work suite (evaluation/closework.yaml, scenarios/closework/): every scenario loads,
+// none touches the person, and each description's closest approach is the one its ground truth
+// measures now: a near miss of a moving link 5-30 cm away. One run is evaluated in both loops.
+// The suite itself is `sweepwatch eval evaluation/closework.yaml` (about a minute), not run here.
+
+#include <algorithm>
+#include <filesystem>
+#include <regex>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/eval/evaluation.hpp"
+#include "sweepwatch/scenario/replay.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
+
+namespace sweepwatch {
+namespace {
+
+const std::filesystem::path kSource(SWEEPWATCH_SOURCE_DIR);
+
+TEST(CloseWorkSuite, TheSuiteRunsEveryCloseWorkScenarioAsPlacedWithThreeTrackers) {
+  const Suite suite = load_suite(kSource / "evaluation" / "closework.yaml");
+  std::set<std::string> in_suite;
+  for (const SuiteRun& r : suite.runs) {
+    in_suite.insert(std::filesystem::weakly_canonical(r.scenario).string());
+    EXPECT_EQ(r.offset_m, Eigen::Vector2d::Zero()) << r.name;  // the closest approach is measured as placed
+  }
+  std::set<std::string> on_disk;
+  for (const auto& e : std::filesystem::directory_iterator(kSource / "scenarios" / "closework"))
+    if (e.path().extension() == ".yaml") on_disk.insert(std::filesystem::weakly_canonical(e.path()).string());
+  EXPECT_EQ(in_suite, on_disk);
+  EXPECT_GE(on_disk.size(), 12U);
+  EXPECT_EQ(suite.runs.size(), 3 * on_disk.size());
+  EXPECT_FALSE(suite.dither);
+}
+
+TEST(CloseWorkSuite, EveryScenarioLoadsAndStatesTheClosestApproachItsGroundTruthMeasures) {
+  const std::regex stated(R"(closest approach (-?[0-9.]+) m at ([0-9.]+) s, ([a-z_]+) to link ([1-6]), whose surface point there moves at ([0-9.]+) m/s)");
+  std::set<std::string> models;
+  std::size_t scenarios = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kSource / "scenarios" / "closework")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++scenarios;
+    const Scenario s = load_scenario(e.path());  // throws, naming file and line, on a broken file
+    models.insert(s.robot.name);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(s.description, m, stated)) << e.path() << ": " << s.description;
+    const GroundTruth gt = scenario_ground_truth(s);
+    EXPECT_FALSE(gt.collides()) << e.path() << ": " << describe_truth(gt);
+    EXPECT_NEAR(gt.min_distance_m, std::stod(m[1].str()), 5e-4) << e.path();
+    EXPECT_NEAR(gt.min_distance_time_s, std::stod(m[2].str()), 1e-3) << e.path();
+    EXPECT_EQ(std::string(body_part_name(gt.closest_part)), m[3].str()) << e.path();
+    EXPECT_EQ(gt.closest_link + 1, std::stoul(m[4].str())) << e.path();
+    EXPECT_NEAR(gt.closest_link_speed_mps, std::stod(m[5].str()), 5e-3) << e.path();
+    // A near miss of a moving link, 5-30 cm.
+    EXPECT_GE(gt.min_distance_m, 0.05 - 5e-4) << e.path();
+    EXPECT_LE(gt.min_distance_m, 0.30 + 5e-4) << e.path();
+    EXPECT_GT(gt.closest_link_speed_mps, kMovingContactSpeed_mps) << e.path();
+  }
+  EXPECT_GE(scenarios, 12U);
+  EXPECT_TRUE(models.contains("ur5") && models.contains("ur5e") && models.contains("ur10e"));
+}
+
+TEST(CloseWorkSuite, OneRunIsEvaluatedInBothLoops) {
+  const Suite suite = load_suite(kSource / "evaluation" / "closework.yaml");
+  const auto run = std::find_if(suite.runs.begin(), suite.runs.end(), [](const SuiteRun& r) {
+    return r.scenario.filename() == "cw01-walk-across-ur5-m1.yaml" && !r.tracker.model;
+  });
+  ASSERT_NE(run, suite.runs.end());
+  const Scenario s = load_suite_run(*run);
+  const SweptVolume robot = sweep_schedule(s);
+  const GroundTruth plan = scenario_ground_truth(s);
+  RunMetrics open = evaluate_run(s, plan, robot);
+  ReplayOptions closed;
+  closed.closed_loop = true;
+  open.closed_loop = evaluate_run(s, plan, robot, closed).robot;
+  EXPECT_EQ(open.frames, s.camera.frames.size());
+  EXPECT_FALSE(open.true_contact);
+  EXPECT_DOUBLE_EQ(open.min_distance_m, plan.min_distance_m);
+  EXPECT_DOUBLE_EQ(open.robot_margin_m, s.robot_margin_m);
+  EXPECT_GT(open.closed_loop->productivity, 0.0);
+  EXPECT_LE(open.closed_loop->productivity, 1.0);
+  // A contact-free run: the missed-contact target does not apply, the other three do.
+  const RunTargets t = run_targets(open);
+  EXPECT_EQ(t.no_missed_contact, TargetVerdict::NotApplicable);
+  EXPECT_NE(t.no_contact_while_moving, TargetVerdict::NotApplicable);
+  EXPECT_NE(t.no_stop_when_clear, TargetVerdict::NotApplicable);  // 0.150 m ≥ 0.05 + 0.05
+  EXPECT_NE(t.productivity, TargetVerdict::NotApplicable);
+}
+
+}  // namespace
+}  // namespace sweepwatch
