@@ -1,7 +1,8 @@
 # The close-work suite (issue 12, part 6): people passing 5-30 cm from moving links, walking across
 # the cell and through the arm's path, reaching and leaning into it, standing still beside a moving
-# arm; real CMU motion, the real UR5 logs and synthetic UR5e / UR10e schedules (scenarios/closework/,
-# each description states its measured closest approach). Every person is placed as given: the
+# arm (cw01-cw16, no contact), and four that touch the moving arm (cw17-cw20); real CMU motion, the
+# real UR5 logs and synthetic UR5e / UR10e schedules (scenarios/closework/, each description states
+# its measured closest approach or first contact). Every person is placed as given: the
 # closest approach is each scenario's measured fact, so this suite has no extra placements. Three
 # trackers as in the default suite. Run with `sweepwatch eval evaluation/closework.yaml`.
 sweepwatch_suite: 1
@@ -23,6 +24,10 @@ scenarios:
   - ../scenarios/closework/cw14-walk-across-ur5e.yaml
   - ../scenarios/closework/cw15-lean-in-hammer-ur10e.yaml
   - ../scenarios/closework/cw16-reach-in-mixing-ur5e.yaml
+  - ../scenarios/closework/cw17-hammer-into-ur5e.yaml
+  - ../scenarios/closework/cw18-mixing-into-ur10e.yaml
+  - ../scenarios/closework/cw19-walk-into-ur5-m1.yaml
+  - ../scenarios/closework/cw20-reach-in-touch-ur5e.yaml
 placements:
   - [0.0, 0.0]
 trackers:

@@ -41,10 +41,12 @@ def min_jerk(u):
 def expand(rows):
     t0, t1 = rows[0][0], rows[-1][0]
     out = []
-    n = int(round((t1 - t0) * RATE_HZ))
+    n = int((t1 - t0) * RATE_HZ + 1e-9)
+    times = [t0 + i / RATE_HZ for i in range(n + 1)]
+    if times[-1] < t1 - 1e-9:
+        times.append(t1)  # the last waypoint itself
     segment = 0
-    for i in range(n + 1):
-        t = t0 + i / RATE_HZ
+    for t in times:
         while segment + 2 < len(rows) and t > rows[segment + 1][0]:
             segment += 1
         a, b = rows[segment], rows[segment + 1]

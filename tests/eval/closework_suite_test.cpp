@@ -1,6 +1,7 @@
 // The close-work suite (evaluation/closework.yaml, scenarios/closework/): every scenario loads,
-// none touches the person, and each description's closest approach is the one its ground truth
-// measures now: a near miss of a moving link 5-30 cm away. One run is evaluated in both loops.
+// and each description states what its ground truth measures now: the near misses their closest
+// approach (a moving link 5-30 cm away), the contact scenarios their first contact (with the
+// moving arm) and deepest penetration. One run is evaluated in both loops.
 // The suite itself is `sweepwatch eval evaluation/closework.yaml` (about a minute), not run here.
 
 #include <algorithm>
@@ -37,17 +38,35 @@ TEST(CloseWorkSuite, TheSuiteRunsEveryCloseWorkScenarioAsPlacedWithThreeTrackers
 }
 
 TEST(CloseWorkSuite, EveryScenarioLoadsAndStatesTheClosestApproachItsGroundTruthMeasures) {
-  const std::regex stated(R"(closest approach (-?[0-9.]+) m at ([0-9.]+) s, ([a-z_]+) to link ([1-6]), whose surface point there moves at ([0-9.]+) m/s)");
+  const std::regex near_miss(
+      R"(closest approach (-?[0-9.]+) m at ([0-9.]+) s, ([a-z_]+) to link ([1-6]), whose surface point there moves at ([0-9.]+) m/s)");
+  const std::regex first_contact(R"(first contact at ([0-9.]+) s, ([a-z_]+) to link ([1-6]);)");
+  const std::regex deepest(R"(deepest (-?[0-9.]+) m at ([0-9.]+) s, ([a-z_]+) to link ([1-6]))");
   std::set<std::string> models;
-  std::size_t scenarios = 0;
+  std::size_t near_misses = 0, contacts = 0;
   for (const auto& e : std::filesystem::directory_iterator(kSource / "scenarios" / "closework")) {
     if (e.path().extension() != ".yaml") continue;
-    ++scenarios;
     const Scenario s = load_scenario(e.path());  // throws, naming file and line, on a broken file
     models.insert(s.robot.name);
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(s.description, m, stated)) << e.path() << ": " << s.description;
     const GroundTruth gt = scenario_ground_truth(s);
+    std::smatch m;
+    if (s.description.starts_with("Contact:")) {  // the moving arm touches the person
+      ++contacts;
+      ASSERT_TRUE(std::regex_search(s.description, m, first_contact)) << e.path() << ": " << s.description;
+      ASSERT_TRUE(gt.collides()) << e.path();
+      EXPECT_NEAR(gt.first_contact(), std::stod(m[1].str()), 1e-3) << e.path();
+      EXPECT_EQ(std::string(body_part_name(gt.contacts.front().body_part)), m[2].str()) << e.path();
+      EXPECT_EQ(gt.contacts.front().link + 1, std::stoul(m[3].str())) << e.path();
+      EXPECT_GE(gt.contacts_moving(), 1U) << e.path();
+      ASSERT_TRUE(std::regex_search(s.description, m, deepest)) << e.path() << ": " << s.description;
+      EXPECT_NEAR(gt.min_distance_m, std::stod(m[1].str()), 5e-4) << e.path();
+      EXPECT_NEAR(gt.min_distance_time_s, std::stod(m[2].str()), 1e-3) << e.path();
+      EXPECT_EQ(std::string(body_part_name(gt.closest_part)), m[3].str()) << e.path();
+      EXPECT_EQ(gt.closest_link + 1, std::stoul(m[4].str())) << e.path();
+      continue;
+    }
+    ++near_misses;
+    ASSERT_TRUE(std::regex_search(s.description, m, near_miss)) << e.path() << ": " << s.description;
     EXPECT_FALSE(gt.collides()) << e.path() << ": " << describe_truth(gt);
     EXPECT_NEAR(gt.min_distance_m, std::stod(m[1].str()), 5e-4) << e.path();
     EXPECT_NEAR(gt.min_distance_time_s, std::stod(m[2].str()), 1e-3) << e.path();
@@ -59,7 +78,8 @@ TEST(CloseWorkSuite, EveryScenarioLoadsAndStatesTheClosestApproachItsGroundTruth
     EXPECT_LE(gt.min_distance_m, 0.30 + 5e-4) << e.path();
     EXPECT_GT(gt.closest_link_speed_mps, kMovingContactSpeed_mps) << e.path();
   }
-  EXPECT_GE(scenarios, 12U);
+  EXPECT_GE(near_misses, 12U);
+  EXPECT_GE(contacts, 1U);
   EXPECT_TRUE(models.contains("ur5") && models.contains("ur5e") && models.contains("ur10e"));
 }
 
