@@ -1,14 +1,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# sweepwatch_test(NAME source...) — one GoogleTest executable, each test registered with ctest and
-# labelled with the executable's name (`ctest -L test_sweep`; the sanitizer job's CI scope uses it).
+# sweepwatch_test(NAME [SERIAL] source...) — one GoogleTest executable, each test registered with
+# ctest and labelled with the executable's name (`ctest -L test_sweep`; the sanitizer job's CI scope
+# uses it). SERIAL: its tests run alone (they time processes across network namespaces).
 function(sweepwatch_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 opt "SERIAL" "" "")
+  set(serial "")
+  if(opt_SERIAL)
+    set(serial RUN_SERIAL TRUE)
+  endif()
+  add_executable(${name} ${opt_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE sweepwatch::core GTest::gtest_main sweepwatch_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE SWEEPWATCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name} ${serial})
 endfunction()
 
 sweepwatch_test(test_core
@@ -109,7 +115,7 @@ if(SWEEPWATCH_BUILD_APPS)
                              SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>")
   add_dependencies(test_live_loopback sweepwatch)
   # Across hosts: network namespaces and veths the test creates and removes (root; skipped otherwise).
-  sweepwatch_test(test_live_netns live/netns_test.cpp)
+  sweepwatch_test(test_live_netns SERIAL live/netns_test.cpp)
   target_compile_definitions(test_live_netns PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>")
   add_dependencies(test_live_netns sweepwatch)
