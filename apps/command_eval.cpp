@@ -62,12 +62,17 @@ int run_eval(const Args& a) {
     spdlog::info("{}: contact {} stop {}", run.name, runs.back().true_contact, runs.back().first_stop_s.value_or(-1.0));
   }
   progress.update(runs.size());
-  std::optional<std::array<DitherResult, kDitherPoints>> dither;
+  std::vector<DitherRun> dither;
   if (suite.dither) {
     const Scenario base = load_scenario(suite.runs.front().scenario);
     const Recording standing = read_bvh(a.standing_clip);
-    Progress dither_progress("dither test", "run", kDitherPoints * suite.dither_runs);
-    dither = dither_test(base, standing, suite.dither_runs, [&](std::size_t done, std::size_t) { dither_progress.update(done); });
+    const std::size_t per_variant = kDitherPoints * suite.dither_runs;
+    Progress dither_progress("dither test", "run", per_variant * suite.dither_variants.size());
+    for (const DitherVariant& v : suite.dither_variants) {
+      const std::size_t before = per_variant * dither.size();
+      dither.push_back({v, dither_test(base, standing, suite.dither_runs,
+                                       [&](std::size_t done, std::size_t) { dither_progress.update(before + done); }, v)});
+    }
   }
   std::cout << write_report(a.output, suite.name, runs, dither);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

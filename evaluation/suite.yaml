@@ -20,4 +20,24 @@ trackers:
   - {name: clean}
   - {name: camera-a, camera: [2.0, 2.5, 1.8], look_at: [0.0, 0.5, 1.0], seeds: [1]}
   - {name: camera-b-noisy, camera: [-2.2, 1.5, 2.2], look_at: [0.0, 0.5, 1.0], noise_scale: 2.0, seeds: [2]}
-dither: {runs: 10}
+  # Issue 13: the joint estimator with camera a alone, and fusing cameras a and b (as above), and a
+  # third one high up on the far side of the person.
+  - {name: estimator-camera-a, prediction: estimator, camera: [2.0, 2.5, 1.8], look_at: [0.0, 0.5, 1.0], seeds: [1]}
+  - name: two-cameras
+    cameras:
+      - {camera: [2.0, 2.5, 1.8], look_at: [0.0, 0.5, 1.0]}
+      - {camera: [-2.2, 1.5, 2.2], look_at: [0.0, 0.5, 1.0], noise_scale: 2.0}
+    seeds: [1]
+  - name: three-cameras
+    cameras:
+      - {camera: [2.0, 2.5, 1.8], look_at: [0.0, 0.5, 1.0]}
+      - {camera: [-2.2, 1.5, 2.2], look_at: [0.0, 0.5, 1.0], noise_scale: 2.0}
+      - {camera: [-0.5, 3.8, 2.4], look_at: [0.0, 0.5, 1.0]}
+    seeds: [1]
+dither:
+  runs: 10
+  variants:   # issue 13: the side camera alone (today's monitor, then the estimator), and fused with more
+    - {name: one camera}
+    - {name: one camera with the estimator, prediction: estimator}
+    - {name: two cameras, cameras: 2}
+    - {name: three cameras, cameras: 3}

@@ -44,6 +44,7 @@ add_library(sweepwatch_core
   prediction/hidden_joint_carry.cpp
   prediction/constant_velocity_predictor.cpp
   prediction/joint_estimator.cpp
+  prediction/uncertainty_margin.cpp
   monitor/monitor.cpp
   monitor/reaction.cpp
   monitor/separation.cpp

@@ -208,6 +208,16 @@ Scenario load_suite_run(const SuiteRun& run) {
     m.seed = run.seed;
     s.tracker = m;
   }
+  if (!run.tracker.cameras.empty()) {
+    s.tracker.reset();
+    s.cameras = run.tracker.cameras;
+    for (std::size_t i = 0; i < s.cameras.size(); ++i) {
+      s.cameras[i].camera_id = static_cast<std::uint32_t>(i);
+      s.cameras[i].rate_hz = s.camera_rate_hz;
+      s.cameras[i].seed = i == 0 ? run.seed : run.seed * 1000 + i;  // camera 0 as one camera with this seed
+    }
+  }
+  if (run.tracker.prediction) s.monitor.prediction.mode = *run.tracker.prediction;
   place_human(s, Eigen::Isometry3d(Eigen::Translation3d(run.offset_m.x(), run.offset_m.y(), 0.0)));
   return s;
 }
@@ -216,6 +226,22 @@ namespace {
 
 constexpr ValueRange kNoiseScaleRange{0.0, 10.0, ""};
 constexpr std::size_t kMaxDitherRuns = 1000;  // per location: 1000 × 5 locations is hours already
+constexpr std::size_t kMaxDitherVariants = 8;
+
+// One camera of a tracker variant: its pose, noise scale, dropout and wild points.
+TrackerModel read_variant_camera(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
+  TrackerModel m;
+  if (v["camera"]) m.camera_position = y.vec3(v["camera"], base + ".camera");
+  if (v["look_at"]) m.look_at = y.vec3(v["look_at"], base + ".look_at");
+  // 10× the default noise (8-20 mm) is 8-20 cm: far past any tracker worth evaluating.
+  const double scale = y.number_in(v, "noise_scale", base + ".noise_scale", 1.0, kNoiseScaleRange);
+  m.noise_torso_m *= scale;
+  m.noise_limb_m *= scale;
+  m.noise_extremity_m *= scale;
+  m.dropout_probability = y.number_in(v, "dropout", base + ".dropout", m.dropout_probability, kProbabilityRange);
+  m.wild_probability = y.number_in(v, "wild", base + ".wild", m.wild_probability, kProbabilityRange);
+  return m;
+}
 
 }  // namespace
 
@@ -245,18 +271,27 @@ Suite load_suite(const std::filesystem::path& path) {
       const YAML::Node v = y.section(t[i], base);
       TrackerVariant tv;
       tv.name = y.as<std::string>(y.require(v, "name", base + ".name"), base + ".name", "a string");
+      if (v["prediction"]) {
+        PredictionMode mode{};
+        if (!prediction_mode_from_name(y.as<std::string>(v["prediction"], base + ".prediction", "a prediction mode"), mode))
+          throw InputError(file, y.line(v["prediction"]), base + ".prediction", "expected paper, none, constant-velocity or estimator");
+        tv.prediction = mode;
+      }
       if (const YAML::Node seeds = y.list(v["seeds"], base + ".seeds")) {
-        TrackerModel m;
-        if (v["camera"]) m.camera_position = y.vec3(v["camera"], base + ".camera");
-        if (v["look_at"]) m.look_at = y.vec3(v["look_at"], base + ".look_at");
-        // 10× the default noise (8-20 mm) is 8-20 cm: far past any tracker worth evaluating.
-        const double scale = y.number_in(v, "noise_scale", base + ".noise_scale", 1.0, kNoiseScaleRange);
-        m.noise_torso_m *= scale;
-        m.noise_limb_m *= scale;
-        m.noise_extremity_m *= scale;
-        m.dropout_probability = y.number_in(v, "dropout", base + ".dropout", m.dropout_probability, kProbabilityRange);
-        m.wild_probability = y.number_in(v, "wild", base + ".wild", m.wild_probability, kProbabilityRange);
-        tv.model = m;
+        if (const YAML::Node cams = y.list(v["cameras"], base + ".cameras")) {
+          if (v["camera"] || v["look_at"])
+            throw InputError(file, y.line(v), base + ".cameras", "give either camera (one camera) or cameras, not both");
+          if (cams.size() < 2) throw InputError(file, y.line(cams), base + ".cameras", "give at least two cameras (one: camera)");
+          for (std::size_t c = 0; c < cams.size(); ++c) {
+            const std::string cb = base + ".cameras[" + std::to_string(c) + "]";
+            tv.cameras.push_back(read_variant_camera(y, y.section(cams[c], cb), cb));
+          }
+          if (tv.prediction && *tv.prediction != PredictionMode::Estimator)
+            throw InputError(file, y.line(v["prediction"]), base + ".prediction", "several cameras are fused by the estimator");
+          tv.prediction = PredictionMode::Estimator;
+        } else {
+          tv.model = read_variant_camera(y, v, base);
+        }
         for (std::size_t k = 0; k < seeds.size(); ++k)
           tv.seeds.push_back(y.as<std::uint64_t>(seeds[k], base + ".seeds[" + std::to_string(k) + "]", "a non-negative integer"));
         if (tv.seeds.empty()) throw InputError(file, y.line(v), base + ".seeds", "give at least one seed");
@@ -289,6 +324,32 @@ Suite load_suite(const std::filesystem::path& path) {
         if (suite.dither_runs < 1 || suite.dither_runs > kMaxDitherRuns)
           throw InputError(file, y.line(d["runs"]), "dither.runs", "must lie in [1, " + std::to_string(kMaxDitherRuns) + "]");
       }
+      if (const YAML::Node vs = y.list(d["variants"], "dither.variants")) {
+        if (vs.size() < 1 || vs.size() > kMaxDitherVariants)
+          throw InputError(file, y.line(vs), "dither.variants", "give 1 to " + std::to_string(kMaxDitherVariants) + " variants");
+        suite.dither_variants.clear();
+        for (std::size_t i = 0; i < vs.size(); ++i) {
+          const std::string base = "dither.variants[" + std::to_string(i) + "]";
+          const YAML::Node v = y.section(vs[i], base);
+          DitherVariant dv;
+          dv.name = y.as<std::string>(y.require(v, "name", base + ".name"), base + ".name", "a string");
+          if (v["cameras"]) {
+            dv.cameras = y.as<std::size_t>(v["cameras"], base + ".cameras", "a camera count");
+            if (dv.cameras < 1 || dv.cameras > kMaxDitherCameras)
+              throw InputError(file, y.line(v["cameras"]), base + ".cameras", "must lie in [1, " + std::to_string(kMaxDitherCameras) + "]");
+          }
+          if (v["prediction"]) {
+            PredictionMode mode{};
+            if (!prediction_mode_from_name(y.as<std::string>(v["prediction"], base + ".prediction", "a prediction mode"), mode))
+              throw InputError(file, y.line(v["prediction"]), base + ".prediction", "expected paper, none, constant-velocity or estimator");
+            dv.prediction = mode;
+          }
+          if (dv.cameras > 1 && dv.prediction.value_or(PredictionMode::Estimator) != PredictionMode::Estimator)
+            throw InputError(file, y.line(v), base + ".prediction", "several cameras are fused by the estimator");
+          if (dv.cameras > 1) dv.prediction = PredictionMode::Estimator;
+          suite.dither_variants.push_back(dv);
+        }
+      }
     }
   }
   if (suite.runs.empty()) throw InputError(file, 0, "scenarios", "no runs");
@@ -307,7 +368,11 @@ const char* to_string(DitherPoint p) noexcept {
 }
 
 std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const Recording& stand, std::size_t runs,
-                                                    const std::function<void(std::size_t, std::size_t)>& progress) {
+                                                    const std::function<void(std::size_t, std::size_t)>& progress,
+                                                    const DitherVariant& variant) {
+  if (variant.cameras < 1 || variant.cameras > kMaxDitherCameras)
+    throw std::invalid_argument("dither test: " + std::to_string(variant.cameras) + " cameras (1 to " +
+                                std::to_string(kMaxDitherCameras) + ")");
   // The robot's pose at the start of the base scenario, held.
   const JointVector home = base.schedule.front().trajectory.q.front();
   RobotPose pose;
@@ -337,6 +402,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
   still.trajectory.t = {0.0, duration + 2.0};
   still.trajectory.q = {home, home};
   Scenario s = base;
+  if (variant.prediction) s.monitor.prediction.mode = *variant.prediction;
   s.schedule = {still};
   s.t_begin = 0.0;
   s.t_end = duration + 0.6;
@@ -391,8 +457,29 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
       m.camera_position = P + 2.0 * side + Eigen::Vector3d(0, 0, 0.5);
       m.look_at = P;
       m.seed = 1000 * (k + 1) + run + 1;
-      s.tracker = m;
-      s.camera = simulate_tracker(s.human, s.robot, s.schedule, m, &s.tracker_stats);
+      if (variant.cameras == 1) {
+        s.tracker = m;
+        s.cameras.clear();
+        s.camera_deliveries.clear();
+      } else {
+        // Camera 0 is the side camera of one camera (the same seed, so the same frames); camera 1
+        // stands opposite it and above, camera 2 behind the person and above, all looking at P.
+        s.tracker.reset();
+        s.cameras.assign(1, m);
+        TrackerModel opposite = m;
+        opposite.camera_id = 1;
+        opposite.camera_position = P - 2.0 * side + Eigen::Vector3d(0, 0, 1.2);
+        opposite.seed = m.seed + 500000;
+        s.cameras.push_back(opposite);
+        if (variant.cameras == 3) {
+          TrackerModel behind = m;
+          behind.camera_id = 2;
+          behind.camera_position = P - 2.5 * d + Eigen::Vector3d(0, 0, 1.0);
+          behind.seed = m.seed + 900000;
+          s.cameras.push_back(behind);
+        }
+      }
+      place_human(s, Eigen::Isometry3d::Identity());  // where it is: simulates the cameras
       std::vector<std::pair<double, bool>> seen;  // (true distance, not clear)
       bool seeing = false;
       VerdictReason last_before_contact = VerdictReason::NoCollision;
@@ -435,7 +522,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
 }
 
 std::string write_report(const std::filesystem::path& folder, const std::string& suite, const std::vector<RunMetrics>& runs,
-                         const std::optional<std::array<DitherResult, kDitherPoints>>& dither) {
+                         const std::vector<DitherRun>& dither) {
   std::filesystem::create_directories(folder);
   std::ostringstream csv;
   csv << "run,true_contact,first_contact_s,min_distance_m,truth_model,first_stop_s,lead_time_s,missed,stopped_blind,frames,stop_frames,false_alarm_frames,"
@@ -522,30 +609,38 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
   write(folder / "lead_times.svg", bar_chart("Lead time of the first stop before the true contact (red: not predicted)", "s", lead_labels, lead_values, {}, colours));
   write(folder / "false_alarms.svg", bar_chart("False-alarm frames (a stop with no contact within the window + 0.2 s)", "frames", alarm_labels, alarm_values));
   md << "\n![lead times](lead_times.svg)\n\n![false alarms](false_alarms.svg)\n";
-  if (dither) {
+  if (!dither.empty()) {
     static constexpr double kPaperMean[kDitherPoints] = {13.11, 18.29, 15.57, 22.28, 21.42};
     static constexpr double kPaperStd[kDitherPoints] = {5.93, 4.34, 6.03, 3.48, 4.29};
     std::ostringstream dcsv;
-    dcsv << "point,run,flicker_start_m,solid_m,band_m\n";
+    dcsv << "variant,point,run,flicker_start_m,solid_m,band_m\n";
     md << "\n## Dither test (Table I)\n\nRobot still at home; an outstretched hand approaches each point at 5 cm/s through the "
-          "simulated tracker; distances are the ground truth's surface distances, in mm.\n\n"
-          "| location | flicker starts at (mean ± sd) | solid from (mean ± sd) | dither band (mean ± sd) | runs blind at contact | "
-          "paper: band mean ± sd |\n|---|---|---|---|---|---|\n";
+          "simulated tracker (a camera to the side; with two cameras also one opposite it and above, with three also one behind "
+          "the person and above); distances are the ground truth's surface distances, in mm.\n";
     std::vector<std::string> labels;
     std::vector<double> values, errors;
+    for (const DitherRun& run : dither) {
+      const std::string mode = run.variant.prediction ? std::string(", prediction ") + to_string(*run.variant.prediction) : std::string();
+      md << "\n### " << run.variant.name << " (" << run.variant.cameras << (run.variant.cameras == 1 ? " camera" : " cameras") << mode
+         << ")\n\n| location | flicker starts at (mean ± sd) | solid from (mean ± sd) | dither band (mean ± sd) | runs blind at contact | "
+            "paper: band mean ± sd |\n|---|---|---|---|---|---|\n";
+      for (std::size_t k = 0; k < kDitherPoints; ++k) {
+        const DitherResult& d = run.points[k];
+        for (std::size_t i = 0; i < d.band_m.size(); ++i)
+          dcsv << '"' << run.variant.name << "\",\"" << to_string(d.point) << "\"," << i << ',' << d.flicker_start_m[i] << ',' << d.solid_m[i]
+               << ',' << d.band_m[i] << '\n';
+        const auto mm = [](const std::vector<double>& v) { return format_fixed(1e3 * mean(v), 1) + " ± " + format_fixed(1e3 * stddev(v), 1); };
+        std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %zu of %zu | %s ± %s |\n", to_string(d.point), mm(d.flicker_start_m).c_str(),
+                      mm(d.solid_m).c_str(), mm(d.band_m).c_str(), d.blind_at_contact, d.band_m.size(),
+                      format_fixed(kPaperMean[k], 2).c_str(), format_fixed(kPaperStd[k], 2).c_str());
+        md << buf;
+        labels.push_back(std::string(to_string(d.point)) + " (" + run.variant.name + ")");
+        values.push_back(1e3 * mean(d.band_m));
+        errors.push_back(1e3 * stddev(d.band_m));
+      }
+    }
     for (std::size_t k = 0; k < kDitherPoints; ++k) {
-      const DitherResult& d = (*dither)[k];
-      for (std::size_t i = 0; i < d.band_m.size(); ++i)
-        dcsv << '"' << to_string(d.point) << "\"," << i << ',' << d.flicker_start_m[i] << ',' << d.solid_m[i] << ',' << d.band_m[i] << '\n';
-      const auto mm = [](const std::vector<double>& v) { return format_fixed(1e3 * mean(v), 1) + " ± " + format_fixed(1e3 * stddev(v), 1); };
-      std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %zu of %zu | %s ± %s |\n", to_string(d.point), mm(d.flicker_start_m).c_str(),
-                    mm(d.solid_m).c_str(), mm(d.band_m).c_str(), d.blind_at_contact, d.band_m.size(),
-                    format_fixed(kPaperMean[k], 2).c_str(), format_fixed(kPaperStd[k], 2).c_str());
-      md << buf;
-      labels.push_back(std::string(to_string(d.point)) + " (sweepwatch)");
-      values.push_back(1e3 * mean(d.band_m));
-      errors.push_back(1e3 * stddev(d.band_m));
-      labels.push_back(std::string(to_string(d.point)) + " (paper)");
+      labels.push_back(std::string(to_string(static_cast<DitherPoint>(k))) + " (paper)");
       values.push_back(kPaperMean[k]);
       errors.push_back(kPaperStd[k]);
     }

@@ -67,7 +67,9 @@ Monitor::Monitor(const MonitorSettings& settings, const SweptVolume& robot, cons
       predicted_(make_human_curve_set()),
       carry_(settings.carry),
       predictor_(settings.prediction),
+      predicted_profile_(settings.profile),
       governor_(settings.reaction) {
+  if (settings.prediction.mode == PredictionMode::Estimator) estimator_.emplace(settings.estimator);
   if (robot_model != nullptr) separation_.emplace(*robot_model, settings.profile.dimensions);
   if (std::abs(robot.spacing() - settings.grid_spacing_m) > 1e-12)
     throw std::invalid_argument("robot sweep grid " + std::to_string(robot.spacing()) + " m differs from the monitor grid " +
@@ -90,6 +92,8 @@ void Monitor::begin_event(double time, bool has_frame) noexcept {
   event_.clean = CleanResult{};
   event_.repaired = keep_out;
   event_.collision = CollisionResult{};
+  event_.estimator_update = FrameUpdate{};
+  event_.uncertainty = PartMargins{};
   event_.continuity = ContinuityResult{};
   event_.time_to_contact_s = std::numeric_limits<double>::infinity();
   event_.demand = ReactionDemand{};
@@ -146,13 +150,54 @@ void Monitor::lose_robot_state() noexcept {
   robot_state_lost_ = true;
 }
 
-// v_h: the fastest joint of the constant-velocity estimate, capped at the prediction's speed cap;
-// the settings' approach speed in the modes that estimate no velocity.
+// v_h: the fastest joint of the constant-velocity estimate (ConstantVelocity) or of the
+// estimator's prediction (Estimator: the velocities the prediction moved the joints by), capped at
+// the prediction's speed cap; the settings' approach speed in the modes that estimate no velocity.
 double Monitor::human_speed() const noexcept {
-  if (settings_.prediction.mode != PredictionMode::ConstantVelocity) return settings_.reaction.human_speed_mps;
   double fastest = 0.0;
-  for (Joint j : kAllJoints) fastest = std::max(fastest, predictor_.velocity(j).norm());
+  if (settings_.prediction.mode == PredictionMode::ConstantVelocity) {
+    for (Joint j : kAllJoints) fastest = std::max(fastest, predictor_.velocity(j).norm());
+  } else if (settings_.prediction.mode == PredictionMode::Estimator) {
+    for (Joint j : kAllJoints)
+      if (predicted_estimate_.pose[j].observed()) fastest = std::max(fastest, predicted_estimate_.velocity[index(j)].norm());
+  } else {
+    return settings_.reaction.human_speed_mps;
+  }
   return std::min(fastest, settings_.prediction.max_speed_mps);
+}
+
+// This camera's frame, judged by the filter (§3.2), updates the estimate at its own timestamp
+// with its camera's noise; the estimate at the cycle's time t takes its place (joints the
+// estimator has coasted past its bound are missing: the carry and §3.4's repair follow).
+void Monitor::fuse(double t) noexcept {
+  event_.estimator_update = estimator_->update(event_.repaired);
+  estimator_->estimate(t, estimate_);
+  const std::uint32_t camera = event_.repaired.camera_id;
+  const std::uint32_t person = event_.repaired.person_id;
+  event_.repaired = estimate_.pose;
+  event_.repaired.camera_id = camera;
+  event_.repaired.person_id = person;
+}
+
+// The estimator's prediction shift_s after t; a joint it does not have (carried, repaired) moves
+// with the body (the mean displacement of the trunk joints it has). The predicted pose's parts
+// grow by the prediction's uncertainty (uncertainty_margin.hpp).
+void Monitor::predict_from_estimate(double t) noexcept {
+  estimator_->predict(t, settings_.prediction, predicted_estimate_);
+  Eigen::Vector3d body = Eigen::Vector3d::Zero();
+  int trunk = 0;
+  for (Joint j : {Joint::Neck, Joint::RHip, Joint::LHip})
+    if (predicted_estimate_.pose[j].observed() && estimate_.pose[j].observed()) {
+      body += predicted_estimate_.pose[j].position - estimate_.pose[j].position;
+      ++trunk;
+    }
+  if (trunk > 0) body /= trunk;
+  predicted_frame_ = event_.repaired;
+  for (Joint j : kAllJoints)
+    predicted_frame_[j].position =
+        predicted_estimate_.pose[j].observed() ? predicted_estimate_.pose[j].position : Eigen::Vector3d(event_.repaired[j].position + body);
+  event_.uncertainty = uncertainty_margins(event_.repaired, predicted_frame_, predicted_estimate_, settings_.prediction);
+  predicted_profile_.dimensions = grown_dimensions(settings_.profile.dimensions, event_.uncertainty);
 }
 
 // v_r at full scale (the law scales it, reaction.hpp): a robot that follows a scale k moves at
@@ -279,10 +324,16 @@ const MonitorEvent& Monitor::tick(double now) noexcept {
 
 const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   const Clock::time_point start = Clock::now();
-  const double t = frame.timestamp;
+  // Fusing several cameras, a frame up to max_lag_s older than the newest one (a late camera)
+  // still updates the estimate; the cycle runs at the newest time seen.
+  const bool fusing = estimator_.has_value();
+  const double captured = frame.timestamp;
+  const double oldest = fusing ? last_frame_time_ - settings_.estimator.max_lag_s : last_frame_time_;
+  const double t = fusing ? std::max(captured, last_frame_time_) : captured;
   begin_event(t, true);
   event_.camera_id = frame.camera_id;
-  if (!(t > last_frame_time_) || !std::isfinite(t)) {
+  if (!(captured > oldest) || !std::isfinite(captured)) {
+    event_.time = captured;
     event_.since_accepted_s = last_frame_time_ - last_accepted_time_;
     apply_staleness(VerdictReason::TimeNotIncreasing);
     return event_;
@@ -305,9 +356,11 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
       continuity_.reset();
       carry_.reset();
       predictor_.reset();
+      if (fusing) estimator_->reset();
       have_previous_ = false;
       new_body_ = true;  // until one of its frames has been accepted after this one
     }
+    if (fusing) fuse(t);
     const std::uint8_t carried = carry_.carry(event_.repaired, t, checker_);
     event_.clean.repair = repair(event_.repaired, settings_.profile);
     if (event_.clean.repair.ok()) event_.clean.repair.joints_repaired = static_cast<std::uint8_t>(event_.clean.repair.joints_repaired + carried);
@@ -346,11 +399,16 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   if (settings_.prediction.mode == PredictionMode::None) {
     t0 = have_previous_ ? previous_time_ : t;
     t1 = t;
-  } else if (settings_.prediction.mode == PredictionMode::ConstantVelocity) {
-    predictor_.predict(event_.repaired, t, predicted_frame_);
+  } else if (settings_.prediction.mode == PredictionMode::ConstantVelocity || fusing) {
+    if (fusing) {
+      predict_from_estimate(t);
+    } else {
+      predictor_.predict(event_.repaired, t, predicted_frame_);
+    }
     // A predicted pose is as complete as the frame it came from; a non-finite velocity (a wild
     // point the filter let through) makes its curves fail: never a sweep from stale curves.
-    if (build_human_curves(predicted_frame_, settings_.profile, predicted_) != CurveStatus::Ok) status = SweepStatus::NonFinite;
+    const BodyProfile& profile = fusing ? predicted_profile_ : settings_.profile;
+    if (build_human_curves(predicted_frame_, profile, predicted_) != CurveStatus::Ok) status = SweepStatus::NonFinite;
     from = &current_;
     to = &predicted_;
   }

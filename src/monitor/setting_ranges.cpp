@@ -30,6 +30,8 @@ std::string monitor_settings_problem(const MonitorSettings& s) {
       {"monitor.max_prediction_speed", s.prediction.max_speed_mps, kMaxPredictionSpeedRange},
       {"monitor.limb_horizon", s.prediction.limb_horizon_s, kLimbHorizonRange},
       {"monitor.velocity_time_constant", s.prediction.velocity_time_constant_s, kVelocityTimeConstantRange},
+      {"monitor.uncertainty_sigmas", s.prediction.uncertainty_sigmas, kUncertaintySigmasRange},
+      {"monitor.max_uncertainty_margin", s.prediction.max_uncertainty_margin_m, kMaxUncertaintyMarginRange},
       {"monitor.carry_hidden", s.carry.hidden_s, kCarryHiddenRange},
       {"monitor.carry_near_robot", s.carry.near_robot_m, kCarryNearRobotRange},
   };

@@ -338,12 +338,15 @@ void JointEstimator::predict(double t, const PredictionSettings& prediction, Pos
     if (f.track != Track::Running) continue;
     Covariance P;
     propagate(f, j, t, x[index(j)], P);
-    // The position variance over the shift: (F(s) P Fᵀ(s) + Q(s))₀₀.
-    const Eigen::Matrix3d F = transition(settings_.model, shift);
-    shifted_variance[index(j)] =
-        (F * P * F.transpose() + process_noise(settings_.model, settings_.process_noise.of(j), shift))(0, 0);
     running[index(j)] = !lost(f, t, P(0, 0));
-    slow[index(j)] = transition(settings_.model, t - f.time) * f.slow_x;
+    // The prediction filter, whose velocity moves the joint, at t and then over the shift: its
+    // position variance (F(s) P_t Fᵀ(s) + Q(s))₀₀, P_t = F(τ) P Fᵀ(τ) + Q(τ), τ = t − time.
+    const double q_slow = settings_.prediction_process_noise.of(j);
+    const Eigen::Matrix3d F_t = transition(settings_.model, t - f.time);
+    slow[index(j)] = F_t * f.slow_x;
+    const Covariance P_t = F_t * f.slow_P * F_t.transpose() + process_noise(settings_.model, q_slow, t - f.time);
+    const Eigen::Matrix3d F = transition(settings_.model, shift);
+    shifted_variance[index(j)] = (F * P_t * F.transpose() + process_noise(settings_.model, q_slow, shift))(0, 0);
   }
   // The body's motion: the mean of the trunk joints the filter has.
   Eigen::Vector3d body_shift = Eigen::Vector3d::Zero();

@@ -1,5 +1,6 @@
 #include "sweepwatch/scenario/replay.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -97,13 +98,32 @@ std::string format_event(const MonitorEvent& e) {
   return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
+namespace {
+
+// What reaches the monitor, in order of arrival: every camera's deliveries (human.cameras), or the
+// one camera's frames, arriving as they are captured.
+std::vector<CameraDelivery> arrivals(const Scenario& scenario) {
+  if (!scenario.camera_deliveries.empty()) return scenario.camera_deliveries;
+  std::vector<CameraDelivery> out;
+  out.reserve(scenario.camera.frames.size());
+  for (const SkeletonFrame& f : scenario.camera.frames) out.push_back({f.timestamp, f});
+  return out;
+}
+
+}  // namespace
+
 ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const ReplayOptions& o) {
-  const std::vector<SkeletonFrame>& frames = scenario.camera.frames;
-  if (frames.empty()) throw std::invalid_argument("replay: the scenario's camera delivered no frame");
+  const std::vector<CameraDelivery> deliveries = arrivals(scenario);
+  if (deliveries.empty()) throw std::invalid_argument("replay: the scenario's camera delivered no frame");
   if (!(scenario.camera_rate_hz >= kCameraRateRange.min && scenario.camera_rate_hz <= kCameraRateRange.max))
     throw std::invalid_argument("replay: camera rate " + std::to_string(scenario.camera_rate_hz) + " Hz " + kCameraRateRange.describe());
+  if (scenario.cameras.size() > 1 && scenario.monitor.prediction.mode != PredictionMode::Estimator)
+    throw std::invalid_argument("replay: several cameras are fused by the joint estimator: set monitor.prediction: estimator");
+  const auto by_capture = [](const CameraDelivery& a, const CameraDelivery& b) { return a.frame.timestamp < b.frame.timestamp; };
+  const double first_capture = std::min_element(deliveries.begin(), deliveries.end(), by_capture)->frame.timestamp;
+  const double last_capture = std::max_element(deliveries.begin(), deliveries.end(), by_capture)->frame.timestamp;
   // At most kMaxScenarioSpan_s × the rate events: what a run may write is bounded.
-  if (const double span = frames.back().timestamp - frames.front().timestamp; !(span <= kMaxScenarioSpan_s))
+  if (const double span = last_capture - first_capture; !(span <= kMaxScenarioSpan_s))
     throw std::invalid_argument("replay: the camera frames span " + std::to_string(span) + " s, more than a scenario may (" +
                                 std::to_string(kMaxScenarioSpan_s) + " s)");
   // The model without the margin: the reaction's separation is surface to surface, the margin is
@@ -117,7 +137,7 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
   // loop it waits at rest at the first frame's schedule time and then follows the command of the
   // last event, held until the next (the governor's robot starts stopped too).
   const ScheduleClockLimits limits = robot_clock_limits(settings.reaction);
-  ScheduleClock clock(limits, frames.front().timestamp, frames.front().timestamp, 0.0);
+  ScheduleClock clock(limits, first_capture, first_capture, 0.0);
   double commanded = 0.0;
   sum.robot_clock = ScheduleTimeline(limits);
   const auto robot_at = [&](double t) {
@@ -129,7 +149,7 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
   const double period = 1.0 / scenario.camera_rate_hz;
   if (o.timing_csv != nullptr) *o.timing_csv << "seq,t,filter_repair_ms,curves_ms,sweep_ms,check_ms,total_ms\n";
   const auto wall0 = std::chrono::steady_clock::now();
-  const double t0 = frames.front().timestamp;
+  const double t0 = deliveries.front().arrival_s;
   auto emit = [&](const MonitorEvent& e, const SkeletonFrame* input) {
     if (o.closed_loop) {
       commanded = e.speed_scale;
@@ -152,10 +172,11 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
     if (o.on_event) o.on_event(e, monitor, input);
   };
   double last_time = -std::numeric_limits<double>::infinity();
-  for (const SkeletonFrame& f : frames) {
+  for (const CameraDelivery& delivery : deliveries) {
+    const SkeletonFrame& f = delivery.frame;
     // Clock ticks across a gap in the data, one camera period apart: tick k at last + k·period,
     // a fresh product each time, so the clock advances by construction; the span bound above
-    // caps their number.
+    // caps their number. A late camera's frame (captured before the newest) brings none.
     if (std::isfinite(last_time))
       for (std::uint64_t k = 1;; ++k) {
         const double tick = last_time + static_cast<double>(k) * period;
@@ -163,10 +184,11 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
         monitor.observe_robot(robot_at(tick));
         emit(monitor.tick(tick), nullptr);
       }
-    if (o.realtime) std::this_thread::sleep_until(wall0 + std::chrono::duration<double>(f.timestamp - t0));
-    monitor.observe_robot(robot_at(f.timestamp));
+    if (o.realtime) std::this_thread::sleep_until(wall0 + std::chrono::duration<double>(delivery.arrival_s - t0));
+    const double now = std::max(last_time, f.timestamp);  // the monitor's cycle time (monitor.hpp)
+    monitor.observe_robot(robot_at(now));
     const MonitorEvent& e = monitor.process(f);
-    last_time = f.timestamp;
+    last_time = now;
     ++sum.frames;
     if (e.frame_accepted) {
       ++sum.frames_accepted;

@@ -99,9 +99,9 @@ void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings
   if (const YAML::Node mon = y.section(root["monitor"], "monitor")) {
     m.grid_spacing_m = y.number_in(mon, "grid", "monitor.grid", m.grid_spacing_m, kGridSpacingRange);
     if (mon["prediction"]) {
-      const auto mode = y.as<std::string>(mon["prediction"], "monitor.prediction", "paper, none or constant-velocity");
+      const auto mode = y.as<std::string>(mon["prediction"], "monitor.prediction", "paper, none, constant-velocity or estimator");
       if (!prediction_mode_from_name(mode, m.prediction.mode))
-        throw InputError(file, Yaml::line(mon["prediction"]), "monitor.prediction", "expected paper, none or constant-velocity");
+        throw InputError(file, Yaml::line(mon["prediction"]), "monitor.prediction", "expected paper, none, constant-velocity or estimator");
     }
     PredictionSettings& p = m.prediction;
     p.shift_s = y.number_in(mon, "prediction_shift", "monitor.prediction_shift", p.shift_s, kPredictionShiftRange);
@@ -109,6 +109,9 @@ void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings
     p.velocity_time_constant_s = y.number_in(mon, "velocity_time_constant", "monitor.velocity_time_constant",
                                              p.velocity_time_constant_s, kVelocityTimeConstantRange);
     p.limb_horizon_s = y.number_in(mon, "limb_horizon", "monitor.limb_horizon", p.limb_horizon_s, kLimbHorizonRange);
+    p.uncertainty_sigmas = y.number_in(mon, "uncertainty_sigmas", "monitor.uncertainty_sigmas", p.uncertainty_sigmas, kUncertaintySigmasRange);
+    p.max_uncertainty_margin_m = y.number_in(mon, "max_uncertainty_margin", "monitor.max_uncertainty_margin", p.max_uncertainty_margin_m,
+                                             kMaxUncertaintyMarginRange);
     m.carry.hidden_s = y.number_in(mon, "carry_hidden", "monitor.carry_hidden", m.carry.hidden_s, kCarryHiddenRange);
     if (mon["carry_hands"]) m.carry.hands_while_hidden = y.as<bool>(mon["carry_hands"], "monitor.carry_hands", "true or false");
     m.carry.near_robot_m = y.number_in(mon, "carry_near_robot", "monitor.carry_near_robot", m.carry.near_robot_m, kCarryNearRobotRange);
@@ -240,7 +243,20 @@ Recording at_camera_rate(const Recording& human, double rate_hz) {
   return camera;
 }
 
+void match_estimator_to_cameras(Scenario& s) {
+  const auto noise = [](const TrackerModel& t) { return CameraNoise{{t.noise_torso_m, t.noise_limb_m, t.noise_extremity_m}}; };
+  std::vector<CameraNoise>& cameras = s.monitor.estimator.cameras;
+  cameras.assign(1, CameraNoise{});
+  if (s.tracker) cameras.front() = noise(*s.tracker);
+  if (!s.cameras.empty()) cameras.clear();
+  for (const TrackerModel& t : s.cameras) {
+    if (t.camera_id >= cameras.size()) cameras.resize(t.camera_id + 1);
+    cameras[t.camera_id] = noise(t);
+  }
+}
+
 void place_human(Scenario& s, const Eigen::Isometry3d& T_world_new_world) {
+  match_estimator_to_cameras(s);
   for (SkeletonFrame& f : s.human.frames) f.transform(T_world_new_world);
   s.human_hierarchy.transform(T_world_new_world);
   if (!s.cameras.empty()) {
@@ -327,6 +343,9 @@ Scenario load_scenario(const std::filesystem::path& path) {
       s.cameras.push_back(read_tracker(y, c, base, t));
     }
   }
+  if (s.cameras.size() > 1 && m.prediction.mode != PredictionMode::Estimator)
+    throw InputError(file, Yaml::line(h["cameras"]), "human.cameras",
+                     "several cameras are fused by the joint estimator: set monitor.prediction: estimator");
   s.camera = at_camera_rate(s.human, s.camera_rate_hz);
   detail::apply_camera_rate(y, root, s.camera_rate_hz, m);
   s.t_begin = s.camera.frames.front().timestamp;
@@ -337,6 +356,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
   s.robot = std::move(robot.model);
   s.robot_margin_m = robot.margin_m;
   s.schedule = std::move(robot.schedule);
+  match_estimator_to_cameras(s);
   if (s.tracker) {  // the camera sees the robot too: simulate once the schedule is known
     s.camera = simulate_tracker(s.human, s.robot, s.schedule, *s.tracker, &s.tracker_stats);
     if (s.camera.frames.empty()) throw InputError(file, 0, "human.tracker", "the simulated tracker delivered no frame");

@@ -102,7 +102,7 @@ TEST(GroundTruthModel, TheReportNamesTheModelOfEveryRun) {
   RunMetrics points;
   points.name = "jsonl run";
   points.truth_model = TruthBodyModel::Points18;
-  const std::string md = write_report(dir.path(), "t", {whole, points}, std::nullopt);
+  const std::string md = write_report(dir.path(), "t", {whole, points}, {});
   const std::string csv = test::read_file(dir / "runs.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_NE(header.find(",truth_model,"), std::string::npos) << header;

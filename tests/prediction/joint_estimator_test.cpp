@@ -144,10 +144,12 @@ TEST(JointEstimator, OnePredictUpdateStepMatchesTheHandComputedNumbers) {
 
 TEST(JointEstimator, PredictionExtrapolatesTheVelocityAndPropagatesTheVariance) {
   // The state after the two-point start: x = z₂ = 1.01, v = 0.1 m/s, P = [1e-4, 1e-3; 1e-3, 2e-2].
-  // Over s = 0.25 s: position z₂ + v·s; variance P00 + 2 s P01 + s² P11 + q s³/3.
+  // The prediction filter starts as the tracking filter. Over s = 0.25 s: position z₂ + v·s;
+  // variance P00 + 2 s P01 + s² P11 + q s³/3 with the prediction filter's q.
   EstimatorSettings s;
   s.cameras = {CameraNoise{{0.01, 0.01, 0.01}}};
   s.process_noise = {2.0, 2.0, 2.0};
+  s.prediction_process_noise = {0.5, 0.5, 0.5};
   s.min_confidence = 1.0;
   s.missing_sigma_m = 1.0;
   JointEstimator est(s);
@@ -159,7 +161,7 @@ TEST(JointEstimator, PredictionExtrapolatesTheVelocityAndPropagatesTheVariance) 
   est.predict(0.1, p, e);
   EXPECT_DOUBLE_EQ(e.time, 0.35);
   EXPECT_NEAR(e.pose[Joint::Neck].position.x(), 1.01 + 0.1 * 0.25, 1e-12);
-  EXPECT_NEAR(e.position_variance[index(Joint::Neck)], 1e-4 + 2 * 0.25 * 1e-3 + 0.0625 * 2e-2 + 2 * 0.25 * 0.25 * 0.25 / 3, 1e-12);
+  EXPECT_NEAR(e.position_variance[index(Joint::Neck)], 1e-4 + 2 * 0.25 * 1e-3 + 0.0625 * 2e-2 + 0.5 * 0.25 * 0.25 * 0.25 / 3, 1e-12);
   // The ISO 13855 cap: 0.1 m/s is far below it; at a cap of 0.02 m/s the shift moves 0.02·0.25 m.
   p.max_speed_mps = 0.02;
   est.predict(0.1, p, e);

@@ -110,7 +110,7 @@ TEST(SettingRanges, SeveralCamerasAreReadAndSimulated) {
                                                  "    - {camera: [2.5, 0.0, 1.6], seed: 3}\n"
                                                  "    - {camera: [-2.0, 1.0, 2.2], look_at: [0, 0, 1], rate: 30, latency: 0.04,\n"
                                                  "       start_offset: 0.01, noise_limb: 0.03, dropout: 0, occlusion: false, seed: 4}\n",
-                                                 "", ""));
+                                                 "", "monitor:\n  prediction: estimator\n"));
   const Scenario s = load_scenario(dir / "s.yaml");
   ASSERT_EQ(s.cameras.size(), 2U);
   EXPECT_EQ(s.cameras[0].camera_id, 0U);

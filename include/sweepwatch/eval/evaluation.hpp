@@ -83,6 +83,11 @@ RunMetrics evaluate_run(const Scenario& scenario, const SweptVolume& robot, cons
 struct TrackerVariant {
   std::string name = "clean";
   std::optional<TrackerModel> model;
+  /// Several cameras (issue 13), ids 0, 1, ... in order, each with its own seed derived from the
+  /// run's; they are fused by the joint estimator (PredictionMode::Estimator). Empty: `model`.
+  std::vector<TrackerModel> cameras;
+  /// The monitor's prediction mode for this variant (Estimator with `cameras`); unset: the scenario's.
+  std::optional<PredictionMode> prediction;
   std::vector<std::uint64_t> seeds;
 };
 
@@ -96,11 +101,23 @@ struct SuiteRun {
   std::string name;
 };
 
+/// One camera set-up of the dither test (issue 13): the side camera of Table I alone, or with the
+/// one placed opposite it and above (2), and one behind the person and above (3).
+struct DitherVariant {
+  std::string name = "one camera";
+  std::size_t cameras = 1;  ///< 1 to kMaxDitherCameras
+  /// The monitor's prediction mode; unset: the base scenario's. Several cameras need Estimator.
+  std::optional<PredictionMode> prediction;
+};
+inline constexpr std::size_t kMaxDitherCameras = 3;
+
 struct Suite {
   std::string name;
   std::vector<SuiteRun> runs;
   bool dither = true;          ///< also run the Table I dither test
   std::size_t dither_runs = 10;  ///< seeds per point
+  /// The dither test once per variant (`dither.variants`); by default the side camera alone.
+  std::vector<DitherVariant> dither_variants{DitherVariant{}};
 };
 
 /// Reads a suite file (README.md "Evaluation suite"). Throws InputError naming file, line, field.
@@ -125,16 +142,24 @@ struct DitherResult {
   std::size_t blind_at_contact = 0;     ///< runs whose last verdict before contact was a "no data" stop
 };
 
+/// The dither test of one variant.
+struct DitherRun {
+  DitherVariant variant;
+  std::array<DitherResult, kDitherPoints> points;
+};
+
 /// Table I: the robot of `base` still at the first pose of its schedule; the first frame of
 /// `standing` (a real standing pose) with its right arm held straight out forward approaches
 /// each point at 5 cm/s, hand first, through the simulated tracker (a camera 2 m to the side;
-/// `runs` seeds); distances are the ground truth's surface distances.
+/// `runs` seeds; `variant` adds cameras and sets the prediction mode); distances are the ground
+/// truth's surface distances.
 std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const Recording& standing, std::size_t runs,
-                                                    const std::function<void(std::size_t, std::size_t)>& progress = {});
+                                                    const std::function<void(std::size_t, std::size_t)>& progress = {},
+                                                    const DitherVariant& variant = {});
 
 /// Writes report.md, runs.csv, dither.csv and the plots lead_times.svg, false_alarms.svg and
 /// dither.svg into `folder`; returns the Markdown.
 std::string write_report(const std::filesystem::path& folder, const std::string& suite, const std::vector<RunMetrics>& runs,
-                         const std::optional<std::array<DitherResult, kDitherPoints>>& dither);
+                         const std::vector<DitherRun>& dither);
 
 }  // namespace sweepwatch

@@ -18,7 +18,9 @@
 #include "sweepwatch/monitor/speed_governor.hpp"
 #include "sweepwatch/prediction/constant_velocity_predictor.hpp"
 #include "sweepwatch/prediction/hidden_joint_carry.hpp"
+#include "sweepwatch/prediction/joint_estimator.hpp"
 #include "sweepwatch/prediction/prediction_settings.hpp"
+#include "sweepwatch/prediction/uncertainty_margin.hpp"
 #include "sweepwatch/robot/robot_state.hpp"
 #include "sweepwatch/robot/schedule_clock.hpp"
 #include "sweepwatch/skeleton/body_continuity.hpp"
@@ -63,6 +65,9 @@ inline constexpr int kVerdictCount = static_cast<int>(Verdict::Stop) + 1;
 struct MonitorSettings {
   double grid_spacing_m = kDefaultGridSpacing_m;
   PredictionSettings prediction{};
+  /// PredictionMode::Estimator: the joint estimator, one CameraNoise per camera id the monitor
+  /// takes (a frame of another camera is counted and contributes nothing).
+  EstimatorSettings estimator{};
   CarrySettings carry{};
   double stale_timeout_s = 0.111;  ///< no accepted frame for longer → Stop (default: 3 periods at 27 Hz)
   ReactionSettings reaction{};     ///< how a predicted contact becomes a speed scale (reaction.hpp)
@@ -99,6 +104,10 @@ struct MonitorEvent {
   VerdictReason reason = VerdictReason::NoData;
   bool frame_accepted = false;
   CleanResult clean{};           ///< filter and repair outcome of this frame
+  /// PredictionMode::Estimator: what this frame (after the filter) did to the estimate.
+  FrameUpdate estimator_update{};
+  /// PredictionMode::Estimator: the extra radius per part the predicted pose grew by.
+  PartMargins uncertainty{};
   ContinuityResult continuity{};  ///< this frame's trunk against the last accepted frame's
   SkeletonFrame repaired{};      ///< the frame after repair (joints mapped as recorded)
   CollisionResult collision{};   ///< valid when reason == CollisionPredicted
@@ -138,6 +147,9 @@ class Monitor {
   void lose_robot_state() noexcept;
 
   /// Processes one frame (positions in the world frame). Allocation-free in steady state.
+  /// PredictionMode::Estimator: frames of several cameras, each at its own timestamp; a frame older
+  /// than the newest one (a late camera, up to EstimatorSettings::max_lag_s) still updates the
+  /// estimate, and the cycle runs at the newest time seen (MonitorEvent::time).
   const MonitorEvent& process(const SkeletonFrame& frame) noexcept;
   /// A clock tick without a frame: Stop with NoData when the last accepted frame is older than
   /// the stale timeout, otherwise the previous verdict and reason hold. After such a stop, the
@@ -163,17 +175,24 @@ class Monitor {
   [[nodiscard]] SweepStatus full_human_sweep(SweptVolume& out) const noexcept;
   /// Boundary curves of the last accepted frame (world, m); empty layout before the first.
   [[nodiscard]] const CurveSet& newest_curves() const noexcept { return previous_; }
-  /// ConstantVelocity: the curves of the predicted pose the last sweep ran to; nullptr in the
-  /// other modes or before the first accepted frame.
+  /// ConstantVelocity, Estimator: the curves of the predicted pose the last sweep ran to; nullptr
+  /// in the other modes or before the first accepted frame.
   [[nodiscard]] const CurveSet* predicted_curves() const noexcept {
-    return settings_.prediction.mode == PredictionMode::ConstantVelocity && have_previous_ ? &predicted_ : nullptr;
+    const PredictionMode m = settings_.prediction.mode;
+    return (m == PredictionMode::ConstantVelocity || m == PredictionMode::Estimator) && have_previous_ ? &predicted_ : nullptr;
   }
+  /// PredictionMode::Estimator: the estimator (its per-camera counts); nullptr in the other modes.
+  [[nodiscard]] const JointEstimator* estimator() const noexcept { return estimator_ ? &*estimator_ : nullptr; }
   [[nodiscard]] const MonitorSettings& settings() const noexcept { return settings_; }
   /// The robot's state last given to observe_robot(); nullptr before the first.
   [[nodiscard]] const RobotState* robot_state() const noexcept { return have_robot_state_ ? &robot_state_ : nullptr; }
 
  private:
   void begin_event(double time, bool has_frame) noexcept;
+  // Estimator mode: this frame into the estimator, the estimate at t in its place (event_.repaired).
+  void fuse(double t) noexcept;
+  // Estimator mode: the predicted pose into predicted_frame_, its part margins into event_.uncertainty.
+  void predict_from_estimate(double t) noexcept;
   void apply_staleness(VerdictReason held_reason) noexcept;
   void stop_because_sweep_failed() noexcept;
   void stop_because_not_one_body() noexcept;
@@ -234,6 +253,10 @@ class Monitor {
   HiddenJointCarry carry_;
   BodyContinuity continuity_;
   ConstantVelocityPredictor predictor_;
+  std::optional<JointEstimator> estimator_;  // PredictionMode::Estimator
+  PoseEstimate estimate_{};                  // at the cycle's time
+  PoseEstimate predicted_estimate_{};        // at the cycle's time + shift
+  BodyProfile predicted_profile_;            // the profile with the uncertainty margins (Estimator)
   SpeedGovernor governor_;
   std::optional<SeparationMeter> separation_;
   std::vector<VoxelKey> colliding_;  // closed loop: the check's colliding human voxels (reserved)

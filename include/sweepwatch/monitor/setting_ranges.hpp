@@ -39,6 +39,10 @@ inline constexpr ValueRange kPredictionShiftRange{0.0, 2.0, "s", true};
 inline constexpr ValueRange kMaxPredictionSpeedRange{0.0, 5.0, "m/s", true};
 inline constexpr ValueRange kLimbHorizonRange{0.0, 2.0, "s", true};
 inline constexpr ValueRange kVelocityTimeConstantRange{0.0, 1.0, "s", true};
+/// The estimator's uncertainty margin (uncertainty_margin.hpp): a few standard deviations, and a
+/// margin no larger than the checker's safety margin may be (the human sweep's workspace).
+inline constexpr ValueRange kUncertaintySigmasRange{0.0, 5.0, ""};
+inline constexpr ValueRange kMaxUncertaintyMarginRange{0.0, 0.10, "m"};
 inline constexpr ValueRange kCarryHiddenRange{0.0, 2.0, "s"};
 inline constexpr ValueRange kCarryNearRobotRange{0.0, 1.0, "m"};
 

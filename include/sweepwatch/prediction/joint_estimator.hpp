@@ -159,8 +159,9 @@ class JointEstimator {
   /// neck and hips) continues its estimated motion for the whole shift, each other joint its
   /// own motion relative to the body for at most prediction.limb_horizon_s (as the constant-velocity
   /// predictor, with the filter's velocities); displacements capped at max_speed_mps · shift_s.
-  /// The variance is the filter's own, propagated over the shift (Thrun et al., Probabilistic
-  /// Robotics, 2005, §3.2.1, Table 3.1, lines 2–3). out.time = t + shift_s.
+  /// The variance is the prediction filter's (whose velocity moves the joint), propagated to t and
+  /// over the shift (Thrun et al., Probabilistic Robotics, 2005, §3.2.1, Table 3.1, lines 2–3).
+  /// out.time = t + shift_s.
   void predict(double t, const PredictionSettings& prediction, PoseEstimate& out) const noexcept;
 
   /// Forgets every joint and every count.

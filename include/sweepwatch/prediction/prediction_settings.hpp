@@ -18,6 +18,11 @@ enum class PredictionMode : std::uint8_t {
   /// Beyond the paper: ConstantVelocityPredictor (prediction/constant_velocity_predictor.hpp).
   /// The sweep runs from the newest frame at its time t to the predicted pose at t + shift_s.
   ConstantVelocity,
+  /// Beyond the paper (issue 13): the JointEstimator (prediction/joint_estimator.hpp) fuses every
+  /// accepted camera frame; once per cycle its estimate is the present pose and its prediction the
+  /// pose at t + shift_s, the prediction's uncertainty growing the predicted pose's envelope
+  /// (prediction/uncertainty_margin.hpp, docs/DESIGN.md 6.9).
+  Estimator,
 };
 
 struct PredictionSettings {
@@ -28,10 +33,15 @@ struct PredictionSettings {
   double max_speed_mps = 1.6;
   double limb_horizon_s = 0.2;            ///< ConstantVelocity: how long a limb keeps its own velocity
   double velocity_time_constant_s = 0.1;  ///< ConstantVelocity: smoothing of the velocity estimate
+  /// Estimator: the predicted pose's parts grow by this many standard deviations of the predicted
+  /// position (uncertainty_margin.hpp) ...
+  double uncertainty_sigmas = 2.0;
+  /// ... by at most this much (m); 0 turns the margin off.
+  double max_uncertainty_margin_m = 0.05;
 };
 
 const char* to_string(PredictionMode m) noexcept;
-/// "paper", "none" or "constant-velocity"; false when the name is unknown.
+/// "paper", "none", "constant-velocity" or "estimator"; false when the name is unknown.
 [[nodiscard]] bool prediction_mode_from_name(std::string_view name, PredictionMode& mode) noexcept;
 
 }  // namespace sweepwatch

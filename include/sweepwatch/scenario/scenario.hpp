@@ -58,7 +58,8 @@ struct Scenario {
   TrackerStats tracker_stats;  ///< of `tracker`, or of camera 0 of `cameras`
   /// `human.cameras` (issue 13): several simulated cameras, ids 0, 1, ... in the file's order; what
   /// they deliver, in order of arrival, and per camera what each simulator did. `camera` holds
-  /// camera 0's frames (the monitor takes one stream until it fuses several).
+  /// camera 0's frames; the replay feeds the monitor every delivery (several cameras need
+  /// monitor.prediction: estimator).
   std::vector<TrackerModel> cameras;
   std::vector<CameraDelivery> camera_deliveries;
   std::vector<TrackerStats> camera_stats;
@@ -76,6 +77,11 @@ struct Scenario {
 
 /// Every frame of `human` at least 1 / rate_hz after the previous one kept (mocap → camera rate).
 Recording at_camera_rate(const Recording& human, double rate_hz);
+
+/// The joint estimator's cameras (MonitorSettings::estimator): one CameraNoise per camera id of
+/// `cameras`, or of `tracker`, each with its simulator's σ per joint class (the tracker's noise
+/// taken as calibrated); the default σ for clean frames. load_scenario() and place_human() call it.
+void match_estimator_to_cameras(Scenario& scenario);
 
 /// Moves the scenario's human (its 18 points and its hierarchy) by T (applied on top of its
 /// placement) and re-derives what the camera sees (re-simulating the tracker when there is one).
