@@ -77,11 +77,11 @@ const Suite& suite() {
 class CheckDrivenSuiteRun : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(CheckDrivenSuiteRun, EvaluationRunGivesTheFullSweepsEvents) {
-  ASSERT_EQ(suite().runs.size(), 42U) << "the suite changed: adjust the instantiation below";
+  ASSERT_EQ(suite().runs.size(), 84U) << "the suite changed: adjust the instantiation below";
   (void)expect_same_events(load_suite_run(suite().runs[GetParam()]));
 }
 
-INSTANTIATE_TEST_SUITE_P(Suite, CheckDrivenSuiteRun, ::testing::Range<std::size_t>(0, 42));
+INSTANTIATE_TEST_SUITE_P(Suite, CheckDrivenSuiteRun, ::testing::Range<std::size_t>(0, 84));
 
 // People moved at random around their scenario's place (up to 35 cm each way, so that many pass
 // close to or through the links), through each tracker of the suite with fresh seeds.
