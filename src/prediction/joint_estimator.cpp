@@ -329,16 +329,16 @@ void JointEstimator::predict(double t, const PredictionSettings& prediction, Pos
     const double n = d.norm();
     return n > reach ? Eigen::Vector3d(d * (reach / n)) : d;
   };
-  std::array<State, kJointCount> x{};       // the tracking filter at t: positions, variances
-  std::array<State, kJointCount> slow{};    // the prediction filter at t: velocities
+  std::array<State, kJointCount> slow{};    // the prediction filter at t: positions, velocities
   std::array<double, kJointCount> shifted_variance{};
   std::array<bool, kJointCount> running{};
   for (Joint j : kAllJoints) {
     const JointFilter& f = joints_[index(j)];
     if (f.track != Track::Running) continue;
+    State x;
     Covariance P;
-    propagate(f, j, t, x[index(j)], P);
-    running[index(j)] = !lost(f, t, P(0, 0));
+    propagate(f, j, t, x, P);
+    running[index(j)] = !lost(f, t, P(0, 0));  // the tracking filter decides what is missing
     // The prediction filter, whose velocity moves the joint, at t and then over the shift: its
     // position variance (F(s) P_t Fᵀ(s) + Q(s))₀₀, P_t = F(τ) P Fᵀ(τ) + Q(τ), τ = t − time.
     const double q_slow = settings_.prediction_process_noise.of(j);
@@ -374,7 +374,7 @@ void JointEstimator::predict(double t, const PredictionSettings& prediction, Pos
       out.pose.clear(j);
       continue;
     }
-    const Eigen::Vector3d p = x[i].row(0).transpose();
+    const Eigen::Vector3d p = slow[i].row(0).transpose();
     const Eigen::Vector3d d = is_trunk(j) ? capped(body_shift) : capped(body_shift + displacement(slow[i], limb_time) - body_limb_time);
     const double sigma = std::sqrt(shifted_variance[i]);
     out.pose.observe(j, p + d, static_cast<float>(std::max(0.0, 1.0 - sigma / settings_.missing_sigma_m)));

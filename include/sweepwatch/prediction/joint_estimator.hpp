@@ -155,10 +155,12 @@ class JointEstimator {
   /// The estimate at time t (normally the monitor cycle's time), without changing the filter.
   void estimate(double t, PoseEstimate& out) const noexcept;
 
-  /// The pose predicted prediction.shift_s after t, without changing the filter: the body (mean of
-  /// neck and hips) continues its estimated motion for the whole shift, each other joint its
-  /// own motion relative to the body for at most prediction.limb_horizon_s (as the constant-velocity
-  /// predictor, with the filter's velocities); displacements capped at max_speed_mps · shift_s.
+  /// The pose predicted prediction.shift_s after t, without changing the filter: from the
+  /// prediction filter's position at t, the body (mean of neck and hips) continues its estimated
+  /// motion for the whole shift, each other joint its own motion relative to the body for at most
+  /// prediction.limb_horizon_s (as the constant-velocity predictor, with the prediction filter's
+  /// velocities); displacements capped at max_speed_mps · shift_s. The joints are those estimate(t)
+  /// reports (the tracking filter decides what is missing).
   /// The variance is the prediction filter's (whose velocity moves the joint), propagated to t and
   /// over the shift (Thrun et al., Probabilistic Robotics, 2005, §3.2.1, Table 3.1, lines 2–3).
   /// out.time = t + shift_s.
