@@ -88,9 +88,11 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
   ASSERT_EQ(sweep_robot_task(RobotCapsules(ur5()), task, {}, robot), SweepStatus::Ok);
   const Recording& walk = test::cmu_walk();
   for (const bool closed_loop : {false, true}) {
-    for (PredictionMode mode : {PredictionMode::Paper, PredictionMode::ConstantVelocity, PredictionMode::None}) {
+    for (PredictionMode mode : {PredictionMode::Paper, PredictionMode::ConstantVelocity, PredictionMode::None, PredictionMode::Estimator}) {
       MonitorSettings settings;
       settings.prediction.mode = mode;
+      const bool fusing = mode == PredictionMode::Estimator;
+      settings.estimator.cameras.assign(2, CameraNoise{});  // the estimator: two cameras, the second late at times
       settings.closed_loop = closed_loop;  // the robot follows the verdict: its schedule clock lags
       const RobotModel model = ur5();
       const TaskSchedule schedule{task};
@@ -112,8 +114,14 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
           clock.advance_to(t, monitor.last_event().speed_scale);
           monitor.observe_robot(closed_loop ? following_robot_state(schedule, t, clock.schedule_time(), clock.speed_scale())
                                             : planned_robot_state(schedule, t));
+          if (fusing) f.camera_id = static_cast<std::uint32_t>(k % 2);
           const MonitorEvent& e = monitor.process(f);
           collisions += e.reason == VerdictReason::CollisionPredicted && std::isfinite(e.separation_m) ? 1 : 0;
+          if (fusing && k % 5 == 0) {  // a frame of the other camera, captured 30 ms before the newest
+            f.camera_id = 1 - f.camera_id;
+            f.timestamp = t - 0.03;
+            (void)monitor.process(f);
+          }
           if (k % 13 == 0) monitor.tick(t + 0.01);
         }
       };

@@ -99,7 +99,12 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"camera_rate_1000", "  cameras:\n    - {}\n    - {rate: 1000}\n", "", "", 7, "human.cameras[1].rate", "[10, 240] Hz"},
         Refusal{"camera_noise_metres", "  cameras:\n    - {noise_torso: 2}\n", "", "", 6, "human.cameras[0].noise_torso", "[0, 0.5] m"},
         Refusal{"tracker_and_cameras", "  tracker: {}\n  cameras:\n    - {}\n", "", "", 7, "human.cameras", "not both"},
-        Refusal{"cameras_not_a_list", "  cameras: 3\n", "", "", 5, "human.cameras", "expected a list"}),
+        Refusal{"cameras_not_a_list", "  cameras: 3\n", "", "", 5, "human.cameras", "expected a list"},
+        Refusal{"several_cameras_without_the_estimator", "  cameras:\n    - {}\n    - {seed: 2}\n", "", "", 5, "human.cameras",
+                "monitor.prediction: estimator"},
+        Refusal{"uncertainty_sigmas_10", "", "", "monitor:\n  uncertainty_sigmas: 10\n", 12, "monitor.uncertainty_sigmas", "[0, 5]"},
+        Refusal{"uncertainty_margin_1m", "", "", "monitor:\n  max_uncertainty_margin: 1\n", 12, "monitor.max_uncertainty_margin",
+                "[0, 0.1] m"}),
     [](const ::testing::TestParamInfo<Refusal>& p) { return std::string(p.param.name); });
 
 TEST(SettingRanges, SeveralCamerasAreReadAndSimulated) {
@@ -136,6 +141,10 @@ TEST(SettingRanges, SeveralCamerasAreReadAndSimulated) {
   EXPECT_EQ(s.camera.frames.size(), from_0);  // the monitor's one stream: camera 0
   ASSERT_EQ(s.camera_stats.size(), 2U);
   EXPECT_EQ(s.camera_stats[1].joints_dropped, 0U);
+  // The estimator knows each camera's noise: camera 1's limbs 3 cm, the rest the defaults.
+  ASSERT_EQ(s.monitor.estimator.cameras.size(), 2U);
+  EXPECT_EQ(s.monitor.estimator.cameras[1].sigma_m.limb, 0.03);
+  EXPECT_EQ(s.monitor.estimator.cameras[0].sigma_m.limb, TrackerModel{}.noise_limb_m);
 }
 
 TEST(SettingRanges, CameraRateOfThreeE38IsRefused) {
