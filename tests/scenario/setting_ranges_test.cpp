@@ -100,7 +100,7 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"camera_noise_metres", "  cameras:\n    - {noise_torso: 2}\n", "", "", 6, "human.cameras[0].noise_torso", "[0, 0.5] m"},
         Refusal{"tracker_and_cameras", "  tracker: {}\n  cameras:\n    - {}\n", "", "", 7, "human.cameras", "not both"},
         Refusal{"cameras_not_a_list", "  cameras: 3\n", "", "", 5, "human.cameras", "expected a list"},
-        Refusal{"several_cameras_without_the_estimator", "  cameras:\n    - {}\n    - {seed: 2}\n", "", "", 5, "human.cameras",
+        Refusal{"several_cameras_without_the_estimator", "  cameras:\n    - {}\n    - {seed: 2}\n", "", "", 6, "human.cameras",
                 "monitor.prediction: estimator"},
         Refusal{"uncertainty_sigmas_10", "", "", "monitor:\n  uncertainty_sigmas: 10\n", 12, "monitor.uncertainty_sigmas", "[0, 5]"},
         Refusal{"uncertainty_margin_1m", "", "", "monitor:\n  max_uncertainty_margin: 1\n", 12, "monitor.max_uncertainty_margin",
