@@ -73,6 +73,48 @@ void BM_JointEstimatorCycle(benchmark::State& state) {
 }
 BENCHMARK(BM_JointEstimatorCycle);
 
+// The estimator inside the monitor (issue 13), per person per cycle: task3-stays-in-the-way seen by
+// the evaluation suite's two cameras (a, and b at twice the noise), every delivery a cycle of
+// Monitor::process in PredictionMode::Estimator; the estimator's part (FrameTiming::estimator_ms:
+// the frame's update, the estimate, the prediction and its margins) and the whole cycle.
+void BM_MonitorEstimatorStage(benchmark::State& state) {
+  static const auto run = [] {
+    Scenario s = load_scenario(std::filesystem::path(SWEEPWATCH_SCENARIO_DIR) / "task3-stays-in-the-way-collision.yaml");
+    TrackerModel a;
+    a.camera_position = {2.0, 2.5, 1.8};
+    a.look_at = {0.0, 0.5, 1.0};
+    TrackerModel b = a;
+    b.camera_id = 1;
+    b.camera_position = {-2.2, 1.5, 2.2};
+    b.noise_torso_m *= 2.0;
+    b.noise_limb_m *= 2.0;
+    b.noise_extremity_m *= 2.0;
+    b.seed = 2;
+    s.cameras = {a, b};
+    s.monitor.prediction.mode = PredictionMode::Estimator;
+    place_human(s, Eigen::Isometry3d::Identity());  // simulates both cameras
+    SweptVolume robot = sweep_schedule(s);
+    return std::make_pair(std::move(s), std::move(robot));
+  }();
+  Latency estimator;
+  Latency cycle;
+  std::size_t cycles = 0;
+  for (auto _ : state) {
+    Monitor monitor(run.first.monitor, run.second);
+    for (const CameraDelivery& d : run.first.camera_deliveries) {
+      cycle.start();
+      const MonitorEvent& e = monitor.process(d.frame);
+      cycle.stop();
+      if (e.timing.estimator_ms > 0.0) estimator.add(1e3 * e.timing.estimator_ms);
+      ++cycles;
+    }
+  }
+  state.counters["cycles"] = static_cast<double>(cycles);
+  estimator.publish(state);
+  cycle.publish(state, "cycle_");
+}
+BENCHMARK(BM_MonitorEstimatorStage)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 void BM_BoundaryCurves(benchmark::State& state) {
   std::vector<SkeletonFrame> frames = camera_frames();
   for (SkeletonFrame& f : frames)

@@ -170,6 +170,7 @@ double Monitor::human_speed() const noexcept {
 // with its camera's noise; the estimate at the cycle's time t takes its place (joints the
 // estimator has coasted past its bound are missing: the carry and §3.4's repair follow).
 void Monitor::fuse(double t) noexcept {
+  const Clock::time_point start = Clock::now();
   event_.estimator_update = estimator_->update(event_.repaired);
   estimator_->estimate(t, estimate_);
   const std::uint32_t camera = event_.repaired.camera_id;
@@ -177,12 +178,14 @@ void Monitor::fuse(double t) noexcept {
   event_.repaired = estimate_.pose;
   event_.repaired.camera_id = camera;
   event_.repaired.person_id = person;
+  event_.timing.estimator_ms += ms_since(start);
 }
 
 // The estimator's prediction shift_s after t; a joint it does not have (carried, repaired) moves
 // with the body (the mean displacement of the trunk joints it has). The predicted pose's parts
 // grow by the prediction's uncertainty (uncertainty_margin.hpp).
 void Monitor::predict_from_estimate(double t) noexcept {
+  const Clock::time_point start = Clock::now();
   estimator_->predict(t, settings_.prediction, predicted_estimate_);
   Eigen::Vector3d body = Eigen::Vector3d::Zero();
   int trunk = 0;
@@ -198,6 +201,7 @@ void Monitor::predict_from_estimate(double t) noexcept {
         predicted_estimate_.pose[j].observed() ? predicted_estimate_.pose[j].position : Eigen::Vector3d(event_.repaired[j].position + body);
   event_.uncertainty = uncertainty_margins(event_.repaired, predicted_frame_, predicted_estimate_, settings_.prediction);
   predicted_profile_.dimensions = grown_dimensions(settings_.profile.dimensions, event_.uncertainty);
+  event_.timing.estimator_ms += ms_since(start);
 }
 
 // v_r at full scale (the law scales it, reaction.hpp): a robot that follows a scale k moves at

@@ -92,6 +92,9 @@ struct FrameTiming {
   double sweep_ms = 0.0;
   double check_ms = 0.0;
   double total_ms = 0.0;
+  /// PredictionMode::Estimator: the estimator's part of the cycle (the frame's update, the estimate,
+  /// the prediction and its margins), already inside filter_repair_ms and sweep_ms.
+  double estimator_ms = 0.0;
 };
 
 /// Everything the monitor says about one frame (or one tick without a frame).
