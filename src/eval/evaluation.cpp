@@ -228,6 +228,15 @@ constexpr ValueRange kNoiseScaleRange{0.0, 10.0, ""};
 constexpr std::size_t kMaxDitherRuns = 1000;  // per location: 1000 × 5 locations is hours already
 constexpr std::size_t kMaxDitherVariants = 8;
 
+// A variant's `prediction` (unset when absent).
+std::optional<PredictionMode> read_prediction_mode(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
+  if (!v["prediction"]) return std::nullopt;
+  PredictionMode mode{};
+  if (!prediction_mode_from_name(y.as<std::string>(v["prediction"], base + ".prediction", "a prediction mode"), mode))
+    throw InputError(y.file(), y.line(v["prediction"]), base + ".prediction", "expected paper, none, constant-velocity or estimator");
+  return mode;
+}
+
 // One camera of a tracker variant: its pose, noise scale, dropout and wild points.
 TrackerModel read_variant_camera(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
   TrackerModel m;
@@ -271,12 +280,7 @@ Suite load_suite(const std::filesystem::path& path) {
       const YAML::Node v = y.section(t[i], base);
       TrackerVariant tv;
       tv.name = y.as<std::string>(y.require(v, "name", base + ".name"), base + ".name", "a string");
-      if (v["prediction"]) {
-        PredictionMode mode{};
-        if (!prediction_mode_from_name(y.as<std::string>(v["prediction"], base + ".prediction", "a prediction mode"), mode))
-          throw InputError(file, y.line(v["prediction"]), base + ".prediction", "expected paper, none, constant-velocity or estimator");
-        tv.prediction = mode;
-      }
+      tv.prediction = read_prediction_mode(y, v, base);
       if (const YAML::Node seeds = y.list(v["seeds"], base + ".seeds")) {
         if (const YAML::Node cams = y.list(v["cameras"], base + ".cameras")) {
           if (v["camera"] || v["look_at"])
@@ -338,12 +342,7 @@ Suite load_suite(const std::filesystem::path& path) {
             if (dv.cameras < 1 || dv.cameras > kMaxDitherCameras)
               throw InputError(file, y.line(v["cameras"]), base + ".cameras", "must lie in [1, " + std::to_string(kMaxDitherCameras) + "]");
           }
-          if (v["prediction"]) {
-            PredictionMode mode{};
-            if (!prediction_mode_from_name(y.as<std::string>(v["prediction"], base + ".prediction", "a prediction mode"), mode))
-              throw InputError(file, y.line(v["prediction"]), base + ".prediction", "expected paper, none, constant-velocity or estimator");
-            dv.prediction = mode;
-          }
+          dv.prediction = read_prediction_mode(y, v, base);
           if (dv.cameras > 1 && dv.prediction.value_or(PredictionMode::Estimator) != PredictionMode::Estimator)
             throw InputError(file, y.line(v), base + ".prediction", "several cameras are fused by the estimator");
           if (dv.cameras > 1) dv.prediction = PredictionMode::Estimator;

@@ -19,21 +19,6 @@
 namespace sweepwatch {
 namespace {
 
-// A camera of the walk with Gaussian noise only (no occlusion, dropout or wild points), `scale`
-// times the simulator's default noise, its first frame `offset_s` after the clip's start.
-TrackerModel noisy_camera(std::uint32_t id, double scale, std::uint64_t seed, double offset_s) {
-  TrackerModel m;
-  m.camera_id = id;
-  m.seed = seed;
-  m.start_offset_s = offset_s;
-  m.occlusion = false;
-  m.dropout_probability = 0.0;
-  m.noise_torso_m *= scale;
-  m.noise_limb_m *= scale;
-  m.noise_extremity_m *= scale;
-  return m;
-}
-
 MonitorSettings fusing_settings(const std::vector<TrackerModel>& cameras) {
   MonitorSettings s;
   s.prediction.mode = PredictionMode::Estimator;
@@ -91,7 +76,7 @@ std::vector<CameraDelivery> walk_seen_by(const std::vector<TrackerModel>& camera
 }
 
 TEST(EstimatorMonitor, TwoCamerasWithDifferentNoiseFusedGiveALowerErrorThanEachAlone) {
-  const std::vector<TrackerModel> cams = {noisy_camera(0, 1.0, 21, 0.0), noisy_camera(1, 1.8, 22, 0.018)};
+  const std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 21, 0.0), test::plain_camera(1, 1.8, 22, 0.018)};
   const std::vector<CameraDelivery> in = walk_seen_by(cams);
   const PoseError fused = present_pose_error(cams, in, [](const SkeletonFrame&) { return true; }, kLimbs);
   const PoseError a = present_pose_error(cams, in, [](const SkeletonFrame& f) { return f.camera_id == 0; }, kLimbs);
@@ -107,8 +92,8 @@ TEST(EstimatorMonitor, TwoCamerasWithDifferentNoiseFusedGiveALowerErrorThanEachA
 
 TEST(EstimatorMonitor, ACameraWithAConstantTenCentimetreBiasOnOneJointIsOutvoted) {
   // Three cameras; camera 2 reports the right elbow 10 cm off along x in every frame.
-  const std::vector<TrackerModel> cams = {noisy_camera(0, 1.0, 31, 0.0), noisy_camera(1, 1.0, 32, 0.011),
-                                          noisy_camera(2, 1.0, 33, 0.022)};
+  const std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 31, 0.0), test::plain_camera(1, 1.0, 32, 0.011),
+                                          test::plain_camera(2, 1.0, 33, 0.022)};
   std::vector<CameraDelivery> in = walk_seen_by(cams);
   for (CameraDelivery& d : in)
     if (d.frame.camera_id == 2 && d.frame[Joint::RElbow].observed()) d.frame[Joint::RElbow].position.x() += 0.10;
@@ -129,7 +114,7 @@ TEST(EstimatorMonitor, ACameraWithAConstantTenCentimetreBiasOnOneJointIsOutvoted
 }
 
 TEST(EstimatorMonitor, AJointHiddenFromCameraAAndSeenByCameraBStaysObserved) {
-  const std::vector<TrackerModel> cams = {noisy_camera(0, 1.0, 41, 0.0), noisy_camera(1, 1.0, 42, 0.018)};
+  const std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 41, 0.0), test::plain_camera(1, 1.0, 42, 0.018)};
   std::vector<CameraDelivery> in = walk_seen_by(cams);
   for (CameraDelivery& d : in)
     if (d.frame.camera_id == 0) d.frame.clear(Joint::RWrist);

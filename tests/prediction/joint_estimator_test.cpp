@@ -17,21 +17,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// A camera of the walk with only Gaussian noise (no occlusion, dropout or wild points), its noise
-// `scale` times the simulator's default.
-TrackerModel plain_camera(std::uint32_t id, double scale, std::uint64_t seed, double offset_s = 0.0) {
-  TrackerModel m;
-  m.camera_id = id;
-  m.seed = seed;
-  m.start_offset_s = offset_s;
-  m.occlusion = false;
-  m.dropout_probability = 0.0;
-  m.noise_torso_m *= scale;
-  m.noise_limb_m *= scale;
-  m.noise_extremity_m *= scale;
-  return m;
-}
-
 CameraNoise noise_of(const TrackerModel& m) { return CameraNoise{{m.noise_torso_m, m.noise_limb_m, m.noise_extremity_m}}; }
 
 EstimatorSettings settings_for(const std::vector<TrackerModel>& cameras) {
@@ -202,7 +187,7 @@ TEST(JointEstimator, TwoCamerasWithDifferentNoiseFusedBeatEachAlone) {
   // Over five seeds: camera A with the default noise, camera B with 1.8× it, at other phases.
   double fused_sum = 0.0, a_sum = 0.0, b_sum = 0.0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const std::vector<TrackerModel> cams = {plain_camera(0, 1.0, seed), plain_camera(1, 1.8, seed + 100, 0.013)};
+    const std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, seed), test::plain_camera(1, 1.8, seed + 100, 0.013)};
     const std::vector<CameraDelivery> in = deliveries(cams);
     JointEstimator fused(settings_for(cams));
     JointEstimator a_alone(settings_for(cams));
@@ -225,7 +210,7 @@ TEST(JointEstimator, TwoCamerasWithDifferentNoiseFusedBeatEachAlone) {
 TEST(JointEstimator, ACameraWithAConstantBiasOnOneJointIsOutvoted) {
   // Three cameras; camera 2 reports the right elbow 10 cm off along x, always. Without the gate the
   // fused elbow is pulled by about a third of that; with it, camera 2's elbow is gated.
-  const std::vector<TrackerModel> cams = {plain_camera(0, 1.0, 11), plain_camera(1, 1.0, 12, 0.011), plain_camera(2, 1.0, 13, 0.022)};
+  const std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 11), test::plain_camera(1, 1.0, 12, 0.011), test::plain_camera(2, 1.0, 13, 0.022)};
   std::vector<CameraDelivery> in = deliveries(cams);
   std::size_t biased_elbows = 0;
   for (CameraDelivery& d : in)
@@ -249,7 +234,7 @@ TEST(JointEstimator, ACameraWithAConstantBiasOnOneJointIsOutvoted) {
 }
 
 TEST(JointEstimator, AWildPointIsGatedAndCountedForItsCamera) {
-  const std::vector<TrackerModel> cams = {plain_camera(0, 1.0, 3), plain_camera(1, 1.0, 4, 0.017)};
+  const std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 3), test::plain_camera(1, 1.0, 4, 0.017)};
   std::vector<CameraDelivery> in = deliveries(cams);
   JointEstimator est(settings_for(cams));
   std::array<Eigen::Vector3d, kJointCount> truth;
@@ -274,7 +259,7 @@ TEST(JointEstimator, AWildPointIsGatedAndCountedForItsCamera) {
 }
 
 TEST(JointEstimator, AJointHiddenFromOneCameraAndSeenByTheOtherStaysObserved) {
-  const std::vector<TrackerModel> cams = {plain_camera(0, 1.0, 5), plain_camera(1, 1.0, 6, 0.018)};
+  const std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 5), test::plain_camera(1, 1.0, 6, 0.018)};
   const std::vector<CameraDelivery> in = deliveries(cams);
   const auto hide_from_a = [](SkeletonFrame& f) {
     if (f.camera_id == 0) f.clear(Joint::RWrist);
@@ -295,7 +280,7 @@ TEST(JointEstimator, AJointHiddenFromOneCameraAndSeenByTheOtherStaysObserved) {
 }
 
 TEST(JointEstimator, ASilentCameraDegradesTheEstimateWithoutLosingAJoint) {
-  const std::vector<TrackerModel> cams = {plain_camera(0, 1.0, 7), plain_camera(1, 1.0, 8, 0.018)};
+  const std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 7), test::plain_camera(1, 1.0, 8, 0.018)};
   const std::vector<CameraDelivery> in = deliveries(cams);
   const double silent_from = test::cmu_walk().frames.front().timestamp + 1.2;
   const auto b_falls_silent = [&](SkeletonFrame& f) { return f.camera_id == 0 || f.timestamp < silent_from; };
@@ -312,7 +297,7 @@ TEST(JointEstimator, ASilentCameraDegradesTheEstimateWithoutLosingAJoint) {
 }
 
 TEST(JointEstimator, ACoastingJointGrowsItsVarianceAndEndsMissing) {
-  const std::vector<TrackerModel> cams = {plain_camera(0, 1.0, 9)};
+  const std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 9)};
   const std::vector<CameraDelivery> in = deliveries(cams);
   EstimatorSettings s = settings_for(cams);
   JointEstimator est(s);
@@ -390,7 +375,7 @@ TEST(JointEstimator, ALateCameraUpdatesOutOfSequenceAndStillHelps) {
   // Camera 1 delivers 30 ms late, so its frames arrive after newer frames of camera 0: each is used
   // out of sequence, and the two together still beat camera 0 alone. (At 60 ms late they do not:
   // the out-of-sequence update's approximation, docs/DESIGN.md, "Joint estimator".)
-  std::vector<TrackerModel> cams = {plain_camera(0, 1.0, 21), plain_camera(1, 1.0, 22, 0.018)};
+  std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 21), test::plain_camera(1, 1.0, 22, 0.018)};
   cams[1].latency_s = 0.030;
   const std::vector<CameraDelivery> in = deliveries(cams);
   JointEstimator fused(settings_for(cams));

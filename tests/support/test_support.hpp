@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "sweepwatch/io/bvh.hpp"
+#include "sweepwatch/sim/tracker_simulator.hpp"
 #include "sweepwatch/skeleton/skeleton_frame.hpp"
 
 namespace sweepwatch::test {
@@ -59,6 +60,21 @@ inline std::string read_file(const std::filesystem::path& p) {
 inline const Recording& cmu_walk() {
   static const Recording r = read_bvh(data_file("mocap/cmu/07_01.bvh"));
   return r;
+}
+
+/// A simulated camera with Gaussian noise only (no occlusion, dropout or wild points), its noise
+/// `scale` times the simulator's default, its first frame `offset_s` after the clip's start.
+inline TrackerModel plain_camera(std::uint32_t id, double scale, std::uint64_t seed, double offset_s = 0.0) {
+  TrackerModel m;
+  m.camera_id = id;
+  m.seed = seed;
+  m.start_offset_s = offset_s;
+  m.occlusion = false;
+  m.dropout_probability = 0.0;
+  m.noise_torso_m *= scale;
+  m.noise_limb_m *= scale;
+  m.noise_extremity_m *= scale;
+  return m;
 }
 
 }  // namespace sweepwatch::test
