@@ -36,8 +36,9 @@ struct PredictionSettings {
   /// Estimator: the predicted pose's parts grow by this many standard deviations of the predicted
   /// position (uncertainty_margin.hpp) ...
   double uncertainty_sigmas = 2.0;
-  /// ... by at most this much (m); 0 turns the margin off.
-  double max_uncertainty_margin_m = 0.05;
+  /// ... by at most this much (m); 0 turns the margin off. 0.10: below it the margin follows σ
+  /// (docs/DESIGN.md 6.9 measures 0, 0.02, 0.05 and 0.10 in the dither test).
+  double max_uncertainty_margin_m = 0.10;
 };
 
 const char* to_string(PredictionMode m) noexcept;
