@@ -4,8 +4,9 @@
 // reason, speed scale, contact time, body part, link, location, colliding voxel count); the
 // bundled scenarios and the placements also in the closed loop (the robot on its schedule clock).
 // The full sweep of a solid body costs tens of milliseconds a frame, so ctest runs every bundled
-// scenario both ways, every sixth suite run and four placements; SWEEPWATCH_EQUIVALENCE=all runs
-// every one (42 suite runs, 12 placements: about 25 minutes on two cores).
+// scenario both ways, every eleventh suite run (a stride that meets every tracker) and four
+// placements; SWEEPWATCH_EQUIVALENCE=all runs every one (84 suite runs, 12 placements: about an
+// hour on two cores).
 
 #include <cstdlib>
 #include <random>
@@ -87,12 +88,12 @@ const Suite& suite() {
 class CheckDrivenSuiteRun : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(CheckDrivenSuiteRun, EvaluationRunGivesTheFullSweepsEvents) {
-  ASSERT_EQ(suite().runs.size(), 42U) << "the suite changed: adjust the instantiation below";
-  if (GetParam() % 6 != 0 && !every_case()) GTEST_SKIP() << "every sixth run by default; SWEEPWATCH_EQUIVALENCE=all runs it";
+  ASSERT_EQ(suite().runs.size(), 84U) << "the suite changed: adjust the instantiation below";
+  if (GetParam() % 11 != 0 && !every_case()) GTEST_SKIP() << "every eleventh run by default; SWEEPWATCH_EQUIVALENCE=all runs it";
   (void)expect_same_events(load_suite_run(suite().runs[GetParam()]));
 }
 
-INSTANTIATE_TEST_SUITE_P(Suite, CheckDrivenSuiteRun, ::testing::Range<std::size_t>(0, 42));
+INSTANTIATE_TEST_SUITE_P(Suite, CheckDrivenSuiteRun, ::testing::Range<std::size_t>(0, 84));
 
 // People moved at random around their scenario's place (up to 35 cm each way, so that many pass
 // close to or through the links), through each tracker of the suite with fresh seeds.
