@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # sweepwatch_test(NAME [SERIAL] source...) — one GoogleTest executable, each test registered with
 # ctest and labelled with the executable's name (`ctest -L test_sweep`; the sanitizer job's CI scope
-# uses it). SERIAL: its tests run alone (they time processes across network namespaces).
+# uses it). SERIAL: its tests run alone (they share a DDS domain, or time processes across
+# network namespaces).
 function(sweepwatch_test name)
   cmake_parse_arguments(PARSE_ARGV 1 opt "SERIAL" "" "")
   set(serial "")
@@ -62,7 +63,7 @@ sweepwatch_test(test_net
   net/verdict_datagram_test.cpp)
 # The DDS transport: the CDR bytes of the ROS 2-shaped types against bytes worked out by hand,
 # and the transport in one process on loopback (DDS domain 151).
-sweepwatch_test(test_dds
+sweepwatch_test(test_dds SERIAL  # its transport tests share one DDS domain: one at a time
   dds/cdr_bytes_test.cpp
   dds/dds_transport_test.cpp)
 target_link_libraries(test_dds PRIVATE sweepwatch::dds)

@@ -82,7 +82,7 @@ TEST(RunTargets, TheReportJudgesEveryRun) {
   touched.min_distance_m = -0.04;
   touched.robot_margin_m = 0.05;
   touched.outcome = RunOutcome::Missed;
-  const std::string md = write_report(dir.path(), "t", {near_stop, touched}, std::nullopt);
+  const std::string md = write_report(dir.path(), "t", {near_stop, touched}, {});
   const std::string csv = test::read_file(dir / "runs.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_NE(header.find(",target_no_contact_while_moving,target_no_missed_contact,target_no_stop_when_clear,target_productivity"),
