@@ -17,8 +17,9 @@ double ms_since(Clock::time_point t0) noexcept {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// Workspace for a human sweep: at 10 mm two poses with caps take ~32 k voxels, a walker
-// predicted 0.5 s ahead up to ~140 k; room for 256 k, scaled with the grid (area ∝ 1/h²).
+// Workspace for a human sweep: room for 256 k voxels at 10 mm (the check-driven sweep fills the
+// part near the robot; the whole solid of a walker 0.5 s ahead is more and grows the volume),
+// scaled with the grid (area ∝ 1/h²).
 // The dense index of the human sweep: 2^22 cells (32 MiB), a 1.6 m cube at 10 mm — a person and
 // half a second of motion. A larger box (a finer grid, a faster person) falls back to hashing.
 constexpr std::size_t kDenseCells = std::size_t{1} << 22;

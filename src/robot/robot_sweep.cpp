@@ -273,7 +273,7 @@ SweepStatus sweep_robot_task(const RobotCapsules& robot, const RobotTask& task, 
   // the hash table does not grow (rehashing all it holds) while it is filled.
   std::size_t intervals = 0;
   for (const Filled& f : filled) intervals += f.intervals.size();
-  out.reserve(out.voxel_count() + intervals, out.interval_count() + intervals);
+  out.reserve(out.voxel_count() + intervals, out.node_count() + intervals);
   for (Filled& f : filled) {
     if (!f.ok) return SweepStatus::PatchTooLarge;
     for (const auto& [key, interval] : f.intervals) out.add_interval(key, interval);

@@ -99,6 +99,13 @@ void trace_wedge_tiles(const WedgeGrid& g, const SweepFilter& f, std::uint32_t t
   }
 }
 
+// Traces one material point's path from p0 at t0 to p1 at t1 into `out` (the spans a tile kept).
+auto path_tracer(SweptVolume& out, std::uint32_t label, double t0, double t1, const SweepOptions& o) noexcept {
+  return [&out, label, t0, t1, &o](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, PathSpans spans = PathSpans{}) {
+    out.add_path(p0, p1, t0, t1, label, o.max_stretch_s, spans);
+  };
+}
+
 // Work of a primitive of `points` material points whose farthest one travels `travel`.
 double work_of(double points, double travel, double spacing) noexcept { return points * static_cast<double>(samples_for(travel, spacing)); }
 
@@ -111,9 +118,7 @@ bool add_patch(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen
   const PatchGrid g{a0, b0, a1, b1, samples_for(std::max((b0 - a0).norm(), (b1 - a1).norm()), h)};
   if (work_of(g.n_s, std::max((a1 - a0).norm(), (b1 - b0).norm()), h) > o.max_samples_per_primitive) return false;
   const std::uint32_t first = 0, end = trace_end ? g.n_s : g.n_s - 1;
-  auto trace = [&out, label, t0, t1, &o](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, PathSpans spans = PathSpans{}) {
-    out.add_path(p0, p1, t0, t1, label, o.max_stretch_s, spans);
-  };
+  auto trace = path_tracer(out, label, t0, t1, o);
   if (filter != nullptr && filter->tile_samples() > 0) {
     trace_patch_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * h, t0, t1, first, end, trace);
   } else if (filter == nullptr || filter->keep(box_of({a0, b0, a1, b1}, t0, t1))) {
@@ -141,9 +146,7 @@ bool add_solid(const CurveSet& c0, const CurveSet& c1, const Curve& curve, doubl
     if (!wedge_grid(centre0, c0.points[i], c0.points[j], centre1, c1.points[i], c1.points[j], out.spacing(), o.max_samples_per_primitive, g))
       return false;
     const std::uint32_t label = c0.labels[i];
-    auto trace = [&out, label, t0, t1, &o](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, PathSpans spans = PathSpans{}) {
-    out.add_path(p0, p1, t0, t1, label, o.max_stretch_s, spans);
-  };
+    auto trace = path_tracer(out, label, t0, t1, o);
     if (filter != nullptr && filter->tile_samples() > 0) {
       trace_wedge_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * out.spacing(), t0, t1, 0, g.n_l, 0.0, 1.0, trace);
     } else if (filter == nullptr || filter->keep(box_of({centre0, c0.points[i], c0.points[j], centre1, c1.points[i], c1.points[j]}, t0, t1))) {

@@ -127,7 +127,8 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
   const double span = t1 - t0;
   const double travel = (x1 - x0).norm();  // in grid spacings
   const double stretch = travel > 0.0 ? std::min(0.5 * span / travel, max_stretch_s) : 0.0;
-  const std::uint64_t all = spans.count >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << spans.count) - 1;
+  spans.count = std::clamp<std::uint32_t>(spans.count, 1, 64);
+  const std::uint64_t all = spans.count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << spans.count) - 1;
   const bool every_span = (spans.kept & all) == all;
   const double stretch_u = span > 0.0 ? stretch / span : 0.0;
   // The voxel v from u_enter to u_leave (of the line's parameter), if its stretched stay reaches a kept span.

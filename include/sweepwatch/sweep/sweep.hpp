@@ -41,7 +41,9 @@ struct SpaceTimeBox {
 
 /// Decides, per patch and wedge, whether a sweep samples it: the broad phase of the
 /// check-driven sweep (docs/DESIGN.md 6.3). A primitive whose box it refuses is skipped whole,
-/// its samples never reach the volume; every other sample is emitted exactly as without a filter.
+/// its samples never reach the volume; every other stay is added exactly as without a filter. (A
+/// voxel's list then equals the full sweep's wherever the robot may be only in a volume without a
+/// merge gap, as the monitor's human sweep is: a gap could be bridged across a dropped stay.)
 class SweepFilter {
  public:
   virtual ~SweepFilter() = default;
@@ -103,7 +105,7 @@ struct PatchGrid {
 ///   W(λ, s, v) = c(v) + λ·((1 − s)·a(v) + s·b(v) − c(v)),   c(v) = (1 − v)·c0 + v·c1, a and b alike,
 /// at t0 + v·(t1 − t0). Ring il has λ = il / (n_l − 1) from the centroid (λ = 0) out to the
 /// segment (λ = 1); its samples are at s = is / (n_s(il) − 1) for is < n_s(il) − 1 — the one at
-/// s = 1 lies on the next wedge's spoke, which samples it. Neighbours are less than a spacing
+/// s = 1 lies on the next wedge's spoke, which samples that spoke (at its own rings). Neighbours are less than a spacing
 /// apart at every instant. W is multilinear in (λ, s, v), so a block of rings × a range of s over
 /// a span of v lies in the hull of its eight corners (the check-driven tiles rely on it).
 struct WedgeGrid {
@@ -156,7 +158,8 @@ SweepStatus sweep_between(const CurveSet& c0, double t0, const CurveSet& c1, dou
 ///
 /// The interior is the paper's gap: it gives the body's surface times and its interior none. Here
 /// the solid moves with its curves, so every voxel holds every instant the body (surface or
-/// interior) occupies it, and exceeds those instants by at most one sub-step (docs/DESIGN.md 6.3).
+/// interior) occupies it, and exceeds those instants by at most the stretch (the time to move half
+/// a spacing, at most SweepOptions::max_stretch_s; docs/DESIGN.md 6.3).
 SweepStatus sweep_sequence(std::span<const CurveSet> poses, std::span<const double> times, const SweepOptions& options,
                            SweptVolume& out, const SweepFilter* filter = nullptr) noexcept;
 

@@ -29,7 +29,8 @@ struct VoxelKeyHash {
   }
 };
 
-/// Which of `count` equal spans of a path's time (from its start) to keep: bit k for span k.
+/// Which of `count` (1–64; more are read as 64) equal spans of a path's time (from its start) to
+/// keep: bit k for span k.
 struct PathSpans {
   std::uint32_t count = 1;
   std::uint64_t kept = 1;
@@ -43,7 +44,7 @@ struct OccupancyInterval {
 };
 
 /// Voxels with occupancy intervals. Intervals of one voxel that overlap, touch (to within
-/// kTouchTolerance_s, so that round-off between sample rows never splits an interval) or come
+/// kTouchTolerance_s, so that round-off between a path's stays never splits an interval) or come
 /// closer than `merge_gap_s` are merged into one, labelled with the earliest beginning's label
 /// (the smaller on a tie): a voxel's list is the same whatever order its intervals arrive in. Sized once (reserve()), then cleared and
 /// refilled without allocation.
@@ -125,6 +126,8 @@ class SweptVolume {
 
   [[nodiscard]] std::size_t voxel_count() const noexcept { return index_.size() + dense_voxels_.size(); }
   [[nodiscard]] std::size_t interval_count() const noexcept { return intervals_; }
+  /// Interval nodes stored, including those merged into another since (what reserve() must hold).
+  [[nodiscard]] std::size_t node_count() const noexcept { return nodes_.size(); }
   [[nodiscard]] std::size_t samples() const noexcept { return samples_; }
   [[nodiscard]] std::size_t rejected_samples() const noexcept { return rejected_; }
   [[nodiscard]] bool empty() const noexcept { return voxel_count() == 0; }
@@ -180,8 +183,8 @@ class SweptVolume {
   tsl::robin_map<VoxelKey, std::uint32_t, VoxelKeyHash> index_;
   std::vector<Node> nodes_;  // a node merged into another stays here, in no list
   std::size_t intervals_ = 0;  // nodes in lists
-  // Direct-mapped cache in front of the hash table: neighbouring samples (along a row, and in
-  // the next row) mostly land in voxels seen a moment ago, and find their interval here.
+  // Direct-mapped cache in front of the hash table: neighbouring stays (along a path, and of the
+  // next path) mostly land in voxels seen a moment ago, and find their interval here.
   struct CacheSlot {
     VoxelKey key = 0;
     std::uint32_t node = kNone;
