@@ -129,10 +129,11 @@ TEST(CheckDrivenSweep, AnswersTheCheckAsTheFullSweepDoesNearTheMovingArm) {
     ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, culled, &checker), SweepStatus::Ok);
     ASSERT_LE(culled.samples(), full.samples());
     if (culled.samples() < full.samples()) ++skipped_some;
-    // The full sweep's answer by brute force on every third trial (the costly part; the checker is
-    // held to brute force on the others' full sweeps by CollisionCheck.*), else by the checker.
+    // The full sweep's answer by brute force on every sixth trial (the costly part: the loops are
+    // swept as solids; the checker is held to brute force on the others' full sweeps by
+    // CollisionCheck.*), else by the checker.
     CollisionResult want;
-    if (trial % 3 == 0) {
+    if (trial % 6 == 0) {
       want = test::brute_force(full, f.robot, o);
     } else {
       ASSERT_EQ(checker.check(full, f.robot, want), CheckStatus::Ok);

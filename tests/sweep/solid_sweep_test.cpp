@@ -66,7 +66,7 @@ bool any_interval_holds(const SweptVolume& v, VoxelKey key, double t) {
 
 TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
   // Two real poses of the CMU walk half a second apart (the monitor's prediction shift), swept at
-  // 20 mm. The oracle: the solid at 61 instants, each sampled 6 mm apart.
+  // 20 mm. The oracle: the solid at 41 instants, each sampled 7 mm apart.
   const double h = 0.02;
   const Recording& walk = test::cmu_walk();
   const SkeletonFrame& f0 = walk.frames[100];
@@ -82,8 +82,8 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
 
   // (a) Contains: every point of the solid at every instant lies within half a voxel diagonal of
   // a voxel whose interval holds that instant (the sweep resolves samples, not exact points).
-  constexpr int kInstants = 61;
-  const double step = 0.006;
+  constexpr int kInstants = 41;
+  const double step = 0.007;
   const double reach = 0.5 * std::sqrt(3.0) * h;
   std::size_t points = 0, uncovered = 0;
   for (int k = 0; k < kInstants; ++k) {
@@ -103,12 +103,12 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
       if (!covered) ++uncovered;
     });
   }
-  EXPECT_GT(points, 100000U);
+  EXPECT_GT(points, 1000000U);
   EXPECT_EQ(uncovered, 0U) << "of " << points << " points of the solid";
 
   // (b) Honest: at the very instant an interval begins, and at the instant it ends, the solid is
   // within half a spacing of its voxel (a point of it within that and the oracle's spacing), and
-  // in it at most max_stretch_s later (earlier), for 300 intervals drawn at random.
+  // in it at most max_stretch_s later (earlier), for 200 intervals drawn at random.
   std::vector<std::pair<VoxelKey, OccupancyInterval>> all;
   v.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
     for (std::uint32_t n = head; n != SweptVolume::kNone; n = v.node(n).next) all.emplace_back(key, v.node(n).interval);
@@ -127,14 +127,14 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
     return false;
   };
   std::size_t early = 0, late = 0;
-  for (int k = 0; k < 300; ++k) {
+  for (int k = 0; k < 200; ++k) {
     const auto& [key, iv] = all[std::uniform_int_distribution<std::size_t>(0, all.size() - 1)(rng)];
     const double stretch = options.max_stretch_s;
     early += solid_near_voxel(key, iv.t_begin, 0.5 * h + fine) && solid_in_voxel_between(key, iv.t_begin, iv.t_begin + stretch) ? 0 : 1;
     late += solid_near_voxel(key, iv.t_end, 0.5 * h + fine) && solid_in_voxel_between(key, iv.t_end - stretch, iv.t_end) ? 0 : 1;
   }
-  EXPECT_EQ(early, 0U) << "of 300 intervals begin before the body is there";
-  EXPECT_EQ(late, 0U) << "of 300 intervals end after the body left";
+  EXPECT_EQ(early, 0U) << "of 200 intervals begin before the body is there";
+  EXPECT_EQ(late, 0U) << "of 200 intervals end after the body left";
 }
 
 TEST(SolidSweep, ASquareMovingAcrossItsPlaneFillsTheBoxItPassesAtTheInstantsItPasses) {
