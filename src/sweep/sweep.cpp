@@ -117,12 +117,12 @@ bool add_patch(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen
   const double h = out.spacing();
   const PatchGrid g{a0, b0, a1, b1, samples_for(std::max((b0 - a0).norm(), (b1 - a1).norm()), h)};
   if (work_of(g.n_s, std::max((a1 - a0).norm(), (b1 - b0).norm()), h) > o.max_samples_per_primitive) return false;
-  const std::uint32_t first = 0, end = trace_end ? g.n_s : g.n_s - 1;
+  const std::uint32_t end = trace_end ? g.n_s : g.n_s - 1;
   auto trace = path_tracer(out, label, t0, t1, o);
   if (filter != nullptr && filter->tile_samples() > 0) {
-    trace_patch_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * h, t0, t1, first, end, trace);
+    trace_patch_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * h, t0, t1, 0, end, trace);
   } else if (filter == nullptr || filter->keep(box_of({a0, b0, a1, b1}, t0, t1))) {
-    for (std::uint32_t is = first; is < end; ++is) trace(g.point(is, false), g.point(is, true));
+    for (std::uint32_t is = 0; is < end; ++is) trace(g.point(is, false), g.point(is, true));
   }
   return true;
 }

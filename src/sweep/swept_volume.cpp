@@ -81,14 +81,7 @@ void SweptVolume::add(const Eigen::Vector3d& p, double t_begin, double t_end, st
     ++rejected_;  // also NaN
     return;
   }
-  ++samples_;
-  const Eigen::Vector3i v(floor_to_int(x), floor_to_int(y), floor_to_int(z));  // = voxel_of()
-  if (const std::size_t c = dense_index(v); c != kOutside) {
-    merge_dense(c, v, {t_begin, t_end, label}, true);
-    return;
-  }
-  if (drop_outside_dense_) return;
-  merge_into(pack_voxel(v.x(), v.y(), v.z()), {t_begin, t_end, label});
+  add_voxel(Eigen::Vector3i(floor_to_int(x), floor_to_int(y), floor_to_int(z)), {t_begin, t_end, label});  // = voxel_of()
 }
 
 void SweptVolume::add_voxel(const Eigen::Vector3i& v, const OccupancyInterval& iv) noexcept {
