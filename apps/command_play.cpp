@@ -30,6 +30,7 @@ struct Args {
   double lead_s = 0.2;
   double robot_until_s = std::numeric_limits<double>::infinity();
   double discovery_s = 10.0;
+  double delivery_s = 5.0;
   std::string only;  // "cameras" or "robot": play one host's part of the cell (empty: both)
   DdsNetworkArgs dds;
 };
@@ -72,9 +73,12 @@ int play(const Args& a) {
     stamped.timestamp = epoch + f.timestamp;
     failed += sender->send(stamped, ++frame_seq) ? 0 : 1;
   }
+  // Over DDS what a reader missed is resent until it acknowledges: exiting at once would lose it.
+  const bool delivered = sender->wait_until_delivered(a.delivery_s);
   std::cout << s.name << ": sent " << frame_seq << " frames and " << state_seq << " robot states to " << to_string(to) << ", "
-            << failed << " sends failed\n";
-  return 0;
+            << failed << " sends failed" << (delivered ? "" : ", not all acknowledged") << "\n";
+  if (!delivered) std::cerr << "play: not every frame and robot state was acknowledged within " << a.delivery_s << " s" << std::endl;
+  return delivered ? 0 : 1;
 }
 
 }  // namespace
@@ -88,6 +92,9 @@ Command add_play_command(CLI::App& program) {
   cmd->add_option("--robot-until", a->robot_until_s, "stop sending joint states this many seconds after the first frame (the frames go on)")
       ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--discovery", a->discovery_s, "over DDS: how long to wait for the monitor's readers before giving up, s")
+      ->check(CLI::Range(0.1, 600.0))
+      ->capture_default_str();
+  cmd->add_option("--delivery", a->delivery_s, "over DDS: how long to wait at the end until the monitor acknowledged everything sent, s")
       ->check(CLI::Range(0.1, 600.0))
       ->capture_default_str();
   cmd->add_option("--only", a->only, "send only the camera frames or only the robot's joint states (a camera host's or the robot host's part)")

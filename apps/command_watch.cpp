@@ -26,6 +26,8 @@
 namespace sweepwatch::app {
 namespace {
 
+constexpr int kMaxDrainedAtStop = 10000;
+
 struct Args {
   std::string cell;
   std::string events;  // JSON Lines, every published verdict
@@ -119,6 +121,19 @@ int watch(const Args& a) {
     if (events.is_open()) events << format_event(e) << '\n';
   };
   InboundMessage message;
+  // One message (or none within `timeout_s`) through the watch; false when none came.
+  const auto receive = [&](double timeout_s) {
+    double arrival = 0.0;
+    DatagramRejection reason = DatagramRejection::BadJson;
+    switch (transport.input->poll(timeout_s, message, arrival, reason)) {
+      case InputPoll::Message:
+        if (const MonitorEvent* e = w.on_message(message, arrival)) publish(*e);
+        return true;
+      case InputPoll::Rejected: w.on_rejected(reason); return true;
+      case InputPoll::Idle: return false;
+    }
+    return false;
+  };
   while (!stop_requested()) {
     const double now = shared_clock_now_s();
     const double due = w.next_heartbeat_s();
@@ -126,15 +141,11 @@ int watch(const Args& a) {
       publish(w.heartbeat(now));
       continue;
     }
-    double arrival = 0.0;
-    DatagramRejection reason = DatagramRejection::BadJson;
-    switch (transport.input->poll(due - now, message, arrival, reason)) {
-      case InputPoll::Message:
-        if (const MonitorEvent* e = w.on_message(message, arrival)) publish(*e);
-        break;
-      case InputPoll::Rejected: w.on_rejected(reason); break;
-      case InputPoll::Idle: break;
-    }
+    (void)receive(due - now);  // idle or not, the loop goes on to the next heartbeat
+  }
+  // What had arrived when the stop came is judged and published too (bounded: a flood cannot
+  // hold the shutdown).
+  for (int drained = 0; drained < kMaxDrainedAtStop && receive(0.0); ++drained) {
   }
   events.flush();
   print_summary(std::cout, cell, w, transport.udp_input ? transport.udp_input->kernel_drops() : 0);

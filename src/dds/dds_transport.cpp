@@ -1,5 +1,6 @@
 #include "sweepwatch/dds/dds_transport.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -150,6 +151,17 @@ bool DdsLiveSender::send(const JointStateMessage& state, std::uint64_t) noexcept
     return false;
   }
   return joint_states_->write(&joint_state_);
+}
+
+bool DdsLiveSender::wait_until_delivered(double timeout_s) noexcept {
+  const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
+  const auto acknowledged = [&](dds::DataWriter* w) {
+    const double left = std::max(0.0, std::chrono::duration<double>(deadline - SteadyClock::now()).count());
+    return w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(left)) == ReturnCode_t::RETCODE_OK;
+  };
+  const bool frames = acknowledged(frames_);
+  const bool joint_states = acknowledged(joint_states_);
+  return frames && joint_states;
 }
 
 DdsVerdictInput::DdsVerdictInput(std::uint32_t domain, const DdsNetwork& network)

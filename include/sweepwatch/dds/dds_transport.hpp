@@ -74,6 +74,8 @@ class DdsLiveSender final : public LiveSender {
   [[nodiscard]] bool wait_for_receiver(double timeout_s) noexcept override;
   [[nodiscard]] bool send(const SkeletonFrame& frame, std::uint64_t sequence) noexcept override;
   [[nodiscard]] bool send(const JointStateMessage& state, std::uint64_t sequence) noexcept override;
+  /// Until every matched reader acknowledged every frame and joint state written.
+  [[nodiscard]] bool wait_until_delivered(double timeout_s) noexcept override;
 
  private:
   DdsParticipant participant_;

@@ -51,6 +51,10 @@ class LiveSender {
   /// False when the send failed.
   [[nodiscard]] virtual bool send(const SkeletonFrame& frame, std::uint64_t sequence) noexcept = 0;
   [[nodiscard]] virtual bool send(const JointStateMessage& state, std::uint64_t sequence) noexcept = 0;
+  /// Waits up to `timeout_s` until every receiver acknowledged what was sent (DDS's reliable
+  /// writers resend what was lost until then: a sender that exits at once loses it); false on
+  /// timeout. UDP has no acknowledgement: true.
+  [[nodiscard]] virtual bool wait_until_delivered(double timeout_s) noexcept = 0;
 };
 
 /// What `listen` receives verdicts through.

@@ -46,6 +46,7 @@ class UdpLiveSender final : public LiveSender {
   /// Sends from an ephemeral port on 127.0.0.1 when `to` is on loopback, on any interface otherwise.
   explicit UdpLiveSender(const UdpEndpoint& to);
   [[nodiscard]] bool wait_for_receiver(double) noexcept override { return true; }
+  [[nodiscard]] bool wait_until_delivered(double) noexcept override { return true; }
   [[nodiscard]] bool send(const SkeletonFrame& frame, std::uint64_t sequence) noexcept override;
   [[nodiscard]] bool send(const JointStateMessage& state, std::uint64_t sequence) noexcept override;
 
