@@ -15,6 +15,9 @@ function(sweepwatch_test name)
   target_link_libraries(${name} PRIVATE sweepwatch::core GTest::gtest_main sweepwatch_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE SWEEPWATCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  if(SWEEPWATCH_SANITIZE)
+    target_compile_definitions(${name} PRIVATE SWEEPWATCH_TESTS_SANITIZED=1)  # sanitized_scale.hpp
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name} ${serial})
 endfunction()
 

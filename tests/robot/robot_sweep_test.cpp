@@ -16,6 +16,7 @@
 #include "sweepwatch/io/ply.hpp"
 #include "sweepwatch/robot/robot_sweep_cache.hpp"
 #include "robot_oracle.hpp"
+#include "sanitized_scale.hpp"
 #include "test_support.hpp"
 
 namespace sweepwatch {
@@ -141,7 +142,8 @@ TEST(RobotSolid, ASlowlyMovingLinksInteriorIsOccupiedWithoutAGap) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int always = 0, partly = 0;
-  for (int n = 0; n < 400; ++n) {
+  const int voxels = test::scaled(400, 150);
+  for (int n = 0; n < voxels; ++n) {
     const std::size_t body = 1 + n % 2;  // upper arm and forearm, the long links
     const double r = ur.link_radius_m[body];
     VoxelKey key = 0;
@@ -174,7 +176,7 @@ TEST(RobotSolid, ASlowlyMovingLinksInteriorIsOccupiedWithoutAGap) {
       EXPECT_TRUE(iv.t_begin <= 10.0 + last && iv.t_end >= 10.0 + first);
     }
   }
-  EXPECT_GT(always, 100);
+  EXPECT_GT(always, voxels / 4);
   EXPECT_GT(partly, 0);
 }
 

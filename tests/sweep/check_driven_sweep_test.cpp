@@ -9,6 +9,7 @@
 
 #include "brute_force_check.hpp"
 #include "robot_oracle.hpp"
+#include "sanitized_scale.hpp"
 #include "sweepwatch/collision/collision_check.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
 #include "sweepwatch/sweep/sweep.hpp"
@@ -114,7 +115,8 @@ TEST(CheckDrivenSweep, AnswersTheCheckAsTheFullSweepDoesNearTheMovingArm) {
   std::uniform_real_distribution<double> when(0.2, 5.3), jitter(-0.25, 0.25), step(-0.3, 0.3);
   std::uniform_int_distribution<int> link(1, 5);
   int contacts = 0, skipped_some = 0;
-  for (int trial = 0; trial < 60; ++trial) {
+  const int trials = test::scaled(60, 18);
+  for (int trial = 0; trial < trials; ++trial) {
     const double t0 = when(rng);
     RobotPose pose;
     forward_kinematics(f.model, f.task.trajectory.at(f.task.trajectory.start() + t0), pose);
@@ -151,9 +153,9 @@ TEST(CheckDrivenSweep, AnswersTheCheckAsTheFullSweepDoesNearTheMovingArm) {
     }
     contacts += want.collision ? 1 : 0;
   }
-  EXPECT_GT(contacts, 10);
-  EXPECT_LT(contacts, 55);
-  EXPECT_GT(skipped_some, 10);  // the broad phase did refuse patches
+  EXPECT_GT(contacts, trials / 6);
+  EXPECT_LT(contacts, trials * 11 / 12);
+  EXPECT_GT(skipped_some, trials / 6);  // the broad phase did refuse patches
 }
 
 TEST(CheckDrivenSweep, WithoutAPreparedRobotEverythingIsKept) {

@@ -11,6 +11,7 @@
 
 #include "sweepwatch/human/boundary_curves.hpp"
 #include "sweepwatch/sweep/sweep.hpp"
+#include "sanitized_scale.hpp"
 #include "test_support.hpp"
 
 namespace sweepwatch {
@@ -66,7 +67,8 @@ bool any_interval_holds(const SweptVolume& v, VoxelKey key, double t) {
 
 TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
   // Two real poses of the CMU walk half a second apart (the monitor's prediction shift), swept at
-  // 20 mm. The oracle: the solid at 41 instants, each sampled 7 mm apart.
+  // 20 mm. The oracle: the solid at 41 instants, each sampled 7 mm apart (under the sanitizers 11
+  // instants and 60 intervals).
   const double h = 0.02;
   const Recording& walk = test::cmu_walk();
   const SkeletonFrame& f0 = walk.frames[100];
@@ -82,12 +84,12 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
 
   // (a) Contains: every point of the solid at every instant lies within half a voxel diagonal of
   // a voxel whose interval holds that instant (the sweep resolves samples, not exact points).
-  constexpr int kInstants = 41;
+  const int instants = test::scaled(41, 11);
   const double step = 0.007;
   const double reach = 0.5 * std::sqrt(3.0) * h;
   std::size_t points = 0, uncovered = 0;
-  for (int k = 0; k < kInstants; ++k) {
-    const double v_k = double(k) / (kInstants - 1);
+  for (int k = 0; k < instants; ++k) {
+    const double v_k = double(k) / (instants - 1);
     const double t = t0 + v_k * (t1 - t0);
     sample_solid(lerp(c0, c1, v_k), step, [&](const Eigen::Vector3d& p) {
       ++points;
@@ -103,7 +105,7 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
       if (!covered) ++uncovered;
     });
   }
-  EXPECT_GT(points, 1000000U);
+  EXPECT_GT(points, 250000U * static_cast<std::size_t>(instants) / 10);
   EXPECT_EQ(uncovered, 0U) << "of " << points << " points of the solid";
 
   // (b) Honest: at the very instant an interval begins, and at the instant it ends, the solid is
@@ -127,14 +129,15 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
     return false;
   };
   std::size_t early = 0, late = 0;
-  for (int k = 0; k < 200; ++k) {
+  const int intervals = test::scaled(200, 60);
+  for (int k = 0; k < intervals; ++k) {
     const auto& [key, iv] = all[std::uniform_int_distribution<std::size_t>(0, all.size() - 1)(rng)];
     const double stretch = options.max_stretch_s;
     early += solid_near_voxel(key, iv.t_begin, 0.5 * h + fine) && solid_in_voxel_between(key, iv.t_begin, iv.t_begin + stretch) ? 0 : 1;
     late += solid_near_voxel(key, iv.t_end, 0.5 * h + fine) && solid_in_voxel_between(key, iv.t_end - stretch, iv.t_end) ? 0 : 1;
   }
-  EXPECT_EQ(early, 0U) << "of 200 intervals begin before the body is there";
-  EXPECT_EQ(late, 0U) << "of 200 intervals end after the body left";
+  EXPECT_EQ(early, 0U) << "of " << intervals << " intervals begin before the body is there";
+  EXPECT_EQ(late, 0U) << "of " << intervals << " intervals end after the body left";
 }
 
 TEST(SolidSweep, ASquareMovingAcrossItsPlaneFillsTheBoxItPassesAtTheInstantsItPasses) {
