@@ -48,16 +48,13 @@ int run_eval(const Args& a) {
     if (it == robots.end()) it = robots.emplace(run.scenario.string(), sweep_schedule(s)).first;
     // Each run twice: the open loop (the robot runs its plan: the figures as before) and the closed
     // loop beside it (the robot follows the monitor); the HTML report is the closed loop's.
-    const GroundTruth plan_truth = scenario_ground_truth(s);
-    runs.push_back(evaluate_run(s, plan_truth, it->second));
-    ReplayOptions closed;
-    closed.closed_loop = true;
     std::optional<viewer::RunRecorder> recorder;
+    EventCallback record;
     if (!a.no_reports) {
       recorder.emplace(s, it->second);
-      closed.on_event = [&](const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) { recorder->record(e, m, input); };
+      record = [&](const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) { recorder->record(e, m, input); };
     }
-    runs.back().closed_loop = evaluate_run(s, plan_truth, it->second, closed).robot;
+    runs.push_back(evaluate_suite_run(s, it->second, record));
     if (recorder) recorder->write(reports / (run.name + ".html"));
     spdlog::info("{}: contact {} stop {}", run.name, runs.back().true_contact, runs.back().first_stop_s.value_or(-1.0));
   }

@@ -11,6 +11,17 @@ from support import HERE, SOURCE
 
 INTS = ["frames", "stop_frames", "false_alarm_frames", "slow_frames", "no_data_events", "frames_rejected",
         "joints_repaired", "joints_occluded", "joints_wild"]
+# runs.csv column: (loop dict key, open-loop column or None)
+CLOSED = {"closed_contacts_moving": "contacts_moving", "closed_contacts_stopped": "contacts_stopped",
+          "closed_productivity": "productivity", "closed_stopped_s": "stopped_s", "closed_slowed_s": "slowed_s",
+          "closed_stop_frames": "stop_frames"}
+OPEN = {"contacts_moving": "contacts_moving", "contacts_stopped": "contacts_stopped", "stopped_s": "stopped_s",
+        "slowed_s": "slowed_s"}
+TARGETS = ["no_contact_while_moving", "no_missed_contact", "no_stop_when_clear", "productivity"]
+
+
+def close(a, b):
+    return math.isclose(a, b, rel_tol=1e-5, abs_tol=1e-6)
 
 
 class Evaluate(unittest.TestCase):
@@ -36,6 +47,22 @@ class Evaluate(unittest.TestCase):
                     self.assertAlmostEqual(r["first_stop"], float(row["first_stop_s"]), places=6)
                 if r["lead_time"] is not None:
                     self.assertAlmostEqual(r["lead_time"], float(row["lead_time_s"]), places=6)
+                for column, key in OPEN.items():
+                    self.assertTrue(close(r["open_loop"][key], float(row[column])), column)
+                self.assertIsNotNone(r["closed_loop"])
+                for column, key in CLOSED.items():
+                    self.assertTrue(close(r["closed_loop"][key], float(row[column])), column)
+                if row["closed_first_stop_s"]:
+                    self.assertAlmostEqual(r["closed_loop"]["first_stop"], float(row["closed_first_stop_s"]), places=5)
+                else:
+                    self.assertIsNone(r["closed_loop"]["first_stop"])
+                self.assertTrue(close(r["closed_loop"]["min_distance"], float(row["closed_min_distance_m"])))
+                self.assertTrue(close(r["robot_margin"], float(row["robot_margin_m"])))
+                self.assertEqual(r["closest_part"], row["closest_part"])
+                self.assertEqual(r["closest_link"], int(row["closest_link"]))
+                self.assertTrue(close(r["closest_link_speed"], float(row["closest_link_speed_mps"])))
+                for k in TARGETS:
+                    self.assertEqual(r["targets"][k] or "", row["target_" + k], k)
         self.assertTrue(any(r["predicted"] for r in runs))
         self.assertTrue(any(r["frames_rejected"] for r in runs))
 

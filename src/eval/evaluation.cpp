@@ -252,6 +252,16 @@ RunMetrics evaluate_run(const Scenario& s, const SweptVolume& robot, const Repla
   return evaluate_run(s, scenario_ground_truth(s), robot, options);
 }
 
+RunMetrics evaluate_suite_run(const Scenario& s, const SweptVolume& robot, const EventCallback& on_closed_event) {
+  const GroundTruth plan_truth = scenario_ground_truth(s);
+  RunMetrics m = evaluate_run(s, plan_truth, robot);
+  ReplayOptions closed;
+  closed.closed_loop = true;
+  closed.on_event = on_closed_event;
+  m.closed_loop = evaluate_run(s, plan_truth, robot, closed).robot;
+  return m;
+}
+
 RunTargets run_targets(const RunMetrics& r) noexcept {
   TargetFacts f{.true_contact = r.true_contact,
                 .closest_approach_m = r.min_distance_m,

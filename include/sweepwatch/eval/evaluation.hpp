@@ -87,6 +87,11 @@ RunMetrics evaluate_run(const Scenario& scenario, const GroundTruth& truth, cons
 /// The same against the scenario's own ground truth.
 RunMetrics evaluate_run(const Scenario& scenario, const SweptVolume& robot, const ReplayOptions& options = {});
 
+/// A suite's run as `sweepwatch eval` makes it: open loop against the ground truth on the robot's
+/// plan, then the same frames closed loop (RunMetrics::closed_loop) beside it. `on_closed_event`,
+/// when given, sees every event of the closed loop (the run report records it).
+RunMetrics evaluate_suite_run(const Scenario& scenario, const SweptVolume& robot, const EventCallback& on_closed_event = {});
+
 /// One tracker variant of a suite; `seeds` empty means clean frames (no tracker).
 struct TrackerVariant {
   std::string name = "clean";
