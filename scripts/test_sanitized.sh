@@ -22,7 +22,7 @@ fi
 build_dir="${1:-${root_dir}/build-sanitize}"
 shift $(($# > 0 ? 1 : 0))
 jobs=2  # the CI machine and the shared development machine have 2 cores
-ci_tests=(test_core test_skeleton test_io test_human test_robot test_prediction test_sweep test_eval test_net test_viewer)
+ci_tests=(test_core test_skeleton test_io test_human test_robot test_prediction test_sweep test_eval test_net test_viewer test_dds)
 
 # Release's optimisation with line tables, so that a report names file and line.
 cmake -S "${root_dir}" -B "${build_dir}" \

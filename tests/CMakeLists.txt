@@ -1,15 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# sweepwatch_test(NAME [SERIAL] source...) — one GoogleTest executable, each test registered with
-# ctest and labelled with the executable's name (`ctest -L test_sweep`; the sanitizer job's CI scope
-# uses it). SERIAL: its tests run alone (they share a DDS domain, or time processes across
-# network namespaces).
+# sweepwatch_test(NAME [SERIAL] [ASAN_ALSO OPTION] source...) — one GoogleTest executable, each
+# test registered with ctest and labelled with the executable's name (`ctest -L test_sweep`; the
+# sanitizer job's CI scope uses it). SERIAL: its tests run alone (they share a DDS domain, or time
+# processes across network namespaces). ASAN_ALSO: appended to ASAN_OPTIONS in the sanitizer tree
+# (a third-party library's own report, ROBUSTNESS.md says which).
 function(sweepwatch_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 opt "SERIAL" "" "")
-  set(serial "")
+  cmake_parse_arguments(PARSE_ARGV 1 opt "SERIAL" "ASAN_ALSO" "")
+  set(properties LABELS ${name})
   if(opt_SERIAL)
-    set(serial RUN_SERIAL TRUE)
+    list(APPEND properties RUN_SERIAL TRUE)
+  endif()
+  if(opt_ASAN_ALSO AND SWEEPWATCH_SANITIZE)
+    list(APPEND properties ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::${opt_ASAN_ALSO}")
   endif()
   add_executable(${name} ${opt_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE sweepwatch::core GTest::gtest_main sweepwatch_warnings)
@@ -18,7 +22,7 @@ function(sweepwatch_test name)
   if(SWEEPWATCH_SANITIZE)
     target_compile_definitions(${name} PRIVATE SWEEPWATCH_TESTS_SANITIZED=1)  # sanitized_scale.hpp
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name} ${serial})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 sweepwatch_test(test_core
@@ -66,7 +70,9 @@ sweepwatch_test(test_net
   net/verdict_datagram_test.cpp)
 # The DDS transport: the CDR bytes of the ROS 2-shaped types against bytes worked out by hand,
 # and the transport in one process on loopback (DDS domain 151).
-sweepwatch_test(test_dds SERIAL  # its transport tests share one DDS domain: one at a time
+# Fast DDS 2.9 deletes its statistics writers through a base of another size (inside
+# libfastrtps: RTPSWriter::~RTPSWriter): AddressSanitizer's new-delete-type-mismatch, off for it.
+sweepwatch_test(test_dds SERIAL ASAN_ALSO new_delete_type_mismatch=0  # its transport tests share one DDS domain: one at a time
   dds/cdr_bytes_test.cpp
   dds/dds_transport_test.cpp)
 target_link_libraries(test_dds PRIVATE sweepwatch::dds)

@@ -12,6 +12,7 @@
 #include <sweepwatch_msgs/msg/SkeletonFrame_PubSubTypes.h>
 #include <sweepwatch_msgs/msg/Verdict_PubSubTypes.h>
 
+#include "sweepwatch/dds/guarded_type.hpp"
 #include "sweepwatch/dds/ros2_names.hpp"
 
 namespace sweepwatch {
@@ -21,9 +22,26 @@ using SteadyClock = std::chrono::steady_clock;
 
 namespace {
 
-dds::TypeSupport skeleton_frame_type() { return dds::TypeSupport(new sweepwatch_msgs::msg::dds_::SkeletonFrame_PubSubType()); }
-dds::TypeSupport joint_state_type() { return dds::TypeSupport(new sensor_msgs::msg::dds_::JointState_PubSubType()); }
-dds::TypeSupport verdict_type() { return dds::TypeSupport(new sweepwatch_msgs::msg::dds_::Verdict_PubSubType()); }
+using SkeletonFrameType = sweepwatch_msgs::msg::dds_::SkeletonFrame_PubSubType;
+using JointStateType = sensor_msgs::msg::dds_::JointState_PubSubType;
+using VerdictType = sweepwatch_msgs::msg::dds_::Verdict_PubSubType;
+
+// A writer's type; a reader's is guarded (guarded_type.hpp), counting into `refused`.
+template <class Type>
+dds::TypeSupport writer_type() {
+  return dds::TypeSupport(new Type());
+}
+template <class Type>
+dds::TypeSupport reader_type(std::atomic<std::uint64_t>& refused) {
+  return dds::TypeSupport(new GuardedType<Type>(refused));
+}
+
+// Whether a sample refused since the last report is to be reported now (then counted as reported).
+bool report_refused(const std::atomic<std::uint64_t>& refused, std::uint64_t& reported) noexcept {
+  if (refused.load(std::memory_order_relaxed) <= reported) return false;
+  ++reported;
+  return true;
+}
 
 // The next sample with data of `reader` into `sample`; false when none is waiting.
 bool take(dds::DataReader* reader, void* sample, dds::SampleInfo& info) noexcept {
@@ -66,8 +84,8 @@ bool DdsArrivals::wait_past(std::uint64_t seen, double timeout_s) noexcept {
 
 DdsLiveInput::DdsLiveInput(std::uint32_t domain, const DdsNetwork& network)
     : participant_(domain, network, "sweepwatch watch"),
-      joint_states_(participant_.reader(ros2::kJointStatesTopic, joint_state_type(), &arrivals_)),
-      frames_(participant_.reader(ros2::kSkeletonFramesTopic, skeleton_frame_type(), &arrivals_)) {}
+      joint_states_(participant_.reader(ros2::kJointStatesTopic, reader_type<JointStateType>(refused_), &arrivals_)),
+      frames_(participant_.reader(ros2::kSkeletonFramesTopic, reader_type<SkeletonFrameType>(refused_), &arrivals_)) {}
 
 DdsLiveInput::~DdsLiveInput() {
   // No listener call after this: the readers go before arrivals_.
@@ -83,6 +101,8 @@ InputPoll DdsLiveInput::poll(double timeout_s, InboundMessage& message, double& 
       r = from_dds(joint_state_, static_cast<std::uint64_t>(info.sample_identity.sequence_number().to64long()), message);
     } else if (take(frames_, &frame_, info)) {
       r = from_dds(frame_, message);
+    } else if (report_refused(refused_, refused_reported_)) {
+      r = DatagramRejection::BadCdr;
     } else {
       return std::nullopt;
     }
@@ -97,9 +117,9 @@ InputPoll DdsLiveInput::poll(double timeout_s, InboundMessage& message, double& 
 
 DdsVerdictOutput::DdsVerdictOutput(std::uint32_t domain, const DdsNetwork& network)
     : participant_(domain, network, "sweepwatch watch verdicts"),
-      verdict_(participant_.writer(ros2::kVerdictTopic, verdict_type())),
-      stop_(participant_.writer(ros2::kStopTopic, dds::TypeSupport(new std_msgs::msg::dds_::Bool_PubSubType()))),
-      speed_scale_(participant_.writer(ros2::kSpeedScaleTopic, dds::TypeSupport(new std_msgs::msg::dds_::Float64_PubSubType()))) {}
+      verdict_(participant_.writer(ros2::kVerdictTopic, writer_type<VerdictType>())),
+      stop_(participant_.writer(ros2::kStopTopic, writer_type<std_msgs::msg::dds_::Bool_PubSubType>())),
+      speed_scale_(participant_.writer(ros2::kSpeedScaleTopic, writer_type<std_msgs::msg::dds_::Float64_PubSubType>())) {}
 
 bool DdsVerdictOutput::publish(const MonitorEvent& event) noexcept {
   try {
@@ -119,8 +139,8 @@ bool DdsVerdictOutput::publish(const MonitorEvent& event) noexcept {
 
 DdsLiveSender::DdsLiveSender(std::uint32_t domain, const DdsNetwork& network)
     : participant_(domain, network, "sweepwatch play"),
-      frames_(participant_.writer(ros2::kSkeletonFramesTopic, skeleton_frame_type())),
-      joint_states_(participant_.writer(ros2::kJointStatesTopic, joint_state_type())) {}
+      frames_(participant_.writer(ros2::kSkeletonFramesTopic, writer_type<SkeletonFrameType>())),
+      joint_states_(participant_.writer(ros2::kJointStatesTopic, writer_type<JointStateType>())) {}
 
 bool DdsLiveSender::wait_for_receiver(double timeout_s) noexcept {
   const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
@@ -166,14 +186,18 @@ bool DdsLiveSender::wait_until_delivered(double timeout_s) noexcept {
 
 DdsVerdictInput::DdsVerdictInput(std::uint32_t domain, const DdsNetwork& network)
     : participant_(domain, network, "sweepwatch listen"),
-      verdicts_(participant_.reader(ros2::kVerdictTopic, verdict_type(), &arrivals_)) {}
+      verdicts_(participant_.reader(ros2::kVerdictTopic, reader_type<VerdictType>(refused_), &arrivals_)) {}
 
 DdsVerdictInput::~DdsVerdictInput() { (void)verdicts_->set_listener(nullptr); }
 
 InputPoll DdsVerdictInput::poll(double timeout_s, VerdictMessage& verdict, DatagramRejection& reason) noexcept {
   return poll_readers(arrivals_, timeout_s, [&]() -> std::optional<InputPoll> {
     dds::SampleInfo info;
-    if (!take(verdicts_, &verdict_, info)) return std::nullopt;
+    if (!take(verdicts_, &verdict_, info)) {
+      if (!report_refused(refused_, refused_reported_)) return std::nullopt;
+      reason = DatagramRejection::BadCdr;
+      return InputPoll::Rejected;
+    }
     if (const auto r = from_dds(verdict_, verdict)) {
       reason = *r;
       return InputPoll::Rejected;

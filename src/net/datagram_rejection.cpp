@@ -18,6 +18,7 @@ const char* to_string(DatagramRejection r) noexcept {
     case DatagramRejection::SenderRefused: return "sender not allowed";
     case DatagramRejection::Late: return "late";
     case DatagramRejection::BeforeClock: return "before the schedule clock";
+    case DatagramRejection::BadCdr: return "bad cdr";
     case DatagramRejection::SocketError: return "socket error";
   }
   return "unknown";

@@ -12,12 +12,17 @@
 #include <thread>
 #include <vector>
 
+#include <fastcdr/exceptions/Exception.h>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/rtps/builtin/data/ParticipantProxyData.h>
+#include <sweepwatch_msgs/msg/SkeletonFrame_PubSubTypes.h>
 
 #include "sweepwatch/dds/dds_messages.hpp"
 #include "sweepwatch/dds/dds_transport.hpp"
+#include "sweepwatch/dds/guarded_type.hpp"
+#include "sweepwatch/dds/ros2_names.hpp"
 #include "sweepwatch/net/sequence_gate.hpp"
 
 namespace sweepwatch {
@@ -99,6 +104,76 @@ InputPoll next(LiveInput& input, InboundMessage& m, DatagramRejection& reason) {
     if (p != InputPoll::Idle) return p;
   }
   return InputPoll::Idle;
+}
+
+using SkeletonFrameType = sweepwatch_msgs::msg::dds_::SkeletonFrame_PubSubType;
+
+eprosima::fastrtps::rtps::SerializedPayload_t payload_of(std::initializer_list<unsigned char> bytes) {
+  eprosima::fastrtps::rtps::SerializedPayload_t p(static_cast<std::uint32_t>(bytes.size()));
+  std::copy(bytes.begin(), bytes.end(), p.data);
+  p.length = static_cast<std::uint32_t>(bytes.size());
+  return p;
+}
+
+TEST(DdsTransport, APayloadThatIsNotCdrIsRefusedNotThrown) {
+  // The generated type support throws for an encapsulation header that is not CDR (Fast CDR 1.0's
+  // BadParamException; Fast DDS would let it out of take_next_sample); the guarded one refuses it.
+  auto bad_kind = payload_of({0x00, 0x7f, 0x00, 0x00, 1, 2, 3, 4});
+  auto bad_first_byte = payload_of({0xff, 0x01, 0x00, 0x00, 1, 2, 3, 4});
+  auto truncated = payload_of({0x00, 0x01, 0x00, 0x00, 0xff, 0xff});
+  dds_msgs::SkeletonFrame frame;
+  SkeletonFrameType generated;
+  EXPECT_THROW((void)generated.deserialize(&bad_kind, &frame), eprosima::fastcdr::exception::Exception);
+  std::atomic<std::uint64_t> refused{0};
+  GuardedType<SkeletonFrameType> guarded(refused);
+  for (auto* p : {&bad_kind, &bad_first_byte, &truncated}) EXPECT_FALSE(guarded.deserialize(p, &frame));
+  EXPECT_EQ(refused.load(), 3U);
+  // A good payload still decodes, and is not counted.
+  to_dds(some_frame(), 7, frame);
+  eprosima::fastrtps::rtps::SerializedPayload_t good(guarded.getSerializedSizeProvider(&frame)());
+  ASSERT_TRUE(guarded.serialize(&frame, &good));
+  dds_msgs::SkeletonFrame back;
+  EXPECT_TRUE(guarded.deserialize(&good, &back));
+  EXPECT_EQ(refused.load(), 3U);
+  InboundMessage m;
+  ASSERT_FALSE(from_dds(back, m).has_value());
+  EXPECT_EQ(m.sequence, 7U);
+}
+
+// A writer of skeleton frames whose samples carry an encapsulation header that is not CDR.
+class NotCdrType final : public SkeletonFrameType {
+ public:
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    if (!SkeletonFrameType::serialize(data, payload)) return false;
+    payload->data[1] = 0x7f;
+    return true;
+  }
+};
+
+TEST(DdsTransport, ASampleThatIsNotCdrIsCountedAndTheNextFrameStillArrives) {
+  DdsLiveInput watch(kDomain, DdsNetwork{});
+  DdsParticipant garbler(kDomain, DdsNetwork{}, "not cdr");
+  dds::DataWriter* bad = garbler.writer(ros2::kSkeletonFramesTopic, dds::TypeSupport(new NotCdrType()));
+  ASSERT_TRUE(wait_until([&] {
+    dds::PublicationMatchedStatus status;
+    return bad->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK && status.current_count > 0;
+  }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the reader's side of the match
+  dds_msgs::SkeletonFrame frame;
+  to_dds(some_frame(), 5, frame);
+  ASSERT_TRUE(bad->write(&frame));
+  InboundMessage m;
+  DatagramRejection reason = DatagramRejection::BadJson;
+  ASSERT_EQ(next(watch, m, reason), InputPoll::Rejected);
+  EXPECT_EQ(reason, DatagramRejection::BadCdr);
+  // The reader is not stuck on it: a good frame after it arrives.
+  DdsLiveSender play(kDomain, DdsNetwork{});
+  ASSERT_TRUE(play.wait_for_receiver(kDiscovery_s));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_TRUE(play.send(some_frame(), 6));
+  ASSERT_EQ(next(watch, m, reason), InputPoll::Message);
+  EXPECT_EQ(m.kind, InboundKind::Skeleton);
+  EXPECT_EQ(m.sequence, 6U);
 }
 
 TEST(DdsTransport, FramesAndJointStatesArriveAsTheyWereSent) {

@@ -6,6 +6,7 @@
 /// std_msgs/Float64 (speed scale); `play` writes the first two, `listen` reads the verdicts.
 /// Every participant is made by DdsParticipant (loopback unless the cell names an interface).
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -40,12 +41,15 @@ class DdsLiveInput final : public LiveInput {
   ~DdsLiveInput() override;
   DdsLiveInput(const DdsLiveInput&) = delete;
   DdsLiveInput& operator=(const DdsLiveInput&) = delete;
-  /// Joint states first: a controller's state sent before a frame is applied before it.
+  /// Joint states first: a controller's state sent before a frame is applied before it. A sample
+  /// whose payload did not decode is Rejected as BadCdr (one per poll, until each is reported).
   [[nodiscard]] InputPoll poll(double timeout_s, InboundMessage& message, double& arrival_s,
                                DatagramRejection& reason) noexcept override;
 
  private:
   DdsArrivals arrivals_;  // outlives the participant that calls it
+  std::atomic<std::uint64_t> refused_{0};  // the samples its types could not decode; outlives the participant
+  std::uint64_t refused_reported_ = 0;
   DdsParticipant participant_;
   eprosima::fastdds::dds::DataReader* joint_states_ = nullptr;
   eprosima::fastdds::dds::DataReader* frames_ = nullptr;
@@ -95,6 +99,8 @@ class DdsVerdictInput final : public VerdictInput {
 
  private:
   DdsArrivals arrivals_;
+  std::atomic<std::uint64_t> refused_{0};
+  std::uint64_t refused_reported_ = 0;
   DdsParticipant participant_;
   eprosima::fastdds::dds::DataReader* verdicts_ = nullptr;
   dds_msgs::Verdict verdict_;

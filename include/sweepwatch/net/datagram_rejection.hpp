@@ -24,6 +24,7 @@ enum class DatagramRejection : std::uint8_t {
   SenderRefused,      ///< from an address not on the cell's allow-list
   Late,               ///< stamped longer ago than the stale timeout when it arrived
   BeforeClock,        ///< a frame before the schedule's clock is known (no robot state yet)
+  BadCdr,             ///< a DDS sample whose CDR payload does not decode (dds/guarded_type.hpp)
   SocketError,        ///< the socket reported an error instead of a datagram
 };
 inline constexpr int kDatagramRejectionCount = static_cast<int>(DatagramRejection::SocketError) + 1;
