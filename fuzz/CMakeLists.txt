@@ -11,7 +11,7 @@
 set(SWEEPWATCH_FUZZ_SECONDS 20 CACHE STRING "Duration of each bounded fuzz run in ctest (label fuzz), seconds")
 set(SWEEPWATCH_FUZZ_LONG_SECONDS 600 CACHE STRING "Duration of each harness in the fuzz-long target, seconds")
 
-set(harnesses bvh upper_body_text keypoint_json recording_jsonl trajectory_csv robot_sweep_cache scenario suite body_profile urdf datagram)
+set(harnesses bvh upper_body_text keypoint_json recording_jsonl trajectory_csv robot_sweep_cache scenario suite body_profile urdf datagram dds_sample)
 
 # Seeds from the repository, by path from its root: linked into BUILD/fuzz/seeds/H, not copied.
 set(seeds_bvh data/mocap/cmu/07_01.bvh data/mocap/cmu/62_08.bvh data/mocap/cmu/79_13.bvh data/mocap/bvh11/scaled_131_01.bvh)
@@ -34,6 +34,10 @@ set(seeds_suite evaluation/suite.yaml)
 set(seeds_keypoint_json fuzz/seeds/keypoint_json/openpose.json fuzz/seeds/keypoint_json/coco17.json)
 set(seeds_urdf fuzz/seeds/urdf/ur5.urdf)
 set(seeds_datagram fuzz/seeds/datagram/skeleton.json fuzz/seeds/datagram/joint_state.json fuzz/seeds/datagram/verdict.json)
+# One sample of each DDS type as `play` and `watch` write it (the type byte, then the CDR
+# payload), written once (they change only with idl/) by serialising to_dds of a made-up frame,
+# joint state and slow verdict with the generated type support.
+set(seeds_dds_sample fuzz/seeds/dds_sample/skeleton_frame.bin fuzz/seeds/dds_sample/joint_state.bin fuzz/seeds/dds_sample/verdict.bin)
 # Formats that follow the code's own version get seeds written by fuzz_make_seeds at build time
 # (make_seeds.cpp): recording_jsonl (a recording besides the files above), robot_sweep_cache,
 # body_profile.
@@ -66,6 +70,9 @@ set(long_commands)
 foreach(h IN LISTS harnesses)
   add_executable(fuzz_${h} fuzz_${h}.cpp)
   target_link_libraries(fuzz_${h} PRIVATE sweepwatch::core sweepwatch_warnings)
+  if(h STREQUAL "dds_sample")
+    target_link_libraries(fuzz_${h} PRIVATE sweepwatch::dds)
+  endif()
   target_compile_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(fuzz_${h} PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
