@@ -129,7 +129,9 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
       run(160);
       EXPECT_EQ(test::allocation_count() - before, 0U) << to_string(mode) << (closed_loop ? " closed loop" : "");
       // Closed loop the robot lags its plan, and `none`'s past windows then meet it nowhere here.
-      if (!(closed_loop && mode == PredictionMode::None)) EXPECT_GT(collisions, 0U) << to_string(mode) << (closed_loop ? " closed loop" : "");
+      if (!(closed_loop && mode == PredictionMode::None)) {
+        EXPECT_GT(collisions, 0U) << to_string(mode) << (closed_loop ? " closed loop" : "");
+      }
     }
   }
 }

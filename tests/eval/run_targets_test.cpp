@@ -75,7 +75,7 @@ TEST(RunTargets, TheReportJudgesEveryRun) {
   near_stop.outcome = RunOutcome::FalseAlarm;
   near_stop.truth.closest_link = 5;
   near_stop.truth.closest_part = BodyPart::RHand;
-  near_stop.closed_loop = RobotLoopMetrics{.closed_loop = true, .productivity = 0.97, .stop_frames = 0, .min_distance_m = 0.125};
+  near_stop.closed_loop = RobotLoopMetrics{.closed_loop = true, .productivity = 0.97, .stop_frames = 0, .first_stop_s = std::nullopt, .min_distance_m = 0.125};
   RunMetrics touched;
   touched.name = "a touch";
   touched.true_contact = true;

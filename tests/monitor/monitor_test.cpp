@@ -500,7 +500,9 @@ TEST(Monitor, GradedVerdictByTimeToContact) {
       }
     }
     EXPECT_TRUE(stopped) << with_state;
-    if (with_state) EXPECT_TRUE(slowed) << "a person walking into a still robot slows it before the stop";
+    if (with_state) {
+      EXPECT_TRUE(slowed) << "a person walking into a still robot slows it before the stop";
+    }
   }
 }
 

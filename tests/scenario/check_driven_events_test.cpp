@@ -68,7 +68,9 @@ class CheckDrivenEvents : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CheckDrivenEvents, BundledScenarioGivesTheFullSweepsEvents) {
   const std::size_t contacts = expect_same_events(load_scenario(kSource / "scenarios" / (GetParam() + ".yaml")));
-  if (GetParam().find("collision") != std::string::npos || GetParam().find("touched") != std::string::npos) EXPECT_GT(contacts, 0U);
+  if (GetParam().find("collision") != std::string::npos || GetParam().find("touched") != std::string::npos) {
+    EXPECT_GT(contacts, 0U);
+  }
 }
 
 TEST_P(CheckDrivenEvents, BundledScenarioInClosedLoopGivesTheFullSweepsEvents) {

@@ -69,14 +69,18 @@ TEST(TrackerSimulator, SeveralCamerasDeliverEachItsOwnFramesInOrderOfArrival) {
   std::size_t ia = 0, ib = 0;
   for (std::size_t i = 0; i < merged.size(); ++i) {
     const CameraDelivery& d = merged[i];
-    if (i > 0) EXPECT_LE(merged[i - 1].arrival_s, d.arrival_s);
+    if (i > 0) {
+      EXPECT_LE(merged[i - 1].arrival_s, d.arrival_s);
+    }
     const bool is_b = d.frame.camera_id == 1;
     const SkeletonFrame& expected = is_b ? alone_b.frames[ib++] : alone_a.frames[ia++];
     EXPECT_EQ(d.frame.timestamp, expected.timestamp);
     EXPECT_DOUBLE_EQ(d.arrival_s, expected.timestamp + (is_b ? 0.05 : 0.0));
     for (Joint j : kAllJoints) {
       ASSERT_EQ(d.frame[j].status, expected[j].status);
-      if (expected[j].present()) ASSERT_EQ(d.frame[j].position, expected[j].position);
+      if (expected[j].present()) {
+        ASSERT_EQ(d.frame[j].position, expected[j].position);
+      }
     }
   }
   const double t0 = test::cmu_walk().frames.front().timestamp;
