@@ -95,6 +95,7 @@ void Monitor::begin_event(double time, bool has_frame) noexcept {
   event_.clean = CleanResult{};
   event_.repaired = keep_out;
   event_.collision = CollisionResult{};
+  event_.estimated = false;
   event_.estimator_update = FrameUpdate{};
   event_.uncertainty = PartMargins{};
   event_.continuity = ContinuityResult{};
@@ -174,6 +175,7 @@ double Monitor::human_speed() const noexcept {
 // estimator has coasted past its bound are missing: the carry and §3.4's repair follow).
 void Monitor::fuse(double t) noexcept {
   const Clock::time_point start = Clock::now();
+  event_.estimated = true;
   event_.estimator_update = estimator_->update(event_.repaired);
   estimator_->estimate(t, estimate_);
   const std::uint32_t camera = event_.repaired.camera_id;

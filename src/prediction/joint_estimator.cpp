@@ -383,4 +383,13 @@ void JointEstimator::predict(double t, const PredictionSettings& prediction, Pos
   }
 }
 
+const char* to_string(EstimatorStatus status) noexcept {
+  switch (status) {
+    case EstimatorStatus::Ok: return "ok";
+    case EstimatorStatus::UnknownCamera: return "unknown camera";
+    case EstimatorStatus::BadTimestamp: return "bad timestamp";
+  }
+  return "ok";
+}
+
 }  // namespace sweepwatch

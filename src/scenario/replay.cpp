@@ -67,6 +67,14 @@ std::string format_event(const MonitorEvent& e) {
   j["since_accepted"] = e.since_accepted_s;
   if (e.has_frame && !e.clean.accepted() && e.reason != VerdictReason::TimeNotIncreasing) j["rejection"] = rejection_detail(e.clean);
   if (!e.continuity.same_body) j["jump"] = {{"moved", e.continuity.jump_m}, {"limit", e.continuity.limit_m}};
+  if (e.estimated) {
+    const FrameUpdate& u = e.estimator_update;
+    j["estimator"] = {{"status", to_string(u.status)}, {"accepted", u.accepted}, {"started", u.started}, {"gated", u.gated}, {"rejected", u.rejected}};
+    if (e.frame_accepted) {
+      const PartMargins& m = e.uncertainty;
+      j["uncertainty"] = {{"arm", m.arm}, {"hand", m.hand}, {"leg", m.leg}, {"foot", m.foot}, {"torso", m.torso}, {"head", m.head}};
+    }
+  }
   if (e.frame_accepted) {
     nlohmann::ordered_json repaired = nlohmann::ordered_json::array();
     for (Joint joint : kAllJoints)

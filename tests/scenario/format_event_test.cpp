@@ -75,5 +75,35 @@ TEST(FormatEvent, RejectedFrameNamesItsReasonAndHasNoWindow) {
             R"("accepted":false,"since_accepted":0.037,"rejection":"r_forearm 0.612 m, nominal 0.250 ± 0.150 m","collision":null})");
 }
 
+TEST(FormatEvent, AnEstimatedFrameCarriesTheEstimatorsCountsAndMargins) {
+  MonitorEvent e;
+  e.sequence = 4;
+  e.time = 0.5;
+  e.has_frame = true;
+  e.camera_id = 1;
+  e.verdict = Verdict::Clear;
+  e.speed_scale = 1.0;
+  e.reason = VerdictReason::NoCollision;
+  e.frame_accepted = true;
+  e.since_accepted_s = 0.0;
+  e.window_begin_s = 0.5;
+  e.window_end_s = 1.0;
+  e.estimated = true;
+  e.estimator_update = FrameUpdate{EstimatorStatus::Ok, 15, 1, 2, 0};
+  e.uncertainty = PartMargins{0.25, 0.5, 0.125, 0.0, 0.0625, 0.0};
+  EXPECT_EQ(format_event(e),
+            R"({"seq":4,"t":0.5,"kind":"frame","camera":1,"verdict":"clear","speed_scale":1.0,"reason":"no collision predicted",)"
+            R"("accepted":true,"since_accepted":0.0,"estimator":{"status":"ok","accepted":15,"started":1,"gated":2,"rejected":0},)"
+            R"("uncertainty":{"arm":0.25,"hand":0.5,"leg":0.125,"foot":0.0,"torso":0.0625,"head":0.0},"repaired":[],)"
+            R"("window":[0.5,1.0],"collision":null})");
+  // A frame that reached the estimator but was not accepted after it: its counts, no margins.
+  e.frame_accepted = false;
+  e.reason = VerdictReason::HeldAfterRejection;
+  e.estimator_update = FrameUpdate{EstimatorStatus::UnknownCamera, 0, 0, 0, 0};
+  EXPECT_NE(format_event(e).find(R"("estimator":{"status":"unknown camera","accepted":0,"started":0,"gated":0,"rejected":0},"collision":null)"),
+            std::string::npos)
+      << format_event(e);
+}
+
 }  // namespace
 }  // namespace sweepwatch

@@ -107,6 +107,9 @@ struct MonitorEvent {
   VerdictReason reason = VerdictReason::NoData;
   bool frame_accepted = false;
   CleanResult clean{};           ///< filter and repair outcome of this frame
+  /// PredictionMode::Estimator: the frame reached the estimator (estimator_update holds; and
+  /// uncertainty, when the frame was accepted).
+  bool estimated = false;
   /// PredictionMode::Estimator: what this frame (after the filter) did to the estimate.
   FrameUpdate estimator_update{};
   /// PredictionMode::Estimator: the extra radius per part the predicted pose grew by.

@@ -108,6 +108,9 @@ enum class [[nodiscard]] EstimatorStatus : std::uint8_t {
   BadTimestamp,   ///< the timestamp is not finite: nothing used
 };
 
+/// "ok", "unknown camera", "bad timestamp" (the events file's names).
+[[nodiscard]] const char* to_string(EstimatorStatus status) noexcept;
+
 /// What one frame did to the estimate.
 struct [[nodiscard]] FrameUpdate {
   EstimatorStatus status = EstimatorStatus::Ok;
