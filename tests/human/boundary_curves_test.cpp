@@ -65,8 +65,8 @@ TEST(BoundaryCurves, Equations8To10And16To17AtTheirAnalyticPositions) {
   const Eigen::Vector3d hz = hi.cross(hx).normalized();
   const Eigen::Vector3d hy = hz.cross(hx);
   const Eigen::Vector3d pn = f[Joint::Nose].position;
-  EXPECT_TRUE(bp(c, kBP8HeadRight).isApprox(pn - 0.2 * hx + 0.15 * hy, 1e-12));  // eq. 16
-  EXPECT_TRUE(bp(c, kBP9HeadLeft).isApprox(pn + 0.2 * hx + 0.15 * hy, 1e-12));   // eq. 17
+  EXPECT_TRUE(bp(c, kBP8HeadRight).isApprox(pn - 0.11 * hx + 0.15 * hy, 1e-12));  // eq. 16
+  EXPECT_TRUE(bp(c, kBP9HeadLeft).isApprox(pn + 0.11 * hx + 0.15 * hy, 1e-12));   // eq. 17
   EXPECT_GT(hz.x(), 0.8);  // facing forward, tilted with the nose–neck line
 }
 

@@ -29,8 +29,12 @@ struct BodyDimensions {
   Eigen::Vector3d neck_right_torso{-0.07, -0.08, 0.0};  ///< BP7, eq. 8
   Eigen::Vector3d neck_left_torso{-0.07, 0.08, 0.0};    ///< BP10, eq. 9
   Eigen::Vector3d crotch_torso{0.6, 0.0, 0.0};          ///< BP22, eq. 10
-  Eigen::Vector3d head_right_head{-0.2, 0.15, 0.0};     ///< BP8, eq. 16
-  Eigen::Vector3d head_left_head{0.2, 0.15, 0.0};       ///< BP9, eq. 17
+  /// BP8 and BP9 (eqs 16, 17): the head's sides, ±0.11 m across the nose (the ground truth's head
+  /// sphere radius, `HumanCapsuleRadii::head`; an adult head is about 0.155 m broad, ANSUR II), 0.15
+  /// m above it (the top of the head). Until issue 12 they were ±0.20 m: a head 0.40 m broad, which
+  /// put links passing 0.16 m beside the truth's head inside the margin (EVALUATION.md, "Close work").
+  Eigen::Vector3d head_right_head{-0.11, 0.15, 0.0};
+  Eigen::Vector3d head_left_head{0.11, 0.15, 0.0};
   double arm_half_width_m = 0.05;    ///< shoulder/elbow boundary points either side of the joint
   double hand_half_width_m = 0.05;   ///< wrist boundary points
   /// The tracked wrist is not the fingertip: the hand's boundary points sit this far beyond the
