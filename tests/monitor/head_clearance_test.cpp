@@ -1,6 +1,7 @@
 // A robot link held beside a still person's head (issue 12, "no stop when clear"): the monitor's
-// head (the boundary points BP8–BP10 and the side profile, §3.3) must neither reach farther than
-// the person's head nor fall short of it by more than the margin can absorb. Oracle: the ground
+// head (BP7–BP10 of the primary curve and the torso–head side profile, §3.3) must not reach so far
+// past the person's head that a link 10 cm from it (margin + 5 cm) is a contact, nor fall short of
+// it by more than the margin can absorb. Oracle: the ground
 // truth's capsules (`human_robot_distance`, the 18-point model: the head a 0.11 m sphere at the
 // nose), the link placed by bisection at a chosen surface distance from them.
 #include <gtest/gtest.h>
