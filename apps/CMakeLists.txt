@@ -21,7 +21,8 @@ add_executable(sweepwatch
   live_view.cpp
   progress.cpp
   stop_signal.cpp
-  dds_options.cpp)
+  dds_options.cpp
+  verdict_input.cpp)
 target_compile_definitions(sweepwatch PRIVATE SWEEPWATCH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 target_link_libraries(sweepwatch PRIVATE sweepwatch::core sweepwatch::dds sweepwatch::viewer CLI11::CLI11 spdlog::spdlog sweepwatch_warnings)
 install(TARGETS sweepwatch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,11 +10,8 @@
 #include "command.hpp"
 #include "dds_options.hpp"
 #include "stop_signal.hpp"
-#include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/core/number_format.hpp"
-#include "sweepwatch/dds/dds_transport.hpp"
-#include "sweepwatch/live/udp_transport.hpp"
-#include "sweepwatch/net/live_endpoint.hpp"
+#include "verdict_input.hpp"
 
 namespace sweepwatch::app {
 namespace {
@@ -35,16 +32,7 @@ void print_verdict(const VerdictMessage& m) {
 
 int listen(const Args& a) {
   LiveEndpoint from;
-  std::string problem;
-  if (!parse_live_endpoint(a.from, from, problem)) throw InputError(a.from, 0, "--from", problem);
-  std::unique_ptr<VerdictInput> input;
-  if (from.transport == LiveTransport::Dds) {
-    input = std::make_unique<DdsVerdictInput>(from.dds_domain, a.dds.network());
-  } else {
-    auto udp = std::make_unique<UdpVerdictInput>(from.udp);
-    from.udp = udp->local();
-    input = std::move(udp);
-  }
+  const std::unique_ptr<VerdictInput> input = open_verdict_input(a.from, "--from", a.dds, from);
   std::cerr << "listening on " << to_string(from) << ", heartbeat " << format_fixed(1e3 * a.heartbeat_s, 1) << " ms" << std::endl;
   install_stop_signal_handlers();
   const double limit = 2.0 * a.heartbeat_s;  // two missed heartbeats

@@ -83,6 +83,7 @@ void print_summary(std::ostream& out, const Cell& cell, const CellWatch& w, std:
     const auto reason = static_cast<DatagramRejection>(r);
     if (c.rejected[reason] > 0) out << "  dropped, " << to_string(reason) << ": " << c.rejected[reason] << "\n";
   }
+  out << "  robot states off schedule: " << c.robot_states_off_schedule << "\n";
   out << "  lost in the kernel (receive buffer full): " << kernel_drops << "\n";
   out << "  sequence numbers skipped (lost on the way or in DDS's history): " << w.frames_skipped() << " frames, "
       << w.robot_states_skipped() << " robot states\n";

@@ -35,6 +35,7 @@ add_library(sweepwatch_core
   robot/robot_state.cpp
   robot/schedule_clock.cpp
   robot/schedule_position.cpp
+  robot/schedule_tracker.cpp
   robot/stopping_profile.cpp
   robot/robot_sweep.cpp
   robot/robot_sweep_cache.cpp

@@ -69,7 +69,8 @@ sweepwatch_test(test_dds SERIAL  # its transport tests share one DDS domain: one
 target_link_libraries(test_dds PRIVATE sweepwatch::dds)
 sweepwatch_test(test_live
   live/cell_test.cpp
-  live/cell_watch_test.cpp)
+  live/cell_watch_test.cpp
+  live/robot_place_test.cpp)
 target_compile_definitions(test_live PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_scenario
   scenario/golden_events_test.cpp

@@ -151,6 +151,11 @@ Cell load_cell(const std::filesystem::path& path) {
   }
   c.robot_state_timeout_s =
       y.number_in(root, "robot_state_timeout", "robot_state_timeout", c.robot_state_timeout_s, kRobotStateTimeoutRange);
+  if (const YAML::Node place = y.section(root["robot_place"], "robot_place")) {
+    c.robot_place.window_s = y.number_in(place, "window", "robot_place.window", c.robot_place.window_s, kScheduleWindowRange);
+    c.robot_place.tolerance_rad =
+        y.number_in(place, "tolerance", "robot_place.tolerance", c.robot_place.tolerance_rad, kScheduleToleranceRange);
+  }
   return c;
 }
 

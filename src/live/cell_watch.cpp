@@ -4,8 +4,21 @@
 
 namespace sweepwatch {
 
+namespace {
+
+// The measured robot may lag its plan (slowed, paused, following the verdicts): closed loop.
+MonitorSettings closed_loop(MonitorSettings s) {
+  s.closed_loop = true;
+  return s;
+}
+
+}  // namespace
+
 CellWatch::CellWatch(const Cell& cell, const SweptVolume& robot)
-    : cell_(cell), monitor_(cell.monitor, robot, &cell.robot), camera_offsets_(cell.cameras.size()) {
+    : cell_(cell),
+      monitor_(closed_loop(cell.monitor), robot, &cell.robot),
+      tracker_(cell.schedule, cell.schedule_end_s, cell.robot_place),
+      camera_offsets_(cell.cameras.size()) {
   if (cell.epoch_s) epoch_s_ = *cell.epoch_s;
   monitor_.lose_robot_state();  // until the first state arrives
   blind_ = monitor_.last_event();
@@ -42,9 +55,14 @@ void CellWatch::on_robot_state(const InboundMessage& m, double arrival_s) noexce
   if (std::isnan(epoch_s_)) epoch_s_ = m.joints.stamp_s;  // the first state is schedule time 0
   last_robot_arrival_s_ = arrival_s;
   ++counts_.robot_states;
-  const double t = schedule_time(m.joints.stamp_s);
-  if (t > cell_.schedule_end_s) return;  // past the plan: the robot's place is unknown (the timeout stops it)
-  monitor_.observe_robot(RobotState{t, m.joints.q, m.joints.qdot});
+  if (tracker_.locate(schedule_time(m.joints.stamp_s), m.joints.q, m.joints.qdot, robot_state_) == ScheduleFix::OffSchedule) {
+    ++counts_.robot_states_off_schedule;
+    monitor_.lose_robot_state(VerdictReason::RobotOffSchedule);
+    return;
+  }
+  // At the plan's end the sweep ends: the robot's place beyond it is unknown (the timeout stops it).
+  if (robot_state_.schedule_time_s >= cell_.schedule_end_s) return;
+  monitor_.observe_robot(robot_state_);
 }
 
 const MonitorEvent* CellWatch::on_frame(const InboundMessage& m, double arrival_s) noexcept {
@@ -87,9 +105,16 @@ const MonitorEvent* CellWatch::on_frame(const InboundMessage& m, double arrival_
 const MonitorEvent& CellWatch::heartbeat(double now_s) noexcept {
   ++counts_.heartbeats;
   last_publish_s_ = now_s;
-  // Before the clock is known the monitor has no time to tick at, and a tick would start its
-  // reaction's clock early (a `run` of the same frames would then differ): the stop is said here.
+  // Before the clock is known the monitor has no time to tick at, and before the first frame a
+  // tick would start its reaction's clock early (a `run` of the same frames would then differ;
+  // the first robot state and frame arrive together, a heartbeat may fall between them): the
+  // stop is said here.
   if (std::isnan(epoch_s_)) return blind_;
+  if (counts_.frames == 0) {
+    blind_.time = schedule_time(now_s);
+    blind_.reason = VerdictReason::NoData;
+    return blind_;
+  }
   check_robot_state(now_s);
   return monitor_.tick(schedule_time(now_s));
 }

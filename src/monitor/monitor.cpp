@@ -114,7 +114,7 @@ void Monitor::apply_staleness(VerdictReason held_reason) noexcept {
     recovering_ = have_previous_;  // the first frame after seeing again must not clear alone
     command(0.0, true, VerdictReason::NoData);
   } else if (robot_state_lost_) {
-    command(0.0, true, VerdictReason::NoRobotState);
+    command(0.0, true, robot_lost_reason_);
   } else {  // the commanded speed holds, neither ramped nor lowered
     const double k = governor_.commanded();
     event_.speed_scale = k;
@@ -133,7 +133,7 @@ void Monitor::command(double demand, bool hazard, VerdictReason reason) noexcept
   if (robot_state_lost_ && reason != VerdictReason::NoData) {  // the robot's place is unknown: stop
     demand = 0.0;
     hazard = true;
-    reason = VerdictReason::NoRobotState;
+    reason = robot_lost_reason_;
   }
   const double k = governor_.update(event_.time, demand, hazard);
   event_.speed_scale = k;
@@ -148,9 +148,10 @@ void Monitor::observe_robot(const RobotState& state) noexcept {
   robot_state_lost_ = false;
 }
 
-void Monitor::lose_robot_state() noexcept {
+void Monitor::lose_robot_state(VerdictReason why) noexcept {
   have_robot_state_ = false;
   robot_state_lost_ = true;
+  robot_lost_reason_ = why;
 }
 
 // v_h: the fastest joint of the constant-velocity estimate (ConstantVelocity) or of the
@@ -220,10 +221,11 @@ double Monitor::robot_speed_at_full_scale() const noexcept {
 }
 
 // Closed loop: every schedule time the robot can reach from its observed state (without one, from
-// τ = t at any scale).
+// τ = t at any scale; a measured state whose scale is unknown, at any scale from its τ).
 ScheduleReach Monitor::robot_reach(double t) const noexcept {
   const ScheduleClockLimits limits = robot_clock_limits(settings_.reaction);
   if (!have_robot_state_) return {limits, t, t, 0.0, 1.0};
+  if (!robot_state_.speed_scale_known) return {limits, robot_state_.time_s, robot_state_.schedule_time_s, 0.0, 1.0};
   return {limits, robot_state_.time_s, robot_state_.schedule_time_s, robot_state_.speed_scale, robot_state_.speed_scale};
 }
 
@@ -501,6 +503,7 @@ const char* to_string(VerdictReason r) noexcept {
     case VerdictReason::NotOneBody: return "frames cannot be one body";
     case VerdictReason::Resuming: return "resuming";
     case VerdictReason::NoRobotState: return "no robot state";
+    case VerdictReason::RobotOffSchedule: return "robot off schedule";
   }
   return "unknown";
 }

@@ -163,7 +163,9 @@ TEST(HotPath, CellWatchAllocatesNothingPerMessageInSteadyState) {
   auto run = [&](std::size_t from, std::size_t to) {
     for (std::size_t i = from; i < to; ++i) {
       const double arrival = frames[i].frame.timestamp + 0.001;
-      (void)watch.on_message(states[i], arrival);
+      InboundMessage state = states[i];  // found on the schedule (ScheduleTracker), or
+      if (i % 7 == 3) state.joints.q[0] += 0.1;  // off it
+      (void)watch.on_message(state, arrival);
       if (const MonitorEvent* e = watch.on_message(frames[i], arrival)) stops += e->verdict == Verdict::Stop ? 1 : 0;
       (void)watch.on_message(frames[i], arrival);  // repeated
       InboundMessage odd = frames[i];
@@ -181,6 +183,7 @@ TEST(HotPath, CellWatchAllocatesNothingPerMessageInSteadyState) {
   run(half, frames.size());
   EXPECT_EQ(test::allocation_count() - before, 0U);
   EXPECT_GT(stops, 0U);  // the person is hit: the monitor ran its whole cycle
+  EXPECT_GT(watch.counts().robot_states_off_schedule, 0U);
   EXPECT_EQ(watch.counts().rejected[DatagramRejection::RepeatedSequence], frames.size());
 }
 

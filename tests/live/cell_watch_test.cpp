@@ -58,8 +58,14 @@ TEST(CellWatch, FramesWaitForTheScheduleClockThenRunOnIt) {
 
   EXPECT_EQ(w.on_message(robot_message(kEpoch, 1), kEpoch + 0.001), nullptr);
   EXPECT_EQ(w.epoch_s(), kEpoch);
+  // Clock known, no frame yet: blind, said without ticking the monitor (its first event is the frame's).
+  const MonitorEvent& no_frame = w.heartbeat(kEpoch + 0.2);
+  EXPECT_EQ(no_frame.verdict, Verdict::Stop);
+  EXPECT_EQ(no_frame.reason, VerdictReason::NoData);
+  EXPECT_NEAR(no_frame.time, 0.2, 1e-6);
   const MonitorEvent* e = w.on_message(frame_message(0, kEpoch + 0.5, 2), kEpoch + 0.502);
   ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->sequence, 0U);
   EXPECT_EQ(e->time, 0.5);  // stamp − epoch
   // Moved from the camera's frame to the world: the walk's own positions again.
   const SkeletonFrame& walk = test::cmu_walk().frames[0];

@@ -16,6 +16,11 @@ TEST(DdsLoopback, PlayWatchListenGivesTheVerdictsOfRun) {
   expect_the_verdicts_of_run(live);
 }
 
+TEST(DdsLoopback, ARobotThatFollowsTheVerdictsGivesTheVerdictsOfRunsClosedLoop) {
+  LiveRun live("dds:154", "dds:154", true, "dds:154");
+  expect_the_verdicts_of_run(live);
+}
+
 TEST(DdsLoopback, ListenReportsStopByItselfWhenWatchDies) {
   LiveRun live("dds:153", "dds:153");
   expect_listen_stops_when_watch_dies(live);

@@ -23,6 +23,20 @@ TEST(LiveLoopback, PlayWatchListenGivesTheVerdictsOfRun) {
   expect_the_verdicts_of_run(live);
 }
 
+// The closed loop over the network: the played robot obeys the verdicts (speed scale, stop at
+// the stopping profile's deceleration), watch finds it on its schedule from its joints.
+TEST(LiveLoopback, ARobotThatFollowsTheVerdictsGivesTheVerdictsOfRunsClosedLoop) {
+  LiveRun live(udp(17460), udp(17461), true, udp(17462));
+  expect_the_verdicts_of_run(live);
+  // It did follow: held back by the stop, it ended short of where its plan would have taken it.
+  const std::string played = read_text(live.dir / "play.out");
+  const std::string label = "ended at schedule time ";
+  const std::size_t at = played.find(label);
+  ASSERT_NE(at, std::string::npos) << played;
+  const double last_frame = frames_of(live.events()).back()["t"].get<double>();
+  EXPECT_LT(std::stod(played.substr(at + label.size())), last_frame - 1.0) << played;
+}
+
 TEST(LiveLoopback, KillingTheSenderGivesNoDataWithinTheStaleTimeout) {
   LiveRun live(17420, false);
   Program play({"play", kClear.string(), "--to", udp(17420)}, live.dir / "play.out", live.dir / "play.err");

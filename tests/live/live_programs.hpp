@@ -124,27 +124,31 @@ class Program {
 
 inline std::string udp(int port) { return "udp://127.0.0.1:" + std::to_string(port); }
 
-// A loopback cell: watch on `input`, verdicts to `output` (where listen runs when asked); for
-// UDP on `port` and port + 1.
+// A loopback cell: watch on `input`, verdicts to `output` (where listen runs when asked) and to
+// `robot` (where `play --robot-follows` hears them, when not empty); for UDP on `port` and
+// port + 1.
 struct LiveRun {
   test::TempDir dir;
   std::string input;
   std::string output;
+  std::string robot;
   std::optional<Program> listen;
   std::optional<Program> watch;
-  LiveRun(std::string in, std::string out, bool with_listen = true) : input(std::move(in)), output(std::move(out)) {
+  LiveRun(std::string in, std::string out, bool with_listen = true, std::string robot_at = {})
+      : input(std::move(in)), output(std::move(out)), robot(std::move(robot_at)) {
     if (with_listen) {
       listen.emplace(std::vector<std::string>{"listen", "--from", output}, dir / "listen.out", dir / "listen.err");
       EXPECT_TRUE(listen->wait_for("listening on"));
     }
-    watch.emplace(std::vector<std::string>{"watch", kCell.string(), "--input", input, "--output", output, "--events",
-                                           (dir / "watch.events").string()},
-                  dir / "watch.out", dir / "watch.err");
+    std::vector<std::string> args{"watch", kCell.string(), "--input", input, "--output", output, "--events", (dir / "watch.events").string()};
+    if (!robot.empty() && robot != output) args.insert(args.end(), {"--output", robot});  // a DDS domain serves both
+    watch.emplace(args, dir / "watch.out", dir / "watch.err");
     EXPECT_TRUE(watch->wait_for("watching")) << read_text(dir / "watch.err");
   }
   explicit LiveRun(int port, bool with_listen = true) : LiveRun(udp(port), udp(port + 1), with_listen) {}
   int play(const std::filesystem::path& scenario, std::vector<std::string> extra = {}) {
     std::vector<std::string> args{"play", scenario.string(), "--to", input};
+    if (!robot.empty()) args.insert(args.end(), {"--robot-follows", robot});
     args.insert(args.end(), extra.begin(), extra.end());
     Program p(args, dir / "play.out", dir / "play.err");
     return p.wait();
@@ -160,10 +164,15 @@ struct LiveRun {
   std::vector<Json> events() const { return read_events(dir / "watch.events"); }
 };
 
-// `sweepwatch run SCENARIO --open-loop --events`: the oracle (`play` sends the robot's planned
-// states, so the robot runs its plan: run's open loop).
-inline std::vector<Json> run_events(const std::filesystem::path& scenario, const std::filesystem::path& dir) {
-  Program run({"run", scenario.string(), "--open-loop", "--events", (dir / "run.events").string()}, dir / "run.out", dir / "run.err");
+enum class Loop { Open, Closed };
+
+// `sweepwatch run SCENARIO --events`: the oracle. Open loop (`--open-loop`) for `play`, which
+// sends the robot's planned states; closed loop for `play --robot-follows`, whose robot obeys
+// the verdicts as run's simulated robot does.
+inline std::vector<Json> run_events(const std::filesystem::path& scenario, const std::filesystem::path& dir, Loop loop = Loop::Open) {
+  std::vector<std::string> args{"run", scenario.string(), "--events", (dir / "run.events").string()};
+  if (loop == Loop::Open) args.push_back("--open-loop");
+  Program run(args, dir / "run.out", dir / "run.err");
   EXPECT_EQ(run.wait(), 0);
   return read_events(dir / "run.events");
 }
@@ -188,13 +197,14 @@ inline void expect_same_verdicts(const std::vector<Json>& live, const std::vecto
   }
 }
 
-// play → watch → listen on the collision scenario: watch's verdicts are run's frame by frame, the
-// first stop within one camera period, and listen heard every one.
+// play → watch → listen on the collision scenario: watch's verdicts are run's frame by frame
+// (run's closed loop when the played robot follows them, else its open loop), the first stop
+// within one camera period, and listen heard every one.
 inline void expect_the_verdicts_of_run(LiveRun& live) {
-  ASSERT_EQ(live.play(kCollision), 0);
+  ASSERT_EQ(live.play(kCollision), 0) << read_text(live.dir / "play.err");
   live.stop_watch();
   live.stop_listen();
-  const std::vector<Json> run = run_events(kCollision, live.dir.path());
+  const std::vector<Json> run = run_events(kCollision, live.dir.path(), live.robot.empty() ? Loop::Open : Loop::Closed);
   const std::vector<Json> watched = live.events();
   expect_same_verdicts(watched, run);
   const auto live_stop = first_collision_stop(watched);

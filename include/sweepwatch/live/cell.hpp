@@ -21,6 +21,7 @@
 #include "sweepwatch/robot/joint_trajectory.hpp"
 #include "sweepwatch/robot/robot_model.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
+#include "sweepwatch/robot/schedule_tracker.hpp"
 
 namespace sweepwatch {
 
@@ -57,6 +58,8 @@ struct Cell {
   /// schedule time 0 (the robot starts its schedule when it starts reporting).
   std::optional<double> epoch_s;
   double robot_state_timeout_s = 0.1;
+  /// How the robot's place on its schedule is found from its measured joints (`robot_place`).
+  ScheduleTrackerSettings robot_place;
   /// The fastest camera's period: the verdict is published at least this often (the heartbeat).
   double heartbeat_period_s = 1.0 / 30.0;
 

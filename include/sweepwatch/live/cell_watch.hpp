@@ -2,12 +2,16 @@
 /// \file
 /// The monitor of a live cell (`sweepwatch watch`): decoded messages from a LiveInput in, one
 /// verdict per processed frame and per heartbeat out. It puts the senders' stamps on the
-/// schedule's clock (Cell::epoch_s, or the first robot state's stamp), moves each frame from its
-/// camera's frame to the world, drops what must not reach the monitor (unknown cameras, repeated
-/// or reordered sequence numbers, frames and states older than the stale timeout on arrival)
-/// counting each by reason, measures every source's clock offset (arrival − stamp), and stops
-/// with `no robot state` when the controller falls silent for Cell::robot_state_timeout_s.
-/// Allocation-free per message once built.
+/// monitor's clock (Cell::epoch_s, or the first robot state's stamp, is its 0), finds from each
+/// joint state where the robot is on its schedule and at what scale it advances
+/// (ScheduleTracker) and runs the monitor closed loop on that (MonitorSettings::closed_loop: every
+/// schedule time the robot can reach, so a robot behind its plan is judged where it is), moves
+/// each frame from its camera's frame to the world, drops what must not reach the monitor
+/// (unknown cameras, repeated or reordered sequence numbers, frames and states older than the
+/// stale timeout on arrival) counting each by reason, measures every source's clock offset
+/// (arrival − stamp), and stops with `robot off schedule` when the joints are farther than the
+/// cell's tolerance from the schedule and with `no robot state` when the controller falls silent
+/// for Cell::robot_state_timeout_s. Allocation-free per message once built.
 
 #include <cstdint>
 #include <limits>
@@ -19,13 +23,15 @@
 #include "sweepwatch/net/datagram_rejection.hpp"
 #include "sweepwatch/net/inbound_datagram.hpp"
 #include "sweepwatch/net/sequence_gate.hpp"
+#include "sweepwatch/robot/schedule_tracker.hpp"
 #include "sweepwatch/sweep/swept_volume.hpp"
 
 namespace sweepwatch {
 
 struct CellWatchCounts {
   std::uint64_t frames = 0;        ///< skeleton frames given to the monitor
-  std::uint64_t robot_states = 0;  ///< joint states given to the monitor
+  std::uint64_t robot_states = 0;  ///< joint states accepted (on or off the schedule)
+  std::uint64_t robot_states_off_schedule = 0;  ///< joint states off the schedule (each a stop)
   std::uint64_t heartbeats = 0;    ///< verdicts published without a frame (clock ticks)
   RejectionCounts rejected;
 };
@@ -46,7 +52,8 @@ class CellWatch {
   /// A verdict without a frame at `now_s` (a monitor tick on the schedule clock): `no data` once
   /// the last accepted frame is older than the stale timeout, `no robot state` once the last
   /// robot state is older than its timeout. Before the first robot state (schedule clock
-  /// unknown): stop with `no robot state`, time 0 and sequence 0, without touching the monitor.
+  /// unknown): stop with `no robot state`, time 0 and sequence 0; then until the first frame,
+  /// stop with `no data` at the tick's time, sequence 0: both without touching the monitor.
   [[nodiscard]] const MonitorEvent& heartbeat(double now_s) noexcept;
 
   [[nodiscard]] const CellWatchCounts& counts() const noexcept { return counts_; }
@@ -59,6 +66,8 @@ class CellWatch {
   /// The shared clock's time of schedule time 0; NaN until known.
   [[nodiscard]] double epoch_s() const noexcept { return epoch_s_; }
   [[nodiscard]] const Monitor& monitor() const noexcept { return monitor_; }
+  /// Where the last joint state was found on the schedule (ScheduleTracker::last_match()).
+  [[nodiscard]] const ScheduleTracker& robot_place() const noexcept { return tracker_; }
 
  private:
   [[nodiscard]] double schedule_time(double shared_s) const noexcept;
@@ -68,6 +77,8 @@ class CellWatch {
 
   const Cell& cell_;
   Monitor monitor_;
+  ScheduleTracker tracker_;
+  RobotState robot_state_{};
   SequenceGate frame_gate_;
   SequenceGate robot_gate_;
   std::vector<ClockOffsetMeter> camera_offsets_;

@@ -57,9 +57,13 @@ enum class VerdictReason : std::uint8_t {
   /// monitor does not know where the robot is, so it stops until a state arrives again (and the
   /// speed then comes back through the reaction's hysteresis, as after any stop). `no data` takes
   /// precedence: without frames the monitor cannot see the person either.
-  NoRobotState,  // the last: kVerdictReasonCount follows it
+  NoRobotState,
+  /// A live cell's robot is farther from every planned configuration near where it should be on
+  /// its schedule than the cell's tolerance (robot/schedule_tracker.hpp): its sweep says nothing of
+  /// where it is, so stop, as with NoRobotState, until a state on the schedule arrives.
+  RobotOffSchedule,  // the last: kVerdictReasonCount follows it
 };
-inline constexpr int kVerdictReasonCount = static_cast<int>(VerdictReason::NoRobotState) + 1;
+inline constexpr int kVerdictReasonCount = static_cast<int>(VerdictReason::RobotOffSchedule) + 1;
 inline constexpr int kVerdictCount = static_cast<int>(Verdict::Stop) + 1;
 
 struct MonitorSettings {
@@ -145,9 +149,10 @@ class Monitor {
   /// a live cell; with its schedule time and scale): used by the next process() or tick().
   /// Allocation-free.
   void observe_robot(const RobotState& state) noexcept;
-  /// No robot state arrived within the live cell's timeout: every verdict is Stop with reason
-  /// NoRobotState (unless it is NoData) until the next observe_robot(). Allocation-free.
-  void lose_robot_state() noexcept;
+  /// The robot's place is unknown — no state arrived within the live cell's timeout
+  /// (NoRobotState), or the last one was off its schedule (RobotOffSchedule): every verdict is
+  /// Stop with that reason (unless it is NoData) until the next observe_robot(). Allocation-free.
+  void lose_robot_state(VerdictReason why = VerdictReason::NoRobotState) noexcept;
 
   /// Processes one frame (positions in the world frame). Allocation-free in steady state.
   /// PredictionMode::Estimator: frames of several cameras, each at its own timestamp; a frame older
@@ -266,6 +271,7 @@ class Monitor {
   RobotState robot_state_{};
   bool have_robot_state_ = false;
   bool robot_state_lost_ = false;  // lose_robot_state() since the last observe_robot()
+  VerdictReason robot_lost_reason_ = VerdictReason::NoRobotState;
   SkeletonFrame predicted_frame_{};
   bool have_previous_ = false;
   double previous_time_ = 0.0;

@@ -19,6 +19,9 @@ struct RobotState {
   double schedule_time_s = 0.0;
   /// k: the scale it actually advances along its schedule at (dτ/dt), in [0, 1]; 1 on its plan.
   double speed_scale = 1.0;
+  /// False for a measured robot whose motion shows nothing of its scale (at rest where its plan
+  /// holds still too): the closed loop then takes every scale in [0, 1] (ScheduleReach).
+  bool speed_scale_known = true;
 };
 
 /// The schedule's state at monitor time t: q = joints_at(schedule, t) and its rate of change, the

@@ -1,0 +1,266 @@
+// The robot's clock and place in a live cell (issue 14): `watch` finds from the measured joints
+// where the robot is on its schedule and at what scale it advances, and runs the closed loop's
+// check on that. Oracles: the schedule time each played state was made at (known by
+// construction), and the ground truth's capsules of the person against the arm where it
+// actually is.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+#include "sweepwatch/core/input_error.hpp"
+#include "sweepwatch/live/cell_watch.hpp"
+#include "sweepwatch/robot/robot_state.hpp"
+#include "sweepwatch/sim/ground_truth.hpp"
+#include "test_support.hpp"
+
+namespace sweepwatch {
+namespace {
+
+constexpr double kEpoch = 1766570000.0;  // the shared clock's time of the first robot state
+constexpr double kStatePeriod = 0.01;    // a 100 Hz controller
+constexpr double kFramePeriod = 1.0 / 30.0;
+constexpr double kWristRate = 0.2;       // rad/s of the last joint, throughout the plan
+
+// A person standing still (the walk's first pose) and a UR5 beside them whose arm, turned by the
+// base joint, is inside them at `into` and far from them at `away`. Planned: inside until
+// schedule time 2.4, swung away by 2.6, there until 10 s; the last wrist joint turns at 0.2 rad/s
+// throughout, so that no two schedule times have the same configuration (in a hold the place on
+// the schedule is not to be seen, and the test wants to see it).
+struct PersonBesideArm {
+  test::TempDir dir;
+  SkeletonFrame person = test::cmu_walk().frames.front();
+  RobotModel ur = ur5();
+  JointVector into = JointVector::Zero();
+  JointVector away = JointVector::Zero();
+  Cell cell;
+  SweptVolume robot{0.01};
+
+  explicit PersonBesideArm(const std::string& extra = "") {
+    const Eigen::Vector3d neck = person[Joint::Neck].position;
+    const Eigen::Vector3d base(neck.x(), neck.y() - 0.75, neck.z() - 0.35);
+    ur.T_world_base = Eigen::Translation3d(base) * Eigen::Isometry3d::Identity();
+    double deepest = 1e9, farthest = -1e9;
+    for (int a = 0; a < 36; ++a) {
+      JointVector q = JointVector::Zero();
+      q[0] = a * M_PI / 18.0;
+      const double d = distance(q);
+      if (d < deepest) deepest = d, into = q;
+      if (d > farthest) farthest = d, away = q;
+    }
+    EXPECT_LT(deepest, -0.05) << "the arm must reach into the person";
+    EXPECT_GT(farthest, 0.2) << "and away from them";
+    std::ostringstream csv;
+    csv.precision(17);
+    for (const auto& [t, q] : {std::pair{0.0, into}, {2.4, into}, {2.6, away}, {10.0, away}}) {
+      csv << t;
+      for (int j = 0; j < 6; ++j) csv << ", " << q[j] + (j == 5 ? kWristRate * t : 0.0);
+      csv << "\n";
+    }
+    test::write_file(dir / "task.csv", csv.str());
+    std::ostringstream yaml;
+    yaml.precision(17);
+    yaml << "sweepwatch_cell: 1\nrobot:\n  model: ur5\n  base: {xyz: [" << base.x() << ", " << base.y() << ", " << base.z()
+         << "]}\n  tasks:\n    - trajectory: task.csv\n"
+         << "monitor: {grid: 0.01}\ncameras:\n  - id: 0\n    rate: 30\n"
+         << "outputs: [udp://127.0.0.1:7401]\n"
+         << extra;
+    test::write_file(dir / "c.yaml", yaml.str());
+    cell = load_cell(dir / "c.yaml");
+    robot = sweep_cell_schedule(cell);
+  }
+  // Ground truth: the person's capsules against the arm's at q (m, negative inside).
+  [[nodiscard]] double distance(const JointVector& q) const {
+    RobotPose pose;
+    forward_kinematics(ur, q, pose);
+    std::array<Eigen::Vector3d, kJointCount> p;
+    for (Joint j : kAllJoints) p[index(j)] = person[j].position;
+    return human_robot_distance(p, ur, pose, HumanCapsuleRadii{});
+  }
+};
+
+struct Played {
+  double wall_s;    // monitor time (stamp − epoch)
+  double tau_s;     // where the played robot is on its schedule
+  double scale;     // dτ/dt there
+};
+
+// A played robot whose schedule time over wall time is `tau_at` (with its rate `rate_at`): its
+// joint states every 10 ms, the person's frames every 1/30 s, through the watch from wall 0 to
+// `until`. `on_state` sees each state as played and the watch after it; `on_frame` each frame's
+// verdict.
+void play(CellWatch& w, const PersonBesideArm& c, double until, const std::function<double(double)>& tau_at,
+          const std::function<double(double)>& rate_at, const std::function<JointVector(const JointVector&)>& offset,
+          const std::function<void(const Played&, const CellWatch&)>& on_state,
+          const std::function<void(double, const MonitorEvent&)>& on_frame) {
+  std::uint64_t state_seq = 0, frame_seq = 0;
+  double next_frame = 0.0;
+  for (std::size_t i = 0; kStatePeriod * static_cast<double>(i) <= until; ++i) {
+    const double t = kStatePeriod * static_cast<double>(i);
+    const double tau = tau_at(t), k = rate_at(t);
+    const RobotState s = following_robot_state(c.cell.schedule, t, tau, k);
+    InboundMessage m;
+    m.kind = InboundKind::JointState;
+    m.joints = {kEpoch + t, offset(s.q), s.qdot};
+    m.sequence = ++state_seq;
+    EXPECT_EQ(w.on_message(m, kEpoch + t), nullptr);
+    on_state({t, tau, k}, w);
+    if (t + 1e-9 >= next_frame) {
+      InboundMessage f;
+      f.kind = InboundKind::Skeleton;
+      f.frame = c.person;
+      f.frame.camera_id = 0;
+      f.frame.timestamp = kEpoch + t;
+      f.sequence = ++frame_seq;
+      const MonitorEvent* e = w.on_message(f, kEpoch + t);
+      EXPECT_NE(e, nullptr) << t;
+      if (e != nullptr) on_frame(t, *e);
+      next_frame += kFramePeriod;
+    }
+  }
+}
+
+const auto kNoOffset = [](const JointVector& q) { return q; };
+
+// The found schedule time and scale against the played ones, on every state.
+void expect_found_where_played(const Played& p, const CellWatch& w) {
+  ASSERT_NE(w.monitor().robot_state(), nullptr) << p.wall_s;
+  const RobotState& s = *w.monitor().robot_state();
+  EXPECT_NEAR(s.schedule_time_s, p.tau_s, 1e-9) << "wall " << p.wall_s;
+  EXPECT_NEAR(w.robot_place().last_match().distance_rad, 0.0, 1e-9) << p.wall_s;
+  EXPECT_TRUE(s.speed_scale_known) << p.wall_s;  // the plan moves throughout
+  EXPECT_NEAR(s.speed_scale, p.scale, 1e-9) << "wall " << p.wall_s;
+}
+
+TEST(RobotPlace, ARobotPausedForOneSecondIsFoundWhereItStoodAndJudgedThere) {
+  const PersonBesideArm c;
+  CellWatch w(c.cell, c.robot);
+  // On its plan until schedule time 2.0, at rest for 1 s, then on again, 1 s behind.
+  const auto tau = [](double t) { return t < 2.0 ? t : t < 3.0 ? 2.0 : t - 1.0; };
+  const auto rate = [](double t) { return t < 2.0 ? 1.0 : t < 3.0 ? 0.0 : 1.0; };
+  std::size_t inside_while_plan_away = 0, away = 0;
+  play(
+      w, c, 4.2, tau, rate, kNoOffset,
+      [](const Played& p, const CellWatch& cw) {
+        expect_found_where_played(p, cw);
+      },
+      [&](double t, const MonitorEvent& e) {
+        const double truth = c.distance(joints_at(c.cell.schedule, tau(t)));
+        if (t >= 2.7 && t < 3.0) {  // the plan has the arm away since 2.6; the paused arm is inside
+          ASSERT_LT(truth, 0.0);
+          ASSERT_GT(c.distance(joints_at(c.cell.schedule, t)), 0.2);
+          EXPECT_TRUE(e.collision.collision) << t;
+          EXPECT_EQ(e.verdict, Verdict::Stop) << t;
+          EXPECT_EQ(e.reason, VerdictReason::CollisionPredicted) << t;
+          ++inside_while_plan_away;
+        }
+        if (t >= 3.75) {  // on again and swung away (schedule ≥ 2.75): nothing ahead either
+          ASSERT_GT(truth, 0.2);
+          EXPECT_FALSE(e.collision.collision) << t;
+          ++away;
+        }
+      });
+  EXPECT_GE(inside_while_plan_away, 8U);
+  EXPECT_GE(away, 10U);
+  EXPECT_EQ(w.counts().robot_states_off_schedule, 0U);
+}
+
+TEST(RobotPlace, ARobotAtHalfSpeedIsFoundAtHalfItsClockAndJudgedThere) {
+  const PersonBesideArm c;
+  CellWatch w(c.cell, c.robot);
+  const auto tau = [](double t) { return 0.5 * t; };
+  const auto rate = [](double) { return 0.5; };
+  std::size_t inside_while_plan_away = 0;
+  play(
+      w, c, 4.6, tau, rate, kNoOffset, [](const Played& p, const CellWatch& cw) { expect_found_where_played(p, cw); },
+      [&](double t, const MonitorEvent& e) {
+        if (t >= 2.7 && t <= 4.6) {  // schedule 1.35–2.3: the arm inside, the plan's away
+          ASSERT_LT(c.distance(joints_at(c.cell.schedule, tau(t))), 0.0);
+          EXPECT_TRUE(e.collision.collision) << t;
+          EXPECT_EQ(e.reason, VerdictReason::CollisionPredicted) << t;
+          EXPECT_EQ(e.verdict, Verdict::Stop) << t;
+          ++inside_while_plan_away;
+        }
+      });
+  EXPECT_GE(inside_while_plan_away, 50U);
+}
+
+// The arm far from the person (held away), its joints offset from the plan: beyond the tolerance
+// every verdict is `robot off schedule`, never clear; within it the frames clear.
+struct FarArm {
+  test::TempDir dir;
+  Cell cell;
+  SweptVolume robot{0.01};
+  FarArm() {
+    test::write_file(dir / "c.yaml",
+                     "sweepwatch_cell: 1\n"
+                     "robot:\n  base: {xyz: [5, 5, 0]}\n  tasks:\n    - hold: [0, 0, 0, 0, 0, 0]\n      duration: 100\n"
+                     "monitor: {stale_timeout: 0.1, reaction: {resume_after: 0, speed_ramp_up: 100}}\n"
+                     "cameras:\n  - id: 0\n    rate: 30\n"
+                     "outputs: [udp://127.0.0.1:7401]\nrobot_place: {tolerance: 0.03}\n");
+    cell = load_cell(dir / "c.yaml");
+    robot = sweep_cell_schedule(cell);
+  }
+};
+
+std::vector<MonitorEvent> offset_run(const FarArm& f, double offset_rad) {
+  CellWatch w(f.cell, f.robot);
+  std::vector<MonitorEvent> events;
+  for (std::uint64_t k = 0; k < 40; ++k) {
+    const double t = kFramePeriod * static_cast<double>(k);
+    InboundMessage s;
+    s.kind = InboundKind::JointState;
+    s.joints.stamp_s = kEpoch + t;
+    s.joints.q[2] = offset_rad;
+    s.sequence = k + 1;
+    (void)w.on_message(s, kEpoch + t);
+    InboundMessage m;
+    m.kind = InboundKind::Skeleton;
+    m.frame = test::cmu_walk().frames[2 * k];
+    m.frame.timestamp = kEpoch + t;
+    m.sequence = k + 1;
+    if (const MonitorEvent* e = w.on_message(m, kEpoch + t)) events.push_back(*e);
+    events.push_back(w.heartbeat(kEpoch + t + 0.5 * kFramePeriod));
+  }
+  EXPECT_EQ(w.counts().robot_states_off_schedule, offset_rad > 0.03 ? 40U : 0U);
+  EXPECT_EQ(events.size(), 80U);
+  return events;
+}
+
+TEST(RobotPlace, JointsBeyondTheToleranceStopWithRobotOffScheduleAndNeverClear) {
+  const FarArm f;
+  ASSERT_EQ(f.cell.robot_place.tolerance_rad, 0.03);
+  for (const MonitorEvent& e : offset_run(f, 0.031)) {
+    EXPECT_EQ(e.verdict, Verdict::Stop) << e.time;
+    EXPECT_EQ(e.reason, e.since_accepted_s > f.cell.monitor.stale_timeout_s ? VerdictReason::NoData : VerdictReason::RobotOffSchedule)
+        << e.time;
+  }
+}
+
+TEST(RobotPlace, JointsWithinTheToleranceAreOnTheScheduleAndClear) {
+  const FarArm f;
+  const std::vector<MonitorEvent> events = offset_run(f, 0.029);
+  std::size_t clear = 0;
+  for (const MonitorEvent& e : events) {
+    EXPECT_NE(e.reason, VerdictReason::RobotOffSchedule) << e.time;
+    clear += e.verdict == Verdict::Clear ? 1 : 0;
+  }
+  EXPECT_EQ(events.back().verdict, Verdict::Clear);
+  EXPECT_GT(clear, 60U);
+}
+
+TEST(RobotPlace, TheCellFileSetsTheWindowAndTheToleranceWithinTheirRanges) {
+  const PersonBesideArm defaults;
+  EXPECT_EQ(defaults.cell.robot_place.window_s, 0.5);
+  EXPECT_EQ(defaults.cell.robot_place.tolerance_rad, 0.02);
+  const PersonBesideArm set("robot_place: {window: 1.5, tolerance: 0.1}\n");
+  EXPECT_EQ(set.cell.robot_place.window_s, 1.5);
+  EXPECT_EQ(set.cell.robot_place.tolerance_rad, 0.1);
+  EXPECT_THROW({ const PersonBesideArm bad("robot_place: {tolerance: 0}\n"); }, InputError);
+  EXPECT_THROW({ const PersonBesideArm bad("robot_place: {window: 11}\n"); }, InputError);
+}
+
+}  // namespace
+}  // namespace sweepwatch
