@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
+#include <random>
 #include <sstream>
 
 #include "sweepwatch/core/input_error.hpp"
@@ -249,6 +251,35 @@ TEST(RobotPlace, JointsWithinTheToleranceAreOnTheScheduleAndClear) {
   }
   EXPECT_EQ(events.back().verdict, Verdict::Clear);
   EXPECT_GT(clear, 60U);
+}
+
+// Why the default tolerance is 0.02 rad: an arm that far from its planned configuration on every
+// joint stays within the bundled cells' 5 cm margin. Oracle: forward kinematics of the UR5 at
+// 2000 random configurations, each displaced to every corner of the ±0.02 rad cube (the largest
+// displacement of a small joint error lies at a corner, the map being near linear there).
+TEST(RobotPlace, TheDefaultToleranceMovesNoPointOfAUr5BeyondTheBundledMargin) {
+  const RobotModel ur = ur5();
+  const double tolerance = ScheduleTrackerSettings{}.tolerance_rad;
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  double farthest = 0.0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    JointVector q;
+    for (int j = 0; j < 6; ++j) q[j] = angle(rng);
+    RobotPose at, off;
+    forward_kinematics(ur, q, at);
+    for (int corner = 0; corner < 64; ++corner) {
+      JointVector d;
+      for (int j = 0; j < 6; ++j) d[j] = (corner >> j & 1) ? tolerance : -tolerance;
+      forward_kinematics(ur, q + d, off);
+      for (std::size_t b = 0; b < kRobotDof; ++b)
+        for (const Eigen::Vector3d& p : ur.link_paths[b]) farthest = std::max(farthest, (off.body[b] * p - at.body[b] * p).norm());
+    }
+  }
+  const Cell bundled = load_cell(std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios/cells/task3-stays-in-the-way.cell.yaml");
+  RecordProperty("farthest_displacement_m", std::to_string(farthest));
+  EXPECT_LT(farthest, bundled.robot_margin_m) << "farthest displacement " << farthest << " m";
+  EXPECT_GT(farthest, 0.5 * bundled.robot_margin_m) << "the tolerance is not needlessly tight: " << farthest << " m";
 }
 
 TEST(RobotPlace, TheCellFileSetsTheWindowAndTheToleranceWithinTheirRanges) {
