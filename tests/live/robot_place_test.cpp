@@ -15,7 +15,7 @@
 #include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/live/cell_watch.hpp"
 #include "sweepwatch/robot/robot_state.hpp"
-#include "sweepwatch/sim/ground_truth.hpp"
+#include "arm_beside_person.hpp"
 #include "test_support.hpp"
 
 namespace sweepwatch {
@@ -26,34 +26,16 @@ constexpr double kStatePeriod = 0.01;    // a 100 Hz controller
 constexpr double kFramePeriod = 1.0 / 30.0;
 constexpr double kWristRate = 0.2;       // rad/s of the last joint, throughout the plan
 
-// A person standing still (the walk's first pose) and a UR5 beside them whose arm, turned by the
-// base joint, is inside them at `into` and far from them at `away`. Planned: inside until
+// The person beside the arm (arm_beside_person.hpp) as a cell. Planned: the arm inside them until
 // schedule time 2.4, swung away by 2.6, there until 10 s; the last wrist joint turns at 0.2 rad/s
 // throughout, so that no two schedule times have the same configuration (in a hold the place on
 // the schedule is not to be seen, and the test wants to see it).
-struct PersonBesideArm {
+struct PersonBesideArm : test::ArmBesidePerson {
   test::TempDir dir;
-  SkeletonFrame person = test::cmu_walk().frames.front();
-  RobotModel ur = ur5();
-  JointVector into = JointVector::Zero();
-  JointVector away = JointVector::Zero();
   Cell cell;
   SweptVolume robot{0.01};
 
   explicit PersonBesideArm(const std::string& extra = "") {
-    const Eigen::Vector3d neck = person[Joint::Neck].position;
-    const Eigen::Vector3d base(neck.x(), neck.y() - 0.75, neck.z() - 0.35);
-    ur.T_world_base = Eigen::Translation3d(base) * Eigen::Isometry3d::Identity();
-    double deepest = 1e9, farthest = -1e9;
-    for (int a = 0; a < 36; ++a) {
-      JointVector q = JointVector::Zero();
-      q[0] = a * M_PI / 18.0;
-      const double d = distance(q);
-      if (d < deepest) deepest = d, into = q;
-      if (d > farthest) farthest = d, away = q;
-    }
-    EXPECT_LT(deepest, -0.05) << "the arm must reach into the person";
-    EXPECT_GT(farthest, 0.2) << "and away from them";
     std::ostringstream csv;
     csv.precision(17);
     for (const auto& [t, q] : {std::pair{0.0, into}, {2.4, into}, {2.6, away}, {10.0, away}}) {
@@ -62,6 +44,7 @@ struct PersonBesideArm {
       csv << "\n";
     }
     test::write_file(dir / "task.csv", csv.str());
+    const Eigen::Vector3d base = ur.T_world_base.translation();
     std::ostringstream yaml;
     yaml.precision(17);
     yaml << "sweepwatch_cell: 1\nrobot:\n  model: ur5\n  base: {xyz: [" << base.x() << ", " << base.y() << ", " << base.z()
@@ -72,14 +55,6 @@ struct PersonBesideArm {
     test::write_file(dir / "c.yaml", yaml.str());
     cell = load_cell(dir / "c.yaml");
     robot = sweep_cell_schedule(cell);
-  }
-  // Ground truth: the person's capsules against the arm's at q (m, negative inside).
-  [[nodiscard]] double distance(const JointVector& q) const {
-    RobotPose pose;
-    forward_kinematics(ur, q, pose);
-    std::array<Eigen::Vector3d, kJointCount> p;
-    for (Joint j : kAllJoints) p[index(j)] = person[j].position;
-    return human_robot_distance(p, ur, pose, HumanCapsuleRadii{});
   }
 };
 

@@ -12,47 +12,13 @@
 #include "sweepwatch/scenario/replay.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
+#include "arm_beside_person.hpp"
 #include "test_support.hpp"
 
 namespace sweepwatch {
 namespace {
 
-// A person standing still (the walk's first pose), a UR5 beside them whose arm, turned by the base
-// joint, reaches into them at angle `into` and is far from them at `away`.
-struct Cell {
-  SkeletonFrame person = test::cmu_walk().frames.front();
-  RobotModel ur = ur5();
-  JointVector into = JointVector::Zero();
-  JointVector away = JointVector::Zero();
-
-  Cell() {
-    const Eigen::Vector3d neck = person[Joint::Neck].position;
-    ur.T_world_base = Eigen::Translation3d(neck.x(), neck.y() - 0.75, neck.z() - 0.35) * Eigen::Isometry3d::Identity();
-    double deepest = 1e9, farthest = -1e9;
-    for (int a = 0; a < 36; ++a) {
-      JointVector q = JointVector::Zero();
-      q[0] = a * M_PI / 18.0;
-      const double d = distance(q);
-      if (d < deepest) deepest = d, into = q;
-      if (d > farthest) farthest = d, away = q;
-    }
-    EXPECT_LT(deepest, -0.05) << "the arm must reach into the person";
-    EXPECT_GT(farthest, 0.2) << "and away from them";
-  }
-  // Ground truth: the person's capsules against the robot's at q (m, negative inside).
-  [[nodiscard]] double distance(const JointVector& q) const {
-    RobotPose pose;
-    forward_kinematics(ur, q, pose);
-    std::array<Eigen::Vector3d, kJointCount> p;
-    for (Joint j : kAllJoints) p[index(j)] = person[j].position;
-    return human_robot_distance(p, ur, pose, HumanCapsuleRadii{});
-  }
-  [[nodiscard]] SkeletonFrame at(double t) const {
-    SkeletonFrame f = person;
-    f.timestamp = t;
-    return f;
-  }
-};
+using Cell = test::ArmBesidePerson;
 
 TaskSchedule task(const std::vector<double>& t, const std::vector<JointVector>& q) {
   RobotTask k;
