@@ -69,6 +69,8 @@ void to_dds(const JointStateMessage& state, dds_msgs::JointState& out) {
   to_dds_time(state.stamp_s, out.header_().stamp_());
   out.header_().frame_id_("");
   out.name_().clear();
+  if (state.named)
+    for (const JointName& n : state.names) out.name_().emplace_back(n.view());
   out.position_().assign(state.q.data(), state.q.data() + kRobotDof);
   out.velocity_().assign(state.qdot.data(), state.qdot.data() + kRobotDof);
   out.effort_().clear();
@@ -80,6 +82,11 @@ std::optional<DatagramRejection> from_dds(const dds_msgs::JointState& in, std::u
   if (in.position_().size() != kRobotDof || in.velocity_().size() != kRobotDof) return DatagramRejection::WrongCount;
   for (std::size_t i = 0; i < kRobotDof; ++i)
     if (!std::isfinite(in.position_()[i]) || !std::isfinite(in.velocity_()[i])) return DatagramRejection::NotFinite;
+  // name: empty (the robot's order) or one per position.
+  if (!in.name_().empty() && in.name_().size() != kRobotDof) return DatagramRejection::WrongCount;
+  out.joints.named = !in.name_().empty();
+  for (std::size_t i = 0; out.joints.named && i < kRobotDof; ++i)
+    if (!out.joints.names[i].assign(in.name_()[i])) return DatagramRejection::BadField;
   out.joints.stamp_s = *stamp;
   for (std::size_t i = 0; i < kRobotDof; ++i) {
     out.joints.q[static_cast<Eigen::Index>(i)] = in.position_()[i];

@@ -42,7 +42,29 @@ const MonitorEvent* CellWatch::on_message(const InboundMessage& m, double arriva
   return on_frame(m, arrival_s);
 }
 
+// A named joint state into the robot's joint order (names_[j] is the robot's joint j).
+std::optional<DatagramRejection> CellWatch::in_robot_order(const JointStateMessage& m) noexcept {
+  q_ = m.q;
+  qdot_ = m.qdot;
+  if (!m.named) return std::nullopt;
+  std::array<bool, kRobotDof> given{};
+  for (std::size_t i = 0; i < kRobotDof; ++i) {
+    std::size_t j = 0;
+    while (j < kRobotDof && cell_.robot.joints[j].name != m.names[i].view()) ++j;
+    if (j == kRobotDof) return DatagramRejection::UnknownJointName;
+    if (given[j]) return DatagramRejection::MissingJointName;  // named twice: another is left out
+    given[j] = true;
+    q_[static_cast<Eigen::Index>(j)] = m.q[static_cast<Eigen::Index>(i)];
+    qdot_[static_cast<Eigen::Index>(j)] = m.qdot[static_cast<Eigen::Index>(i)];
+  }
+  return std::nullopt;
+}
+
 void CellWatch::on_robot_state(const InboundMessage& m, double arrival_s) noexcept {
+  if (const auto r = in_robot_order(m.joints)) {
+    counts_.rejected.count(*r);
+    return;
+  }
   if (const auto r = robot_gate_.admit(0, m.sequence)) {
     counts_.rejected.count(*r);
     return;
@@ -55,7 +77,7 @@ void CellWatch::on_robot_state(const InboundMessage& m, double arrival_s) noexce
   if (std::isnan(epoch_s_)) epoch_s_ = m.joints.stamp_s;  // the first state is schedule time 0
   last_robot_arrival_s_ = arrival_s;
   ++counts_.robot_states;
-  if (tracker_.locate(schedule_time(m.joints.stamp_s), m.joints.q, m.joints.qdot, robot_state_) == ScheduleFix::OffSchedule) {
+  if (tracker_.locate(schedule_time(m.joints.stamp_s), q_, qdot_, robot_state_) == ScheduleFix::OffSchedule) {
     ++counts_.robot_states_off_schedule;
     monitor_.lose_robot_state(VerdictReason::RobotOffSchedule);
     return;

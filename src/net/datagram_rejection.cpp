@@ -18,6 +18,8 @@ const char* to_string(DatagramRejection r) noexcept {
     case DatagramRejection::SenderRefused: return "sender not allowed";
     case DatagramRejection::Late: return "late";
     case DatagramRejection::BeforeClock: return "before the schedule clock";
+    case DatagramRejection::UnknownJointName: return "unknown joint name";
+    case DatagramRejection::MissingJointName: return "missing joint name";
     case DatagramRejection::SocketError: return "socket error";
   }
   return "unknown";

@@ -78,6 +78,20 @@ std::optional<DatagramRejection> read_joint_vector(const json& doc, const char* 
   return std::nullopt;
 }
 
+// Optional: exactly kRobotDof strings of at most JointName::kMaxBytes.
+std::optional<DatagramRejection> read_joint_names(const json& doc, JointStateMessage& m) noexcept {
+  const auto it = doc.find("names");
+  if (it == doc.end()) return std::nullopt;
+  if (!it->is_array()) return DatagramRejection::BadField;
+  if (it->size() != kRobotDof) return DatagramRejection::WrongCount;
+  for (std::size_t k = 0; k < kRobotDof; ++k) {
+    const json& v = (*it)[k];
+    if (!v.is_string() || !m.names[k].assign(v.get_ref<const std::string&>())) return DatagramRejection::BadField;
+  }
+  m.named = true;
+  return std::nullopt;
+}
+
 std::optional<DatagramRejection> decode_joint_state(const json& doc, InboundMessage& out) noexcept {
   const auto t = doc.find("t");
   if (t == doc.end() || !t->is_number()) return DatagramRejection::BadField;
@@ -87,6 +101,7 @@ std::optional<DatagramRejection> decode_joint_state(const json& doc, InboundMess
   if (!read_sequence(doc, out.sequence)) return DatagramRejection::BadField;
   if (const auto r = read_joint_vector(doc, "positions", m.q)) return r;
   if (const auto r = read_joint_vector(doc, "velocities", m.qdot)) return r;
+  if (const auto r = read_joint_names(doc, m)) return r;
   out.kind = InboundKind::JointState;
   out.joints = m;
   return std::nullopt;

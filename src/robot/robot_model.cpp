@@ -44,15 +44,24 @@ DhParameters universal_robots_dh(double d1, double a2, double a3, double d4, dou
   p.alpha = {M_PI / 2, 0.0, 0.0, M_PI / 2, -M_PI / 2, 0.0};
   return p;
 }
+
+// The joints as Universal Robots' ROS 2 description (ur_description) and driver name them.
+RobotModel universal_robot(std::string name, const DhParameters& dh, const std::array<double, kRobotDof>& radius) {
+  RobotModel m = robot_from_dh(std::move(name), dh, radius);
+  constexpr std::array<const char*, kRobotDof> kNames{"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                                      "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+  for (std::size_t i = 0; i < kRobotDof; ++i) m.joints[i].name = kNames[i];
+  return m;
+}
 }  // namespace
 
 RobotModel ur5() {
-  return robot_from_dh("ur5", universal_robots_dh(0.089159, -0.425, -0.39225, 0.10915, 0.09465, 0.0823),
+  return universal_robot("ur5", universal_robots_dh(0.089159, -0.425, -0.39225, 0.10915, 0.09465, 0.0823),
                        {0.075, 0.060, 0.050, 0.045, 0.045, 0.045});
 }
 
 RobotModel ur5e() {
-  RobotModel m = robot_from_dh("ur5e", universal_robots_dh(0.1625, -0.425, -0.3922, 0.1333, 0.0997, 0.0996),
+  RobotModel m = universal_robot("ur5e", universal_robots_dh(0.1625, -0.425, -0.3922, 0.1333, 0.0997, 0.0996),
                                {0.075, 0.060, 0.050, 0.045, 0.045, 0.045});
   m.joints[2].lower_rad = -M_PI;
   m.joints[2].upper_rad = M_PI;
@@ -60,7 +69,7 @@ RobotModel ur5e() {
 }
 
 RobotModel ur10e() {
-  return robot_from_dh("ur10e", universal_robots_dh(0.1807, -0.6127, -0.57155, 0.17415, 0.11985, 0.11655),
+  return universal_robot("ur10e", universal_robots_dh(0.1807, -0.6127, -0.57155, 0.17415, 0.11985, 0.11655),
                        {0.090, 0.075, 0.060, 0.050, 0.050, 0.050});
 }
 

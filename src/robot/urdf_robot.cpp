@@ -65,6 +65,7 @@ RobotModel load_urdf_robot(const std::filesystem::path& path, const std::string&
     } else if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) {
       if (n == kRobotDof) throw InputError(file, 0, "joint " + j->name, "more than six revolute joints between base and tip");
       ChainJoint& cj = m.joints[n];
+      cj.name = j->name;
       cj.origin = origin;
       cj.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
       if (cj.axis.norm() < 1e-9) throw InputError(file, 0, "joint " + j->name + ".axis", "zero axis");

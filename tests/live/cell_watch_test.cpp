@@ -131,5 +131,52 @@ TEST(CellWatch, ASilentControllerStopsWithNoRobotStateAndSilentCamerasWithNoData
   EXPECT_EQ(w.counts().heartbeats, 2U);
 }
 
+// A UR5 held at a configuration whose six angles all differ, far from the walker: a joint state
+// whose names give its positions in another order is the same state; unknown or left-out names
+// are dropped and counted, never given to the monitor.
+TEST(CellWatch, NamedJointsArePutInTheRobotsOrderAndUnknownOrMissingNamesAreCounted) {
+  test::TempDir dir;
+  test::write_file(dir / "c.yaml",
+                   "sweepwatch_cell: 1\n"
+                   "robot:\n  base: {xyz: [5, 5, 0]}\n  tasks:\n    - hold: [0.1, -0.2, 0.3, -0.4, 0.5, -0.6]\n      duration: 100\n"
+                   "cameras:\n  - id: 4\n    rate: 30\n"
+                   "outputs: [udp://127.0.0.1:7401]\n");
+  const Cell cell = load_cell(dir / "c.yaml");
+  const SweptVolume robot = sweep_cell_schedule(cell);
+  CellWatch w(cell, robot);
+  const JointVector hold = (JointVector() << 0.1, -0.2, 0.3, -0.4, 0.5, -0.6).finished();
+  // The robot's joints listed backwards, positions with them.
+  const char* robot_order[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+  InboundMessage m = robot_message(kEpoch, 1);
+  m.joints.named = true;
+  for (std::size_t i = 0; i < kRobotDof; ++i) {
+    ASSERT_TRUE(m.joints.names[i].assign(robot_order[kRobotDof - 1 - i]));
+    m.joints.q[static_cast<Eigen::Index>(i)] = hold[static_cast<Eigen::Index>(kRobotDof - 1 - i)];
+  }
+  EXPECT_EQ(w.on_message(m, kEpoch), nullptr);
+  ASSERT_NE(w.monitor().robot_state(), nullptr);
+  EXPECT_EQ(w.monitor().robot_state()->q, hold);
+  EXPECT_EQ(w.counts().robot_states, 1U);
+  EXPECT_EQ(w.counts().robot_states_off_schedule, 0U);
+  // The same positions read in the robot's order (names ignored) would be off the schedule.
+  InboundMessage unnamed = m;
+  unnamed.joints.named = false;
+  unnamed.sequence = 2;
+  (void)w.on_message(unnamed, kEpoch + 0.01);
+  EXPECT_EQ(w.counts().robot_states_off_schedule, 1U);
+  // A gripper's joint in place of the elbow: unknown; the elbow named twice: the wrist left out.
+  InboundMessage unknown = m;
+  unknown.sequence = 3;
+  ASSERT_TRUE(unknown.joints.names[3].assign("gripper_joint"));
+  (void)w.on_message(unknown, kEpoch + 0.02);
+  InboundMessage twice = m;
+  twice.sequence = 4;
+  ASSERT_TRUE(twice.joints.names[0].assign("elbow_joint"));
+  (void)w.on_message(twice, kEpoch + 0.03);
+  EXPECT_EQ(w.counts().rejected[DatagramRejection::UnknownJointName], 1U);
+  EXPECT_EQ(w.counts().rejected[DatagramRejection::MissingJointName], 1U);
+  EXPECT_EQ(w.counts().robot_states, 2U);  // the two with known names only
+}
+
 }  // namespace
 }  // namespace sweepwatch

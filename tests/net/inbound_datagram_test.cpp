@@ -61,6 +61,29 @@ TEST(InboundDatagram, JointStateRoundTripsExactly) {
   EXPECT_EQ(m.joints.qdot, s.qdot);
 }
 
+TEST(InboundDatagram, JointNamesRoundTripAndBadOnesGetTheirReason) {
+  JointStateMessage s;
+  s.q << 1, 2, 3, 4, 5, 6;
+  const char* names[] = {"elbow_joint", "a", "b", "c", "d", "wrist_3_joint"};
+  for (std::size_t i = 0; i < kRobotDof; ++i) ASSERT_TRUE(s.names[i].assign(names[i]));
+  s.named = true;
+  InboundMessage m;
+  ASSERT_FALSE(decode_inbound_datagram(encode_joint_state_datagram(s, 1), m).has_value());
+  ASSERT_TRUE(m.joints.named);
+  for (std::size_t i = 0; i < kRobotDof; ++i) EXPECT_EQ(m.joints.names[i].view(), names[i]);
+  // Without names: in the robot's order.
+  ASSERT_FALSE(decode_inbound_datagram("{\"t\":1,\"seq\":1,\"positions\":[1,2,3,4,5,6],\"velocities\":[0,0,0,0,0,0]}", m).has_value());
+  EXPECT_FALSE(m.joints.named);
+  const std::string state = "{\"t\":1,\"seq\":1,\"positions\":[1,2,3,4,5,6],\"velocities\":[0,0,0,0,0,0],\"names\":";
+  using R = DatagramRejection;
+  EXPECT_EQ(decode(state + "[\"a\",\"b\",\"c\",\"d\",\"e\"]}"), R::WrongCount);
+  EXPECT_EQ(decode(state + "[\"a\",\"b\",\"c\",\"d\",\"e\",6]}"), R::BadField);
+  EXPECT_EQ(decode(state + "\"abcdef\"}"), R::BadField);
+  const std::string longest(JointName::kMaxBytes, 'x');
+  EXPECT_FALSE(decode(state + "[\"a\",\"b\",\"c\",\"d\",\"e\",\"" + longest + "\"]}").has_value());
+  EXPECT_EQ(decode(state + "[\"a\",\"b\",\"c\",\"d\",\"e\",\"" + longest + "x\"]}"), R::BadField);
+}
+
 TEST(InboundDatagram, HandWrittenSkeletonIsAccepted) {
   InboundMessage m;
   ASSERT_FALSE(decode_inbound_datagram(skeleton("[0.5,1,2,0.9]"), m).has_value());

@@ -9,12 +9,14 @@
 /// each frame from its camera's frame to the world, drops what must not reach the monitor
 /// (unknown cameras, repeated or reordered sequence numbers, frames and states older than the
 /// stale timeout on arrival) counting each by reason, measures every source's clock offset
-/// (arrival − stamp), and stops with `robot off schedule` when the joints are farther than the
+/// (arrival − stamp), puts a joint state whose joints are named into the robot's joint order (an
+/// unknown or a left-out name: dropped and counted), and stops with `robot off schedule` when the joints are farther than the
 /// cell's tolerance from the schedule and with `no robot state` when the controller falls silent
 /// for Cell::robot_state_timeout_s. Allocation-free per message once built.
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "sweepwatch/live/cell.hpp"
@@ -74,11 +76,14 @@ class CellWatch {
   void check_robot_state(double now_s) noexcept;
   const MonitorEvent* on_frame(const InboundMessage& m, double arrival_s) noexcept;
   void on_robot_state(const InboundMessage& m, double arrival_s) noexcept;
+  [[nodiscard]] std::optional<DatagramRejection> in_robot_order(const JointStateMessage& m) noexcept;
 
   const Cell& cell_;
   Monitor monitor_;
   ScheduleTracker tracker_;
   RobotState robot_state_{};
+  JointVector q_ = JointVector::Zero();     // the last joint state in the robot's order
+  JointVector qdot_ = JointVector::Zero();
   SequenceGate frame_gate_;
   SequenceGate robot_gate_;
   std::vector<ClockOffsetMeter> camera_offsets_;

@@ -24,6 +24,8 @@ enum class DatagramRejection : std::uint8_t {
   SenderRefused,      ///< from an address not on the cell's allow-list
   Late,               ///< stamped longer ago than the stale timeout when it arrived
   BeforeClock,        ///< a frame before the schedule's clock is known (no robot state yet)
+  UnknownJointName,   ///< a joint state names a joint the robot does not have
+  MissingJointName,   ///< a joint state's names leave out one of the robot's joints (one named twice)
   SocketError,        ///< the socket reported an error instead of a datagram
 };
 inline constexpr int kDatagramRejectionCount = static_cast<int>(DatagramRejection::SocketError) + 1;

@@ -28,6 +28,7 @@ struct DhParameters {
 
 /// One revolute joint of the chain, in its parent body's frame.
 struct ChainJoint {
+  std::string name;  ///< as the controller names it (a JointState's `name`)
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< fixed transform parent body → joint frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();            ///< unit rotation axis in the joint frame
   double lower_rad = -2.0 * M_PI;
@@ -50,8 +51,9 @@ struct RobotModel {
 /// along x), so each body's capsules run where the real link is, to within its radius.
 RobotModel robot_from_dh(std::string name, const DhParameters& dh, const std::array<double, kRobotDof>& link_radius_m);
 
-/// Built-in models with Universal Robots' published DH parameters (data/README.md) and
-/// link radii (m): UR5 0.075, 0.060, 0.050, 0.045, 0.045, 0.045; UR5e the same; UR10e 0.090,
+/// Built-in models with Universal Robots' published DH parameters (data/README.md), the joint
+/// names of Universal Robots' ROS 2 description (shoulder_pan_joint, shoulder_lift_joint,
+/// elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint) and link radii (m): UR5 0.075, 0.060, 0.050, 0.045, 0.045, 0.045; UR5e the same; UR10e 0.090,
 /// 0.075, 0.060, 0.050, 0.050, 0.050 — each the radius of the link's housing, rounded up.
 RobotModel ur5();
 RobotModel ur5e();
