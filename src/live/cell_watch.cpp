@@ -42,7 +42,7 @@ const MonitorEvent* CellWatch::on_message(const InboundMessage& m, double arriva
   return on_frame(m, arrival_s);
 }
 
-// A named joint state into the robot's joint order (names_[j] is the robot's joint j).
+// A named joint state into the robot's joint order (the cell robot's joints[j].name is joint j).
 std::optional<DatagramRejection> CellWatch::in_robot_order(const JointStateMessage& m) noexcept {
   q_ = m.q;
   qdot_ = m.qdot;
