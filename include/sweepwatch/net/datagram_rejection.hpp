@@ -25,6 +25,8 @@ enum class DatagramRejection : std::uint8_t {
   Late,               ///< stamped longer ago than the stale timeout when it arrived
   BeforeClock,        ///< a frame before the schedule's clock is known (no robot state yet)
   BadCdr,             ///< a DDS sample whose CDR payload does not decode (dds/guarded_type.hpp)
+  UnknownJointName,   ///< a joint state names a joint the robot does not have
+  MissingJointName,   ///< a joint state's names leave out one of the robot's joints (one named twice)
   SocketError,        ///< the socket reported an error instead of a datagram
 };
 inline constexpr int kDatagramRejectionCount = static_cast<int>(DatagramRejection::SocketError) + 1;
