@@ -31,3 +31,6 @@ dds:
   peers: [127.0.0.1]
 clock: {epoch: first-robot-state}
 robot_state_timeout: 0.1
+# `sweepwatch play` sends the plan's exact joint velocities, so the scale read from them needs no
+# allowance for noise; a real controller's velocities do: measure their error and set it here.
+robot_place: {velocity_noise: 0}

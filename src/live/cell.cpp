@@ -155,6 +155,8 @@ Cell load_cell(const std::filesystem::path& path) {
     c.robot_place.window_s = y.number_in(place, "window", "robot_place.window", c.robot_place.window_s, kScheduleWindowRange);
     c.robot_place.tolerance_rad =
         y.number_in(place, "tolerance", "robot_place.tolerance", c.robot_place.tolerance_rad, kScheduleToleranceRange);
+    c.robot_place.velocity_noise_radps = y.number_in(place, "velocity_noise", "robot_place.velocity_noise",
+                                                     c.robot_place.velocity_noise_radps, kVelocityNoiseRange);
   }
   return c;
 }

@@ -228,7 +228,8 @@ ScheduleReach Monitor::robot_reach(double t) const noexcept {
   const ScheduleClockLimits limits = robot_clock_limits(settings_.reaction);
   if (!have_robot_state_) return {limits, t, t, 0.0, 1.0};
   if (!robot_state_.speed_scale_known) return {limits, robot_state_.time_s, robot_state_.schedule_time_s, 0.0, 1.0};
-  return {limits, robot_state_.time_s, robot_state_.schedule_time_s, robot_state_.speed_scale, robot_state_.speed_scale};
+  const double k = robot_state_.speed_scale, spread = robot_state_.speed_scale_spread;
+  return {limits, robot_state_.time_s, robot_state_.schedule_time_s, std::max(0.0, k - spread), std::min(1.0, k + spread)};
 }
 
 // Closed loop: the check found the earliest contact on the robot's schedule clock; the reaction

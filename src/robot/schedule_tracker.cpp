@@ -1,6 +1,7 @@
 #include "sweepwatch/robot/schedule_tracker.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sweepwatch {
 namespace {
@@ -35,6 +36,8 @@ ScheduleFix ScheduleTracker::locate(double t, const JointVector& q, const JointV
   if (v.cwiseAbs().maxCoeff() > kStillPlan_radps) {
     s.speed_scale = std::clamp(qdot.dot(v) / v.squaredNorm(), 0.0, 1.0);
     s.speed_scale_known = true;
+    // |e·v|/|v|² ≤ |e|/|v|, |e| ≤ √6·n for an error of at most n on each joint.
+    s.speed_scale_spread = std::sqrt(6.0) * settings_.velocity_noise_radps / v.norm();
   }
   fix_ = s;
   have_fix_ = true;

@@ -257,13 +257,47 @@ TEST(RobotPlace, TheDefaultToleranceMovesNoPointOfAUr5BeyondTheBundledMargin) {
   EXPECT_GT(farthest, 0.5 * bundled.robot_margin_m) << "the tolerance is not needlessly tight: " << farthest << " m";
 }
 
+TEST(RobotPlace, AScaleReadFromAVelocityWithinItsNoiseBoundIsWidenedToHoldTheTrueOne) {
+  // The played robot at scale k_true; its reported velocity off by ±n on every joint (each corner
+  // of the error box, the worst cases of a linear estimate): the scale the check takes, k ±
+  // spread, holds k_true — in the swing (fast plan) and where only the wrist turns (slow plan).
+  const PersonBesideArm c;
+  ScheduleTrackerSettings settings = c.cell.robot_place;
+  settings.velocity_noise_radps = 0.01;
+  for (const double tau : {2.5, 5.0}) {
+    const JointVector v = planned_robot_state(c.cell.schedule, tau).qdot;
+    for (const double k_true : {0.0, 0.3, 0.7, 1.0}) {
+      for (int corner = 0; corner < 64; ++corner) {
+        ScheduleTracker tracker(c.cell.schedule, c.cell.schedule_end_s, settings);
+        JointVector e;
+        for (int j = 0; j < 6; ++j) e[j] = (corner >> j & 1) != 0 ? settings.velocity_noise_radps : -settings.velocity_noise_radps;
+        RobotState s;
+        ASSERT_EQ(tracker.locate(tau, joints_at(c.cell.schedule, tau), k_true * v + e, s), ScheduleFix::OnSchedule);
+        ASSERT_TRUE(s.speed_scale_known);
+        EXPECT_LE(std::abs(s.speed_scale - k_true), s.speed_scale_spread + 1e-12) << "tau " << tau << " k " << k_true << " corner " << corner;
+      }
+    }
+  }
+  // Without the bound the estimate alone misses it (the test can fail): the slow plan's worst corner.
+  const JointVector v = planned_robot_state(c.cell.schedule, 5.0).qdot;
+  ScheduleTrackerSettings exact = settings;
+  exact.velocity_noise_radps = 0.0;
+  ScheduleTracker tracker(c.cell.schedule, c.cell.schedule_end_s, exact);
+  RobotState s;
+  ASSERT_EQ(tracker.locate(5.0, joints_at(c.cell.schedule, 5.0), 0.5 * v - 0.01 * JointVector::Ones(), s), ScheduleFix::OnSchedule);
+  EXPECT_GT(std::abs(s.speed_scale - 0.5), s.speed_scale_spread);
+}
+
 TEST(RobotPlace, TheCellFileSetsTheWindowAndTheToleranceWithinTheirRanges) {
   const PersonBesideArm defaults;
   EXPECT_EQ(defaults.cell.robot_place.window_s, 0.5);
   EXPECT_EQ(defaults.cell.robot_place.tolerance_rad, 0.02);
-  const PersonBesideArm set("robot_place: {window: 1.5, tolerance: 0.1}\n");
+  EXPECT_EQ(defaults.cell.robot_place.velocity_noise_radps, 0.01);
+  const PersonBesideArm set("robot_place: {window: 1.5, tolerance: 0.1, velocity_noise: 0.002}\n");
   EXPECT_EQ(set.cell.robot_place.window_s, 1.5);
   EXPECT_EQ(set.cell.robot_place.tolerance_rad, 0.1);
+  EXPECT_EQ(set.cell.robot_place.velocity_noise_radps, 0.002);
+  EXPECT_THROW({ const PersonBesideArm bad("robot_place: {velocity_noise: -0.1}\n"); }, InputError);
   EXPECT_THROW({ const PersonBesideArm bad("robot_place: {tolerance: 0}\n"); }, InputError);
   EXPECT_THROW({ const PersonBesideArm bad("robot_place: {window: 11}\n"); }, InputError);
 }

@@ -22,6 +22,9 @@ struct RobotState {
   /// False for a measured robot whose motion shows nothing of its scale (at rest where its plan
   /// holds still too): the closed loop then takes every scale in [0, 1] (ScheduleReach).
   bool speed_scale_known = true;
+  /// A measured robot: how far k may be from speed_scale for what the measurement cannot resolve
+  /// (its velocity's noise and lag); the closed loop takes every scale in k ± spread within [0, 1].
+  double speed_scale_spread = 0.0;
 };
 
 /// The schedule's state at monitor time t: q = joints_at(schedule, t) and its rate of change, the

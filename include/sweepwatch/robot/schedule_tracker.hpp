@@ -19,6 +19,7 @@ namespace sweepwatch {
 
 inline constexpr ValueRange kScheduleWindowRange{0.0, 10.0, "s", true};
 inline constexpr ValueRange kScheduleToleranceRange{0.0, 0.5, "rad", true};
+inline constexpr ValueRange kVelocityNoiseRange{0.0, 1.0, "rad/s", false};
 
 struct ScheduleTrackerSettings {
   /// Half-width of the search around the expected schedule time, s. It must exceed how far the
@@ -32,6 +33,11 @@ struct ScheduleTrackerSettings {
   double tolerance_rad = 0.02;
   /// Sampling step of the search (then refined and projected onto the path, nearest_on_schedule).
   double step_s = 0.004;
+  /// Bound on each joint's measured-velocity error (noise, filtering lag), rad/s. An assumption:
+  /// a controller's reported joint velocity (a UR's `actual_qd` over RTDE, a ROS 2 driver's
+  /// JointState.velocity) is a filtered encoder derivative, far steadier than this; measure it on
+  /// the cell and set it. The error e of q̇ moves k = q̇·v/|v|² by at most |e|/|v| ≤ √6·n/|v|.
+  double velocity_noise_radps = 0.01;
 };
 
 enum class ScheduleFix : std::uint8_t {
@@ -47,8 +53,8 @@ class ScheduleTracker {
   /// The measured robot at monitor time t. The expected schedule time: t for the first state
   /// (a cell whose clock starts at the first state: 0), else the last found τ advanced at its k
   /// (at 1 when k was unknown) to t. On schedule: `state` = {t, q, q̇, τ, k}, k = q̇·v/|v|² clamped
-  /// to [0, 1] with v the plan's rate at τ, unknown (speed_scale_known false, speed_scale 1)
-  /// where the plan does not move. Off schedule: `state` untouched, the last fix kept.
+  /// to [0, 1] with v the plan's rate at τ, known to ±√6·velocity_noise/|v| (speed_scale_spread),
+  /// unknown (speed_scale_known false, speed_scale 1) where the plan does not move. Off schedule: `state` untouched, the last fix kept.
   [[nodiscard]] ScheduleFix locate(double t, const JointVector& q, const JointVector& qdot, RobotState& state) noexcept;
 
   /// The last search's answer (time and distance), on or off schedule.
