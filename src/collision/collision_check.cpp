@@ -176,13 +176,29 @@ bool CollisionChecker::keep(const SpaceTimeBox& box) const noexcept {
   return robot_near_in_slabs(lo, hi, slab_of(box.t_begin - tol), slab_of(box.t_end + tol));
 }
 
-std::size_t CollisionChecker::slab_of(double t) const noexcept {
-  constexpr double kSlabsPerSecond = 1.0 / kSlabDuration_s;
-  const double x = (t - slab_t0_) * kSlabsPerSecond;
-  if (!(x > 0.0)) return 0;  // also NaN
-  if (!(x < static_cast<double>(slab_count_))) return slab_count_ - 1;
-  return static_cast<std::size_t>(x);  // truncation is floor here: x > 0
+// Called for every stay the sweep's tiles keep (tens of thousands a frame near the robot): the
+// mask's bit and the slabs' words computed here in line, with shifts (voxels inside the mask have
+// non-negative mask coordinates).
+bool CollisionChecker::keep_stay(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept {
+  if (prepared_ == nullptr) return true;
+  const Eigen::Vector3i m = voxel - mask_origin_;
+  if ((m.array() < 0).any() || (m.array() >= mask_size_.array()).any()) return false;  // = may_collide()
+  const std::size_t bit = box_index(m, mask_size_);
+  if (((mask_[bit / 64] >> (bit % 64)) & 1U) == 0) return false;
+  if (slab_count_ == 0) return true;
+  const double tol = options_.time_tolerance_s;
+  const double slab_end = slab_t0_ + kSlabDuration_s * static_cast<double>(slab_count_);
+  if (t_end + tol < slab_t0_ || t_begin - tol > slab_end) return false;  // the robot sweep holds no time then
+  static_assert(kSlabBlockVoxels == 2 && kBrick == 4, "the shifts below");
+  const Eigen::Vector3i block(m.x() >> 1, m.y() >> 1, m.z() >> 1);
+  const Eigen::Vector3i brick(block.x() >> 2, block.y() >> 2, block.z() >> 2);
+  const std::uint64_t in_brick = std::uint64_t{1} << ((block.x() & 3) + kBrick * (block.y() & 3) + kBrick * kBrick * (block.z() & 3));  // = slab_bit()
+  const std::uint64_t* slabs = &slabs_[box_index(brick, slab_bricks_) * slab_count_];
+  for (std::size_t s = slab_of(t_begin - tol), end = slab_of(t_end + tol); s <= end; ++s)
+    if (slabs[s] & in_brick) return true;
+  return false;
 }
+
 
 
 bool CollisionChecker::may_collide(const Eigen::Vector3i& voxel) const noexcept {

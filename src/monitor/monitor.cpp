@@ -427,7 +427,7 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   // Closed loop: the broad phase judges each box at the schedule times the check will compare it
   // at (below), so that it refuses nothing the check could find.
   const ScheduleReach reach = robot_reach(t);
-  schedule_broad_phase_.set(checker_, reach);
+  schedule_broad_phase_.set(checker_, reach, settings_.collision.safety_margin_m > 0.0);
   const SweepFilter* near_robot = !settings_.check_driven_sweep ? nullptr
                                   : settings_.closed_loop      ? static_cast<const SweepFilter*>(&schedule_broad_phase_)
                                                                : &checker_;

@@ -99,10 +99,12 @@ void trace_wedge_tiles(const WedgeGrid& g, const SweepFilter& f, std::uint32_t t
   }
 }
 
-// Traces one material point's path from p0 at t0 to p1 at t1 into `out` (the spans a tile kept).
-auto path_tracer(SweptVolume& out, std::uint32_t label, double t0, double t1, const SweepOptions& o) noexcept {
-  return [&out, label, t0, t1, &o](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, PathSpans spans = PathSpans{}) {
-    out.add_path(p0, p1, t0, t1, label, o.max_stretch_s, spans);
+// Traces one material point's path from p0 at t0 to p1 at t1 into `out` (the spans a tile kept,
+// the stays the filter's narrow phase keeps).
+auto path_tracer(SweptVolume& out, std::uint32_t label, double t0, double t1, const SweepOptions& o, const SweepFilter* filter) noexcept {
+  const StayFilter* stays = filter != nullptr ? filter->stay_filter() : nullptr;
+  return [&out, label, t0, t1, &o, stays](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, PathSpans spans = PathSpans{}) {
+    out.add_path(p0, p1, t0, t1, label, o.max_stretch_s, spans, stays);
   };
 }
 
@@ -118,7 +120,7 @@ bool add_patch(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen
   const PatchGrid g{a0, b0, a1, b1, samples_for(std::max((b0 - a0).norm(), (b1 - a1).norm()), h)};
   if (work_of(g.n_s, std::max((a1 - a0).norm(), (b1 - b0).norm()), h) > o.max_samples_per_primitive) return false;
   const std::uint32_t end = trace_end ? g.n_s : g.n_s - 1;
-  auto trace = path_tracer(out, label, t0, t1, o);
+  auto trace = path_tracer(out, label, t0, t1, o, filter);
   if (filter != nullptr && filter->tile_samples() > 0) {
     trace_patch_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * h, t0, t1, 0, end, trace);
   } else if (filter == nullptr || filter->keep(box_of({a0, b0, a1, b1}, t0, t1))) {
@@ -146,7 +148,7 @@ bool add_solid(const CurveSet& c0, const CurveSet& c1, const Curve& curve, doubl
     if (!wedge_grid(centre0, c0.points[i], c0.points[j], centre1, c1.points[i], c1.points[j], out.spacing(), o.max_samples_per_primitive, g))
       return false;
     const std::uint32_t label = c0.labels[i];
-    auto trace = path_tracer(out, label, t0, t1, o);
+    auto trace = path_tracer(out, label, t0, t1, o, filter);
     if (filter != nullptr && filter->tile_samples() > 0) {
       trace_wedge_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * out.spacing(), t0, t1, 0, g.n_l, 0.0, 1.0, trace);
     } else if (filter == nullptr || filter->keep(box_of({centre0, c0.points[i], c0.points[j], centre1, c1.points[i], c1.points[j]}, t0, t1))) {

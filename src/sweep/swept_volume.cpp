@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -95,7 +96,7 @@ void SweptVolume::add_voxel(const Eigen::Vector3i& v, const OccupancyInterval& i
 }
 
 void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double t0, double t1, std::uint32_t label,
-                           double max_stretch_s, PathSpans spans) noexcept {
+                           double max_stretch_s, PathSpans spans, const StayFilter* stays) noexcept {
   const Eigen::Vector3d x0 = p0 * inv_spacing_;
   const Eigen::Vector3d x1 = p1 * inv_spacing_;
   constexpr auto lim = static_cast<double>(kVoxelIndexLimit);
@@ -103,42 +104,80 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
     ++rejected_;  // also NaN
     return;
   }
-  Eigen::Vector3i v(floor_to_int(x0.x()), floor_to_int(x0.y()), floor_to_int(x0.z()));  // = voxel_of(p0)
+  const Eigen::Vector3i first(floor_to_int(x0.x()), floor_to_int(x0.y()), floor_to_int(x0.z()));  // = voxel_of(p0)
   const Eigen::Vector3i end(floor_to_int(x1.x()), floor_to_int(x1.y()), floor_to_int(x1.z()));
-  // Per axis: the steps left to the end voxel, the direction, and the line parameter u ∈ [0, 1]
-  // at which the line crosses the next voxel face (infinite once the axis has arrived).
+  // Per axis: the faces the line crosses (faces[a], towards the end voxel), the direction, and
+  // crossing(a, k), the line parameter u ∈ [0, 1] at which it crosses its k-th face, each in
+  // closed form so that the walk can start at any crossing and step exactly as from the start.
   constexpr double kNever = std::numeric_limits<double>::infinity();
-  std::array<int, 3> left{}, step{};
-  std::array<double, 3> next{}, delta{};
+  std::array<int, 3> faces{}, step{};
+  std::array<double, 3> face0{}, inv_d{};
   for (int a = 0; a < 3; ++a) {
-    const double d = x1[a] - x0[a];
-    left[a] = std::abs(end[a] - v[a]);
-    step[a] = end[a] > v[a] ? 1 : -1;
-    delta[a] = left[a] > 0 ? 1.0 / std::abs(d) : kNever;
-    next[a] = left[a] == 0 ? kNever : (step[a] > 0 ? (static_cast<double>(v[a] + 1) - x0[a]) / d : (static_cast<double>(v[a]) - x0[a]) / d);
+    faces[a] = std::abs(end[a] - first[a]);
+    step[a] = end[a] > first[a] ? 1 : -1;
+    face0[a] = static_cast<double>(step[a] > 0 ? first[a] + 1 : first[a]);
+    inv_d[a] = faces[a] > 0 ? 1.0 / (x1[a] - x0[a]) : 0.0;
   }
+  const auto crossing = [&](int a, int k) { return (face0[a] + static_cast<double>(step[a] * k) - x0[a]) * inv_d[a]; };
   const double span = t1 - t0;
   const double travel = (x1 - x0).norm();  // in grid spacings
   const double stretch = travel > 0.0 ? std::min(0.5 * span / travel, max_stretch_s) : 0.0;
   spans.count = std::clamp<std::uint32_t>(spans.count, 1, 64);
   const std::uint64_t all = spans.count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << spans.count) - 1;
-  const bool every_span = (spans.kept & all) == all;
+  spans.kept &= all;
   const double stretch_u = span > 0.0 ? stretch / span : 0.0;
+  const double slack = merge_gap_ + kTouchTolerance_s;
+  if (spans.kept == 0) return;
+  // Stays that end before u_from or begin after u_to (stretched) reach no kept span: the walk
+  // starts at the first crossing not before u_from and stops past u_to (1e-6 of the line's
+  // parameter to spare for round-off).
+  constexpr double kSpare = 1e-6;
+  const auto lowest = static_cast<double>(std::countr_zero(spans.kept));
+  const auto highest = static_cast<double>(63 - std::countl_zero(spans.kept));
+  const double u_from = lowest / spans.count - stretch_u - kSpare;
+  const double u_to = (highest + 1.0) / spans.count + stretch_u + kSpare;
+  // The walk's state where it starts: per axis the faces crossed before u_from (crossed[a]) and
+  // the next crossing, the voxel there, and u, the last crossing before u_from (0 at the start).
+  std::array<int, 3> crossed{};
+  std::array<double, 3> next{};
+  double u = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    int k = 0;
+    if (u_from > 0.0 && faces[a] > 0) {
+      const double guess = std::ceil(u_from * std::abs(x1[a] - x0[a]) - (face0[a] - x0[a]) * step[a]);
+      k = static_cast<int>(std::clamp(guess, 0.0, static_cast<double>(faces[a])));
+      while (k > 0 && crossing(a, k - 1) >= u_from) --k;
+      while (k < faces[a] && crossing(a, k) < u_from) ++k;
+      if (k > 0) u = std::max(u, crossing(a, k - 1));
+    }
+    crossed[a] = k;
+    next[a] = k < faces[a] ? crossing(a, k) : kNever;
+  }
+  u = std::min(u, 1.0);
+  Eigen::Vector3i v = first;
+  for (int a = 0; a < 3; ++a) v[a] += step[a] * crossed[a];
+  // With the kept spans one run [lowest, highest], every stay walked from u_from to u_to reaches
+  // it (to within kSpare); with gaps between kept spans, a stay is tested against the mask.
+  const auto run = static_cast<int>(highest - lowest) + 1;
+  const bool one_run = (spans.kept >> static_cast<int>(lowest)) == (run == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << run) - 1);
+  const auto count = static_cast<double>(spans.count);
   // The voxel v from u_enter to u_leave (of the line's parameter), if its stretched stay reaches a kept span.
   const auto stay = [&](double u_enter, double u_leave, double enter, double leave) {
-    if (!every_span) {
-      const auto span_of = [&](double w) {
-        return static_cast<std::uint32_t>(std::clamp(std::floor(w * spans.count), 0.0, static_cast<double>(spans.count - 1)));
-      };
+    if (!one_run) {
+      const auto span_of = [&](double w) { return static_cast<std::uint32_t>(std::clamp(std::floor(w * count), 0.0, count - 1.0)); };
       const std::uint32_t k0 = span_of(u_enter - stretch_u), k1 = span_of(u_leave + stretch_u);
       const std::uint64_t reach = (k1 >= 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << (k1 + 1)) - 1) & ~((std::uint64_t{1} << k0) - 1);
       if ((spans.kept & reach) == 0) return;
     }
-    add_voxel(v, {std::max(t0, enter - stretch), std::min(t1, leave + stretch), label});
+    const OccupancyInterval iv{std::max(t0, enter - stretch), std::min(t1, leave + stretch), label};
+    if (stays != nullptr && !stays->keep_stay(v, iv.t_begin - slack, iv.t_end + slack)) return;
+    add_voxel(v, iv);
   };
-  double u = 0.0;
-  for (;;) {
-    const int a = next[0] <= next[1] ? (next[0] <= next[2] ? 0 : 2) : (next[1] <= next[2] ? 1 : 2);
+  while (u <= u_to) {
+    // The axis whose face comes first, the lowest on a tie (without branches: which axis it is
+    // follows no pattern a predictor could learn).
+    const int a01 = next[1] < next[0] ? 1 : 0;
+    const int a = next[2] < std::min(next[0], next[1]) ? 2 : a01;
     if (next[a] == kNever) {
       stay(u, 1.0, t0 + u * span, t1);  // the end voxel, to the end
       return;
@@ -147,7 +186,7 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
     stay(u, leave, t0 + u * span, leave == 1.0 ? t1 : t0 + leave * span);
     u = leave;
     v[a] += step[a];
-    next[a] = --left[a] == 0 ? kNever : next[a] + delta[a];
+    next[a] = ++crossed[a] == faces[a] ? kNever : crossing(a, crossed[a]);
   }
 }
 
@@ -236,6 +275,16 @@ void SweptVolume::merge_dense(std::size_t c, const Eigen::Vector3i& v, const Occ
   }
   std::uint32_t& head = dense_voxels_[cell.voxel].head;
   if (merge) {
+    // Most voxels hold one interval, which a path's next stay there meets: absorbing it is all
+    // that merge_list() would do.
+    if (head != kNone && nodes_[head].next == kNone) {
+      OccupancyInterval& only = nodes_[head].interval;
+      const double gap = merge_gap_ + kTouchTolerance_s;
+      if (iv.t_begin <= only.t_end + gap && only.t_begin <= iv.t_end + gap) {
+        absorb(only, iv);
+        return;
+      }
+    }
     merge_list(head, iv);
   } else {
     nodes_.push_back({iv, head});

@@ -3,7 +3,9 @@
 // answers the check exactly as the full sweep does. Oracles: brute force over the real UR5's
 // swept volume, interval by interval.
 
+#include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -80,6 +82,63 @@ TEST(CheckDrivenSweep, TheBroadPhaseRefusesOnlyBoxesTheRobotCannotMeet) {
     // Both answers occur: the test can fail either way.
     EXPECT_GT(refused, trials / 5);
     EXPECT_GT(kept_near, trials / 40);
+  }
+}
+
+// Brute force for one voxel: whether a robot interval lies in a voxel within the margin of v
+// and within the time tolerance of [t0, t1] (every voxel of that ball looked up).
+bool robot_meets_voxel(const SweptVolume& robot, const Eigen::Vector3i& v, double t0, double t1, const CollisionOptions& o) {
+  const double h = robot.spacing();
+  const int r = static_cast<int>(std::ceil(o.safety_margin_m / h));
+  for (int dx = -r; dx <= r; ++dx)
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dz = -r; dz <= r; ++dz) {
+        if (Eigen::Vector3d(dx, dy, dz).norm() * h > o.safety_margin_m + 1e-9 * h) continue;
+        for (std::uint32_t n = robot.first(pack_voxel(v.x() + dx, v.y() + dy, v.z() + dz)); n != SweptVolume::kNone; n = robot.node(n).next) {
+          const OccupancyInterval& iv = robot.node(n).interval;
+          if (iv.t_begin <= t1 + o.time_tolerance_s && t0 <= iv.t_end + o.time_tolerance_s) return true;
+        }
+      }
+  return false;
+}
+
+TEST(CheckDrivenSweep, TheNarrowPhaseRefusesOnlyStaysTheRobotCannotMeet) {
+  // Brute force, voxel by voxel: a stay the checker drops has no robot interval within the margin
+  // of its voxel and within the time tolerance of its times. Voxels up to 4 voxels from random
+  // robot voxels, at random times over the task.
+  const Fixture& f = fixture();
+  std::vector<Eigen::Vector3i> robot_voxels;
+  f.robot.for_each_voxel([&](VoxelKey k, std::uint32_t) { robot_voxels.push_back(unpack_voxel(k)); });
+  std::mt19937 rng(16);
+  std::uniform_int_distribution<std::size_t> pick(0, robot_voxels.size() - 1);
+  std::uniform_int_distribution<int> offset(-4, 4);
+  std::uniform_real_distribution<double> when(-0.5, 6.5), span(0.0, 0.2);
+  for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.03, 0.05}}) {
+    CollisionChecker checker(kGrid, o);
+    checker.prepare(f.robot);
+    ASSERT_EQ(checker.stay_filter(), &checker);
+    int dropped = 0, dropped_for_times = 0, kept_near = 0;
+    for (int trial = 0; trial < 4000; ++trial) {
+      const Eigen::Vector3i v = robot_voxels[pick(rng)] + Eigen::Vector3i(offset(rng), offset(rng), offset(rng));
+      const double t0 = when(rng), t1 = t0 + span(rng);
+      const bool meets = robot_meets_voxel(f.robot, v, t0, t1, o);
+      const bool kept = checker.keep_stay(v, t0, t1);
+      if (!checker.robot_ever_near(v)) {
+        ASSERT_FALSE(robot_meets_voxel(f.robot, v, -1e9, 1e9, o)) << "trial " << trial;
+      } else if (!kept) {
+        ++dropped_for_times;
+      }
+      if (!kept) {
+        ++dropped;
+        ASSERT_FALSE(meets) << "trial " << trial;
+      } else if (meets) {
+        ++kept_near;
+      }
+    }
+    // Both answers occur, and stays are dropped for their times, not only for their place.
+    EXPECT_GT(dropped, 1000);
+    EXPECT_GT(dropped_for_times, 1000);
+    EXPECT_GT(kept_near, 300);
   }
 }
 

@@ -86,6 +86,86 @@ TEST(SweptVolume, APathOccupiesEveryVoxelItCrossesExactlyWhileItIsThere) {
   }
 }
 
+// Records what add_path asks of a narrow phase, and keeps the voxels with an even x.
+class EvenX final : public StayFilter {
+ public:
+  mutable std::map<VoxelKey, std::pair<double, double>> asked;
+  [[nodiscard]] bool keep_stay(const Eigen::Vector3i& v, double t_begin, double t_end) const noexcept override {
+    asked[pack_voxel(v.x(), v.y(), v.z())] = {t_begin, t_end};
+    return v.x() % 2 == 0;
+  }
+};
+
+TEST(SweptVolume, APathWithSpansAddsTheFullTracesStaysThatReachAKeptSpanBitForBit) {
+  // Oracle: the same path traced whole (a straight path enters a voxel once: one stay each).
+  // With spans, every stay added is the whole trace's, bit for bit; every stay of the whole trace
+  // whose stretched interval lies within a kept span (1e-6 of the window inside it) is added, and
+  // none that lies 1e-6 or more outside every kept span. A narrow phase is asked about every stay
+  // that reaches a kept span, widened by the merge slack, and decides alone.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.4, 0.4), unit(0.0, 1.0);
+  const double h = 0.01;
+  const double slack = 0.1 + SweptVolume::kTouchTolerance_s;
+  int reached = 0, dropped = 0, walked_part = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Eigen::Vector3d p0(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d p1 = trial % 7 == 0 ? p0 + Eigen::Vector3d(0.0, 0.0, 0.03 * unit(rng)) : Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const double t0 = 1.0, t1 = 1.0 + 0.5 * unit(rng), stretch = trial % 3 == 0 ? 0.0 : 1.0 / 30.0;
+    PathSpans spans{1 + static_cast<std::uint32_t>(rng() % 64), (static_cast<std::uint64_t>(rng()) << 32) | rng()};
+    if (trial % 2 == 0) {  // one run of kept spans
+      const auto a = static_cast<std::uint32_t>(rng() % spans.count), b = a + static_cast<std::uint32_t>(rng() % (spans.count - a));
+      spans.kept = 0;
+      for (std::uint32_t k = a; k <= b; ++k) spans.kept |= std::uint64_t{1} << k;
+    }
+    SweptVolume whole(h, 0.1), part(h, 0.1), filtered(h, 0.1);
+    whole.add_path(p0, p1, t0, t1, 3, stretch);
+    part.add_path(p0, p1, t0, t1, 3, stretch, spans);
+    EvenX even;
+    filtered.add_path(p0, p1, t0, t1, 3, stretch, spans, &even);
+    ASSERT_EQ(whole.interval_count(), whole.voxel_count());
+    walked_part += part.voxel_count() < whole.voxel_count() ? 1 : 0;
+    const double span = t1 - t0;
+    whole.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
+      const OccupancyInterval& want = whole.node(head).interval;
+      const double w0 = (want.t_begin - t0) / span * spans.count, w1 = (want.t_end - t0) / span * spans.count;
+      bool inside = false, near = false;
+      for (std::uint32_t k = 0; k < spans.count; ++k) {
+        if (!((spans.kept >> k) & 1U)) continue;
+        const double lo = k == 0 ? -1e9 : k, hi = k + 1 == spans.count ? 1e9 : k + 1;
+        inside = inside || (w1 > lo + 1e-6 * spans.count && w0 < hi - 1e-6 * spans.count);
+        near = near || (w1 > lo - 1e-6 * spans.count && w0 < hi + 1e-6 * spans.count);
+      }
+      const std::uint32_t got = part.first(key);
+      if (inside) ASSERT_NE(got, SweptVolume::kNone) << "trial " << trial;
+      if (!near) ASSERT_EQ(got, SweptVolume::kNone) << "trial " << trial;
+      const Eigen::Vector3i v = unpack_voxel(key);
+      if (got != SweptVolume::kNone) {
+        ++reached;
+        const OccupancyInterval& kept = part.node(got).interval;
+        ASSERT_EQ(kept.t_begin, want.t_begin);
+        ASSERT_EQ(kept.t_end, want.t_end);
+        ASSERT_EQ(kept.label, want.label);
+        ASSERT_EQ(part.node(got).next, SweptVolume::kNone);
+        const auto it = even.asked.find(key);
+        ASSERT_NE(it, even.asked.end()) << "trial " << trial;
+        ASSERT_EQ(it->second.first, want.t_begin - slack);
+        ASSERT_EQ(it->second.second, want.t_end + slack);
+        const std::uint32_t f = filtered.first(key);
+        ASSERT_EQ(f != SweptVolume::kNone, v.x() % 2 == 0) << "trial " << trial;
+        if (f != SweptVolume::kNone) ASSERT_EQ(filtered.node(f).interval.t_begin, want.t_begin);
+        dropped += f == SweptVolume::kNone ? 1 : 0;
+      } else {
+        ASSERT_EQ(filtered.first(key), SweptVolume::kNone);
+        ASSERT_EQ(even.asked.count(key), 0U);
+      }
+    });
+    ASSERT_EQ(part.voxel_count(), even.asked.size());
+  }
+  EXPECT_GT(walked_part, 100);  // spans left out stays often
+  EXPECT_GT(reached, 1000);
+  EXPECT_GT(dropped, 100);
+}
+
 CurveSet square(double x, double size = 0.1) {
   CurveSet c;
   c.points = {{x, 0, 0}, {x, size, 0}, {x, size, size}, {x, 0, size}};

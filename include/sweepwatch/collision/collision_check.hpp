@@ -37,8 +37,10 @@ enum class [[nodiscard]] CheckStatus : std::uint8_t {
 
 /// Checks human sweeps against a robot sweep. Holds the neighbour offsets of the safety margin,
 /// computed once. `check` allocates nothing. As a SweepFilter it is the broad phase of the
-/// check-driven sweep: it keeps a patch only where the prepared robot sweep may meet it.
-class CollisionChecker final : public SweepFilter {
+/// check-driven sweep: it keeps a patch only where the prepared robot sweep may meet it; as its
+/// StayFilter the narrow phase: of a kept patch's stays, only those in voxels the robot may be
+/// near at the stay's times.
+class CollisionChecker final : public SweepFilter, public StayFilter {
  public:
   CollisionChecker(double spacing_m, const CollisionOptions& options);
 
@@ -72,6 +74,15 @@ class CollisionChecker final : public SweepFilter {
   /// the time tolerance of [t_begin, t_end] — judged on the time slabs' blocks (coarse in space
   /// and time, so never falsely false). True when prepare() was not called or found no robot.
   [[nodiscard]] bool keep(const SpaceTimeBox& box) const noexcept override;
+  /// The narrow phase (docs/DESIGN.md 6.3): false only when no voxel of the prepared robot sweep
+  /// lies within the safety margin of `voxel` at a time within the time tolerance of [t_begin,
+  /// t_end] — judged on the spatial mask and the time slabs' blocks, as check() judges a voxel
+  /// before it looks at the robot's intervals. True when prepare() was not called.
+  [[nodiscard]] bool keep_stay(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept override;
+  /// keep_stay at any time: false only when no voxel of the prepared robot sweep ever lies within
+  /// the safety margin of `voxel`. True when prepare() was not called.
+  [[nodiscard]] bool robot_ever_near(const Eigen::Vector3i& voxel) const noexcept { return prepared_ == nullptr || may_collide(voxel); }
+  [[nodiscard]] const StayFilter* stay_filter() const noexcept override { return this; }
   /// Kept patches are judged again in tiles down to this many samples a side.
   static constexpr std::uint32_t kBroadPhaseTileSamples = 8;
   [[nodiscard]] std::uint32_t tile_samples() const noexcept override { return kBroadPhaseTileSamples; }
@@ -87,7 +98,13 @@ class CollisionChecker final : public SweepFilter {
   [[nodiscard]] bool robot_near_in_slabs(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, std::size_t s0,
                                          std::size_t s1) const noexcept;
   [[nodiscard]] bool robot_near_in_mask(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const noexcept;
-  [[nodiscard]] std::size_t slab_of(double t) const noexcept;
+  [[nodiscard]] std::size_t slab_of(double t) const noexcept {
+    constexpr double kSlabsPerSecond = 1.0 / kSlabDuration_s;
+    const double x = (t - slab_t0_) * kSlabsPerSecond;
+    if (!(x > 0.0)) return 0;  // also NaN
+    if (!(x < static_cast<double>(slab_count_))) return slab_count_ - 1;
+    return static_cast<std::size_t>(x);  // truncation is floor here: x > 0
+  }
   /// The word (brick) and bit of a block in a slab.
   [[nodiscard]] std::uint64_t slab_bit(const Eigen::Vector3i& block, std::size_t& word) const noexcept;
 

@@ -161,7 +161,8 @@ class Monitor {
 
   [[nodiscard]] const MonitorEvent& last_event() const noexcept { return event_; }
   /// The part of the last accepted frame's human sweep that the check asked for: with
-  /// check_driven_sweep, only the patches near the robot; otherwise all of it.
+  /// check_driven_sweep, only the stays in voxels the robot may be near then (docs/DESIGN.md 6.3);
+  /// otherwise all of it.
   [[nodiscard]] const SweptVolume& near_sweep() const noexcept { return human_; }
   /// The window the last accepted frame swept: its two poses' curves and times (sweep_window());
   /// `from` is nullptr before the first accepted frame. Valid until the next process().
@@ -211,14 +212,18 @@ class Monitor {
     std::uint32_t human_label = 0;
   };
   void earliest_wall_contact(const SweptVolume& human, VoxelKey key, const ScheduleReach& reach, WallContact& best) const noexcept;
-  // The broad phase on the robot's schedule clock (closed loop): a box's times mapped as the check
-  // maps the human's intervals (ScheduleReach::to_schedule_time), then the checker's judgement.
-  // Set before every sweep (a copied monitor's filter never points at another monitor's checker).
-  class ScheduleBroadPhase final : public SweepFilter {
+  // The broad and narrow phases on the robot's schedule clock (closed loop): a box's or stay's
+  // times mapped as the check maps the human's intervals (ScheduleReach::to_schedule_time), then
+  // the checker's judgement. A stay is judged by its place alone when `stay_times` is false: the
+  // wall-clock contact without a margin (contact_on_wall_clock) reads the first beginning of a
+  // colliding voxel's whole interval, which a stay dropped for its times could move. Set before
+  // every sweep (a copied monitor's filter never points at another monitor's checker).
+  class ScheduleBroadPhase final : public SweepFilter, public StayFilter {
    public:
-    void set(const CollisionChecker& checker, const ScheduleReach& reach) noexcept {
+    void set(const CollisionChecker& checker, const ScheduleReach& reach, bool stay_times) noexcept {
       checker_ = &checker;
       reach_ = reach;
+      stay_times_ = stay_times;
     }
     [[nodiscard]] bool keep(const SpaceTimeBox& box) const noexcept override {
       if (checker_ == nullptr || !reach_) return true;
@@ -227,10 +232,18 @@ class Monitor {
       return checker_->keep(on_schedule);
     }
     [[nodiscard]] std::uint32_t tile_samples() const noexcept override { return CollisionChecker::kBroadPhaseTileSamples; }
+    [[nodiscard]] bool keep_stay(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept override {
+      if (checker_ == nullptr || !reach_) return true;
+      if (!stay_times_) return checker_->robot_ever_near(voxel);
+      reach_->to_schedule_time(t_begin, t_end);
+      return checker_->keep_stay(voxel, t_begin, t_end);
+    }
+    [[nodiscard]] const StayFilter* stay_filter() const noexcept override { return this; }
 
    private:
     const CollisionChecker* checker_ = nullptr;
     std::optional<ScheduleReach> reach_;
+    bool stay_times_ = true;
   };
   [[nodiscard]] double robot_speed_at_full_scale() const noexcept;
   // The closed loop (docs/DESIGN.md 6.6): the human sweep onto the robot's schedule clock before

@@ -54,6 +54,9 @@ class SweepFilter {
   /// tiles of at most n points a side; a tile is judged over sub-spans of the window (kept when
   /// one is), and only kept tiles' points are traced, each as the full sweep traces it.
   [[nodiscard]] virtual std::uint32_t tile_samples() const noexcept { return 0; }
+  /// The narrow phase, or nullptr: of the stays a sweep would add, it adds only those this keeps
+  /// (SweptVolume::add_path).
+  [[nodiscard]] virtual const StayFilter* stay_filter() const noexcept { return nullptr; }
 
  protected:
   SweepFilter() = default;

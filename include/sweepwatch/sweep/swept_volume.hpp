@@ -36,6 +36,22 @@ struct PathSpans {
   std::uint64_t kept = 1;
 };
 
+/// Decides, per stay of a traced path, whether SweptVolume::add_path adds it: the narrow phase
+/// of the check-driven sweep (docs/DESIGN.md 6.3). keep_stay(voxel, t_begin, t_end) may be false
+/// only when no answer asked of the volume depends on any interval of that voxel within
+/// [t_begin, t_end]; add_path widens a stay's interval by the volume's merge slack (merge gap and
+/// touch tolerance) before it asks, so that a dropped stay bridged no gap that mattered.
+class StayFilter {
+ public:
+  virtual ~StayFilter() = default;
+  [[nodiscard]] virtual bool keep_stay(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept = 0;
+
+ protected:
+  StayFilter() = default;
+  StayFilter(const StayFilter&) = default;
+  StayFilter& operator=(const StayFilter&) = default;
+};
+
 /// Seconds on the monitor's clock, and the label of what occupied the voxel at t_begin.
 struct OccupancyInterval {
   double t_begin = 0.0;
@@ -106,10 +122,12 @@ class SweptVolume {
   /// voxels, so it always ends), stretched at both ends by the time the point takes to move half a
   /// grid spacing, at most `max_stretch_s`, within [t0, t1]: the point stands for the body around
   /// it, so that its neighbours' stays join. Only the stays whose stretched interval reaches into
-  /// a kept span are added (the others, whole, not at all). One add() per voxel in samples(); a
-  /// path with a non-finite or out-of-range end is rejected whole.
+  /// a kept span (to within 1e-6 of [t0, t1]), and that `stays` (when given) keeps, are added (the
+  /// others, whole, not at all); the walk starts at the first kept span and ends after the last.
+  /// One add() per voxel added in samples(); a path with a non-finite or out-of-range end is
+  /// rejected whole.
   void add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double t0, double t1, std::uint32_t label,
-                double max_stretch_s, PathSpans spans = PathSpans{}) noexcept;
+                double max_stretch_s, PathSpans spans = PathSpans{}, const StayFilter* stays = nullptr) noexcept;
   /// Adds an interval to a voxel directly (tests, other producers), merging like add().
   void add_interval(VoxelKey key, const OccupancyInterval& interval) noexcept;
   /// Appends an interval to a voxel's list as it is, without merging (restoring a saved volume).
