@@ -41,9 +41,11 @@ struct SpaceTimeBox {
 
 /// Decides, per patch and wedge, whether a sweep samples it: the broad phase of the
 /// check-driven sweep (docs/DESIGN.md 6.3). A primitive whose box it refuses is skipped whole,
-/// its samples never reach the volume; every other stay is added exactly as without a filter. (A
-/// voxel's list then equals the full sweep's wherever the robot may be only in a volume without a
-/// merge gap, as the monitor's human sweep is: a gap could be bridged across a dropped stay.)
+/// its samples never reach the volume; every other stay is added exactly as without a filter,
+/// unless the narrow phase (stay_filter()) drops it. (Where the robot may be, a voxel's list then
+/// holds the full sweep's intervals there, or pieces of them that meet the robot's intervals
+/// exactly where those did (docs/DESIGN.md 6.3), in a volume without a merge gap, as the monitor's
+/// human sweep is: boxes are not widened by a gap, which could be bridged across a refused stay.)
 class SweepFilter {
  public:
   virtual ~SweepFilter() = default;
