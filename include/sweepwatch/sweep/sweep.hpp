@@ -41,9 +41,11 @@ struct SpaceTimeBox {
 
 /// Decides, per patch and wedge, whether a sweep samples it: the broad phase of the
 /// check-driven sweep (docs/DESIGN.md 6.3). A primitive whose box it refuses is skipped whole,
-/// its samples never reach the volume; every other stay is added exactly as without a filter. (A
-/// voxel's list then equals the full sweep's wherever the robot may be only in a volume without a
-/// merge gap, as the monitor's human sweep is: a gap could be bridged across a dropped stay.)
+/// its samples never reach the volume; every other stay is added exactly as without a filter,
+/// unless the narrow phase (stay_filter()) drops it. (Where the robot may be, a voxel's list then
+/// holds the full sweep's intervals there, or pieces of them that meet the robot's intervals
+/// exactly where those did (docs/DESIGN.md 6.3), in a volume without a merge gap, as the monitor's
+/// human sweep is: boxes are not widened by a gap, which could be bridged across a refused stay.)
 class SweepFilter {
  public:
   virtual ~SweepFilter() = default;
@@ -54,6 +56,9 @@ class SweepFilter {
   /// tiles of at most n points a side; a tile is judged over sub-spans of the window (kept when
   /// one is), and only kept tiles' points are traced, each as the full sweep traces it.
   [[nodiscard]] virtual std::uint32_t tile_samples() const noexcept { return 0; }
+  /// The narrow phase, or nullptr: of the stays a sweep would add, it adds only those this keeps
+  /// (SweptVolume::add_path).
+  [[nodiscard]] virtual const StayFilter* stay_filter() const noexcept { return nullptr; }
 
  protected:
   SweepFilter() = default;
