@@ -199,8 +199,6 @@ bool CollisionChecker::keep_stay(const Eigen::Vector3i& voxel, double t_begin, d
   return false;
 }
 
-
-
 bool CollisionChecker::may_collide(const Eigen::Vector3i& voxel) const noexcept {
   const Eigen::Vector3i m = voxel - mask_origin_;
   if ((m.array() < 0).any() || (m.array() >= mask_size_.array()).any()) return false;
