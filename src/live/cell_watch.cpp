@@ -82,8 +82,14 @@ void CellWatch::on_robot_state(const InboundMessage& m, double arrival_s) noexce
     monitor_.lose_robot_state(VerdictReason::RobotOffSchedule);
     return;
   }
-  // At the plan's end the sweep ends: the robot's place beyond it is unknown (the timeout stops it).
-  if (robot_state_.schedule_time_s >= cell_.schedule_end_s) return;
+  // At the plan's end the robot's sweep ends: where it goes next is not planned, so it is judged
+  // nowhere — a stop, as off its schedule (a controller that goes on reporting its last pose
+  // would otherwise keep the timeout from ever firing).
+  if (robot_state_.schedule_time_s >= cell_.schedule_end_s) {
+    ++counts_.robot_states_off_schedule;
+    monitor_.lose_robot_state(VerdictReason::RobotOffSchedule);
+    return;
+  }
   monitor_.observe_robot(robot_state_);
 }
 

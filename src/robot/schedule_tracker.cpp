@@ -34,10 +34,15 @@ ScheduleFix ScheduleTracker::locate(double t, const JointVector& q, const JointV
   const JointVector v = planned_robot_state(schedule_, match_.time_s).qdot;
   RobotState s{t, q, qdot, match_.time_s, 1.0, false};
   if (v.cwiseAbs().maxCoeff() > kStillPlan_radps) {
-    s.speed_scale = std::clamp(qdot.dot(v) / v.squaredNorm(), 0.0, 1.0);
-    s.speed_scale_known = true;
+    const double k = qdot.dot(v) / v.squaredNorm();
     // |e·v|/|v|² ≤ |e|/|v|, |e| ≤ √6·n for an error of at most n on each joint.
-    s.speed_scale_spread = std::sqrt(6.0) * settings_.velocity_noise_radps / v.norm();
+    const double spread = std::sqrt(6.0) * settings_.velocity_noise_radps / v.norm();
+    // Faster than its plan or backwards along it: the robot does not follow its schedule, and
+    // no scale in [0, 1] would say where it goes next.
+    if (!(k >= -spread && k <= 1.0 + spread)) return ScheduleFix::OffSchedule;
+    s.speed_scale = std::clamp(k, 0.0, 1.0);
+    s.speed_scale_known = true;
+    s.speed_scale_spread = spread;
   }
   fix_ = s;
   have_fix_ = true;

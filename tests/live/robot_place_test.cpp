@@ -288,6 +288,58 @@ TEST(RobotPlace, AScaleReadFromAVelocityWithinItsNoiseBoundIsWidenedToHoldTheTru
   EXPECT_GT(std::abs(s.speed_scale - 0.5), s.speed_scale_spread);
 }
 
+TEST(RobotPlace, ARobotFasterThanItsPlanOrGoingBackIsOffItsSchedule) {
+  // On the path, but at k = 1.3 or −0.5: no scale in [0, 1] says where it goes next.
+  const PersonBesideArm c;
+  for (const double k : {1.3, -0.5, 1.0, 0.0}) {
+    ScheduleTracker tracker(c.cell.schedule, c.cell.schedule_end_s, c.cell.robot_place);
+    const JointVector v = planned_robot_state(c.cell.schedule, 2.5).qdot;
+    RobotState s;
+    const ScheduleFix fix = tracker.locate(2.5, joints_at(c.cell.schedule, 2.5), k * v, s);
+    EXPECT_EQ(fix, k > 1.0 || k < 0.0 ? ScheduleFix::OffSchedule : ScheduleFix::OnSchedule) << k;
+  }
+  // Through the watch: a robot played at 1.3 times its plan never gets a clear.
+  CellWatch w(c.cell, c.robot);
+  play(
+      w, c, 1.5, [](double t) { return 1.3 * t; }, [](double) { return 1.3; }, kNoOffset, [](const Played&, const CellWatch&) {},
+      [&](double t, const MonitorEvent& e) {
+        EXPECT_EQ(e.verdict, Verdict::Stop) << t;
+        EXPECT_TRUE(e.reason == VerdictReason::RobotOffSchedule || e.reason == VerdictReason::NoRobotState) << t << " " << to_string(e.reason);
+      });
+  EXPECT_GT(w.counts().robot_states_off_schedule, 100U);
+}
+
+TEST(RobotPlace, ARobotAtItsSchedulesEndStopsAndNeverClears) {
+  // The far arm's plan ends at its schedule's end; a controller that goes on reporting the last pose.
+  const FarArm f;
+  CellWatch w(f.cell, f.robot);
+  InboundMessage first;  // starts the cell's clock (schedule time 0)
+  first.kind = InboundKind::JointState;
+  first.joints.stamp_s = kEpoch;
+  first.sequence = 1;
+  (void)w.on_message(first, kEpoch);
+  std::size_t frames = 0;
+  for (std::uint64_t k = 0; k < 30; ++k) {
+    const double t = f.cell.schedule_end_s - 0.5 + kFramePeriod * static_cast<double>(k);
+    InboundMessage s;
+    s.kind = InboundKind::JointState;
+    s.joints.stamp_s = kEpoch + t;
+    s.sequence = k + 2;
+    (void)w.on_message(s, kEpoch + t);
+    InboundMessage m;
+    m.kind = InboundKind::Skeleton;
+    m.frame = test::cmu_walk().frames[2 * k];
+    m.frame.timestamp = kEpoch + t;
+    m.sequence = k + 1;
+    const MonitorEvent* e = w.on_message(m, kEpoch + t);
+    if (e == nullptr || t < f.cell.schedule_end_s) continue;
+    ++frames;
+    EXPECT_EQ(e->verdict, Verdict::Stop) << t;
+    EXPECT_EQ(e->reason, VerdictReason::RobotOffSchedule) << t << " " << to_string(e->reason);
+  }
+  EXPECT_GT(frames, 10U);
+}
+
 TEST(RobotPlace, TheCellFileSetsTheWindowAndTheToleranceWithinTheirRanges) {
   const PersonBesideArm defaults;
   EXPECT_EQ(defaults.cell.robot_place.window_s, 0.5);

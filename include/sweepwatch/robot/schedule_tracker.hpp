@@ -42,7 +42,8 @@ struct ScheduleTrackerSettings {
 
 enum class ScheduleFix : std::uint8_t {
   OnSchedule,   ///< the state's schedule time and scale are found
-  OffSchedule,  ///< farther than the tolerance from every planned configuration in the window
+  OffSchedule,  ///< farther than the tolerance from every planned configuration in the window,
+                ///< or moving along it faster than its plan or backwards (k beyond [0, 1] ± spread)
 };
 
 class ScheduleTracker {
@@ -54,7 +55,8 @@ class ScheduleTracker {
   /// (a cell whose clock starts at the first state: 0), else the last found τ advanced at its k
   /// (at 1 when k was unknown) to t. On schedule: `state` = {t, q, q̇, τ, k}, k = q̇·v/|v|² clamped
   /// to [0, 1] with v the plan's rate at τ, known to ±√6·velocity_noise/|v| (speed_scale_spread),
-  /// unknown (speed_scale_known false, speed_scale 1) where the plan does not move. Off schedule: `state` untouched, the last fix kept.
+  /// unknown (speed_scale_known false, speed_scale 1) where the plan does not move. Off schedule
+  /// (too far, or k beyond [−spread, 1 + spread]): `state` untouched, the last fix kept.
   [[nodiscard]] ScheduleFix locate(double t, const JointVector& q, const JointVector& qdot, RobotState& state) noexcept;
 
   /// The last search's answer (time and distance), on or off schedule.
