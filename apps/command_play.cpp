@@ -5,6 +5,7 @@
 // plan, or with --robot-follows obeys the verdicts it hears there as `run`'s simulated robot does
 // (the closed loop over the network).
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -115,7 +116,11 @@ class FollowingRobot {
     // A newer verdict replaces what older ones said from its moment on: a heartbeat published
     // just before a frame was judged may carry a later time and the older command.
     while (!pending_.empty() && pending_.back().t >= t) pending_.pop_back();
-    if (pending_.size() < kMaxPending) pending_.push_back({t, m.speed_scale});
+    if (pending_.size() < kMaxPending) {
+      pending_.push_back({t, m.speed_scale});
+    } else {  // full (a flood of verdicts between two states): the last holds the slower of the two
+      pending_.back().scale = std::min(pending_.back().scale, m.speed_scale);
+    }
     // The frame's own verdict has its time (a heartbeat's is another: it is not what is awaited).
     if (std::abs(t - awaited_t_) <= kSameTime_s) answered_ = true;
   }

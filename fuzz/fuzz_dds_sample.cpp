@@ -58,8 +58,11 @@ void joint_state(eprosima::fastrtps::rtps::SerializedPayload_t& payload) {
   to_dds(m.joints, again);
   InboundMessage back;
   if (from_dds(again, 9, back) || back.kind != InboundKind::JointState || back.joints.q != m.joints.q ||
-      back.joints.qdot != m.joints.qdot)
+      back.joints.qdot != m.joints.qdot || back.joints.named != m.joints.named)
     std::abort();
+  if (m.joints.named)
+    for (std::size_t i = 0; i < m.joints.names.size(); ++i)
+      if (back.joints.names[i].view() != m.joints.names[i].view()) std::abort();
 }
 
 void verdict(eprosima::fastrtps::rtps::SerializedPayload_t& payload) {

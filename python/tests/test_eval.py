@@ -43,10 +43,14 @@ class Evaluate(unittest.TestCase):
                 self.assertTrue(math.isclose(r["min_distance"], float(row["min_distance_m"]), rel_tol=1e-5, abs_tol=1e-6))
                 if r["true_contact"]:
                     self.assertAlmostEqual(r["first_contact"], float(row["first_contact_s"]), places=6)
-                if r["first_stop"] is not None:
+                if row["first_stop_s"]:
                     self.assertAlmostEqual(r["first_stop"], float(row["first_stop_s"]), places=6)
-                if r["lead_time"] is not None:
+                else:
+                    self.assertIsNone(r["first_stop"])
+                if row["lead_time_s"]:
                     self.assertAlmostEqual(r["lead_time"], float(row["lead_time_s"]), places=6)
+                else:
+                    self.assertIsNone(r["lead_time"])
                 for column, key in OPEN.items():
                     self.assertTrue(close(r["open_loop"][key], float(row[column])), column)
                 self.assertIsNotNone(r["closed_loop"])

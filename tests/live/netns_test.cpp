@@ -140,18 +140,29 @@ class LiveAcrossHosts : public ::testing::Test {
   std::optional<Program> robot_;
 };
 
+// Until `text` appears in `file` (a program's line-flushed output), at most `limit_s`: DDS discovery
+// across the bridge can take longer than a fixed wait on a loaded host (the CI saw listen hear
+// nothing in 2 s once).
+bool appears_within(const std::filesystem::path& file, const std::string& text, double limit_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  while (read_text(file).find(text) == std::string::npos) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return true;
+}
+
 TEST_F(LiveAcrossHosts, KillingTheMonitorHostMakesListenStop) {
-  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  // Frames crossed from the camera host to the monitor and verdicts on to the robot host.
+  ASSERT_TRUE(appears_within(dir_ / "listen.out", "reason=\"no collision predicted\"", 10.0)) << read_text(dir_ / "listen.out");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   watch_->signal(SIGKILL);  // the monitor host dies
   (void)watch_->wait();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // more than two heartbeats of 37 ms
   listen_->signal(SIGTERM);
   EXPECT_EQ(listen_->wait(), 0);
   (void)play_->wait();
-  const std::string heard = read_text(dir_ / "listen.out");
-  // Frames crossed from the camera host to the monitor and verdicts on to the robot host.
-  EXPECT_NE(heard.find("reason=\"no collision predicted\""), std::string::npos) << heard;
-  expect_stop_after_the_last_verdict(heard);
+  expect_stop_after_the_last_verdict(read_text(dir_ / "listen.out"));
 }
 
 TEST_F(LiveAcrossHosts, CuttingOffTheCameraHostGivesNoDataWithinTheStaleTimeout) {
