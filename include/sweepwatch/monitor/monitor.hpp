@@ -222,9 +222,11 @@ class Monitor {
   void earliest_wall_contact(const SweptVolume& human, VoxelKey key, const ScheduleReach& reach, WallContact& best) const noexcept;
   // The broad and narrow phases on the robot's schedule clock (closed loop): a box's or stay's
   // times mapped as the check maps the human's intervals (ScheduleReach::to_schedule_time), then
-  // the checker's judgement. A stay is judged by its place alone when `stay_times` is false: the
-  // wall-clock contact without a margin (contact_on_wall_clock) reads the first beginning of a
-  // colliding voxel's whole interval, which a stay dropped for its times could move. Set before
+  // the checker's judgement. A stay is judged by its place alone when `stay_times` is false (the
+  // wall-clock contact without a margin, contact_on_wall_clock, which reads the first beginning of
+  // a colliding voxel's whole interval): extra caution, not needed for exactness — a stay dropped
+  // for its times lies more than the tolerance and the merge slack from every robot interval, so
+  // the kept chain's arrival is unchanged (the session-8 review's check of DESIGN 6.3). Set before
   // every sweep (a copied monitor's filter never points at another monitor's checker).
   class ScheduleBroadPhase final : public SweepFilter, public StayFilter {
    public:
