@@ -1,9 +1,11 @@
 #include <algorithm>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <urdf_parser/urdf_parser.h>
 
+#include "core/text_reader.hpp"
 #include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/robot/robot_model.hpp"
 
@@ -33,7 +35,17 @@ RobotModel load_urdf_robot(const std::filesystem::path& path, const std::string&
                            double default_radius_m) {
   const std::string file = path.string();
   if (!std::filesystem::exists(path)) throw InputError(file, 0, "", "cannot open");
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
+  // urdfdom 3.0 (Debian 12) passes some attribute texts to printf as the format of its error
+  // messages: a '%n' in a malformed `xyz` crashes it (fuzz_urdf, fuzz/regressions/urdf/). No URDF
+  // value needs a '%', so a file with one is refused before urdfdom reads it.
+  std::string text;
+  detail::LineReader lines(path, detail::LineReader::Blank::Keep, detail::LineReader::LastLine::Accept);
+  while (lines.next()) {
+    if (lines.text().find('%') != std::string_view::npos)
+      throw InputError(file, lines.number(), "", "a '%' (urdfdom would read it as a printf format): not accepted in a URDF file");
+    text.append(lines.text()).push_back('\n');
+  }
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   if (!model) throw InputError(file, 0, "", "not a valid URDF (the parser's message is above)");
   if (!model->getLink(base_link)) throw InputError(file, 0, "link " + base_link, "no such link (base)");
   urdf::LinkConstSharedPtr link = model->getLink(tip_link);

@@ -153,6 +153,16 @@ TEST(RobotModel, UrdfErrorsNameTheProblem) {
   EXPECT_NE(err("base", "l3").find("4 revolute joints between base and l3, expected 6"), std::string::npos) << err("base", "l3");
   test::write_file(dir / "bad.urdf", "<robot name=\"x\"><link name=\"a\"/>");
   EXPECT_THROW(load_urdf_robot(dir / "bad.urdf", "a", "a"), InputError);
+  // urdfdom would take this malformed xyz as a printf format (fuzz_urdf's finding: '%n' crashed it).
+  test::write_file(dir / "format.urdf", "<robot name=\"x\">\n<link name=\"a\"/>\n<joint name=\"j\"><origin xyz=\"%n\"/></joint></robot>\n");
+  std::string what;
+  try {
+    (void)load_urdf_robot(dir / "format.urdf", "a", "a");
+  } catch (const InputError& e) {
+    what = e.what();
+  }
+  EXPECT_NE(what.find("format.urdf:3"), std::string::npos) << what;
+  EXPECT_NE(what.find("'%'"), std::string::npos) << what;
 }
 
 TEST(JointTrajectory, InterpolatesLinearlyAndHoldsTheEnds) {

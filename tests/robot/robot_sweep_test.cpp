@@ -64,8 +64,9 @@ TEST(RobotSolid, EveryPointInsideALinkCapsuleLiesInAVoxelOccupiedThen) {
     const double t = task.start_time_s + (tau - task.trajectory.start());
     ASSERT_TRUE(test::occupied_near(v, p, t, kSolidTolerance10mm_m))
         << "link " << body + 1 << " at t=" << t << ", " << d << " m from its axis (radius " << r << ")";
-    if (d < r - kSolidTolerance10mm_m)
+    if (d < r - kSolidTolerance10mm_m) {
       ASSERT_TRUE(test::occupied_near(v, p, t, 0.0)) << "link " << body + 1 << " at t=" << t << ", " << d << " m from its axis";
+    }
     ++checked;
     deep += d < r - 0.03 ? 1 : 0;
   }

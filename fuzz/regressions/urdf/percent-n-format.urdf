@@ -1,0 +1,1 @@
+<robot name=><link></link><joint name=><origin xyz="%n"/></joint></robot>
