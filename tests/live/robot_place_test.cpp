@@ -182,23 +182,29 @@ struct FarArm {
   }
 };
 
+// At monitor time t: a joint state (joints all 0 but the elbow at `elbow_rad`, sequence
+// `state_seq`), then the walk's frame 2k (sequence k + 1); the frame's verdict.
+const MonitorEvent* state_then_frame(CellWatch& w, double t, double elbow_rad, std::uint64_t state_seq, std::uint64_t k) {
+  InboundMessage s;
+  s.kind = InboundKind::JointState;
+  s.joints.stamp_s = kEpoch + t;
+  s.joints.q[2] = elbow_rad;
+  s.sequence = state_seq;
+  (void)w.on_message(s, kEpoch + t);
+  InboundMessage m;
+  m.kind = InboundKind::Skeleton;
+  m.frame = test::cmu_walk().frames[2 * k];
+  m.frame.timestamp = kEpoch + t;
+  m.sequence = k + 1;
+  return w.on_message(m, kEpoch + t);
+}
+
 std::vector<MonitorEvent> offset_run(const FarArm& f, double offset_rad) {
   CellWatch w(f.cell, f.robot);
   std::vector<MonitorEvent> events;
   for (std::uint64_t k = 0; k < 40; ++k) {
     const double t = kFramePeriod * static_cast<double>(k);
-    InboundMessage s;
-    s.kind = InboundKind::JointState;
-    s.joints.stamp_s = kEpoch + t;
-    s.joints.q[2] = offset_rad;
-    s.sequence = k + 1;
-    (void)w.on_message(s, kEpoch + t);
-    InboundMessage m;
-    m.kind = InboundKind::Skeleton;
-    m.frame = test::cmu_walk().frames[2 * k];
-    m.frame.timestamp = kEpoch + t;
-    m.sequence = k + 1;
-    if (const MonitorEvent* e = w.on_message(m, kEpoch + t)) events.push_back(*e);
+    if (const MonitorEvent* e = state_then_frame(w, t, offset_rad, k + 1, k)) events.push_back(*e);
     events.push_back(w.heartbeat(kEpoch + t + 0.5 * kFramePeriod));
   }
   EXPECT_EQ(w.counts().robot_states_off_schedule, offset_rad > 0.03 ? 40U : 0U);
@@ -321,17 +327,7 @@ TEST(RobotPlace, ARobotAtItsSchedulesEndStopsAndNeverClears) {
   std::size_t frames = 0;
   for (std::uint64_t k = 0; k < 30; ++k) {
     const double t = f.cell.schedule_end_s - 0.5 + kFramePeriod * static_cast<double>(k);
-    InboundMessage s;
-    s.kind = InboundKind::JointState;
-    s.joints.stamp_s = kEpoch + t;
-    s.sequence = k + 2;
-    (void)w.on_message(s, kEpoch + t);
-    InboundMessage m;
-    m.kind = InboundKind::Skeleton;
-    m.frame = test::cmu_walk().frames[2 * k];
-    m.frame.timestamp = kEpoch + t;
-    m.sequence = k + 1;
-    const MonitorEvent* e = w.on_message(m, kEpoch + t);
+    const MonitorEvent* e = state_then_frame(w, t, 0.0, k + 2, k);
     if (e == nullptr || t < f.cell.schedule_end_s) continue;
     ++frames;
     EXPECT_EQ(e->verdict, Verdict::Stop) << t;
