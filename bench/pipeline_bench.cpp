@@ -40,8 +40,12 @@ BENCHMARK(BM_FilterAndRepair);
 // The joint estimator, per person per monitor cycle (issue 13): the frames of two cameras that
 // arrived since the last cycle (27 Hz each, so two per 37 ms cycle) update it, then the estimate at
 // the cycle's time and the pose predicted 0.5 s ahead.
+// Arg 0: camera 1 sees each frame 18 ms after camera 0 and delivers it in time order. Arg 1:
+// camera 1's frame is captured 19 ms before camera 0's and arrives after it (a late camera): each
+// of its joints is put in its place and camera 0's measurement filtered again after it.
 void BM_JointEstimatorCycle(benchmark::State& state) {
   const std::vector<SkeletonFrame> frames = camera_frames();
+  const bool late = state.range(0) != 0;
   EstimatorSettings settings;
   settings.cameras.assign(2, CameraNoise{});
   JointEstimator estimator(settings);
@@ -52,12 +56,12 @@ void BM_JointEstimatorCycle(benchmark::State& state) {
   std::size_t k = 0;
   double t = 0.0;
   for (auto _ : state) {
-    // The walk played forwards on a clock that only advances; camera 1 sees the same frame 18 ms later.
+    // The walk played forwards on a clock that only advances.
     SkeletonFrame a = frames[k % frames.size()];
     SkeletonFrame b = a;
     t = 0.037 * static_cast<double>(k++);
     a.timestamp = t;
-    b.timestamp = t + 0.018;
+    b.timestamp = late ? t - 0.019 : t + 0.018;
     b.camera_id = 1;
     lat.start();
     const FrameUpdate ua = estimator.update(a);
@@ -71,7 +75,7 @@ void BM_JointEstimatorCycle(benchmark::State& state) {
   }
   lat.publish(state);
 }
-BENCHMARK(BM_JointEstimatorCycle);
+BENCHMARK(BM_JointEstimatorCycle)->ArgName("late_camera")->Arg(0)->Arg(1);
 
 // The estimator inside the monitor (issue 13), per person per cycle: task3-stays-in-the-way seen by
 // the evaluation suite's two cameras (a, and b at twice the noise), every delivery a cycle of

@@ -102,12 +102,16 @@ JointEstimator::JointEstimator(EstimatorSettings settings) : settings_(std::move
   if (!positive(s.initial_velocity_sigma_mps) || !positive(s.initial_acceleration_sigma_mps2))
     throw std::invalid_argument("initial velocity and acceleration spreads must be > 0");
   if (s.restart_after_rejections == 0) throw std::invalid_argument("restart after rejections must be >= 1");
+  if (s.history_per_joint == 0) throw std::invalid_argument("measurements kept per joint must be >= 1");
   counts_.resize(s.cameras.size());
+  history_.resize(kJointCount * (s.history_per_joint + std::size_t{1}));
   reset();
 }
 
 void JointEstimator::reset() noexcept {
   joints_.fill(JointFilter{});
+  histories_.fill(JointHistory{});
+  std::fill(history_.begin(), history_.end(), KeptMeasurement{});
   std::fill(counts_.begin(), counts_.end(), CameraCounts{});
   unknown_camera_frames_ = 0;
 }
@@ -130,7 +134,7 @@ bool JointEstimator::lost(const JointFilter& f, double t, double position_varian
   return !(position_variance <= settings_.missing_sigma_m * settings_.missing_sigma_m) || t - f.time > settings_.max_coast_s;
 }
 
-JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const Eigen::Vector3d& z, double r, double t) noexcept {
+JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const Eigen::Vector3d& z, double r, double t) const noexcept {
   const EstimatorSettings& s = settings_;
   const auto start_tentative = [&] {
     f.track = Track::Tentative;
@@ -152,40 +156,33 @@ JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const E
   if (f.track == Track::Tentative) {
     // Two-point differencing initialization (Bar-Shalom, Li, Kirubarajan 2001): the
     // tentative measurement and this one start the joint when they agree within the gate, with
-    // the velocity prior's spread over their time apart; otherwise the newer one is kept (an older
-    // one that disagrees is counted as gated).
+    // the velocity prior's spread over their time apart; otherwise this one is kept as the
+    // tentative one.
     const double dt = t - f.time;
-    if (dt < -s.max_lag_s) return rejected(Outcome::TooOld);
     if (dt > s.max_lag_s) return start_tentative();
-    const bool newer = dt >= 0.0;
     const Eigen::Vector3d z0 = f.x.row(0).transpose();
     const double r0 = f.P(0, 0);
     const double spread = r0 + r + std::pow(s.initial_velocity_sigma_mps * dt, 2);
-    if ((z - z0).squaredNorm() / spread > s.gate_chi2) return newer ? start_tentative() : rejected(Outcome::Gated);
-    const Eigen::Vector3d& z_old = newer ? z0 : z;
-    const Eigen::Vector3d& z_new = newer ? z : z0;
-    const double r_old = newer ? r0 : r;
-    const double r_new = newer ? r : r0;
-    const double gap = std::abs(dt);
+    if ((z - z0).squaredNorm() / spread > s.gate_chi2) return start_tentative();
     f.x.setZero();
     f.P.setZero();
     const double v0 = s.initial_velocity_sigma_mps * s.initial_velocity_sigma_mps;
-    if (gap * gap * v0 < r_old + r_new) {
+    if (dt * dt * v0 < r0 + r) {
       // Too close in time to tell a velocity: fuse the positions (inverse-variance mean), keep
       // the velocity prior.
-      f.P(0, 0) = 1.0 / (1.0 / r_old + 1.0 / r_new);
-      f.x.row(0) = (f.P(0, 0) * (z_old / r_old + z_new / r_new)).transpose();
+      f.P(0, 0) = 1.0 / (1.0 / r0 + 1.0 / r);
+      f.x.row(0) = (f.P(0, 0) * (z0 / r0 + z / r)).transpose();
       f.P(1, 1) = v0;
     } else {
       // x = [z₂, (z₂ − z₁)/Δ], P = [r₂, r₂/Δ; r₂/Δ, (r₁ + r₂)/Δ²].
-      f.x.row(0) = z_new.transpose();
-      f.x.row(1) = ((z_new - z_old) / gap).transpose();
-      f.P(0, 0) = r_new;
-      f.P(0, 1) = f.P(1, 0) = r_new / gap;
-      f.P(1, 1) = (r_old + r_new) / (gap * gap);
+      f.x.row(0) = z.transpose();
+      f.x.row(1) = ((z - z0) / dt).transpose();
+      f.P(0, 0) = r;
+      f.P(0, 1) = f.P(1, 0) = r / dt;
+      f.P(1, 1) = (r0 + r) / (dt * dt);
     }
     if (s.model == MotionModel::ConstantAcceleration) f.P(2, 2) = s.initial_acceleration_sigma_mps2 * s.initial_acceleration_sigma_mps2;
-    f.time = newer ? t : f.time;
+    f.time = t;
     f.slow_x = f.x;
     f.slow_P = f.P;
     f.slow_nis = 3.0;
@@ -194,54 +191,37 @@ JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const E
     return Outcome::Started;
   }
 
-  // Running.
-  const double lag = f.time - t;
-  if (lag > s.max_lag_s) return rejected(Outcome::TooOld);
-  Gain H_row = Gain(1.0, 0.0, 0.0);  // H as a column: the measurement sees the position
-  double R = r;
-  State x = f.x;
-  Covariance P = f.P;
-  double time = f.time;
-  if (lag <= 0.0) {
-    propagate(f, j, t, x, P);
-    if (lost(f, t, P(0, 0))) return start_tentative();  // coasted past the bound
-    time = t;
-  } else {
-    // Out of sequence, lag τ: z = H F(−τ) x(t_k) + w with the lag's process noise added to R and its
-    // correlation with the estimate neglected (an approximation; the exact one-lag update is
-    // Bar-Shalom, "Update with out-of-sequence measurements in tracking: exact solution", IEEE
-    // TAES 38(3), 2002).
-    H_row = transition(s.model, -lag).row(0).transpose();
-    R += process_noise(s.model, s.process_noise.of(j), lag)(0, 0);
-  }
+  // Running: predict to t (Thrun et al. 2005, Table 3.1, lines 2–3).
+  State x;
+  Covariance P;
+  propagate(f, j, t, x, P);
+  if (lost(f, t, P(0, 0))) return start_tentative();  // coasted past the bound
   // Update (Thrun et al. 2005, Table 3.1, lines 4–6), the three axes at once since they share P:
   //   ν = z − H x,  S = H P Hᵀ + R,  K = P Hᵀ / S,  x ← x + K ν,
   //   P ← (I − K H) P (I − K H)ᵀ + K R Kᵀ   (Joseph form: stays symmetric positive semi-definite).
+  const Gain H_row = Gain(1.0, 0.0, 0.0);  // H as a column: the measurement sees the position
   const Row nu = z.transpose() - H_row.transpose() * x;
-  const double S = H_row.dot(P * H_row) + R;
+  const double S = H_row.dot(P * H_row) + r;
   // Validation gate: the normalized innovation squared νᵀ S⁻¹ ν, χ² with 3 degrees of freedom. A
   // gated measurement leaves the joint as it was.
   if (nu.squaredNorm() / S > s.gate_chi2) return rejected(Outcome::Gated);
   const Gain K = P * H_row / S;
   x += K * nu;
   const Eigen::Matrix3d I_KH = Eigen::Matrix3d::Identity() - K * H_row.transpose();
-  f.P = I_KH * P * I_KH.transpose() + (K * R) * K.transpose();
+  f.P = I_KH * P * I_KH.transpose() + (K * r) * K.transpose();
   // The prediction filter takes the same measurement, by the same equations with its own q.
   const double q_slow = s.prediction_process_noise.of(j);
-  if (lag <= 0.0) {
-    const Eigen::Matrix3d F = transition(s.model, t - f.time);
-    f.slow_x = F * f.slow_x;
-    f.slow_P = F * f.slow_P * F.transpose() + process_noise(s.model, q_slow, t - f.time);
-  }
-  const double R_slow = lag <= 0.0 ? r : r + process_noise(s.model, q_slow, lag)(0, 0);
+  const Eigen::Matrix3d F = transition(s.model, t - f.time);
+  f.slow_x = F * f.slow_x;
+  f.slow_P = F * f.slow_P * F.transpose() + process_noise(s.model, q_slow, t - f.time);
   const Row nu_slow = z.transpose() - H_row.transpose() * f.slow_x;
-  const double S_slow = H_row.dot(f.slow_P * H_row) + R_slow;
+  const double S_slow = H_row.dot(f.slow_P * H_row) + r;
   const Gain K_slow = f.slow_P * H_row / S_slow;
   f.slow_x += K_slow * nu_slow;
   const Eigen::Matrix3d I_KH_slow = Eigen::Matrix3d::Identity() - K_slow * H_row.transpose();
-  f.slow_P = I_KH_slow * f.slow_P * I_KH_slow.transpose() + (K_slow * R_slow) * K_slow.transpose();
+  f.slow_P = I_KH_slow * f.slow_P * I_KH_slow.transpose() + (K_slow * r) * K_slow.transpose();
   f.x = x;
-  f.time = time;
+  f.time = t;
   // Manoeuvre detection: the prediction filter's averaged NIS past its χ² bound (settings).
   f.slow_nis = s.manoeuvre_memory * f.slow_nis + (1.0 - s.manoeuvre_memory) * nu_slow.squaredNorm() / S_slow;
   if (f.slow_nis > s.manoeuvre_nis) {
@@ -251,6 +231,69 @@ JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const E
   }
   f.rejected_in_a_row = 0;
   return Outcome::Accepted;
+}
+
+JointEstimator::KeptMeasurement& JointEstimator::kept(Joint j, std::size_t k) noexcept {
+  const std::size_t slots = settings_.history_per_joint + std::size_t{1};
+  return history_[index(j) * slots + (histories_[index(j)].first + k) % slots];
+}
+
+JointEstimator::Outcome JointEstimator::take(Joint j, const Eigen::Vector3d& z, double r, double t) noexcept {
+  JointHistory& h = histories_[index(j)];
+  JointFilter& now = joints_[index(j)];  // = kept(j, h.size).after
+  if (t < kept(j, 0).time || kept(j, h.size).time - t > settings_.max_lag_s) {
+    // Too old: beyond the lag, or before a measurement already forgotten (its place is lost).
+    // Several in a row mean the joint's clock is wrong, not the cameras' (a timestamp far ahead
+    // moved it): the joint starts afresh from this one.
+    if (++h.too_old_in_a_row < settings_.restart_after_rejections) return Outcome::TooOld;
+    h = JointHistory{};
+    kept(j, 0) = KeptMeasurement{};
+    now = JointFilter{};
+    static_cast<void>(measure(now, j, z, r, t));  // an empty joint: Started (counted as too old)
+    h.size = 1;
+    kept(j, 1) = KeptMeasurement{t, z, r, now};
+    return Outcome::TooOld;
+  }
+  h.too_old_in_a_row = 0;
+  // Its place: after every measurement at or before t (equal times in order of arrival).
+  std::size_t k = h.size;
+  while (k > 0 && kept(j, k).time > t) --k;
+  if (h.size == settings_.history_per_joint) {
+    if (k == 0) {
+      // Older than every kept one, not than the forgotten ones: it joins the forgotten ones.
+      KeptMeasurement& forgotten = kept(j, 0);
+      const Outcome outcome = measure(forgotten.after, j, z, r, t);
+      forgotten.time = t;
+      refilter(j, 1);
+      return outcome;
+    }
+    h.first = (h.first + 1) % (settings_.history_per_joint + std::size_t{1});  // forget the oldest kept one
+    --h.size;
+    --k;
+  }
+  ++h.size;
+  if (k + 1 == h.size) {  // in time order: the usual case
+    const Outcome outcome = measure(now, j, z, r, t);
+    kept(j, h.size) = KeptMeasurement{t, z, r, now};
+    return outcome;
+  }
+  for (std::size_t i = h.size; i > k + 1; --i) kept(j, i) = kept(j, i - 1);
+  KeptMeasurement& m = kept(j, k + 1);
+  m = KeptMeasurement{t, z, r, kept(j, k).after};
+  const Outcome outcome = measure(m.after, j, z, r, t);
+  refilter(j, k + 2);
+  return outcome;
+}
+
+void JointEstimator::refilter(Joint j, std::size_t from) noexcept {
+  // The joint's later measurements again (their counts were taken when they arrived).
+  const std::size_t size = histories_[index(j)].size;
+  for (std::size_t i = from; i <= size; ++i) {
+    KeptMeasurement& m = kept(j, i);
+    m.after = kept(j, i - 1).after;
+    static_cast<void>(measure(m.after, j, m.z, m.r, m.time));
+  }
+  joints_[index(j)] = kept(j, size).after;
 }
 
 FrameUpdate JointEstimator::update(const SkeletonFrame& frame) noexcept {
@@ -275,7 +318,7 @@ FrameUpdate JointEstimator::update(const SkeletonFrame& frame) noexcept {
       ++u.rejected;
       continue;
     }
-    switch (measure(joints_[index(j)], j, m.position, measurement_variance(j, m, frame.camera_id), frame.timestamp)) {
+    switch (take(j, m.position, measurement_variance(j, m, frame.camera_id), frame.timestamp)) {
       case Outcome::Accepted:
         ++c.accepted;
         ++u.accepted;

@@ -1,8 +1,11 @@
 #include "sweepwatch/prediction/joint_estimator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -372,19 +375,121 @@ TEST(JointEstimator, BadInputIsACountedRejectionNeverAnUpdate) {
 }
 
 TEST(JointEstimator, ALateCameraUpdatesOutOfSequenceAndStillHelps) {
-  // Camera 1 delivers 30 ms late, so its frames arrive after newer frames of camera 0: each is used
-  // out of sequence, and the two together still beat camera 0 alone. (At 60 ms late they do not:
-  // the out-of-sequence update's approximation, docs/DESIGN.md, "Joint estimator".)
-  std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 21), test::plain_camera(1, 1.0, 22, 0.018)};
-  cams[1].latency_s = 0.030;
+  // Camera 1 delivers late, so its frames arrive after newer frames of camera 0: each is put in its
+  // place in time. 30 ms late the two together beat camera 0 alone (24.4 against 25.9 mm RMS); the
+  // later its frames come, the less they add to the estimate at camera 0's arrivals, but they never
+  // make it worse by more than 2 % (60 / 100 / 150 ms: 26.2 / 25.9 / 25.9 mm). The approximate
+  // out-of-sequence update used before was 10, 22 and 48 % worse than camera 0 alone there (28.4,
+  // 31.5, 38.2 mm).
+  for (const double latency : {0.030, 0.060, 0.100, 0.150}) {
+    std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 21), test::plain_camera(1, 1.0, 22, 0.018)};
+    cams[1].latency_s = latency;
+    const std::vector<CameraDelivery> in = deliveries(cams);
+    JointEstimator fused(settings_for(cams));
+    JointEstimator alone(settings_for(cams));
+    const double fused_error = rms_error(fused, in, kAll, 0);
+    const double alone_error = rms_error(alone, in, [](SkeletonFrame& f) { return f.camera_id == 0; }, 0);
+    if (latency < 0.05) {
+      EXPECT_LT(fused_error, alone_error) << latency << " s late";
+    } else {
+      EXPECT_LT(fused_error, 1.02 * alone_error) << latency << " s late";
+    }
+    EXPECT_EQ(fused.counts(1).too_old, 0U) << latency << " s late";
+    EXPECT_GT(fused.counts(1).accepted, 0.95 * static_cast<double>(fused.counts(1).frames * kJointCount)) << latency << " s late";
+  }
+}
+
+// Every joint of `a` and `b` estimated and predicted at t: the same, bit for bit.
+void expect_same_estimate(const JointEstimator& a, const JointEstimator& b, double t, const std::string& where) {
+  PoseEstimate ea;
+  PoseEstimate eb;
+  a.estimate(t, ea);
+  b.estimate(t, eb);
+  PoseEstimate pa;
+  PoseEstimate pb;
+  PredictionSettings prediction;
+  a.predict(t, prediction, pa);
+  b.predict(t, prediction, pb);
+  for (Joint j : kAllJoints) {
+    const std::size_t i = index(j);
+    ASSERT_EQ(ea.pose[j].missing(), eb.pose[j].missing()) << where << ", joint " << i;
+    if (ea.pose[j].missing()) continue;
+    EXPECT_EQ(ea.pose[j].position, eb.pose[j].position) << where << ", joint " << i;
+    EXPECT_EQ(ea.velocity[i], eb.velocity[i]) << where << ", joint " << i;
+    EXPECT_EQ(ea.position_variance[i], eb.position_variance[i]) << where << ", joint " << i;
+    EXPECT_EQ(pa.pose[j].position, pb.pose[j].position) << where << ", joint " << i;
+    EXPECT_EQ(pa.position_variance[i], pb.position_variance[i]) << where << ", joint " << i;
+  }
+}
+
+TEST(JointEstimator, FramesInOrderOfArrivalGiveTheEstimateOfFramesInTimeOrder) {
+  // The oracle: a second estimator fed every frame that has arrived so far, sorted by capture time
+  // (equal times in order of arrival), from scratch. Three cameras, two of them late by 60 and
+  // 150 ms, with the simulator's wild points (gated, restarting joints) and its noise.
+  std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 31), test::plain_camera(1, 1.5, 32, 0.011),
+                                    test::plain_camera(2, 2.0, 33, 0.023)};
+  cams[1].latency_s = 0.060;
+  cams[2].latency_s = 0.150;
   const std::vector<CameraDelivery> in = deliveries(cams);
-  JointEstimator fused(settings_for(cams));
-  JointEstimator alone(settings_for(cams));
-  const double fused_error = rms_error(fused, in, kAll, 0);
-  const double alone_error = rms_error(alone, in, [](SkeletonFrame& f) { return f.camera_id == 0; }, 0);
-  EXPECT_LT(fused_error, alone_error);
-  EXPECT_EQ(fused.counts(1).too_old, 0U);
-  EXPECT_GT(fused.counts(1).accepted, 0.95 * static_cast<double>(fused.counts(1).frames * kJointCount));
+  ASSERT_GT(in.size(), 200U);
+  JointEstimator arriving(settings_for(cams));
+  std::vector<std::pair<double, std::size_t>> by_time;  // (capture time, arrival index)
+  std::size_t late = 0;
+  double newest = -1e9;
+  for (std::size_t n = 0; n < in.size(); ++n) {
+    late += in[n].frame.timestamp < newest ? 1U : 0U;
+    newest = std::max(newest, in[n].frame.timestamp);
+    static_cast<void>(arriving.update(in[n].frame));
+    by_time.emplace_back(in[n].frame.timestamp, n);
+    if (n % 25 != 24 && n + 1 != in.size()) continue;
+    std::vector<std::pair<double, std::size_t>> sorted = by_time;
+    std::stable_sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    JointEstimator in_time_order(settings_for(cams));
+    for (const auto& [time, k] : sorted) static_cast<void>(in_time_order.update(in[k].frame));
+    expect_same_estimate(arriving, in_time_order, in[n].arrival_s, "after arrival " + std::to_string(n));
+  }
+  EXPECT_GT(late, in.size() / 3);  // the case is there: many frames came after newer ones
+}
+
+TEST(JointEstimator, ALateMeasurementBeyondTheKeptOnesIsPlacedOrRefusedNeverGuessed) {
+  // Two measurements kept per joint. 1.00, 1.10, 1.20 arrive: 1.00 is forgotten (into the filter
+  // before the kept ones). 1.05 then is older than every kept one but not than the forgotten one:
+  // it is filtered into that filter and the kept ones again after it — the estimate equals the
+  // four in time order. 0.99 is older than a forgotten one: too old, counted, nothing changes.
+  // (restart_after_rejections is 3: one too-old measurement does not restart.)
+  EstimatorSettings s;
+  s.history_per_joint = 2;
+  JointEstimator est(s);
+  const auto at = [](double t) { return single_joint(t, 0, Eigen::Vector3d(0.3 * t, 0.1, 1.0 + 0.01 * t * t)); };
+  for (double t : {1.00, 1.10, 1.20}) ASSERT_EQ(est.update(at(t)).rejected, 0);
+  const FrameUpdate placed = est.update(at(1.05));
+  EXPECT_EQ(placed.rejected, 0);
+  EXPECT_EQ(placed.accepted + placed.started, 1);
+  JointEstimator in_time_order(s);
+  for (double t : {1.00, 1.05, 1.10, 1.20}) static_cast<void>(in_time_order.update(at(t)));
+  expect_same_estimate(est, in_time_order, 1.25, "1.05 placed");
+
+  const FrameUpdate refused = est.update(at(0.99));
+  EXPECT_EQ(refused.rejected, 1);
+  EXPECT_EQ(est.counts(0).too_old, 1U);
+  expect_same_estimate(est, in_time_order, 1.25, "0.99 refused");
+
+  // A timestamp far ahead (a sender's clock jumping) makes every true measurement too old: after
+  // restart_after_rejections of them in a row the joint starts afresh from the last one, and the
+  // next agreeing one runs it again.
+  ASSERT_EQ(est.update(at(100.0)).rejected, 0);
+  const std::uint64_t too_old = est.counts(0).too_old;
+  for (double t : {1.30, 1.40, 1.50}) EXPECT_EQ(est.update(at(t)).rejected, 1) << t;
+  EXPECT_EQ(est.counts(0).too_old, too_old + s.restart_after_rejections);
+  EXPECT_EQ(est.update(at(1.60)).started, 1);
+  PoseEstimate again;
+  est.estimate(1.60, again);
+  ASSERT_FALSE(again.pose[Joint::Neck].missing());
+  EXPECT_LT((again.pose[Joint::Neck].position - at(1.60)[Joint::Neck].position).norm(), 1e-9);
+
+  EstimatorSettings none = s;
+  none.history_per_joint = 0;
+  EXPECT_THROW(JointEstimator{none}, std::invalid_argument);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -88,16 +89,23 @@ struct EstimatorSettings {
   /// process noise the variance alone would let a hidden joint coast for seconds.
   double missing_sigma_m = 0.10;
   double max_coast_s = 0.3;
-  /// A measurement older than the joint's last update by more than this is rejected (counted);
-  /// a younger one updates it out of sequence.
+  /// A measurement older than the joint's newest measurement by more than this is rejected
+  /// (counted, `too_old`); a younger one is put in its place in time and the joint's later
+  /// measurements are filtered again after it (exact: see JointEstimator::update).
   double max_lag_s = 0.2;
+  /// Measurements kept per joint (with the filter after each) for that re-filtering. A late
+  /// measurement older than every kept one and than the newest forgotten one is rejected as too
+  /// old. Enough for max_lag_s at the cameras' summed rate: 48 covers 0.2 s of three 60 Hz
+  /// cameras with room to spare.
+  std::uint16_t history_per_joint = 48;
   /// Prior standard deviation of a fresh joint's velocity (m/s) and acceleration (m/s²): the
   /// spread two first measurements may disagree by (over their time apart) and still start it.
   double initial_velocity_sigma_mps = 1.5;
   double initial_acceleration_sigma_mps2 = 10.0;
-  /// A joint whose measurements were rejected this many times in a row (gated or too old, from any
-  /// cameras) is started afresh from the last of them: the estimate, not the cameras, is taken to
-  /// be wrong (it may have locked onto a wild point, or a timestamp far ahead moved it off the clock).
+  /// A joint whose measurements were gated this many times in a row (from any cameras), or too old
+  /// this many times in a row (counted apart: a too-old one is outside the filter's time order), is
+  /// started afresh from the last of them: the estimate, not the cameras, is taken to be wrong (it
+  /// may have locked onto a wild point, or a timestamp far ahead moved it off the clock).
   std::uint8_t restart_after_rejections = 3;
 };
 
@@ -143,8 +151,8 @@ struct PoseEstimate {
   std::array<double, kJointCount> position_variance{};
 };
 
-/// The estimator of one person. Construction allocates (the per-camera counts); update(),
-/// estimate() and predict() allocate nothing and throw nothing.
+/// The estimator of one person. Construction allocates (the per-camera counts, the kept
+/// measurements); update(), estimate() and predict() allocate nothing and throw nothing.
 class JointEstimator {
  public:
   /// Throws std::invalid_argument for settings out of their domain (no camera, a σ or q that is not
@@ -153,6 +161,14 @@ class JointEstimator {
 
   /// Takes one camera frame (already judged by the plausibility filter of §3.2): every Observed
   /// joint is a measurement at frame.timestamp from camera frame.camera_id.
+  /// Measurements may arrive out of time order (a late camera): each joint's filter is then the
+  /// same, bit for bit, as if its measurements (equal times in order of arrival) had come in time
+  /// order — a late one is filtered from the kept filter just before its time and the joint's
+  /// later measurements are filtered again after it (reprocessing: exact for any lag, where the
+  /// closed-form out-of-sequence updates, e.g. Bar-Shalom, IEEE TAES 38(3), 2002, are exact for
+  /// one lag of a linear filter, and this filter gates and restarts). Within max_lag_s and
+  /// history_per_joint; the counts are of each measurement's outcome when it arrived (a
+  /// re-filtered one keeps its count).
   FrameUpdate update(const SkeletonFrame& frame) noexcept;
 
   /// The estimate at time t (normally the monitor cycle's time), without changing the filter.
@@ -193,15 +209,41 @@ class JointEstimator {
     std::uint8_t rejected_in_a_row = 0;
   };
 
+  /// One kept measurement of a joint and the joint's filter right after it.
+  struct KeptMeasurement {
+    double time = -std::numeric_limits<double>::infinity();
+    Eigen::Vector3d z = Eigen::Vector3d::Zero();
+    double r = 0.0;
+    JointFilter after;
+  };
+  /// A joint's measurements in history_: a ring of history_per_joint + 1 slots from `first`.
+  /// Position 0 stands for every forgotten measurement (the newest forgotten one's time, the
+  /// filter after all of them: an empty one at first), positions 1..size are the kept ones in time
+  /// order. Forgetting the oldest kept one moves `first`, copying nothing.
+  struct JointHistory {
+    std::size_t first = 0;
+    std::size_t size = 0;
+    std::uint8_t too_old_in_a_row = 0;
+  };
+
   [[nodiscard]] double measurement_variance(Joint j, const JointState& s, std::uint32_t camera) const noexcept;
   /// Which of update()'s counts a measurement goes to.
   enum class Outcome : std::uint8_t { Accepted, Started, Gated, TooOld };
   [[nodiscard]] bool lost(const JointFilter& f, double t, double position_variance) const noexcept;
-  [[nodiscard]] Outcome measure(JointFilter& f, Joint j, const Eigen::Vector3d& z, double r, double t) noexcept;
+  /// One measurement at t >= f.time (the filter's own time): the Kalman step.
+  [[nodiscard]] Outcome measure(JointFilter& f, Joint j, const Eigen::Vector3d& z, double r, double t) const noexcept;
+  /// One measurement in its place among the joint's kept ones (update()'s reprocessing).
+  [[nodiscard]] Outcome take(Joint j, const Eigen::Vector3d& z, double r, double t) noexcept;
+  /// Filters joint j's kept measurements from position `from` on again, each after the one before.
+  void refilter(Joint j, std::size_t from) noexcept;
+  /// Position k (0: the forgotten ones, 1..size: the kept ones) of joint j's ring.
+  [[nodiscard]] KeptMeasurement& kept(Joint j, std::size_t k) noexcept;
   void propagate(const JointFilter& f, Joint j, double t, State& x, Covariance& P) const noexcept;
 
   EstimatorSettings settings_;
-  std::array<JointFilter, kJointCount> joints_{};
+  std::array<JointFilter, kJointCount> joints_{};  ///< each joint's filter after its newest measurement
+  std::array<JointHistory, kJointCount> histories_{};
+  std::vector<KeptMeasurement> history_;  ///< kJointCount × (history_per_joint + 1), allocated at construction
   std::vector<CameraCounts> counts_;
   std::uint64_t unknown_camera_frames_ = 0;
 };
