@@ -40,11 +40,15 @@ struct Args {
   double discovery_s = 10.0;
   double delivery_s = 5.0;
   std::string only;  // "cameras" or "robot": play one host's part of the cell (empty: both)
+  std::vector<std::uint32_t> cameras;  // play only these cameras' frames (empty: every camera's)
+  std::optional<double> start_at_s;    // the shared clock's time of the first frame (several hosts agree on it)
   std::string follows;  // where the verdicts arrive (empty: the robot runs its plan)
   DdsNetworkArgs dds;
 };
 
 using SteadyClock = std::chrono::steady_clock;
+
+constexpr std::size_t kMaxCameraSequences = 64;  // a scenario's cameras are few (their ids 0, 1, ...)
 
 SteadyClock::duration seconds(double s) { return std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(s)); }
 
@@ -167,38 +171,54 @@ int play(const Args& a) {
     std::cerr << "play: no monitor found on " << to_string(to) << " within " << a.discovery_s << " s" << std::endl;
     return 1;
   }
-  const auto& frames = s.camera.frames;
-  const double t0 = frames.front().timestamp;
+  // Every camera's frames in order of arrival (a scenario with several cameras), else the one
+  // camera's as they are captured: what `run` gives its monitor, in the same order.
+  std::vector<CameraDelivery> deliveries = s.camera_deliveries;
+  if (deliveries.empty())
+    for (const SkeletonFrame& f : s.camera.frames) deliveries.push_back({f.timestamp, f});
+  const double t0 = s.camera.frames.front().timestamp;
   // The scenario's time t is sent as stamp epoch + t, due at the same moment on the steady clock.
-  const double epoch = shared_clock_now_s() + a.lead_s;
-  const auto steady0 = SteadyClock::now() + seconds(a.lead_s);
-  std::cerr << "playing " << s.name << " (" << frames.size() << " frames at " << s.camera_rate_hz << " Hz) to " << to_string(to)
-            << std::endl;
-  std::uint64_t frame_seq = 0;
+  const double now = shared_clock_now_s();
+  const double epoch = a.start_at_s ? *a.start_at_s - t0 : now + a.lead_s;
+  if (!(epoch + t0 >= now)) throw InputError(std::to_string(*a.start_at_s), 0, "--start-at", "is in the past");
+  const auto steady0 = SteadyClock::now() + seconds(epoch + t0 - now);
+  const auto played = [&](std::uint32_t camera) {
+    return a.only != "robot" && (a.cameras.empty() || std::find(a.cameras.begin(), a.cameras.end(), camera) != a.cameras.end());
+  };
+  std::cerr << "playing " << s.name << " (" << deliveries.size() << " frames of " << std::max<std::size_t>(1, s.cameras.size())
+            << " cameras at " << s.camera_rate_hz << " Hz) to " << to_string(to) << std::endl;
+  std::vector<std::uint64_t> frame_seq(kMaxCameraSequences, 0);  // each camera numbers its own frames
+  std::uint64_t frames_sent = 0;
   std::uint64_t state_seq = 0;
   std::size_t failed = 0;
   double last_sent = -std::numeric_limits<double>::infinity();
-  for (const SkeletonFrame& f : frames) {
-    const auto due = steady0 + seconds(f.timestamp - t0);
+  double newest = -std::numeric_limits<double>::infinity();
+  for (const CameraDelivery& d : deliveries) {
+    const SkeletonFrame& f = d.frame;
+    const auto due = steady0 + seconds(d.arrival_s - t0);
     if (robot) {
       robot->hear_until(due, last_sent);
     } else {
       std::this_thread::sleep_until(due);
     }
-    if (f.timestamp - t0 <= a.robot_until_s && a.only != "cameras") {
-      const RobotState r = robot ? robot->state_at(f.timestamp) : planned_robot_state(s.schedule, f.timestamp);
-      JointStateMessage state{epoch + f.timestamp, r.q, r.qdot};
+    // The robot where `run`'s is when the monitor takes this frame: at the newest time seen (a
+    // late camera's frame does not turn the clock back).
+    newest = std::max(newest, f.timestamp);
+    if (newest - t0 <= a.robot_until_s && a.only != "cameras") {
+      const RobotState r = robot ? robot->state_at(newest) : planned_robot_state(s.schedule, newest);
+      JointStateMessage state{epoch + newest, r.q, r.qdot};
       failed += sender->send(state, ++state_seq) ? 0 : 1;
     }
     last_sent = f.timestamp;  // its verdict is the next state's to wait for (a camera host sends the frame)
-    if (a.only == "robot") continue;
+    if (!played(f.camera_id)) continue;
     SkeletonFrame stamped = f;
     stamped.timestamp = epoch + f.timestamp;
-    failed += sender->send(stamped, ++frame_seq) ? 0 : 1;
+    failed += sender->send(stamped, ++frame_seq[f.camera_id % kMaxCameraSequences]) ? 0 : 1;
+    ++frames_sent;
   }
   // Over DDS what a reader missed is resent until it acknowledges: exiting at once would lose it.
   const bool delivered = sender->wait_until_delivered(a.delivery_s);
-  std::cout << s.name << ": sent " << frame_seq << " frames and " << state_seq << " robot states to " << to_string(to) << ", "
+  std::cout << s.name << ": sent " << frames_sent << " frames and " << state_seq << " robot states to " << to_string(to) << ", "
             << failed << " sends failed" << (delivered ? "" : ", not all acknowledged") << "\n";
   if (robot)
     std::cout << "  the robot followed " << robot->heard() << " verdicts (" << robot->rejected() << " dropped, "
@@ -225,6 +245,9 @@ Command add_play_command(CLI::App& program) {
       ->capture_default_str();
   cmd->add_option("--only", a->only, "send only the camera frames or only the robot's joint states (a camera host's or the robot host's part)")
       ->check(CLI::IsMember({"cameras", "robot"}));
+  cmd->add_option("--camera", a->cameras, "send only this camera's frames (a scenario with several cameras: one camera host's part; repeatable)");
+  cmd->add_option("--start-at", a->start_at_s,
+                  "the shared clock's time (s since 1970) of the first frame, for hosts that play parts of one scenario together (default: now + --lead)");
   cmd->add_option("--robot-follows", a->follows,
                   "the played robot obeys the verdicts heard here (udp://ADDR:PORT, dds or dds:DOMAIN): the closed loop over the network");
   a->dds.add_to(*cmd);

@@ -1,6 +1,7 @@
 // sweepwatch watch CELL: guards a live cell — skeleton frames and joint states in over UDP or DDS,
 // a verdict out for every frame and at least every camera period (the heartbeat), until SIGINT or
-// SIGTERM; then the events are flushed, the sockets closed and a summary printed (exit 0).
+// SIGTERM; then a last verdict, stop, is published, the events are flushed, the sockets closed
+// and a summary printed (exit 0).
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +28,7 @@ namespace sweepwatch::app {
 namespace {
 
 constexpr int kMaxDrainedAtStop = 10000;
+constexpr double kFinalStopDelivery_s = 1.0;  // bounded: a receiver that is gone cannot hold the shutdown
 
 struct Args {
   std::string cell;
@@ -87,8 +89,21 @@ void print_summary(std::ostream& out, const Cell& cell, const CellWatch& w, std:
   out << "  lost in the kernel (receive buffer full): " << kernel_drops << "\n";
   out << "  sequence numbers skipped (lost on the way or in DDS's history): " << w.frames_skipped() << " frames, "
       << w.robot_states_skipped() << " robot states\n";
-  for (std::size_t i = 0; i < cell.cameras.size(); ++i)
-    out << "  clock offset (arrival - stamp), camera " << cell.cameras[i].id << ": " << offset_text(w.camera_offsets()[i]) << "\n";
+  const JointEstimator* estimator = w.monitor().estimator();
+  for (std::size_t i = 0; i < cell.cameras.size(); ++i) {
+    const std::uint32_t id = cell.cameras[i].id;
+    const CellCameraCounts& k = w.camera_counts()[i];
+    out << "  camera " << id << ": " << k.frames << " frames, " << k.accepted << " accepted, " << k.filtered << " refused by the filter, "
+        << k.too_old << " too old for the monitor, " << k.rejected[DatagramRejection::Late] << " late";
+    for (int r = 0; r < kDatagramRejectionCount; ++r) {
+      const auto reason = static_cast<DatagramRejection>(r);
+      if (reason != DatagramRejection::Late && k.rejected[reason] > 0) out << ", " << k.rejected[reason] << " " << to_string(reason);
+    }
+    if (estimator != nullptr && id < estimator->camera_count())
+      out << "; joints " << estimator->counts(id).accepted << " fused, " << estimator->counts(id).gated << " gated";
+    out << "\n";
+    out << "  clock offset (arrival - stamp), camera " << id << ": " << offset_text(w.camera_offsets()[i]) << "\n";
+  }
   out << "  clock offset (arrival - stamp), robot: " << offset_text(w.robot_offset()) << "\n";
 }
 
@@ -148,6 +163,10 @@ int watch(const Args& a) {
   // hold the shutdown).
   for (int drained = 0; drained < kMaxDrainedAtStop && receive(0.0); ++drained) {
   }
+  // The last word is an explicit stop: a receiver must not be left to infer it from the silence.
+  publish(w.final_stop(shared_clock_now_s()));
+  for (const auto& output : transport.outputs)
+    if (!output->wait_until_delivered(kFinalStopDelivery_s)) spdlog::warn("watch: the last stop was not acknowledged by every receiver");
   events.flush();
   print_summary(std::cout, cell, w, transport.udp_input ? transport.udp_input->kernel_drops() : 0);
   std::cout.flush();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <initializer_list>
 #include <thread>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
@@ -173,15 +174,25 @@ bool DdsLiveSender::send(const JointStateMessage& state, std::uint64_t) noexcept
   return joint_states_->write(&joint_state_);
 }
 
-bool DdsLiveSender::wait_until_delivered(double timeout_s) noexcept {
+namespace {
+
+// Until each writer's matched readers acknowledged what it wrote, all by one deadline.
+bool acknowledged_by(std::initializer_list<dds::DataWriter*> writers, double timeout_s) noexcept {
   const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
-  const auto acknowledged = [&](dds::DataWriter* w) {
+  bool all = true;
+  for (dds::DataWriter* w : writers) {
     const double left = std::max(0.0, std::chrono::duration<double>(deadline - SteadyClock::now()).count());
-    return w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(left)) == ReturnCode_t::RETCODE_OK;
-  };
-  const bool frames = acknowledged(frames_);
-  const bool joint_states = acknowledged(joint_states_);
-  return frames && joint_states;
+    all = w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(left)) == ReturnCode_t::RETCODE_OK && all;
+  }
+  return all;
+}
+
+}  // namespace
+
+bool DdsLiveSender::wait_until_delivered(double timeout_s) noexcept { return acknowledged_by({frames_, joint_states_}, timeout_s); }
+
+bool DdsVerdictOutput::wait_until_delivered(double timeout_s) noexcept {
+  return acknowledged_by({verdict_, stop_, speed_scale_}, timeout_s);
 }
 
 DdsVerdictInput::DdsVerdictInput(std::uint32_t domain, const DdsNetwork& network)

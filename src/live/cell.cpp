@@ -61,6 +61,21 @@ Eigen::Isometry3d camera_pose(const Yaml& y, const YAML::Node& cam, const std::s
   return T;
 }
 
+// The joint estimator's entry k is camera id k (JointEstimator): each listed camera's noise there;
+// an id not listed has no entry that a frame could reach (CellWatch drops its frames first).
+void match_estimator_to_cameras(const Yaml& y, const YAML::Node& cams, Cell& c) {
+  std::vector<CameraNoise>& noise = c.monitor.estimator.cameras;
+  noise.clear();
+  for (std::size_t i = 0; i < c.cameras.size(); ++i) {
+    const CellCamera& cam = c.cameras[i];
+    if (cam.id >= kMaxCellCameras)
+      throw InputError(y.file(), Yaml::line(cams[i]["id"]), "cameras[" + std::to_string(i) + "].id",
+                       "the joint estimator takes camera ids 0 to " + std::to_string(kMaxCellCameras - 1));
+    if (cam.id >= noise.size()) noise.resize(cam.id + 1);
+    noise[cam.id] = cam.noise;
+  }
+}
+
 }  // namespace
 
 std::optional<std::uint32_t> Cell::dds_domain() const noexcept {
@@ -102,10 +117,19 @@ Cell load_cell(const std::filesystem::path& path) {
     cam.T_world_camera = camera_pose(y, n, base + ".T_world_camera");
     cam.rate_hz = y.number_in(n, "rate", base + ".rate", 0.0, kCameraRateRange);
     if (!n["rate"]) throw InputError(file, Yaml::line(n), base + ".rate", "missing (the camera's expected rate, Hz)");
+    if (const YAML::Node noise = y.section(n["noise"], base + ".noise")) {
+      PerJointClass& sigma = cam.noise.sigma_m;
+      sigma.torso = y.number_in(noise, "torso", base + ".noise.torso", sigma.torso, kTrackerNoiseRange);
+      sigma.limb = y.number_in(noise, "limb", base + ".noise.limb", sigma.limb, kTrackerNoiseRange);
+      sigma.extremity = y.number_in(noise, "extremity", base + ".noise.extremity", sigma.extremity, kTrackerNoiseRange);
+    }
     slowest = std::min(slowest, cam.rate_hz);
     fastest = std::max(fastest, cam.rate_hz);
     c.cameras.push_back(cam);
   }
+  if (c.cameras.size() > 1 && c.monitor.prediction.mode != PredictionMode::Estimator)
+    throw InputError(file, Yaml::line(cams), "cameras", "several cameras are fused by the joint estimator: set monitor.prediction: estimator");
+  if (c.monitor.prediction.mode == PredictionMode::Estimator) match_estimator_to_cameras(y, cams, c);
   detail::apply_camera_rate(y, root, slowest, c.monitor);
   c.heartbeat_period_s = 1.0 / fastest;
 

@@ -1,5 +1,6 @@
 #include "sweepwatch/live/cell_watch.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sweepwatch {
@@ -18,7 +19,8 @@ CellWatch::CellWatch(const Cell& cell, const SweptVolume& robot)
     : cell_(cell),
       monitor_(closed_loop(cell.monitor), robot, &cell.robot),
       tracker_(cell.schedule, cell.schedule_end_s, cell.robot_place),
-      camera_offsets_(cell.cameras.size()) {
+      camera_offsets_(cell.cameras.size()),
+      camera_counts_(cell.cameras.size()) {
   if (cell.epoch_s) epoch_s_ = *cell.epoch_s;
   monitor_.lose_robot_state();  // until the first state arrives
   blind_ = monitor_.last_event();
@@ -105,29 +107,40 @@ const MonitorEvent* CellWatch::on_frame(const InboundMessage& m, double arrival_
     counts_.rejected.count(DatagramRejection::UnknownCamera);
     return nullptr;
   }
-  const std::uint64_t source = (std::uint64_t{m.frame.camera_id} << 32) | m.frame.person_id;
-  if (const auto r = frame_gate_.admit(source, m.sequence)) {
-    counts_.rejected.count(*r);
+  CellCameraCounts& counts = camera_counts_[index];
+  const auto reject = [&](DatagramRejection r) -> const MonitorEvent* {
+    counts_.rejected.count(r);
+    counts.rejected.count(r);
     return nullptr;
-  }
+  };
+  const std::uint64_t source = (std::uint64_t{m.frame.camera_id} << 32) | m.frame.person_id;
+  if (const auto r = frame_gate_.admit(source, m.sequence)) return reject(*r);
   camera_offsets_[index].add(arrival_s, m.frame.timestamp);
   // Older than the stale timeout already: it could only speak of a moment the watchdog has to
   // treat as blind. Dropped, so it never gives clear.
-  if (arrival_s - m.frame.timestamp > cell_.monitor.stale_timeout_s) {
-    counts_.rejected.count(DatagramRejection::Late);
-    return nullptr;
-  }
-  if (std::isnan(epoch_s_)) {
-    counts_.rejected.count(DatagramRejection::BeforeClock);
-    return nullptr;
-  }
+  if (arrival_s - m.frame.timestamp > cell_.monitor.stale_timeout_s) return reject(DatagramRejection::Late);
+  if (std::isnan(epoch_s_)) return reject(DatagramRejection::BeforeClock);
   check_robot_state(arrival_s);
   frame_ = m.frame;
   frame_.transform(cam->T_world_camera);
   frame_.timestamp = schedule_time(m.frame.timestamp);
   ++counts_.frames;
+  ++counts.frames;
   last_publish_s_ = arrival_s;
-  return &monitor_.process(frame_);
+  // With several cameras the estimator fuses each camera's accepted frames at their own times
+  // (Monitor::process); its gate judges each joint (JointEstimator's per-camera counts).
+  // Monitor::process's contract: a frame not after the newest (less the estimator's max_lag_s)
+  // is refused unseen.
+  const bool fusing = cell_.monitor.prediction.mode == PredictionMode::Estimator;
+  const bool too_old = !(frame_.timestamp > newest_frame_s_ - (fusing ? cell_.monitor.estimator.max_lag_s : 0.0));
+  const MonitorEvent& e = monitor_.process(frame_);
+  if (too_old) {
+    ++counts.too_old;
+  } else {
+    newest_frame_s_ = std::max(newest_frame_s_, frame_.timestamp);
+    ++(e.frame_accepted ? counts.accepted : counts.filtered);
+  }
+  return &e;
 }
 
 const MonitorEvent& CellWatch::heartbeat(double now_s) noexcept {
@@ -145,6 +158,21 @@ const MonitorEvent& CellWatch::heartbeat(double now_s) noexcept {
   }
   check_robot_state(now_s);
   return monitor_.tick(schedule_time(now_s));
+}
+
+const MonitorEvent& CellWatch::final_stop(double now_s) noexcept {
+  blind_ = monitor_.last_event();
+  blind_.sequence = monitor_.last_event().sequence + 1;  // ≥ 1: after the blind stops' sequence 0 too
+  blind_.time = schedule_time(now_s);
+  blind_.has_frame = false;
+  blind_.frame_accepted = false;
+  blind_.verdict = Verdict::Stop;
+  blind_.speed_scale = 0.0;
+  blind_.reason = VerdictReason::NoData;
+  blind_.collision = CollisionResult{};
+  blind_.time_to_contact_s = std::numeric_limits<double>::infinity();
+  last_publish_s_ = now_s;
+  return blind_;
 }
 
 }  // namespace sweepwatch

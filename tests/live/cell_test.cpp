@@ -110,6 +110,52 @@ TEST(Cell, BadCellFilesNameFileLineAndField) {
   expect(kHead + kCamera + "input: dds:3\noutputs: [dds:4]\n", "c.yaml:10: outputs[0]: a cell uses one DDS domain (dds:3 already)");
   expect(kHead + kCamera + kOutputs + "dds: {interface: lo}\n", "c.yaml:10: dds.interface: expected an IPv4 address");
   expect(kHead + kCamera + kOutputs + "dds: {peers: [10.0.0.1, x]}\n", "c.yaml:10: dds.peers[1]: expected an IPv4 address");
+  // Several cameras: fused by the joint estimator, which knows them by ids 0 to 15.
+  const std::string two = "cameras:\n  - id: 0\n    rate: 30\n  - id: 1\n    rate: 30\n";
+  expect(kHead + two + kOutputs, "c.yaml:7: cameras: several cameras are fused by the joint estimator: set monitor.prediction: estimator");
+  expect(kHead + "monitor: {prediction: estimator}\ncameras:\n  - id: 0\n    rate: 30\n  - id: 16\n    rate: 30\n" + kOutputs,
+         "c.yaml:10: cameras[1].id: the joint estimator takes camera ids 0 to 15");
+  expect(kHead + "cameras:\n  - id: 0\n    rate: 30\n    noise: {limb: 0.9}\n" + kOutputs, "c.yaml:9: cameras[0].noise.limb: must lie in");
+}
+
+TEST(Cell, TheTwoCameraCellIsItsScenariosCamerasFusedByTheEstimator) {
+  const Cell c = load_cell(kRepo / "scenarios/cells/task3-two-cameras.cell.yaml");
+  const Scenario s = load_scenario(kRepo / "scenarios/task3-stays-in-the-way-two-cameras.yaml");
+  ASSERT_EQ(c.cameras.size(), 2U);
+  ASSERT_EQ(s.cameras.size(), 2U);
+  EXPECT_EQ(c.monitor.prediction.mode, PredictionMode::Estimator);
+  ASSERT_EQ(c.monitor.estimator.cameras.size(), 2U);
+  for (std::uint32_t id = 0; id < 2; ++id) {
+    EXPECT_EQ(c.cameras[id].id, id);
+    EXPECT_EQ(c.cameras[id].rate_hz, s.cameras[id].rate_hz);
+    // The estimator weighs each camera by the noise its tracker has (the simulator's, in the scenario).
+    const PerJointClass& cell_sigma = c.monitor.estimator.cameras[id].sigma_m;
+    const PerJointClass& run_sigma = s.monitor.estimator.cameras[id].sigma_m;
+    EXPECT_EQ(cell_sigma.torso, run_sigma.torso);
+    EXPECT_EQ(cell_sigma.limb, run_sigma.limb);
+    EXPECT_EQ(cell_sigma.extremity, run_sigma.extremity);
+  }
+  EXPECT_EQ(c.monitor.stale_timeout_s, s.monitor.stale_timeout_s);
+  EXPECT_EQ(c.monitor.prediction.shift_s, s.monitor.prediction.shift_s);
+  EXPECT_EQ(c.heartbeat_period_s, 1.0 / 27.0);
+  for (double t = 0.0; t < 6.0; t += 0.25) EXPECT_EQ(joints_at(c.schedule, t), joints_at(s.schedule, t)) << t;
+}
+
+TEST(Cell, EachCamerasNoiseGoesToTheEstimatorUnderItsId) {
+  test::TempDir dir;
+  test::write_file(dir / "c.yaml", kHead +
+                                       "monitor: {prediction: estimator}\n"
+                                       "cameras:\n  - id: 3\n    rate: 30\n    noise: {torso: 0.01, limb: 0.02, extremity: 0.03}\n"
+                                       "  - id: 1\n    rate: 15\n" +
+                                       kOutputs);
+  const Cell c = load_cell(dir / "c.yaml");
+  ASSERT_EQ(c.monitor.estimator.cameras.size(), 4U);
+  EXPECT_EQ(c.monitor.estimator.cameras[3].sigma_m.torso, 0.01);
+  EXPECT_EQ(c.monitor.estimator.cameras[3].sigma_m.limb, 0.02);
+  EXPECT_EQ(c.monitor.estimator.cameras[3].sigma_m.extremity, 0.03);
+  EXPECT_EQ(c.monitor.estimator.cameras[1].sigma_m.limb, CameraNoise{}.sigma_m.limb);  // not given: the simulator's default
+  EXPECT_DOUBLE_EQ(c.monitor.stale_timeout_s, 3.0 / 15.0);  // three periods of the slowest
+  EXPECT_EQ(c.heartbeat_period_s, 1.0 / 30.0);              // one of the fastest
 }
 
 TEST(Cell, ADdsCellNamesItsDomainAndNetwork) {

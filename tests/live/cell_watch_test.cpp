@@ -131,6 +131,131 @@ TEST(CellWatch, ASilentControllerStopsWithNoRobotStateAndSilentCamerasWithNoData
   EXPECT_EQ(w.counts().heartbeats, 2U);
 }
 
+// FarCell's robot and walker seen by two cameras (ids 2 and 5, both at the world's origin), fused
+// by the joint estimator; 30 Hz each, camera 5 half a period after camera 2.
+struct TwoCameraCell {
+  test::TempDir dir;
+  Cell cell;
+  SweptVolume robot{0.01};
+  TwoCameraCell() {
+    test::write_file(dir / "c.yaml",
+                     "sweepwatch_cell: 1\n"
+                     "robot:\n  base: {xyz: [5, 5, 0]}\n  tasks:\n    - hold: [0, 0, 0, 0, 0, 0]\n      duration: 100\n"
+                     "monitor: {prediction: estimator, stale_timeout: 0.1, reaction: {resume_after: 0, speed_ramp_up: 100}}\n"
+                     "cameras:\n  - id: 2\n    rate: 30\n  - id: 5\n    rate: 30\n"
+                     "outputs: [udp://127.0.0.1:7401]\n");
+    cell = load_cell(dir / "c.yaml");
+    robot = sweep_cell_schedule(cell);
+  }
+};
+
+InboundMessage world_frame(std::size_t walk_frame, double stamp, std::uint64_t seq, std::uint32_t camera) {
+  InboundMessage m = frame_message(walk_frame, stamp, seq, camera);
+  m.frame.transform(Eigen::Isometry3d(Eigen::Translation3d(1, 0, 0)));  // these cameras sit at the origin
+  return m;
+}
+
+TEST(CellWatch, TwoCamerasFeedTheEstimatorAndOneFallingSilentDegradesToTheOther) {
+  TwoCameraCell f;
+  CellWatch w(f.cell, f.robot);
+  const double period = 1.0 / 30.0;
+  (void)w.on_message(robot_message(kEpoch, 1), kEpoch);
+  std::uint64_t seq = 1;
+  std::size_t k = 0;
+  double t = 0.0;
+  for (; k < 20; ++k, t += period, ++seq) {  // both cameras: 20 frames each
+    (void)w.on_message(robot_message(kEpoch + t, seq + 1), kEpoch + t);
+    const MonitorEvent* a = w.on_message(world_frame(4 * k, kEpoch + t, seq, 2), kEpoch + t);
+    const MonitorEvent* b = w.on_message(world_frame(4 * k + 2, kEpoch + t + period / 2, seq, 5), kEpoch + t + period / 2);
+    ASSERT_NE(a, nullptr);
+    ASSERT_NE(b, nullptr);
+    EXPECT_EQ(b->camera_id, 5U);
+  }
+  EXPECT_EQ(w.monitor().last_event().verdict, Verdict::Clear);
+  // Camera 5 falls silent; camera 2 goes on for a second: the verdicts go on (no `no data`), and
+  // a heartbeat between two of its frames holds them.
+  for (; k < 50; ++k, t += period, ++seq) {
+    (void)w.on_message(robot_message(kEpoch + t, seq + 1), kEpoch + t);
+    const MonitorEvent* a = w.on_message(world_frame(4 * k, kEpoch + t, seq, 2), kEpoch + t);
+    ASSERT_NE(a, nullptr);
+    EXPECT_EQ(a->verdict, Verdict::Clear) << t;
+    EXPECT_EQ(w.heartbeat(kEpoch + t + period / 2).reason, VerdictReason::NoCollision) << t;
+  }
+  // A frame of camera 5 stamped far before it arrived: late, counted against camera 5 alone.
+  EXPECT_EQ(w.on_message(world_frame(0, kEpoch + t - 0.5, seq, 5), kEpoch + t), nullptr);
+  // Both silent: held within the stale timeout, `no data` past it, and never clear.
+  const double last = t - period;
+  EXPECT_NE(w.heartbeat(kEpoch + last + 0.05).reason, VerdictReason::NoData);
+  const MonitorEvent& blind = w.heartbeat(kEpoch + last + 0.15);
+  EXPECT_EQ(blind.verdict, Verdict::Stop);
+  EXPECT_EQ(blind.reason, VerdictReason::NoData);
+
+  ASSERT_EQ(w.camera_counts().size(), 2U);
+  const CellCameraCounts& two = w.camera_counts()[0];
+  const CellCameraCounts& five = w.camera_counts()[1];
+  EXPECT_EQ(two.frames, 50U);
+  // A clean walk: the filter refuses none; but the very first frame only starts the estimator's
+  // tracks (a joint's first measurement is tentative, JointEstimator), so it has no pose to give.
+  EXPECT_EQ(two.accepted, 49U);
+  EXPECT_EQ(two.filtered, 1U);
+  EXPECT_EQ(five.frames, 20U);
+  EXPECT_EQ(five.accepted, 20U);
+  EXPECT_EQ(two.rejected[DatagramRejection::Late], 0U);
+  EXPECT_EQ(five.rejected[DatagramRejection::Late], 1U);
+  EXPECT_EQ(w.counts().rejected[DatagramRejection::Late], 1U);
+  // Each camera's frames reached the estimator under its own id.
+  const JointEstimator* estimator = w.monitor().estimator();
+  ASSERT_NE(estimator, nullptr);
+  EXPECT_EQ(estimator->counts(2).frames, 50U);
+  EXPECT_EQ(estimator->counts(5).frames, 20U);
+  EXPECT_EQ(estimator->counts(0).frames + estimator->counts(1).frames + estimator->counts(3).frames + estimator->counts(4).frames, 0U);
+}
+
+TEST(CellWatch, AFrameOlderThanTheEstimatorsLagIsCountedTooOld) {
+  TwoCameraCell f;
+  CellWatch w(f.cell, f.robot);
+  (void)w.on_message(robot_message(kEpoch, 1), kEpoch);
+  (void)w.on_message(robot_message(kEpoch + 0.25, 2), kEpoch + 0.25);
+  (void)w.on_message(world_frame(0, kEpoch + 0.27, 1, 2), kEpoch + 0.27);  // starts the tracks
+  ASSERT_TRUE(w.on_message(world_frame(4, kEpoch + 0.30, 2, 2), kEpoch + 0.30)->frame_accepted);
+  // Camera 5's frame captured 0.25 s before camera 2's newest (max_lag 0.2 s), arriving within
+  // the stale timeout of its own stamp: the monitor refuses it, and it is counted so.
+  const MonitorEvent* old = w.on_message(world_frame(1, kEpoch + 0.05, 1, 5), kEpoch + 0.06);
+  ASSERT_NE(old, nullptr);
+  EXPECT_EQ(old->reason, VerdictReason::TimeNotIncreasing);
+  EXPECT_EQ(w.camera_counts()[1].too_old, 1U);
+  EXPECT_EQ(w.camera_counts()[1].accepted, 0U);
+  // One within the lag updates the estimate out of sequence.
+  ASSERT_NE(w.on_message(world_frame(2, kEpoch + 0.20, 2, 5), kEpoch + 0.21), nullptr);
+  EXPECT_EQ(w.camera_counts()[1].accepted, 1U);
+  EXPECT_EQ(w.camera_counts()[1].too_old, 1U);
+  EXPECT_EQ(w.camera_counts()[1].frames, 2U);
+  EXPECT_EQ(w.monitor().estimator()->counts(5).frames, 1U);
+}
+
+TEST(CellWatch, TheFinalStopComesAfterEveryVerdict) {
+  FarCell f;
+  CellWatch w(f.cell, f.robot);
+  (void)w.on_message(robot_message(kEpoch, 1), kEpoch);
+  std::uint64_t last_sequence = 0;
+  for (std::uint64_t k = 0; k < 10; ++k) {
+    const double t = 0.033 * static_cast<double>(k);
+    (void)w.on_message(robot_message(kEpoch + t, k + 2), kEpoch + t);
+    const MonitorEvent* e = w.on_message(frame_message(4 * k, kEpoch + t, k + 1), kEpoch + t);
+    ASSERT_NE(e, nullptr);
+    last_sequence = e->sequence;
+  }
+  ASSERT_EQ(w.monitor().last_event().verdict, Verdict::Clear);
+  last_sequence = std::max(last_sequence, w.heartbeat(kEpoch + 0.35).sequence);
+  const MonitorEvent& last = w.final_stop(kEpoch + 0.36);
+  EXPECT_EQ(last.verdict, Verdict::Stop);
+  EXPECT_EQ(last.speed_scale, 0.0);
+  EXPECT_EQ(last.reason, VerdictReason::NoData);
+  EXPECT_FALSE(last.has_frame);
+  EXPECT_GT(last.sequence, last_sequence);
+  EXPECT_NEAR(last.time, 0.36, 1e-6);
+}
+
 // A UR5 held at a configuration whose six angles all differ, far from the walker: a joint state
 // whose names give its positions in another order is the same state; unknown or left-out names
 // are dropped and counted, never given to the monitor.

@@ -37,6 +37,42 @@ TEST(LiveLoopback, ARobotThatFollowsTheVerdictsGivesTheVerdictsOfRunsClosedLoop)
   EXPECT_LT(std::stod(played.substr(at + label.size())), last_frame - 1.0) << played;
 }
 
+// Two cameras fused by the joint estimator: the same verdicts as `run` of the two-camera scenario.
+// The speed scale agrees to 0.01, not 1e-6 (the one-camera cell's): the estimator's sweep, fed
+// stamps that pass through the shared clock's seconds since 1970, differs from run's by a few
+// voxels, and so does the time to contact the speed scale follows (docs/DESIGN.md, "Several cameras").
+TEST(LiveLoopback, TwoCamerasGiveTheVerdictsOfRun) {
+  LiveRun live(udp(17470), udp(17471), true, {}, kTwoCameraCell);
+  expect_the_verdicts_of_run(live, {kTwoCameras, 299, 299, 0.01});
+  const std::string summary = read_text(live.dir / "watch.out");
+  EXPECT_NE(summary.find("camera 0: 150 frames"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("camera 1: 149 frames"), std::string::npos) << summary;
+}
+
+// One camera's host dies part way: the other keeps the verdicts going and right; then the other
+// stops too: `no data` within the stale timeout.
+TEST(LiveLoopback, OneOfTwoCamerasFallingSilentDegradesToTheOtherAndBothGiveNoData) {
+  LiveRun live(udp(17480), udp(17481), false, {}, kTwoCameraCell);
+  const std::string start = start_in(1.0);
+  Program first({"play", kTwoCameras.string(), "--to", live.input, "--camera", "0", "--start-at", start}, live.dir / "play0.out",
+                live.dir / "play0.err");
+  Program second({"play", kTwoCameras.string(), "--to", live.input, "--camera", "1", "--only", "cameras", "--start-at", start},
+                 live.dir / "play1.out", live.dir / "play1.err");
+  ASSERT_TRUE(second.wait_for("playing"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1800));  // 0.8 s into the scenario, before its first stop
+  second.signal(SIGKILL);
+  (void)second.wait();
+  EXPECT_EQ(first.wait(), 0) << read_text(live.dir / "play0.err");
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  live.stop_watch();
+  const Cell cell = load_cell(kTwoCameraCell);
+  const std::vector<Json> watched = live.events();
+  expect_the_other_camera_keeps_the_verdicts(watched, run_events(kTwoCameras, live.dir.path()), 1, cell, 0.01);
+  expect_no_data_within_the_stale_timeout(watched, cell);
+  const std::string summary = read_text(live.dir / "watch.out");
+  EXPECT_NE(summary.find("camera 0: 150 frames"), std::string::npos) << summary;
+}
+
 TEST(LiveLoopback, KillingTheSenderGivesNoDataWithinTheStaleTimeout) {
   LiveRun live(17420, false);
   Program play({"play", kClear.string(), "--to", udp(17420)}, live.dir / "play.out", live.dir / "play.err");

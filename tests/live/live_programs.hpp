@@ -34,6 +34,8 @@ inline const std::string kProgram = SWEEPWATCH_PROGRAM;
 inline const std::filesystem::path kCell = kRepo / "scenarios/cells/task3-stays-in-the-way.cell.yaml";
 inline const std::filesystem::path kCollision = kRepo / "scenarios/task3-stays-in-the-way-collision.yaml";
 inline const std::filesystem::path kClear = kRepo / "scenarios/task3-walks-out-of-the-way-clear.yaml";
+inline const std::filesystem::path kTwoCameraCell = kRepo / "scenarios/cells/task3-two-cameras.cell.yaml";
+inline const std::filesystem::path kTwoCameras = kRepo / "scenarios/task3-stays-in-the-way-two-cameras.yaml";
 inline constexpr double kProcessLimit_s = 120.0;
 
 using Json = nlohmann::json;
@@ -132,15 +134,16 @@ struct LiveRun {
   std::string input;
   std::string output;
   std::string robot;
+  std::filesystem::path cell;
   std::optional<Program> listen;
   std::optional<Program> watch;
-  LiveRun(std::string in, std::string out, bool with_listen = true, std::string robot_at = {})
-      : input(std::move(in)), output(std::move(out)), robot(std::move(robot_at)) {
+  LiveRun(std::string in, std::string out, bool with_listen = true, std::string robot_at = {}, std::filesystem::path cell_file = kCell)
+      : input(std::move(in)), output(std::move(out)), robot(std::move(robot_at)), cell(std::move(cell_file)) {
     if (with_listen) {
       listen.emplace(std::vector<std::string>{"listen", "--from", output}, dir / "listen.out", dir / "listen.err");
       EXPECT_TRUE(listen->wait_for("listening on"));
     }
-    std::vector<std::string> args{"watch", kCell.string(), "--input", input, "--output", output, "--events", (dir / "watch.events").string()};
+    std::vector<std::string> args{"watch", cell.string(), "--input", input, "--output", output, "--events", (dir / "watch.events").string()};
     if (!robot.empty() && robot != output) args.insert(args.end(), {"--output", robot});  // a DDS domain serves both
     watch.emplace(args, dir / "watch.out", dir / "watch.err");
     EXPECT_TRUE(watch->wait_for("watching")) << read_text(dir / "watch.err");
@@ -183,9 +186,9 @@ inline std::optional<double> first_collision_stop(const std::vector<Json>& event
   return std::nullopt;
 }
 
-// Frame by frame, the same verdict, reason and speed scale at the same time (the stamps pass
-// through the shared clock's seconds since 1970: equal to about 1e-7 s).
-inline void expect_same_verdicts(const std::vector<Json>& live, const std::vector<Json>& run) {
+// Frame by frame, the same verdict, reason and speed scale (to `speed_tolerance`) at the same time
+// (the stamps pass through the shared clock's seconds since 1970: equal to about 1e-7 s).
+inline void expect_same_verdicts(const std::vector<Json>& live, const std::vector<Json>& run, double speed_tolerance = 1e-6) {
   const std::vector<Json> a = frames_of(live);
   const std::vector<Json> b = frames_of(run);
   ASSERT_EQ(a.size(), b.size());
@@ -193,20 +196,36 @@ inline void expect_same_verdicts(const std::vector<Json>& live, const std::vecto
     ASSERT_NEAR(a[i]["t"].get<double>(), b[i]["t"].get<double>(), 1e-6) << i;
     EXPECT_EQ(a[i]["verdict"], b[i]["verdict"]) << "frame " << i << " at " << b[i]["t"];
     EXPECT_EQ(a[i]["reason"], b[i]["reason"]) << "frame " << i << " at " << b[i]["t"];
-    EXPECT_NEAR(a[i]["speed_scale"].get<double>(), b[i]["speed_scale"].get<double>(), 1e-6) << i;
+    EXPECT_NEAR(a[i]["speed_scale"].get<double>(), b[i]["speed_scale"].get<double>(), speed_tolerance) << i;
   }
 }
 
+// The last verdict listen heard: watch's own stop as it shut down (after every other verdict).
+inline void expect_the_last_verdict_is_watchs_stop(const std::string& heard) {
+  const std::size_t last = heard.rfind("verdict seq=");
+  ASSERT_NE(last, std::string::npos);
+  const std::string line = heard.substr(last, heard.find('\n', last) - last);
+  EXPECT_NE(line.find(" stop speed_scale=0.000 reason=\"no data\""), std::string::npos) << line;
+}
+
+// What a loopback run plays and how closely it must agree with `run`.
+struct PlayedScenario {
+  std::filesystem::path scenario = kCollision;
+  std::size_t frames = 150;
+  std::size_t robot_states = 150;
+  double speed_tolerance = 1e-6;
+};
+
 // play → watch → listen on the collision scenario: watch's verdicts are run's frame by frame
 // (run's closed loop when the played robot follows them, else its open loop), the first stop
-// within one camera period, and listen heard every one.
-inline void expect_the_verdicts_of_run(LiveRun& live) {
-  ASSERT_EQ(live.play(kCollision), 0) << read_text(live.dir / "play.err");
+// within one camera period, listen heard every one and, last, watch's stop at its shutdown.
+inline void expect_the_verdicts_of_run(LiveRun& live, const PlayedScenario& played = {}) {
+  ASSERT_EQ(live.play(played.scenario), 0) << read_text(live.dir / "play.err");
   live.stop_watch();
   live.stop_listen();
-  const std::vector<Json> run = run_events(kCollision, live.dir.path(), live.robot.empty() ? Loop::Open : Loop::Closed);
+  const std::vector<Json> run = run_events(played.scenario, live.dir.path(), live.robot.empty() ? Loop::Open : Loop::Closed);
   const std::vector<Json> watched = live.events();
-  expect_same_verdicts(watched, run);
+  expect_same_verdicts(watched, run, played.speed_tolerance);
   const auto live_stop = first_collision_stop(watched);
   const auto run_stop = first_collision_stop(run);
   ASSERT_TRUE(run_stop.has_value());
@@ -218,7 +237,73 @@ inline void expect_the_verdicts_of_run(LiveRun& live) {
   for (std::size_t at = heard.find("verdict seq="); at != std::string::npos; at = heard.find("verdict seq=", at + 1)) ++verdict_lines;
   EXPECT_GE(verdict_lines, frames_of(run).size());
   EXPECT_NE(heard.find("stop speed_scale=0.000 reason=\"collision predicted\""), std::string::npos);
-  EXPECT_NE(read_text(live.dir / "watch.out").find("150 frames, 150 robot states"), std::string::npos) << read_text(live.dir / "watch.out");
+  expect_the_last_verdict_is_watchs_stop(heard);
+  const std::string counts = std::to_string(played.frames) + " frames, " + std::to_string(played.robot_states) + " robot states";
+  EXPECT_NE(read_text(live.dir / "watch.out").find(counts), std::string::npos) << read_text(live.dir / "watch.out");
+}
+
+// The shared clock's time a few seconds ahead, for the --start-at of hosts that play parts of one
+// scenario together.
+inline std::string start_in(double seconds) {
+  const double at = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() + seconds;
+  std::ostringstream text;
+  text.precision(17);
+  text << at;
+  return text.str();
+}
+
+inline std::optional<double> last_frame_of(const std::vector<Json>& events, std::uint32_t camera) {
+  std::optional<double> last;
+  for (const Json& e : events)
+    if (e["kind"] == "frame" && e["camera"] == camera) last = e["t"].get<double>();
+  return last;
+}
+
+// Two cameras, `silent` falling silent part way (its host killed) while the other goes on: while
+// both sent, the verdicts are run's (both cameras) frame by frame; after, the other camera keeps
+// them going — no `no data` while it sends (and its frames are judged: the filter accepts them)
+// — and the collision is still found, with the robot stopped before the contact `run` (both
+// cameras) predicted at its first stop. Not within one camera period of run's first stop: with one
+// camera the estimate differs, and the first stop came up to four periods later in the runs
+// measured (docs/DESIGN.md, "Several cameras"); the offset is recorded as a property.
+inline void expect_the_other_camera_keeps_the_verdicts(const std::vector<Json>& watched, const std::vector<Json>& run, std::uint32_t silent,
+                                                       const Cell& cell, double speed_tolerance) {
+  const std::vector<Json> frames = frames_of(watched);
+  ASSERT_FALSE(frames.empty());
+  const std::optional<double> silent_from = last_frame_of(watched, silent);
+  ASSERT_TRUE(silent_from.has_value()) << "camera " << silent << " sent nothing";
+  const std::uint32_t other = 1 - silent;
+  const std::optional<double> end = last_frame_of(watched, other);
+  ASSERT_TRUE(end.has_value());
+  ASSERT_LT(*silent_from, *end - 1.0) << "camera " << silent << " did not fall silent well before the end";
+  // Both cameras: run's verdicts.
+  const std::vector<Json> both = frames_of(run);
+  std::size_t compared = 0;
+  for (std::size_t i = 0; i < frames.size() && i < both.size() && frames[i]["t"].get<double>() < *silent_from; ++i, ++compared) {
+    ASSERT_NEAR(frames[i]["t"].get<double>(), both[i]["t"].get<double>(), 1e-6) << i;
+    EXPECT_EQ(frames[i]["verdict"], both[i]["verdict"]) << "frame " << i << " at " << both[i]["t"];
+    EXPECT_EQ(frames[i]["reason"], both[i]["reason"]) << "frame " << i << " at " << both[i]["t"];
+    EXPECT_NEAR(frames[i]["speed_scale"].get<double>(), both[i]["speed_scale"].get<double>(), speed_tolerance) << i;
+  }
+  EXPECT_GT(compared, 10U);
+  // One camera: never blind while it sends.
+  const double first = frames.front()["t"].get<double>() + cell.monitor.stale_timeout_s;
+  std::size_t judged_alone = 0;
+  for (const Json& e : watched) {
+    const double t = e["t"].get<double>();
+    if (t <= first || t > *end) continue;
+    EXPECT_NE(e["reason"], "no data") << e["kind"] << " at " << t << " (camera " << silent << " silent from " << *silent_from << ")";
+    if (e["kind"] == "frame" && t > *silent_from && e["accepted"] == true) ++judged_alone;
+  }
+  EXPECT_GT(judged_alone, 10U);
+  const auto live_stop = first_collision_stop(watched);
+  std::optional<double> run_contact;
+  for (const Json& e : both)
+    if (!run_contact && e["verdict"] == "stop" && e["reason"] == "collision predicted") run_contact = e["collision"]["t"].get<double>();
+  ASSERT_TRUE(run_contact.has_value());
+  ASSERT_TRUE(live_stop.has_value());
+  EXPECT_LT(*live_stop, *run_contact) << "stopped at " << *live_stop << ", after the contact run predicted at " << *run_contact;
+  ::testing::Test::RecordProperty("first_stop_after_runs_s", std::to_string(*live_stop - *first_collision_stop(run)));
 }
 
 // watch's events once the sender died: past the last frame's stale timeout never clear, and the

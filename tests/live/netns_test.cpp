@@ -47,11 +47,11 @@ bool ip(const std::vector<std::string>& args) {
 // (a namespace's veth ends and bridge go with it).
 class Hosts {
  public:
-  Hosts() : tag_(std::to_string(::getpid())) {
+  explicit Hosts(int count = 3) : tag_(std::to_string(::getpid())) {
     if (!ip({"netns", "add", name("s")})) return;
     made_.push_back(name("s"));
     ok_ = ip({"-n", name("s"), "link", "add", "br0", "type", "bridge"}) && ip({"-n", name("s"), "link", "set", "br0", "up"});
-    for (int k = 1; ok_ && k <= 3; ++k) {
+    for (int k = 1; ok_ && k <= count; ++k) {
       const std::string host = name(std::to_string(k));
       const std::string port = std::string("v").append(std::to_string(k));
       ok_ = ip({"netns", "add", host});
@@ -69,7 +69,7 @@ class Hosts {
   Hosts& operator=(const Hosts&) = delete;
 
   [[nodiscard]] bool ok() const { return ok_; }
-  /// Host k (1 camera, 2 monitor, 3 robot): its namespace's name and address.
+  /// Host k (1 camera, 2 monitor, 3 robot, 4 a second camera): its namespace's name and address.
   [[nodiscard]] std::string name(const std::string& k) const { return "sw14" + k + "-" + tag_; }
   [[nodiscard]] static std::string address(int k) { return "10.214.0." + std::to_string(k); }
   /// What runs a program on host k.
@@ -201,6 +201,70 @@ TEST_F(LiveAcrossHostsRobotApart, KillingTheRobotHostGivesNoRobotState) {
     EXPECT_EQ(frames[i]["verdict"], "stop") << i;
     EXPECT_TRUE(frames[i]["reason"] == "no robot state" || frames[i]["reason"] == "no data") << i << ": " << frames[i]["reason"];
   }
+}
+
+// Two camera hosts (1: camera 0, 4: camera 1), the monitor (2, the two-camera cell over DDS), the
+// robot host (3: the joint states, and listen); each camera host plays its camera's frames of the
+// two-camera scenario, all from one shared-clock start. Camera 1's host is killed 0.8 s in, camera
+// 0's 2 s later.
+TEST(LiveAcrossHostsTwoCameras, KillingOneCameraHostDegradesToTheOtherAndKillingBothGivesNoData) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root: it creates network namespaces and veth pairs";
+  if (!std::filesystem::exists(kIp)) GTEST_SKIP() << kIp << " (iproute2) not found";
+  Hosts hosts(4);
+  if (!hosts.ok()) GTEST_SKIP() << "could not create the network namespaces and veths (no CAP_NET_ADMIN / CAP_SYS_ADMIN here?)";
+  test::TempDir dir;
+  const std::string domain = "dds:156";
+  std::string text = read_text(kTwoCameraCell);
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("../../data/", (kRepo / "data").string() + "/");
+  replace("input: udp://127.0.0.1:7400\nallow: [127.0.0.1]\noutputs: [udp://127.0.0.1:7401]\n",
+          "input: " + domain + "\noutputs: [" + domain + "]\ndds: {interface: " + Hosts::address(2) + ", peers: [" + Hosts::address(1) + ", " +
+              Hosts::address(3) + ", " + Hosts::address(4) + "]}\n");
+  const std::filesystem::path cell = dir / "monitor.cell.yaml";
+  std::ofstream(cell) << text;
+  const auto on = [&](int k) { return hosts.on(k); };
+  const auto peer_of = [&](int k) { return std::vector<std::string>{"--dds-interface", Hosts::address(k), "--dds-peer", Hosts::address(2)}; };
+  const auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+  Program listen(with({"listen", "--from", domain}, peer_of(3)), dir / "listen.out", dir / "listen.err", on(3));
+  ASSERT_TRUE(listen.wait_for("listening on")) << read_text(dir / "listen.err");
+  Program watch({"watch", cell.string(), "--events", (dir / "watch.events").string()}, dir / "watch.out", dir / "watch.err", on(2));
+  ASSERT_TRUE(watch.wait_for("watching")) << read_text(dir / "watch.err");
+  // Far enough ahead for DDS discovery across the bridge (play waits for the monitor first).
+  const std::string start = start_in(6.0);
+  const std::vector<std::string> play{"play", kTwoCameras.string(), "--to", domain, "--start-at", start};
+  Program robot(with(with(play, {"--only", "robot"}), peer_of(3)), dir / "robot.out", dir / "robot.err", on(3));
+  Program camera0(with(with(play, {"--only", "cameras", "--camera", "0"}), peer_of(1)), dir / "camera0.out", dir / "camera0.err", on(1));
+  Program camera1(with(with(play, {"--only", "cameras", "--camera", "1"}), peer_of(4)), dir / "camera1.out", dir / "camera1.err", on(4));
+  for (const auto* p : {&robot, &camera0, &camera1}) ASSERT_TRUE(p->wait_for("playing"));
+  const auto start_time = std::chrono::system_clock::time_point(
+      std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(std::stod(start))));
+  std::this_thread::sleep_until(start_time + std::chrono::milliseconds(800));
+  camera1.signal(SIGKILL);  // camera 1's host dies
+  (void)camera1.wait();
+  std::this_thread::sleep_until(start_time + std::chrono::milliseconds(2800));
+  camera0.signal(SIGKILL);  // and camera 0's
+  (void)camera0.wait();
+  EXPECT_EQ(robot.wait(), 0) << read_text(dir / "robot.err");
+  watch.signal(SIGTERM);
+  EXPECT_EQ(watch.wait(), 0) << read_text(dir / "watch.err");
+  listen.signal(SIGTERM);
+  EXPECT_EQ(listen.wait(), 0);
+  const Cell two = load_cell(kTwoCameraCell);
+  const std::vector<Json> watched = read_events(dir / "watch.events");
+  // The speed scale to 0.05, not the loopback's 0.01: the joint states come from another host than
+  // the frames, so a frame may be judged with the robot state one frame older than run's (0.014
+  // apart measured, README "Several cameras").
+  expect_the_other_camera_keeps_the_verdicts(watched, run_events(kTwoCameras, dir.path()), 1, two, 0.05);
+  expect_no_data_within_the_stale_timeout(watched, two);
+  // The robot host heard the verdicts, watch's stop at its shutdown last.
+  expect_the_last_verdict_is_watchs_stop(read_text(dir / "listen.out"));
 }
 
 }  // namespace

@@ -62,6 +62,8 @@ class DdsVerdictOutput final : public VerdictOutput {
   DdsVerdictOutput(std::uint32_t domain, const DdsNetwork& network);
   /// The verdict, the stop flag and the speed scale; false when a write failed.
   [[nodiscard]] bool publish(const MonitorEvent& event) noexcept override;
+  /// Until every matched reader acknowledged the verdicts, stop flags and speed scales written.
+  [[nodiscard]] bool wait_until_delivered(double timeout_s) noexcept override;
 
  private:
   DdsParticipant participant_;

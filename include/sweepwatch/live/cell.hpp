@@ -35,6 +35,9 @@ struct CellCamera {
   std::uint32_t id = 0;
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();  ///< frames arrive in the camera's frame
   double rate_hz = 30.0;
+  /// Its tracker's position noise (`noise: {torso, limb, extremity}`, m at confidence 1): the
+  /// joint estimator's measurement noise for this camera (monitor.prediction: estimator).
+  CameraNoise noise{};
 };
 
 struct Cell {
@@ -47,6 +50,8 @@ struct Cell {
   TaskSchedule schedule;
   double schedule_end_s = 0.0;
   MonitorSettings monitor;
+  /// Several cameras are fused by the joint estimator (monitor.prediction: estimator, required
+  /// then; the estimator knows camera id k as its entry k, so ids are below kMaxCellCameras).
   std::vector<CellCamera> cameras;
   /// Where skeleton frames and joint states arrive: a UDP address or a DDS domain.
   LiveEndpoint input{LiveTransport::Udp, UdpEndpoint{0x7F000001, 7400}};

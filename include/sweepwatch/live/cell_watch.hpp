@@ -38,6 +38,19 @@ struct CellWatchCounts {
   RejectionCounts rejected;
 };
 
+/// One camera's frames (CellWatch::camera_counts(), in the cell's order of cameras).
+struct CellCameraCounts {
+  std::uint64_t frames = 0;    ///< given to the monitor
+  std::uint64_t accepted = 0;  ///< passed the bone-length filter (§3.2) and the repair (§3.4)
+  std::uint64_t filtered = 0;  ///< refused by the filter, the repair or the one-body check (the verdict held)
+  /// Captured before the newest frame by more than the estimator's max_lag_s (or, without the
+  /// estimator, not after it): refused by the monitor, `time not increasing`.
+  std::uint64_t too_old = 0;
+  /// Dropped before the monitor: late (older than the stale timeout on arrival), repeated or
+  /// reordered sequence numbers, before the schedule's clock was known.
+  RejectionCounts rejected;
+};
+
 class CellWatch {
  public:
   /// `robot`: the cell's schedule sweep (sweep_cell_schedule); both must outlive the watch.
@@ -58,12 +71,20 @@ class CellWatch {
   /// stop with `no data` at the tick's time, sequence 0: both without touching the monitor.
   [[nodiscard]] const MonitorEvent& heartbeat(double now_s) noexcept;
 
+  /// The last verdict, published as `watch` shuts down: stop with `no data` (nothing will be seen
+  /// any more) at `now_s`, numbered after every verdict before it, so that a receiver is told to
+  /// stop before the heartbeats end rather than left to notice their silence. Nothing after it.
+  [[nodiscard]] const MonitorEvent& final_stop(double now_s) noexcept;
+
   [[nodiscard]] const CellWatchCounts& counts() const noexcept { return counts_; }
   /// Sequence numbers the frames' sources and the robot skipped (SequenceGate::skipped()).
   [[nodiscard]] std::uint64_t frames_skipped() const noexcept { return frame_gate_.skipped(); }
   [[nodiscard]] std::uint64_t robot_states_skipped() const noexcept { return robot_gate_.skipped(); }
   /// Per camera, in the cell's order.
   [[nodiscard]] const std::vector<ClockOffsetMeter>& camera_offsets() const noexcept { return camera_offsets_; }
+  /// Per camera, in the cell's order; the joints the estimator gated are its own counts
+  /// (monitor().estimator()->counts(id)).
+  [[nodiscard]] const std::vector<CellCameraCounts>& camera_counts() const noexcept { return camera_counts_; }
   [[nodiscard]] const ClockOffsetMeter& robot_offset() const noexcept { return robot_offset_; }
   /// The shared clock's time of schedule time 0; NaN until known.
   [[nodiscard]] double epoch_s() const noexcept { return epoch_s_; }
@@ -87,6 +108,7 @@ class CellWatch {
   SequenceGate frame_gate_;
   SequenceGate robot_gate_;
   std::vector<ClockOffsetMeter> camera_offsets_;
+  std::vector<CellCameraCounts> camera_counts_;
   ClockOffsetMeter robot_offset_;
   SkeletonFrame frame_{};
   MonitorEvent blind_{};
@@ -94,6 +116,7 @@ class CellWatch {
   double epoch_s_ = std::numeric_limits<double>::quiet_NaN();
   double last_robot_arrival_s_ = -std::numeric_limits<double>::infinity();
   double last_publish_s_ = -std::numeric_limits<double>::infinity();
+  double newest_frame_s_ = -std::numeric_limits<double>::infinity();  // schedule time
 };
 
 }  // namespace sweepwatch

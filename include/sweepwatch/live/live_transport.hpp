@@ -39,6 +39,10 @@ class VerdictOutput {
   /// Publishes the event's verdict to every receiver; false when a send failed (nobody
   /// listening, a full buffer): the next heartbeat repeats the verdict.
   [[nodiscard]] virtual bool publish(const MonitorEvent& event) noexcept = 0;
+  /// Waits up to `timeout_s` until every receiver acknowledged what was published (DDS; the last
+  /// verdict, `watch`'s stop at shutdown, must not die with the writer); false on timeout. UDP has
+  /// no acknowledgement: true.
+  [[nodiscard]] virtual bool wait_until_delivered(double /*timeout_s*/) noexcept { return true; }
 };
 
 /// What `play` sends through: a tracker's skeleton frames and a controller's joint states, each
