@@ -3,7 +3,8 @@ name: task3-stays-in-the-way-two-cameras
 description: >
   task3-stays-in-the-way-collision seen by two simulated cameras (the evaluation's cameras a and
   b, each with the tracker simulator's noise, dropouts and occlusion by the arm), fused by the
-  joint estimator. Camera 1 captures half a period after camera 0, so their frames alternate.
+  joint estimator. Camera 1 captures 9 ms (a quarter period) after camera 0, so their frames
+  alternate, and still do when camera 1's arrive 20 ms late (the lossy-link test).
   The scenario of the live cell scenarios/cells/task3-two-cameras.cell.yaml.
 human:
   source: ../data/mocap/cmu/79_13.bvh
@@ -11,7 +12,7 @@ human:
   camera_rate: 27
   cameras:
     - {camera: [2.0, 2.5, 1.8], look_at: [0.0, 0.5, 1.0], seed: 1}
-    - {camera: [-2.2, 1.5, 2.2], look_at: [0.0, 0.5, 1.0], start_offset: 0.0185, seed: 2}
+    - {camera: [-2.2, 1.5, 2.2], look_at: [0.0, 0.5, 1.0], start_offset: 0.009, seed: 2}
 robot:
   model: ur5
   base: {xyz: [0.0, 0.0, 0.8], yaw_deg: 0}

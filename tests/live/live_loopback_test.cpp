@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
 
 #include "live_programs.hpp"
 #include "sweepwatch/live/cell.hpp"
@@ -71,6 +72,41 @@ TEST(LiveLoopback, OneOfTwoCamerasFallingSilentDegradesToTheOtherAndBothGiveNoDa
   expect_no_data_within_the_stale_timeout(watched, cell);
   const std::string summary = read_text(live.dir / "watch.out");
   EXPECT_NE(summary.find("camera 0: 150 frames"), std::string::npos) << summary;
+}
+
+// Camera 1's link with 20 ms delay and 5 % loss (tests/live/lossy_relay.cpp: what netem would
+// do, which this kernel lacks), camera 0's and the robot's direct. The oracle is `run` of the
+// scenario with camera 1's frames arriving 20 ms late (human.cameras[1].latency), in the same
+// order; the lost frames are in run's events and not in watch's.
+TEST(LiveLoopback, ADelayedAndLossyCameraLinkKeepsTheVerdictsRight) {
+  LiveRun live(udp(17500), udp(17501), false, {}, kTwoCameraCell);
+  Program relay({"--listen", "127.0.0.1:17502", "--to", "127.0.0.1:17500", "--delay", "0.02", "--loss", "0.05", "--seed", "1", "--seconds",
+                 "60"},
+                live.dir / "relay.out", live.dir / "relay.err", {}, kLossyRelay);
+  ASSERT_TRUE(relay.wait_for("relaying"));
+  const std::string start = start_in(1.0);
+  Program direct({"play", kTwoCameras.string(), "--to", live.input, "--camera", "0", "--start-at", start}, live.dir / "play0.out",
+                 live.dir / "play0.err");
+  Program lossy({"play", kTwoCameras.string(), "--to", udp(17502), "--camera", "1", "--only", "cameras", "--start-at", start},
+                live.dir / "play1.out", live.dir / "play1.err");
+  EXPECT_EQ(direct.wait(), 0) << read_text(live.dir / "play0.err");
+  EXPECT_EQ(lossy.wait(), 0) << read_text(live.dir / "play1.err");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  relay.signal(SIGTERM);
+  EXPECT_EQ(relay.wait(), 0);
+  live.stop_watch();
+  // The oracle's scenario: camera 1 20 ms late (its data path made absolute: the copy lives elsewhere).
+  std::string text = read_text(kTwoCameras);
+  for (std::size_t at = text.find("../data/"); at != std::string::npos; at = text.find("../data/", at))
+    text.replace(at, 8, (kRepo / "data").string() + "/");
+  const std::string camera1 = "start_offset: 0.009, seed: 2}";
+  const std::size_t at = text.find(camera1);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, camera1.size(), "start_offset: 0.009, latency: 0.02, seed: 2}");
+  const std::filesystem::path late = live.dir / "late-camera.yaml";
+  std::ofstream(late) << text;
+  expect_right_through_a_lossy_link(live.events(), run_events(late, live.dir.path()), read_text(live.dir / "relay.out"),
+                                    read_text(live.dir / "watch.out"));
 }
 
 TEST(LiveLoopback, KillingTheSenderGivesNoDataWithinTheStaleTimeout) {

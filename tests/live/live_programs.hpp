@@ -13,7 +13,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -31,6 +33,7 @@ namespace sweepwatch::live_test {
 
 inline const std::filesystem::path kRepo = SWEEPWATCH_SOURCE_DIR;
 inline const std::string kProgram = SWEEPWATCH_PROGRAM;
+inline const std::string kLossyRelay = SWEEPWATCH_LOSSY_RELAY;  // tests/live/lossy_relay.cpp
 inline const std::filesystem::path kCell = kRepo / "scenarios/cells/task3-stays-in-the-way.cell.yaml";
 inline const std::filesystem::path kCollision = kRepo / "scenarios/task3-stays-in-the-way-collision.yaml";
 inline const std::filesystem::path kClear = kRepo / "scenarios/task3-walks-out-of-the-way-clear.yaml";
@@ -63,15 +66,16 @@ inline std::vector<Json> frames_of(const std::vector<Json>& events) {
   return frames;
 }
 
-// One `sweepwatch ARGS...` with standard output and error to files; killed at destruction.
+// One `sweepwatch ARGS...` (or another `program`) with standard output and error to files;
+// killed at destruction.
 class Program {
  public:
   /// With a `prefix` (e.g. {"/usr/sbin/ip", "netns", "exec", "NS"}) the program runs under it.
   Program(const std::vector<std::string>& args, const std::filesystem::path& out, const std::filesystem::path& err,
-          const std::vector<std::string>& prefix = {})
+          const std::vector<std::string>& prefix = {}, const std::string& program = kProgram)
       : err_(err), started_(Clock::now()) {
     std::vector<std::string> argv_text = prefix;
-    argv_text.push_back(kProgram);
+    argv_text.push_back(program);
     argv_text.insert(argv_text.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& a : argv_text) argv.push_back(a.data());
@@ -304,6 +308,63 @@ inline void expect_the_other_camera_keeps_the_verdicts(const std::vector<Json>& 
   ASSERT_TRUE(live_stop.has_value());
   EXPECT_LT(*live_stop, *run_contact) << "stopped at " << *live_stop << ", after the contact run predicted at " << *run_contact;
   ::testing::Test::RecordProperty("first_stop_after_runs_s", std::to_string(*live_stop - *first_collision_stop(run)));
+}
+
+// A figure of a program's summary: the number after `label` (0 when absent).
+inline std::uint64_t figure_after(const std::string& text, const std::string& label) {
+  const std::size_t at = text.find(label);
+  return at == std::string::npos ? 0 : std::stoull(text.substr(at + label.size()));
+}
+
+// Camera 1 through the lossy relay: every frame the relay let through was judged, the ones it
+// dropped are missing; the frames that arrived have run's verdict and reason (run with camera 1
+// as late as the relay made it) but for at most a share kLossyMismatch (a lost frame leaves the
+// estimate a measurement short), the first stop is within one camera period of run's, and the
+// watchdog is never blind while both send.
+inline constexpr double kLossyMismatch = 0.05;
+inline void expect_right_through_a_lossy_link(const std::vector<Json>& watched, const std::vector<Json>& run, const std::string& relay,
+                                              const std::string& summary) {
+  const std::uint64_t dropped = figure_after(relay, "dropped ");
+  const std::uint64_t forwarded = figure_after(relay, "forwarded ");
+  EXPECT_EQ(figure_after(relay, "received "), 149U) << relay;
+  EXPECT_GT(dropped, 0U) << relay;  // 5 % of 149, seeded: some were lost
+  EXPECT_EQ(dropped + forwarded, 149U) << relay;
+  EXPECT_EQ(figure_after(summary, "camera 1: "), forwarded) << summary;
+  EXPECT_EQ(figure_after(summary, "camera 0: "), 150U) << summary;
+  std::map<std::pair<std::uint32_t, double>, const Json*> by_frame;  // (camera, t) → run's event
+  for (const Json& e : run)
+    if (e["kind"] == "frame") by_frame[{e["camera"].get<std::uint32_t>(), e["t"].get<double>()}] = &e;
+  std::size_t matched = 0, differ = 0;
+  for (const Json& e : frames_of(watched)) {
+    // The stamps pass through seconds since 1970 (about 1e-7 s off); frames are 9 ms apart.
+    const std::uint32_t camera = e["camera"].get<std::uint32_t>();
+    const double t = e["t"].get<double>();
+    const auto it = by_frame.lower_bound({camera, t - 1e-5});
+    if (it == by_frame.end() || it->first.first != camera || it->first.second > t + 1e-5) continue;
+    ++matched;
+    differ += (e["verdict"] != (*it->second)["verdict"] || e["reason"] != (*it->second)["reason"]) ? 1 : 0;
+  }
+  // Nearly every frame that arrived, at the time run judged it: one that the loaded machine held
+  // back past camera 0's next frame (8 ms of slack) is judged at that frame's cycle time, not
+  // found (3 and 9 of 288 in two runs).
+  EXPECT_GE(static_cast<double>(matched), (1.0 - kLossyMismatch) * static_cast<double>(150U + forwarded));
+  EXPECT_LE(static_cast<double>(differ), kLossyMismatch * static_cast<double>(matched)) << differ << " of " << matched << " differ";
+  ::testing::Test::RecordProperty("relay_dropped", std::to_string(dropped));
+  ::testing::Test::RecordProperty("frames_compared", std::to_string(matched));
+  ::testing::Test::RecordProperty("frames_differing", std::to_string(differ));
+  const auto live_stop = first_collision_stop(watched);
+  const auto run_stop = first_collision_stop(run);
+  ASSERT_TRUE(run_stop.has_value());
+  ASSERT_TRUE(live_stop.has_value());
+  EXPECT_LE(std::abs(*live_stop - *run_stop), 1.0 / 27.0) << "first stop " << *live_stop << " against run's " << *run_stop;
+  const double first = frames_of(watched).front()["t"].get<double>() + 0.2;
+  const double last = frames_of(watched).back()["t"].get<double>();
+  for (const Json& e : watched) {
+    const double t = e["t"].get<double>();
+    if (t > first && t <= last) {
+      EXPECT_NE(e["reason"], "no data") << e["kind"] << " at " << t;
+    }
+  }
 }
 
 // watch's events once the sender died: past the last frame's stale timeout never clear, and the
