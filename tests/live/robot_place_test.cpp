@@ -263,6 +263,104 @@ TEST(RobotPlace, TheDefaultToleranceMovesNoPointOfAUr5BeyondTheBundledMargin) {
   EXPECT_GT(farthest, 0.5 * bundled.robot_margin_m) << "the tolerance is not needlessly tight: " << farthest << " m";
 }
 
+// Does the check's margin cover the tracker's tolerance? The live robot sweep is the plan's, not
+// grown by the tolerance: a robot accepted on its schedule may stand up to the tolerance's
+// displacement (3.8 cm at 0.02 rad, above) from its planned place. Oracle: the ground truth's
+// capsules of the still person against the arm where it really is. The plan holds the arm (base
+// joint only) just far enough from the person that the measured arm, off the plan by a 0.05 rad
+// tolerance in the worst direction (the cube's corner nearest the person), is 5 mm inside them:
+// with the bundled 5 cm margin, larger than the displacement, the watch stops for a predicted
+// collision; with a 5 mm margin, smaller than it, the same touching arm is judged clear. So the
+// margin is what covers the tolerance, exactly while the tolerance's displacement stays below it.
+struct HeldNearThePerson : test::ArmBesidePerson {
+  JointVector plan = JointVector::Zero();
+  JointVector measured = JointVector::Zero();
+  double measured_distance = 0.0;  // ground truth, m (negative inside)
+  double planned_distance = 0.0;
+
+  static constexpr double kTolerance = 0.05;
+
+  HeldNearThePerson() {
+    const double tolerance = kTolerance;
+    const auto at = [&](double a) {
+      JointVector q = JointVector::Zero();
+      q[0] = a;
+      return q;
+    };
+    // The tolerance's corner that brings the arm at base angle a nearest the person.
+    const auto nearest_corner = [&](double a, JointVector& q_off) {
+      double best = 1e9;
+      for (int corner = 0; corner < 64; ++corner) {
+        JointVector d;
+        for (int j = 0; j < 6; ++j) d[j] = (corner >> j & 1) ? tolerance : -tolerance;
+        const double dist = distance(at(a) + d);
+        if (dist < best) best = dist, q_off = at(a) + d;
+      }
+      return best;
+    };
+    // Bisect the base angle between `into` and `away` for the measured arm 5 mm inside.
+    double lo = into[0], hi = away[0];
+    JointVector q_off;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (nearest_corner(mid, q_off) < -0.005 ? lo : hi) = mid;
+    }
+    measured_distance = nearest_corner(lo, measured);
+    plan = at(lo);
+    planned_distance = distance(plan);
+  }
+
+  // The cell: the UR5 held at the plan, `margin` m; its verdicts over 1 s of the still person,
+  // the joint states at the measured arm.
+  [[nodiscard]] std::vector<MonitorEvent> watch(double margin) const {
+    test::TempDir dir;
+    const Eigen::Vector3d base = ur.T_world_base.translation();
+    std::ostringstream yaml;
+    yaml.precision(17);
+    yaml << "sweepwatch_cell: 1\nrobot:\n  model: ur5\n  margin: " << margin << "\n  base: {xyz: [" << base.x() << ", " << base.y() << ", "
+         << base.z() << "]}\n  tasks:\n    - hold: [" << plan[0] << ", 0, 0, 0, 0, 0]\n      duration: 100\n"
+         << "monitor: {grid: 0.01}\ncameras:\n  - id: 0\n    rate: 30\noutputs: [udp://127.0.0.1:7401]\n"
+         << "robot_place: {velocity_noise: 0, tolerance: " << kTolerance << "}\n";
+    test::write_file(dir / "c.yaml", yaml.str());
+    const Cell cell = load_cell(dir / "c.yaml");
+    const SweptVolume robot = sweep_cell_schedule(cell);
+    CellWatch w(cell, robot);
+    std::vector<MonitorEvent> events;
+    for (std::uint64_t k = 0; k < 30; ++k) {
+      const double t = kFramePeriod * static_cast<double>(k);
+      InboundMessage s;
+      s.kind = InboundKind::JointState;
+      s.joints = {kEpoch + t, measured, JointVector::Zero()};
+      s.sequence = k + 1;
+      EXPECT_EQ(w.on_message(s, kEpoch + t), nullptr);
+      InboundMessage f;
+      f.kind = InboundKind::Skeleton;
+      f.frame = at(t);
+      f.frame.timestamp = kEpoch + t;
+      f.sequence = k + 1;
+      if (const MonitorEvent* e = w.on_message(f, kEpoch + t)) events.push_back(*e);
+    }
+    EXPECT_EQ(w.counts().robot_states_off_schedule, 0U) << "the measured arm is within the tolerance";
+    return events;
+  }
+};
+
+TEST(RobotPlace, TheMarginCoversAnArmAcceptedUpToTheToleranceOffItsPlan) {
+  const HeldNearThePerson scene;
+  ASSERT_LT(scene.measured_distance, -0.004);  // touching the person, 5 mm in
+  ASSERT_GT(scene.planned_distance, 0.02);     // the plan alone farther than the small margin and a voxel
+  RecordProperty("planned_distance_m", std::to_string(scene.planned_distance));
+  RecordProperty("measured_distance_m", std::to_string(scene.measured_distance));
+  const std::vector<MonitorEvent> bundled = scene.watch(0.05);
+  ASSERT_EQ(bundled.size(), 30U);
+  for (std::size_t k = 2; k < bundled.size(); ++k) {  // from the second accepted frame on
+    EXPECT_EQ(bundled[k].verdict, Verdict::Stop) << k;
+    EXPECT_EQ(bundled[k].reason, VerdictReason::CollisionPredicted) << k;
+  }
+  const std::vector<MonitorEvent> small = scene.watch(0.005);
+  EXPECT_EQ(small.back().verdict, Verdict::Clear) << "a 5 mm margin covered the displacement: the test shows nothing";
+}
+
 TEST(RobotPlace, AScaleReadFromAVelocityWithinItsNoiseBoundIsWidenedToHoldTheTrueOne) {
   // The played robot at scale k_true; its reported velocity off by ±n on every joint (each corner
   // of the error box, the worst cases of a linear estimate): the scale the check takes, k ±
