@@ -39,12 +39,12 @@ TEST(LiveLoopback, ARobotThatFollowsTheVerdictsGivesTheVerdictsOfRunsClosedLoop)
 }
 
 // Two cameras fused by the joint estimator: the same verdicts as `run` of the two-camera scenario.
-// The speed scale agrees to 0.01, not 1e-6 (the one-camera cell's): the estimator's sweep, fed
-// stamps that pass through the shared clock's seconds since 1970, differs from run's by a few
-// voxels, and so does the time to contact the speed scale follows (docs/DESIGN.md, "Several cameras").
+// The speed scale to 1e-3, not 1e-6 (the one-camera cell's): once, with camera 1 half a period
+// after camera 0, the estimator's sweep differed from run's by a few voxels and the speed scale by
+// 7.1e-4 (docs/DESIGN.md, "Several cameras"); 3.5e-7 with today's quarter period.
 TEST(LiveLoopback, TwoCamerasGiveTheVerdictsOfRun) {
   LiveRun live(udp(17470), udp(17471), true, {}, kTwoCameraCell);
-  expect_the_verdicts_of_run(live, {kTwoCameras, 299, 299, 0.01});
+  expect_the_verdicts_of_run(live, {kTwoCameras, 299, 299, 1e-3});
   const std::string summary = read_text(live.dir / "watch.out");
   EXPECT_NE(summary.find("camera 0: 150 frames"), std::string::npos) << summary;
   EXPECT_NE(summary.find("camera 1: 149 frames"), std::string::npos) << summary;
@@ -68,7 +68,7 @@ TEST(LiveLoopback, OneOfTwoCamerasFallingSilentDegradesToTheOtherAndBothGiveNoDa
   live.stop_watch();
   const Cell cell = load_cell(kTwoCameraCell);
   const std::vector<Json> watched = live.events();
-  expect_the_other_camera_keeps_the_verdicts(watched, run_events(kTwoCameras, live.dir.path()), 1, cell, 0.01);
+  expect_the_other_camera_keeps_the_verdicts(watched, run_events(kTwoCameras, live.dir.path()), 1, cell, 1e-3);
   expect_no_data_within_the_stale_timeout(watched, cell);
   const std::string summary = read_text(live.dir / "watch.out");
   EXPECT_NE(summary.find("camera 0: 150 frames"), std::string::npos) << summary;

@@ -258,7 +258,7 @@ TEST(LiveAcrossHostsTwoCameras, KillingOneCameraHostDegradesToTheOtherAndKilling
   EXPECT_EQ(listen.wait(), 0);
   const Cell two = load_cell(kTwoCameraCell);
   const std::vector<Json> watched = read_events(dir / "watch.events");
-  // The speed scale to 0.05, not the loopback's 0.01: the joint states come from another host than
+  // The speed scale to 0.05, not the loopback's 1e-3: the joint states come from another host than
   // the frames, so a frame may be judged with the robot state one frame older than run's (0.014
   // apart measured, README "Several cameras").
   expect_the_other_camera_keeps_the_verdicts(watched, run_events(kTwoCameras, dir.path()), 1, two, 0.05);
