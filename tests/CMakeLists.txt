@@ -157,6 +157,10 @@ if(SWEEPWATCH_BUILD_APPS)
                       inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/cut_last_number.txt --rate 30)
   sweepwatch_cli_test(cli.deep_bvh_nesting_exits_2 2 "nested_300.bvh:1026: J256: joints nested deeper than 256 levels"
                       inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/nested_300.bvh)
+  # A live cell whose robot_place.tolerance moves the robot farther than its margin (issue 14).
+  sweepwatch_cli_test(cli.watch_refuses_a_tolerance_beyond_the_margin 2
+                      "tolerance_beyond_margin.cell.yaml: robot_place.tolerance: 0.050 rad moves the robot's links up to 0.0[89][0-9] m off its plan"
+                      watch ${CMAKE_CURRENT_SOURCE_DIR}/data/tolerance_beyond_margin.cell.yaml)
   sweepwatch_cli_test(cli.text_format_requires_rate 2 "rate: .*--rate HZ"
                       inspect ${PROJECT_SOURCE_DIR}/data/skeleton/openpose_realsense_assembly/Task1/Human1/trial1.txt)
   # Bad input exits 2 in every command, with a message naming what is wrong.

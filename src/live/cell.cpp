@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <utility>
 
 #include <yaml-cpp/yaml.h>
@@ -183,6 +184,27 @@ Cell load_cell(const std::filesystem::path& path) {
                                                      c.robot_place.velocity_noise_radps, kVelocityNoiseRange);
   }
   return c;
+}
+
+double sampled_tolerance_displacement_m(const RobotModel& robot, double tolerance_rad, int samples) {
+  std::mt19937_64 random(14);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  double farthest = 0.0;
+  RobotPose planned, off;
+  for (int s = 0; s < samples; ++s) {
+    JointVector q;
+    for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(kRobotDof); ++j) q[j] = angle(random);
+    forward_kinematics(robot, q, planned);
+    for (unsigned corner = 0; corner < (1U << kRobotDof); ++corner) {
+      JointVector d;
+      for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(kRobotDof); ++j) d[j] = (corner >> j & 1U) != 0 ? tolerance_rad : -tolerance_rad;
+      forward_kinematics(robot, q + d, off);
+      for (std::size_t link = 0; link < kRobotDof; ++link)
+        for (const Eigen::Vector3d& p : robot.link_paths[link])
+          farthest = std::max(farthest, (off.body[link] * p - planned.body[link] * p).norm());
+    }
+  }
+  return farthest;
 }
 
 SweptVolume sweep_cell_schedule(const Cell& cell, const std::filesystem::path& cache) {

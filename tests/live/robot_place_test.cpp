@@ -259,6 +259,10 @@ TEST(RobotPlace, TheDefaultToleranceMovesNoPointOfAUr5BeyondTheBundledMargin) {
   }
   const Cell bundled = load_cell(std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios/cells/task3-stays-in-the-way.cell.yaml");
   RecordProperty("farthest_displacement_m", std::to_string(farthest));
+  // What `watch` checks against the margin at its start, on fewer samples: a lower bound of this.
+  const double sampled = sampled_tolerance_displacement_m(ur, tolerance);
+  EXPECT_LE(sampled, farthest + 1e-12);
+  EXPECT_GT(sampled, 0.9 * farthest);
   EXPECT_LT(farthest, bundled.robot_margin_m) << "farthest displacement " << farthest << " m";
   EXPECT_GT(farthest, 0.5 * bundled.robot_margin_m) << "the tolerance is not needlessly tight: " << farthest << " m";
 }

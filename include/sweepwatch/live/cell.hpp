@@ -78,6 +78,14 @@ struct Cell {
 /// malformed (and for errors in the files it refers to).
 Cell load_cell(const std::filesystem::path& path);
 
+/// How far a robot accepted on its schedule may stand from its planned place: the largest
+/// displacement of a point of its links' centre lines (the capsules follow them rigidly) when every
+/// joint is off by the tolerance, at the corners of the ±tolerance cube, over `samples` random
+/// configurations (a fixed seed). Sampled, so a lower bound of the true largest; the live robot
+/// sweep is the plan's, and only `robot.margin` covers this (docs/DESIGN.md, "The robot's clock
+/// and place").
+[[nodiscard]] double sampled_tolerance_displacement_m(const RobotModel& robot, double tolerance_rad, int samples = 500);
+
 /// The robot's sweep over the cell's schedule (margin included, as a scenario's), through a
 /// cache file when `cache` is not empty (loaded when it matches, written when absent).
 SweptVolume sweep_cell_schedule(const Cell& cell, const std::filesystem::path& cache = {});
