@@ -220,7 +220,12 @@ TEST(LiveAcrossHostsTwoCameras, KillingOneCameraHostDegradesToTheOtherAndKilling
     ASSERT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);
   };
+  // Far enough ahead for DDS discovery across the bridge (play waits for the monitor first). The
+  // schedule's clock starts then (clock.epoch), not at the first robot state: from three hosts the
+  // first frame can arrive before the first joint state, and would be dropped.
+  const std::string start = start_in(6.0);
   replace("../../data/", (kRepo / "data").string() + "/");
+  replace("clock: {epoch: first-robot-state}", "clock: {epoch: " + start + "}");
   replace("input: udp://127.0.0.1:7400\nallow: [127.0.0.1]\noutputs: [udp://127.0.0.1:7401]\n",
           "input: " + domain + "\noutputs: [" + domain + "]\ndds: {interface: " + Hosts::address(2) + ", peers: [" + Hosts::address(1) + ", " +
               Hosts::address(3) + ", " + Hosts::address(4) + "]}\n");
@@ -236,8 +241,6 @@ TEST(LiveAcrossHostsTwoCameras, KillingOneCameraHostDegradesToTheOtherAndKilling
   ASSERT_TRUE(listen.wait_for("listening on")) << read_text(dir / "listen.err");
   Program watch({"watch", cell.string(), "--events", (dir / "watch.events").string()}, dir / "watch.out", dir / "watch.err", on(2));
   ASSERT_TRUE(watch.wait_for("watching")) << read_text(dir / "watch.err");
-  // Far enough ahead for DDS discovery across the bridge (play waits for the monitor first).
-  const std::string start = start_in(6.0);
   const std::vector<std::string> play{"play", kTwoCameras.string(), "--to", domain, "--start-at", start};
   Program robot(with(with(play, {"--only", "robot"}), peer_of(3)), dir / "robot.out", dir / "robot.err", on(3));
   Program camera0(with(with(play, {"--only", "cameras", "--camera", "0"}), peer_of(1)), dir / "camera0.out", dir / "camera0.err", on(1));
