@@ -121,17 +121,21 @@ if(SWEEPWATCH_BUILD_VIEWER)
 endif()
 
 if(SWEEPWATCH_BUILD_APPS)
+  # A camera link's delay and loss in user space (no netem qdisc on this kernel): a test helper.
+  add_executable(lossy_relay live/lossy_relay.cpp)
+  target_link_libraries(lossy_relay PRIVATE sweepwatch::core sweepwatch_warnings)
   # The live path end to end over loopback UDP and DDS (play → watch → listen), against `run`.
   sweepwatch_test(test_live_loopback live/live_loopback_test.cpp live/dds_loopback_test.cpp)
   target_link_libraries(test_live_loopback PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(test_live_loopback PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>")
-  add_dependencies(test_live_loopback sweepwatch)
+                             SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>" SWEEPWATCH_LOSSY_RELAY="$<TARGET_FILE:lossy_relay>")
+  add_dependencies(test_live_loopback sweepwatch lossy_relay)
   # Across hosts: network namespaces and veths the test creates and removes (root; skipped otherwise).
   sweepwatch_test(test_live_netns SERIAL live/netns_test.cpp)
   target_compile_definitions(test_live_netns PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                     SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>")
-  add_dependencies(test_live_netns sweepwatch)
+                                                     SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>"
+                                                     SWEEPWATCH_LOSSY_RELAY="$<TARGET_FILE:lossy_relay>")
+  add_dependencies(test_live_netns sweepwatch lossy_relay)
   target_link_libraries(test_live_netns PRIVATE nlohmann_json::nlohmann_json)
   # sweepwatch_cli_test(NAME STATUS OUTPUT_REGEX ARG...): `sweepwatch ARG...` exits with STATUS and
   # prints (on standard output or error) something that matches OUTPUT_REGEX.
@@ -153,6 +157,10 @@ if(SWEEPWATCH_BUILD_APPS)
                       inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/cut_last_number.txt --rate 30)
   sweepwatch_cli_test(cli.deep_bvh_nesting_exits_2 2 "nested_300.bvh:1026: J256: joints nested deeper than 256 levels"
                       inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/nested_300.bvh)
+  # A live cell whose robot_place.tolerance moves the robot farther than its margin (issue 14).
+  sweepwatch_cli_test(cli.watch_refuses_a_tolerance_beyond_the_margin 2
+                      "tolerance_beyond_margin.cell.yaml: robot_place.tolerance: 0.050 rad moves the robot's links up to 0.0[89][0-9] m off its plan"
+                      watch ${CMAKE_CURRENT_SOURCE_DIR}/data/tolerance_beyond_margin.cell.yaml)
   sweepwatch_cli_test(cli.text_format_requires_rate 2 "rate: .*--rate HZ"
                       inspect ${PROJECT_SOURCE_DIR}/data/skeleton/openpose_realsense_assembly/Task1/Human1/trial1.txt)
   # Bad input exits 2 in every command, with a message naming what is wrong.

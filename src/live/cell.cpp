@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <utility>
 
 #include <yaml-cpp/yaml.h>
@@ -61,6 +62,21 @@ Eigen::Isometry3d camera_pose(const Yaml& y, const YAML::Node& cam, const std::s
   return T;
 }
 
+// The joint estimator's entry k is camera id k (JointEstimator): each listed camera's noise there;
+// an id not listed has no entry that a frame could reach (CellWatch drops its frames first).
+void match_estimator_to_cameras(const Yaml& y, const YAML::Node& cams, Cell& c) {
+  std::vector<CameraNoise>& noise = c.monitor.estimator.cameras;
+  noise.clear();
+  for (std::size_t i = 0; i < c.cameras.size(); ++i) {
+    const CellCamera& cam = c.cameras[i];
+    if (cam.id >= kMaxCellCameras)
+      throw InputError(y.file(), Yaml::line(cams[i]["id"]), "cameras[" + std::to_string(i) + "].id",
+                       "the joint estimator takes camera ids 0 to " + std::to_string(kMaxCellCameras - 1));
+    if (cam.id >= noise.size()) noise.resize(cam.id + 1);
+    noise[cam.id] = cam.noise;
+  }
+}
+
 }  // namespace
 
 std::optional<std::uint32_t> Cell::dds_domain() const noexcept {
@@ -102,10 +118,19 @@ Cell load_cell(const std::filesystem::path& path) {
     cam.T_world_camera = camera_pose(y, n, base + ".T_world_camera");
     cam.rate_hz = y.number_in(n, "rate", base + ".rate", 0.0, kCameraRateRange);
     if (!n["rate"]) throw InputError(file, Yaml::line(n), base + ".rate", "missing (the camera's expected rate, Hz)");
+    if (const YAML::Node noise = y.section(n["noise"], base + ".noise")) {
+      PerJointClass& sigma = cam.noise.sigma_m;
+      sigma.torso = y.number_in(noise, "torso", base + ".noise.torso", sigma.torso, kTrackerNoiseRange);
+      sigma.limb = y.number_in(noise, "limb", base + ".noise.limb", sigma.limb, kTrackerNoiseRange);
+      sigma.extremity = y.number_in(noise, "extremity", base + ".noise.extremity", sigma.extremity, kTrackerNoiseRange);
+    }
     slowest = std::min(slowest, cam.rate_hz);
     fastest = std::max(fastest, cam.rate_hz);
     c.cameras.push_back(cam);
   }
+  if (c.cameras.size() > 1 && c.monitor.prediction.mode != PredictionMode::Estimator)
+    throw InputError(file, Yaml::line(cams), "cameras", "several cameras are fused by the joint estimator: set monitor.prediction: estimator");
+  if (c.monitor.prediction.mode == PredictionMode::Estimator) match_estimator_to_cameras(y, cams, c);
   detail::apply_camera_rate(y, root, slowest, c.monitor);
   c.heartbeat_period_s = 1.0 / fastest;
 
@@ -159,6 +184,27 @@ Cell load_cell(const std::filesystem::path& path) {
                                                      c.robot_place.velocity_noise_radps, kVelocityNoiseRange);
   }
   return c;
+}
+
+double sampled_tolerance_displacement_m(const RobotModel& robot, double tolerance_rad, int samples) {
+  std::mt19937_64 random(14);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  double farthest = 0.0;
+  RobotPose planned, off;
+  for (int s = 0; s < samples; ++s) {
+    JointVector q;
+    for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(kRobotDof); ++j) q[j] = angle(random);
+    forward_kinematics(robot, q, planned);
+    for (unsigned corner = 0; corner < (1U << kRobotDof); ++corner) {
+      JointVector d;
+      for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(kRobotDof); ++j) d[j] = (corner >> j & 1U) != 0 ? tolerance_rad : -tolerance_rad;
+      forward_kinematics(robot, q + d, off);
+      for (std::size_t link = 0; link < kRobotDof; ++link)
+        for (const Eigen::Vector3d& p : robot.link_paths[link])
+          farthest = std::max(farthest, (off.body[link] * p - planned.body[link] * p).norm());
+    }
+  }
+  return farthest;
 }
 
 SweptVolume sweep_cell_schedule(const Cell& cell, const std::filesystem::path& cache) {

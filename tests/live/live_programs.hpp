@@ -13,7 +13,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -31,9 +33,12 @@ namespace sweepwatch::live_test {
 
 inline const std::filesystem::path kRepo = SWEEPWATCH_SOURCE_DIR;
 inline const std::string kProgram = SWEEPWATCH_PROGRAM;
+inline const std::string kLossyRelay = SWEEPWATCH_LOSSY_RELAY;  // tests/live/lossy_relay.cpp
 inline const std::filesystem::path kCell = kRepo / "scenarios/cells/task3-stays-in-the-way.cell.yaml";
 inline const std::filesystem::path kCollision = kRepo / "scenarios/task3-stays-in-the-way-collision.yaml";
 inline const std::filesystem::path kClear = kRepo / "scenarios/task3-walks-out-of-the-way-clear.yaml";
+inline const std::filesystem::path kTwoCameraCell = kRepo / "scenarios/cells/task3-two-cameras.cell.yaml";
+inline const std::filesystem::path kTwoCameras = kRepo / "scenarios/task3-stays-in-the-way-two-cameras.yaml";
 inline constexpr double kProcessLimit_s = 120.0;
 
 using Json = nlohmann::json;
@@ -61,15 +66,16 @@ inline std::vector<Json> frames_of(const std::vector<Json>& events) {
   return frames;
 }
 
-// One `sweepwatch ARGS...` with standard output and error to files; killed at destruction.
+// One `sweepwatch ARGS...` (or another `program`) with standard output and error to files;
+// killed at destruction.
 class Program {
  public:
   /// With a `prefix` (e.g. {"/usr/sbin/ip", "netns", "exec", "NS"}) the program runs under it.
   Program(const std::vector<std::string>& args, const std::filesystem::path& out, const std::filesystem::path& err,
-          const std::vector<std::string>& prefix = {})
+          const std::vector<std::string>& prefix = {}, const std::string& program = kProgram)
       : err_(err), started_(Clock::now()) {
     std::vector<std::string> argv_text = prefix;
-    argv_text.push_back(kProgram);
+    argv_text.push_back(program);
     argv_text.insert(argv_text.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& a : argv_text) argv.push_back(a.data());
@@ -132,15 +138,16 @@ struct LiveRun {
   std::string input;
   std::string output;
   std::string robot;
+  std::filesystem::path cell;
   std::optional<Program> listen;
   std::optional<Program> watch;
-  LiveRun(std::string in, std::string out, bool with_listen = true, std::string robot_at = {})
-      : input(std::move(in)), output(std::move(out)), robot(std::move(robot_at)) {
+  LiveRun(std::string in, std::string out, bool with_listen = true, std::string robot_at = {}, std::filesystem::path cell_file = kCell)
+      : input(std::move(in)), output(std::move(out)), robot(std::move(robot_at)), cell(std::move(cell_file)) {
     if (with_listen) {
       listen.emplace(std::vector<std::string>{"listen", "--from", output}, dir / "listen.out", dir / "listen.err");
       EXPECT_TRUE(listen->wait_for("listening on"));
     }
-    std::vector<std::string> args{"watch", kCell.string(), "--input", input, "--output", output, "--events", (dir / "watch.events").string()};
+    std::vector<std::string> args{"watch", cell.string(), "--input", input, "--output", output, "--events", (dir / "watch.events").string()};
     if (!robot.empty() && robot != output) args.insert(args.end(), {"--output", robot});  // a DDS domain serves both
     watch.emplace(args, dir / "watch.out", dir / "watch.err");
     EXPECT_TRUE(watch->wait_for("watching")) << read_text(dir / "watch.err");
@@ -183,9 +190,9 @@ inline std::optional<double> first_collision_stop(const std::vector<Json>& event
   return std::nullopt;
 }
 
-// Frame by frame, the same verdict, reason and speed scale at the same time (the stamps pass
-// through the shared clock's seconds since 1970: equal to about 1e-7 s).
-inline void expect_same_verdicts(const std::vector<Json>& live, const std::vector<Json>& run) {
+// Frame by frame, the same verdict, reason and speed scale (to `speed_tolerance`) at the same time
+// (the stamps pass through the shared clock's seconds since 1970: equal to about 1e-7 s).
+inline void expect_same_verdicts(const std::vector<Json>& live, const std::vector<Json>& run, double speed_tolerance = 1e-6) {
   const std::vector<Json> a = frames_of(live);
   const std::vector<Json> b = frames_of(run);
   ASSERT_EQ(a.size(), b.size());
@@ -193,20 +200,36 @@ inline void expect_same_verdicts(const std::vector<Json>& live, const std::vecto
     ASSERT_NEAR(a[i]["t"].get<double>(), b[i]["t"].get<double>(), 1e-6) << i;
     EXPECT_EQ(a[i]["verdict"], b[i]["verdict"]) << "frame " << i << " at " << b[i]["t"];
     EXPECT_EQ(a[i]["reason"], b[i]["reason"]) << "frame " << i << " at " << b[i]["t"];
-    EXPECT_NEAR(a[i]["speed_scale"].get<double>(), b[i]["speed_scale"].get<double>(), 1e-6) << i;
+    EXPECT_NEAR(a[i]["speed_scale"].get<double>(), b[i]["speed_scale"].get<double>(), speed_tolerance) << i;
   }
 }
 
+// The last verdict listen heard: watch's own stop as it shut down (after every other verdict).
+inline void expect_the_last_verdict_is_watchs_stop(const std::string& heard) {
+  const std::size_t last = heard.rfind("verdict seq=");
+  ASSERT_NE(last, std::string::npos);
+  const std::string line = heard.substr(last, heard.find('\n', last) - last);
+  EXPECT_NE(line.find(" stop speed_scale=0.000 reason=\"no data\""), std::string::npos) << line;
+}
+
+// What a loopback run plays and how closely it must agree with `run`.
+struct PlayedScenario {
+  std::filesystem::path scenario = kCollision;
+  std::size_t frames = 150;
+  std::size_t robot_states = 150;
+  double speed_tolerance = 1e-6;
+};
+
 // play → watch → listen on the collision scenario: watch's verdicts are run's frame by frame
 // (run's closed loop when the played robot follows them, else its open loop), the first stop
-// within one camera period, and listen heard every one.
-inline void expect_the_verdicts_of_run(LiveRun& live) {
-  ASSERT_EQ(live.play(kCollision), 0) << read_text(live.dir / "play.err");
+// within one camera period, listen heard every one and, last, watch's stop at its shutdown.
+inline void expect_the_verdicts_of_run(LiveRun& live, const PlayedScenario& played = {}) {
+  ASSERT_EQ(live.play(played.scenario), 0) << read_text(live.dir / "play.err");
   live.stop_watch();
   live.stop_listen();
-  const std::vector<Json> run = run_events(kCollision, live.dir.path(), live.robot.empty() ? Loop::Open : Loop::Closed);
+  const std::vector<Json> run = run_events(played.scenario, live.dir.path(), live.robot.empty() ? Loop::Open : Loop::Closed);
   const std::vector<Json> watched = live.events();
-  expect_same_verdicts(watched, run);
+  expect_same_verdicts(watched, run, played.speed_tolerance);
   const auto live_stop = first_collision_stop(watched);
   const auto run_stop = first_collision_stop(run);
   ASSERT_TRUE(run_stop.has_value());
@@ -218,7 +241,130 @@ inline void expect_the_verdicts_of_run(LiveRun& live) {
   for (std::size_t at = heard.find("verdict seq="); at != std::string::npos; at = heard.find("verdict seq=", at + 1)) ++verdict_lines;
   EXPECT_GE(verdict_lines, frames_of(run).size());
   EXPECT_NE(heard.find("stop speed_scale=0.000 reason=\"collision predicted\""), std::string::npos);
-  EXPECT_NE(read_text(live.dir / "watch.out").find("150 frames, 150 robot states"), std::string::npos) << read_text(live.dir / "watch.out");
+  expect_the_last_verdict_is_watchs_stop(heard);
+  const std::string counts = std::to_string(played.frames) + " frames, " + std::to_string(played.robot_states) + " robot states";
+  EXPECT_NE(read_text(live.dir / "watch.out").find(counts), std::string::npos) << read_text(live.dir / "watch.out");
+}
+
+// The shared clock's time a few seconds ahead, for the --start-at of hosts that play parts of one
+// scenario together.
+inline std::string start_in(double seconds) {
+  const double at = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() + seconds;
+  std::ostringstream text;
+  text.precision(17);
+  text << at;
+  return text.str();
+}
+
+inline std::optional<double> last_frame_of(const std::vector<Json>& events, std::uint32_t camera) {
+  std::optional<double> last;
+  for (const Json& e : events)
+    if (e["kind"] == "frame" && e["camera"] == camera) last = e["t"].get<double>();
+  return last;
+}
+
+// Two cameras, `silent` falling silent part way (its host killed) while the other goes on: while
+// both sent, the verdicts are run's (both cameras) frame by frame; after, the other camera keeps
+// them going — no `no data` while it sends (and its frames are judged: the filter accepts them)
+// — and the collision is still found, with the robot stopped before the contact `run` (both
+// cameras) predicted at its first stop. Not within one camera period of run's first stop: with one
+// camera the estimate differs, and the first stop came up to four periods later in the runs
+// measured (docs/DESIGN.md, "Several cameras"); the offset is recorded as a property.
+inline void expect_the_other_camera_keeps_the_verdicts(const std::vector<Json>& watched, const std::vector<Json>& run, std::uint32_t silent,
+                                                       const Cell& cell, double speed_tolerance) {
+  const std::vector<Json> frames = frames_of(watched);
+  ASSERT_FALSE(frames.empty());
+  const std::optional<double> silent_from = last_frame_of(watched, silent);
+  ASSERT_TRUE(silent_from.has_value()) << "camera " << silent << " sent nothing";
+  const std::uint32_t other = 1 - silent;
+  const std::optional<double> end = last_frame_of(watched, other);
+  ASSERT_TRUE(end.has_value());
+  ASSERT_LT(*silent_from, *end - 1.0) << "camera " << silent << " did not fall silent well before the end";
+  // Both cameras: run's verdicts.
+  const std::vector<Json> both = frames_of(run);
+  std::size_t compared = 0;
+  for (std::size_t i = 0; i < frames.size() && i < both.size() && frames[i]["t"].get<double>() < *silent_from; ++i, ++compared) {
+    ASSERT_NEAR(frames[i]["t"].get<double>(), both[i]["t"].get<double>(), 1e-6) << i;
+    EXPECT_EQ(frames[i]["verdict"], both[i]["verdict"]) << "frame " << i << " at " << both[i]["t"];
+    EXPECT_EQ(frames[i]["reason"], both[i]["reason"]) << "frame " << i << " at " << both[i]["t"];
+    EXPECT_NEAR(frames[i]["speed_scale"].get<double>(), both[i]["speed_scale"].get<double>(), speed_tolerance) << i;
+  }
+  EXPECT_GT(compared, 10U);
+  // One camera: never blind while it sends.
+  const double first = frames.front()["t"].get<double>() + cell.monitor.stale_timeout_s;
+  std::size_t judged_alone = 0;
+  for (const Json& e : watched) {
+    const double t = e["t"].get<double>();
+    if (t <= first || t > *end) continue;
+    EXPECT_NE(e["reason"], "no data") << e["kind"] << " at " << t << " (camera " << silent << " silent from " << *silent_from << ")";
+    if (e["kind"] == "frame" && t > *silent_from && e["accepted"] == true) ++judged_alone;
+  }
+  EXPECT_GT(judged_alone, 10U);
+  const auto live_stop = first_collision_stop(watched);
+  std::optional<double> run_contact;
+  for (const Json& e : both)
+    if (!run_contact && e["verdict"] == "stop" && e["reason"] == "collision predicted") run_contact = e["collision"]["t"].get<double>();
+  ASSERT_TRUE(run_contact.has_value());
+  ASSERT_TRUE(live_stop.has_value());
+  EXPECT_LT(*live_stop, *run_contact) << "stopped at " << *live_stop << ", after the contact run predicted at " << *run_contact;
+  ::testing::Test::RecordProperty("first_stop_after_runs_s", std::to_string(*live_stop - *first_collision_stop(run)));
+}
+
+// A figure of a program's summary: the number after `label` (0 when absent).
+inline std::uint64_t figure_after(const std::string& text, const std::string& label) {
+  const std::size_t at = text.find(label);
+  return at == std::string::npos ? 0 : std::stoull(text.substr(at + label.size()));
+}
+
+// Camera 1 through the lossy relay: every frame the relay let through was judged, the ones it
+// dropped are missing; the frames that arrived have run's verdict and reason (run with camera 1
+// as late as the relay made it) but for at most a share kLossyMismatch (a lost frame leaves the
+// estimate a measurement short), the first stop is within one camera period of run's, and the
+// watchdog is never blind while both send.
+inline constexpr double kLossyMismatch = 0.05;
+inline void expect_right_through_a_lossy_link(const std::vector<Json>& watched, const std::vector<Json>& run, const std::string& relay,
+                                              const std::string& summary) {
+  const std::uint64_t dropped = figure_after(relay, "dropped ");
+  const std::uint64_t forwarded = figure_after(relay, "forwarded ");
+  EXPECT_EQ(figure_after(relay, "received "), 149U) << relay;
+  EXPECT_GT(dropped, 0U) << relay;  // 5 % of 149, seeded: some were lost
+  EXPECT_EQ(dropped + forwarded, 149U) << relay;
+  EXPECT_EQ(figure_after(summary, "camera 1: "), forwarded) << summary;
+  EXPECT_EQ(figure_after(summary, "camera 0: "), 150U) << summary;
+  std::map<std::pair<std::uint32_t, double>, const Json*> by_frame;  // (camera, t) → run's event
+  for (const Json& e : run)
+    if (e["kind"] == "frame") by_frame[{e["camera"].get<std::uint32_t>(), e["t"].get<double>()}] = &e;
+  std::size_t matched = 0, differ = 0;
+  for (const Json& e : frames_of(watched)) {
+    // The stamps pass through seconds since 1970 (about 1e-7 s off); frames are 9 ms apart.
+    const std::uint32_t camera = e["camera"].get<std::uint32_t>();
+    const double t = e["t"].get<double>();
+    const auto it = by_frame.lower_bound({camera, t - 1e-5});
+    if (it == by_frame.end() || it->first.first != camera || it->first.second > t + 1e-5) continue;
+    ++matched;
+    differ += (e["verdict"] != (*it->second)["verdict"] || e["reason"] != (*it->second)["reason"]) ? 1 : 0;
+  }
+  // Nearly every frame that arrived, at the time run judged it: one that the loaded machine held
+  // back past camera 0's next frame (8 ms of slack) is judged at that frame's cycle time, not
+  // found (3 and 9 of 288 in two runs).
+  EXPECT_GE(static_cast<double>(matched), (1.0 - kLossyMismatch) * static_cast<double>(150U + forwarded));
+  EXPECT_LE(static_cast<double>(differ), kLossyMismatch * static_cast<double>(matched)) << differ << " of " << matched << " differ";
+  ::testing::Test::RecordProperty("relay_dropped", std::to_string(dropped));
+  ::testing::Test::RecordProperty("frames_compared", std::to_string(matched));
+  ::testing::Test::RecordProperty("frames_differing", std::to_string(differ));
+  const auto live_stop = first_collision_stop(watched);
+  const auto run_stop = first_collision_stop(run);
+  ASSERT_TRUE(run_stop.has_value());
+  ASSERT_TRUE(live_stop.has_value());
+  EXPECT_LE(std::abs(*live_stop - *run_stop), 1.0 / 27.0) << "first stop " << *live_stop << " against run's " << *run_stop;
+  const double first = frames_of(watched).front()["t"].get<double>() + 0.2;
+  const double last = frames_of(watched).back()["t"].get<double>();
+  for (const Json& e : watched) {
+    const double t = e["t"].get<double>();
+    if (t > first && t <= last) {
+      EXPECT_NE(e["reason"], "no data") << e["kind"] << " at " << t;
+    }
+  }
 }
 
 // watch's events once the sender died: past the last frame's stale timeout never clear, and the

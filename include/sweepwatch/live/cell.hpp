@@ -35,6 +35,9 @@ struct CellCamera {
   std::uint32_t id = 0;
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();  ///< frames arrive in the camera's frame
   double rate_hz = 30.0;
+  /// Its tracker's position noise (`noise: {torso, limb, extremity}`, m at confidence 1): the
+  /// joint estimator's measurement noise for this camera (monitor.prediction: estimator).
+  CameraNoise noise{};
 };
 
 struct Cell {
@@ -47,6 +50,8 @@ struct Cell {
   TaskSchedule schedule;
   double schedule_end_s = 0.0;
   MonitorSettings monitor;
+  /// Several cameras are fused by the joint estimator (monitor.prediction: estimator, required
+  /// then; the estimator knows camera id k as its entry k, so ids are below kMaxCellCameras).
   std::vector<CellCamera> cameras;
   /// Where skeleton frames and joint states arrive: a UDP address or a DDS domain.
   LiveEndpoint input{LiveTransport::Udp, UdpEndpoint{0x7F000001, 7400}};
@@ -72,6 +77,14 @@ struct Cell {
 /// Reads a cell file. Throws InputError naming the file, line and field for anything missing or
 /// malformed (and for errors in the files it refers to).
 Cell load_cell(const std::filesystem::path& path);
+
+/// How far a robot accepted on its schedule may stand from its planned place: the largest
+/// displacement of a point of its links' centre lines (the capsules follow them rigidly) when every
+/// joint is off by the tolerance, at the corners of the ±tolerance cube, over `samples` random
+/// configurations (a fixed seed). Sampled, so a lower bound of the true largest; the live robot
+/// sweep is the plan's, and only `robot.margin` covers this (docs/DESIGN.md, "The robot's clock
+/// and place").
+[[nodiscard]] double sampled_tolerance_displacement_m(const RobotModel& robot, double tolerance_rad, int samples = 500);
 
 /// The robot's sweep over the cell's schedule (margin included, as a scenario's), through a
 /// cache file when `cache` is not empty (loaded when it matches, written when absent).
