@@ -61,6 +61,7 @@ sweepwatch_test(test_monitor
   monitor/monitor_test.cpp
   monitor/reaction_test.cpp
   monitor/closed_loop_test.cpp
+  monitor/obeying_robot_reach_test.cpp
   monitor/head_clearance_test.cpp
   monitor/estimator_monitor_test.cpp)
 target_compile_definitions(test_monitor PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

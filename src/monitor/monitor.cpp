@@ -223,13 +223,17 @@ double Monitor::robot_speed_at_full_scale() const noexcept {
 }
 
 // Closed loop: every schedule time the robot can reach from its observed state (without one, from
-// τ = t at any scale; a measured state whose scale is unknown, at any scale from its τ).
+// τ = t at any scale; a measured state whose scale is unknown, at any scale from its τ); one that
+// obeys the verdicts, under the commands the governor can still give.
 ScheduleReach Monitor::robot_reach(double t) const noexcept {
   const ScheduleClockLimits limits = robot_clock_limits(settings_.reaction);
   if (!have_robot_state_) return {limits, t, t, 0.0, 1.0};
   if (!robot_state_.speed_scale_known) return {limits, robot_state_.time_s, robot_state_.schedule_time_s, 0.0, 1.0};
   const double k = robot_state_.speed_scale, spread = robot_state_.speed_scale_spread;
-  return {limits, robot_state_.time_s, robot_state_.schedule_time_s, std::max(0.0, k - spread), std::min(1.0, k + spread)};
+  const double slowest = std::max(0.0, k - spread), fastest = std::min(1.0, k + spread);
+  if (settings_.robot_obeys_verdicts)
+    return {limits, robot_state_.time_s, robot_state_.schedule_time_s, slowest, fastest, governor_.ceiling(t)};
+  return {limits, robot_state_.time_s, robot_state_.schedule_time_s, slowest, fastest};
 }
 
 // Closed loop: the check found the earliest contact on the robot's schedule clock; the reaction

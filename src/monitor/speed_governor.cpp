@@ -31,4 +31,16 @@ double SpeedGovernor::update(double t, double demand, bool hazard) noexcept {
   return commanded_;
 }
 
+// Every update rises by at most ramp × (its time − the last update's), so from t on the commands
+// stay under commanded + ramp·(t − last_t) + ramp·(t' − t); a stop is held (0) while an update
+// finds commanded == 0 within resume_after_s of the last hazard, and a later hazard only holds longer.
+CommandCeiling SpeedGovernor::ceiling(double t) const noexcept {
+  CommandCeiling c;
+  if (std::isfinite(last_t_)) t = std::max(t, last_t_);
+  c.time_s = t;
+  c.scale = std::min(1.0, commanded_ + ramp_per_s_ * (std::isfinite(last_t_) ? t - last_t_ : 0.0));
+  if (commanded_ == 0.0) c.held_until_s = last_hazard_t_ + resume_after_s_;
+  return c;
+}
+
 }  // namespace sweepwatch

@@ -36,7 +36,10 @@ struct HeadCell {
   // Places the UR5 (all joints 0, its arm stretched out) so that its flange points from `side` at
   // the head, and slides it along that line until the ground truth measures `distance_m` between
   // the person and the robot; the body part nearest then is returned in `part`.
-  void place(Side side, double distance_m, BodyPart& part) {
+  void place(Side side, double distance_m, BodyPart& part) { place(side, side == Side::Front ? 0.0 : 0.08, distance_m, part); }
+
+  // The same with the aim `above_nose_m` above the nose along the head frame's up.
+  void place(Side side, double above_nose_m, double distance_m, BodyPart& part) {
     const TorsoFrame torso = torso_frame(person[Joint::Neck].position, person[Joint::RHip].position, person[Joint::LHip].position);
     const HeadFrame head = head_frame(person, torso, default_adult_profile().dimensions);
     const Eigen::Matrix3d axes = head.T.linear();
@@ -53,7 +56,7 @@ struct HeadCell {
     const Eigen::Vector3d flange = pose.body[tip.body] * tip.b;
     const double arm_yaw = std::atan2(flange.y(), flange.x());
     const double yaw = std::atan2(-flat.y(), -flat.x()) - arm_yaw;
-    const Eigen::Vector3d aim = person[Joint::Nose].position + (side == Side::Front ? 0.0 : 0.08) * axes.col(1);
+    const Eigen::Vector3d aim = person[Joint::Nose].position + above_nose_m * axes.col(1);
     const Eigen::Matrix3d turn = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const auto at = [&](double s) {
       ur.T_world_base.linear() = turn;
@@ -140,6 +143,43 @@ std::string side_name(const ::testing::TestParamInfo<Side>& i) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SidesAndFront, HeadClearance, ::testing::Values(Side::Right, Side::Left, Side::Front), side_name);
+
+// The safety side closer to the margin: a link 4 cm from the truth's head is found too, from
+// either side 8 cm above the nose and level with it, and from the front. The monitor reports
+// contact for its head's points up to the margin ± a voxel's half diagonal (0.87 cm) from a link,
+// so a monitor head that fell 2 cm short of the truth's where probed would miss it. Level with the
+// nose on the left the monitor's head does fall short (measured, session 9: found at 2.0 cm, not
+// from 2.5 cm on, 0.5 cm steps; on the right up to 5.0 cm): that probe holds the 2 cm it reaches,
+// so that it cannot get worse unseen; docs/DESIGN.md 6.2 states the shortfall.
+struct ShortfallProbe {
+  Side side;
+  double above_nose_m;
+  double distance_m;
+};
+
+class HeadShortfall : public ::testing::TestWithParam<ShortfallProbe> {};
+
+TEST_P(HeadShortfall, ALinkWithinTheMarginOfTheHeadIsFound) {
+  HeadCell cell;
+  BodyPart part = BodyPart::Torso;
+  cell.place(GetParam().side, GetParam().above_nose_m, GetParam().distance_m, part);
+  ASSERT_EQ(part, BodyPart::Head) << "the oracle: the head is what the link passes";
+  const MonitorEvent e = cell.watch();
+  ASSERT_TRUE(e.collision.collision) << "a link " << GetParam().distance_m << " m from the head is inside the 5 cm margin";
+  EXPECT_EQ(label_body_part(e.collision.human_label), BodyPart::Head);
+  EXPECT_EQ(e.verdict, Verdict::Stop);
+}
+
+std::string probe_name(const ::testing::TestParamInfo<ShortfallProbe>& i) {
+  const char* side = i.param.side == Side::Right ? "Right" : i.param.side == Side::Left ? "Left" : "Front";
+  return std::string(side) + (i.param.above_nose_m > 0.0 ? "AboveTheNose" : "AtNoseLevel");
+}
+
+INSTANTIATE_TEST_SUITE_P(SidesAndFront, HeadShortfall,
+                         ::testing::Values(ShortfallProbe{Side::Right, 0.08, 0.04}, ShortfallProbe{Side::Left, 0.08, 0.04},
+                                           ShortfallProbe{Side::Right, 0.0, 0.04}, ShortfallProbe{Side::Left, 0.0, 0.02},
+                                           ShortfallProbe{Side::Front, 0.0, 0.04}),
+                         probe_name);
 
 }  // namespace
 }  // namespace sweepwatch

@@ -87,6 +87,11 @@ struct MonitorSettings {
   /// the robot can reach then (`ScheduleReach`) and reports the contact on the wall clock. False:
   /// the robot runs its plan, schedule time = monitor time (open loop).
   bool closed_loop = false;
+  /// Closed loop only: the robot obeys every verdict's speed scale from the verdict's own time on
+  /// (the replay's simulated robot), so the reach holds only what it can still be told
+  /// (SpeedGovernor::ceiling: a slowed or held robot speeds up no sooner than a verdict may let
+  /// it). False (a measured robot, `watch`): it may be told anything.
+  bool robot_obeys_verdicts = false;
 };
 
 /// Milliseconds spent per submodule on one frame (the columns of Table II).

@@ -20,6 +20,10 @@ class SpeedGovernor {
   double update(double t, double demand, bool hazard) noexcept;
 
   [[nodiscard]] double commanded() const noexcept { return commanded_; }
+  /// The highest commands update() can return at t or later (a robot that obeys them can be told
+  /// no more; the closed loop's reach, docs/DESIGN.md 6.6): 0 until a held stop may end, otherwise
+  /// the present command plus the ramp since the last update, rising at the ramp after.
+  [[nodiscard]] CommandCeiling ceiling(double t) const noexcept;
   /// Whether the last update held a stop although its demand was higher (resume_after_s).
   [[nodiscard]] bool holding_stop() const noexcept { return holding_; }
   /// Whether the last update limited a rise (speed_ramp_up_per_s).

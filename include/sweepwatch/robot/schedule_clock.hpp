@@ -71,14 +71,30 @@ class ScheduleTimeline {
   std::vector<ScheduleClockSample> samples_;
 };
 
-/// Every schedule time the robot can reach from (t0, τ0, k) at wall time t, whatever it is told:
-/// from τ_min(t) (it decelerates at d from k_slowest and stays at rest) to τ_max(t) (it speeds
-/// up at r from k_fastest to 1 and stays there). Normally k_slowest = k_fastest = k, the present
-/// scale; a robot whose scale is not known takes [0, 1]. Before t0, τ(t) ∈ [τ0 − (t0 − t), τ0]
-/// (the robot never ran faster than its plan). docs/DESIGN.md 6.6 gives the equations.
+/// The highest commands a robot that obeys its monitor can still be given (the speed governor's
+/// promise, monitor/speed_governor.hpp; docs/DESIGN.md 6.6, "What the robot can be told"): none
+/// above 0 before `held_until_s` (a stop the governor holds); otherwise at most `scale` at
+/// `time_s`, and from then on at most `scale` + ramp_up_per_s × the time since.
+struct CommandCeiling {
+  double time_s = 0.0;
+  double scale = 1.0;
+  double held_until_s = -std::numeric_limits<double>::infinity();
+};
+
+/// Every schedule time the robot can reach from (t0, τ0, k) at wall time t: from τ_min(t) (it
+/// decelerates at d from k_slowest and stays at rest) to τ_max(t). Whatever it is told, τ_max
+/// speeds up at r from k_fastest to 1 and stays there. A robot that obeys its monitor can be told
+/// no more than the governor's CommandCeiling: its fastest scale then falls at d from k_fastest
+/// while above the ceiling (or the hold), and rises at r from where it meets it (from the hold's
+/// end). Normally k_slowest = k_fastest = k, the present scale; a robot whose scale is not known
+/// takes [0, 1]. Before t0, τ(t) ∈ [τ0 − (t0 − t), τ0] (the robot never ran faster than its
+/// plan). docs/DESIGN.md 6.6 gives the equations.
 class ScheduleReach {
  public:
   ScheduleReach(const ScheduleClockLimits& limits, double t0, double schedule_time0, double k_slowest, double k_fastest) noexcept;
+  /// A robot that obeys its monitor, whose next commands are at most `ceiling`.
+  ScheduleReach(const ScheduleClockLimits& limits, double t0, double schedule_time0, double k_slowest, double k_fastest,
+                const CommandCeiling& ceiling) noexcept;
 
   /// τ_min(t).
   [[nodiscard]] double earliest(double t) const noexcept;
@@ -101,8 +117,15 @@ class ScheduleReach {
   double d_, r_, t0_, tau0_, k_slow_, k_fast_;
   double stop_after_s_;   // k_slow / d: when the slowest robot is at rest
   double stop_tau_;       // τ0 + k_slow² / (2d): where it rests
-  double full_after_s_;   // (1 − k_fast) / r: when the fastest robot reaches scale 1
-  double full_tau_;       // τ0 + k_fast·s1 + r·s1²/2
+  // The fastest robot: falls at d from k_fast until fall_end_s_ (to k_low_), holds k_low_ until
+  // rise_from_s_, rises at r until full_after_s_, then keeps scale 1 (times after t0).
+  double fall_end_s_ = 0.0;
+  double rise_from_s_ = 0.0;
+  double k_low_;
+  double fall_tau_;       // τ_max at fall_end_s_
+  double rise_tau_;       // τ_max at rise_from_s_
+  double full_after_s_;
+  double full_tau_;       // τ_max at full_after_s_
 };
 
 }  // namespace sweepwatch
