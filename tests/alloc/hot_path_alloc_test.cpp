@@ -93,6 +93,7 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
       const bool fusing = mode == PredictionMode::Estimator;
       settings.estimator.cameras.assign(2, CameraNoise{});  // the estimator: two cameras, the second late at times
       settings.closed_loop = closed_loop;  // the robot follows the verdict: its schedule clock lags
+      settings.robot_obeys_verdicts = closed_loop;  // and it takes each command at once (the clock below)
       const RobotModel model = ur5();
       const TaskSchedule schedule{task};
       Monitor monitor(settings, robot, &model);  // with the robot's state: the reaction measures speed and separation
