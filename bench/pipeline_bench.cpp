@@ -391,17 +391,19 @@ BENCHMARK(BM_CostGrowth)
     ->Unit(benchmark::kMillisecond);
 
 // Offline: the robot sweep of the first 30 s of the real UR5 Movement_No1 at 10 mm (the issue's
-// "30 s task" memory target).
+// "30 s task" memory target), its tiles filled by `threads` workers (cores used: at most that).
 void BM_RobotSweepPrecompute(benchmark::State& state) {
   const RobotTask task = ur5_task_seconds(30.0);
   const RobotCapsules robot(ur5());
+  RobotSweepOptions options;
+  options.threads = static_cast<unsigned>(state.range(0));
   std::size_t bytes = 0, voxels = 0, intervals = 0;
   RobotSweepStats stats;
   Latency lat;
   for (auto _ : state) {
     SweptVolume v(kGrid, kRobotMergeGap);
     lat.start();
-    const SweepStatus swept = sweep_robot_task(robot, task, {}, v, &stats);
+    const SweepStatus swept = sweep_robot_task(robot, task, options, v, &stats);
     lat.stop();
     if (!ok_or_skip(state, swept, "robot sweep")) return;
     bytes = v.memory_bytes();
@@ -416,7 +418,7 @@ void BM_RobotSweepPrecompute(benchmark::State& state) {
   state.counters["ms_per_trajectory_s"] = state.counters["p50_us"] * 1e-3 / task.trajectory.duration();
   state.counters["MiB"] = static_cast<double>(bytes) / (1024.0 * 1024.0);
 }
-BENCHMARK(BM_RobotSweepPrecompute)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_RobotSweepPrecompute)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace sweepwatch::bench

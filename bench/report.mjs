@@ -108,9 +108,10 @@ out.push(table(['grid', 'horizon (frames)', 'people', 'voxels per person (check-
 })));
 
 // Robot precompute
-const pre = get('BM_RobotSweepPrecompute/iterations:3');
+const pre1 = get('BM_RobotSweepPrecompute/threads:1/iterations:3');
+const pre = get('BM_RobotSweepPrecompute/threads:2/iterations:3');
 out.push(`\n### Robot precompute (\`RobotSweepPrecompute\`: the first ${pre.trajectory_s.toFixed(1)} s of Movement_No1 at 10 mm)\n`);
-out.push(`${pre.ms_per_trajectory_s.toFixed(1)} ms per second of trajectory (p50 ${us(pre.p50_us)} in all), ${pre.MiB.toFixed(1)} MiB.`);
+out.push(`Two workers (both cores): ${pre.ms_per_trajectory_s.toFixed(1)} ms per second of trajectory (p50 ${us(pre.p50_us)} in all); one: ${pre1.ms_per_trajectory_s.toFixed(1)} ms (${ratio(pre1.p50_us, pre.p50_us)}); ${pre.MiB.toFixed(1)} MiB.`);
 
 // Viewer
 out.push('\n### The monitor with the viewer serving (`MonitorWithViewer`: `task2-hammering-in-front-collision` at 4× its pace, the loads interleaved over three rounds)\n');
@@ -138,7 +139,7 @@ out.push(table(['target', 'measured', ''], [
   ['four people at 10 mm, p99 ≤ 2 ms', us(four.p99_us), met(four.p99_us <= 2000)],
   ['check ≥ 20× faster than the FCL route (mean; p50)', `${fclRatio.toFixed(1)}× ; ${ratio(fcl.p50_us, sw.p50_us)}`, met(fclRatio >= 20)],
   ['check ≥ 5× faster than the nanoflann route (mean; p50)', `${kdRatio.toFixed(1)}× ; ${ratio(kd.p50_us, sw.p50_us)}`, met(kdRatio >= 5)],
-  ['robot precompute ≤ 20 ms per second of trajectory', `${pre.ms_per_trajectory_s.toFixed(1)} ms`, met(pre.ms_per_trajectory_s <= 20)],
+  ['robot precompute ≤ 20 ms per second of trajectory (2 cores)', `${pre.ms_per_trajectory_s.toFixed(1)} ms`, met(pre.ms_per_trajectory_s <= 20)],
   [`robot sweep of a 30 s task at 10 mm ≤ 64 MiB`, `${pre.MiB.toFixed(1)} MiB (${pre.trajectory_s.toFixed(1)} s)`, met(pre.MiB <= 64)],
 ]));
 

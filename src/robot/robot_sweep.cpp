@@ -58,12 +58,12 @@ double robot_displacement(const RobotCapsules& robot, const RobotPose& from, con
 int first_centre_at_or_above(double x, double h) noexcept { return static_cast<int>(std::ceil(x / h - 0.5)); }
 int last_centre_at_or_below(double x, double h) noexcept { return static_cast<int>(std::floor(x / h - 0.5)); }
 
-// Calls visit(i, j, k) once for every voxel of the box [clip_lo, clip_hi] (indices at grid
-// spacing h) whose centre lies within `radius` of the segment [a, b] (world). A capsule is convex,
-// so each row of voxel centres along x meets it in one run: the union of the row's runs through
-// its cylinder and its two end spheres, each in closed form.
+// Calls visit(i0, i1, j, k) once for every row of voxels (i0..i1, j, k) of the box [clip_lo,
+// clip_hi] (indices at grid spacing h) whose centres lie within `radius` of the segment [a, b]
+// (world). A capsule is convex, so each row of voxel centres along x meets it in one run: the
+// union of the row's runs through its cylinder and its two end spheres, each in closed form.
 template <typename Visit>
-void for_each_voxel_in_capsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, double h,
+void for_each_row_in_capsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, double h,
                                const Eigen::Vector3i& clip_lo, const Eigen::Vector3i& clip_hi, Visit&& visit) {
   const Eigen::Vector3d lo = a.cwiseMin(b) - Eigen::Vector3d::Constant(radius);
   const Eigen::Vector3d hi = a.cwiseMax(b) + Eigen::Vector3d::Constant(radius);
@@ -120,7 +120,7 @@ void for_each_voxel_in_capsule(const Eigen::Vector3d& a, const Eigen::Vector3d& 
         }
       }
       if (!(x0 <= x1)) continue;
-      for (int i = first(x0, clip_lo.x()); i <= last(x1, clip_hi.x()); ++i) visit(i, j, k);
+      if (const int i0 = first(x0, clip_lo.x()), i1 = last(x1, clip_hi.x()); i0 <= i1) visit(i0, i1, j, k);
     }
   }
 }
@@ -218,6 +218,7 @@ SweepStatus sweep_robot_task(const RobotCapsules& robot, const RobotTask& task, 
       for (int x = box_lo.x(); x <= box_hi.x(); x += kTileVoxels) tiles.emplace_back(x, y, z);
   struct Filled {
     std::vector<std::pair<VoxelKey, OccupancyInterval>> intervals;
+    std::size_t voxels = 0;
     bool ok = true;
   };
   std::vector<Filled> filled(tiles.size());
@@ -235,10 +236,11 @@ SweepStatus sweep_robot_task(const RobotCapsules& robot, const RobotTask& task, 
       }
       for (const Placed& p : placed) {
         if ((p.hi.array() < lo.array()).any() || (p.lo.array() > hi.array()).any()) continue;
-        for_each_voxel_in_capsule(p.a, p.b, p.radius, h, lo, hi, [&](int i, int j, int k) {
-          tile.add_interval(pack_voxel(i, j, k), {p.t_begin, p.t_end, p.label});
+        for_each_row_in_capsule(p.a, p.b, p.radius, h, lo, hi, [&](int i0, int i1, int j, int k) {
+          tile.add_row({i0, j, k}, i1 - i0 + 1, {p.t_begin, p.t_end, p.label});
         });
       }
+      filled[ti].voxels = tile.voxel_count();
       filled[ti].intervals.reserve(tile.interval_count());
       tile.for_each_voxel([&](VoxelKey key, std::uint32_t head) {
         for (std::uint32_t n = head; n != SweptVolume::kNone; n = tile.node(n).next) filled[ti].intervals.emplace_back(key, tile.node(n).interval);
@@ -270,13 +272,26 @@ SweepStatus sweep_robot_task(const RobotCapsules& robot, const RobotTask& task, 
   for (std::thread& t : helpers) t.join();
   if (failure) std::rethrow_exception(failure);
   // Room for every voxel and interval first: the tiles are disjoint, so their voxels add up, and
-  // the hash table does not grow (rehashing all it holds) while it is filled.
-  std::size_t intervals = 0;
-  for (const Filled& f : filled) intervals += f.intervals.size();
-  out.reserve(out.voxel_count() + intervals, out.node_count() + intervals);
+  // the hash table does not grow (rehashing all it holds) while it is filled, nor need shrinking
+  // after. A tile's lists are merged already (no two of a voxel's intervals meet), so into an
+  // empty volume they are appended as they are: what merging them would give, node for node;
+  // into one that holds other tasks, merged.
+  std::size_t voxels = 0, intervals = 0;
+  for (const Filled& f : filled) {
+    voxels += f.voxels;
+    intervals += f.intervals.size();
+  }
+  const bool was_empty = out.empty();
+  out.reserve(out.voxel_count() + voxels, out.node_count() + intervals);
   for (Filled& f : filled) {
     if (!f.ok) return SweepStatus::PatchTooLarge;
-    for (const auto& [key, interval] : f.intervals) out.add_interval(key, interval);
+    for (const auto& [key, interval] : f.intervals) {
+      if (was_empty) {
+        out.append_interval(key, interval);
+      } else {
+        out.add_interval(key, interval);
+      }
+    }
     f.intervals = {};  // released tile by tile
   }
   out.shrink_to_fit();

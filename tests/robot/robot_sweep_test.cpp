@@ -199,9 +199,13 @@ TEST(RobotSweep, RealTrajectoryTimesAreOnTheMonitorsClock) {
 }
 
 TEST(RobotSweep, TheTileWorkersGiveTheOneThreadVolumeIntervalForInterval) {
-  // At 5 mm the real task's box spans several 128-voxel tiles; one, two and five workers.
+  // At 5 mm the real task's box spans several 128-voxel tiles; one, two and five workers. Their
+  // caches are the same file, byte for byte (the volume's voxels in the same order too).
   const double h = 0.005;
   const RobotTask task = test::movement_no1(0.0, 3.0);
+  const RobotSweepKey key = robot_sweep_key(ur5(), task, h, 0.1);
+  test::TempDir dir;
+  std::vector<std::string> caches;
   std::vector<std::vector<std::pair<VoxelKey, OccupancyInterval>>> volumes;
   for (const unsigned threads : {1U, 2U, 5U}) {
     SweptVolume v(h, 0.1);
@@ -211,6 +215,8 @@ TEST(RobotSweep, TheTileWorkersGiveTheOneThreadVolumeIntervalForInterval) {
     Eigen::Vector3i lo, hi;
     ASSERT_TRUE(v.bounds(lo, hi));
     ASSERT_GT((hi - lo).maxCoeff(), 128) << "one tile: nothing to share among workers";
+    save_robot_sweep(dir / "s.bin", key, v);
+    caches.push_back(test::read_file(dir / "s.bin"));
     auto& listed = volumes.emplace_back();
     v.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
       for (std::uint32_t n = head; n != SweptVolume::kNone; n = v.node(n).next) listed.emplace_back(k, v.node(n).interval);
@@ -220,6 +226,8 @@ TEST(RobotSweep, TheTileWorkersGiveTheOneThreadVolumeIntervalForInterval) {
     });
   }
   ASSERT_GT(volumes[0].size(), 10000U);
+  ASSERT_GT(caches[0].size(), volumes[0].size() * sizeof(OccupancyInterval));
+  for (std::size_t w = 1; w < caches.size(); ++w) EXPECT_TRUE(caches[w] == caches[0]) << "the cache of worker count " << w << " differs";
   for (std::size_t w = 1; w < volumes.size(); ++w) {
     ASSERT_EQ(volumes[w].size(), volumes[0].size());
     for (std::size_t i = 0; i < volumes[0].size(); ++i) {
@@ -229,6 +237,45 @@ TEST(RobotSweep, TheTileWorkersGiveTheOneThreadVolumeIntervalForInterval) {
       ASSERT_EQ(volumes[w][i].second.label, volumes[0][i].second.label) << i;
     }
   }
+}
+
+TEST(RobotSweep, ATaskSweptIntoAnEmptyVolumeIsTheOneMergedIntoAFilledOne) {
+  // Into an empty volume the tiles' lists are appended as they are; into one holding another
+  // task's intervals they are merged. Where the other task left nothing, both give the same
+  // intervals (merging the appended lists again changes none of them).
+  const double h = 0.01;
+  const RobotTask task = test::movement_no1(0.0, 4.0);
+  SweptVolume alone(h, 0.1), after(h, 0.1);
+  const VoxelKey far = pack_voxel(5000, 5000, 5000);
+  after.add_interval(far, {-7.0, -6.0, 0});
+  ASSERT_EQ(sweep_robot_task(RobotCapsules(ur5()), task, {}, alone), SweepStatus::Ok);
+  ASSERT_EQ(sweep_robot_task(RobotCapsules(ur5()), task, {}, after), SweepStatus::Ok);
+  const auto listed = [](const SweptVolume& v, VoxelKey skip) {
+    std::vector<std::tuple<VoxelKey, double, double, std::uint32_t>> out;
+    v.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+      if (k == skip) return;
+      for (std::uint32_t n = head; n != SweptVolume::kNone; n = v.node(n).next)
+        out.emplace_back(k, v.node(n).interval.t_begin, v.node(n).interval.t_end, v.node(n).interval.label);
+    });
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const auto a = listed(alone, far), b = listed(after, far);
+  ASSERT_GT(a.size(), 10000U);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(after.interval_count(), alone.interval_count() + 1);
+  // No two intervals of a voxel meet (within the merge gap): the appended lists are merged ones.
+  std::size_t multi = 0;
+  alone.for_each_voxel([&](VoxelKey, std::uint32_t head) {
+    for (std::uint32_t m = head; m != SweptVolume::kNone; m = alone.node(m).next)
+      for (std::uint32_t n = alone.node(m).next; n != SweptVolume::kNone; n = alone.node(n).next) {
+        ++multi;
+        const OccupancyInterval& x = alone.node(m).interval;
+        const OccupancyInterval& y = alone.node(n).interval;
+        EXPECT_TRUE(x.t_begin > y.t_end + 0.1 || y.t_begin > x.t_end + 0.1);
+      }
+  });
+  EXPECT_GT(multi, 0U) << "no voxel with two intervals: the test would not see a merge";
 }
 
 TEST(RobotSweepCache, RoundTripAndRefusals) {

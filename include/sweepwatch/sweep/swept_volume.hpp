@@ -130,6 +130,10 @@ class SweptVolume {
                 double max_stretch_s, PathSpans spans = PathSpans{}, const StayFilter* stays = nullptr) noexcept;
   /// Adds an interval to a voxel directly (tests, other producers), merging like add().
   void add_interval(VoxelKey key, const OccupancyInterval& interval) noexcept;
+  /// add_interval() for each of the `count` voxels first, first + x̂, …, in that order (a row of a
+  /// robot capsule's voxels): the same volume, with one dense-box test per row when the row lies
+  /// in the box.
+  void add_row(const Eigen::Vector3i& first, int count, const OccupancyInterval& interval) noexcept;
   /// Appends an interval to a voxel's list as it is, without merging (restoring a saved volume).
   void append_interval(VoxelKey key, const OccupancyInterval& interval);
 
@@ -186,6 +190,8 @@ class SweptVolume {
   void merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept;
   void add_voxel(const Eigen::Vector3i& v, const OccupancyInterval& iv) noexcept;
   void merge_dense(std::size_t cell, const Eigen::Vector3i& v, const OccupancyInterval& iv, bool merge) noexcept;
+  /// merge_dense() without the volume's time range, which the caller keeps.
+  void merge_dense_cell(std::size_t cell, const Eigen::Vector3i& v, const OccupancyInterval& iv, bool merge) noexcept;
   /// Merges iv into the list starting at head (or prepends it); returns the node that holds it.
   std::uint32_t merge_list(std::uint32_t& head, const OccupancyInterval& iv) noexcept;
   void grow_bounds(const Eigen::Vector3i& v) noexcept;
