@@ -32,9 +32,10 @@ constexpr double kMaxVoxelsPerCapsule = 16777216.0;  // 2^24
 // Poses one step between two waypoints may be divided into (a wild waypoint would otherwise
 // cost unbounded time).
 constexpr double kMaxPartsPerStep = 65536.0;
-// Edge of the cubic tiles the task's box is filled in, voxels: 128³ cells of the dense index,
-// 16 MiB, whatever the grid.
-constexpr int kTileVoxels = 128;
+// Edge of the cubic tiles the task's box is filled in, voxels: 64³ cells of the dense index,
+// 2 MiB, whatever the grid (tiles of 128³, 16 MiB, took a third more CPU time single-threaded:
+// BENCHMARKS.md, "Robot precompute").
+constexpr int kTileVoxels = 64;
 constexpr std::size_t kMaxWorkers = 8;  // threads filling tiles (at most one per core)
 
 // How far any point of capsule c moves from pose `from` to pose `to`: a body point x moves by

@@ -203,20 +203,6 @@ void SweptVolume::add_interval(VoxelKey key, const OccupancyInterval& iv) noexce
   merge_into(key, iv);
 }
 
-void SweptVolume::add_row(const Eigen::Vector3i& first, int count, const OccupancyInterval& iv) noexcept {
-  if (count <= 0) return;
-  const Eigen::Vector3i last(first.x() + count - 1, first.y(), first.z());
-  const std::size_t c0 = dense_index(first);
-  if (c0 == kOutside || dense_index(last) == kOutside) {
-    for (Eigen::Vector3i v = first; v.x() <= last.x(); ++v.x()) add_interval(pack_voxel(v.x(), v.y(), v.z()), iv);
-    return;
-  }
-  t_min_ = std::min(t_min_, iv.t_begin);
-  t_max_ = std::max(t_max_, iv.t_end);
-  Eigen::Vector3i v = first;
-  for (int n = 0; n < count; ++n, ++v.x()) merge_dense_cell(c0 + static_cast<std::size_t>(n), v, iv, true);  // x is the box's fastest axis
-}
-
 void SweptVolume::append_interval(VoxelKey key, const OccupancyInterval& iv) {
   const Eigen::Vector3i v = unpack_voxel(key);
   if (const std::size_t c = dense_index(v); c != kOutside) {
@@ -280,13 +266,7 @@ std::uint32_t SweptVolume::merge_list(std::uint32_t& head, const OccupancyInterv
   return hit;
 }
 
-void SweptVolume::merge_dense(std::size_t c, const Eigen::Vector3i& v, const OccupancyInterval& iv, bool merge) noexcept {
-  t_min_ = std::min(t_min_, iv.t_begin);
-  t_max_ = std::max(t_max_, iv.t_end);
-  merge_dense_cell(c, v, iv, merge);
-}
-
-void SweptVolume::merge_dense_cell(std::size_t c, const Eigen::Vector3i& v, const OccupancyInterval& iv, bool merge) noexcept {
+inline void SweptVolume::merge_dense_cell(std::size_t c, const Eigen::Vector3i& v, const OccupancyInterval& iv, bool merge) noexcept {
   DenseCell& cell = dense_[c];
   if (cell.stamp != generation_) {
     cell.stamp = generation_;
@@ -312,6 +292,26 @@ void SweptVolume::merge_dense_cell(std::size_t c, const Eigen::Vector3i& v, cons
     ++intervals_;
     head = static_cast<std::uint32_t>(nodes_.size() - 1);
   }
+}
+
+void SweptVolume::merge_dense(std::size_t c, const Eigen::Vector3i& v, const OccupancyInterval& iv, bool merge) noexcept {
+  t_min_ = std::min(t_min_, iv.t_begin);
+  t_max_ = std::max(t_max_, iv.t_end);
+  merge_dense_cell(c, v, iv, merge);
+}
+
+void SweptVolume::add_row(const Eigen::Vector3i& first, int count, const OccupancyInterval& iv) noexcept {
+  if (count <= 0) return;
+  const Eigen::Vector3i last(first.x() + count - 1, first.y(), first.z());
+  const std::size_t c0 = dense_index(first);
+  if (c0 == kOutside || dense_index(last) == kOutside) {
+    for (Eigen::Vector3i v = first; v.x() <= last.x(); ++v.x()) add_interval(pack_voxel(v.x(), v.y(), v.z()), iv);
+    return;
+  }
+  t_min_ = std::min(t_min_, iv.t_begin);
+  t_max_ = std::max(t_max_, iv.t_end);
+  Eigen::Vector3i v = first;
+  for (int n = 0; n < count; ++n, ++v.x()) merge_dense_cell(c0 + static_cast<std::size_t>(n), v, iv, true);  // x is the box's fastest axis
 }
 
 void SweptVolume::merge_into(VoxelKey key, const OccupancyInterval& iv) noexcept {

@@ -199,7 +199,7 @@ TEST(RobotSweep, RealTrajectoryTimesAreOnTheMonitorsClock) {
 }
 
 TEST(RobotSweep, TheTileWorkersGiveTheOneThreadVolumeIntervalForInterval) {
-  // At 5 mm the real task's box spans several 128-voxel tiles; one, two and five workers. Their
+  // At 5 mm the real task's box spans several 64-voxel tiles; one, two and five workers. Their
   // caches are the same file, byte for byte (the volume's voxels in the same order too).
   const double h = 0.005;
   const RobotTask task = test::movement_no1(0.0, 3.0);
@@ -214,7 +214,7 @@ TEST(RobotSweep, TheTileWorkersGiveTheOneThreadVolumeIntervalForInterval) {
     ASSERT_EQ(sweep_robot_task(RobotCapsules(ur5()), task, o, v), SweepStatus::Ok);
     Eigen::Vector3i lo, hi;
     ASSERT_TRUE(v.bounds(lo, hi));
-    ASSERT_GT((hi - lo).maxCoeff(), 128) << "one tile: nothing to share among workers";
+    ASSERT_GT((hi - lo).maxCoeff(), 64) << "one tile: nothing to share among workers";
     save_robot_sweep(dir / "s.bin", key, v);
     caches.push_back(test::read_file(dir / "s.bin"));
     auto& listed = volumes.emplace_back();

@@ -217,6 +217,72 @@ TEST(CheckDrivenSweep, AnswersTheCheckAsTheFullSweepDoesNearTheMovingArm) {
   EXPECT_GT(skipped_some, trials / 6);  // the broad phase did refuse patches
 }
 
+// Whether every interval of `part` lies within one of `whole`'s at the same voxel.
+bool pieces_of(const SweptVolume& part, const SweptVolume& whole) {
+  bool inside = true;
+  part.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+    for (std::uint32_t n = head; n != SweptVolume::kNone && inside; n = part.node(n).next) {
+      const OccupancyInterval& p = part.node(n).interval;
+      bool found = false;
+      for (std::uint32_t m = whole.first(k); m != SweptVolume::kNone && !found; m = whole.node(m).next)
+        found = whole.node(m).interval.t_begin <= p.t_begin && p.t_end <= whole.node(m).interval.t_end;
+      inside = found;
+    }
+  });
+  return inside;
+}
+
+TEST(CheckDrivenSweep, ItsIntervalsArePiecesOfTheFullSweepsAndAnswerAsThemWithAMarginAndTolerance) {
+  // Random loops swept over half a second near the real UR5's moving links, with a 3 cm margin and
+  // a 0.05 s tolerance and without: every interval of the check-driven volume (the broad phase's
+  // tiles and spans, the narrow phase's stays) lies within one of the full sweep's, and the check
+  // answers as on the full sweep (contact, time, voxel, link, colliding voxels; brute force on
+  // every fourth trial).
+  const Fixture& f = fixture();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> when(0.2, 5.3), jitter(-0.2, 0.2), step(-0.3, 0.3);
+  std::uniform_int_distribution<int> link(1, 5);
+  const int trials = test::scaled(32, 12);
+  for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.03, 0.05}}) {
+    CollisionChecker checker(kGrid, o);
+    checker.prepare(f.robot);
+    int contacts = 0, fewer = 0;
+    for (int trial = 0; trial < trials; ++trial) {
+      const double t0 = when(rng);
+      RobotPose pose;
+      forward_kinematics(f.model, f.task.trajectory.at(f.task.trajectory.start() + t0), pose);
+      const auto body = static_cast<std::size_t>(link(rng));
+      const Eigen::Vector3d near = pose.body[body] * f.model.link_paths[body].back() + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
+      CurveSet from = random_loop(rng, near, 100);
+      CurveSet to = from;
+      const Eigen::Vector3d move(step(rng), step(rng), step(rng));
+      for (Eigen::Vector3d& p : to.points) p += move;
+      SweptVolume full(kGrid), culled(kGrid);
+      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, full), SweepStatus::Ok);
+      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, culled, &checker), SweepStatus::Ok);
+      ASSERT_TRUE(pieces_of(culled, full)) << "trial " << trial << ", margin " << o.safety_margin_m;
+      if (culled.samples() < full.samples()) ++fewer;
+      CollisionResult want, got;
+      if (trial % 4 == 0) {
+        want = test::brute_force(full, f.robot, o);
+      } else {
+        ASSERT_EQ(checker.check(full, f.robot, want), CheckStatus::Ok);
+      }
+      ASSERT_EQ(checker.check(culled, f.robot, got), CheckStatus::Ok);
+      ASSERT_EQ(got.collision, want.collision) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_EQ(got.colliding_voxels, want.colliding_voxels) << "trial " << trial << ", margin " << o.safety_margin_m;
+      if (!want.collision) continue;
+      ++contacts;
+      ASSERT_EQ(got.time, want.time) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_EQ(got.human_voxel, want.human_voxel) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_EQ(got.robot_label, want.robot_label) << "trial " << trial << ", margin " << o.safety_margin_m;
+    }
+    EXPECT_GT(contacts, trials / 6) << "margin " << o.safety_margin_m;
+    EXPECT_LT(contacts, trials) << "margin " << o.safety_margin_m;
+    EXPECT_GT(fewer, trials / 6) << "the check-driven sweep did leave stays out";
+  }
+}
+
 TEST(CheckDrivenSweep, WithoutAPreparedRobotEverythingIsKept) {
   const CollisionChecker checker(kGrid, {});
   EXPECT_TRUE(checker.keep({Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0.0, 1.0}));
