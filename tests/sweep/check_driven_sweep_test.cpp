@@ -161,6 +161,29 @@ CurveSet random_loop(std::mt19937& rng, const Eigen::Vector3d& c, std::uint32_t 
   return s;
 }
 
+// A random loop's half-second window near the moving arm: at a random time of the task, around
+// a link's end (jittered up to `jitter_m` per axis), moving up to 0.3 m per axis.
+struct LoopWindow {
+  CurveSet from, to;
+  double t0 = 0.0;
+};
+LoopWindow random_window_near_the_arm(std::mt19937& rng, double jitter_m) {
+  const Fixture& f = fixture();
+  std::uniform_real_distribution<double> when(0.2, 5.3), jitter(-jitter_m, jitter_m), step(-0.3, 0.3);
+  std::uniform_int_distribution<int> link(1, 5);
+  LoopWindow w;
+  w.t0 = when(rng);
+  RobotPose pose;
+  forward_kinematics(f.model, f.task.trajectory.at(f.task.trajectory.start() + w.t0), pose);
+  const auto body = static_cast<std::size_t>(link(rng));
+  const Eigen::Vector3d near = pose.body[body] * f.model.link_paths[body].back() + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
+  w.from = random_loop(rng, near, 100);
+  w.to = w.from;
+  const Eigen::Vector3d move(step(rng), step(rng), step(rng));
+  for (Eigen::Vector3d& p : w.to.points) p += move;
+  return w;
+}
+
 TEST(CheckDrivenSweep, AnswersTheCheckAsTheFullSweepDoesNearTheMovingArm) {
   // Random loops swept over half a second near the real UR5's moving links: through the broad
   // phase and without it, the checks agree on contact, time, voxel, robot link and the set of
@@ -171,20 +194,10 @@ TEST(CheckDrivenSweep, AnswersTheCheckAsTheFullSweepDoesNearTheMovingArm) {
   CollisionChecker checker(kGrid, o);
   checker.prepare(f.robot);
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> when(0.2, 5.3), jitter(-0.25, 0.25), step(-0.3, 0.3);
-  std::uniform_int_distribution<int> link(1, 5);
   int contacts = 0, skipped_some = 0;
   const int trials = test::scaled(60, 18);
   for (int trial = 0; trial < trials; ++trial) {
-    const double t0 = when(rng);
-    RobotPose pose;
-    forward_kinematics(f.model, f.task.trajectory.at(f.task.trajectory.start() + t0), pose);
-    const auto body = static_cast<std::size_t>(link(rng));
-    const Eigen::Vector3d near = pose.body[body] * f.model.link_paths[body].back() + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
-    CurveSet from = random_loop(rng, near, 100);
-    CurveSet to = from;
-    const Eigen::Vector3d move(step(rng), step(rng), step(rng));
-    for (Eigen::Vector3d& p : to.points) p += move;
+    const auto [from, to, t0] = random_window_near_the_arm(rng, 0.25);
     SweptVolume full(kGrid), culled(kGrid);
     ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, full), SweepStatus::Ok);
     ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, culled, &checker), SweepStatus::Ok);
@@ -240,23 +253,13 @@ TEST(CheckDrivenSweep, ItsIntervalsArePiecesOfTheFullSweepsAndAnswerAsThemWithAM
   // every fourth trial).
   const Fixture& f = fixture();
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> when(0.2, 5.3), jitter(-0.2, 0.2), step(-0.3, 0.3);
-  std::uniform_int_distribution<int> link(1, 5);
   const int trials = test::scaled(32, 12);
   for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.03, 0.05}}) {
     CollisionChecker checker(kGrid, o);
     checker.prepare(f.robot);
     int contacts = 0, fewer = 0;
     for (int trial = 0; trial < trials; ++trial) {
-      const double t0 = when(rng);
-      RobotPose pose;
-      forward_kinematics(f.model, f.task.trajectory.at(f.task.trajectory.start() + t0), pose);
-      const auto body = static_cast<std::size_t>(link(rng));
-      const Eigen::Vector3d near = pose.body[body] * f.model.link_paths[body].back() + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
-      CurveSet from = random_loop(rng, near, 100);
-      CurveSet to = from;
-      const Eigen::Vector3d move(step(rng), step(rng), step(rng));
-      for (Eigen::Vector3d& p : to.points) p += move;
+      const auto [from, to, t0] = random_window_near_the_arm(rng, 0.2);
       SweptVolume full(kGrid), culled(kGrid);
       ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, full), SweepStatus::Ok);
       ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, culled, &checker), SweepStatus::Ok);
