@@ -161,6 +161,29 @@ CurveSet random_loop(std::mt19937& rng, const Eigen::Vector3d& c, std::uint32_t 
   return s;
 }
 
+// A random loop's half-second window near the moving arm: at a random time of the task, around
+// a link's end (jittered up to `jitter_m` per axis), moving up to 0.3 m per axis.
+struct LoopWindow {
+  CurveSet from, to;
+  double t0 = 0.0;
+};
+LoopWindow random_window_near_the_arm(std::mt19937& rng, double jitter_m) {
+  const Fixture& f = fixture();
+  std::uniform_real_distribution<double> when(0.2, 5.3), jitter(-jitter_m, jitter_m), step(-0.3, 0.3);
+  std::uniform_int_distribution<int> link(1, 5);
+  LoopWindow w;
+  w.t0 = when(rng);
+  RobotPose pose;
+  forward_kinematics(f.model, f.task.trajectory.at(f.task.trajectory.start() + w.t0), pose);
+  const auto body = static_cast<std::size_t>(link(rng));
+  const Eigen::Vector3d near = pose.body[body] * f.model.link_paths[body].back() + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
+  w.from = random_loop(rng, near, 100);
+  w.to = w.from;
+  const Eigen::Vector3d move(step(rng), step(rng), step(rng));
+  for (Eigen::Vector3d& p : w.to.points) p += move;
+  return w;
+}
+
 TEST(CheckDrivenSweep, AnswersTheCheckAsTheFullSweepDoesNearTheMovingArm) {
   // Random loops swept over half a second near the real UR5's moving links: through the broad
   // phase and without it, the checks agree on contact, time, voxel, robot link and the set of
@@ -171,20 +194,10 @@ TEST(CheckDrivenSweep, AnswersTheCheckAsTheFullSweepDoesNearTheMovingArm) {
   CollisionChecker checker(kGrid, o);
   checker.prepare(f.robot);
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> when(0.2, 5.3), jitter(-0.25, 0.25), step(-0.3, 0.3);
-  std::uniform_int_distribution<int> link(1, 5);
   int contacts = 0, skipped_some = 0;
   const int trials = test::scaled(60, 18);
   for (int trial = 0; trial < trials; ++trial) {
-    const double t0 = when(rng);
-    RobotPose pose;
-    forward_kinematics(f.model, f.task.trajectory.at(f.task.trajectory.start() + t0), pose);
-    const auto body = static_cast<std::size_t>(link(rng));
-    const Eigen::Vector3d near = pose.body[body] * f.model.link_paths[body].back() + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
-    CurveSet from = random_loop(rng, near, 100);
-    CurveSet to = from;
-    const Eigen::Vector3d move(step(rng), step(rng), step(rng));
-    for (Eigen::Vector3d& p : to.points) p += move;
+    const auto [from, to, t0] = random_window_near_the_arm(rng, 0.25);
     SweptVolume full(kGrid), culled(kGrid);
     ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, full), SweepStatus::Ok);
     ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, culled, &checker), SweepStatus::Ok);
@@ -215,6 +228,62 @@ TEST(CheckDrivenSweep, AnswersTheCheckAsTheFullSweepDoesNearTheMovingArm) {
   EXPECT_GT(contacts, trials / 6);
   EXPECT_LT(contacts, trials * 11 / 12);
   EXPECT_GT(skipped_some, trials / 6);  // the broad phase did refuse patches
+}
+
+// Whether every interval of `part` lies within one of `whole`'s at the same voxel.
+bool pieces_of(const SweptVolume& part, const SweptVolume& whole) {
+  bool inside = true;
+  part.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+    for (std::uint32_t n = head; n != SweptVolume::kNone && inside; n = part.node(n).next) {
+      const OccupancyInterval& p = part.node(n).interval;
+      bool found = false;
+      for (std::uint32_t m = whole.first(k); m != SweptVolume::kNone && !found; m = whole.node(m).next)
+        found = whole.node(m).interval.t_begin <= p.t_begin && p.t_end <= whole.node(m).interval.t_end;
+      inside = found;
+    }
+  });
+  return inside;
+}
+
+TEST(CheckDrivenSweep, ItsIntervalsArePiecesOfTheFullSweepsAndAnswerAsThemWithAMarginAndTolerance) {
+  // Random loops swept over half a second near the real UR5's moving links, with a 3 cm margin and
+  // a 0.05 s tolerance and without: every interval of the check-driven volume (the broad phase's
+  // tiles and spans, the narrow phase's stays) lies within one of the full sweep's, and the check
+  // answers as on the full sweep (contact, time, voxel, link, colliding voxels; brute force on
+  // every fourth trial).
+  const Fixture& f = fixture();
+  std::mt19937 rng(11);
+  const int trials = test::scaled(32, 12);
+  for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.03, 0.05}}) {
+    CollisionChecker checker(kGrid, o);
+    checker.prepare(f.robot);
+    int contacts = 0, fewer = 0;
+    for (int trial = 0; trial < trials; ++trial) {
+      const auto [from, to, t0] = random_window_near_the_arm(rng, 0.2);
+      SweptVolume full(kGrid), culled(kGrid);
+      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, full), SweepStatus::Ok);
+      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, culled, &checker), SweepStatus::Ok);
+      ASSERT_TRUE(pieces_of(culled, full)) << "trial " << trial << ", margin " << o.safety_margin_m;
+      if (culled.samples() < full.samples()) ++fewer;
+      CollisionResult want, got;
+      if (trial % 4 == 0) {
+        want = test::brute_force(full, f.robot, o);
+      } else {
+        ASSERT_EQ(checker.check(full, f.robot, want), CheckStatus::Ok);
+      }
+      ASSERT_EQ(checker.check(culled, f.robot, got), CheckStatus::Ok);
+      ASSERT_EQ(got.collision, want.collision) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_EQ(got.colliding_voxels, want.colliding_voxels) << "trial " << trial << ", margin " << o.safety_margin_m;
+      if (!want.collision) continue;
+      ++contacts;
+      ASSERT_EQ(got.time, want.time) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_EQ(got.human_voxel, want.human_voxel) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_EQ(got.robot_label, want.robot_label) << "trial " << trial << ", margin " << o.safety_margin_m;
+    }
+    EXPECT_GT(contacts, trials / 6) << "margin " << o.safety_margin_m;
+    EXPECT_LT(contacts, trials) << "margin " << o.safety_margin_m;
+    EXPECT_GT(fewer, trials / 6) << "the check-driven sweep did leave stays out";
+  }
 }
 
 TEST(CheckDrivenSweep, WithoutAPreparedRobotEverythingIsKept) {
