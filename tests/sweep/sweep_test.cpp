@@ -30,7 +30,9 @@ TEST(Sweep, PatchPointsAreLessThanASpacingApartAtEveryInstantWithExactEnds) {
         const double s = double(is) / (g.n_s - 1);
         const Eigen::Vector3d p = (1 - v) * g.point(is, false) + v * g.point(is, true);
         ASSERT_TRUE(p.isApprox(bilinear(a0, b0, a1, b1, s, v), 1e-12) || p.isZero(1e-12));
-        if (is > 0) ASSERT_LT((p - ((1 - v) * g.point(is - 1, false) + v * g.point(is - 1, true))).norm(), h);
+        if (is > 0) {
+          ASSERT_LT((p - ((1 - v) * g.point(is - 1, false) + v * g.point(is - 1, true))).norm(), h);
+        }
       }
     EXPECT_EQ(g.point(0, false), a0);
     EXPECT_EQ(g.point(g.n_s - 1, false), b0);
@@ -136,8 +138,12 @@ TEST(SweptVolume, APathWithSpansAddsTheFullTracesStaysThatReachAKeptSpanBitForBi
         near = near || (w1 > lo - 1e-6 * spans.count && w0 < hi + 1e-6 * spans.count);
       }
       const std::uint32_t got = part.first(key);
-      if (inside) ASSERT_NE(got, SweptVolume::kNone) << "trial " << trial;
-      if (!near) ASSERT_EQ(got, SweptVolume::kNone) << "trial " << trial;
+      if (inside) {
+        ASSERT_NE(got, SweptVolume::kNone) << "trial " << trial;
+      }
+      if (!near) {
+        ASSERT_EQ(got, SweptVolume::kNone) << "trial " << trial;
+      }
       const Eigen::Vector3i v = unpack_voxel(key);
       if (got != SweptVolume::kNone) {
         ++reached;
@@ -152,7 +158,9 @@ TEST(SweptVolume, APathWithSpansAddsTheFullTracesStaysThatReachAKeptSpanBitForBi
         ASSERT_EQ(it->second.second, want.t_end + slack);
         const std::uint32_t f = filtered.first(key);
         ASSERT_EQ(f != SweptVolume::kNone, v.x() % 2 == 0) << "trial " << trial;
-        if (f != SweptVolume::kNone) ASSERT_EQ(filtered.node(f).interval.t_begin, want.t_begin);
+        if (f != SweptVolume::kNone) {
+          ASSERT_EQ(filtered.node(f).interval.t_begin, want.t_begin);
+        }
         dropped += f == SweptVolume::kNone ? 1 : 0;
       } else {
         ASSERT_EQ(filtered.first(key), SweptVolume::kNone);
