@@ -30,6 +30,7 @@ struct Args {
   std::string report;       // HTML run report to write
   bool realtime = false;
   bool open_loop = false;   // the robot runs its plan instead of following the monitor
+  bool measured_robot = false;  // closed loop: checked against any command, as watch checks a measured robot
   ViewerArgs viewer;
 };
 
@@ -44,6 +45,7 @@ int run_scenario(const Args& a) {
   ReplayOptions o;
   o.realtime = a.realtime;
   o.closed_loop = !a.open_loop;
+  o.robot_obeys_verdicts = !a.measured_robot;
   if (a.events == "-") {
     o.events = &std::cout;
   } else if (!a.events.empty()) {
@@ -93,6 +95,8 @@ Command add_run_command(CLI::App& program) {
   cmd->add_option("--timing", a->timing_csv, "write per-frame milliseconds per submodule (CSV)");
   cmd->add_flag("--realtime", a->realtime, "feed frames at their recorded times instead of as fast as possible");
   cmd->add_flag("--open-loop", a->open_loop, "the simulated robot runs its plan whatever the monitor says (default: it follows the speed scale)");
+  cmd->add_flag("--measured-robot", a->measured_robot,
+                "closed loop: the monitor checks the robot against any command, as watch does a measured robot (default: it knows the robot obeys at once)");
   cmd->add_option("--robot-sweep", a->robot_sweep, "robot sweep cache: loaded when it matches the scenario, written when absent, refused otherwise");
   cmd->add_option("--report", a->report, "write a self-contained HTML report of the run (3D view along time, plots)");
   add_viewer_options(*cmd, a->viewer);

@@ -1,13 +1,13 @@
 sweepwatch_cell: 1
 name: task3-two-cameras-cell
 description: >
-  The live cell of scenarios/task3-stays-in-the-way-two-cameras.yaml: the robot, base, margin,
+  The live cell of scenarios/cells/task3-stays-in-the-way-two-cameras.yaml: the robot, base, margin,
   schedule and monitor settings of task3-stays-in-the-way.cell.yaml, and two cameras whose frames
   the joint estimator fuses, each at its own timestamp (their frames arrive in world
   coordinates: what `sweepwatch play` sends; their noise is the tracker simulator's, as the
   scenario's). When one camera falls silent the other keeps the verdicts going; when both do,
   `no data` within the stale timeout.
-  `sweepwatch play ../task3-stays-in-the-way-two-cameras.yaml --to udp://127.0.0.1:7400` drives it.
+  `sweepwatch play task3-stays-in-the-way-two-cameras.yaml --to udp://127.0.0.1:7400` drives it.
 robot:
   model: ur5
   base: {xyz: [0.0, 0.0, 0.8], yaw_deg: 0}

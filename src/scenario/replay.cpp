@@ -138,7 +138,7 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
   // its intrusion term (reaction.hpp).
   MonitorSettings settings = scenario.monitor;
   settings.closed_loop = o.closed_loop;
-  settings.robot_obeys_verdicts = o.closed_loop;  // the simulated robot below takes each command at once
+  settings.robot_obeys_verdicts = o.closed_loop && o.robot_obeys_verdicts;  // the simulated robot below takes each command at once
   Monitor monitor(settings, robot, &scenario.robot);
   ReplaySummary sum;
   sum.scenario = scenario.name;

@@ -120,7 +120,7 @@ TEST(Cell, BadCellFilesNameFileLineAndField) {
 
 TEST(Cell, TheTwoCameraCellIsItsScenariosCamerasFusedByTheEstimator) {
   const Cell c = load_cell(kRepo / "scenarios/cells/task3-two-cameras.cell.yaml");
-  const Scenario s = load_scenario(kRepo / "scenarios/task3-stays-in-the-way-two-cameras.yaml");
+  const Scenario s = load_scenario(kRepo / "scenarios/cells/task3-stays-in-the-way-two-cameras.yaml");
   ASSERT_EQ(c.cameras.size(), 2U);
   ASSERT_EQ(s.cameras.size(), 2U);
   EXPECT_EQ(c.monitor.prediction.mode, PredictionMode::Estimator);

@@ -97,8 +97,9 @@ TEST(LiveLoopback, ADelayedAndLossyCameraLinkKeepsTheVerdictsRight) {
   live.stop_watch();
   // The oracle's scenario: camera 1 20 ms late (its data path made absolute: the copy lives elsewhere).
   std::string text = read_text(kTwoCameras);
-  for (std::size_t at = text.find("../data/"); at != std::string::npos; at = text.find("../data/", at))
-    text.replace(at, 8, (kRepo / "data").string() + "/");
+  const std::string data = "../../data/";
+  for (std::size_t at = text.find(data); at != std::string::npos; at = text.find(data, at))
+    text.replace(at, data.size(), (kRepo / "data").string() + "/");
   const std::string camera1 = "start_offset: 0.009, seed: 2}";
   const std::size_t at = text.find(camera1);
   ASSERT_NE(at, std::string::npos);

@@ -38,7 +38,7 @@ inline const std::filesystem::path kCell = kRepo / "scenarios/cells/task3-stays-
 inline const std::filesystem::path kCollision = kRepo / "scenarios/task3-stays-in-the-way-collision.yaml";
 inline const std::filesystem::path kClear = kRepo / "scenarios/task3-walks-out-of-the-way-clear.yaml";
 inline const std::filesystem::path kTwoCameraCell = kRepo / "scenarios/cells/task3-two-cameras.cell.yaml";
-inline const std::filesystem::path kTwoCameras = kRepo / "scenarios/task3-stays-in-the-way-two-cameras.yaml";
+inline const std::filesystem::path kTwoCameras = kRepo / "scenarios/cells/task3-stays-in-the-way-two-cameras.yaml";
 inline constexpr double kProcessLimit_s = 120.0;
 
 using Json = nlohmann::json;
@@ -178,7 +178,8 @@ enum class Loop { Open, Closed };
 // the verdicts as run's simulated robot does.
 inline std::vector<Json> run_events(const std::filesystem::path& scenario, const std::filesystem::path& dir, Loop loop = Loop::Open) {
   std::vector<std::string> args{"run", scenario.string(), "--events", (dir / "run.events").string()};
-  if (loop == Loop::Open) args.push_back("--open-loop");
+  // The closed loop as watch runs it: the robot, measured, is checked against any command.
+  args.push_back(loop == Loop::Open ? "--open-loop" : "--measured-robot");
   Program run(args, dir / "run.out", dir / "run.err");
   EXPECT_EQ(run.wait(), 0);
   return read_events(dir / "run.events");

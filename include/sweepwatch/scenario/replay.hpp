@@ -75,6 +75,11 @@ struct ReplayOptions {
   /// and the monitor is given its actual state and told so (MonitorSettings::closed_loop). False:
   /// it runs its plan whatever the monitor says (open loop).
   bool closed_loop = false;
+  /// Closed loop: the monitor knows that the simulated robot takes each command at once, so it is
+  /// reached only under the commands the governor can still give (MonitorSettings::
+  /// robot_obeys_verdicts). False: it is checked against any command, as `watch` checks a measured
+  /// robot (`run --measured-robot`: the verdicts of `watch` with `play --robot-follows`).
+  bool robot_obeys_verdicts = true;
   std::ostream* events = nullptr;      ///< JSON Lines events (README.md "Events")
   std::ostream* timing_csv = nullptr;  ///< per-frame milliseconds per submodule
   /// Called for every event (after it is written), e.g. for progress, a viewer or to save a sweep.

@@ -5,9 +5,9 @@ description: >
   b, each with the tracker simulator's noise, dropouts and occlusion by the arm), fused by the
   joint estimator. Camera 1 captures 9 ms (a quarter period) after camera 0, so their frames
   alternate, and still do when camera 1's arrive 20 ms late (the lossy-link test).
-  The scenario of the live cell scenarios/cells/task3-two-cameras.cell.yaml.
+  The scenario of the live cell task3-two-cameras.cell.yaml beside it.
 human:
-  source: ../data/mocap/cmu/79_13.bvh
+  source: ../../data/mocap/cmu/79_13.bvh
   placement: {xyz: [-1.03, 0.35, 0.0], yaw_deg: 90}
   camera_rate: 27
   cameras:
@@ -19,7 +19,7 @@ robot:
   margin: 0.05
   tasks:
     - name: task
-      trajectory: ../data/robot/ur5_recorded/Movement_No2/log_q_actual.csv
+      trajectory: ../../data/robot/ur5_recorded/Movement_No2/log_q_actual.csv
       clip: [6.0, 12.0]
 monitor:
   grid: 0.01
