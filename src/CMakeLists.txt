@@ -47,6 +47,7 @@ add_library(sweepwatch_core
   prediction/joint_estimator.cpp
   prediction/uncertainty_margin.cpp
   monitor/monitor.cpp
+  monitor/people_monitor.cpp
   monitor/reaction.cpp
   monitor/separation.cpp
   monitor/speed_governor.cpp

@@ -86,7 +86,8 @@ sweepwatch_test(test_scenario
   scenario/golden_events_test.cpp
   scenario/check_driven_events_test.cpp
   scenario/format_event_test.cpp
-  scenario/setting_ranges_test.cpp)
+  scenario/setting_ranges_test.cpp
+  scenario/people_scenario_test.cpp)
 target_link_libraries(test_scenario PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_scenario PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_sim
@@ -102,7 +103,8 @@ target_compile_definitions(test_eval PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SO
 sweepwatch_test(test_alloc
   alloc/counting_new.cpp
   alloc/hot_path_alloc_test.cpp
-  alloc/estimator_alloc_test.cpp)
+  alloc/estimator_alloc_test.cpp
+  alloc/people_alloc_test.cpp)
 target_compile_definitions(test_alloc PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(SWEEPWATCH_BUILD_VIEWER)
   target_sources(test_alloc PRIVATE alloc/live_feed_alloc_test.cpp)

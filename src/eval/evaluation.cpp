@@ -178,9 +178,14 @@ TruthBodyModel scenario_truth_model(const Scenario& s) {
 }
 
 GroundTruth scenario_ground_truth(const Scenario& s, double step_s, const ScheduleTimeline* actual) {
-  if (scenario_truth_model(s) == TruthBodyModel::WholeBody)
-    return whole_body_ground_truth(s.human_hierarchy, s.robot, s.schedule, s.t_begin, s.t_end, step_s, {}, &s.human, actual);
-  return ground_truth(s.human, s.robot, s.schedule, s.t_begin, s.t_end, step_s, {}, actual);
+  std::vector<GroundTruth> each;
+  for (std::size_t p = 0; p < s.person_count(); ++p) {
+    const HierarchyMotion& body = s.person_hierarchy(p);
+    each.push_back(body.frame_count() > 0
+                       ? whole_body_ground_truth(body, s.robot, s.schedule, s.t_begin, s.t_end, step_s, {}, &s.person_motion(p), actual)
+                       : ground_truth(s.person_motion(p), s.robot, s.schedule, s.t_begin, s.t_end, step_s, {}, actual));
+  }
+  return each.size() == 1 ? std::move(each.front()) : combined_ground_truth(each);
 }
 
 namespace {
@@ -199,9 +204,15 @@ struct SeenEvent {
 RunMetrics evaluate_run(const Scenario& s, const GroundTruth& plan_truth, const SweptVolume& robot, const ReplayOptions& options) {
   std::vector<SeenEvent> seen;
   ReplayOptions o = options;
-  o.on_event = [&](const MonitorEvent& e, const Monitor& monitor, const SkeletonFrame* input) {
-    if (options.on_event) options.on_event(e, monitor, input);
-    seen.push_back({e.time, e.verdict, e.reason, e.window_end_s - e.window_begin_s, e.speed_scale});
+  // The cell's verdicts (with several people the most severe), each with its deciding person's window.
+  o.on_cell_event = [&](const CellEvent& c, const PeopleMonitor& people) {
+    if (options.on_cell_event) options.on_cell_event(c, people);
+    double window_s = 0.0;
+    if (c.person != Association::kNone) {
+      const MonitorEvent& e = people.person(static_cast<std::size_t>(c.person)).last_event();
+      window_s = e.window_end_s - e.window_begin_s;
+    }
+    seen.push_back({c.time, c.verdict, c.reason, window_s, c.speed_scale});
   };
   const ReplaySummary r = replay(s, robot, o);
   RunMetrics m;

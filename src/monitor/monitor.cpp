@@ -507,6 +507,7 @@ const char* to_string(VerdictReason r) noexcept {
     case VerdictReason::Resuming: return "resuming";
     case VerdictReason::NoRobotState: return "no robot state";
     case VerdictReason::RobotOffSchedule: return "robot off schedule";
+    case VerdictReason::TooManyPeople: return "too many people";
   }
   return "unknown";
 }

@@ -53,13 +53,14 @@ SweptVolume slice_in_time(const SweptVolume& volume, double t0, double t1) {
   return out;
 }
 
-std::string format_event(const MonitorEvent& e) {
+std::string format_event(const MonitorEvent& e, std::int32_t person) {
   // Keys in this order; a NaN or infinite number is written as null.
   nlohmann::ordered_json j;
   j["seq"] = e.sequence;
   j["t"] = e.time;
   j["kind"] = e.has_frame ? "frame" : "tick";
   j["camera"] = e.camera_id;
+  if (person != Association::kNone) j["person"] = person;
   j["verdict"] = to_string(e.verdict);
   j["speed_scale"] = e.speed_scale;
   j["reason"] = to_string(e.reason);
@@ -106,6 +107,21 @@ std::string format_event(const MonitorEvent& e) {
   return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
+std::string format_cell_event(const CellEvent& c) {
+  nlohmann::ordered_json j;
+  j["seq"] = c.sequence;
+  j["t"] = c.time;
+  j["kind"] = "cell";
+  j["verdict"] = to_string(c.verdict);
+  j["speed_scale"] = c.speed_scale;
+  j["reason"] = to_string(c.reason);
+  j["person"] = c.person == Association::kNone ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(c.person);
+  j["people"] = c.people;
+  j["overflow"] = c.overflow;
+  j["unassociable"] = c.unassociable;
+  return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
 namespace {
 
 // What reaches the monitor, in order of arrival: every camera's deliveries (human.cameras), or the
@@ -138,7 +154,8 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
   // its intrusion term (reaction.hpp).
   MonitorSettings settings = scenario.monitor;
   settings.closed_loop = o.closed_loop;
-  Monitor monitor(settings, robot, &scenario.robot);
+  PeopleMonitor people(scenario.people, settings, robot, &scenario.robot);
+  const bool several = people.max_people() > 1;
   ReplaySummary sum;
   sum.scenario = scenario.name;
   // Open loop the robot runs its plan: its state is the schedule's at the monitor's time. Closed
@@ -158,30 +175,48 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
   if (o.timing_csv != nullptr) *o.timing_csv << "seq,t,filter_repair_ms,curves_ms,sweep_ms,check_ms,total_ms\n";
   const auto wall0 = std::chrono::steady_clock::now();
   const double t0 = deliveries.front().arrival_s;
-  auto emit = [&](const MonitorEvent& e, const SkeletonFrame* input) {
+  // One person's event: written (with its person when several are watched) and handed on.
+  auto emit_person = [&](const MonitorEvent& e, std::size_t person, const SkeletonFrame* input) {
+    if (o.events != nullptr) *o.events << format_event(e, several ? static_cast<std::int32_t>(person) : Association::kNone) << '\n';
+    if (o.on_event) o.on_event(e, people.person(person), input);
+  };
+  // The cell's verdict after a cycle: what the robot is commanded, and what the summary counts.
+  auto emit_cell = [&](const CellEvent& c) {
     if (o.closed_loop) {
-      commanded = e.speed_scale;
+      commanded = c.speed_scale;
       sum.robot_clock.record(clock, commanded);
     }
     ++sum.events;
-    if (e.verdict == Verdict::Stop) {
+    if (c.verdict == Verdict::Stop) {
       ++sum.stops;
-      if (e.reason == VerdictReason::CollisionPredicted && !sum.first_stop_s) {
-        sum.first_stop_s = e.time;
-        sum.first_predicted_contact_s = e.collision.time;
+      if (c.reason == VerdictReason::CollisionPredicted && !sum.first_stop_s) {
+        sum.first_stop_s = c.time;
+        sum.first_predicted_contact_s = people.person(static_cast<std::size_t>(c.person)).last_event().collision.time;
       }
-      if (e.reason == VerdictReason::NoData && !sum.first_no_data_stop_s) sum.first_no_data_stop_s = e.time;
+      if (c.reason == VerdictReason::NoData && !sum.first_no_data_stop_s) sum.first_no_data_stop_s = c.time;
     }
-    if (e.verdict == Verdict::Slow) {
+    if (c.verdict == Verdict::Slow) {
       ++sum.slows;
-      if (!sum.first_slow_s) sum.first_slow_s = e.time;
+      if (!sum.first_slow_s) sum.first_slow_s = c.time;
     }
-    if (o.events != nullptr) *o.events << format_event(e) << '\n';
-    if (o.on_event) o.on_event(e, monitor, input);
+    if (several && o.events != nullptr) *o.events << format_cell_event(c) << '\n';
+    if (o.on_cell_event) o.on_cell_event(c, people);
   };
   double last_time = -std::numeric_limits<double>::infinity();
-  for (const CameraDelivery& delivery : deliveries) {
+  // One camera frame's skeletons go in together (several people: the association's cost matrix
+  // spans them); one person: each frame alone, as it arrives.
+  std::vector<SkeletonFrame> batch;
+  batch.reserve(kMaxSkeletonsPerFrame);
+  for (std::size_t d = 0; d < deliveries.size();) {
+    const CameraDelivery& delivery = deliveries[d];
     const SkeletonFrame& f = delivery.frame;
+    batch.clear();
+    std::size_t next = d;
+    while (next < deliveries.size() && (next == d || several) && deliveries[next].frame.camera_id == f.camera_id &&
+           deliveries[next].frame.timestamp == f.timestamp && deliveries[next].arrival_s == delivery.arrival_s) {
+      batch.push_back(deliveries[next].frame);
+      ++next;
+    }
     // Clock ticks across a gap in the data, one camera period apart: tick k at last + k·period,
     // a fresh product each time, so the clock advances by construction; the span bound above
     // caps their number. A late camera's frame (captured before the newest) brings none.
@@ -189,32 +224,46 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
       for (std::uint64_t k = 1;; ++k) {
         const double tick = last_time + static_cast<double>(k) * period;
         if (!(tick < f.timestamp - 0.5 * period && tick > last_time)) break;
-        monitor.observe_robot(robot_at(tick));
-        emit(monitor.tick(tick), nullptr);
+        people.observe_robot(robot_at(tick));
+        const CellEvent& c = people.tick(tick);
+        for (std::size_t p = 0; p < people.max_people(); ++p)
+          if (people.expected(p)) emit_person(people.person(p).last_event(), p, nullptr);
+        emit_cell(c);
       }
     if (o.realtime) std::this_thread::sleep_until(wall0 + std::chrono::duration<double>(delivery.arrival_s - t0));
     const double now = std::max(last_time, f.timestamp);  // the monitor's cycle time (monitor.hpp)
-    monitor.observe_robot(robot_at(now));
-    const MonitorEvent& e = monitor.process(f);
+    people.observe_robot(robot_at(now));
+    const CellEvent& c = people.process(batch);
     last_time = now;
-    ++sum.frames;
-    if (e.frame_accepted) {
-      ++sum.frames_accepted;
-      sum.joints_repaired += e.clean.repair.joints_repaired;
-      filter_repair.push_back(e.timing.filter_repair_ms);
-      curves.push_back(e.timing.curves_ms);
-      sweep.push_back(e.timing.sweep_ms);
-      check.push_back(e.timing.check_ms);
-      total.push_back(e.timing.total_ms);
-    } else if (e.reason == VerdictReason::TimeNotIncreasing) {
-      ++sum.rejected_by_reason["frame time not increasing"];
-    } else {
-      ++sum.rejected_by_reason[rejection_reason(e.clean)];
+    const std::span<const Association> associated = people.associations();
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      ++sum.frames;
+      const Association a = i < associated.size() ? associated[i] : Association{.overflow = true};
+      if (a.person == Association::kNone) {
+        ++sum.rejected_by_reason[a.unassociable ? "no neck or hips to associate" : "too many people"];
+        continue;
+      }
+      const MonitorEvent& e = people.person(static_cast<std::size_t>(a.person)).last_event();
+      if (e.frame_accepted) {
+        ++sum.frames_accepted;
+        sum.joints_repaired += e.clean.repair.joints_repaired;
+        filter_repair.push_back(e.timing.filter_repair_ms);
+        curves.push_back(e.timing.curves_ms);
+        sweep.push_back(e.timing.sweep_ms);
+        check.push_back(e.timing.check_ms);
+        total.push_back(e.timing.total_ms);
+      } else if (e.reason == VerdictReason::TimeNotIncreasing) {
+        ++sum.rejected_by_reason["frame time not increasing"];
+      } else {
+        ++sum.rejected_by_reason[rejection_reason(e.clean)];
+      }
+      if (o.timing_csv != nullptr)
+        *o.timing_csv << e.sequence << ',' << e.time << ',' << e.timing.filter_repair_ms << ',' << e.timing.curves_ms << ','
+                      << e.timing.sweep_ms << ',' << e.timing.check_ms << ',' << e.timing.total_ms << '\n';
+      emit_person(e, static_cast<std::size_t>(a.person), &batch[i]);
     }
-    if (o.timing_csv != nullptr)
-      *o.timing_csv << e.sequence << ',' << e.time << ',' << e.timing.filter_repair_ms << ',' << e.timing.curves_ms << ','
-                    << e.timing.sweep_ms << ',' << e.timing.check_ms << ',' << e.timing.total_ms << '\n';
-    emit(e, &f);
+    emit_cell(c);
+    d = next;
   }
   TimingSummary& t = sum.timing;
   t.filter_repair = timing_stats(filter_repair);

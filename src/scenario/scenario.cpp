@@ -70,6 +70,81 @@ void simulate_scenario_cameras(Scenario& s) {
   s.tracker_stats = s.camera_stats.front();
 }
 
+// One person's source, placement, clip and start time (`human` or an entry of `humans`, at `path`).
+ScenarioPerson read_person(const Yaml& y, const YAML::Node& h, const std::string& path) {
+  const std::string& file = y.file();
+  SourceOptions so;
+  if (h["rate"]) so.rate_hz = y.number_in(h, "rate", path + ".rate", 30.0, kSourceRateRange);
+  so.T_world_source = detail::read_placement(y, h, "placement", path + ".placement");
+  HierarchyMotion hierarchy;
+  Recording rec = read_source(y.relative_path(y.require(h, "source", path + ".source"), path + ".source"), so, &hierarchy);
+  const double first = rec.frames.front().timestamp;
+  double clip0 = first;
+  double clip1 = rec.frames.back().timestamp;
+  if (h["clip"]) {
+    const std::vector<double> c = y.numbers(h["clip"], path + ".clip", 2);
+    clip0 = first + c[0];
+    clip1 = first + c[1];
+    if (!(clip1 > clip0)) throw InputError(file, Yaml::line(h["clip"]), path + ".clip", "end must be after start");
+  }
+  const double start = y.number_in(h, "start_time", path + ".start_time", 0.0, kScenarioTimeRange);
+  ScenarioPerson p;
+  p.human.source = rec.source;
+  p.human.format = rec.format;
+  p.human.nominal_rate_hz = rec.nominal_rate_hz;
+  // The hierarchy (BVH: one frame per frame read) keeps its points and exactly the frames kept,
+  // at their times.
+  const bool has_hierarchy = hierarchy.frame_count() > 0;
+  p.hierarchy.names = hierarchy.names;
+  p.hierarchy.parents = hierarchy.parents;
+  p.hierarchy.coco_points = hierarchy.coco_points;
+  for (std::size_t i = 0; i < rec.frames.size(); ++i) {
+    SkeletonFrame f = rec.frames[i];
+    if (f.timestamp < clip0 - 1e-9 || f.timestamp > clip1 + 1e-9) continue;
+    f.timestamp = start + (f.timestamp - clip0);
+    p.human.frames.push_back(f);
+    if (has_hierarchy) p.hierarchy.add_frame(f.timestamp, hierarchy.frame(i));
+  }
+  if (p.human.frames.size() < 2) throw InputError(file, Yaml::line(h), path + ".clip", "fewer than two frames");
+  if (const double span = p.human.frames.back().timestamp - p.human.frames.front().timestamp; !(span <= kMaxScenarioSpan_s))
+    throw InputError(file, Yaml::line(h), path + ".clip",
+                     "spans " + std::to_string(span) + " s; a scenario spans at most " + std::to_string(kMaxScenarioSpan_s) + " s");
+  return p;
+}
+
+// Every person's motion, person 0 first.
+std::vector<Recording> people_motions(const Scenario& s) {
+  std::vector<Recording> out;
+  out.reserve(s.person_count());
+  for (std::size_t i = 0; i < s.person_count(); ++i) out.push_back(s.person_motion(i));
+  return out;
+}
+
+// Several people: what the cameras (s.cameras, or the one tracker, or clean frames at the camera
+// rate) deliver of every person, each frame with its camera's track id for that person; s.camera
+// is the first person's frames of camera 0.
+void simulate_scenario_people(Scenario& s) {
+  const std::vector<Recording> people = people_motions(s);
+  if (!s.cameras.empty() || s.tracker) {
+    const std::vector<TrackerModel> cameras = s.cameras.empty() ? std::vector<TrackerModel>{*s.tracker} : s.cameras;
+    s.camera_deliveries = simulate_cameras_for_people(people, s.robot, s.schedule, cameras, &s.camera_stats);
+    s.tracker_stats = s.camera_stats.front();
+  } else {
+    s.camera_deliveries.clear();
+    for (std::size_t p = 0; p < people.size(); ++p)
+      for (SkeletonFrame f : at_camera_rate(people[p], s.camera_rate_hz).frames) {
+        f.person_id = simulated_track_id(p, people.size(), 0);
+        s.camera_deliveries.push_back({f.timestamp, f});
+      }
+    order_by_arrival(s.camera_deliveries);
+  }
+  const std::uint32_t first = simulated_track_id(0, people.size(), 0);
+  s.camera.frames.clear();
+  for (const CameraDelivery& d : s.camera_deliveries)
+    if (d.frame.camera_id == 0 && d.frame.person_id == first) s.camera.frames.push_back(d.frame);
+  s.camera.nominal_rate_hz = s.cameras.empty() ? s.camera_rate_hz : s.cameras.front().rate_hz;
+}
+
 }  // namespace
 
 namespace detail {
@@ -263,6 +338,14 @@ void place_human(Scenario& s, const Eigen::Isometry3d& T_world_new_world) {
   match_estimator_to_cameras(s);
   for (SkeletonFrame& f : s.human.frames) f.transform(T_world_new_world);
   s.human_hierarchy.transform(T_world_new_world);
+  for (ScenarioPerson& p : s.more_people) {
+    for (SkeletonFrame& f : p.human.frames) f.transform(T_world_new_world);
+    p.hierarchy.transform(T_world_new_world);
+  }
+  if (!s.more_people.empty()) {
+    simulate_scenario_people(s);
+    return;
+  }
   if (!s.cameras.empty()) {
     simulate_scenario_cameras(s);
     return;
@@ -285,59 +368,63 @@ Scenario load_scenario(const std::filesystem::path& path) {
   MonitorSettings& m = s.monitor;
   detail::read_monitor_section(y, root, m);
 
-  // Human.
-  const YAML::Node h = y.section(y.require(root, "human", "human"), "human");
-  SourceOptions so;
-  if (h["rate"]) so.rate_hz = y.number_in(h, "rate", "human.rate", 30.0, kSourceRateRange);
-  so.T_world_source = read_placement(y, h, "placement", "human.placement");
-  HierarchyMotion hierarchy;
-  Recording rec = read_source(y.relative_path(y.require(h, "source", "human.source"), "human.source"), so, &hierarchy);
-  const double first = rec.frames.front().timestamp;
-  double clip0 = first;
-  double clip1 = rec.frames.back().timestamp;
-  if (h["clip"]) {
-    const std::vector<double> c = y.numbers(h["clip"], "human.clip", 2);
-    clip0 = first + c[0];
-    clip1 = first + c[1];
-    if (!(clip1 > clip0)) throw InputError(file, Yaml::line(h["clip"]), "human.clip", "end must be after start");
+  // Humans: `human:` (one person) or `humans:` (a list, issue 13), and what sees them: the
+  // camera keys of `human:`, or the `tracking:` section of the list form.
+  if (root["human"] && root["humans"])
+    throw InputError(file, Yaml::line(root["humans"]), "humans", "give either human (one person) or humans (a list), not both");
+  const bool listed = static_cast<bool>(root["humans"]);
+  if (const YAML::Node list = y.list(root["humans"], "humans")) {
+    if (list.size() == 0) throw InputError(file, Yaml::line(list), "humans", "expected at least one person");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string base = "humans[" + std::to_string(i) + "]";
+      const YAML::Node h = y.section(list[i], base);
+      if (!h) throw InputError(file, Yaml::line(list), base, "expected a mapping with id and source");
+      for (const char* key : {"camera_rate", "tracker", "cameras"})
+        if (h[key]) throw InputError(file, Yaml::line(h[key]), base + "." + key, "the cameras see every person: give it in tracking:");
+      const std::string id = y.as<std::string>(y.require(h, "id", base + ".id"), base + ".id", "a string");
+      if (id.empty()) throw InputError(file, Yaml::line(h["id"]), base + ".id", "must not be empty");
+      for (std::size_t k = 0; k < i; ++k)
+        if (y.as<std::string>(list[k]["id"], "humans[" + std::to_string(k) + "].id", "a string") == id)
+          throw InputError(file, Yaml::line(h["id"]), base + ".id",
+                           "'" + id + "' is the id of humans[" + std::to_string(k) + "] too: ids must be unique");
+      ScenarioPerson person = read_person(y, h, base);
+      person.id = id;
+      if (i == 0) {
+        s.human_id = id;
+        s.human = std::move(person.human);
+        s.human_hierarchy = std::move(person.hierarchy);
+      } else {
+        s.more_people.push_back(std::move(person));
+      }
+    }
+  } else {
+    if (root["tracking"])
+      throw InputError(file, Yaml::line(root["tracking"]), "tracking", "belongs to the humans: form; with human: give the cameras there");
+    const YAML::Node h = y.section(y.require(root, "human", "human"), "human");
+    ScenarioPerson person = read_person(y, h, "human");
+    s.human = std::move(person.human);
+    s.human_hierarchy = std::move(person.hierarchy);
   }
-  const double start = y.number_in(h, "start_time", "human.start_time", 0.0, kScenarioTimeRange);
-  s.human.source = rec.source;
-  s.human.format = rec.format;
-  s.human.nominal_rate_hz = rec.nominal_rate_hz;
-  // The hierarchy (BVH: one frame per frame read) keeps its points and exactly the frames kept,
-  // at their times.
-  const bool has_hierarchy = hierarchy.frame_count() > 0;
-  s.human_hierarchy.names = hierarchy.names;
-  s.human_hierarchy.parents = hierarchy.parents;
-  s.human_hierarchy.coco_points = hierarchy.coco_points;
-  for (std::size_t i = 0; i < rec.frames.size(); ++i) {
-    SkeletonFrame f = rec.frames[i];
-    if (f.timestamp < clip0 - 1e-9 || f.timestamp > clip1 + 1e-9) continue;
-    f.timestamp = start + (f.timestamp - clip0);
-    s.human.frames.push_back(f);
-    if (has_hierarchy) s.human_hierarchy.add_frame(f.timestamp, hierarchy.frame(i));
-  }
-  if (s.human.frames.size() < 2) throw InputError(file, Yaml::line(h), "human.clip", "fewer than two frames");
-  const double recorded_rate = rec.nominal_rate_hz > 0 ? rec.nominal_rate_hz : 30.0;
-  if (!h["camera_rate"] && !kCameraRateRange.contains(recorded_rate))
-    throw InputError(file, Yaml::line(h), "human.camera_rate",
+  // The node with camera_rate, tracker and cameras (tracking: may be absent).
+  const YAML::Node h = listed ? y.section(root["tracking"], "tracking") : y.section(root["human"], "human");
+  const std::string at = listed ? "tracking." : "human.";
+  const std::size_t h_line = h ? Yaml::line(h) : Yaml::line(root);
+  const double recorded_rate = s.human.nominal_rate_hz > 0 ? s.human.nominal_rate_hz : 30.0;
+  if ((!h || !h["camera_rate"]) && !kCameraRateRange.contains(recorded_rate))
+    throw InputError(file, h_line, at + "camera_rate",
                      "the recording's " + std::to_string(recorded_rate) + " Hz is no camera rate (" + kCameraRateRange.describe() +
                          "): give camera_rate");
-  s.camera_rate_hz = y.number_in(h, "camera_rate", "human.camera_rate", recorded_rate, kCameraRateRange);
-  if (const double span = s.human.frames.back().timestamp - s.human.frames.front().timestamp; !(span <= kMaxScenarioSpan_s))
-    throw InputError(file, Yaml::line(h), "human.clip",
-                     "spans " + std::to_string(span) + " s; a scenario spans at most " + std::to_string(kMaxScenarioSpan_s) + " s");
-  if (const YAML::Node tr = y.section(h["tracker"], "human.tracker")) {
+  s.camera_rate_hz = h ? y.number_in(h, "camera_rate", at + "camera_rate", recorded_rate, kCameraRateRange) : recorded_rate;
+  if (const YAML::Node tr = h ? y.section(h["tracker"], at + "tracker") : YAML::Node(YAML::NodeType::Undefined)) {
     TrackerModel t;
     t.rate_hz = s.camera_rate_hz;
-    s.tracker = read_tracker(y, tr, "human.tracker", t);
+    s.tracker = read_tracker(y, tr, at + "tracker", t);
   }
-  if (const YAML::Node cams = y.list(h["cameras"], "human.cameras")) {
-    if (s.tracker) throw InputError(file, Yaml::line(cams), "human.cameras", "give either tracker (one camera) or cameras, not both");
-    if (cams.size() == 0) throw InputError(file, Yaml::line(cams), "human.cameras", "expected at least one camera");
+  if (const YAML::Node cams = h ? y.list(h["cameras"], at + "cameras") : YAML::Node(YAML::NodeType::Undefined)) {
+    if (s.tracker) throw InputError(file, Yaml::line(cams), at + "cameras", "give either tracker (one camera) or cameras, not both");
+    if (cams.size() == 0) throw InputError(file, Yaml::line(cams), at + "cameras", "expected at least one camera");
     for (std::size_t i = 0; i < cams.size(); ++i) {
-      const std::string base = "human.cameras[" + std::to_string(i) + "]";
+      const std::string base = at + "cameras[" + std::to_string(i) + "]";
       const YAML::Node c = y.section(cams[i], base);
       TrackerModel t;
       t.camera_id = static_cast<std::uint32_t>(i);
@@ -348,12 +435,34 @@ Scenario load_scenario(const std::filesystem::path& path) {
     }
   }
   if (s.cameras.size() > 1 && m.prediction.mode != PredictionMode::Estimator)
-    throw InputError(file, Yaml::line(h["cameras"]), "human.cameras",
+    throw InputError(file, Yaml::line(h["cameras"]), at + "cameras",
                      "several cameras are fused by the joint estimator: set monitor.prediction: estimator");
+  // How the monitor tells people apart.
+  if (s.person_count() > kMaxPeople)
+    throw InputError(file, Yaml::line(root["humans"]), "humans",
+                     std::to_string(s.person_count()) + " people; the monitor watches at most " + std::to_string(kMaxPeople));
+  s.people.max_people = root["humans"] ? std::max<std::size_t>(4, s.person_count()) : 1;
+  if (const YAML::Node mon = root["monitor"]) {
+    if (mon["max_people"]) {
+      const double n = y.number_in(mon, "max_people", "monitor.max_people", 1.0, kMaxPeopleRange);
+      if (n != std::floor(n)) throw InputError(file, Yaml::line(mon["max_people"]), "monitor.max_people", "expected a whole number");
+      s.people.max_people = static_cast<std::size_t>(n);
+    }
+    s.people.leave_distance_m = y.number_in(mon, "leave_distance", "monitor.leave_distance", s.people.leave_distance_m, kLeaveDistanceRange);
+  }
   s.camera = at_camera_rate(s.human, s.camera_rate_hz);
   detail::apply_camera_rate(y, root, s.camera_rate_hz, m);
   s.t_begin = s.camera.frames.front().timestamp;
-  s.t_end = s.camera.frames.back().timestamp + (m.prediction.mode != PredictionMode::None ? m.prediction.shift_s : 0.0) + 0.1;
+  double last_frame = s.camera.frames.back().timestamp;
+  for (const ScenarioPerson& p : s.more_people) {  // the scenario spans every person's frames
+    const Recording seen = at_camera_rate(p.human, s.camera_rate_hz);
+    s.t_begin = std::min(s.t_begin, seen.frames.front().timestamp);
+    last_frame = std::max(last_frame, seen.frames.back().timestamp);
+  }
+  if (const double span = last_frame - s.t_begin; !(span <= kMaxScenarioSpan_s))
+    throw InputError(file, Yaml::line(root["humans"]), "humans",
+                     "span " + std::to_string(span) + " s together; a scenario spans at most " + std::to_string(kMaxScenarioSpan_s) + " s");
+  s.t_end = last_frame + (m.prediction.mode != PredictionMode::None ? m.prediction.shift_s : 0.0) + 0.1;
 
   // Robot.
   detail::RobotSection robot = detail::read_robot_section(y, root, s.t_begin, s.t_end, m);
@@ -361,6 +470,11 @@ Scenario load_scenario(const std::filesystem::path& path) {
   s.robot_margin_m = robot.margin_m;
   s.schedule = std::move(robot.schedule);
   match_estimator_to_cameras(s);
+  if (!s.more_people.empty()) {  // every camera sees every person, and the robot
+    simulate_scenario_people(s);
+    if (s.camera.frames.empty()) throw InputError(file, Yaml::line(root["humans"]), "humans[0]", "no camera delivered a frame of this person");
+    return s;
+  }
   if (s.tracker) {  // the camera sees the robot too: simulate once the schedule is known
     s.camera = simulate_tracker(s.human, s.robot, s.schedule, *s.tracker, &s.tracker_stats);
     if (s.camera.frames.empty()) throw InputError(file, 0, "human.tracker", "the simulated tracker delivered no frame");

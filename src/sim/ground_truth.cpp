@@ -375,4 +375,31 @@ std::string describe_contact(const ContactInterval& c) {
          std::to_string(c.link + 1);
 }
 
+GroundTruth combined_ground_truth(std::span<const GroundTruth> each) {
+  GroundTruth out;
+  if (each.empty()) return out;
+  out.step_s = each.front().step_s;
+  out.body_model = each.front().body_model;
+  out.min_distance_m = std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < each.size(); ++p) {
+    const GroundTruth& g = each[p];
+    for (ContactInterval c : g.contacts) {
+      c.person = p;
+      out.contacts.push_back(c);
+    }
+    out.capsules += g.capsules;
+    if (g.min_distance_m < out.min_distance_m) {
+      out.min_distance_m = g.min_distance_m;
+      out.min_distance_time_s = g.min_distance_time_s;
+      out.closest_part = g.closest_part;
+      out.closest_link = g.closest_link;
+      out.closest_link_speed_mps = g.closest_link_speed_mps;
+      out.closest_person = p;
+    }
+  }
+  std::stable_sort(out.contacts.begin(), out.contacts.end(),
+                   [](const ContactInterval& a, const ContactInterval& b) { return a.begin_s < b.begin_s; });
+  return out;
+}
+
 }  // namespace sweepwatch

@@ -149,11 +149,45 @@ std::vector<CameraDelivery> simulate_cameras(const Recording& clean, const Robot
     const Recording seen = simulate_tracker(clean, robot, schedule, cameras[c], stats != nullptr ? &(*stats)[c] : nullptr);
     for (const SkeletonFrame& f : seen.frames) out.push_back({f.timestamp + cameras[c].latency_s, f});
   }
-  std::stable_sort(out.begin(), out.end(), [](const CameraDelivery& a, const CameraDelivery& b) {
+  order_by_arrival(out);
+  return out;
+}
+
+void order_by_arrival(std::vector<CameraDelivery>& deliveries) {
+  std::stable_sort(deliveries.begin(), deliveries.end(), [](const CameraDelivery& a, const CameraDelivery& b) {
     if (a.arrival_s != b.arrival_s) return a.arrival_s < b.arrival_s;
     if (a.frame.camera_id != b.frame.camera_id) return a.frame.camera_id < b.frame.camera_id;
-    return a.frame.timestamp < b.frame.timestamp;
+    if (a.frame.timestamp != b.frame.timestamp) return a.frame.timestamp < b.frame.timestamp;
+    return a.frame.person_id < b.frame.person_id;
   });
+}
+
+std::uint32_t simulated_track_id(std::size_t person, std::size_t people, std::uint32_t camera_id) noexcept {
+  return static_cast<std::uint32_t>(people - 1 - person) + 100U * camera_id;
+}
+
+std::vector<CameraDelivery> simulate_cameras_for_people(std::span<const Recording> people, const RobotModel& robot,
+                                                        const TaskSchedule& schedule, std::span<const TrackerModel> cameras,
+                                                        std::vector<TrackerStats>* stats) {
+  if (people.empty()) throw std::invalid_argument("camera simulation needs at least one person");
+  std::vector<CameraDelivery> out;
+  if (stats != nullptr) stats->assign(cameras.size(), TrackerStats{});
+  std::vector<TrackerModel> models(cameras.begin(), cameras.end());
+  std::vector<TrackerStats> person_stats;
+  for (std::size_t p = 0; p < people.size(); ++p) {
+    for (std::size_t c = 0; c < models.size(); ++c) models[c].seed = cameras[c].seed + kPersonSeedStride * p;
+    std::vector<CameraDelivery> seen = simulate_cameras(people[p], robot, schedule, models, &person_stats);
+    for (CameraDelivery& d : seen) d.frame.person_id = simulated_track_id(p, people.size(), d.frame.camera_id);
+    out.insert(out.end(), seen.begin(), seen.end());
+    if (stats != nullptr)
+      for (std::size_t c = 0; c < models.size(); ++c) {
+        (*stats)[c].frames += person_stats[c].frames;
+        (*stats)[c].joints_occluded += person_stats[c].joints_occluded;
+        (*stats)[c].joints_dropped += person_stats[c].joints_dropped;
+        (*stats)[c].joints_wild += person_stats[c].joints_wild;
+      }
+  }
+  order_by_arrival(out);
   return out;
 }
 

@@ -61,9 +61,12 @@ enum class VerdictReason : std::uint8_t {
   /// A live cell's robot is farther from every planned configuration near where it should be on
   /// its schedule than the cell's tolerance (robot/schedule_tracker.hpp): its sweep says nothing of
   /// where it is, so stop, as with NoRobotState, until a state on the schedule arrives.
-  RobotOffSchedule,  // the last: kVerdictReasonCount follows it
+  RobotOffSchedule,
+  /// Several people (PeopleMonitor): a skeleton matched no expected person and no monitor was
+  /// free for it within the stale timeout: someone is in the cell whom nobody watches, so stop.
+  TooManyPeople,  // the last: kVerdictReasonCount follows it
 };
-inline constexpr int kVerdictReasonCount = static_cast<int>(VerdictReason::RobotOffSchedule) + 1;
+inline constexpr int kVerdictReasonCount = static_cast<int>(VerdictReason::TooManyPeople) + 1;
 inline constexpr int kVerdictCount = static_cast<int>(Verdict::Stop) + 1;
 
 struct MonitorSettings {

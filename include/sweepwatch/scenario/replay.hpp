@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sweepwatch/monitor/monitor.hpp"
+#include "sweepwatch/monitor/people_monitor.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
 #include "sweepwatch/robot/robot_sweep_cache.hpp"
 #include "sweepwatch/robot/schedule_clock.hpp"
@@ -65,8 +66,12 @@ struct ReplaySummary {
 };
 
 /// Called for every event of a replay with the monitor and the frame as the camera delivered it
-/// (nullptr for a clock tick).
+/// (nullptr for a clock tick). With several people, for each person's event with that person's
+/// monitor.
 using EventCallback = std::function<void(const MonitorEvent&, const Monitor&, const SkeletonFrame* input)>;
+/// Called after every cycle (a camera frame's skeletons, or a tick) with the cell's verdict: with
+/// one person that person's verdict, with several the most severe (people_monitor.hpp).
+using CellEventCallback = std::function<void(const CellEvent&, const PeopleMonitor&)>;
 
 struct ReplayOptions {
   bool realtime = false;               ///< sleep so that frames arrive at their recorded times
@@ -79,13 +84,20 @@ struct ReplayOptions {
   std::ostream* timing_csv = nullptr;  ///< per-frame milliseconds per submodule
   /// Called for every event (after it is written), e.g. for progress, a viewer or to save a sweep.
   EventCallback on_event;
+  /// Called for every cell verdict (after its person events), e.g. for an evaluation.
+  CellEventCallback on_cell_event;
 };
 
-/// Runs the scenario's camera frames through a monitor over `robot`.
+/// Runs the scenario's camera frames through a monitor over `robot`: one Monitor for the one-person
+/// form, a PeopleMonitor of Scenario::people for several (each camera frame's skeletons together).
 ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const ReplayOptions& options = {});
 
 /// One event as a JSON line (no newline). Deterministic: the same event gives the same bytes, so
-/// timings are not in it (they go to the timing CSV).
-std::string format_event(const MonitorEvent& event);
+/// timings are not in it (they go to the timing CSV). With `person` (several people watched), its
+/// "person" key follows "camera".
+std::string format_event(const MonitorEvent& event, std::int32_t person = Association::kNone);
+
+/// The cell's verdict as a JSON line (kind "cell"; several people watched, README.md "Events").
+std::string format_cell_event(const CellEvent& event);
 
 }  // namespace sweepwatch

@@ -13,6 +13,7 @@
 #include "sweepwatch/io/hierarchy_motion.hpp"
 #include "sweepwatch/io/recording.hpp"
 #include "sweepwatch/monitor/monitor.hpp"
+#include "sweepwatch/monitor/people_monitor.hpp"
 #include "sweepwatch/robot/joint_trajectory.hpp"
 #include "sweepwatch/robot/robot_model.hpp"
 #include "sweepwatch/sim/tracker_simulator.hpp"
@@ -40,6 +41,18 @@ inline constexpr ValueRange kProbabilityRange{0.0, 1.0, ""};
 inline constexpr ValueRange kCameraLatencyRange{0.0, 0.5, "s"};
 inline constexpr ValueRange kCameraStartOffsetRange{0.0, 1.0, "s"};
 
+/// One person of a scenario's `humans:` list (issue 13): its id and its motion, placed in the cell
+/// and on the scenario clock as Scenario::human is.
+/// `monitor.max_people` (a whole number) and `monitor.leave_distance` (PeopleSettings).
+inline constexpr ValueRange kMaxPeopleRange{1.0, static_cast<double>(kMaxPeople), ""};
+inline constexpr ValueRange kLeaveDistanceRange{0.0, 100.0, "m", true};
+
+struct ScenarioPerson {
+  std::string id;
+  Recording human;
+  HierarchyMotion hierarchy;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -51,8 +64,13 @@ struct Scenario {
   /// clipped and timed as `human`, one frame per frame of it; without frames for sources that
   /// have only the 18 points. The whole-body ground truth's input.
   HierarchyMotion human_hierarchy;
+  /// `humans:` (issue 13): the first person's id (`human` and `human_hierarchy` are that person),
+  /// and every further person in the file's order. Empty for the one-person form (`human:`).
+  std::string human_id;
+  std::vector<ScenarioPerson> more_people;
   /// What the monitor receives: `human` at the camera rate, or, when the scenario has a
-  /// `human.tracker` section, what the simulated tracker reports.
+  /// `human.tracker` section, what the simulated tracker reports. With several people, the first
+  /// person's frames of camera 0; every person's frames are in `camera_deliveries`.
   Recording camera;
   std::optional<TrackerModel> tracker;
   TrackerStats tracker_stats;  ///< of `tracker`, or of camera 0 of `cameras`
@@ -71,8 +89,20 @@ struct Scenario {
   /// Robot tasks on the scenario clock, with holds filling every gap from t_begin to t_end.
   TaskSchedule schedule;
   MonitorSettings monitor;
+  /// How the monitor tells people apart (`monitor.max_people`, `monitor.leave_distance`):
+  /// max_people 1 for the one-person form, max(4, the people of `humans:`) for the list form.
+  PeopleSettings people;
   double t_begin = 0.0;  ///< first camera frame
   double t_end = 0.0;    ///< last camera frame + prediction shift
+
+  /// 1 + more_people.size().
+  [[nodiscard]] std::size_t person_count() const noexcept { return 1 + more_people.size(); }
+  /// Person i's clean motion (0: `human`).
+  [[nodiscard]] const Recording& person_motion(std::size_t i) const { return i == 0 ? human : more_people.at(i - 1).human; }
+  /// Person i's hierarchy (0: `human_hierarchy`).
+  [[nodiscard]] const HierarchyMotion& person_hierarchy(std::size_t i) const {
+    return i == 0 ? human_hierarchy : more_people.at(i - 1).hierarchy;
+  }
 };
 
 /// Every frame of `human` at least 1 / rate_hz after the previous one kept (mocap → camera rate).
@@ -83,7 +113,7 @@ Recording at_camera_rate(const Recording& human, double rate_hz);
 /// taken as calibrated); the default σ for clean frames. load_scenario() and place_human() call it.
 void match_estimator_to_cameras(Scenario& scenario);
 
-/// Moves the scenario's human (its 18 points and its hierarchy) by T (applied on top of its
+/// Moves the scenario's humans (their 18 points and their hierarchies) by T (applied on top of its
 /// placement) and re-derives what the camera sees (re-simulating the tracker when there is one).
 void place_human(Scenario& scenario, const Eigen::Isometry3d& T);
 

@@ -112,6 +112,7 @@ struct ContactInterval {
   /// The fastest the touching link's surface point (at the closest point to the person) moved at
   /// any step of the contact (m/s, a 1 ms forward difference of the robot's actual motion).
   double link_speed_mps = 0.0;
+  std::size_t person = 0;  ///< which person touches (0-based; combined_ground_truth)
   [[nodiscard]] bool robot_moving() const noexcept { return link_speed_mps > kMovingContactSpeed_mps; }
 };
 
@@ -126,6 +127,7 @@ struct GroundTruth {
   BodyPart closest_part = BodyPart::Torso;
   std::size_t closest_link = 0;
   double closest_link_speed_mps = 0.0;
+  std::size_t closest_person = 0;  ///< combined_ground_truth: whose the closest approach is
   double step_s = 0.0;
   TruthBodyModel body_model = TruthBodyModel::Points18;
   std::size_t capsules = 0;      ///< human capsules measured
@@ -166,6 +168,11 @@ GroundTruth ground_truth(const Recording& human, const RobotModel& robot, const 
 GroundTruth whole_body_ground_truth(const HierarchyMotion& body, const RobotModel& robot, const TaskSchedule& schedule,
                                     double t_begin, double t_end, double step_s = 0.002, const BoneCapsuleRadii& radii = {},
                                     const Recording* points18 = nullptr, const ScheduleTimeline* actual = nullptr);
+
+/// Several people's truths as one (issue 13): every contact, each tagged with its person's index
+/// in `each`, in order of beginning; the closest approach the closest of all (with its person in
+/// closest_person). The body model and step are the first's, the capsules the sum.
+GroundTruth combined_ground_truth(std::span<const GroundTruth> each);
 
 /// The ground truth in one line: "contact at 6.364 s (r_hand, link 6)" (its first contact, link
 /// 1-based) or "no contact (closest 0.344 m at 4.592 s)".

@@ -78,4 +78,26 @@ struct CameraDelivery {
 std::vector<CameraDelivery> simulate_cameras(const Recording& clean, const RobotModel& robot, const TaskSchedule& schedule,
                                              std::span<const TrackerModel> cameras, std::vector<TrackerStats>* stats = nullptr);
 
+/// Sorts deliveries into the order they reach the monitor: by arrival, then camera id, capture
+/// time and track id (SkeletonFrame::person_id). Stable.
+void order_by_arrival(std::vector<CameraDelivery>& deliveries);
+
+/// The track id camera `camera_id` gives the `person`-th of `people` people: not the scenario's
+/// index (a tracker does not know who is who), ids count down from the last person, 100 apart
+/// per camera.
+[[nodiscard]] std::uint32_t simulated_track_id(std::size_t person, std::size_t people, std::uint32_t camera_id) noexcept;
+
+/// Person p's frames are simulated with every camera's seed + p × this (their noises differ).
+inline constexpr std::uint64_t kPersonSeedStride = 7919;
+
+/// Several people (issue 13) seen by the same cameras: each person's clean motion simulated by
+/// every camera as simulate_cameras does (the seeds offset by kPersonSeedStride per person), each
+/// frame carrying its camera's track id for that person (simulated_track_id), all merged by
+/// order_by_arrival. People do not occlude one another (each is simulated alone with the robot).
+/// `stats`, when given, receives one entry per camera, summed over the people. Throws as
+/// simulate_cameras does, and for no person.
+std::vector<CameraDelivery> simulate_cameras_for_people(std::span<const Recording> people, const RobotModel& robot,
+                                                        const TaskSchedule& schedule, std::span<const TrackerModel> cameras,
+                                                        std::vector<TrackerStats>* stats = nullptr);
+
 }  // namespace sweepwatch
