@@ -62,7 +62,8 @@ sweepwatch_test(test_monitor
   monitor/reaction_test.cpp
   monitor/closed_loop_test.cpp
   monitor/head_clearance_test.cpp
-  monitor/estimator_monitor_test.cpp)
+  monitor/estimator_monitor_test.cpp
+  monitor/people_monitor_test.cpp)
 target_compile_definitions(test_monitor PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_net
   net/inbound_datagram_test.cpp

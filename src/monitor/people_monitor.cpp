@@ -67,7 +67,9 @@ void PeopleMonitor::lose_robot_state(VerdictReason why) noexcept {
 // The gate (docs/DESIGN.md 6.10): anchor j of the skeleton against the same anchor at the person's
 // last sighting, d² / S with S = σ² + (v_max·Δt)² per axis (the trunk may have moved that far
 // since); consistent when ≤ anchor_gate. Two consistent anchors at least (one wild anchor may be
-// off); the cost is the mean of the clamped values.
+// off). The cost is the mean over the anchors of the Gaussian's negative log-likelihood up to a
+// constant, min(d²/S, gate) + 3 ln(S/σ²): without the log term a person unseen for long (large S)
+// would be cheaper for a nearby skeleton than that skeleton's own person seen a frame ago.
 double PeopleMonitor::gate_cost(const SkeletonFrame& skeleton, const Slot& slot, double now) const noexcept {
   double sum = 0.0;
   int consistent = 0;
@@ -80,7 +82,7 @@ double PeopleMonitor::gate_cost(const SkeletonFrame& skeleton, const Slot& slot,
     const double d2 = (z.position - slot.anchor[j]).squaredNorm() / S;
     ++compared;
     if (d2 <= settings_.anchor_gate) ++consistent;
-    sum += std::min(d2, settings_.anchor_gate);
+    sum += std::min(d2, settings_.anchor_gate) + 3.0 * std::log(S / (settings_.anchor_sigma_m * settings_.anchor_sigma_m));
   }
   if (consistent < 2) return std::numeric_limits<double>::infinity();
   return sum / compared;

@@ -45,7 +45,7 @@ struct PeopleSettings {
 struct Association {
   static constexpr std::int32_t kNone = -1;
   std::int32_t person = kNone;  ///< the person it was given to; kNone: overflow or unassociable
-  double cost = 0.0;            ///< its gate cost (mean clamped normalised anchor distance); 0 for a new person
+  double cost = 0.0;            ///< its association cost (PeopleMonitor's gate: a negative log-likelihood); 0 for a new person
   bool started = false;         ///< it started a new person
   bool overflow = false;        ///< no person matched and none was free (or more than kMaxSkeletonsPerFrame)
   bool unassociable = false;    ///< its neck or both hips were not observed
@@ -107,7 +107,7 @@ class PeopleMonitor {
     std::array<double, 3> anchor_time{};
     double last_seen = 0.0;
   };
-  // Mean over the anchors of min(d²/S, gate), or +inf when fewer than two anchors are consistent.
+  // Mean over the anchors of min(d²/S, gate) + 3 ln(S/σ²), or +inf when fewer than two anchors are consistent.
   [[nodiscard]] double gate_cost(const SkeletonFrame& skeleton, const Slot& slot, double now) const noexcept;
   void remember(Slot& slot, const SkeletonFrame& skeleton) noexcept;
   void release_people_who_left(double now) noexcept;
