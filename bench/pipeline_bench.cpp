@@ -115,6 +115,47 @@ void BM_MonitorEstimatorStage(benchmark::State& state) {
 }
 BENCHMARK(BM_MonitorEstimatorStage)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// Several people (issue 13): the bundled two-walker pass (scenarios/people), and at four people
+// the same pair again 1.2 m farther out, through PeopleMonitor: one cycle is one camera frame's
+// skeletons (association, each person's Monitor::process, the most severe verdict). Open loop,
+// clean frames at 27 Hz, the real UR5 Movement 1.
+void BM_PeopleCycle(benchmark::State& state) {
+  const auto people = static_cast<std::size_t>(state.range(0));
+  Scenario s = load_scenario(std::filesystem::path(SWEEPWATCH_SCENARIO_DIR) / "people/two-walkers-pass-ur5.yaml");
+  while (s.person_count() < people) {
+    ScenarioPerson p{"copy", s.person_motion(s.person_count() - 2), s.person_hierarchy(s.person_count() - 2)};
+    const Eigen::Isometry3d out(Eigen::Translation3d(1.2 * static_cast<double>(s.person_count() / 2), 0.0, 0.0));
+    for (SkeletonFrame& f : p.human.frames) f.transform(out);
+    p.hierarchy.transform(out);
+    s.more_people.push_back(std::move(p));
+  }
+  s.people.max_people = people;
+  place_human(s, Eigen::Isometry3d::Identity());  // every person's deliveries
+  const SweptVolume robot = sweep_schedule(s);
+  Latency cycle;
+  std::size_t cycles = 0;
+  std::vector<SkeletonFrame> batch;
+  batch.reserve(kMaxSkeletonsPerFrame);
+  for (auto _ : state) {
+    PeopleMonitor monitor(s.people, s.monitor, robot, &s.robot);
+    for (std::size_t d = 0; d < s.camera_deliveries.size();) {
+      batch.clear();
+      const double t = s.camera_deliveries[d].frame.timestamp;
+      while (d < s.camera_deliveries.size() && s.camera_deliveries[d].frame.timestamp == t) batch.push_back(s.camera_deliveries[d++].frame);
+      monitor.observe_robot(planned_robot_state(s.schedule, t));
+      cycle.start();
+      const CellEvent& c = monitor.process(batch);
+      cycle.stop();
+      benchmark::DoNotOptimize(c.speed_scale);
+      ++cycles;
+    }
+  }
+  state.counters["cycles"] = static_cast<double>(cycles);
+  state.counters["people"] = static_cast<double>(people);
+  cycle.publish(state);
+}
+BENCHMARK(BM_PeopleCycle)->ArgName("people")->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 void BM_BoundaryCurves(benchmark::State& state) {
   std::vector<SkeletonFrame> frames = camera_frames();
   for (SkeletonFrame& f : frames)
