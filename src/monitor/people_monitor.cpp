@@ -122,15 +122,7 @@ const CellEvent& PeopleMonitor::process(std::span<const SkeletonFrame> skeletons
       associations_[i] = Association{.person = 0};
       (void)monitors_[0].process(skeletons[i]);
     }
-    const MonitorEvent& e = monitors_[0].last_event();
-    cell_.time = e.time;
-    cell_.sequence = sequence_++;
-    cell_.has_frame = true;
-    cell_.verdict = e.verdict;
-    cell_.reason = e.reason;
-    cell_.speed_scale = e.speed_scale;
-    cell_.person = 0;
-    cell_.people = 1;
+    adopt_the_one_person(monitors_[0].last_event());
     return cell_;
   }
   release_people_who_left(now_);
@@ -199,15 +191,7 @@ const CellEvent& PeopleMonitor::tick(double now) noexcept {
   batch_size_ = 0;
   if (std::isfinite(now)) now_ = std::max(now_, now);
   if (settings_.max_people == 1) {
-    const MonitorEvent& e = monitors_[0].tick(now);
-    cell_.time = e.time;
-    cell_.sequence = sequence_++;
-    cell_.has_frame = false;
-    cell_.verdict = e.verdict;
-    cell_.reason = e.reason;
-    cell_.speed_scale = e.speed_scale;
-    cell_.person = 0;
-    cell_.people = 1;
+    adopt_the_one_person(monitors_[0].tick(now));
     return cell_;
   }
   release_people_who_left(now_);
@@ -215,6 +199,18 @@ const CellEvent& PeopleMonitor::tick(double now) noexcept {
     if (slots_[p].in_use) (void)monitors_[p].tick(now_);
   decide(now_, false);
   return cell_;
+}
+
+// The one-person form: the cell says what that person's monitor said.
+void PeopleMonitor::adopt_the_one_person(const MonitorEvent& e) noexcept {
+  cell_.time = e.time;
+  cell_.sequence = sequence_++;
+  cell_.has_frame = e.has_frame;
+  cell_.verdict = e.verdict;
+  cell_.reason = e.reason;
+  cell_.speed_scale = e.speed_scale;
+  cell_.person = 0;
+  cell_.people = 1;
 }
 
 // The most severe rule (docs/DESIGN.md 6.10): the smallest speed scale of every expected person;

@@ -150,7 +150,7 @@ INSTANTIATE_TEST_SUITE_P(
                       "monitor.max_people", "whole number"},
         PeopleRefusal{"tracking_cameras_not_a_list", people_text("humans:\n" + walker("a", 0.0), "tracking:\n  cameras: 3\n"), 8,
                       "tracking.cameras", "expected a list"}),
-    [](const ::testing::TestParamInfo<PeopleRefusal>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<PeopleRefusal>& row) { return std::string(row.param.name); });
 
 }  // namespace
 }  // namespace sweepwatch

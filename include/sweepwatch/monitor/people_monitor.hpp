@@ -111,6 +111,7 @@ class PeopleMonitor {
   [[nodiscard]] double gate_cost(const SkeletonFrame& skeleton, const Slot& slot, double now) const noexcept;
   void remember(Slot& slot, const SkeletonFrame& skeleton) noexcept;
   void release_people_who_left(double now) noexcept;
+  void adopt_the_one_person(const MonitorEvent& e) noexcept;
   void decide(double time, bool has_frame) noexcept;
 
   PeopleSettings settings_;
