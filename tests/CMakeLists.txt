@@ -63,7 +63,8 @@ sweepwatch_test(test_monitor
   monitor/closed_loop_test.cpp
   monitor/obeying_robot_reach_test.cpp
   monitor/head_clearance_test.cpp
-  monitor/estimator_monitor_test.cpp)
+  monitor/estimator_monitor_test.cpp
+  monitor/people_monitor_test.cpp)
 target_compile_definitions(test_monitor PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_net
   net/inbound_datagram_test.cpp
@@ -87,7 +88,8 @@ sweepwatch_test(test_scenario
   scenario/golden_events_test.cpp
   scenario/check_driven_events_test.cpp
   scenario/format_event_test.cpp
-  scenario/setting_ranges_test.cpp)
+  scenario/setting_ranges_test.cpp
+  scenario/people_scenario_test.cpp)
 target_link_libraries(test_scenario PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_scenario PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_sim
@@ -103,7 +105,8 @@ target_compile_definitions(test_eval PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SO
 sweepwatch_test(test_alloc
   alloc/counting_new.cpp
   alloc/hot_path_alloc_test.cpp
-  alloc/estimator_alloc_test.cpp)
+  alloc/estimator_alloc_test.cpp
+  alloc/people_alloc_test.cpp)
 target_compile_definitions(test_alloc PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(SWEEPWATCH_BUILD_VIEWER)
   target_sources(test_alloc PRIVATE alloc/live_feed_alloc_test.cpp)

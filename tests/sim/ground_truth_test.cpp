@@ -166,8 +166,12 @@ TEST(WholeBodyTruth, EveryBoneIsACapsuleOfItsClass) {
   EXPECT_EQ(class_of("LeftWrist.End Site"), BoneClass::Finger);
   const BoneCapsuleRadii r;
   for (const BoneCapsule& b : bones) {
-    if (b.bone_class == BoneClass::Finger) EXPECT_EQ(b.radius_m, r.finger);
-    if (b.bone_class == BoneClass::Palm) EXPECT_EQ(b.body_part, BodyPart::RHand);
+    if (b.bone_class == BoneClass::Finger) {
+      EXPECT_EQ(b.radius_m, r.finger);
+    }
+    if (b.bone_class == BoneClass::Palm) {
+      EXPECT_EQ(b.body_part, BodyPart::RHand);
+    }
   }
 }
 
