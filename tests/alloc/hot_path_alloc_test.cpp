@@ -17,6 +17,7 @@
 #include "sweepwatch/skeleton/frame_cleaning.hpp"
 #include "sweepwatch/sweep/sweep.hpp"
 #include "counting_new.hpp"
+#include "swept_fixtures.hpp"
 #include "test_support.hpp"
 
 
@@ -80,11 +81,10 @@ TEST(HotPath, NoAllocationPerFrameInSteadyState) {
 }
 
 TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
-  const double h = 0.01;
-  RobotTask task;
-  task.trajectory = read_joint_trajectory_csv(test::data_file("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
-  SweptVolume robot(h, 0.1);
-  ASSERT_EQ(sweep_robot_task(RobotCapsules(ur5()), task, {}, robot), SweepStatus::Ok);
+  const test::SweptMovement1 swept(0.01);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  const RobotTask& task = swept.task;
+  const SweptVolume& robot = swept.robot;
   const Recording& walk = test::cmu_walk();
   for (const bool closed_loop : {false, true}) {
     for (PredictionMode mode : {PredictionMode::Paper, PredictionMode::ConstantVelocity, PredictionMode::None, PredictionMode::Estimator}) {

@@ -11,17 +11,17 @@
 #include "sweepwatch/robot/robot_state.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
 #include "counting_new.hpp"
+#include "swept_fixtures.hpp"
 #include "test_support.hpp"
 
 namespace sweepwatch {
 namespace {
 
 TEST(HotPath, PeopleMonitorAllocatesNothingPerFrameInSteadyState) {
-  const double h = 0.01;
-  RobotTask task;
-  task.trajectory = read_joint_trajectory_csv(test::data_file("robot/ur5_recorded/Movement_No1/log_q_actual.csv"));
-  SweptVolume robot(h, 0.1);
-  ASSERT_EQ(sweep_robot_task(RobotCapsules(ur5()), task, {}, robot), SweepStatus::Ok);
+  const test::SweptMovement1 swept(0.01);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  const RobotTask& task = swept.task;
+  const SweptVolume& robot = swept.robot;
   const Recording& walk = test::cmu_walk();
   const RobotModel model = ur5();
   const TaskSchedule schedule{task};

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
 
+#include "swept_fixtures.hpp"
 #include "test_support.hpp"
 
 namespace sweepwatch {
@@ -77,22 +79,13 @@ std::map<std::size_t, std::set<std::int32_t>> association_of(const Scenario& s, 
 
 class PeoplePass : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    scenario_ = new Scenario(load_scenario(bundled_pass()));
-    robot_ = new SweptVolume(sweep_schedule(*scenario_));
-  }
-  static void TearDownTestSuite() {
-    delete robot_;
-    delete scenario_;
-  }
-  static Scenario* scenario_;
-  static SweptVolume* robot_;
+  static void SetUpTestSuite() { swept_ = std::make_unique<test::SweptScenario>(bundled_pass()); }
+  static void TearDownTestSuite() { swept_.reset(); }
+  static inline std::unique_ptr<test::SweptScenario> swept_;
 };
-Scenario* PeoplePass::scenario_ = nullptr;
-SweptVolume* PeoplePass::robot_ = nullptr;
 
 TEST_F(PeoplePass, TwoPeopleAreKeptApartWhenTheyPassEachOther) {
-  const Scenario& base = *scenario_;
+  const Scenario& base = swept_->scenario;
   ASSERT_EQ(base.person_count(), 2U);
   ASSERT_LT(closest_necks(base), 0.6);  // they do pass each other closely
   // Clean frames, and a noisy tracker (no occlusion: people do not hide one another here).
@@ -106,7 +99,7 @@ TEST_F(PeoplePass, TwoPeopleAreKeptApartWhenTheyPassEachOther) {
   place_human(noisy, Eigen::Isometry3d::Identity());
   for (const Scenario* s : {&base, static_cast<const Scenario*>(&noisy)}) {
     std::vector<CellEvent> cells;
-    const auto taken = association_of(*s, *robot_, &cells);
+    const auto taken = association_of(*s, swept_->robot, &cells);
     ASSERT_EQ(taken.size(), 2U);
     // Each person's frames went to one monitor throughout, and not the other person's.
     ASSERT_EQ(taken.at(0).size(), 1U) << (s == &base ? "clean" : "noisy");
@@ -120,7 +113,7 @@ TEST_F(PeoplePass, TwoPeopleAreKeptApartWhenTheyPassEachOther) {
 }
 
 TEST_F(PeoplePass, OnePersonHiddenFromEveryCameraBeyondTheStaleTimeoutGivesNoClear) {
-  const Scenario& base = *scenario_;
+  const Scenario& base = swept_->scenario;
   const double hide_from = 0.8;
   const double hide_to = 1.6;
   const std::uint32_t hidden_track = simulated_track_id(1, 2, 0);
@@ -132,11 +125,11 @@ TEST_F(PeoplePass, OnePersonHiddenFromEveryCameraBeyondTheStaleTimeoutGivesNoCle
   const double stale = base.monitor.stale_timeout_s;
   const auto in_blind_span = [&](const CellEvent& c) { return c.time > hide_from + stale && c.time < hide_to; };
   std::vector<CellEvent> seen_all;
-  const auto all = association_of(base, *robot_, &seen_all);
+  const auto all = association_of(base, swept_->robot, &seen_all);
   // Seeing both, the cell says clear in that span (so the hidden run's verdicts are the hiding's).
   EXPECT_TRUE(std::any_of(seen_all.begin(), seen_all.end(), [&](const CellEvent& c) { return in_blind_span(c) && c.verdict == Verdict::Clear; }));
   std::vector<CellEvent> cells;
-  const auto taken = association_of(hidden, *robot_, &cells);
+  const auto taken = association_of(hidden, swept_->robot, &cells);
   ASSERT_EQ(taken.at(1).size(), 1U);
   const std::int32_t hidden_monitor = *taken.at(1).begin();
   std::size_t blind = 0;

@@ -24,6 +24,7 @@
 #include "sweepwatch/viewer/run_report.hpp"
 #include "sweepwatch/viewer/scene_json.hpp"
 #include "sweepwatch/viewer/viewer_server.hpp"
+#include "swept_fixtures.hpp"
 #include "test_support.hpp"
 
 // After Eigen: <resolv.h>, which cpp-httplib pulls in, defines a macro `_res` that Eigen uses as a name.
@@ -197,39 +198,30 @@ TEST(Decimator, AgreesWithBruteForceOnRandomSweeps) {
 
 class LiveFeedTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    scenario_ = new Scenario(load_scenario(scenario_file("fig7-still-robot-touched")));
-    robot_ = new SweptVolume(sweep_schedule(*scenario_));
-  }
-  static void TearDownTestSuite() {
-    delete robot_;
-    delete scenario_;
-  }
-  static Scenario* scenario_;
-  static SweptVolume* robot_;
+  static void SetUpTestSuite() { swept_ = std::make_unique<test::SweptScenario>(scenario_file("fig7-still-robot-touched")); }
+  static void TearDownTestSuite() { swept_.reset(); }
+  static inline std::unique_ptr<test::SweptScenario> swept_;
 };
-Scenario* LiveFeedTest::scenario_ = nullptr;
-SweptVolume* LiveFeedTest::robot_ = nullptr;
 
 TEST_F(LiveFeedTest, HistoryKeepsTheNewestRowsInOrderAndSnapshotsFollowTheRateOnlyWhileWatched) {
   LiveFeedOptions o;
   o.history_capacity = 8;
-  LiveFeed feed(*scenario_, *robot_, o);
-  Monitor monitor(scenario_->monitor, *robot_);
+  LiveFeed feed(swept_->scenario, swept_->robot, o);
+  Monitor monitor(swept_->scenario.monitor, swept_->robot);
   FrameSnapshot snap;
   // Nobody has looked yet: a snapshot only where the verdict changes (from the initial stop).
   std::uint64_t changes = 0;
   Verdict last = Verdict::Stop;
   for (std::size_t i = 0; i < 5; ++i) {
-    const MonitorEvent& e = monitor.process(scenario_->camera.frames[i]);
+    const MonitorEvent& e = monitor.process(swept_->scenario.camera.frames[i]);
     changes += e.verdict != last ? 1 : 0;
     last = e.verdict;
-    feed.publish(e, monitor, &scenario_->camera.frames[i]);
+    feed.publish(e, monitor, &swept_->scenario.camera.frames[i]);
   }
   EXPECT_EQ(feed.stats().published, changes);
   EXPECT_LE(changes, 2U);
   feed.latest(0, snap);  // ... and now somebody looks
-  for (std::size_t i = 5; i < 20; ++i) feed.publish(monitor.process(scenario_->camera.frames[i]), monitor, &scenario_->camera.frames[i]);
+  for (std::size_t i = 5; i < 20; ++i) feed.publish(monitor.process(swept_->scenario.camera.frames[i]), monitor, &swept_->scenario.camera.frames[i]);
   const std::uint64_t v = feed.latest(0, snap);
   ASSERT_GT(v, 0U);
   EXPECT_GE(snap.sequence, 5U);  // built after somebody looked, at most every snapshot_period_s
@@ -249,12 +241,12 @@ TEST_F(LiveFeedTest, HistoryKeepsTheNewestRowsInOrderAndSnapshotsFollowTheRateOn
 }
 
 TEST_F(LiveFeedTest, JsonHoldsWhatThePageDraws) {
-  LiveFeed feed(*scenario_, *robot_);
+  LiveFeed feed(swept_->scenario, swept_->robot);
   FrameSnapshot snap;
   feed.latest(0, snap);  // watched from the start
-  Monitor monitor(scenario_->monitor, *robot_);
+  Monitor monitor(swept_->scenario.monitor, swept_->robot);
   bool saw_collision = false;
-  for (const SkeletonFrame& f : scenario_->camera.frames) {
+  for (const SkeletonFrame& f : swept_->scenario.camera.frames) {
     SkeletonFrame input = f;
     input.clear(Joint::LEar);  // a joint the camera did not deliver: null as sensed, repaired after
     const MonitorEvent& e = monitor.process(input);
@@ -295,10 +287,10 @@ TEST_F(LiveFeedTest, JsonHoldsWhatThePageDraws) {
 
 TEST_F(LiveFeedTest, ReportIsOneSelfContainedFile) {
   test::TempDir dir;
-  RunRecorder recorder(*scenario_, *robot_);
+  RunRecorder recorder(swept_->scenario, swept_->robot);
   ReplayOptions o;
   o.on_event = [&](const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) { recorder.record(e, m, input); };
-  replay(*scenario_, *robot_, o);
+  replay(swept_->scenario, swept_->robot, o);
   EXPECT_GT(recorder.keyframes(), 10U);
   recorder.write(dir / "run.html");
   const std::string html = test::read_file(dir / "run.html");
@@ -314,7 +306,7 @@ TEST_F(LiveFeedTest, ReportIsOneSelfContainedFile) {
 }
 
 TEST_F(LiveFeedTest, ServerRefusesAPortInUse) {
-  LiveFeed feed(*scenario_, *robot_);
+  LiveFeed feed(swept_->scenario, swept_->robot);
   const ViewerServer first(feed, loopback());
   ASSERT_GT(first.port(), 0);
   EXPECT_EQ(first.url(), "http://127.0.0.1:" + std::to_string(first.port()) + "/");
@@ -325,11 +317,11 @@ TEST_F(LiveFeedTest, ServerRefusesAPortInUse) {
 // A page that knew another run (the previous scenario of a demo) gets this run's frame whatever
 // version it asks after; a page of this run gets nothing new until there is something new.
 TEST_F(LiveFeedTest, FrameRouteTellsRunsApart) {
-  LiveFeed feed(*scenario_, *robot_);
+  LiveFeed feed(swept_->scenario, swept_->robot);
   FrameSnapshot snap;
   feed.latest(0, snap);  // watched
-  Monitor monitor(scenario_->monitor, *robot_);
-  for (std::size_t i = 0; i < 10; ++i) feed.publish(monitor.process(scenario_->camera.frames[i]), monitor, &scenario_->camera.frames[i]);
+  Monitor monitor(swept_->scenario.monitor, swept_->robot);
+  for (std::size_t i = 0; i < 10; ++i) feed.publish(monitor.process(swept_->scenario.camera.frames[i]), monitor, &swept_->scenario.camera.frames[i]);
   const ViewerServer server(feed, loopback());
   httplib::Client client("127.0.0.1", server.port());
   const std::string run = std::to_string(feed.scene().run_id);
@@ -384,11 +376,11 @@ TEST(ViewerOptions, OutOfRangeNamesTheField) {
 class ServerLimitsTest : public LiveFeedTest {
  protected:
   void SetUp() override {
-    feed_ = std::make_unique<LiveFeed>(*scenario_, *robot_);
+    feed_ = std::make_unique<LiveFeed>(swept_->scenario, swept_->robot);
     FrameSnapshot snap;
     feed_->latest(0, snap);  // watched
-    Monitor monitor(scenario_->monitor, *robot_);
-    for (std::size_t i = 0; i < 5; ++i) feed_->publish(monitor.process(scenario_->camera.frames[i]), monitor, &scenario_->camera.frames[i]);
+    Monitor monitor(swept_->scenario.monitor, swept_->robot);
+    for (std::size_t i = 0; i < 5; ++i) feed_->publish(monitor.process(swept_->scenario.camera.frames[i]), monitor, &swept_->scenario.camera.frames[i]);
   }
   std::unique_ptr<LiveFeed> feed_;
 };
