@@ -77,7 +77,8 @@ double PeopleMonitor::gate_cost(const SkeletonFrame& skeleton, const Slot& slot,
   for (std::size_t j = 0; j < kAnchors.size(); ++j) {
     const JointState& z = skeleton[kAnchors[j]];
     if (!z.observed() || !slot.anchor[j].allFinite()) continue;
-    const double reach = settings_.max_trunk_speed_mps * std::max(0.0, now - slot.anchor_time[j]);
+    // |Δt|: a late camera's skeleton may be older than the person's last sighting.
+    const double reach = settings_.max_trunk_speed_mps * std::abs(now - slot.anchor_time[j]);
     const double S = settings_.anchor_sigma_m * settings_.anchor_sigma_m + reach * reach;
     const double d2 = (z.position - slot.anchor[j]).squaredNorm() / S;
     ++compared;
@@ -91,11 +92,27 @@ double PeopleMonitor::gate_cost(const SkeletonFrame& skeleton, const Slot& slot,
 void PeopleMonitor::remember(Slot& slot, const SkeletonFrame& skeleton) noexcept {
   for (std::size_t j = 0; j < kAnchors.size(); ++j) {
     const JointState& z = skeleton[kAnchors[j]];
-    if (!z.observed()) continue;  // the older sighting stays, with its time (the gate widens)
+    // An unseen anchor keeps its older sighting, with its time (the gate widens); a late camera's
+    // older skeleton does not move a newer one back.
+    if (!z.observed() || (slot.anchor[j].allFinite() && skeleton.timestamp < slot.anchor_time[j])) continue;
     slot.anchor[j] = z.position;
     slot.anchor_time[j] = skeleton.timestamp;
   }
   slot.last_seen = std::max(slot.last_seen, skeleton.timestamp);
+}
+
+bool PeopleMonitor::anyone_near(const SkeletonFrame& skeleton) const noexcept {
+  for (const Slot& slot : slots_) {
+    if (!slot.in_use) continue;
+    for (std::size_t j = 0; j < kAnchors.size(); ++j) {
+      const JointState& z = skeleton[kAnchors[j]];
+      if (!z.observed() || !slot.anchor[j].allFinite()) continue;
+      const double reach = settings_.max_trunk_speed_mps * std::abs(skeleton.timestamp - slot.anchor_time[j]);
+      const double S = settings_.anchor_sigma_m * settings_.anchor_sigma_m + reach * reach;
+      if ((z.position - slot.anchor[j]).squaredNorm() / S <= settings_.anchor_gate) return true;
+    }
+  }
+  return false;
 }
 
 void PeopleMonitor::release_people_who_left(double now) noexcept {
@@ -159,7 +176,10 @@ const CellEvent& PeopleMonitor::process(std::span<const SkeletonFrame> skeletons
     Association& a = associations_[i];
     if (a.person != Association::kNone) continue;
     if (a.unassociable) {
+      // Counted and given to nobody. One that no expected person's gate takes on any anchor it
+      // has is a body nobody watches: the cell stops, as for overflow (docs/DESIGN.md 6.10).
       ++cell_.unassociable;
+      if (!anyone_near(skeletons[i])) last_unwatched_time_ = now_;
       continue;
     }
     std::size_t p = 0;
@@ -229,6 +249,10 @@ void PeopleMonitor::decide(double time, bool has_frame) noexcept {
       cell = v;
       cell_.person = static_cast<std::int32_t>(p);
     }
+  }
+  if (time - last_unwatched_time_ <= stale_timeout_s_) {  // a body nobody watches: not seen
+    cell = {Verdict::Stop, VerdictReason::NoData, 0.0};
+    cell_.person = Association::kNone;
   }
   if (time - last_overflow_time_ <= stale_timeout_s_) {
     cell = {Verdict::Stop, VerdictReason::TooManyPeople, 0.0};

@@ -264,6 +264,79 @@ TEST_F(PeopleUnit, ASkeletonWithoutNeckOrHipsIsCountedNeverGivenToAPerson) {
   EXPECT_EQ(c.reason, VerdictReason::NoData);
 }
 
+TEST_F(PeopleUnit, ASkeletonWithoutHipsNearNobodyStopsTheCellNearAPersonItDoesNot) {
+  // Two people watched and clear; then a third body whose hips are hidden (unassociable) appears
+  // 1.5 m beyond them: nobody watches it, so the cell stops (`no data`) while it is there and for
+  // the stale timeout after. The same hipless skeleton at person 0's place is person 0's unusable
+  // frame: no stop from it.
+  MonitorSettings ms;
+  PeopleSettings ps;
+  ps.max_people = 3;
+  PeopleMonitor m(ps, ms, robot_);
+  double t = 0.0;
+  std::size_t k = 0;
+  for (; k < 20; ++k, t += 0.037) ASSERT_EQ(m.process(batch(2 * k, 2, t)).people, 2U) << k;
+  EXPECT_EQ(m.last_event().verdict, Verdict::Clear);
+  for (; k < 30; ++k, t += 0.037) {
+    std::vector<SkeletonFrame> b = batch(2 * k, 3, t);
+    b[2].clear(Joint::LHip);
+    b[2].clear(Joint::RHip);
+    const CellEvent& c = m.process(b);
+    EXPECT_EQ(c.verdict, Verdict::Stop) << k;
+    EXPECT_EQ(c.reason, VerdictReason::NoData) << k;
+    EXPECT_EQ(c.people, 2U) << k;
+  }
+  double last_unwatched = t - 0.037;
+  for (; k < 45; ++k, t += 0.037) {
+    const CellEvent& c = m.process(batch(2 * k, 2, t));
+    if (t - last_unwatched <= ms.stale_timeout_s) {
+      EXPECT_EQ(c.verdict, Verdict::Stop) << k;
+    } else {
+      EXPECT_EQ(c.verdict, Verdict::Clear) << k;
+    }
+  }
+  // Person 0's own frame without hips (the other person seen as usual): no stop from it.
+  std::vector<SkeletonFrame> b = batch(2 * k, 2, t);
+  b[0].clear(Joint::LHip);
+  b[0].clear(Joint::RHip);
+  const CellEvent& c = m.process(b);
+  EXPECT_EQ(c.verdict, Verdict::Clear);
+  EXPECT_EQ(c.unassociable, 11U);
+}
+
+TEST_F(PeopleUnit, ALateCamerasSkeletonGoesToItsOwnPersonNotToAHiddenOne) {
+  // Person 0 walks; person 1 walks 0.5 m beside it and is hidden from every camera after 0.5 s. A
+  // second camera delivers person 0's skeletons 148 ms late (captured before person 0's newest
+  // sighting). Each must go to person 0, never to the hidden person 1, who must say `no data`.
+  MonitorSettings ms;
+  PeopleSettings ps;
+  ps.max_people = 2;
+  PeopleMonitor m(ps, ms, robot_);
+  const auto body = [](std::size_t frame, double x, double t) {
+    SkeletonFrame f = test::cmu_walk().frames[frame];
+    f.transform(Eigen::Isometry3d(Eigen::Translation3d(x, 0.0, 0.0)));
+    f.timestamp = t;
+    return f;
+  };
+  double t = 0.0;
+  std::size_t k = 0;
+  // Both walk side by side 0.5 m apart at twice the walk's pace (nine of its 120 Hz frames a 37 ms
+  // cycle, about 2.6 m/s: a late frame is then far from the newest sighting); then person 1 is hidden.
+  for (; k < 14; ++k, t += 0.037) m.process(std::vector<SkeletonFrame>{body(9 * k, 0.0, t), body(9 * k, 0.5, t)});
+  ASSERT_EQ(m.last_event().people, 2U);
+  const double hidden_from = t;
+  for (; k < 40; ++k, t += 0.037) {
+    static_cast<void>(m.process(std::vector<SkeletonFrame>{body(9 * k, 0.0, t)}));  // camera 0, on time
+    const std::size_t late = k - 4;                                                    // 4 cycles = 148 ms late
+    static_cast<void>(m.process(std::vector<SkeletonFrame>{body(9 * late, 0.0, 0.037 * static_cast<double>(late))}));  // camera 1
+    EXPECT_NE(m.associations()[0].person, 1) << "a late skeleton of person 0 given to the hidden person 1 at " << t;
+    if (t - hidden_from > ms.stale_timeout_s + 1e-9) {
+      EXPECT_EQ(m.last_event().verdict, Verdict::Stop) << t;
+      EXPECT_EQ(m.last_event().reason, VerdictReason::NoData) << t;
+    }
+  }
+}
+
 TEST_F(PeopleUnit, APersonSeenLeavingBeyondTheLeaveDistanceIsReleasedAnotherStaysExpected) {
   MonitorSettings ms;
   PeopleSettings ps;

@@ -110,6 +110,8 @@ class PeopleMonitor {
   // Mean over the anchors of min(d²/S, gate) + 3 ln(S/σ²), or +inf when fewer than two anchors are consistent.
   [[nodiscard]] double gate_cost(const SkeletonFrame& skeleton, const Slot& slot, double now) const noexcept;
   void remember(Slot& slot, const SkeletonFrame& skeleton) noexcept;
+  // Whether any anchor the skeleton has lies within some expected person's gate (alone).
+  [[nodiscard]] bool anyone_near(const SkeletonFrame& skeleton) const noexcept;
   void release_people_who_left(double now) noexcept;
   void adopt_the_one_person(const MonitorEvent& e) noexcept;
   void decide(double time, bool has_frame) noexcept;
@@ -124,6 +126,7 @@ class PeopleMonitor {
   std::vector<bool> person_taken_;         // this frame
   std::size_t batch_size_ = 0;
   double last_overflow_time_ = -std::numeric_limits<double>::infinity();
+  double last_unwatched_time_ = -std::numeric_limits<double>::infinity();  // an unassociable skeleton near nobody
   double now_ = -std::numeric_limits<double>::infinity();
   std::uint64_t sequence_ = 0;
   CellEvent cell_;
