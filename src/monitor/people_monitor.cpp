@@ -70,6 +70,13 @@ void PeopleMonitor::lose_robot_state(VerdictReason why) noexcept {
 // off). The cost is the mean over the anchors of the Gaussian's negative log-likelihood up to a
 // constant, min(d²/S, gate) + 3 ln(S/σ²): without the log term a person unseen for long (large S)
 // would be cheaper for a nearby skeleton than that skeleton's own person seen a frame ago.
+// S = σ² + (v_max·|Δt|)² per axis: |Δt|, since a late camera's skeleton may be older than the
+// anchor's sighting.
+double PeopleMonitor::anchor_variance(double anchor_time, double t) const noexcept {
+  const double reach = settings_.max_trunk_speed_mps * std::abs(t - anchor_time);
+  return settings_.anchor_sigma_m * settings_.anchor_sigma_m + reach * reach;
+}
+
 double PeopleMonitor::gate_cost(const SkeletonFrame& skeleton, const Slot& slot, double now) const noexcept {
   double sum = 0.0;
   int consistent = 0;
@@ -77,9 +84,7 @@ double PeopleMonitor::gate_cost(const SkeletonFrame& skeleton, const Slot& slot,
   for (std::size_t j = 0; j < kAnchors.size(); ++j) {
     const JointState& z = skeleton[kAnchors[j]];
     if (!z.observed() || !slot.anchor[j].allFinite()) continue;
-    // |Δt|: a late camera's skeleton may be older than the person's last sighting.
-    const double reach = settings_.max_trunk_speed_mps * std::abs(now - slot.anchor_time[j]);
-    const double S = settings_.anchor_sigma_m * settings_.anchor_sigma_m + reach * reach;
+    const double S = anchor_variance(slot.anchor_time[j], now);
     const double d2 = (z.position - slot.anchor[j]).squaredNorm() / S;
     ++compared;
     if (d2 <= settings_.anchor_gate) ++consistent;
@@ -107,9 +112,8 @@ bool PeopleMonitor::anyone_near(const SkeletonFrame& skeleton) const noexcept {
     for (std::size_t j = 0; j < kAnchors.size(); ++j) {
       const JointState& z = skeleton[kAnchors[j]];
       if (!z.observed() || !slot.anchor[j].allFinite()) continue;
-      const double reach = settings_.max_trunk_speed_mps * std::abs(skeleton.timestamp - slot.anchor_time[j]);
-      const double S = settings_.anchor_sigma_m * settings_.anchor_sigma_m + reach * reach;
-      if ((z.position - slot.anchor[j]).squaredNorm() / S <= settings_.anchor_gate) return true;
+      if ((z.position - slot.anchor[j]).squaredNorm() / anchor_variance(slot.anchor_time[j], skeleton.timestamp) <= settings_.anchor_gate)
+        return true;
     }
   }
   return false;

@@ -110,6 +110,8 @@ class PeopleMonitor {
   // Mean over the anchors of min(d²/S, gate) + 3 ln(S/σ²), or +inf when fewer than two anchors are consistent.
   [[nodiscard]] double gate_cost(const SkeletonFrame& skeleton, const Slot& slot, double now) const noexcept;
   void remember(Slot& slot, const SkeletonFrame& skeleton) noexcept;
+  // The gate's variance of an anchor sighted at anchor_time, for a skeleton at t.
+  [[nodiscard]] double anchor_variance(double anchor_time, double t) const noexcept;
   // Whether any anchor the skeleton has lies within some expected person's gate (alone).
   [[nodiscard]] bool anyone_near(const SkeletonFrame& skeleton) const noexcept;
   void release_people_who_left(double now) noexcept;
