@@ -22,6 +22,7 @@
 #include "sweepwatch/live/cell_watch.hpp"
 #include "sweepwatch/dds/dds_transport.hpp"
 #include "sweepwatch/live/udp_transport.hpp"
+#include "sweepwatch/robot/tolerance_reach.hpp"
 #include "sweepwatch/scenario/replay.hpp"
 
 namespace sweepwatch::app {
@@ -119,11 +120,12 @@ int watch(const Args& a) {
       if (o.transport == LiveTransport::Dds && o.dds_domain != *domain)
         throw InputError(to_string(o), 0, "--output", "a cell uses one DDS domain (dds:" + std::to_string(*domain) + " already)");
   // The live sweep is the plan's: only the margin covers a robot accepted up to the tolerance off it.
-  if (const double moved = sampled_tolerance_displacement_m(cell.robot, cell.robot_place.tolerance_rad); !(moved < cell.robot_margin_m))
-    throw InputError(cell.file.string(), 0, "robot_place.tolerance",
-                     format_fixed(cell.robot_place.tolerance_rad, 3) + " rad moves the robot's links up to " + format_fixed(moved, 3) +
-                         " m off its plan (sampled), not less than robot.margin " + format_fixed(cell.robot_margin_m, 3) +
-                         " m, which alone covers it: set a smaller tolerance or a larger margin");
+  if (const double moved = tolerance_displacement_bound_m(cell.robot, cell.schedule, cell.robot_place.tolerance_rad);
+      !(moved < cell.robot_margin_m))
+    throw InputError(cell.file.string(), cell.tolerance_line, "robot_place.tolerance",
+                     format_fixed(cell.robot_place.tolerance_rad, 3) + " rad may move the robot's links up to " + format_fixed(moved, 3) +
+                         " m off its plan (a proven bound over the schedule), not less than robot.margin " +
+                         format_fixed(cell.robot_margin_m, 3) + " m, which alone covers it: set a smaller tolerance or a larger margin");
   std::ofstream events;
   if (!a.events.empty()) {
     events.open(a.events);

@@ -36,6 +36,7 @@ add_library(sweepwatch_core
   robot/schedule_clock.cpp
   robot/schedule_position.cpp
   robot/schedule_tracker.cpp
+  robot/tolerance_reach.cpp
   robot/stopping_profile.cpp
   robot/robot_sweep.cpp
   robot/robot_sweep_cache.cpp

@@ -52,7 +52,8 @@ sweepwatch_test(test_robot
   robot/robot_sweep_test.cpp
   robot/robot_state_test.cpp
   robot/schedule_clock_test.cpp
-  robot/schedule_position_test.cpp)
+  robot/schedule_position_test.cpp
+  robot/tolerance_reach_test.cpp)
 sweepwatch_test(test_prediction
   prediction/constant_velocity_predictor_test.cpp
   prediction/hidden_joint_carry_test.cpp
@@ -163,7 +164,7 @@ if(SWEEPWATCH_BUILD_APPS)
                       inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/nested_300.bvh)
   # A live cell whose robot_place.tolerance moves the robot farther than its margin (issue 14).
   sweepwatch_cli_test(cli.watch_refuses_a_tolerance_beyond_the_margin 2
-                      "tolerance_beyond_margin.cell.yaml: robot_place.tolerance: 0.050 rad moves the robot's links up to 0.0[89][0-9] m off its plan"
+                      "tolerance_beyond_margin.cell.yaml:15: robot_place.tolerance: 0.050 rad may move the robot's links up to 0.112 m off its plan"
                       watch ${CMAKE_CURRENT_SOURCE_DIR}/data/tolerance_beyond_margin.cell.yaml)
   sweepwatch_cli_test(cli.text_format_requires_rate 2 "rate: .*--rate HZ"
                       inspect ${PROJECT_SOURCE_DIR}/data/skeleton/openpose_realsense_assembly/Task1/Human1/trial1.txt)

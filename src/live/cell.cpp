@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <utility>
 
 #include <yaml-cpp/yaml.h>
@@ -140,6 +139,7 @@ Cell load_cell(const std::filesystem::path& path) {
   detail::RobotSection robot = detail::read_robot_section(y, root, 0.0, end, c.monitor);
   c.robot = std::move(robot.model);
   c.robot_margin_m = robot.margin_m;
+  c.tolerance_line = Yaml::line(r);
   c.schedule = std::move(robot.schedule);
   const RobotTask& last = c.schedule.back();
   c.schedule_end_s = std::max(end, last.start_time_s + last.trajectory.duration());
@@ -180,31 +180,11 @@ Cell load_cell(const std::filesystem::path& path) {
     c.robot_place.window_s = y.number_in(place, "window", "robot_place.window", c.robot_place.window_s, kScheduleWindowRange);
     c.robot_place.tolerance_rad =
         y.number_in(place, "tolerance", "robot_place.tolerance", c.robot_place.tolerance_rad, kScheduleToleranceRange);
+    if (place["tolerance"]) c.tolerance_line = Yaml::line(place["tolerance"]);
     c.robot_place.velocity_noise_radps = y.number_in(place, "velocity_noise", "robot_place.velocity_noise",
                                                      c.robot_place.velocity_noise_radps, kVelocityNoiseRange);
   }
   return c;
-}
-
-double sampled_tolerance_displacement_m(const RobotModel& robot, double tolerance_rad, int samples) {
-  std::mt19937_64 random(14);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  double farthest = 0.0;
-  RobotPose planned, off;
-  for (int s = 0; s < samples; ++s) {
-    JointVector q;
-    for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(kRobotDof); ++j) q[j] = angle(random);
-    forward_kinematics(robot, q, planned);
-    for (unsigned corner = 0; corner < (1U << kRobotDof); ++corner) {
-      JointVector d;
-      for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(kRobotDof); ++j) d[j] = (corner >> j & 1U) != 0 ? tolerance_rad : -tolerance_rad;
-      forward_kinematics(robot, q + d, off);
-      for (std::size_t link = 0; link < kRobotDof; ++link)
-        for (const Eigen::Vector3d& p : robot.link_paths[link])
-          farthest = std::max(farthest, (off.body[link] * p - planned.body[link] * p).norm());
-    }
-  }
-  return farthest;
 }
 
 SweptVolume sweep_cell_schedule(const Cell& cell, const std::filesystem::path& cache) {

@@ -1,5 +1,5 @@
 sweepwatch_cell: 1
-# A tolerance whose displacement of the UR5's links (about 9.5 cm at 0.05 rad) exceeds the 5 cm
+# A tolerance whose displacement of the UR5's links (up to 11.2 cm at 0.05 rad, the proven bound) exceeds the 5 cm
 # margin: `watch` refuses the cell (the live robot sweep is the plan's, only the margin covers it).
 robot:
   model: ur5

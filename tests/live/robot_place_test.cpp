@@ -9,12 +9,12 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
-#include <random>
 #include <sstream>
 
 #include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/live/cell_watch.hpp"
 #include "sweepwatch/robot/robot_state.hpp"
+#include "sweepwatch/robot/tolerance_reach.hpp"
 #include "arm_beside_person.hpp"
 #include "test_support.hpp"
 
@@ -234,37 +234,23 @@ TEST(RobotPlace, JointsWithinTheToleranceAreOnTheScheduleAndClear) {
   EXPECT_GT(clear, 60U);
 }
 
-// Why the default tolerance is 0.02 rad: an arm that far from its planned configuration on every
-// joint stays within the bundled cells' 5 cm margin. Oracle: forward kinematics of the UR5 at
-// 2000 random configurations, each displaced to every corner of the ±0.02 rad cube (the largest
-// displacement of a small joint error lies at a corner, the map being near linear there).
-TEST(RobotPlace, TheDefaultToleranceMovesNoPointOfAUr5BeyondTheBundledMargin) {
-  const RobotModel ur = ur5();
+// Why the default tolerance is 0.015 rad: an arm that far from its planned configuration on every
+// joint stays within each bundled cell's margin, by the proven bound `watch` checks at its start
+// (tolerance_reach.hpp; the bound itself is tested against forward kinematics in test_robot).
+TEST(RobotPlace, TheDefaultToleranceIsCoveredByEveryBundledCellsMargin) {
   const double tolerance = ScheduleTrackerSettings{}.tolerance_rad;
-  std::mt19937_64 rng(14);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  double farthest = 0.0;
-  for (int trial = 0; trial < 2000; ++trial) {
-    JointVector q;
-    for (int j = 0; j < 6; ++j) q[j] = angle(rng);
-    RobotPose at, off;
-    forward_kinematics(ur, q, at);
-    for (int corner = 0; corner < 64; ++corner) {
-      JointVector d;
-      for (int j = 0; j < 6; ++j) d[j] = (corner >> j & 1) ? tolerance : -tolerance;
-      forward_kinematics(ur, q + d, off);
-      for (std::size_t b = 0; b < kRobotDof; ++b)
-        for (const Eigen::Vector3d& p : ur.link_paths[b]) farthest = std::max(farthest, (off.body[b] * p - at.body[b] * p).norm());
-    }
+  int cells = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios/cells")) {
+    if (!entry.path().string().ends_with(".cell.yaml")) continue;
+    const Cell cell = load_cell(entry.path());
+    ASSERT_EQ(cell.robot_place.tolerance_rad, tolerance) << entry.path() << " sets its own tolerance";
+    const double bound = tolerance_displacement_bound_m(cell.robot, cell.schedule, tolerance);
+    RecordProperty(entry.path().filename().string(), std::to_string(bound));
+    EXPECT_LT(bound, cell.robot_margin_m) << entry.path() << ": bound " << bound << " m";
+    EXPECT_GT(bound, 0.5 * cell.robot_margin_m) << "the tolerance is not needlessly tight: " << bound << " m";
+    ++cells;
   }
-  const Cell bundled = load_cell(std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios/cells/task3-stays-in-the-way.cell.yaml");
-  RecordProperty("farthest_displacement_m", std::to_string(farthest));
-  // What `watch` checks against the margin at its start, on fewer samples: a lower bound of this.
-  const double sampled = sampled_tolerance_displacement_m(ur, tolerance);
-  EXPECT_LE(sampled, farthest + 1e-12);
-  EXPECT_GT(sampled, 0.9 * farthest);
-  EXPECT_LT(farthest, bundled.robot_margin_m) << "farthest displacement " << farthest << " m";
-  EXPECT_GT(farthest, 0.5 * bundled.robot_margin_m) << "the tolerance is not needlessly tight: " << farthest << " m";
+  EXPECT_GE(cells, 3);
 }
 
 // Does the check's margin cover the tracker's tolerance? The live robot sweep is the plan's, not
@@ -441,7 +427,7 @@ TEST(RobotPlace, ARobotAtItsSchedulesEndStopsAndNeverClears) {
 TEST(RobotPlace, TheCellFileSetsTheWindowAndTheToleranceWithinTheirRanges) {
   const PersonBesideArm defaults;
   EXPECT_EQ(defaults.cell.robot_place.window_s, 0.5);
-  EXPECT_EQ(defaults.cell.robot_place.tolerance_rad, 0.02);
+  EXPECT_EQ(defaults.cell.robot_place.tolerance_rad, 0.015);
   EXPECT_EQ(defaults.cell.robot_place.velocity_noise_radps, 0.01);
   const PersonBesideArm set("robot_place: {window: 1.5, tolerance: 0.1, velocity_noise: 0.002}\n");
   EXPECT_EQ(set.cell.robot_place.window_s, 1.5);

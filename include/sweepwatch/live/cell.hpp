@@ -6,6 +6,7 @@
 /// trackers and the robot controller send to, the verdict outputs, the sender allow-list, the
 /// schedule's clock and the robot-state timeout. Paths are relative to the file.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -65,6 +66,9 @@ struct Cell {
   double robot_state_timeout_s = 0.1;
   /// How the robot's place on its schedule is found from its measured joints (`robot_place`).
   ScheduleTrackerSettings robot_place;
+  /// The file line of `robot_place.tolerance`, or of `robot` when the tolerance is the default:
+  /// where `watch` points when the margin does not cover the tolerance.
+  std::size_t tolerance_line = 0;
   /// The fastest camera's period: the verdict is published at least this often (the heartbeat).
   double heartbeat_period_s = 1.0 / 30.0;
 
@@ -77,14 +81,6 @@ struct Cell {
 /// Reads a cell file. Throws InputError naming the file, line and field for anything missing or
 /// malformed (and for errors in the files it refers to).
 Cell load_cell(const std::filesystem::path& path);
-
-/// How far a robot accepted on its schedule may stand from its planned place: the largest
-/// displacement of a point of its links' centre lines (the capsules follow them rigidly) when every
-/// joint is off by the tolerance, at the corners of the ±tolerance cube, over `samples` random
-/// configurations (a fixed seed). Sampled, so a lower bound of the true largest; the live robot
-/// sweep is the plan's, and only `robot.margin` covers this (docs/DESIGN.md, "The robot's clock
-/// and place").
-[[nodiscard]] double sampled_tolerance_displacement_m(const RobotModel& robot, double tolerance_rad, int samples = 500);
 
 /// The robot's sweep over the cell's schedule (margin included, as a scenario's), through a
 /// cache file when `cache` is not empty (loaded when it matches, written when absent).

@@ -28,9 +28,10 @@ struct ScheduleTrackerSettings {
   /// the plan comes back to the same configuration (a cyclic task would be found a cycle off).
   double window_s = 0.5;
   /// Max-joint distance (rad) from the nearest planned configuration beyond which the robot is off
-  /// its schedule. 0.02 rad on every joint moves no point of a UR5 by more than 3.8 cm, inside the
-  /// bundled cells' 5 cm margin (docs/DESIGN.md, "The live path").
-  double tolerance_rad = 0.02;
+  /// its schedule. 0.015 rad on every joint moves no point of the bundled cells' UR5 by more than
+  /// 3.8 cm off its plan (tolerance_reach.hpp's proven bound), inside their 5 cm margin
+  /// (docs/DESIGN.md, "The robot's clock and place").
+  double tolerance_rad = 0.015;
   /// Sampling step of the search (then refined and projected onto the path, nearest_on_schedule).
   double step_s = 0.004;
   /// Bound on each joint's measured-velocity error (noise, filtering lag), rad/s. An assumption:
