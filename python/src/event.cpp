@@ -201,7 +201,7 @@ PyGetSetDef g_getset[] = {
     {"speed_scale", get_speed_scale, nullptr, "the commanded speed scale: 0 with stop, (0, 1) with slow, 1 with clear", nullptr},
     {"reason", get_reason, nullptr,
      "'no collision predicted', 'collision predicted', 'no data', 'frame rejected, previous verdict held', "
-     "'frame time not increasing, dropped', 'sweep failed', 'frames cannot be one body', 'resuming', 'no robot state' or 'robot off schedule'",
+     "'frame time not increasing, dropped', 'sweep failed', 'frames cannot be one body', 'resuming', 'no robot state', 'robot off schedule' or 'too many people'",
      nullptr},
     {"accepted", get_accepted, nullptr, "the frame passed filter and repair", nullptr},
     {"since_accepted", get_since_accepted, nullptr, "age of the last accepted frame, s (inf: none yet)", nullptr},

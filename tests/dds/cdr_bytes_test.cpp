@@ -12,6 +12,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
@@ -21,6 +24,8 @@
 #include <std_msgs/msg/Header_PubSubTypes.h>
 #include <sweepwatch_msgs/msg/SkeletonFrame_PubSubTypes.h>
 #include <sweepwatch_msgs/msg/Verdict_PubSubTypes.h>
+
+#include "sweepwatch/monitor/monitor.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -165,6 +170,23 @@ TEST(CdrBytes, SweepwatchSkeletonFrame) {
   for (int i = 1; i < 18; ++i) expected = cat({expected, missing_joint});
   ASSERT_EQ(expected.size(), 4U + 40U + 17U * 32U + 29U);  // the last joint ends at 613
   EXPECT_EQ((serialise<sweepwatch_msgs::msg::dds_::SkeletonFrame_PubSubType>(m)), expected);
+}
+
+// The ROS 2 package is built by ROS 2 users, not here, so its Verdict.msg is text to them: the
+// `reason` field's comment must name every reason the monitor can give, as the events say it.
+TEST(Ros2Package, TheVerdictMessageNamesEveryReason) {
+  std::ifstream in(std::string(SWEEPWATCH_DATA_DIR) + "/../ros2/sweepwatch_msgs/msg/Verdict.msg");
+  ASSERT_TRUE(in) << "ros2/sweepwatch_msgs/msg/Verdict.msg";
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string comments;  // the comment lines joined, so a reason may wrap
+  std::string line;
+  while (std::getline(text, line))
+    if (line.starts_with("# ")) comments += line.substr(2) + " ";
+  for (int r = 0; r < kVerdictReasonCount; ++r) {
+    const std::string quoted = std::string("\"") + to_string(static_cast<VerdictReason>(r)) + "\"";
+    EXPECT_NE(comments.find(quoted), std::string::npos) << quoted;
+  }
 }
 
 }  // namespace
