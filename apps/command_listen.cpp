@@ -31,10 +31,10 @@ void print_verdict(const VerdictMessage& m) {
 }
 
 int listen(const Args& a) {
+  install_stop_signal_handlers();  // first: a signal while the input opens (DDS discovery) is a clean shutdown too
   LiveEndpoint from;
   const std::unique_ptr<VerdictInput> input = open_verdict_input(a.from, "--from", a.dds, from);
   std::cerr << "listening on " << to_string(from) << ", heartbeat " << format_fixed(1e3 * a.heartbeat_s, 1) << " ms" << std::endl;
-  install_stop_signal_handlers();
   const double limit = 2.0 * a.heartbeat_s;  // two missed heartbeats
   double last_heard = shared_clock_now_s();  // silent from the start counts as missed too
   bool silent = false;

@@ -109,6 +109,9 @@ void print_summary(std::ostream& out, const Cell& cell, const CellWatch& w, std:
 }
 
 int watch(const Args& a) {
+  // First: a signal during the start-up (the robot sweep takes seconds) is the same clean shutdown
+  // after it, not the default action's death half way through writing the sweep cache.
+  install_stop_signal_handlers();
   Cell cell = load_cell(a.cell);
   if (!a.input.empty()) cell.input = endpoint_option(a.input, "--input");
   if (!a.outputs.empty()) {
@@ -139,7 +142,6 @@ int watch(const Args& a) {
   for (const LiveEndpoint& o : cell.outputs) std::cerr << " " << to_string(o);
   std::cerr << std::endl;
 
-  install_stop_signal_handlers();
   const auto publish = [&](const MonitorEvent& e) {
     for (const auto& output : transport.outputs) (void)output->publish(e);  // a lost verdict is repeated by the next heartbeat
     if (events.is_open()) events << format_event(e) << '\n';

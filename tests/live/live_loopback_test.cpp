@@ -5,7 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
+#include <algorithm>
+#include <chrono>
 #include <fstream>
 
 #include "live_programs.hpp"
@@ -19,9 +20,37 @@ namespace {
 
 using namespace live_test;
 
-TEST(LiveLoopback, PlayWatchListenGivesTheVerdictsOfRun) {
-  LiveRun live(17410);
-  expect_the_verdicts_of_run(live);
+// Shut down by SIGTERM and by SIGINT alike: every verdict in the events, the last one listen
+// heard watch's own stop, exit 0.
+class LiveLoopbackShutdown : public ::testing::TestWithParam<int> {};
+
+TEST_P(LiveLoopbackShutdown, PlayWatchListenGivesTheVerdictsOfRun) {
+  LiveRun live(GetParam() == SIGTERM ? 17410 : 17412);
+  expect_the_verdicts_of_run(live, {}, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(LiveLoopback, LiveLoopbackShutdown, ::testing::Values(SIGTERM, SIGINT),
+                         [](const ::testing::TestParamInfo<int>& p) { return p.param == SIGTERM ? "Sigterm" : "Sigint"; });
+
+// The handlers are installed before anything else: SIGTERM while watch is still starting (in its
+// robot sweep, before it says "watching") is the same clean shutdown, not the default action:
+// watch ends its start-up, publishes only its final stop (whole in the events), prints its
+// summary and exits 0.
+TEST(LiveLoopback, ASignalDuringStartUpShutsWatchDownCleanly) {
+  test::TempDir dir;
+  Program watch({"watch", kCell.string(), "--input", udp(17414), "--output", udp(17415), "--events", (dir / "watch.events").string()},
+                dir / "watch.out", dir / "watch.err");
+  ASSERT_TRUE(watch.started());
+  ASSERT_TRUE(wait_until_it_catches(watch.pid(), SIGTERM));
+  const bool was_starting = read_text(dir / "watch.err").find("watching") == std::string::npos;
+  watch.signal(SIGTERM);
+  EXPECT_EQ(watch.wait(), 0) << read_text(dir / "watch.err");
+  ASSERT_TRUE(was_starting) << "watch had started before the signal: this run did not test the start-up";
+  const std::vector<Json> events = read_events(dir / "watch.events");
+  ASSERT_EQ(events.size(), 1U);
+  EXPECT_EQ(events[0]["verdict"], "stop");
+  EXPECT_EQ(events[0]["reason"], "no data");
+  EXPECT_NE(read_text(dir / "watch.out").find("0 frames, 0 robot states"), std::string::npos) << read_text(dir / "watch.out");
 }
 
 // The closed loop over the network: the played robot obeys the verdicts (speed scale, stop at
@@ -96,10 +125,7 @@ TEST(LiveLoopback, ADelayedAndLossyCameraLinkKeepsTheVerdictsRight) {
   EXPECT_EQ(relay.wait(), 0);
   live.stop_watch();
   // The oracle's scenario: camera 1 20 ms late (its data path made absolute: the copy lives elsewhere).
-  std::string text = read_text(kTwoCameras);
-  const std::string data = "../../data/";
-  for (std::size_t at = text.find(data); at != std::string::npos; at = text.find(data, at))
-    text.replace(at, data.size(), (kRepo / "data").string() + "/");
+  std::string text = with_absolute_data_paths(read_text(kTwoCameras), "../../data/");
   const std::string camera1 = "start_offset: 0.009, seed: 2}";
   const std::size_t at = text.find(camera1);
   ASSERT_NE(at, std::string::npos);
@@ -151,20 +177,79 @@ TEST(LiveLoopback, ListenReportsStopByItselfWhenWatchDies) {
   expect_listen_stops_when_watch_dies(live);
 }
 
-// Malformed datagrams beside a valid stream: every one counted by its reason, the stream's
-// verdicts those of `run`. SWEEPWATCH_FLOOD_SECONDS (default 3; the 10 as an opt-in) at
-// SWEEPWATCH_FLOOD_RATE per second (default 10000).
+// The valid stream beside the flood, long enough to outlast it: the collision scenario with its
+// person (CMU 79_13) at 0.4 of the recorded speed — the BVH's Frame Time × 2.5, 13.9 s instead
+// of 5.5 s; the robot holds its last pose after its 6 s task as before — and its cell, the
+// bundled one with the schedule kept to 15 s. Its camera at 10 Hz (139 frames) and the stale and
+// robot-state timeouts 0.5 s, in the cell and the scenario alike: on this crowded two-core machine
+// (load 10 to 15) frames reached watch up to 193 ms after their stamps, dropped as late at 27 Hz's
+// three periods (111 ms) and five (185 ms, the most a cell allows at 27 Hz) — the machine's delay,
+// not the flood's doing (no datagram was lost), and the flood is what is under test. Written
+// into `dir`, every data path absolute. The oracle is `run` of this very scenario.
+struct FloodStream {
+  std::filesystem::path scenario;
+  std::filesystem::path cell;
+};
+FloodStream slowed_collision_stream(const test::TempDir& dir) {
+  const auto replace_once = [](std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  };
+  const std::string monitor = "monitor:\n  grid: 0.01\n";
+  const std::string patient_monitor = "monitor:\n  stale_timeout: 0.5\n  grid: 0.01\n";
+  const std::filesystem::path bvh = dir / "79_13-at-0.4.bvh";
+  std::ofstream(bvh) << replace_once(read_text(kRepo / "data/mocap/cmu/79_13.bvh"), "Frame Time: .0083333", "Frame Time: .02083325");
+  std::string scenario = replace_once(read_text(kCollision), "../data/mocap/cmu/79_13.bvh", bvh.string());
+  scenario = replace_once(with_absolute_data_paths(scenario, "../data/"), monitor, patient_monitor);
+  scenario = replace_once(scenario, "camera_rate: 27\n", "camera_rate: 10\n");
+  std::string cell = replace_once(with_absolute_data_paths(read_text(kCell), "../../data/"), "schedule_end: 10.0", "schedule_end: 15.0");
+  cell = replace_once(replace_once(cell, monitor, patient_monitor), "robot_state_timeout: 0.1\n", "robot_state_timeout: 0.5\n");
+  cell = replace_once(cell, "rate: 27\n", "rate: 10\n");
+  FloodStream s{dir / "slowed-collision.yaml", dir / "slowed-collision.cell.yaml"};
+  std::ofstream(s.scenario) << scenario;
+  std::ofstream(s.cell) << cell;
+  return s;
+}
+
+// Memory flat under the flood: from the warm-up on (the flood's third second, the stream's
+// fourth: the valid stream alone grows watch's memory once, by 296 kB about 2 s in, as its
+// monitor's buffers reach their working size, and not after) watch's resident anonymous memory
+// (RssAnon: where a leak lands) and its peak resident set (VmHWM: which also sees a growth freed
+// again between two samples) grow by less than this. A leak of one allocation per datagram breaks
+// it: glibc's smallest chunk is 32 bytes, and the test makes sure watch counted at least 32,768
+// datagrams after the warm-up (of the 70,000 sent), which would leak at least 1,024 kB, twice the
+// bound.
+constexpr std::uint64_t kFloodMemoryBound_kB = 512;
+constexpr std::size_t kWarmUpSecond = 3;
+constexpr std::uint64_t kSmallestLeak_B = 32;  // glibc malloc's smallest chunk on 64 bits (malloc(1) takes 32)
+
+// The flood: 10,000 malformed datagrams per second for 10 s beside a valid stream, every
+// one counted by its reason, the stream's verdicts those of `run`, watch's memory flat.
 TEST(LiveLoopback, AFloodOfMalformedDatagramsIsCountedByReasonAndChangesNoVerdict) {
-  const double seconds = std::getenv("SWEEPWATCH_FLOOD_SECONDS") ? std::atof(std::getenv("SWEEPWATCH_FLOOD_SECONDS")) : 3.0;
-  const double rate = std::getenv("SWEEPWATCH_FLOOD_RATE") ? std::atof(std::getenv("SWEEPWATCH_FLOOD_RATE")) : 10000.0;
-  ASSERT_TRUE(seconds > 0.0 && seconds <= 60.0 && rate > 0.0 && rate <= 100000.0);
-  LiveRun live(17450, false);
-  Program play({"play", kCollision.string(), "--to", udp(17450)}, live.dir / "play.out", live.dir / "play.err");
-  // One valid frame of the stream's own camera and person, sequence 1: once the stream is past
-  // it, a reordered datagram.
+  constexpr double kSeconds = 10.0;
+  constexpr std::uint64_t kPerSecond = 10000;
+  constexpr std::uint64_t kTotal = static_cast<std::uint64_t>(kSeconds) * kPerSecond;
+  constexpr std::uint64_t kBurst = 10;
+  const test::TempDir files;
+  const FloodStream stream = slowed_collision_stream(files);
+  LiveRun live(udp(17450), udp(17451), false, {}, stream.cell);
+  const UdpSocket flood(UdpEndpoint{0x7F000001, 0});
+  const UdpEndpoint to{0x7F000001, 17450};
+  // A valid frame of the stream's own camera and person, sequence 1: once the stream is past it,
+  // a reordered datagram.
   SkeletonFrame frame = test::cmu_walk().frames[0];
   frame.timestamp = 1.0;
   const std::string reordered = encode_skeleton_datagram(frame, 1);
+  // A source of its own (camera 0, person 1) that only ever sends sequence 7: the first, sent
+  // before the stream starts, is let through by the sequence gate and dropped as before the
+  // schedule's clock (no robot state yet); every copy in the flood repeats its sequence number
+  // (were one let through, its stamp, then older than the stale timeout, would drop it as late).
+  frame.person_id = 1;
+  frame.timestamp = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const std::string repeated = encode_skeleton_datagram(frame, 7);
+  ASSERT_EQ(flood.send_to(repeated, to), SendStatus::Sent);
+  frame.person_id = 0;
   frame.camera_id = 9;
   const std::string unknown_camera = encode_skeleton_datagram(frame, 1);
   const std::string kNull17 = "null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null";
@@ -175,28 +260,50 @@ TEST(LiveLoopback, AFloodOfMalformedDatagramsIsCountedByReasonAndChangesNoVerdic
       {"oversize", std::string(kMaxDatagramBytes + 100, ' ')},
       {"unknown camera", unknown_camera},
       {"nested too deep", "[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]"},
-      {"reordered sequence", reordered}};
+      {"reordered sequence", reordered},
+      {"repeated sequence", repeated}};
   std::vector<std::uint64_t> sent(bad.size(), 0);
+  Program play({"play", stream.scenario.string(), "--to", udp(17450)}, live.dir / "play.out", live.dir / "play.err");
   ASSERT_TRUE(play.wait_for("playing"));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the stream is past sequence 1
-  const UdpSocket flood(UdpEndpoint{0x7F000001, 0});
-  const UdpEndpoint to{0x7F000001, 17450};
+  // Bounded in count and in time (twice the flood's length), paced at kPerSecond; watch's memory
+  // sampled every second and at the end.
+  std::vector<ProcessMemory> memory;
+  const auto sample = [&] {
+    const std::optional<ProcessMemory> m = process_memory(live.watch->pid());
+    if (m) memory.push_back(*m);
+  };
+  const std::optional<ProcessMemory> before_flood = process_memory(live.watch->pid());
+  ASSERT_TRUE(before_flood.has_value());
   const auto start = Clock::now();
-  const auto total = static_cast<std::uint64_t>(seconds * rate);
-  for (std::uint64_t i = 0; i < total; ++i) {  // bounded in count, paced in time
-    std::this_thread::sleep_until(start + std::chrono::duration<double>(static_cast<double>(i) / rate));
+  const auto deadline = start + std::chrono::duration<double>(2.0 * kSeconds);
+  std::uint64_t i = 0;
+  const double watch_cpu_before_s = process_cpu_seconds(live.watch->pid()).value_or(0.0);
+  for (; i < kTotal && Clock::now() < deadline; ++i) {
+    if (i > 0 && i % kPerSecond == 0) sample();
+    if (i % kBurst == 0)  // kBurst at a time: one wake-up a millisecond, not ten
+      std::this_thread::sleep_until(start + std::chrono::duration<double>(static_cast<double>(i) / static_cast<double>(kPerSecond)));
     const std::size_t k = i % bad.size();
     if (flood.send_to(bad[k].second, to) == SendStatus::Sent) ++sent[k];
   }
-  EXPECT_EQ(play.wait(), 0);
+  const double flood_s = std::chrono::duration<double>(Clock::now() - start).count();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // watch reads what is still in its buffer
+  sample();
+  const double watch_cpu_s = process_cpu_seconds(live.watch->pid()).value_or(0.0) - watch_cpu_before_s;
+  const bool stream_outlasted_the_flood = play.running();
+  EXPECT_EQ(play.wait(), 0) << read_text(live.dir / "play.err");
   live.stop_watch();
+  EXPECT_TRUE(stream_outlasted_the_flood) << "the valid stream ended before the flood did (" << flood_s << " s)";
+  ::testing::Test::RecordProperty("flood_datagrams", std::to_string(i));
+  ::testing::Test::RecordProperty("flood_seconds", std::to_string(flood_s));
+  ::testing::Test::RecordProperty("watch_cpu_seconds_during_the_flood", std::to_string(watch_cpu_s));
+
   // Each counted by its reason; what the kernel dropped for a full buffer (it never reached the
-  // socket, so it has no reason) makes up the rest exactly.
+  // socket, so it has no reason) makes up the rest exactly. The repeated source's first datagram:
+  // before the schedule's clock.
   const std::string summary = read_text(live.dir / "watch.out");
-  const auto figure = [&](const std::string& label) -> std::uint64_t {
-    const std::size_t at = summary.find(label + ": ");
-    return at == std::string::npos ? 0 : std::stoull(summary.substr(at + label.size() + 2));
-  };
+  const auto figure = [&](const std::string& label) { return figure_after(summary, label + ": "); };
+  EXPECT_EQ(figure("dropped, before the schedule clock"), 1U) << summary;
   std::uint64_t sent_total = 0;
   std::uint64_t counted_total = 0;
   for (std::size_t k = 0; k < bad.size(); ++k) {
@@ -206,9 +313,41 @@ TEST(LiveLoopback, AFloodOfMalformedDatagramsIsCountedByReasonAndChangesNoVerdic
     sent_total += sent[k];
     counted_total += counted;
   }
-  EXPECT_EQ(counted_total + figure("lost in the kernel (receive buffer full)"), sent_total) << summary;
+  const std::uint64_t kernel_drops = figure("lost in the kernel (receive buffer full)");
+  EXPECT_EQ(counted_total + kernel_drops, sent_total) << summary;
   EXPECT_EQ(summary.find("dropped, bad field"), std::string::npos) << "a valid frame was refused\n" << summary;
-  expect_same_verdicts(live.events(), run_events(kCollision, live.dir.path()));
+  EXPECT_EQ(summary.find("dropped, late"), std::string::npos) << "a frame of the stream came late\n" << summary;
+  ::testing::Test::RecordProperty("kernel_drops", std::to_string(kernel_drops));
+  const std::string lag = "clock offset (arrival - stamp), camera 0: ";  // the stream's lag beside the flood
+  if (const std::size_t at = summary.find(lag); at != std::string::npos)
+    ::testing::Test::RecordProperty("stream_arrival_minus_stamp", summary.substr(at + lag.size(), summary.find('\n', at) - at - lag.size()));
+  expect_same_verdicts(live.events(), run_events(stream.scenario, live.dir.path()));
+
+  // Memory flat.
+  ASSERT_GT(memory.size(), kWarmUpSecond) << "watch's memory was not sampled past the warm-up";
+  const ProcessMemory& warm = memory[kWarmUpSecond - 1];
+  std::string anon_kB, peak_kB;
+  std::uint64_t anon_growth_kB = 0;
+  for (std::size_t k = 0; k < memory.size(); ++k) {
+    anon_kB += std::to_string(memory[k].rss_anon_kB) + " ";
+    peak_kB += std::to_string(memory[k].peak_rss_kB) + " ";
+    if (k >= kWarmUpSecond - 1 && memory[k].rss_anon_kB > warm.rss_anon_kB)
+      anon_growth_kB = std::max(anon_growth_kB, memory[k].rss_anon_kB - warm.rss_anon_kB);
+  }
+  const std::uint64_t peak_growth_kB = memory.back().peak_rss_kB - warm.peak_rss_kB;
+  ::testing::Test::RecordProperty("rss_anon_kB_before_the_flood", std::to_string(before_flood->rss_anon_kB));
+  ::testing::Test::RecordProperty("rss_anon_kB_each_second", anon_kB);
+  ::testing::Test::RecordProperty("vm_hwm_kB_each_second", peak_kB);
+  ::testing::Test::RecordProperty("rss_anon_growth_from_warm_up_kB", std::to_string(anon_growth_kB));
+  ::testing::Test::RecordProperty("vm_hwm_growth_from_warm_up_kB", std::to_string(peak_growth_kB));
+  EXPECT_LT(anon_growth_kB, kFloodMemoryBound_kB) << "RssAnon, kB, each second: " << anon_kB;
+  EXPECT_LT(peak_growth_kB, kFloodMemoryBound_kB) << "VmHWM, kB, each second: " << peak_kB;
+  // The bound catches a leak of one allocation per datagram: watch counted enough of them after
+  // the warm-up (at least all it counted less all that was sent before).
+  const std::uint64_t sent_in_warm_up = kWarmUpSecond * kPerSecond;
+  const std::uint64_t counted_after_warm_up = counted_total > sent_in_warm_up ? counted_total - sent_in_warm_up : 0;
+  ::testing::Test::RecordProperty("counted_after_warm_up_at_least", std::to_string(counted_after_warm_up));
+  EXPECT_GE(counted_after_warm_up * kSmallestLeak_B, 2 * kFloodMemoryBound_kB * 1024) << summary;
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <cmath>
 #include <fstream>
@@ -106,6 +107,15 @@ class Program {
     return false;
   }
   void signal(int sig) const { ::kill(pid_, sig); }
+  [[nodiscard]] pid_t pid() const { return pid_; }
+  /// Not exited yet (an exit seen here is kept for wait()).
+  [[nodiscard]] bool running() {
+    if (status_) return false;
+    int st = 0;
+    if (::waitpid(pid_, &st, WNOHANG) != pid_) return true;
+    status_ = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return false;
+  }
   /// The exit status (bounded: killed at the limit, then -1).
   int wait() {
     while (!status_) {
@@ -127,6 +137,56 @@ class Program {
   Clock::time_point started_;
   std::optional<int> status_;
 };
+
+// A line "KEY:  VALUE ..." of /proc/PID/status, its first number (nullopt when the process or the
+// key is gone).
+inline std::optional<std::uint64_t> proc_status_number(pid_t pid, const std::string& key, int base = 10) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key + ":", 0) == 0) return std::stoull(line.substr(key.size() + 1), nullptr, base);
+  return std::nullopt;
+}
+
+// Waits (bounded) until the process has a handler for `sig` (bit sig - 1 of SigCgt).
+[[nodiscard]] inline bool wait_until_it_catches(pid_t pid, int sig) {
+  const auto until = Clock::now() + std::chrono::duration<double>(kProcessLimit_s);
+  while (Clock::now() < until) {
+    const std::optional<std::uint64_t> caught = proc_status_number(pid, "SigCgt", 16);
+    if (!caught) return false;
+    if ((*caught >> (sig - 1)) & 1U) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
+
+// A process's memory from /proc/PID/status, kB: RssAnon, its resident anonymous memory (the heap
+// and the stacks, where a leak lands; not the program's and libraries' file pages, which grow as
+// code runs for the first time), and VmHWM, the peak of its whole resident set so far (which also
+// catches a growth freed again between two samples).
+struct ProcessMemory {
+  std::uint64_t rss_anon_kB = 0;
+  std::uint64_t peak_rss_kB = 0;
+};
+inline std::optional<ProcessMemory> process_memory(pid_t pid) {
+  const std::optional<std::uint64_t> anon = proc_status_number(pid, "RssAnon");
+  const std::optional<std::uint64_t> peak = proc_status_number(pid, "VmHWM");
+  if (!anon || !peak) return std::nullopt;
+  return ProcessMemory{*anon, *peak};
+}
+
+// The CPU time a process has used so far, user and system (utime and stime of /proc/PID/stat).
+inline std::optional<double> process_cpu_seconds(pid_t pid) {
+  const std::string stat = read_text("/proc/" + std::to_string(pid) + "/stat");
+  const std::size_t name_end = stat.rfind(')');  // the name may hold spaces
+  if (name_end == std::string::npos) return std::nullopt;
+  std::istringstream fields(stat.substr(name_end + 2));
+  std::string field;
+  for (int k = 3; k < 14 && fields >> field; ++k) {
+  }  // fields 3 (state) to 13
+  unsigned long long user = 0, system = 0;
+  if (!(fields >> user >> system)) return std::nullopt;
+  return static_cast<double>(user + system) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+}
 
 inline std::string udp(int port) { return "udp://127.0.0.1:" + std::to_string(port); }
 
@@ -160,12 +220,13 @@ struct LiveRun {
     Program p(args, dir / "play.out", dir / "play.err");
     return p.wait();
   }
-  void stop_watch() {
-    watch->signal(SIGTERM);
+  /// SIGTERM or SIGINT: either is a request to shut down cleanly (exit 0).
+  void stop_watch(int sig = SIGTERM) {
+    watch->signal(sig);
     EXPECT_EQ(watch->wait(), 0) << read_text(dir / "watch.err");
   }
-  void stop_listen() {
-    listen->signal(SIGTERM);
+  void stop_listen(int sig = SIGTERM) {
+    listen->signal(sig);
     EXPECT_EQ(listen->wait(), 0) << read_text(dir / "listen.err");
   }
   std::vector<Json> events() const { return read_events(dir / "watch.events"); }
@@ -223,11 +284,12 @@ struct PlayedScenario {
 
 // play → watch → listen on the collision scenario: watch's verdicts are run's frame by frame
 // (run's closed loop when the played robot follows them, else its open loop), the first stop
-// within one camera period, listen heard every one and, last, watch's stop at its shutdown.
-inline void expect_the_verdicts_of_run(LiveRun& live, const PlayedScenario& played = {}) {
+// within one camera period, listen heard every one and, last, watch's stop at its shutdown (by
+// `stop_signal`, SIGTERM or SIGINT, for both).
+inline void expect_the_verdicts_of_run(LiveRun& live, const PlayedScenario& played = {}, int stop_signal = SIGTERM) {
   ASSERT_EQ(live.play(played.scenario), 0) << read_text(live.dir / "play.err");
-  live.stop_watch();
-  live.stop_listen();
+  live.stop_watch(stop_signal);
+  live.stop_listen(stop_signal);
   const std::vector<Json> run = run_events(played.scenario, live.dir.path(), live.robot.empty() ? Loop::Open : Loop::Closed);
   const std::vector<Json> watched = live.events();
   expect_same_verdicts(watched, run, played.speed_tolerance);
@@ -245,6 +307,15 @@ inline void expect_the_verdicts_of_run(LiveRun& live, const PlayedScenario& play
   expect_the_last_verdict_is_watchs_stop(heard);
   const std::string counts = std::to_string(played.frames) + " frames, " + std::to_string(played.robot_states) + " robot states";
   EXPECT_NE(read_text(live.dir / "watch.out").find(counts), std::string::npos) << read_text(live.dir / "watch.out");
+}
+
+// A scenario's or cell's text for a copy that lives elsewhere: its data paths, written `relative`
+// (e.g. "../../data/"), made absolute.
+inline std::string with_absolute_data_paths(std::string text, const std::string& relative) {
+  const std::string absolute = (kRepo / "data").string() + "/";
+  for (std::size_t at = text.find(relative); at != std::string::npos; at = text.find(relative, at + absolute.size()))
+    text.replace(at, relative.size(), absolute);
+  return text;
 }
 
 // The shared clock's time a few seconds ahead, for the --start-at of hosts that play parts of one
