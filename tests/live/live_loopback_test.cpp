@@ -182,7 +182,7 @@ TEST(LiveLoopback, ListenReportsStopByItselfWhenWatchDies) {
 // of 5.5 s; the robot holds its last pose after its 6 s task as before — and its cell, the
 // bundled one with the schedule kept to 15 s. Its camera at 10 Hz (139 frames) and the stale and
 // robot-state timeouts 0.5 s, in the cell and the scenario alike: on this crowded two-core machine
-// (load 10 to 15) frames reached watch up to 193 ms after their stamps, dropped as late at 27 Hz's
+// (load 10 to 11) frames reached watch up to 193 ms after their stamps, dropped as late at 27 Hz's
 // three periods (111 ms) and five (185 ms, the most a cell allows at 27 Hz) — the machine's delay,
 // not the flood's doing (no datagram was lost), and the flood is what is under test. Written
 // into `dir`, every data path absolute. The oracle is `run` of this very scenario.
