@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "live_programs.hpp"
+#include "sanitized_scale.hpp"
 #include "sweepwatch/live/cell.hpp"
 #include "sweepwatch/net/inbound_datagram.hpp"
 #include "sweepwatch/net/skeleton_datagram.hpp"
@@ -340,8 +341,12 @@ TEST(LiveLoopback, AFloodOfMalformedDatagramsIsCountedByReasonAndChangesNoVerdic
   ::testing::Test::RecordProperty("vm_hwm_kB_each_second", peak_kB);
   ::testing::Test::RecordProperty("rss_anon_growth_from_warm_up_kB", std::to_string(anon_growth_kB));
   ::testing::Test::RecordProperty("vm_hwm_growth_from_warm_up_kB", std::to_string(peak_growth_kB));
-  EXPECT_LT(anon_growth_kB, kFloodMemoryBound_kB) << "RssAnon, kB, each second: " << anon_kB;
-  EXPECT_LT(peak_growth_kB, kFloodMemoryBound_kB) << "VmHWM, kB, each second: " << peak_kB;
+  // Under AddressSanitizer freed memory waits in its quarantine (256 MB by default), so the heap
+  // grows by design there; its LeakSanitizer finds a leak instead (scripts/test_sanitized.sh).
+  if (!test::kSanitized) {
+    EXPECT_LT(anon_growth_kB, kFloodMemoryBound_kB) << "RssAnon, kB, each second: " << anon_kB;
+    EXPECT_LT(peak_growth_kB, kFloodMemoryBound_kB) << "VmHWM, kB, each second: " << peak_kB;
+  }
   // The bound catches a leak of one allocation per datagram: watch counted enough of them after
   // the warm-up (at least all it counted less all that was sent before).
   const std::uint64_t sent_in_warm_up = kWarmUpSecond * kPerSecond;
