@@ -128,6 +128,9 @@ if(SWEEPWATCH_BUILD_APPS)
   # A camera link's delay and loss in user space (no netem qdisc on this kernel): a test helper.
   add_executable(lossy_relay live/lossy_relay.cpp)
   target_link_libraries(lossy_relay PRIVATE sweepwatch::core sweepwatch_warnings)
+  # The same delay and loss on every Ethernet frame between two interfaces (AF_PACKET; the netns test).
+  add_executable(lossy_wire live/lossy_wire.cpp)
+  target_link_libraries(lossy_wire PRIVATE sweepwatch_warnings)
   # The live path end to end over loopback UDP and DDS (play → watch → listen), against `run`.
   sweepwatch_test(test_live_loopback live/live_loopback_test.cpp live/dds_loopback_test.cpp)
   target_link_libraries(test_live_loopback PRIVATE nlohmann_json::nlohmann_json)
@@ -138,8 +141,9 @@ if(SWEEPWATCH_BUILD_APPS)
   sweepwatch_test(test_live_netns SERIAL live/netns_test.cpp)
   target_compile_definitions(test_live_netns PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>"
-                                                     SWEEPWATCH_LOSSY_RELAY="$<TARGET_FILE:lossy_relay>")
-  add_dependencies(test_live_netns sweepwatch lossy_relay)
+                                                     SWEEPWATCH_LOSSY_RELAY="$<TARGET_FILE:lossy_relay>"
+                                                     SWEEPWATCH_LOSSY_WIRE="$<TARGET_FILE:lossy_wire>")
+  add_dependencies(test_live_netns sweepwatch lossy_relay lossy_wire)
   target_link_libraries(test_live_netns PRIVATE nlohmann_json::nlohmann_json)
   # sweepwatch_cli_test(NAME STATUS OUTPUT_REGEX ARG...): `sweepwatch ARG...` exits with STATUS and
   # prints (on standard output or error) something that matches OUTPUT_REGEX.

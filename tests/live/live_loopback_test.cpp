@@ -76,8 +76,9 @@ TEST(LiveLoopback, OneOfTwoCamerasFallingSilentDegradesToTheOtherAndBothGiveNoDa
 
 // Camera 1's link with 20 ms delay and 5 % loss (tests/live/lossy_relay.cpp: what netem would
 // do, which this kernel lacks), camera 0's and the robot's direct. The oracle is `run` of the
-// scenario with camera 1's frames arriving 20 ms late (human.cameras[1].latency), in the same
-// order; the lost frames are in run's events and not in watch's.
+// scenario with camera 1's frames arriving 20 ms late (late_camera_scenario), in the same order;
+// the lost frames are in run's events and not in watch's. Across hosts over DDS, with every
+// Ethernet frame of the link delayed and lost: netns_test.cpp.
 TEST(LiveLoopback, ADelayedAndLossyCameraLinkKeepsTheVerdictsRight) {
   LiveRun live(udp(17500), udp(17501), false, {}, kTwoCameraCell);
   Program relay({"--listen", "127.0.0.1:17502", "--to", "127.0.0.1:17500", "--delay", "0.02", "--loss", "0.05", "--seed", "1", "--seconds",
@@ -95,19 +96,18 @@ TEST(LiveLoopback, ADelayedAndLossyCameraLinkKeepsTheVerdictsRight) {
   relay.signal(SIGTERM);
   EXPECT_EQ(relay.wait(), 0);
   live.stop_watch();
-  // The oracle's scenario: camera 1 20 ms late (its data path made absolute: the copy lives elsewhere).
-  std::string text = read_text(kTwoCameras);
-  const std::string data = "../../data/";
-  for (std::size_t at = text.find(data); at != std::string::npos; at = text.find(data, at))
-    text.replace(at, data.size(), (kRepo / "data").string() + "/");
-  const std::string camera1 = "start_offset: 0.009, seed: 2}";
-  const std::size_t at = text.find(camera1);
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, camera1.size(), "start_offset: 0.009, latency: 0.02, seed: 2}");
-  const std::filesystem::path late = live.dir / "late-camera.yaml";
-  std::ofstream(late) << text;
-  expect_right_through_a_lossy_link(live.events(), run_events(late, live.dir.path()), read_text(live.dir / "relay.out"),
-                                    read_text(live.dir / "watch.out"));
+  // Every datagram of camera 1 went through the relay; the ones it dropped never reached watch.
+  const std::string relayed = read_text(live.dir / "relay.out");
+  const std::string summary = read_text(live.dir / "watch.out");
+  const std::uint64_t dropped = figure_after(relayed, "dropped ");
+  const std::uint64_t forwarded = figure_after(relayed, "forwarded ");
+  EXPECT_EQ(figure_after(relayed, "received "), 149U) << relayed;
+  EXPECT_GT(dropped, 0U) << relayed;  // 5 % of 149, seeded: some were lost
+  EXPECT_EQ(dropped + forwarded, 149U) << relayed;
+  EXPECT_EQ(figure_after(summary, "camera 1: "), forwarded) << summary;
+  EXPECT_EQ(figure_after(summary, "camera 0: "), 150U) << summary;
+  RecordProperty("relay_dropped", std::to_string(dropped));
+  expect_right_through_a_lossy_link(live.events(), run_events(late_camera_scenario(live.dir.path()), live.dir.path()), forwarded);
 }
 
 TEST(LiveLoopback, KillingTheSenderGivesNoDataWithinTheStaleTimeout) {

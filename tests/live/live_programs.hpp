@@ -317,21 +317,30 @@ inline std::uint64_t figure_after(const std::string& text, const std::string& la
   return at == std::string::npos ? 0 : std::stoull(text.substr(at + label.size()));
 }
 
-// Camera 1 through the lossy relay: every frame the relay let through was judged, the ones it
-// dropped are missing; the frames that arrived have run's verdict and reason (run with camera 1
-// as late as the relay made it) but for at most a share kLossyMismatch (a lost frame leaves the
-// estimate a measurement short), the first stop is within one camera period of run's, and the
-// watchdog is never blind while both send.
+// The oracle's scenario for camera 1 behind a link of 20 ms delay: the two-camera scenario with
+// camera 1's frames arriving 20 ms late (human.cameras[1].latency), in the same order (camera 1
+// captures 9 ms after camera 0, so a 20 ms late frame still arrives between the same two of camera
+// 0's); written into `dir`, its data path made absolute.
+inline std::filesystem::path late_camera_scenario(const std::filesystem::path& dir) {
+  std::string text = read_text(kTwoCameras);
+  const std::string data = "../../data/";
+  for (std::size_t at = text.find(data); at != std::string::npos; at = text.find(data, at))
+    text.replace(at, data.size(), (kRepo / "data").string() + "/");
+  const std::string camera1 = "start_offset: 0.009, seed: 2}";
+  const std::size_t at = text.find(camera1);
+  EXPECT_NE(at, std::string::npos) << kTwoCameras;
+  if (at != std::string::npos) text.replace(at, camera1.size(), "start_offset: 0.009, latency: 0.02, seed: 2}");
+  const std::filesystem::path late = dir / "late-camera.yaml";
+  std::ofstream(late) << text;
+  return late;
+}
+
+// Camera 1 through a lossy link (`arrived` of its frames reached watch): the frames that arrived
+// have run's verdict and reason (run with camera 1 as late as the link made it) but for at most a
+// share kLossyMismatch (a lost frame leaves the estimate a measurement short), the first stop is
+// within one camera period of run's, and the watchdog is never blind while both send.
 inline constexpr double kLossyMismatch = 0.05;
-inline void expect_right_through_a_lossy_link(const std::vector<Json>& watched, const std::vector<Json>& run, const std::string& relay,
-                                              const std::string& summary) {
-  const std::uint64_t dropped = figure_after(relay, "dropped ");
-  const std::uint64_t forwarded = figure_after(relay, "forwarded ");
-  EXPECT_EQ(figure_after(relay, "received "), 149U) << relay;
-  EXPECT_GT(dropped, 0U) << relay;  // 5 % of 149, seeded: some were lost
-  EXPECT_EQ(dropped + forwarded, 149U) << relay;
-  EXPECT_EQ(figure_after(summary, "camera 1: "), forwarded) << summary;
-  EXPECT_EQ(figure_after(summary, "camera 0: "), 150U) << summary;
+inline void expect_right_through_a_lossy_link(const std::vector<Json>& watched, const std::vector<Json>& run, std::uint64_t arrived) {
   std::map<std::pair<std::uint32_t, double>, const Json*> by_frame;  // (camera, t) → run's event
   for (const Json& e : run)
     if (e["kind"] == "frame") by_frame[{e["camera"].get<std::uint32_t>(), e["t"].get<double>()}] = &e;
@@ -348,9 +357,8 @@ inline void expect_right_through_a_lossy_link(const std::vector<Json>& watched, 
   // Nearly every frame that arrived, at the time run judged it: one that the loaded machine held
   // back past camera 0's next frame (8 ms of slack) is judged at that frame's cycle time, not
   // found (3 and 9 of 288 in two runs).
-  EXPECT_GE(static_cast<double>(matched), (1.0 - kLossyMismatch) * static_cast<double>(150U + forwarded));
+  EXPECT_GE(static_cast<double>(matched), (1.0 - kLossyMismatch) * static_cast<double>(150U + arrived));
   EXPECT_LE(static_cast<double>(differ), kLossyMismatch * static_cast<double>(matched)) << differ << " of " << matched << " differ";
-  ::testing::Test::RecordProperty("relay_dropped", std::to_string(dropped));
   ::testing::Test::RecordProperty("frames_compared", std::to_string(matched));
   ::testing::Test::RecordProperty("frames_differing", std::to_string(differ));
   const auto live_stop = first_collision_stop(watched);
