@@ -335,32 +335,49 @@ inline std::filesystem::path late_camera_scenario(const std::filesystem::path& d
   return late;
 }
 
-// Camera 1 through a lossy link (`arrived` of its frames reached watch): the frames that arrived
-// have run's verdict and reason (run with camera 1 as late as the link made it) but for at most a
-// share kLossyMismatch (a lost frame leaves the estimate a measurement short), the first stop is
-// within one camera period of run's, and the watchdog is never blind while both send.
+// Camera 1 through a lossy link (`arrived` of its frames reached watch), against run with camera 1
+// as late as the link made it. A frame judged at its own time (found in run's events there) has
+// run's verdict and reason but for at most a share kLossyMismatch (a lost frame leaves the
+// estimate a measurement short). A frame held back past a later one — by the loaded machine (8 ms
+// of slack before camera 0's next frame), or over reliable DDS behind the repair of a lost message
+// — is judged at the newest frame's cycle time, after that frame, with a measurement older than it:
+// it is found at that cycle, and its verdict is recorded beside run's there, not required equal
+// (it was seen less cautious: clear where run said slow, in 1 of 3 runs across hosts; docs/DESIGN.md,
+// "A camera link's delay and loss"). Nearly every frame that arrived (1 − kLossyMismatch) is found
+// at one of the two; the first stop is within one camera period of run's; the watchdog is never
+// blind while both send.
 inline constexpr double kLossyMismatch = 0.05;
 inline void expect_right_through_a_lossy_link(const std::vector<Json>& watched, const std::vector<Json>& run, std::uint64_t arrived) {
   std::map<std::pair<std::uint32_t, double>, const Json*> by_frame;  // (camera, t) → run's event
-  for (const Json& e : run)
-    if (e["kind"] == "frame") by_frame[{e["camera"].get<std::uint32_t>(), e["t"].get<double>()}] = &e;
-  std::size_t matched = 0, differ = 0;
+  std::map<double, const Json*> by_cycle;                            // t → run's event
+  for (const Json& e : run) {
+    if (e["kind"] != "frame") continue;
+    by_frame[{e["camera"].get<std::uint32_t>(), e["t"].get<double>()}] = &e;
+    by_cycle[e["t"].get<double>()] = &e;
+  }
+  const auto caution = [](const Json& e) { return e["verdict"] == "stop" ? 2 : e["verdict"] == "slow" ? 1 : 0; };
+  std::size_t matched = 0, differ = 0, held_back = 0, held_back_less_cautious = 0;
   for (const Json& e : frames_of(watched)) {
     // The stamps pass through seconds since 1970 (about 1e-7 s off); frames are 9 ms apart.
     const std::uint32_t camera = e["camera"].get<std::uint32_t>();
     const double t = e["t"].get<double>();
     const auto it = by_frame.lower_bound({camera, t - 1e-5});
-    if (it == by_frame.end() || it->first.first != camera || it->first.second > t + 1e-5) continue;
-    ++matched;
-    differ += (e["verdict"] != (*it->second)["verdict"] || e["reason"] != (*it->second)["reason"]) ? 1 : 0;
+    if (it != by_frame.end() && it->first.first == camera && it->first.second <= t + 1e-5) {
+      ++matched;
+      differ += (e["verdict"] != (*it->second)["verdict"] || e["reason"] != (*it->second)["reason"]) ? 1 : 0;
+      continue;
+    }
+    const auto cycle = by_cycle.lower_bound(t - 1e-5);
+    if (cycle == by_cycle.end() || cycle->first > t + 1e-5) continue;  // not found
+    ++held_back;
+    held_back_less_cautious += caution(e) < caution(*cycle->second) ? 1 : 0;
   }
-  // Nearly every frame that arrived, at the time run judged it: one that the loaded machine held
-  // back past camera 0's next frame (8 ms of slack) is judged at that frame's cycle time, not
-  // found (3 and 9 of 288 in two runs).
-  EXPECT_GE(static_cast<double>(matched), (1.0 - kLossyMismatch) * static_cast<double>(150U + arrived));
+  EXPECT_GE(static_cast<double>(matched + held_back), (1.0 - kLossyMismatch) * static_cast<double>(150U + arrived));
   EXPECT_LE(static_cast<double>(differ), kLossyMismatch * static_cast<double>(matched)) << differ << " of " << matched << " differ";
   ::testing::Test::RecordProperty("frames_compared", std::to_string(matched));
   ::testing::Test::RecordProperty("frames_differing", std::to_string(differ));
+  ::testing::Test::RecordProperty("frames_held_back", std::to_string(held_back));
+  ::testing::Test::RecordProperty("frames_held_back_less_cautious_than_run", std::to_string(held_back_less_cautious));
   const auto live_stop = first_collision_stop(watched);
   const auto run_stop = first_collision_stop(run);
   ASSERT_TRUE(run_stop.has_value());

@@ -24,6 +24,7 @@ namespace {
 using namespace live_test;
 
 const std::string kIp = "/usr/sbin/ip";
+const std::string kLossyWire = SWEEPWATCH_LOSSY_WIRE;  // tests/live/lossy_wire.cpp
 
 // `ip ARGS...`, its output discarded; true when it exited 0.
 bool ip(const std::vector<std::string>& args) {
@@ -44,10 +45,12 @@ bool ip(const std::vector<std::string>& args) {
 }
 
 // The hosts: namespaces named after this process (two runs cannot meet), removed at destruction
-// (a namespace's veth ends and bridge go with it).
+// (a namespace's veth ends and bridge go with it). With `wired` = k, host k's veth does not reach
+// the bridge itself: it ends in a "wire" namespace (w0), whose second veth (w1) is the bridge's
+// port v<k>; lossy_wire, run there, joins w0 and w1 (LiveAcrossHostsLossyCameraLink).
 class Hosts {
  public:
-  explicit Hosts(int count = 3) : tag_(std::to_string(::getpid())) {
+  explicit Hosts(int count = 3, int wired = 0) : tag_(std::to_string(::getpid())) {
     if (!ip({"netns", "add", name("s")})) return;
     made_.push_back(name("s"));
     ok_ = ip({"-n", name("s"), "link", "add", "br0", "type", "bridge"}) && ip({"-n", name("s"), "link", "set", "br0", "up"});
@@ -56,8 +59,16 @@ class Hosts {
       const std::string port = std::string("v").append(std::to_string(k));
       ok_ = ip({"netns", "add", host});
       if (ok_) made_.push_back(host);
-      ok_ = ok_ && ip({"-n", name("s"), "link", "add", port, "type", "veth", "peer", "name", "eth0", "netns", host}) &&
-            ip({"-n", name("s"), "link", "set", port, "master", "br0", "up"}) &&
+      if (ok_ && k == wired) {
+        ok_ = ip({"netns", "add", wire()});
+        if (ok_) made_.push_back(wire());
+        ok_ = ok_ && ip({"-n", wire(), "link", "add", "name", "w1", "type", "veth", "peer", "name", port, "netns", name("s")}) &&
+              ip({"-n", wire(), "link", "add", "name", "w0", "type", "veth", "peer", "name", "eth0", "netns", host}) &&
+              ip({"-n", wire(), "link", "set", "w0", "up"}) && ip({"-n", wire(), "link", "set", "w1", "up"});
+      } else {
+        ok_ = ok_ && ip({"-n", name("s"), "link", "add", port, "type", "veth", "peer", "name", "eth0", "netns", host});
+      }
+      ok_ = ok_ && ip({"-n", name("s"), "link", "set", port, "master", "br0", "up"}) &&
             ip({"-n", host, "addr", "add", address(k) + "/24", "dev", "eth0"}) && ip({"-n", host, "link", "set", "eth0", "up"}) &&
             ip({"-n", host, "link", "set", "lo", "up"});
     }
@@ -71,6 +82,7 @@ class Hosts {
   [[nodiscard]] bool ok() const { return ok_; }
   /// Host k (1 camera, 2 monitor, 3 robot, 4 a second camera): its namespace's name and address.
   [[nodiscard]] std::string name(const std::string& k) const { return "sw14" + k + "-" + tag_; }
+  [[nodiscard]] std::string wire() const { return name("w"); }
   [[nodiscard]] static std::string address(int k) { return "10.214.0." + std::to_string(k); }
   /// What runs a program on host k.
   [[nodiscard]] std::vector<std::string> on(int k) const { return {kIp, "netns", "exec", name(std::to_string(k))}; }
@@ -205,69 +217,162 @@ TEST_F(LiveAcrossHostsRobotApart, KillingTheRobotHostGivesNoRobotState) {
 
 // Two camera hosts (1: camera 0, 4: camera 1), the monitor (2, the two-camera cell over DDS), the
 // robot host (3: the joint states, and listen); each camera host plays its camera's frames of the
-// two-camera scenario, all from one shared-clock start. Camera 1's host is killed 0.8 s in, camera
-// 0's 2 s later.
-TEST(LiveAcrossHostsTwoCameras, KillingOneCameraHostDegradesToTheOtherAndKillingBothGivesNoData) {
-  if (::geteuid() != 0) GTEST_SKIP() << "needs root: it creates network namespaces and veth pairs";
-  if (!std::filesystem::exists(kIp)) GTEST_SKIP() << kIp << " (iproute2) not found";
-  Hosts hosts(4);
-  if (!hosts.ok()) GTEST_SKIP() << "could not create the network namespaces and veths (no CAP_NET_ADMIN / CAP_SYS_ADMIN here?)";
-  test::TempDir dir;
-  const std::string domain = "dds:156";
-  std::string text = read_text(kTwoCameraCell);
-  const auto replace = [&](const std::string& from, const std::string& to) {
-    const std::size_t at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
-  // Far enough ahead for DDS discovery across the bridge (play waits for the monitor first). The
-  // schedule's clock starts then (clock.epoch), not at the first robot state: from three hosts the
-  // first frame can arrive before the first joint state, and would be dropped.
-  const std::string start = start_in(6.0);
-  replace("../../data/", (kRepo / "data").string() + "/");
-  replace("clock: {epoch: first-robot-state}", "clock: {epoch: " + start + "}");
-  replace("input: udp://127.0.0.1:7400\nallow: [127.0.0.1]\noutputs: [udp://127.0.0.1:7401]\n",
-          "input: " + domain + "\noutputs: [" + domain + "]\ndds: {interface: " + Hosts::address(2) + ", peers: [" + Hosts::address(1) + ", " +
-              Hosts::address(3) + ", " + Hosts::address(4) + "]}\n");
-  const std::filesystem::path cell = dir / "monitor.cell.yaml";
-  std::ofstream(cell) << text;
-  const auto on = [&](int k) { return hosts.on(k); };
-  const auto peer_of = [&](int k) { return std::vector<std::string>{"--dds-interface", Hosts::address(k), "--dds-peer", Hosts::address(2)}; };
-  const auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
-    a.insert(a.end(), b.begin(), b.end());
-    return a;
-  };
-  Program listen(with({"listen", "--from", domain}, peer_of(3)), dir / "listen.out", dir / "listen.err", on(3));
-  ASSERT_TRUE(listen.wait_for("listening on")) << read_text(dir / "listen.err");
-  Program watch({"watch", cell.string(), "--events", (dir / "watch.events").string()}, dir / "watch.out", dir / "watch.err", on(2));
-  ASSERT_TRUE(watch.wait_for("watching")) << read_text(dir / "watch.err");
-  const std::vector<std::string> play{"play", kTwoCameras.string(), "--to", domain, "--start-at", start};
-  Program robot(with(with(play, {"--only", "robot"}), peer_of(3)), dir / "robot.out", dir / "robot.err", on(3));
-  Program camera0(with(with(play, {"--only", "cameras", "--camera", "0"}), peer_of(1)), dir / "camera0.out", dir / "camera0.err", on(1));
-  Program camera1(with(with(play, {"--only", "cameras", "--camera", "1"}), peer_of(4)), dir / "camera1.out", dir / "camera1.err", on(4));
-  for (const auto* p : {&robot, &camera0, &camera1}) ASSERT_TRUE(p->wait_for("playing"));
-  const auto start_time = std::chrono::system_clock::time_point(
-      std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(std::stod(start))));
-  std::this_thread::sleep_until(start_time + std::chrono::milliseconds(800));
-  camera1.signal(SIGKILL);  // camera 1's host dies
-  (void)camera1.wait();
-  std::this_thread::sleep_until(start_time + std::chrono::milliseconds(2800));
-  camera0.signal(SIGKILL);  // and camera 0's
-  (void)camera0.wait();
-  EXPECT_EQ(robot.wait(), 0) << read_text(dir / "robot.err");
-  watch.signal(SIGTERM);
-  EXPECT_EQ(watch.wait(), 0) << read_text(dir / "watch.err");
-  listen.signal(SIGTERM);
-  EXPECT_EQ(listen.wait(), 0);
+// two-camera scenario, all from one shared-clock start (start_). With wired(), camera 1's host
+// reaches the bridge through lossy_wire (20 ms, 5 % each way), started before anyone else, so that
+// DDS discovery crosses it too.
+class LiveAcrossHostsTwoCameras : public ::testing::Test {
+ protected:
+  static constexpr const char* kDomain = "dds:156";
+
+  void SetUp() override {
+    if (::geteuid() != 0) GTEST_SKIP() << "needs root: it creates network namespaces and veth pairs";
+    if (!std::filesystem::exists(kIp)) GTEST_SKIP() << kIp << " (iproute2) not found";
+    hosts_.emplace(4, wired() ? 4 : 0);
+    if (!hosts_->ok()) GTEST_SKIP() << "could not create the network namespaces and veths (no CAP_NET_ADMIN / CAP_SYS_ADMIN here?)";
+    if (wired()) {
+      wire_.emplace(std::vector<std::string>{"--between", "w0", "w1", "--delay", "0.02", "--loss", "0.05", "--seed", "1", "--seconds", "60"},
+                    dir_ / "wire.out", dir_ / "wire.err", std::vector<std::string>{kIp, "netns", "exec", hosts_->wire()}, kLossyWire);
+      ASSERT_TRUE(wire_->wait_for("wiring")) << read_text(dir_ / "wire.err");
+    }
+    std::string text = read_text(kTwoCameraCell);
+    const auto replace = [&](const std::string& from, const std::string& to) {
+      const std::size_t at = text.find(from);
+      ASSERT_NE(at, std::string::npos) << from;
+      text.replace(at, from.size(), to);
+    };
+    // Far enough ahead for DDS discovery across the bridge (play waits for the monitor first). The
+    // schedule's clock starts then (clock.epoch), not at the first robot state: from three hosts the
+    // first frame can arrive before the first joint state, and would be dropped.
+    const std::string start = start_in(6.0);
+    start_ = std::chrono::system_clock::time_point(
+        std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(std::stod(start))));
+    const std::string domain = kDomain;
+    replace("../../data/", (kRepo / "data").string() + "/");
+    replace("clock: {epoch: first-robot-state}", "clock: {epoch: " + start + "}");
+    replace("input: udp://127.0.0.1:7400\nallow: [127.0.0.1]\noutputs: [udp://127.0.0.1:7401]\n",
+            "input: " + domain + "\noutputs: [" + domain + "]\ndds: {interface: " + Hosts::address(2) + ", peers: [" + Hosts::address(1) + ", " +
+                Hosts::address(3) + ", " + Hosts::address(4) + "]}\n");
+    const std::filesystem::path cell = dir_ / "monitor.cell.yaml";
+    std::ofstream(cell) << text;
+    const auto peer_of = [&](int k) { return std::vector<std::string>{"--dds-interface", Hosts::address(k), "--dds-peer", Hosts::address(2)}; };
+    const auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
+      a.insert(a.end(), b.begin(), b.end());
+      return a;
+    };
+    listen_.emplace(with({"listen", "--from", domain}, peer_of(3)), dir_ / "listen.out", dir_ / "listen.err", hosts_->on(3));
+    ASSERT_TRUE(listen_->wait_for("listening on")) << read_text(dir_ / "listen.err");
+    watch_.emplace(std::vector<std::string>{"watch", cell.string(), "--events", (dir_ / "watch.events").string()}, dir_ / "watch.out",
+                   dir_ / "watch.err", hosts_->on(2));
+    ASSERT_TRUE(watch_->wait_for("watching")) << read_text(dir_ / "watch.err");
+    const std::vector<std::string> play{"play", kTwoCameras.string(), "--to", domain, "--start-at", start};
+    robot_.emplace(with(with(play, {"--only", "robot"}), peer_of(3)), dir_ / "robot.out", dir_ / "robot.err", hosts_->on(3));
+    camera0_.emplace(with(with(play, {"--only", "cameras", "--camera", "0"}), peer_of(1)), dir_ / "camera0.out", dir_ / "camera0.err",
+                     hosts_->on(1));
+    camera1_.emplace(with(with(play, {"--only", "cameras", "--camera", "1"}), peer_of(4)), dir_ / "camera1.out", dir_ / "camera1.err",
+                     hosts_->on(4));
+    const std::vector<std::pair<const Program*, std::string>> players{{&*robot_, "robot"}, {&*camera0_, "camera0"}, {&*camera1_, "camera1"}};
+    for (const auto& [p, host] : players) ASSERT_TRUE(p->wait_for("playing")) << host << ": " << read_text(dir_ / (host + ".err"));
+  }
+  /// Camera 1's host behind lossy_wire.
+  [[nodiscard]] virtual bool wired() const { return false; }
+  /// watch and listen told to stop, once the robot host has played its states.
+  void stop_watch_and_listen() {
+    EXPECT_EQ(robot_->wait(), 0) << read_text(dir_ / "robot.err");
+    watch_->signal(SIGTERM);
+    EXPECT_EQ(watch_->wait(), 0) << read_text(dir_ / "watch.err");
+    listen_->signal(SIGTERM);
+    EXPECT_EQ(listen_->wait(), 0);
+  }
+
+  std::optional<Hosts> hosts_;
+  test::TempDir dir_;
+  std::chrono::system_clock::time_point start_;
+  std::optional<Program> wire_;
+  std::optional<Program> listen_;
+  std::optional<Program> watch_;
+  std::optional<Program> robot_;
+  std::optional<Program> camera0_;
+  std::optional<Program> camera1_;
+};
+
+// Camera 1's host is killed 0.8 s in, camera 0's 2 s later.
+TEST_F(LiveAcrossHostsTwoCameras, KillingOneCameraHostDegradesToTheOtherAndKillingBothGivesNoData) {
+  std::this_thread::sleep_until(start_ + std::chrono::milliseconds(800));
+  camera1_->signal(SIGKILL);  // camera 1's host dies
+  (void)camera1_->wait();
+  std::this_thread::sleep_until(start_ + std::chrono::milliseconds(2800));
+  camera0_->signal(SIGKILL);  // and camera 0's
+  (void)camera0_->wait();
+  stop_watch_and_listen();
   const Cell two = load_cell(kTwoCameraCell);
-  const std::vector<Json> watched = read_events(dir / "watch.events");
+  const std::vector<Json> watched = read_events(dir_ / "watch.events");
   // The speed scale to 0.05, not the loopback's 1e-3: the joint states come from another host than
   // the frames, so a frame may be judged with the robot state one frame older than run's (0.014
   // apart measured, README "Several cameras").
-  expect_the_other_camera_keeps_the_verdicts(watched, run_events(kTwoCameras, dir.path()), 1, two, 0.05);
+  expect_the_other_camera_keeps_the_verdicts(watched, run_events(kTwoCameras, dir_.path()), 1, two, 0.05);
   expect_no_data_within_the_stale_timeout(watched, two);
   // The robot host heard the verdicts, watch's stop at its shutdown last.
-  expect_the_last_verdict_is_watchs_stop(read_text(dir / "listen.out"));
+  expect_the_last_verdict_is_watchs_stop(read_text(dir_ / "listen.out"));
+}
+
+// Camera 1's host behind lossy_wire: every Ethernet frame between it and the bridge, both ways
+// (DDS data, heartbeats and acknowledgements, discovery, ARP), 20 ms late and lost with
+// probability 0.05 — what the issue's `tc netem delay 20ms loss 5%` would do (this kernel has
+// none).
+class LiveAcrossHostsLossyCameraLink : public LiveAcrossHostsTwoCameras {
+ protected:
+  [[nodiscard]] bool wired() const override { return true; }
+};
+
+// The one line of lossy_wire's counts for frames from `from`.
+std::string direction(const std::string& counts, const std::string& from) {
+  const std::size_t at = counts.find(from + " -> ");
+  return at == std::string::npos ? std::string() : counts.substr(at, counts.find('\n', at) - at);
+}
+
+// The skeleton topic is reliable, keep last 10 (ROS 2's default QoS, dds_participant.cpp): a DATA
+// message the wire drops is resent by the writer once the reader's ACKNACK (itself 20 ms late and
+// lossy) asks for it, and the reader delivers in order, so a loss holds camera 1's later frames
+// back until the repair (up to 0.39 s measured): 5 % loss is therefore frames resent late rather
+// than frames lost. A frame that arrives older than the stale timeout (0.148 s) is dropped as
+// `late`, never judged; one held back but younger is judged at the newest frame's cycle time.
+// The oracle is the loopback lossy test's (expect_right_through_a_lossy_link): `run` of the
+// scenario with camera 1 20 ms late.
+TEST_F(LiveAcrossHostsLossyCameraLink, ADelayedAndLossyDdsLinkKeepsTheVerdictsRight) {
+  EXPECT_EQ(camera0_->wait(), 0) << read_text(dir_ / "camera0.err");
+  EXPECT_EQ(camera1_->wait(), 0) << read_text(dir_ / "camera1.err");
+  stop_watch_and_listen();
+  wire_->signal(SIGTERM);
+  EXPECT_EQ(wire_->wait(), 0) << read_text(dir_ / "wire.err");
+  const std::string counts = read_text(dir_ / "wire.out");
+  const std::string out = direction(counts, "w0");  // from camera 1's host
+  const std::string in = direction(counts, "w1");   // to it
+  ASSERT_FALSE(out.empty() || in.empty()) << counts;
+  // It carried the link both ways, dropped some frames each way by the draw, none for a full
+  // queue, none cut short, every send on the far side went.
+  EXPECT_GE(figure_after(out, "received "), 149U) << out;  // at least camera 1's 149 frames' DATA
+  EXPECT_GT(figure_after(out, "dropped "), 0U) << out;
+  EXPECT_GT(figure_after(in, "received "), 0U) << in;
+  for (const std::string& d : {out, in}) {
+    EXPECT_EQ(figure_after(d, "overflow "), 0U) << d;
+    EXPECT_EQ(figure_after(d, "failed "), 0U) << d;
+    EXPECT_EQ(figure_after(d, "truncated "), 0U) << d;
+  }
+  RecordProperty("wire_out", out);
+  RecordProperty("wire_in", in);
+  const std::string summary = read_text(dir_ / "watch.out");
+  EXPECT_EQ(figure_after(summary, "camera 0: "), 150U) << summary;
+  const std::uint64_t arrived = figure_after(summary, "camera 1: ");
+  EXPECT_GT(arrived, 0U) << summary;
+  // Delayed: arrival − stamp on the one machine clock is the transit time, and every frame of
+  // camera 1 spent at least the wire's 20 ms in it (a lower bound, whatever the load).
+  const std::string offset = "clock offset (arrival - stamp), camera 1: min ";
+  ASSERT_NE(summary.find(offset), std::string::npos) << summary;
+  EXPECT_GE(std::stod(summary.substr(summary.find(offset) + offset.size())), 20.0 - 1e-3) << summary;
+  RecordProperty("watch_summary", summary);
+  const std::vector<Json> watched = read_events(dir_ / "watch.events");
+  expect_right_through_a_lossy_link(watched, run_events(late_camera_scenario(dir_.path()), dir_.path()), arrived);
+  expect_the_last_verdict_is_watchs_stop(read_text(dir_ / "listen.out"));
 }
 
 }  // namespace
