@@ -3,7 +3,9 @@
 // bridge in a fourth namespace, on 10.214.0.0/24, and removed at the end. DDS discovery goes by
 // unicast to the other hosts' addresses (the cell's dds.peers, --dds-peer). Needs root and
 // network namespaces (CI runs as root); skipped otherwise. Nothing here sends on the machine's
-// own interfaces: every participant is bound to its namespace's veth.
+// own interfaces: every participant is bound to its namespace's veth. One camera host's link can
+// run through a wire namespace where lossy_wire delays and loses every Ethernet frame (netem's
+// `delay 20ms loss 5%`, which this kernel lacks); the wire process ends with its test.
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -240,10 +242,12 @@ class LiveAcrossHostsTwoCameras : public ::testing::Test {
       ASSERT_NE(at, std::string::npos) << from;
       text.replace(at, from.size(), to);
     };
-    // Far enough ahead for DDS discovery across the bridge (play waits for the monitor first). The
-    // schedule's clock starts then (clock.epoch), not at the first robot state: from three hosts the
-    // first frame can arrive before the first joint state, and would be dropped.
-    const std::string start = start_in(6.0);
+    // Far enough ahead for watch's start (4.1 s measured with the machine's load at 11.8 on 2 cores;
+    // 6 s ahead was once in the past when play started) and DDS discovery across the bridge (play
+    // waits for the monitor first). The schedule's clock starts then (clock.epoch), not at the first
+    // robot state: from three hosts the first frame can arrive before the first joint state, and
+    // would be dropped.
+    const std::string start = start_in(10.0);
     start_ = std::chrono::system_clock::time_point(
         std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(std::stod(start))));
     const std::string domain = kDomain;
