@@ -107,7 +107,7 @@ TEST(LiveLoopback, ADelayedAndLossyCameraLinkKeepsTheVerdictsRight) {
   EXPECT_EQ(figure_after(summary, "camera 1: "), forwarded) << summary;
   EXPECT_EQ(figure_after(summary, "camera 0: "), 150U) << summary;
   RecordProperty("relay_dropped", std::to_string(dropped));
-  expect_right_through_a_lossy_link(live.events(), run_events(late_camera_scenario(live.dir.path()), live.dir.path()), forwarded);
+  expect_right_through_a_lossy_link(live.events(), run_events(late_camera_scenario(live.dir.path()), live.dir.path()));
 }
 
 TEST(LiveLoopback, KillingTheSenderGivesNoDataWithinTheStaleTimeout) {

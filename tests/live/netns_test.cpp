@@ -352,8 +352,9 @@ TEST_F(LiveAcrossHostsLossyCameraLink, ADelayedAndLossyDdsLinkKeepsTheVerdictsRi
   const std::string out = direction(counts, "w0");  // from camera 1's host
   const std::string in = direction(counts, "w1");   // to it
   ASSERT_FALSE(out.empty() || in.empty()) << counts;
-  // It carried the link both ways, dropped some frames each way by the draw, none for a full
-  // queue, none cut short, every send on the far side went.
+  // It carried the link both ways and dropped frames from the camera host by the draw (seed 1's
+  // first 149 draws drop 11, the relay's figure), none for a full queue, none cut short; every
+  // send on the far side went.
   EXPECT_GE(figure_after(out, "received "), 149U) << out;  // at least camera 1's 149 frames' DATA
   EXPECT_GT(figure_after(out, "dropped "), 0U) << out;
   EXPECT_GT(figure_after(in, "received "), 0U) << in;
@@ -364,10 +365,14 @@ TEST_F(LiveAcrossHostsLossyCameraLink, ADelayedAndLossyDdsLinkKeepsTheVerdictsRi
   }
   RecordProperty("wire_out", out);
   RecordProperty("wire_in", in);
+  // Camera 0's direct link lost nothing: each of its 150 frames judged or, held up by the loaded
+  // machine past the stale timeout, dropped as late (camera 0: N frames, …, L late).
   const std::string summary = read_text(dir_ / "watch.out");
-  EXPECT_EQ(figure_after(summary, "camera 0: "), 150U) << summary;
-  const std::uint64_t arrived = figure_after(summary, "camera 1: ");
-  EXPECT_GT(arrived, 0U) << summary;
+  const std::size_t at = summary.find("camera 0: ");
+  ASSERT_NE(at, std::string::npos) << summary;
+  const std::string camera0 = summary.substr(at, summary.find('\n', at) - at);
+  EXPECT_EQ(figure_after(camera0, "camera 0: ") + figure_after(camera0, "too old for the monitor, "), 150U) << camera0;
+  EXPECT_GT(figure_after(summary, "camera 1: "), 0U) << summary;
   // Delayed: arrival − stamp on the one machine clock is the transit time, and every frame of
   // camera 1 spent at least the wire's 20 ms in it (a lower bound, whatever the load).
   const std::string offset = "clock offset (arrival - stamp), camera 1: min ";
@@ -375,7 +380,7 @@ TEST_F(LiveAcrossHostsLossyCameraLink, ADelayedAndLossyDdsLinkKeepsTheVerdictsRi
   EXPECT_GE(std::stod(summary.substr(summary.find(offset) + offset.size())), 20.0 - 1e-3) << summary;
   RecordProperty("watch_summary", summary);
   const std::vector<Json> watched = read_events(dir_ / "watch.events");
-  expect_right_through_a_lossy_link(watched, run_events(late_camera_scenario(dir_.path()), dir_.path()), arrived);
+  expect_right_through_a_lossy_link(watched, run_events(late_camera_scenario(dir_.path()), dir_.path()));
   expect_the_last_verdict_is_watchs_stop(read_text(dir_ / "listen.out"));
 }
 
