@@ -217,11 +217,11 @@ TEST_F(LiveAcrossHostsRobotApart, KillingTheRobotHostGivesNoRobotState) {
   }
 }
 
-// Two camera hosts (1: camera 0, 4: camera 1), the monitor (2, the two-camera cell over DDS), the
-// robot host (3: the joint states, and listen); each camera host plays its camera's frames of the
-// two-camera scenario, all from one shared-clock start (start_). With wired(), camera 1's host
-// reaches the bridge through lossy_wire (20 ms, 5 % each way), started before anyone else, so that
-// DDS discovery crosses it too.
+// Two camera hosts (1: camera 0, 4: camera 1), the monitor (2, the two-camera cell over DDS, or
+// UDP with udp()), the robot host (3: the joint states, and listen); each camera host plays its
+// camera's frames of the two-camera scenario, all from one shared-clock start (start_). With
+// wired(), camera 1's host reaches the bridge through lossy_wire (20 ms, 5 % each way), started
+// before anyone else, so that DDS discovery crosses it too.
 class LiveAcrossHostsTwoCameras : public ::testing::Test {
  protected:
   static constexpr const char* kDomain = "dds:156";
@@ -250,25 +250,34 @@ class LiveAcrossHostsTwoCameras : public ::testing::Test {
     const std::string start = start_in(10.0);
     start_ = std::chrono::system_clock::time_point(
         std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(std::stod(start))));
-    const std::string domain = kDomain;
+    // Over DDS one domain, each participant on its host's address, the monitor's peers the others,
+    // listen on the robot host. Over UDP the frames and joint states to the monitor host (which
+    // takes them from the three others only) and listen beside watch on the monitor host: watch's
+    // UDP verdict output sends from 127.0.0.1 (UdpVerdictOutput's default), so it reaches no other
+    // host.
+    const std::string input = udp() ? "udp://" + Hosts::address(2) + ":7400" : kDomain;
+    const std::string output = udp() ? "udp://127.0.0.1:7401" : kDomain;
+    const std::string hosts = Hosts::address(1) + ", " + Hosts::address(3) + ", " + Hosts::address(4);
     replace("../../data/", (kRepo / "data").string() + "/");
     replace("clock: {epoch: first-robot-state}", "clock: {epoch: " + start + "}");
     replace("input: udp://127.0.0.1:7400\nallow: [127.0.0.1]\noutputs: [udp://127.0.0.1:7401]\n",
-            "input: " + domain + "\noutputs: [" + domain + "]\ndds: {interface: " + Hosts::address(2) + ", peers: [" + Hosts::address(1) + ", " +
-                Hosts::address(3) + ", " + Hosts::address(4) + "]}\n");
+            "input: " + input + "\noutputs: [" + output + "]\n" +
+                (udp() ? "allow: [" + hosts + "]\n" : "dds: {interface: " + Hosts::address(2) + ", peers: [" + hosts + "]}\n"));
     const std::filesystem::path cell = dir_ / "monitor.cell.yaml";
     std::ofstream(cell) << text;
-    const auto peer_of = [&](int k) { return std::vector<std::string>{"--dds-interface", Hosts::address(k), "--dds-peer", Hosts::address(2)}; };
+    const auto peer_of = [&](int k) {
+      return udp() ? std::vector<std::string>{} : std::vector<std::string>{"--dds-interface", Hosts::address(k), "--dds-peer", Hosts::address(2)};
+    };
     const auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
       a.insert(a.end(), b.begin(), b.end());
       return a;
     };
-    listen_.emplace(with({"listen", "--from", domain}, peer_of(3)), dir_ / "listen.out", dir_ / "listen.err", hosts_->on(3));
+    listen_.emplace(with({"listen", "--from", output}, peer_of(3)), dir_ / "listen.out", dir_ / "listen.err", hosts_->on(udp() ? 2 : 3));
     ASSERT_TRUE(listen_->wait_for("listening on")) << read_text(dir_ / "listen.err");
     watch_.emplace(std::vector<std::string>{"watch", cell.string(), "--events", (dir_ / "watch.events").string()}, dir_ / "watch.out",
                    dir_ / "watch.err", hosts_->on(2));
     ASSERT_TRUE(watch_->wait_for("watching")) << read_text(dir_ / "watch.err");
-    const std::vector<std::string> play{"play", kTwoCameras.string(), "--to", domain, "--start-at", start};
+    const std::vector<std::string> play{"play", kTwoCameras.string(), "--to", input, "--start-at", start};
     robot_.emplace(with(with(play, {"--only", "robot"}), peer_of(3)), dir_ / "robot.out", dir_ / "robot.err", hosts_->on(3));
     camera0_.emplace(with(with(play, {"--only", "cameras", "--camera", "0"}), peer_of(1)), dir_ / "camera0.out", dir_ / "camera0.err",
                      hosts_->on(1));
@@ -279,6 +288,8 @@ class LiveAcrossHostsTwoCameras : public ::testing::Test {
   }
   /// Camera 1's host behind lossy_wire.
   [[nodiscard]] virtual bool wired() const { return false; }
+  /// UDP JSON instead of DDS.
+  [[nodiscard]] virtual bool udp() const { return false; }
   /// watch and listen told to stop, once the robot host has played its states.
   void stop_watch_and_listen() {
     EXPECT_EQ(robot_->wait(), 0) << read_text(dir_ / "robot.err");
@@ -319,70 +330,80 @@ TEST_F(LiveAcrossHostsTwoCameras, KillingOneCameraHostDegradesToTheOtherAndKilli
   expect_the_last_verdict_is_watchs_stop(read_text(dir_ / "listen.out"));
 }
 
+// The one line of a program's summary that starts with `label`.
+std::string line_of(const std::string& text, const std::string& label) {
+  const std::size_t at = text.find(label);
+  return at == std::string::npos ? std::string() : text.substr(at, text.find('\n', at) - at);
+}
+
 // Camera 1's host behind lossy_wire: every Ethernet frame between it and the bridge, both ways
-// (DDS data, heartbeats and acknowledgements, discovery, ARP), 20 ms late and lost with
-// probability 0.05 — what the issue's `tc netem delay 20ms loss 5%` would do (this kernel has
-// none).
+// (frames, joint states and verdicts do not cross it; over DDS also heartbeats, acknowledgements,
+// resent messages, discovery; ARP), 20 ms late and lost with probability 0.05 — what the issue's
+// `tc netem delay 20ms loss 5%` would do (this kernel has none). The whole scenario is played; the
+// oracle is the loopback lossy test's (expect_right_through_a_lossy_link): `run` of the scenario
+// with camera 1 20 ms late.
 class LiveAcrossHostsLossyCameraLink : public LiveAcrossHostsTwoCameras {
  protected:
   [[nodiscard]] bool wired() const override { return true; }
+
+  void expect_right_through_the_wire() {
+    EXPECT_EQ(camera0_->wait(), 0) << read_text(dir_ / "camera0.err");
+    EXPECT_EQ(camera1_->wait(), 0) << read_text(dir_ / "camera1.err");
+    stop_watch_and_listen();
+    wire_->signal(SIGTERM);
+    EXPECT_EQ(wire_->wait(), 0) << read_text(dir_ / "wire.err");
+    const std::string counts = read_text(dir_ / "wire.out");
+    const std::string out = line_of(counts, "w0 -> ");  // from camera 1's host
+    const std::string in = line_of(counts, "w1 -> ");   // to it
+    ASSERT_FALSE(out.empty() || in.empty()) << counts;
+    // It carried the link both ways and dropped frames from the camera host by the draw (seed 1's
+    // first 149 draws drop 11, the relay's figure), none for a full queue, none cut short; every
+    // send on the far side went.
+    EXPECT_GE(figure_after(out, "received "), 149U) << out;  // at least one frame per camera frame
+    EXPECT_GT(figure_after(out, "dropped "), 0U) << out;
+    EXPECT_GT(figure_after(in, "received "), 0U) << in;
+    for (const std::string& d : {out, in}) {
+      EXPECT_EQ(figure_after(d, "overflow "), 0U) << d;
+      EXPECT_EQ(figure_after(d, "failed "), 0U) << d;
+      EXPECT_EQ(figure_after(d, "truncated "), 0U) << d;
+    }
+    RecordProperty("wire_out", out);
+    RecordProperty("wire_in", in);
+    // Camera 0's direct link lost nothing: each of its 150 frames judged or, held up by the loaded
+    // machine past the stale timeout, dropped as late (camera 0: N frames, …, L late).
+    const std::string summary = read_text(dir_ / "watch.out");
+    const std::string camera0 = line_of(summary, "camera 0: ");
+    EXPECT_EQ(figure_after(camera0, "camera 0: ") + figure_after(camera0, "too old for the monitor, "), 150U) << summary;
+    EXPECT_GT(figure_after(summary, "camera 1: "), 0U) << summary;
+    // Delayed: arrival − stamp on the one machine clock is the transit time, and every frame of
+    // camera 1 spent at least the wire's 20 ms in it (a lower bound, whatever the load).
+    const std::string offset = "clock offset (arrival - stamp), camera 1: min ";
+    ASSERT_NE(summary.find(offset), std::string::npos) << summary;
+    EXPECT_GE(std::stod(summary.substr(summary.find(offset) + offset.size())), 20.0 - 1e-3) << summary;
+    RecordProperty("watch_summary", summary);
+    const std::vector<Json> watched = read_events(dir_ / "watch.events");
+    expect_right_through_a_lossy_link(watched, run_events(late_camera_scenario(dir_.path()), dir_.path()));
+    expect_the_last_verdict_is_watchs_stop(read_text(dir_ / "listen.out"));
+  }
 };
 
-// The one line of lossy_wire's counts for frames from `from`.
-std::string direction(const std::string& counts, const std::string& from) {
-  const std::size_t at = counts.find(from + " -> ");
-  return at == std::string::npos ? std::string() : counts.substr(at, counts.find('\n', at) - at);
-}
+// Over DDS. The skeleton topic is reliable, keep last 10 (ROS 2's default QoS,
+// dds_participant.cpp): a DATA message the wire drops is resent by the writer once the reader's
+// ACKNACK (itself 20 ms late and lossy) asks for it, and the reader delivers in order, so a loss
+// holds camera 1's later frames back until the repair (up to 0.39 s measured): 5 % loss is
+// therefore frames resent late rather than frames lost. A frame that arrives older than the stale
+// timeout (0.148 s) is dropped as `late`, never judged; one held back but younger is judged at the
+// newest frame's cycle time.
+TEST_F(LiveAcrossHostsLossyCameraLink, ADelayedAndLossyDdsLinkKeepsTheVerdictsRight) { expect_right_through_the_wire(); }
 
-// The skeleton topic is reliable, keep last 10 (ROS 2's default QoS, dds_participant.cpp): a DATA
-// message the wire drops is resent by the writer once the reader's ACKNACK (itself 20 ms late and
-// lossy) asks for it, and the reader delivers in order, so a loss holds camera 1's later frames
-// back until the repair (up to 0.39 s measured): 5 % loss is therefore frames resent late rather
-// than frames lost. A frame that arrives older than the stale timeout (0.148 s) is dropped as
-// `late`, never judged; one held back but younger is judged at the newest frame's cycle time.
-// The oracle is the loopback lossy test's (expect_right_through_a_lossy_link): `run` of the
-// scenario with camera 1 20 ms late.
-TEST_F(LiveAcrossHostsLossyCameraLink, ADelayedAndLossyDdsLinkKeepsTheVerdictsRight) {
-  EXPECT_EQ(camera0_->wait(), 0) << read_text(dir_ / "camera0.err");
-  EXPECT_EQ(camera1_->wait(), 0) << read_text(dir_ / "camera1.err");
-  stop_watch_and_listen();
-  wire_->signal(SIGTERM);
-  EXPECT_EQ(wire_->wait(), 0) << read_text(dir_ / "wire.err");
-  const std::string counts = read_text(dir_ / "wire.out");
-  const std::string out = direction(counts, "w0");  // from camera 1's host
-  const std::string in = direction(counts, "w1");   // to it
-  ASSERT_FALSE(out.empty() || in.empty()) << counts;
-  // It carried the link both ways and dropped frames from the camera host by the draw (seed 1's
-  // first 149 draws drop 11, the relay's figure), none for a full queue, none cut short; every
-  // send on the far side went.
-  EXPECT_GE(figure_after(out, "received "), 149U) << out;  // at least camera 1's 149 frames' DATA
-  EXPECT_GT(figure_after(out, "dropped "), 0U) << out;
-  EXPECT_GT(figure_after(in, "received "), 0U) << in;
-  for (const std::string& d : {out, in}) {
-    EXPECT_EQ(figure_after(d, "overflow "), 0U) << d;
-    EXPECT_EQ(figure_after(d, "failed "), 0U) << d;
-    EXPECT_EQ(figure_after(d, "truncated "), 0U) << d;
-  }
-  RecordProperty("wire_out", out);
-  RecordProperty("wire_in", in);
-  // Camera 0's direct link lost nothing: each of its 150 frames judged or, held up by the loaded
-  // machine past the stale timeout, dropped as late (camera 0: N frames, …, L late).
-  const std::string summary = read_text(dir_ / "watch.out");
-  const std::size_t at = summary.find("camera 0: ");
-  ASSERT_NE(at, std::string::npos) << summary;
-  const std::string camera0 = summary.substr(at, summary.find('\n', at) - at);
-  EXPECT_EQ(figure_after(camera0, "camera 0: ") + figure_after(camera0, "too old for the monitor, "), 150U) << camera0;
-  EXPECT_GT(figure_after(summary, "camera 1: "), 0U) << summary;
-  // Delayed: arrival − stamp on the one machine clock is the transit time, and every frame of
-  // camera 1 spent at least the wire's 20 ms in it (a lower bound, whatever the load).
-  const std::string offset = "clock offset (arrival - stamp), camera 1: min ";
-  ASSERT_NE(summary.find(offset), std::string::npos) << summary;
-  EXPECT_GE(std::stod(summary.substr(summary.find(offset) + offset.size())), 20.0 - 1e-3) << summary;
-  RecordProperty("watch_summary", summary);
-  const std::vector<Json> watched = read_events(dir_ / "watch.events");
-  expect_right_through_a_lossy_link(watched, run_events(late_camera_scenario(dir_.path()), dir_.path()));
-  expect_the_last_verdict_is_watchs_stop(read_text(dir_ / "listen.out"));
-}
+// Over UDP JSON: a dropped frame (or one of its IP fragments) is a frame lost, as through
+// lossy_relay on loopback; nothing is resent.
+class LiveAcrossHostsLossyCameraLinkUdp : public LiveAcrossHostsLossyCameraLink {
+ protected:
+  [[nodiscard]] bool udp() const override { return true; }
+};
+
+TEST_F(LiveAcrossHostsLossyCameraLinkUdp, ADelayedAndLossyUdpLinkKeepsTheVerdictsRight) { expect_right_through_the_wire(); }
 
 }  // namespace
 }  // namespace sweepwatch
