@@ -370,10 +370,13 @@ class LiveAcrossHostsLossyCameraLink : public LiveAcrossHostsTwoCameras {
     RecordProperty("wire_out", out);
     RecordProperty("wire_in", in);
     // Camera 0's direct link lost nothing: each of its 150 frames judged or, held up by the loaded
-    // machine past the stale timeout, dropped as late (camera 0: N frames, …, L late).
+    // machine, dropped as late (camera 0: N frames, …, L late) or lost in the DDS reader's history
+    // of 10 (among the sequence numbers skipped, which count both cameras).
     const std::string summary = read_text(dir_ / "watch.out");
     const std::string camera0 = line_of(summary, "camera 0: ");
-    EXPECT_EQ(figure_after(camera0, "camera 0: ") + figure_after(camera0, "too old for the monitor, "), 150U) << summary;
+    const std::uint64_t camera0_seen = figure_after(camera0, "camera 0: ") + figure_after(camera0, "too old for the monitor, ");
+    EXPECT_LE(camera0_seen, 150U) << summary;
+    EXPECT_GE(camera0_seen + figure_after(summary, "(lost on the way or in DDS's history): "), 150U) << summary;
     EXPECT_GT(figure_after(summary, "camera 1: "), 0U) << summary;
     // Delayed: arrival − stamp on the one machine clock is the transit time, and every frame of
     // camera 1 spent at least the wire's 20 ms in it (a lower bound, whatever the load).
