@@ -1,7 +1,9 @@
 #include "sweepwatch/live/udp_transport.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
+#include <vector>
 
 #include "sweepwatch/net/skeleton_datagram.hpp"
 #include "sweepwatch/scenario/replay.hpp"
@@ -19,6 +21,14 @@ std::optional<InputPoll> poll_of(ReceiveStatus status, DatagramRejection& reason
     case ReceiveStatus::Datagram: break;
   }
   return std::nullopt;
+}
+
+// The local end a sender binds: an ephemeral port on 127.0.0.1 while every destination is on
+// loopback, else on every interface (the route picks the one a datagram leaves by; a socket bound
+// to 127.0.0.1 cannot reach another host: sendto fails with EINVAL).
+UdpEndpoint sending_end(const std::vector<UdpEndpoint>& destinations) noexcept {
+  const bool all_loopback = std::all_of(destinations.begin(), destinations.end(), [](const UdpEndpoint& d) { return is_loopback(d); });
+  return UdpEndpoint{all_loopback ? 0x7F000001U : 0U, 0};
 }
 
 }  // namespace
@@ -48,8 +58,7 @@ InputPoll UdpLiveInput::poll(double timeout_s, InboundMessage& message, double& 
   return InputPoll::Message;
 }
 
-UdpVerdictOutput::UdpVerdictOutput(std::vector<UdpEndpoint> outputs, const UdpEndpoint& from)
-    : socket_(from), outputs_(std::move(outputs)) {}
+UdpVerdictOutput::UdpVerdictOutput(std::vector<UdpEndpoint> outputs) : socket_(sending_end(outputs)), outputs_(std::move(outputs)) {}
 
 bool UdpVerdictOutput::publish(const MonitorEvent& event) noexcept {
   try {
@@ -62,7 +71,7 @@ bool UdpVerdictOutput::publish(const MonitorEvent& event) noexcept {
   return all;
 }
 
-UdpLiveSender::UdpLiveSender(const UdpEndpoint& to) : socket_(UdpEndpoint{is_loopback(to) ? 0x7F000001U : 0U, 0}), to_(to) {}
+UdpLiveSender::UdpLiveSender(const UdpEndpoint& to) : socket_(sending_end({to})), to_(to) {}
 
 bool UdpLiveSender::send(const SkeletonFrame& frame, std::uint64_t sequence) noexcept {
   try {

@@ -250,13 +250,11 @@ class LiveAcrossHostsTwoCameras : public ::testing::Test {
     const std::string start = start_in(10.0);
     start_ = std::chrono::system_clock::time_point(
         std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(std::stod(start))));
-    // Over DDS one domain, each participant on its host's address, the monitor's peers the others,
-    // listen on the robot host. Over UDP the frames and joint states to the monitor host (which
-    // takes them from the three others only) and listen beside watch on the monitor host: watch's
-    // UDP verdict output sends from 127.0.0.1 (UdpVerdictOutput's default), so it reaches no other
-    // host.
+    // Over DDS one domain, each participant on its host's address, the monitor's peers the others.
+    // Over UDP the frames and joint states to the monitor host (which takes them from the three
+    // others only), the verdicts to the robot host. listen on the robot host either way.
     const std::string input = udp() ? "udp://" + Hosts::address(2) + ":7400" : kDomain;
-    const std::string output = udp() ? "udp://127.0.0.1:7401" : kDomain;
+    const std::string output = udp() ? "udp://" + Hosts::address(3) + ":7401" : kDomain;
     const std::string hosts = Hosts::address(1) + ", " + Hosts::address(3) + ", " + Hosts::address(4);
     replace("../../data/", (kRepo / "data").string() + "/");
     replace("clock: {epoch: first-robot-state}", "clock: {epoch: " + start + "}");
@@ -272,7 +270,7 @@ class LiveAcrossHostsTwoCameras : public ::testing::Test {
       a.insert(a.end(), b.begin(), b.end());
       return a;
     };
-    listen_.emplace(with({"listen", "--from", output}, peer_of(3)), dir_ / "listen.out", dir_ / "listen.err", hosts_->on(udp() ? 2 : 3));
+    listen_.emplace(with({"listen", "--from", output}, peer_of(3)), dir_ / "listen.out", dir_ / "listen.err", hosts_->on(3));
     ASSERT_TRUE(listen_->wait_for("listening on")) << read_text(dir_ / "listen.err");
     watch_.emplace(std::vector<std::string>{"watch", cell.string(), "--events", (dir_ / "watch.events").string()}, dir_ / "watch.out",
                    dir_ / "watch.err", hosts_->on(2));

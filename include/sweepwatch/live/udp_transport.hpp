@@ -31,8 +31,9 @@ class UdpLiveInput final : public LiveInput {
 
 class UdpVerdictOutput final : public VerdictOutput {
  public:
-  /// Sends from an ephemeral port on 127.0.0.1, or on `from` when the outputs are elsewhere.
-  explicit UdpVerdictOutput(std::vector<UdpEndpoint> outputs, const UdpEndpoint& from = UdpEndpoint{0x7F000001, 0});
+  /// Sends from an ephemeral port on 127.0.0.1 while every output is on loopback, else from one on
+  /// every interface (so that another host is reachable).
+  explicit UdpVerdictOutput(std::vector<UdpEndpoint> outputs);
   [[nodiscard]] bool publish(const MonitorEvent& event) noexcept override;
 
  private:
