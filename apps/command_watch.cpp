@@ -15,6 +15,7 @@
 #include <spdlog/spdlog.h>
 
 #include "command.hpp"
+#include "live_view.hpp"
 #include "stop_signal.hpp"
 #include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/core/number_format.hpp"
@@ -24,6 +25,7 @@
 #include "sweepwatch/live/udp_transport.hpp"
 #include "sweepwatch/robot/tolerance_reach.hpp"
 #include "sweepwatch/scenario/replay.hpp"
+#include "viewer_options.hpp"
 
 namespace sweepwatch::app {
 namespace {
@@ -37,6 +39,7 @@ struct Args {
   std::string input;   // overrides the cell's input
   std::vector<std::string> outputs;  // override the cell's outputs
   std::string robot_sweep;
+  CellViewerArgs viewer;  // the cell's viewer, overridden on the command line
 };
 
 LiveEndpoint endpoint_option(const std::string& text, const char* option) {
@@ -134,6 +137,11 @@ int watch(const Args& a) {
   const SweptVolume robot = sweep_cell_schedule(cell, a.robot_sweep);
   spdlog::info("cell {}: robot sweep {} voxels, {} cameras", cell.name, robot.voxel_count(), cell.cameras.size());
   CellWatch w(cell, robot);
+  // The live viewer (the cell's `viewer:`, or --viewer), fed every published verdict as run's is.
+  const Scenario scene = cell_as_scenario(cell);
+  std::optional<LiveView> view;
+  if (const std::optional<ViewerArgs> v = cell_viewer(a.viewer, cell.viewer))
+    view.emplace(std::make_unique<viewer::LiveFeed>(scene, robot), *v);
   Transport transport = open_transport(cell);
   std::cerr << "watching " << (transport.udp_input ? to_string(transport.udp_input->local()) : to_string(cell.input)) << ", verdicts to";
   for (const LiveEndpoint& o : cell.outputs) std::cerr << " " << to_string(o);
@@ -143,6 +151,7 @@ int watch(const Args& a) {
   const auto publish = [&](const MonitorEvent& e) {
     for (const auto& output : transport.outputs) (void)output->publish(e);  // a lost verdict is repeated by the next heartbeat
     if (events.is_open()) events << format_event(e) << '\n';
+    if (view) view->publish(e, w.monitor(), e.has_frame ? &w.last_frame() : nullptr);
   };
   InboundMessage message;
   // One message (or none within `timeout_s`) through the watch; false when none came.
@@ -173,6 +182,7 @@ int watch(const Args& a) {
   }
   // The last word is an explicit stop: a receiver must not be left to infer it from the silence.
   publish(w.final_stop(shared_clock_now_s()));
+  if (view) view->flush();
   for (const auto& output : transport.outputs)
     if (!output->wait_until_delivered(kFinalStopDelivery_s)) spdlog::warn("watch: the last stop was not acknowledged by every receiver");
   events.flush();
@@ -191,6 +201,7 @@ Command add_watch_command(CLI::App& program) {
   cmd->add_option("--input", a->input, "listen here instead of the cell's input (udp://ADDR:PORT, dds or dds:DOMAIN)");
   cmd->add_option("--output", a->outputs, "send verdicts here instead of the cell's outputs (udp://ADDR:PORT, dds or dds:DOMAIN; repeatable)");
   cmd->add_option("--robot-sweep", a->robot_sweep, "robot sweep cache: loaded when it matches the cell, written when absent, refused otherwise");
+  add_cell_viewer_options(*cmd, a->viewer);
   return {cmd, [a] { return watch(*a); }};
 }
 

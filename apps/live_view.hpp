@@ -1,5 +1,6 @@
 #pragma once
-// The live viewer of one scenario while it replays (`run --viewer`, `demo --viewer`).
+// The live viewer of one scenario while it replays (`run --viewer`, `demo --viewer`), or of a
+// live cell while `watch` guards it (the cell as a scenario: cell_as_scenario).
 
 #include <memory>
 
@@ -19,6 +20,9 @@ class LiveView {
   [[nodiscard]] int port() const { return server_.port(); }
   /// Keeps serving after the run: `seconds` < 0 until SIGINT / SIGTERM.
   void hold(double seconds) const;
+  /// Hands over what the last publish() could not (LiveFeed::flush): what a page shows is the
+  /// last verdict.
+  void flush() { feed_->flush(); }
 
  private:
   std::unique_ptr<viewer::LiveFeed> feed_;

@@ -33,6 +33,34 @@ std::uint32_t ipv4(const Yaml& y, const YAML::Node& n, const std::string& path) 
   return address;
 }
 
+// parent[key] as a whole number inside `range`, `fallback` when the key is absent.
+int whole_number_in(const Yaml& y, const YAML::Node& parent, const char* key, const std::string& path, int fallback, const ValueRange& range) {
+  const YAML::Node n = parent[key];
+  if (!n) return fallback;
+  const int v = y.as<int>(n, path, "a whole number");
+  if (!range.contains(v)) throw InputError(y.file(), Yaml::line(n), path, range.describe());
+  return v;
+}
+
+// `viewer:` — the options of `run --viewer` under the same ranges; the address 127.0.0.1 unless
+// the file names another (an IPv4 address, as the sockets').
+viewer::ViewerOptions viewer_section(const Yaml& y, const YAML::Node& node) {
+  const YAML::Node n = y.section(node, "viewer");
+  viewer::ViewerOptions v;
+  if (n["host"]) {
+    (void)ipv4(y, n["host"], "viewer.host");
+    v.host = n["host"].Scalar();
+  }
+  v.port = whole_number_in(y, n, "port", "viewer.port", v.port, viewer::kViewerPortRange);
+  v.read_timeout_s = y.number_in(n, "read_timeout", "viewer.read_timeout", v.read_timeout_s, viewer::kViewerTimeoutRange);
+  v.write_timeout_s = y.number_in(n, "write_timeout", "viewer.write_timeout", v.write_timeout_s, viewer::kViewerTimeoutRange);
+  v.idle_timeout_s = y.number_in(n, "idle_timeout", "viewer.idle_timeout", v.idle_timeout_s, viewer::kViewerTimeoutRange);
+  v.max_connections_per_client = whole_number_in(y, n, "max_per_client", "viewer.max_per_client", v.max_connections_per_client,
+                                                 viewer::kViewerConnectionsPerClientRange);
+  v.threads = whole_number_in(y, n, "threads", "viewer.threads", v.threads, viewer::kViewerThreadsRange);
+  return v;
+}
+
 // One participant serves a cell: its DDS input and outputs share one domain.
 void check_one_dds_domain(const Yaml& y, const YAML::Node& root, const Cell& c) {
   std::optional<std::uint32_t> domain;
@@ -184,17 +212,29 @@ Cell load_cell(const std::filesystem::path& path) {
     c.robot_place.velocity_noise_radps = y.number_in(place, "velocity_noise", "robot_place.velocity_noise",
                                                      c.robot_place.velocity_noise_radps, kVelocityNoiseRange);
   }
+  // The live viewer: none without the section; `viewer: {}` serves it with the defaults.
+  if (root["viewer"]) c.viewer = viewer_section(y, root["viewer"]);
   return c;
+}
+
+Scenario cell_as_scenario(const Cell& cell) {
+  Scenario s;
+  s.name = cell.name;
+  s.description = cell.description;
+  s.file = cell.file;
+  s.camera_rate_hz = 1.0 / cell.heartbeat_period_s;
+  s.robot = cell.robot;
+  s.robot_margin_m = cell.robot_margin_m;
+  s.schedule = cell.schedule;
+  s.monitor = cell.monitor;
+  s.t_begin = 0.0;
+  s.t_end = cell.schedule_end_s;
+  return s;
 }
 
 SweptVolume sweep_cell_schedule(const Cell& cell, const std::filesystem::path& cache) {
   // The scenario's robot half: the one schedule sweep (and its cache key) serves both.
-  Scenario robot_part;
-  robot_part.name = cell.name;
-  robot_part.robot = cell.robot;
-  robot_part.robot_margin_m = cell.robot_margin_m;
-  robot_part.schedule = cell.schedule;
-  robot_part.monitor = cell.monitor;
+  const Scenario robot_part = cell_as_scenario(cell);
   return cache.empty() ? sweep_schedule(robot_part) : cached_schedule_sweep(robot_part, cache);
 }
 

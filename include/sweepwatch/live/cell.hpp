@@ -4,7 +4,7 @@
 /// base, margin and task schedule and the monitor settings are written as in a scenario (and read
 /// by the same code); besides them the cameras (id, T_world_camera, expected rate), the input the
 /// trackers and the robot controller send to, the verdict outputs, the sender allow-list, the
-/// schedule's clock and the robot-state timeout. Paths are relative to the file.
+/// schedule's clock, the robot-state timeout and the live viewer. Paths are relative to the file.
 
 #include <cstddef>
 #include <cstdint>
@@ -19,10 +19,12 @@
 #include "sweepwatch/monitor/monitor.hpp"
 #include "sweepwatch/net/dds_network.hpp"
 #include "sweepwatch/net/live_endpoint.hpp"
+#include "sweepwatch/net/viewer_options.hpp"
 #include "sweepwatch/robot/joint_trajectory.hpp"
 #include "sweepwatch/robot/robot_model.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
 #include "sweepwatch/robot/schedule_tracker.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
 
 namespace sweepwatch {
 
@@ -71,6 +73,9 @@ struct Cell {
   std::size_t tolerance_line = 0;
   /// The fastest camera's period: the verdict is published at least this often (the heartbeat).
   double heartbeat_period_s = 1.0 / 30.0;
+  /// The live web viewer `watch` serves (`viewer:`, its address 127.0.0.1 unless the file names
+  /// another); none when the file has no `viewer` section.
+  std::optional<viewer::ViewerOptions> viewer;
 
   /// The DDS domain of the input or an output; none when the cell uses UDP only.
   [[nodiscard]] std::optional<std::uint32_t> dds_domain() const noexcept;
@@ -81,6 +86,11 @@ struct Cell {
 /// Reads a cell file. Throws InputError naming the file, line and field for anything missing or
 /// malformed (and for errors in the files it refers to).
 Cell load_cell(const std::filesystem::path& path);
+
+/// The cell as a scenario without people: its name, robot, margin, schedule (time 0 to
+/// schedule_end_s) and monitor settings, at the fastest camera's rate. What the robot's sweep and
+/// the viewer's scene are made from, as a replayed scenario's.
+Scenario cell_as_scenario(const Cell& cell);
 
 /// The robot's sweep over the cell's schedule (margin included, as a scenario's), through a
 /// cache file when `cache` is not empty (loaded when it matches, written when absent).

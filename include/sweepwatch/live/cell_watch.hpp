@@ -91,6 +91,9 @@ class CellWatch {
   [[nodiscard]] const Monitor& monitor() const noexcept { return monitor_; }
   /// Where the last joint state was found on the schedule (ScheduleTracker::last_match()).
   [[nodiscard]] const ScheduleTracker& robot_place() const noexcept { return tracker_; }
+  /// The last frame given to the monitor, moved to the world and onto the schedule clock: the
+  /// input of the event on_message() returned for it (what the viewer shows as sensed).
+  [[nodiscard]] const SkeletonFrame& last_frame() const noexcept { return frame_; }
 
  private:
   [[nodiscard]] double schedule_time(double shared_s) const noexcept;
