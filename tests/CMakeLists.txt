@@ -110,7 +110,7 @@ sweepwatch_test(test_alloc
   alloc/people_alloc_test.cpp)
 target_compile_definitions(test_alloc PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(SWEEPWATCH_BUILD_VIEWER)
-  target_sources(test_alloc PRIVATE alloc/live_feed_alloc_test.cpp)
+  target_sources(test_alloc PRIVATE alloc/live_feed_alloc_test.cpp alloc/cell_view_alloc_test.cpp)
   target_link_libraries(test_alloc PRIVATE sweepwatch::viewer)
 endif()
 sweepwatch_test(test_sweep
@@ -135,6 +135,9 @@ if(SWEEPWATCH_BUILD_APPS)
   target_compile_definitions(test_live_loopback PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>" SWEEPWATCH_LOSSY_RELAY="$<TARGET_FILE:lossy_relay>")
   add_dependencies(test_live_loopback sweepwatch lossy_relay)
+  # watch with its viewer, read over HTTP as the page reads it.
+  target_sources(test_live_loopback PRIVATE live/watch_viewer_test.cpp)
+  target_link_libraries(test_live_loopback PRIVATE PkgConfig::HTTPLIB)
   # Across hosts: network namespaces and veths the test creates and removes (root; skipped otherwise).
   sweepwatch_test(test_live_netns SERIAL live/netns_test.cpp)
   target_compile_definitions(test_live_netns PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

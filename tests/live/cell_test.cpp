@@ -116,6 +116,43 @@ TEST(Cell, BadCellFilesNameFileLineAndField) {
   expect(kHead + "monitor: {prediction: estimator}\ncameras:\n  - id: 0\n    rate: 30\n  - id: 16\n    rate: 30\n" + kOutputs,
          "c.yaml:10: cameras[1].id: the joint estimator takes camera ids 0 to 15");
   expect(kHead + "cameras:\n  - id: 0\n    rate: 30\n    noise: {limb: 0.9}\n" + kOutputs, "c.yaml:9: cameras[0].noise.limb: must lie in");
+  // The viewer: run --viewer's ranges (sweepwatch/net/viewer_options.hpp), an IPv4 address.
+  expect(kHead + kCamera + kOutputs + "viewer: 8765\n", "c.yaml:10: viewer: expected a mapping");
+  expect(kHead + kCamera + kOutputs + "viewer: {host: localhost}\n", "c.yaml:10: viewer.host: expected an IPv4 address");
+  expect(kHead + kCamera + kOutputs + "viewer: {port: 65536}\n", "c.yaml:10: viewer.port: must lie in [0, 65535]");
+  expect(kHead + kCamera + kOutputs + "viewer: {port: 80.5}\n", "c.yaml:10: viewer.port: expected a whole number");
+  expect(kHead + kCamera + kOutputs + "viewer:\n  port: 0\n  read_timeout: 0\n", "c.yaml:12: viewer.read_timeout: must lie in [0.05, 300] s");
+  expect(kHead + kCamera + kOutputs + "viewer: {write_timeout: 301}\n", "c.yaml:10: viewer.write_timeout: must lie in");
+  expect(kHead + kCamera + kOutputs + "viewer: {idle_timeout: .nan}\n", "c.yaml:10: viewer.idle_timeout: not finite");
+  expect(kHead + kCamera + kOutputs + "viewer: {max_per_client: 0}\n", "c.yaml:10: viewer.max_per_client: must lie in [1, 256]");
+  expect(kHead + kCamera + kOutputs + "viewer: {threads: 1}\n", "c.yaml:10: viewer.threads: must lie in [2, 256]");
+}
+
+// No `viewer` section: no viewer; an empty one: the defaults (127.0.0.1, as the sockets); each
+// key as written.
+TEST(Cell, TheViewerIsServedOnlyWhenTheCellNamesIt) {
+  test::TempDir dir;
+  const auto cell = [&](const std::string& tail) {
+    test::write_file(dir / "c.yaml", kHead + kCamera + kOutputs + tail);
+    return load_cell(dir / "c.yaml");
+  };
+  EXPECT_FALSE(cell("").viewer.has_value());
+  EXPECT_FALSE(load_cell(kCell).viewer.has_value());
+  const Cell defaults = cell("viewer: {}\n");
+  ASSERT_TRUE(defaults.viewer.has_value());
+  EXPECT_EQ(defaults.viewer->host, "127.0.0.1");
+  EXPECT_EQ(defaults.viewer->port, 8765);
+  EXPECT_EQ(defaults.viewer->threads, 64);
+  EXPECT_TRUE(cell("viewer:\n").viewer.has_value());
+  const Cell named = cell("viewer: {host: 0.0.0.0, port: 0, read_timeout: 1.5, write_timeout: 2, idle_timeout: 3, max_per_client: 4, threads: 5}\n");
+  ASSERT_TRUE(named.viewer.has_value());
+  EXPECT_EQ(named.viewer->host, "0.0.0.0");
+  EXPECT_EQ(named.viewer->port, 0);
+  EXPECT_EQ(named.viewer->read_timeout_s, 1.5);
+  EXPECT_EQ(named.viewer->write_timeout_s, 2.0);
+  EXPECT_EQ(named.viewer->idle_timeout_s, 3.0);
+  EXPECT_EQ(named.viewer->max_connections_per_client, 4);
+  EXPECT_EQ(named.viewer->threads, 5);
 }
 
 TEST(Cell, TheTwoCameraCellIsItsScenariosCamerasFusedByTheEstimator) {
