@@ -234,4 +234,12 @@ if(SWEEPWATCH_BUILD_APPS AND SWEEPWATCH_BUILD_VIEWER)
     TIMEOUT 400
     RUN_SERIAL TRUE
     ENVIRONMENT "SWEEPWATCH_BIN=$<TARGET_FILE:sweepwatch>;SWEEPWATCH_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios;SWEEPWATCH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/viewer;CHROMIUM=${CHROMIUM_EXECUTABLE}")
+  # The viewer `watch` serves for a live cell, while `play` sends into it (UDP 17530, 17531).
+  add_test(NAME viewer.browser_watch
+    COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec test/watch.test.mjs
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+  set_tests_properties(viewer.browser_watch PROPERTIES
+    TIMEOUT 200
+    RUN_SERIAL TRUE
+    ENVIRONMENT "SWEEPWATCH_BIN=$<TARGET_FILE:sweepwatch>;SWEEPWATCH_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios;SWEEPWATCH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/viewer-watch;CHROMIUM=${CHROMIUM_EXECUTABLE}")
 endif()
