@@ -169,6 +169,12 @@ if(SWEEPWATCH_BUILD_APPS)
   sweepwatch_cli_test(cli.watch_refuses_a_tolerance_beyond_the_margin 2
                       "tolerance_beyond_margin.cell.yaml:15: robot_place.tolerance: 0.050 rad may move the robot's links up to 0.112 m off its plan"
                       watch ${CMAKE_CURRENT_SOURCE_DIR}/data/tolerance_beyond_margin.cell.yaml)
+  # A cell's viewer is refused as the rest of the cell file, and its command-line options as run's.
+  sweepwatch_cli_test(cli.watch_refuses_a_viewer_port_out_of_range 2
+                      "viewer_port_out_of_range.cell.yaml:16: viewer.port: must lie in"
+                      watch ${CMAKE_CURRENT_SOURCE_DIR}/data/viewer_port_out_of_range.cell.yaml)
+  sweepwatch_cli_test(cli.watch_viewer_limit_out_of_range_exits_2 2 "--viewer-threads"
+                      watch ${PROJECT_SOURCE_DIR}/scenarios/cells/task3-stays-in-the-way.cell.yaml --viewer-threads 1)
   sweepwatch_cli_test(cli.text_format_requires_rate 2 "rate: .*--rate HZ"
                       inspect ${PROJECT_SOURCE_DIR}/data/skeleton/openpose_realsense_assembly/Task1/Human1/trial1.txt)
   # Bad input exits 2 in every command, with a message naming what is wrong.
