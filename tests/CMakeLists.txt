@@ -233,19 +233,18 @@ if(SWEEPWATCH_BUILD_APPS AND SWEEPWATCH_BUILD_VIEWER)
   if(NOT CHROMIUM_EXECUTABLE)
     message(FATAL_ERROR "chromium not found: scripts/setup.sh installs it (Debian package chromium) for the viewer's browser test")
   endif()
-  add_test(NAME viewer.browser
-    COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec test/viewer.test.mjs
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
-  set_tests_properties(viewer.browser PROPERTIES
-    TIMEOUT 400
-    RUN_SERIAL TRUE
-    ENVIRONMENT "SWEEPWATCH_BIN=$<TARGET_FILE:sweepwatch>;SWEEPWATCH_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios;SWEEPWATCH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/viewer;CHROMIUM=${CHROMIUM_EXECUTABLE}")
+  # viewer_browser_test(NAME SCRIPT OUTPUT): node --test web/test/SCRIPT against the program;
+  # screenshots and reports in test-output/OUTPUT.
+  function(viewer_browser_test name script output)
+    add_test(NAME ${name}
+      COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec test/${script}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+    set_tests_properties(${name} PROPERTIES
+      TIMEOUT 400
+      RUN_SERIAL TRUE
+      ENVIRONMENT "SWEEPWATCH_BIN=$<TARGET_FILE:sweepwatch>;SWEEPWATCH_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios;SWEEPWATCH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/${output};CHROMIUM=${CHROMIUM_EXECUTABLE}")
+  endfunction()
+  viewer_browser_test(viewer.browser viewer.test.mjs viewer)
   # The viewer `watch` serves for a live cell, while `play` sends into it (UDP 17530, 17531).
-  add_test(NAME viewer.browser_watch
-    COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec test/watch.test.mjs
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
-  set_tests_properties(viewer.browser_watch PROPERTIES
-    TIMEOUT 200
-    RUN_SERIAL TRUE
-    ENVIRONMENT "SWEEPWATCH_BIN=$<TARGET_FILE:sweepwatch>;SWEEPWATCH_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios;SWEEPWATCH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/viewer-watch;CHROMIUM=${CHROMIUM_EXECUTABLE}")
+  viewer_browser_test(viewer.browser_watch watch.test.mjs viewer-watch)
 endif()

@@ -11,7 +11,7 @@ import { mkdirSync } from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { chromium } from 'playwright-core';
+import { launchChromium } from './chromium.mjs';
 
 const bin = process.env.SWEEPWATCH_BIN;
 const scenarios = process.env.SWEEPWATCH_SCENARIOS;
@@ -22,14 +22,7 @@ const collisionScenario = path.join(scenarios, 'fig7-still-robot-touched.yaml');
 const clearScenario = path.join(scenarios, 'task3-walks-out-of-the-way-clear.yaml');
 
 let browser;
-before(async () => {
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-  });
-});
+before(async () => { browser = await launchChromium(); });
 after(async () => { await browser?.close(); });
 
 // A page that records console errors, uncaught exceptions and every request it makes.
