@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include "counting_new.hpp"
+#include "played_messages.hpp"
 #include "sweepwatch/live/cell.hpp"
 #include "sweepwatch/live/cell_watch.hpp"
-#include "sweepwatch/robot/robot_state.hpp"
 #include "sweepwatch/viewer/live_feed.hpp"
 
 namespace sweepwatch {
@@ -27,24 +27,13 @@ TEST(HotPath, CellWatchFeedingItsViewerAllocatesNothingPerMessageInSteadyState) 
   (void)feed.latest(0, looked);
   // As watch publishes: every frame's verdict with the frame, every heartbeat's without.
   const auto publish = [&](const MonitorEvent& e) { feed.publish(e, watch.monitor(), e.has_frame ? &watch.last_frame() : nullptr); };
-  constexpr double kEpoch = 1766570000.0;
+  const test::PlayedMessages messages = test::played_messages(played, 1766570000.0);
   std::size_t collisions = 0;
   const auto run = [&](std::size_t from, std::size_t to) {
     for (std::size_t i = from; i < to; ++i) {
-      const SkeletonFrame& f = played.camera.frames[i];
-      const RobotState planned = planned_robot_state(played.schedule, f.timestamp);
-      InboundMessage state;
-      state.kind = InboundKind::JointState;
-      state.sequence = i + 1;
-      state.joints = {kEpoch + f.timestamp, planned.q, planned.qdot};
-      InboundMessage frame;
-      frame.kind = InboundKind::Skeleton;
-      frame.sequence = i + 1;
-      frame.frame = f;
-      frame.frame.timestamp = kEpoch + f.timestamp;
-      const double arrival = frame.frame.timestamp + 0.001;
-      (void)watch.on_message(state, arrival);
-      if (const MonitorEvent* e = watch.on_message(frame, arrival)) {
+      const double arrival = messages.frames[i].frame.timestamp + 0.001;
+      (void)watch.on_message(messages.states[i], arrival);
+      if (const MonitorEvent* e = watch.on_message(messages.frames[i], arrival)) {
         publish(*e);
         collisions += e->reason == VerdictReason::CollisionPredicted ? 1 : 0;
       }

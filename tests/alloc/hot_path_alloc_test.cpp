@@ -17,6 +17,7 @@
 #include "sweepwatch/skeleton/frame_cleaning.hpp"
 #include "sweepwatch/sweep/sweep.hpp"
 #include "counting_new.hpp"
+#include "played_messages.hpp"
 #include "swept_fixtures.hpp"
 #include "test_support.hpp"
 
@@ -145,23 +146,9 @@ TEST(HotPath, CellWatchAllocatesNothingPerMessageInSteadyState) {
   const Scenario s = load_scenario(repo / "scenarios/task3-stays-in-the-way-collision.yaml");
   const SweptVolume robot = sweep_cell_schedule(cell);
   CellWatch watch(cell, robot);
-  constexpr double kEpoch = 1766570000.0;
-  std::vector<InboundMessage> frames, states;
-  for (std::size_t i = 0; i < s.camera.frames.size(); ++i) {
-    const SkeletonFrame& f = s.camera.frames[i];
-    const RobotState planned = planned_robot_state(s.schedule, f.timestamp);
-    InboundMessage state;
-    state.kind = InboundKind::JointState;
-    state.sequence = i + 1;
-    state.joints = {kEpoch + f.timestamp, planned.q, planned.qdot};
-    states.push_back(state);
-    InboundMessage frame;
-    frame.kind = InboundKind::Skeleton;
-    frame.sequence = i + 1;
-    frame.frame = f;
-    frame.frame.timestamp = kEpoch + f.timestamp;
-    frames.push_back(frame);
-  }
+  const test::PlayedMessages played = test::played_messages(s, 1766570000.0);
+  const std::vector<InboundMessage>& states = played.states;
+  const std::vector<InboundMessage>& frames = played.frames;
   std::size_t stops = 0;
   auto run = [&](std::size_t from, std::size_t to) {
     for (std::size_t i = from; i < to; ++i) {

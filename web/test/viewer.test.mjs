@@ -11,7 +11,7 @@ import { mkdirSync } from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { launchChromium } from './chromium.mjs';
+import { launchChromium, summary, waitForSummary } from './browser.mjs';
 
 const bin = process.env.SWEEPWATCH_BIN;
 const scenarios = process.env.SWEEPWATCH_SCENARIOS;
@@ -36,20 +36,6 @@ async function openPage(url) {
   await page.goto(url);
   await page.waitForFunction(() => window.sweepwatch && window.sweepwatch.ready, null, { timeout: 20000 });
   return { page, problems, requests };
-}
-
-const summary = (page) => page.evaluate(() => window.sweepwatch.summary());
-
-// Polls the page's summary until `pred` holds; on timeout fails with the last summary seen.
-async function waitForSummary(page, pred, what, timeoutMs) {
-  const deadline = Date.now() + timeoutMs;
-  let s = null;
-  while (Date.now() < deadline) {
-    s = await summary(page);
-    if (pred(s)) return s;
-    await new Promise((r) => setTimeout(r, 250));
-  }
-  assert.fail(`timed out after ${timeoutMs} ms waiting for ${what}; last summary: ${JSON.stringify(s)}`);
 }
 
 // Starts `sweepwatch run` with the live viewer on a free port; resolves with the process and port.

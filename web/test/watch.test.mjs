@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import { mkdirSync, readFileSync } from 'node:fs';
 import path from 'node:path';
-import { launchChromium } from './chromium.mjs';
+import { launchChromium, waitForSummary } from './browser.mjs';
 
 const bin = process.env.SWEEPWATCH_BIN;
 const scenarios = process.env.SWEEPWATCH_SCENARIOS;
@@ -42,19 +42,6 @@ function startWatch() {
 }
 
 const exited = (child) => new Promise((resolve) => child.on('exit', (code) => resolve(code)));
-const summary = (page) => page.evaluate(() => window.sweepwatch.summary());
-
-// Polls the page's summary until `pred` holds (bounded); fails with the last summary seen.
-async function waitForSummary(page, pred, what, timeoutMs) {
-  const deadline = Date.now() + timeoutMs;
-  let s = null;
-  while (Date.now() < deadline) {
-    s = await summary(page);
-    if (pred(s)) return s;
-    await new Promise((r) => setTimeout(r, 200));
-  }
-  assert.fail(`timed out after ${timeoutMs} ms waiting for ${what}; last summary: ${JSON.stringify(s)}`);
-}
 
 // The page's verdict is one watch published: the same time, verdict, reason and speed scale.
 function expectPublished(published, s) {
