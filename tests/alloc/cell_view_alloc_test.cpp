@@ -14,15 +14,14 @@ namespace sweepwatch {
 namespace {
 
 TEST(HotPath, CellWatchFeedingItsViewerAllocatesNothingPerMessageInSteadyState) {
-  const std::filesystem::path repo = SWEEPWATCH_SOURCE_DIR;
-  const Cell cell = load_cell(repo / "scenarios/cells/task3-stays-in-the-way.cell.yaml");
-  const Scenario played = load_scenario(repo / "scenarios/task3-stays-in-the-way-collision.yaml");
-  const SweptVolume robot = sweep_cell_schedule(cell);
-  CellWatch watch(cell, robot);
+  const test::BundledCell bundled;
+  const Cell& cell = bundled.cell;
+  const Scenario& played = bundled.played;
+  CellWatch watch(cell, bundled.robot);
   viewer::LiveFeedOptions o;
   o.idle_after_s = 1e9;       // one look keeps it watched for the whole test
   o.snapshot_period_s = 0.0;  // a capture every verdict: the most the feed does on watch's thread
-  viewer::LiveFeed feed(cell_as_scenario(cell), robot, o);
+  viewer::LiveFeed feed(cell_as_scenario(cell), bundled.robot, o);
   viewer::FrameSnapshot looked;
   (void)feed.latest(0, looked);
   // As watch publishes: every frame's verdict with the frame, every heartbeat's without.

@@ -141,12 +141,9 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
 // The live monitor per message (issue 14): decoded frames and joint states of the bundled cell's
 // scenario, with a late, a repeated and an unknown-camera frame and a heartbeat among them.
 TEST(HotPath, CellWatchAllocatesNothingPerMessageInSteadyState) {
-  const std::filesystem::path repo = SWEEPWATCH_SOURCE_DIR;
-  const Cell cell = load_cell(repo / "scenarios/cells/task3-stays-in-the-way.cell.yaml");
-  const Scenario s = load_scenario(repo / "scenarios/task3-stays-in-the-way-collision.yaml");
-  const SweptVolume robot = sweep_cell_schedule(cell);
-  CellWatch watch(cell, robot);
-  const test::PlayedMessages played = test::played_messages(s, 1766570000.0);
+  const test::BundledCell bundled;
+  CellWatch watch(bundled.cell, bundled.robot);
+  const test::PlayedMessages played = test::played_messages(bundled.played, 1766570000.0);
   const std::vector<InboundMessage>& states = played.states;
   const std::vector<InboundMessage>& frames = played.frames;
   std::size_t stops = 0;

@@ -1,10 +1,12 @@
 #pragma once
 // A scenario's frames and its robot's plan as the live monitor receives them from `play`: decoded
-// messages (CellWatch::on_message) stamped on the shared clock at `epoch_s` + scenario time.
+// messages (CellWatch::on_message) stamped on the shared clock at `epoch_s` + scenario time; and
+// the bundled cell that guards the collision scenario.
 
 #include <cstddef>
 #include <vector>
 
+#include "sweepwatch/live/cell.hpp"
 #include "sweepwatch/net/inbound_datagram.hpp"
 #include "sweepwatch/robot/robot_state.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
@@ -37,5 +39,12 @@ inline PlayedMessages played_messages(const Scenario& played, double epoch_s) {
   }
   return m;
 }
+
+/// The bundled live cell, the scenario `play` sends it and the cell's robot sweep (SWEEPWATCH_SOURCE_DIR).
+struct BundledCell {
+  Cell cell = load_cell(std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios/cells/task3-stays-in-the-way.cell.yaml");
+  Scenario played = load_scenario(std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios/task3-stays-in-the-way-collision.yaml");
+  SweptVolume robot = sweep_cell_schedule(cell);
+};
 
 }  // namespace sweepwatch::test
