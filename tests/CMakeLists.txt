@@ -110,7 +110,7 @@ sweepwatch_test(test_alloc
   alloc/people_alloc_test.cpp)
 target_compile_definitions(test_alloc PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(SWEEPWATCH_BUILD_VIEWER)
-  target_sources(test_alloc PRIVATE alloc/live_feed_alloc_test.cpp)
+  target_sources(test_alloc PRIVATE alloc/live_feed_alloc_test.cpp alloc/cell_view_alloc_test.cpp)
   target_link_libraries(test_alloc PRIVATE sweepwatch::viewer)
 endif()
 sweepwatch_test(test_sweep
@@ -138,6 +138,9 @@ if(SWEEPWATCH_BUILD_APPS)
   target_compile_definitions(test_live_loopback PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>" SWEEPWATCH_LOSSY_RELAY="$<TARGET_FILE:lossy_relay>")
   add_dependencies(test_live_loopback sweepwatch lossy_relay)
+  # watch with its viewer, read over HTTP as the page reads it.
+  target_sources(test_live_loopback PRIVATE live/watch_viewer_test.cpp)
+  target_link_libraries(test_live_loopback PRIVATE PkgConfig::HTTPLIB)
   # Across hosts: network namespaces and veths the test creates and removes (root; skipped otherwise).
   sweepwatch_test(test_live_netns SERIAL live/netns_test.cpp)
   target_compile_definitions(test_live_netns PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -170,6 +173,12 @@ if(SWEEPWATCH_BUILD_APPS)
   sweepwatch_cli_test(cli.watch_refuses_a_tolerance_beyond_the_margin 2
                       "tolerance_beyond_margin.cell.yaml:15: robot_place.tolerance: 0.050 rad may move the robot's links up to 0.112 m off its plan"
                       watch ${CMAKE_CURRENT_SOURCE_DIR}/data/tolerance_beyond_margin.cell.yaml)
+  # A cell's viewer is refused as the rest of the cell file, and its command-line options as run's.
+  sweepwatch_cli_test(cli.watch_refuses_a_viewer_port_out_of_range 2
+                      "viewer_port_out_of_range.cell.yaml:16: viewer.port: must lie in"
+                      watch ${CMAKE_CURRENT_SOURCE_DIR}/data/viewer_port_out_of_range.cell.yaml)
+  sweepwatch_cli_test(cli.watch_viewer_limit_out_of_range_exits_2 2 "--viewer-threads"
+                      watch ${PROJECT_SOURCE_DIR}/scenarios/cells/task3-stays-in-the-way.cell.yaml --viewer-threads 1)
   sweepwatch_cli_test(cli.text_format_requires_rate 2 "rate: .*--rate HZ"
                       inspect ${PROJECT_SOURCE_DIR}/data/skeleton/openpose_realsense_assembly/Task1/Human1/trial1.txt)
   # Bad input exits 2 in every command, with a message naming what is wrong.
@@ -228,11 +237,18 @@ if(SWEEPWATCH_BUILD_APPS AND SWEEPWATCH_BUILD_VIEWER)
   if(NOT CHROMIUM_EXECUTABLE)
     message(FATAL_ERROR "chromium not found: scripts/setup.sh installs it (Debian package chromium) for the viewer's browser test")
   endif()
-  add_test(NAME viewer.browser
-    COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec test/viewer.test.mjs
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
-  set_tests_properties(viewer.browser PROPERTIES
-    TIMEOUT 400
-    RUN_SERIAL TRUE
-    ENVIRONMENT "SWEEPWATCH_BIN=$<TARGET_FILE:sweepwatch>;SWEEPWATCH_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios;SWEEPWATCH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/viewer;CHROMIUM=${CHROMIUM_EXECUTABLE}")
+  # viewer_browser_test(NAME SCRIPT OUTPUT): node --test web/test/SCRIPT against the program;
+  # screenshots and reports in test-output/OUTPUT.
+  function(viewer_browser_test name script output)
+    add_test(NAME ${name}
+      COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec test/${script}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+    set_tests_properties(${name} PROPERTIES
+      TIMEOUT 400
+      RUN_SERIAL TRUE
+      ENVIRONMENT "SWEEPWATCH_BIN=$<TARGET_FILE:sweepwatch>;SWEEPWATCH_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios;SWEEPWATCH_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/${output};CHROMIUM=${CHROMIUM_EXECUTABLE}")
+  endfunction()
+  viewer_browser_test(viewer.browser viewer.test.mjs viewer)
+  # The viewer `watch` serves for a live cell, while `play` sends into it (UDP 17530, 17531).
+  viewer_browser_test(viewer.browser_watch watch.test.mjs viewer-watch)
 endif()
