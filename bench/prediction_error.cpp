@@ -3,7 +3,8 @@
 // the human-motion-prediction literature's MPJPE tables) of the pose predicted 0.1, 0.25 and 0.5 s
 // ahead by zero velocity, today's constant-velocity predictor and the joint estimator, against the
 // clip's own motion at that time; with exact camera frames and with the tracker simulator's
-// default noise. `--tune` prints the process-noise grid on the tuning clips instead.
+// default noise. The estimator is told each condition's camera noise (told_its_camera), as a user
+// configures a camera's `noise:`. `--tune` prints the process-noise grid on the tuning clips instead.
 //
 //   sweepwatch_prediction_error            the table (markdown)
 //   sweepwatch_prediction_error --tune     the process-noise grid: mean error at 0.25 s, tuning clips only
@@ -161,10 +162,25 @@ enum class Condition : std::uint8_t {
   Occlusion,  ///< the tracker simulator's defaults: noise, dropout, self-occlusion and wild points
 };
 constexpr std::array<const char*, 3> kConditionNames = {
-    "Exact camera frames (the clip at 27 Hz, no noise)",
+    "Exact camera frames (the clip at 27 Hz, no noise; the estimator is told σ 1 mm)",
     "With the tracker simulator's default noise (σ 8 / 12 / 20 mm per axis for trunk / limbs / extremities, 1 % dropout, seed 1), no occlusion",
     "With the tracker simulator's defaults including self-occlusion and wild points at occlusion edges (camera 2.5 m to the side of "
     "the clip's mean position, 1.6 m high)"};
+
+// The camera noise the estimator is told, as a user configures each camera's `noise:`: the
+// tracker simulator's own σ for the noisy conditions; for exact frames, whose true noise is zero,
+// 1 mm (the estimator needs σ > 0; 0.1 and 3 mm give about the same table, EVALUATION.md).
+constexpr double kExactFramesSigma_m = 0.001;
+
+EstimatorSettings told_its_camera(EstimatorSettings s, Condition c) {
+  if (c == Condition::Exact) {
+    s.cameras.assign(1, CameraNoise{{kExactFramesSigma_m, kExactFramesSigma_m, kExactFramesSigma_m}});
+  } else {
+    const TrackerModel m;
+    s.cameras.assign(1, CameraNoise{{m.noise_torso_m, m.noise_limb_m, m.noise_extremity_m}});
+  }
+  return s;
+}
 
 Recording camera_frames(const Recording& clean, Condition c) {
   if (c == Condition::Exact) return at_camera_rate(clean, kCameraRate);
@@ -187,6 +203,7 @@ void tune() {
   struct Case {
     Recording clean;
     Recording camera;
+    Condition condition;
   };
   std::vector<Case> cases;
   for (const Clip& c : kClips)
@@ -194,7 +211,7 @@ void tune() {
       for (Condition condition : {Condition::Exact, Condition::Noise}) {
         Recording clean = load(c);
         Recording camera = camera_frames(clean, condition);
-        cases.push_back({std::move(clean), std::move(camera)});
+        cases.push_back({std::move(clean), std::move(camera), condition});
       }
   std::printf("model q_trunk q_limb q_extremity objective_mm exact_mm noise_mm (mean error at 0.25 s over the tuning clips)\n");
   for (MotionModel model : {MotionModel::ConstantVelocity, MotionModel::ConstantAcceleration}) {
@@ -207,8 +224,8 @@ void tune() {
           const PerJointClass pq{q, q * limb, q * extremity};
           std::array<double, 2> by_condition{};  // exact, noise: mean of the clips' means
           for (std::size_t i = 0; i < cases.size(); ++i) {
-            const Errors e = run(cases[i].clean, cases[i].camera, with_q(MotionModel::ConstantVelocity, pq),
-                                 with_q(MotionModel::ConstantAcceleration, pq));
+            const Errors e = run(cases[i].clean, cases[i].camera, told_its_camera(with_q(MotionModel::ConstantVelocity, pq), cases[i].condition),
+                                 told_its_camera(with_q(MotionModel::ConstantAcceleration, pq), cases[i].condition));
             by_condition[i % 2] += mean(e.e[method][1]) / static_cast<double>(cases.size() / 2);
           }
           std::printf("%s %s %s %s %s %s %s\n", model == MotionModel::ConstantVelocity ? "cv" : "ca", format_shortest(pq.torso).c_str(),
@@ -232,7 +249,7 @@ void table() {
     Errors pooled;
     for (const Clip& c : kClips) {
       const Recording clean = load(c);
-      const Errors e = run(clean, camera_frames(clean, condition), cv, ca);
+      const Errors e = run(clean, camera_frames(clean, condition), told_its_camera(cv, condition), told_its_camera(ca, condition));
       for (std::size_t m = 0; m < kMethods; ++m) {
         std::printf("| %s%s | %s |", c.name, c.tuning ? " (tuning)" : "", kMethodNames[m]);
         for (std::size_t h = 0; h < kHorizons.size(); ++h) {
