@@ -68,7 +68,8 @@ int run_eval(const Args& a) {
     for (const DitherVariant& v : suite.dither_variants) {
       const std::size_t before = per_variant * dither.size();
       dither.push_back({v, dither_test(base, standing, suite.dither_runs,
-                                       [&](std::size_t done, std::size_t) { dither_progress.update(before + done); }, v)});
+                                       [&](std::size_t done, std::size_t) { dither_progress.update(before + done); }, v,
+                                       suite.dither_approach_from_m)});
     }
   }
   std::cout << write_report(a.output, suite.name, runs, dither);

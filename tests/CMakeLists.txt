@@ -101,7 +101,8 @@ sweepwatch_test(test_eval
   eval/run_outcome_test.cpp
   eval/ground_truth_model_test.cpp
   eval/run_targets_test.cpp
-  eval/closework_suite_test.cpp)
+  eval/closework_suite_test.cpp
+  eval/dither_approach_test.cpp)
 target_compile_definitions(test_eval PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_alloc
   alloc/counting_new.cpp

@@ -414,6 +414,8 @@ Suite load_suite(const std::filesystem::path& path) {
         if (suite.dither_runs < 1 || suite.dither_runs > kMaxDitherRuns)
           throw InputError(file, y.line(d["runs"]), "dither.runs", "must lie in [1, " + std::to_string(kMaxDitherRuns) + "]");
       }
+      suite.dither_approach_from_m =
+          y.number_in(d, "approach_from", "dither.approach_from", kDitherApproachFrom_m, kDitherApproachFromRange);
       if (const YAML::Node vs = y.list(d["variants"], "dither.variants")) {
         if (vs.size() < 1 || vs.size() > kMaxDitherVariants)
           throw InputError(file, y.line(vs), "dither.variants", "give 1 to " + std::to_string(kMaxDitherVariants) + " variants");
@@ -454,10 +456,13 @@ const char* to_string(DitherPoint p) noexcept {
 
 std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const Recording& stand, std::size_t runs,
                                                     const std::function<void(std::size_t, std::size_t)>& progress,
-                                                    const DitherVariant& variant) {
+                                                    const DitherVariant& variant, double approach_from_m) {
   if (variant.cameras < 1 || variant.cameras > kMaxDitherCameras)
     throw std::invalid_argument("dither test: " + std::to_string(variant.cameras) + " cameras (1 to " +
                                 std::to_string(kMaxDitherCameras) + ")");
+  if (!kDitherApproachFromRange.contains(approach_from_m))
+    throw std::invalid_argument("dither test: the approach must start " + format_shortest(kDitherApproachFromRange.min) + " to " +
+                                format_shortest(kDitherApproachFromRange.max) + " m from the point");
   // The robot's pose at the start of the base scenario, held.
   const JointVector home = base.schedule.front().trajectory.q.front();
   RobotPose pose;
@@ -481,8 +486,8 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
   pose0.observe(Joint::RElbow, pose0[Joint::RShoulder].position + upper * fwd);
   pose0.observe(Joint::RWrist, pose0[Joint::RElbow].position + fore * fwd);
 
-  constexpr double kSpeed = 0.05, kStart = 0.40, kEnd = -0.05, kClip = 120.0;
-  const double duration = (kStart - kEnd) / kSpeed;
+  constexpr double kSpeed = 0.05, kEnd = -0.05, kClip = 120.0;
+  const double duration = (approach_from_m - kEnd) / kSpeed;
   RobotTask still;
   still.trajectory.t = {0.0, duration + 2.0};
   still.trajectory.q = {home, home};
@@ -499,7 +504,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
     DitherResult& res = out[k];
     res.point = static_cast<DitherPoint>(k);
     const Eigen::Vector3d& P = points[k];
-    // The person faces d and slides so that the wrist runs from P − d·0.40 to P + d·0.05. Of
+    // The person faces d and slides so that the wrist runs from P − d·approach_from_m to P + d·0.05. Of
     // twelve horizontal directions, the one whose start pose is farthest from the whole robot
     // (the approach must begin clear of every link, not only of the target).
     const auto posed = [&](const Eigen::Vector3d& dir, double gap, const Eigen::Matrix3d& rot, const Eigen::Vector3d& w0) {
@@ -515,7 +520,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
     for (int a = 0; a < 12; ++a) {
       const Eigen::Vector3d dir(std::cos(a * M_PI / 6), std::sin(a * M_PI / 6), 0.0);
       const Eigen::Matrix3d rot = rotation_to(dir);
-      const SkeletonFrame f = posed(dir, kStart, rot, rot * pose0[Joint::RWrist].position);
+      const SkeletonFrame f = posed(dir, approach_from_m, rot, rot * pose0[Joint::RWrist].position);
       std::array<Eigen::Vector3d, kJointCount> p;
       for (Joint j : kAllJoints) p[index(j)] = f[j].position;
       const double c = human_robot_distance(p, ur, pose, HumanCapsuleRadii{});
@@ -530,7 +535,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
     clean.source = "dither approach";
     for (std::size_t i = 0; i <= static_cast<std::size_t>(duration * kClip); ++i) {
       const double t = static_cast<double>(i) / kClip;
-      SkeletonFrame f = posed(d, kStart - kSpeed * t, R, wrist0);
+      SkeletonFrame f = posed(d, approach_from_m - kSpeed * t, R, wrist0);
       f.timestamp = t;
       clean.frames.push_back(f);
     }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sweepwatch/core/value_range.hpp"
 #include "sweepwatch/eval/run_outcome.hpp"
 #include "sweepwatch/eval/run_targets.hpp"
 #include "sweepwatch/scenario/replay.hpp"
@@ -123,6 +124,10 @@ struct DitherVariant {
   std::optional<PredictionMode> prediction;
 };
 inline constexpr std::size_t kMaxDitherCameras = 3;
+/// Where the dither test's hand starts: this far from each point (m), to 0.05 m past it.
+inline constexpr double kDitherApproachFrom_m = 0.40;
+/// The starts `dither.approach_from` may give (m); at most 1.00: a run of 21 s at 5 cm/s.
+inline constexpr ValueRange kDitherApproachFromRange{0.20, 1.00, "m"};
 
 struct Suite {
   std::string name;
@@ -131,6 +136,7 @@ struct Suite {
   std::size_t dither_runs = 10;  ///< seeds per point
   /// The dither test once per variant (`dither.variants`); by default the side camera alone.
   std::vector<DitherVariant> dither_variants{DitherVariant{}};
+  double dither_approach_from_m = kDitherApproachFrom_m;  ///< `dither.approach_from`
 };
 
 /// Reads a suite file (README.md "Evaluation suite"). Throws InputError naming file, line, field.
@@ -163,12 +169,14 @@ struct DitherRun {
 
 /// Table I: the robot of `base` still at the first pose of its schedule; the first frame of
 /// `standing` (a real standing pose) with its right arm held straight out forward approaches
-/// each point at 5 cm/s, hand first, through the simulated tracker (a camera 2 m to the side;
-/// `runs` seeds; `variant` adds cameras and sets the prediction mode); distances are the ground
-/// truth's surface distances.
+/// each point at 5 cm/s, hand first, from `approach_from_m` away to 0.05 m past it, through the
+/// simulated tracker (a camera 2 m to the side; `runs` seeds; `variant` adds cameras and sets the
+/// prediction mode); distances are the ground truth's surface distances. Throws
+/// std::invalid_argument for a start outside kDitherApproachFromRange.
 std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const Recording& standing, std::size_t runs,
                                                     const std::function<void(std::size_t, std::size_t)>& progress = {},
-                                                    const DitherVariant& variant = {});
+                                                    const DitherVariant& variant = {},
+                                                    double approach_from_m = kDitherApproachFrom_m);
 
 /// Writes report.md, runs.csv, dither.csv and the plots lead_times.svg, false_alarms.svg and
 /// dither.svg into `folder`; returns the Markdown.

@@ -1,0 +1,75 @@
+// Where the dither test's hand starts (`dither.approach_from`): the suite reads it and refuses a
+// start outside its range, and the approach then starts there. Oracle of the second test: the
+// wrist starts `approach_from` from each point, and the hand is the ground truth's sphere of
+// 0.06 m at the wrist, so no frame of an approach can be farther from a robot that contains the
+// point than approach_from − 0.06 m; the joint points (origins on the link paths) are inside it.
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/core/input_error.hpp"
+#include "sweepwatch/eval/evaluation.hpp"
+#include "sweepwatch/io/bvh.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
+#include "sweepwatch/sim/ground_truth.hpp"
+#include "test_support.hpp"
+
+namespace sweepwatch {
+namespace {
+
+const std::filesystem::path kSource(SWEEPWATCH_SOURCE_DIR);
+
+std::string suite_with_dither(const std::string& dither) {
+  return "sweepwatch_suite: 1\nname: t\nscenarios: [" + (kSource / "scenarios" / "fig7-still-robot-touched.yaml").string() +
+         "]\ntrackers:\n  - {name: clean}\ndither:\n" + dither;
+}
+
+TEST(DitherApproach, TheSuiteReadsWhereTheHandStartsAndRefusesAStartOutsideItsRange) {
+  test::TempDir dir;
+  test::write_file(dir / "default.yaml", suite_with_dither("  runs: 1\n"));
+  EXPECT_DOUBLE_EQ(load_suite(dir / "default.yaml").dither_approach_from_m, 0.40);
+  test::write_file(dir / "far.yaml", suite_with_dither("  runs: 1\n  approach_from: 0.6\n"));
+  EXPECT_DOUBLE_EQ(load_suite(dir / "far.yaml").dither_approach_from_m, 0.6);
+  for (const char* bad : {"1.5", "0.1", "-0.4", ".nan", "far"}) {
+    test::write_file(dir / "bad.yaml", suite_with_dither(std::string("  runs: 1\n  approach_from: ") + bad + "\n"));
+    try {
+      (void)load_suite(dir / "bad.yaml");
+      ADD_FAILURE() << bad << " was taken";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "dither.approach_from") << bad;
+      EXPECT_EQ(e.line(), 8U) << bad << ": " << e.what();
+    }
+  }
+}
+
+TEST(DitherApproach, AnApproachFromFartherOutStartsFartherOut) {
+  const Scenario base = load_scenario(kSource / "scenarios" / "fig7-still-robot-touched.yaml");
+  const Recording standing = read_bvh(kSource / "data" / "mocap" / "cmu" / "79_13.bvh");
+  EXPECT_THROW((void)dither_test(base, standing, 1, {}, {}, 0.1), std::invalid_argument);
+  // Two cameras: the estimator's uncertainty margin makes the monitor non-clear from the
+  // approach's first frames (EVALUATION.md, "Dither test"), so the flicker starts near the start.
+  DitherVariant two;
+  two.name = "two cameras";
+  two.cameras = 2;
+  two.prediction = PredictionMode::Estimator;
+  constexpr double kFrom = 0.60;
+  const double hand = HumanCapsuleRadii{}.hand;
+  const auto results = dither_test(base, standing, 2, {}, two, kFrom);
+  double farthest = 0.0;
+  for (const DitherResult& r : results) {
+    if (r.point == DitherPoint::Link2) continue;  // the link's middle need not lie inside a capsule
+    for (double flicker : r.flicker_start_m) {
+      EXPECT_LE(flicker, kFrom - hand) << to_string(r.point);
+      farthest = std::max(farthest, flicker);
+    }
+  }
+  // Farther than any frame of an approach from the default 0.40 m can be.
+  EXPECT_GT(farthest, kDitherApproachFrom_m - hand);
+}
+
+}  // namespace
+}  // namespace sweepwatch
