@@ -1,7 +1,8 @@
 // sweepwatch play SCENARIO --to udp://ADDR:PORT | dds[:DOMAIN]: plays a scenario into a live cell in real time —
-// its camera frames (through the tracker simulator when the scenario has one) and, before each,
-// the robot's joint state, both stamped on the shared clock (the first frame's stamp is the
-// schedule's time 0 for a cell whose clock starts at the first robot state). The robot runs its
+// its camera frames, every person's skeleton in each (through the tracker simulator when the
+// scenario has one), and before each frame the robot's joint state, both stamped on the shared
+// clock (the first frame's stamp is the schedule's time 0 for a cell whose clock starts at the
+// first robot state). The robot runs its
 // plan, or with --robot-follows obeys the verdicts it hears there as `run`'s simulated robot does
 // (the closed loop over the network).
 
@@ -10,10 +11,12 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <spdlog/spdlog.h>
@@ -47,8 +50,6 @@ struct Args {
 };
 
 using SteadyClock = std::chrono::steady_clock;
-
-constexpr std::size_t kMaxCameraSequences = 64;  // a scenario's cameras are few (their ids 0, 1, ...)
 
 SteadyClock::duration seconds(double s) { return std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(s)); }
 
@@ -187,15 +188,24 @@ int play(const Args& a) {
   };
   std::cerr << "playing " << s.name << " (" << deliveries.size() << " frames of " << std::max<std::size_t>(1, s.cameras.size())
             << " cameras at " << s.camera_rate_hz << " Hz) to " << to_string(to) << std::endl;
-  std::vector<std::uint64_t> frame_seq(kMaxCameraSequences, 0);  // each camera numbers its own frames
+  // Each (camera, person) numbers its own frames (SkeletonFrame.msg: one sequence per source).
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint64_t> frame_seq;
   std::uint64_t frames_sent = 0;
   std::uint64_t state_seq = 0;
   std::size_t failed = 0;
   double last_sent = -std::numeric_limits<double>::infinity();
   double newest = -std::numeric_limits<double>::infinity();
-  for (const CameraDelivery& d : deliveries) {
-    const SkeletonFrame& f = d.frame;
-    const auto due = steady0 + seconds(d.arrival_s - t0);
+  for (std::size_t d = 0; d < deliveries.size();) {
+    const SkeletonFrame& f = deliveries[d].frame;
+    // One camera frame: the skeletons of every person that camera saw in one image, delivered
+    // together (`run` judges them together, and `watch` gathers them). They go out back to back
+    // after one joint state, and the following robot waits for the frame's verdict only after
+    // the last of them.
+    std::size_t next = d + 1;
+    while (next < deliveries.size() && deliveries[next].frame.camera_id == f.camera_id && deliveries[next].frame.timestamp == f.timestamp &&
+           deliveries[next].arrival_s == deliveries[d].arrival_s)
+      ++next;
+    const auto due = steady0 + seconds(deliveries[d].arrival_s - t0);
     if (robot) {
       robot->hear_until(due, last_sent);
     } else {
@@ -210,11 +220,13 @@ int play(const Args& a) {
       failed += sender->send(state, ++state_seq) ? 0 : 1;
     }
     last_sent = f.timestamp;  // its verdict is the next state's to wait for (a camera host sends the frame)
-    if (!played(f.camera_id)) continue;
-    SkeletonFrame stamped = f;
-    stamped.timestamp = epoch + f.timestamp;
-    failed += sender->send(stamped, ++frame_seq[f.camera_id % kMaxCameraSequences]) ? 0 : 1;
-    ++frames_sent;
+    for (; d < next; ++d) {
+      if (!played(f.camera_id)) continue;
+      SkeletonFrame stamped = deliveries[d].frame;
+      stamped.timestamp = epoch + stamped.timestamp;
+      failed += sender->send(stamped, ++frame_seq[{stamped.camera_id, stamped.person_id}]) ? 0 : 1;
+      ++frames_sent;
+    }
   }
   // Over DDS what a reader missed is resent until it acknowledges: exiting at once would lose it.
   const bool delivered = sender->wait_until_delivered(a.delivery_s);

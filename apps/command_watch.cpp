@@ -89,7 +89,13 @@ void print_summary(std::ostream& out, const Cell& cell, const CellWatch& w, std:
   out << "  lost in the kernel (receive buffer full): " << kernel_drops << "\n";
   out << "  sequence numbers skipped (lost on the way or in DDS's history): " << w.frames_skipped() << " frames, "
       << w.robot_states_skipped() << " robot states\n";
-  const JointEstimator* estimator = w.monitor().estimator();
+  const bool fusing = w.monitor().estimator() != nullptr;
+  const bool several = w.people().max_people() > 1;
+  if (several) {
+    const CellEvent& cycle = w.people().last_event();
+    out << "  people: " << cycle.people << " expected at the end (at most " << w.people().max_people() << "), " << cycle.overflow
+        << " skeletons beyond them (too many people), " << cycle.unassociable << " without a neck or hips to associate\n";
+  }
   for (std::size_t i = 0; i < cell.cameras.size(); ++i) {
     const std::uint32_t id = cell.cameras[i].id;
     const CellCameraCounts& k = w.camera_counts()[i];
@@ -99,8 +105,11 @@ void print_summary(std::ostream& out, const Cell& cell, const CellWatch& w, std:
       const auto reason = static_cast<DatagramRejection>(r);
       if (reason != DatagramRejection::Late && k.rejected[reason] > 0) out << ", " << k.rejected[reason] << " " << to_string(reason);
     }
-    if (estimator != nullptr && id < estimator->camera_count())
-      out << "; joints " << estimator->counts(id).accepted << " fused, " << estimator->counts(id).gated << " gated";
+    if (several) out << ", " << k.unassociated << " given to nobody";
+    if (fusing) {
+      const CameraCounts joints = w.estimator_counts(id);
+      out << "; joints " << joints.accepted << " fused, " << joints.gated << " gated";
+    }
     out << "\n";
     out << "  clock offset (arrival - stamp), camera " << id << ": " << offset_text(w.camera_offsets()[i]) << "\n";
   }
@@ -138,9 +147,26 @@ int watch(const Args& a) {
   std::cerr << std::endl;
 
   install_stop_signal_handlers();
+  // Every verdict published is the cell's; the events file holds what `run` writes for each cycle
+  // (with several people every person's event and the cell's line), and watch's own stops.
   const auto publish = [&](const MonitorEvent& e) {
     for (const auto& output : transport.outputs) (void)output->publish(e);  // a lost verdict is repeated by the next heartbeat
-    if (events.is_open()) events << format_event(e) << '\n';
+    if (!events.is_open()) return;
+    if (w.from_the_monitor(e)) {
+      write_cycle_events(events, w.people());
+    } else if (w.people().max_people() == 1) {
+      events << format_event(e) << '\n';
+    } else {  // several people: watch's own stop as a cell line, nobody's
+      CellEvent c = w.people().last_event();
+      c.time = e.time;
+      c.sequence = e.sequence;
+      c.has_frame = false;
+      c.verdict = e.verdict;
+      c.reason = e.reason;
+      c.speed_scale = e.speed_scale;
+      c.person = Association::kNone;
+      events << format_cell_event(c) << '\n';
+    }
   };
   InboundMessage message;
   // One message (or none within `timeout_s`) through the watch; false when none came.
@@ -158,17 +184,24 @@ int watch(const Args& a) {
   };
   while (!stop_requested()) {
     const double now = shared_clock_now_s();
+    // A camera frame gathered (several people) is judged when complete or its time is up, and
+    // always before the next heartbeat.
+    if (!(now < w.gathered_due_s())) {
+      if (const MonitorEvent* e = w.judge_gathered(now)) publish(*e);
+      continue;
+    }
     const double due = w.next_heartbeat_s();
     if (!(now < due)) {
       publish(w.heartbeat(now));
       continue;
     }
-    (void)receive(due - now);  // idle or not, the loop goes on to the next heartbeat
+    (void)receive(std::min(due, w.gathered_due_s()) - now);  // idle or not, the loop goes on to what is due next
   }
   // What had arrived when the stop came is judged and published too (bounded: a flood cannot
   // hold the shutdown).
   for (int drained = 0; drained < kMaxDrainedAtStop && receive(0.0); ++drained) {
   }
+  if (const MonitorEvent* e = w.judge_gathered(shared_clock_now_s())) publish(*e);
   // The last word is an explicit stop: a receiver must not be left to infer it from the silence.
   publish(w.final_stop(shared_clock_now_s()));
   for (const auto& output : transport.outputs)

@@ -102,6 +102,7 @@ Cell load_cell(const std::filesystem::path& path) {
   c.name = std::move(header.name);
   c.description = std::move(header.description);
   detail::read_monitor_section(y, root, c.monitor);
+  detail::read_people_section(y, root, c.people);
 
   // Cameras: the slowest sets the stale timeout's default (three of its periods), the fastest the heartbeat.
   const YAML::Node cams = y.list(y.require(root, "cameras", "cameras"), "cameras");
@@ -133,6 +134,10 @@ Cell load_cell(const std::filesystem::path& path) {
   if (c.monitor.prediction.mode == PredictionMode::Estimator) match_estimator_to_cameras(y, cams, c);
   detail::apply_camera_rate(y, root, slowest, c.monitor);
   c.heartbeat_period_s = 1.0 / fastest;
+  c.frame_gather_s = y.number_in(root, "frame_gather", "frame_gather", std::min(c.frame_gather_s, 0.5 * c.heartbeat_period_s), kFrameGatherRange);
+  if (!(c.frame_gather_s <= 0.5 * c.heartbeat_period_s))
+    throw InputError(file, Yaml::line(root["frame_gather"]), "frame_gather",
+                     "must be at most half the fastest camera's period (" + std::to_string(0.5 * c.heartbeat_period_s) + " s)");
 
   // The robot, on the schedule clock from 0; a hold to robot.schedule_end after the last task.
   const YAML::Node r = y.section(y.require(root, "robot", "robot"), "robot");

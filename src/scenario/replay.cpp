@@ -122,6 +122,21 @@ std::string format_cell_event(const CellEvent& c) {
   return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
+void write_cycle_events(std::ostream& out, const PeopleMonitor& people) {
+  const bool several = people.max_people() > 1;
+  const auto person_line = [&](std::size_t p) {
+    out << format_event(people.person(p).last_event(), several ? static_cast<std::int32_t>(p) : Association::kNone) << '\n';
+  };
+  if (people.last_event().has_frame) {
+    for (const Association& a : people.associations())
+      if (a.person != Association::kNone) person_line(static_cast<std::size_t>(a.person));
+  } else {
+    for (std::size_t p = 0; p < people.max_people(); ++p)
+      if (people.expected(p)) person_line(p);
+  }
+  if (several) out << format_cell_event(people.last_event()) << '\n';
+}
+
 namespace {
 
 // What reaches the monitor, in order of arrival: every camera's deliveries (human.cameras), or the
@@ -176,13 +191,14 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
   if (o.timing_csv != nullptr) *o.timing_csv << "seq,t,filter_repair_ms,curves_ms,sweep_ms,check_ms,total_ms\n";
   const auto wall0 = std::chrono::steady_clock::now();
   const double t0 = deliveries.front().arrival_s;
-  // One person's event: written (with its person when several are watched) and handed on.
+  // One person's event, handed on (written with the cycle's, emit_cell).
   auto emit_person = [&](const MonitorEvent& e, std::size_t person, const SkeletonFrame* input) {
-    if (o.events != nullptr) *o.events << format_event(e, several ? static_cast<std::int32_t>(person) : Association::kNone) << '\n';
     if (o.on_event) o.on_event(e, people.person(person), input);
   };
-  // The cell's verdict after a cycle: what the robot is commanded, and what the summary counts.
+  // The cell's verdict after a cycle: the cycle's events written, what the robot is commanded,
+  // and what the summary counts.
   auto emit_cell = [&](const CellEvent& c) {
+    if (o.events != nullptr) write_cycle_events(*o.events, people);
     if (o.closed_loop) {
       commanded = c.speed_scale;
       sum.robot_clock.record(clock, commanded);
@@ -200,7 +216,6 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
       ++sum.slows;
       if (!sum.first_slow_s) sum.first_slow_s = c.time;
     }
-    if (several && o.events != nullptr) *o.events << format_cell_event(c) << '\n';
     if (o.on_cell_event) o.on_cell_event(c, people);
   };
   double last_time = -std::numeric_limits<double>::infinity();

@@ -214,6 +214,17 @@ void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings
   }
 }
 
+void read_people_section(const Yaml& y, const YAML::Node& root, PeopleSettings& people) {
+  const YAML::Node mon = y.section(root["monitor"], "monitor");
+  if (!mon) return;
+  if (mon["max_people"]) {
+    const double n = y.number_in(mon, "max_people", "monitor.max_people", 1.0, kMaxPeopleRange);
+    if (n != std::floor(n)) throw InputError(y.file(), Yaml::line(mon["max_people"]), "monitor.max_people", "expected a whole number");
+    people.max_people = static_cast<std::size_t>(n);
+  }
+  people.leave_distance_m = y.number_in(mon, "leave_distance", "monitor.leave_distance", people.leave_distance_m, kLeaveDistanceRange);
+}
+
 void apply_camera_rate(const Yaml& y, const YAML::Node& root, double camera_rate_hz, MonitorSettings& m) {
   const std::string& file = y.file();
   m.reaction.camera_period_s = 1.0 / camera_rate_hz;
@@ -442,14 +453,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
     throw InputError(file, Yaml::line(root["humans"]), "humans",
                      std::to_string(s.person_count()) + " people; the monitor watches at most " + std::to_string(kMaxPeople));
   s.people.max_people = root["humans"] ? std::max<std::size_t>(4, s.person_count()) : 1;
-  if (const YAML::Node mon = root["monitor"]) {
-    if (mon["max_people"]) {
-      const double n = y.number_in(mon, "max_people", "monitor.max_people", 1.0, kMaxPeopleRange);
-      if (n != std::floor(n)) throw InputError(file, Yaml::line(mon["max_people"]), "monitor.max_people", "expected a whole number");
-      s.people.max_people = static_cast<std::size_t>(n);
-    }
-    s.people.leave_distance_m = y.number_in(mon, "leave_distance", "monitor.leave_distance", s.people.leave_distance_m, kLeaveDistanceRange);
-  }
+  detail::read_people_section(y, root, s.people);
   s.camera = at_camera_rate(s.human, s.camera_rate_hz);
   detail::apply_camera_rate(y, root, s.camera_rate_hz, m);
   s.t_begin = s.camera.frames.front().timestamp;

@@ -10,6 +10,7 @@
 
 #include "core/yaml_reader.hpp"
 #include "sweepwatch/monitor/monitor.hpp"
+#include "sweepwatch/monitor/people_monitor.hpp"
 #include "sweepwatch/robot/joint_trajectory.hpp"
 #include "sweepwatch/robot/robot_model.hpp"
 
@@ -31,6 +32,10 @@ Eigen::Isometry3d read_placement(const YamlReader& y, const YAML::Node& parent, 
 /// `monitor:` (absent: the defaults) into `m`: grid, prediction, carry, stale timeout, reaction,
 /// collision options, caps, body profile.
 void read_monitor_section(const YamlReader& y, const YAML::Node& root, MonitorSettings& m);
+
+/// `monitor.max_people` (a whole number in kMaxPeopleRange) and `monitor.leave_distance` (m) into
+/// `people`; absent keys keep what `people` holds (the file kind's default).
+void read_people_section(const YamlReader& y, const YAML::Node& root, PeopleSettings& people);
 
 /// The camera rate's part of the settings: the reaction's camera period, and the stale timeout
 /// (three periods unless `monitor.stale_timeout` gives it; at most kMaxStaleTimeoutPeriods).

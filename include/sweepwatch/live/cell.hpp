@@ -16,6 +16,7 @@
 
 #include "sweepwatch/core/value_range.hpp"
 #include "sweepwatch/monitor/monitor.hpp"
+#include "sweepwatch/monitor/people_monitor.hpp"
 #include "sweepwatch/net/dds_network.hpp"
 #include "sweepwatch/net/live_endpoint.hpp"
 #include "sweepwatch/robot/joint_trajectory.hpp"
@@ -30,6 +31,8 @@ inline constexpr ValueRange kRobotStateTimeoutRange{0.005, 1.0, "s"};
 /// The schedule a cell's robot sweep covers (the sweep's memory grows with it).
 inline constexpr ValueRange kCellScheduleRange{0.0, 3600.0, "s"};
 inline constexpr std::size_t kMaxCellCameras = 16;
+/// `frame_gather`: at most half the heartbeat period as well (checked when the cell is read).
+inline constexpr ValueRange kFrameGatherRange{0.0, 0.02, "s"};
 
 struct CellCamera {
   std::uint32_t id = 0;
@@ -50,6 +53,15 @@ struct Cell {
   TaskSchedule schedule;
   double schedule_end_s = 0.0;
   MonitorSettings monitor;
+  /// How many people `watch` tells apart (`monitor.max_people`, `monitor.leave_distance`, as in a
+  /// scenario; PeopleMonitor). Default 1: every skeleton is the one person's, as before issue 13.
+  PeopleSettings people;
+  /// Several people: how long `watch` waits, after the first skeleton of a camera frame (one
+  /// camera, one stamp), for the others of that frame before it judges them together
+  /// (`frame_gather`, s). A frame is judged at once when it holds as many skeletons as people are
+  /// expected, or when a skeleton of another frame or a newer robot state arrives. Default 5 ms
+  /// (at most half the heartbeat period).
+  double frame_gather_s = 0.005;
   /// Several cameras are fused by the joint estimator (monitor.prediction: estimator, required
   /// then; the estimator knows camera id k as its entry k, so ids are below kMaxCellCameras).
   std::vector<CellCamera> cameras;

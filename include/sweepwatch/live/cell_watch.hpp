@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The monitor of a live cell (`sweepwatch watch`): decoded messages from a LiveInput in, one
-/// verdict per processed frame and per heartbeat out. It puts the senders' stamps on the
+/// verdict per judged camera frame and per heartbeat out. It puts the senders' stamps on the
 /// monitor's clock (Cell::epoch_s, or the first robot state's stamp, is its 0), finds from each
 /// joint state where the robot is on its schedule and at what scale it advances
 /// (ScheduleTracker) and runs the monitor closed loop on that (MonitorSettings::closed_loop: every
@@ -12,7 +12,15 @@
 /// (arrival − stamp), puts a joint state whose joints are named into the robot's joint order (an
 /// unknown or a left-out name: dropped and counted), and stops with `robot off schedule` when the joints are farther than the
 /// cell's tolerance from the schedule and with `no robot state` when the controller falls silent
-/// for Cell::robot_state_timeout_s. Allocation-free per message once built.
+/// for Cell::robot_state_timeout_s.
+///
+/// The monitor is a PeopleMonitor of Cell::people, as `run`'s (scenario/replay.cpp): with one
+/// person every skeleton goes to it at once; with several, the skeletons of one camera frame (one
+/// camera, one stamp; each arrives in its own message) are gathered and judged together — the
+/// association's cost matrix spans them, as run's — and the verdict published is the cell's (the
+/// most severe person's). The senders' person (track) ids only key the sequence numbers: people
+/// are told apart by where they are, not by ids a camera gave. Allocation-free per message once
+/// built.
 
 #include <cstdint>
 #include <limits>
@@ -21,6 +29,7 @@
 
 #include "sweepwatch/live/cell.hpp"
 #include "sweepwatch/monitor/monitor.hpp"
+#include "sweepwatch/monitor/people_monitor.hpp"
 #include "sweepwatch/net/clock_offset.hpp"
 #include "sweepwatch/net/datagram_rejection.hpp"
 #include "sweepwatch/net/inbound_datagram.hpp"
@@ -31,7 +40,7 @@
 namespace sweepwatch {
 
 struct CellWatchCounts {
-  std::uint64_t frames = 0;        ///< skeleton frames given to the monitor
+  std::uint64_t frames = 0;        ///< skeleton frames given to the monitor (a person's, or none: unassociated)
   std::uint64_t robot_states = 0;  ///< joint states accepted (on or off the schedule)
   std::uint64_t robot_states_off_schedule = 0;  ///< joint states off the schedule (each a stop)
   std::uint64_t heartbeats = 0;    ///< verdicts published without a frame (clock ticks)
@@ -43,6 +52,9 @@ struct CellCameraCounts {
   std::uint64_t frames = 0;    ///< given to the monitor
   std::uint64_t accepted = 0;  ///< passed the bone-length filter (§3.2) and the repair (§3.4)
   std::uint64_t filtered = 0;  ///< refused by the filter, the repair or the one-body check (the verdict held)
+  /// Several people: given to nobody, for want of a neck or hips to associate or of a free
+  /// person (too many people: the cell stops).
+  std::uint64_t unassociated = 0;
   /// Captured before the newest frame by more than the estimator's max_lag_s (or, without the
   /// estimator, not after it): refused by the monitor, `time not increasing`.
   std::uint64_t too_old = 0;
@@ -56,11 +68,19 @@ class CellWatch {
   /// `robot`: the cell's schedule sweep (sweep_cell_schedule); both must outlive the watch.
   CellWatch(const Cell& cell, const SweptVolume& robot);
 
-  /// A message that arrived at `arrival_s` (shared clock). A frame that reaches the monitor
-  /// returns its event (to publish); everything else returns nullptr.
+  /// A message that arrived at `arrival_s` (shared clock). When it completes a camera frame (or,
+  /// being another frame's skeleton or a newer robot state, ends the one gathered), that frame is
+  /// judged and its verdict returned (to publish); otherwise nullptr.
   [[nodiscard]] const MonitorEvent* on_message(const InboundMessage& message, double arrival_s) noexcept;
   /// Something the transport dropped before decoding finished.
   void on_rejected(DatagramRejection reason) noexcept { counts_.rejected.count(reason); }
+
+  /// When the camera frame being gathered (several people) is to be judged (shared clock): at
+  /// once when complete, else Cell::frame_gather_s after its first skeleton arrived, and never
+  /// after the next heartbeat; +inf when none is gathered.
+  [[nodiscard]] double gathered_due_s() const noexcept;
+  /// Judges the camera frame being gathered at `now_s`: its verdict; nullptr when none is.
+  [[nodiscard]] const MonitorEvent* judge_gathered(double now_s) noexcept;
 
   /// When the next heartbeat is due (shared clock): one camera period after the last verdict.
   [[nodiscard]] double next_heartbeat_s() const noexcept { return last_publish_s_ + cell_.heartbeat_period_s; }
@@ -68,13 +88,19 @@ class CellWatch {
   /// the last accepted frame is older than the stale timeout, `no robot state` once the last
   /// robot state is older than its timeout. Before the first robot state (schedule clock
   /// unknown): stop with `no robot state`, time 0 and sequence 0; then until the first frame,
-  /// stop with `no data` at the tick's time, sequence 0: both without touching the monitor.
+  /// stop with `no data` at the tick's time, sequence 0: both without touching the monitor. A
+  /// camera frame still gathered is judged first (judge_gathered; its verdict is not returned).
   [[nodiscard]] const MonitorEvent& heartbeat(double now_s) noexcept;
 
   /// The last verdict, published as `watch` shuts down: stop with `no data` (nothing will be seen
   /// any more) at `now_s`, numbered after every verdict before it, so that a receiver is told to
   /// stop before the heartbeats end rather than left to notice their silence. Nothing after it.
   [[nodiscard]] const MonitorEvent& final_stop(double now_s) noexcept;
+
+  /// Whether `e` (returned by this watch) is a cycle of the people's monitor, a judged camera
+  /// frame or a tick (its events: write_cycle_events(people())), rather than one of the watch's
+  /// own stops (before the clock or the first frame is known, and the final stop).
+  [[nodiscard]] bool from_the_monitor(const MonitorEvent& e) const noexcept { return &e != &blind_; }
 
   [[nodiscard]] const CellWatchCounts& counts() const noexcept { return counts_; }
   /// Sequence numbers the frames' sources and the robot skipped (SequenceGate::skipped()).
@@ -88,7 +114,13 @@ class CellWatch {
   [[nodiscard]] const ClockOffsetMeter& robot_offset() const noexcept { return robot_offset_; }
   /// The shared clock's time of schedule time 0; NaN until known.
   [[nodiscard]] double epoch_s() const noexcept { return epoch_s_; }
-  [[nodiscard]] const Monitor& monitor() const noexcept { return monitor_; }
+  /// The people's monitors (their association, every person's monitor, the cell's verdict).
+  [[nodiscard]] const PeopleMonitor& people() const noexcept { return people_; }
+  /// Person 0's monitor: the one person's with Cell::people.max_people 1.
+  [[nodiscard]] const Monitor& monitor() const noexcept { return people_.person(0); }
+  /// The joints person monitors' estimators fused and gated from camera `id`, summed over the
+  /// people (PredictionMode::Estimator; zeros otherwise).
+  [[nodiscard]] CameraCounts estimator_counts(std::uint32_t id) const noexcept;
   /// Where the last joint state was found on the schedule (ScheduleTracker::last_match()).
   [[nodiscard]] const ScheduleTracker& robot_place() const noexcept { return tracker_; }
 
@@ -96,11 +128,16 @@ class CellWatch {
   [[nodiscard]] double schedule_time(double shared_s) const noexcept;
   void check_robot_state(double now_s) noexcept;
   const MonitorEvent* on_frame(const InboundMessage& m, double arrival_s) noexcept;
-  void on_robot_state(const InboundMessage& m, double arrival_s) noexcept;
+  const MonitorEvent* on_robot_state(const InboundMessage& m, double arrival_s) noexcept;
+  // The gathered camera frame through the people's monitor, its per-camera counts, its verdict.
+  const MonitorEvent& judge(double now_s) noexcept;
+  // The cell's verdict as the event published: the one person's own, or with several the
+  // deciding person's event carrying the cell's verdict, time and number.
+  const MonitorEvent& cell_verdict() noexcept;
   [[nodiscard]] std::optional<DatagramRejection> in_robot_order(const JointStateMessage& m) noexcept;
 
   const Cell& cell_;
-  Monitor monitor_;
+  PeopleMonitor people_;
   ScheduleTracker tracker_;
   RobotState robot_state_{};
   JointVector q_ = JointVector::Zero();     // the last joint state in the robot's order
@@ -110,13 +147,19 @@ class CellWatch {
   std::vector<ClockOffsetMeter> camera_offsets_;
   std::vector<CellCameraCounts> camera_counts_;
   ClockOffsetMeter robot_offset_;
-  SkeletonFrame frame_{};
+  // The camera frame being gathered: its skeletons in the world, on the schedule clock (one
+  // alone with one person), its camera's index, its stamp as sent, when its first arrived.
+  std::vector<SkeletonFrame> gathered_;
+  std::size_t gathered_camera_ = 0;
+  double gathered_stamp_s_ = 0.0;
+  double gathered_since_s_ = 0.0;
   MonitorEvent blind_{};
+  MonitorEvent verdict_{};  // the cell's verdict with several people (cell_verdict())
   CellWatchCounts counts_;
   double epoch_s_ = std::numeric_limits<double>::quiet_NaN();
   double last_robot_arrival_s_ = -std::numeric_limits<double>::infinity();
   double last_publish_s_ = -std::numeric_limits<double>::infinity();
-  double newest_frame_s_ = -std::numeric_limits<double>::infinity();  // schedule time
+  std::vector<double> newest_frame_s_;  // per person, schedule time
 };
 
 }  // namespace sweepwatch

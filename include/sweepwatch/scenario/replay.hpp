@@ -105,4 +105,10 @@ std::string format_event(const MonitorEvent& event, std::int32_t person = Associ
 /// The cell's verdict as a JSON line (kind "cell"; several people watched, README.md "Events").
 std::string format_cell_event(const CellEvent& event);
 
+/// The lines of the PeopleMonitor cycle just run (a camera frame's skeletons or a tick), as `run`
+/// and `watch` write them (README.md "Events"): the event of every person the frame's skeletons
+/// went to, in their order (a tick: of every expected person), each with its person when several
+/// are watched; then, with several, the cell's line.
+void write_cycle_events(std::ostream& out, const PeopleMonitor& people);
+
 }  // namespace sweepwatch
