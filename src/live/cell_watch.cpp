@@ -145,9 +145,10 @@ const MonitorEvent* CellWatch::on_frame(const InboundMessage& m, double arrival_
 
 double CellWatch::gathered_due_s() const noexcept {
   if (gathered_.empty()) return std::numeric_limits<double>::infinity();
-  // One person: no gathering. Several: complete with a skeleton for every person expected.
-  const std::size_t expected = std::max<std::size_t>(1, people_.last_event().people);
-  if (people_.max_people() == 1 || gathered_.size() >= expected) return -std::numeric_limits<double>::infinity();
+  // One person: no gathering. Several: complete with a skeleton for every person expected (with
+  // nobody expected yet, any number may come: the gathering's time decides).
+  const std::size_t expected = people_.last_event().people;
+  if (people_.max_people() == 1 || (expected > 0 && gathered_.size() >= expected)) return -std::numeric_limits<double>::infinity();
   return std::min(gathered_since_s_ + cell_.frame_gather_s, next_heartbeat_s());
 }
 

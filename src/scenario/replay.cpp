@@ -112,6 +112,7 @@ std::string format_cell_event(const CellEvent& c) {
   j["seq"] = c.sequence;
   j["t"] = c.time;
   j["kind"] = "cell";
+  j["cycle"] = c.has_frame ? "frame" : "tick";
   j["verdict"] = to_string(c.verdict);
   j["speed_scale"] = c.speed_scale;
   j["reason"] = to_string(c.reason);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
 #include "test_support.hpp"
@@ -83,6 +85,36 @@ TEST(Cell, AMinimalCellTakesTheDefaults) {
   EXPECT_TRUE(c.allowed_senders.empty());
   EXPECT_EQ(c.schedule_end_s, 2.0);
   EXPECT_DOUBLE_EQ(c.monitor.stale_timeout_s, 3.0 / 30.0);
+  // One person, as before several could be told apart; people never leave; 5 ms to gather.
+  EXPECT_EQ(c.people.max_people, 1U);
+  EXPECT_EQ(c.people.leave_distance_m, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(c.frame_gather_s, 0.005);
+}
+
+// A camera faster than 100 Hz: the gathering's default shrinks to half its period.
+TEST(Cell, TheFrameGatherDefaultIsAtMostHalfTheHeartbeat) {
+  test::TempDir dir;
+  test::write_file(dir / "c.yaml", kHead + "cameras:\n  - id: 0\n    rate: 200\n" + kOutputs);
+  EXPECT_DOUBLE_EQ(load_cell(dir / "c.yaml").frame_gather_s, 0.5 / 200.0);
+}
+
+// The two walkers' cell: the scenario's people settings (max(4, its two people)), read by the
+// same code as the scenario's.
+TEST(Cell, TheTwoWalkersCellWatchesThePeopleItsScenarioDoes) {
+  const Cell c = load_cell(kRepo / "scenarios/cells/two-walkers-pass-ur5.cell.yaml");
+  const Scenario s = load_scenario(kRepo / "scenarios/people/two-walkers-pass-ur5.yaml");
+  EXPECT_EQ(c.people.max_people, 4U);
+  EXPECT_EQ(c.people.max_people, s.people.max_people);
+  EXPECT_EQ(c.people.leave_distance_m, s.people.leave_distance_m);
+  EXPECT_EQ(c.monitor.stale_timeout_s, s.monitor.stale_timeout_s);
+  EXPECT_TRUE(c.robot.T_world_base.isApprox(s.robot.T_world_base));
+  for (double t = 0.0; t < 3.3; t += 0.25) EXPECT_EQ(joints_at(c.schedule, t), joints_at(s.schedule, t)) << t;
+  test::TempDir dir;
+  test::write_file(dir / "c.yaml", kHead + kCamera + kOutputs + "monitor: {max_people: 3, leave_distance: 2.5}\nframe_gather: 0.01\n");
+  const Cell set = load_cell(dir / "c.yaml");
+  EXPECT_EQ(set.people.max_people, 3U);
+  EXPECT_EQ(set.people.leave_distance_m, 2.5);
+  EXPECT_EQ(set.frame_gather_s, 0.01);
 }
 
 TEST(Cell, BadCellFilesNameFileLineAndField) {
@@ -116,6 +148,16 @@ TEST(Cell, BadCellFilesNameFileLineAndField) {
   expect(kHead + "monitor: {prediction: estimator}\ncameras:\n  - id: 0\n    rate: 30\n  - id: 16\n    rate: 30\n" + kOutputs,
          "c.yaml:10: cameras[1].id: the joint estimator takes camera ids 0 to 15");
   expect(kHead + "cameras:\n  - id: 0\n    rate: 30\n    noise: {limb: 0.9}\n" + kOutputs, "c.yaml:9: cameras[0].noise.limb: must lie in");
+  // Several people.
+  expect(kHead + kCamera + kOutputs + "monitor: {max_people: 0}\n", "c.yaml:10: monitor.max_people: must lie in");
+  expect(kHead + kCamera + kOutputs + "monitor: {max_people: 9}\n", "c.yaml:10: monitor.max_people: must lie in");
+  expect(kHead + kCamera + kOutputs + "monitor: {max_people: 2.5}\n", "c.yaml:10: monitor.max_people: expected a whole number");
+  expect(kHead + kCamera + kOutputs + "monitor: {max_people: two}\n", "c.yaml:10: monitor.max_people: expected a number");
+  expect(kHead + kCamera + kOutputs + "monitor: {leave_distance: 0}\n", "c.yaml:10: monitor.leave_distance: must be > 0");
+  expect(kHead + kCamera + kOutputs + "monitor: {leave_distance: -1}\n", "c.yaml:10: monitor.leave_distance: must be > 0");
+  expect(kHead + kCamera + kOutputs + "frame_gather: 0.05\n", "c.yaml:10: frame_gather: must lie in");
+  expect(kHead + "cameras:\n  - id: 0\n    rate: 200\n" + kOutputs + "frame_gather: 0.004\n",
+         "c.yaml:10: frame_gather: must be at most half the fastest camera's period");
 }
 
 TEST(Cell, TheTwoCameraCellIsItsScenariosCamerasFusedByTheEstimator) {
