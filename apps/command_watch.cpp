@@ -184,8 +184,8 @@ int watch(const Args& a) {
   };
   while (!stop_requested()) {
     const double now = shared_clock_now_s();
-    // A camera frame gathered (several people) is judged when complete or its time is up, and
-    // always before the next heartbeat.
+    // A camera frame gathered (several people) is judged when complete or its time is up (the
+    // heartbeat waits for it).
     if (!(now < w.gathered_due_s())) {
       if (const MonitorEvent* e = w.judge_gathered(now)) publish(*e);
       continue;

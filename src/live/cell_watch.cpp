@@ -149,7 +149,12 @@ double CellWatch::gathered_due_s() const noexcept {
   // nobody expected yet, any number may come: the gathering's time decides).
   const std::size_t expected = people_.last_event().people;
   if (people_.max_people() == 1 || (expected > 0 && gathered_.size() >= expected)) return -std::numeric_limits<double>::infinity();
-  return std::min(gathered_since_s_ + cell_.frame_gather_s, next_heartbeat_s());
+  return gathered_since_s_ + cell_.frame_gather_s;
+}
+
+double CellWatch::next_heartbeat_s() const noexcept {
+  const double due = last_publish_s_ + cell_.heartbeat_period_s;
+  return gathered_.empty() ? due : std::max(due, gathered_due_s());
 }
 
 const MonitorEvent* CellWatch::judge_gathered(double now_s) noexcept { return gathered_.empty() ? nullptr : &judge(now_s); }

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <map>
+
 #include "test_support.hpp"
 
 namespace sweepwatch {
@@ -254,6 +257,118 @@ TEST(CellWatch, TheFinalStopComesAfterEveryVerdict) {
   EXPECT_FALSE(last.has_frame);
   EXPECT_GT(last.sequence, last_sequence);
   EXPECT_NEAR(last.time, 0.36, 1e-6);
+}
+
+// FarCell watching two people (monitor.max_people 2): each skeleton of a camera frame comes in
+// its own message, under the tracker's track id.
+struct TwoPeopleCell {
+  test::TempDir dir;
+  Cell cell;
+  SweptVolume robot{0.01};
+  TwoPeopleCell() {
+    test::write_file(dir / "c.yaml",
+                     "sweepwatch_cell: 1\n"
+                     "robot:\n  base: {xyz: [5, 5, 0]}\n  tasks:\n    - hold: [0, 0, 0, 0, 0, 0]\n      duration: 100\n"
+                     "monitor: {max_people: 2, stale_timeout: 0.1, reaction: {resume_after: 0, speed_ramp_up: 100}}\n"
+                     "cameras:\n  - id: 4\n    rate: 30\n    T_world_camera: {xyz: [1, 0, 0]}\n"
+                     "outputs: [udp://127.0.0.1:7401]\nrobot_state_timeout: 0.1\n");
+    cell = load_cell(dir / "c.yaml");
+    robot = sweep_cell_schedule(cell);
+  }
+};
+
+// The walk's frame k seen `dy` metres farther along y, under track id `track`.
+InboundMessage person_frame(std::size_t k, double stamp, std::uint32_t track, double dy, std::uint64_t seq) {
+  InboundMessage m = frame_message(4 * k, stamp, seq);
+  m.frame.person_id = track;
+  m.frame.transform(Eigen::Isometry3d(Eigen::Translation3d(0, dy, 0)));
+  return m;
+}
+
+// The skeletons of one camera frame are judged together, once every person expected has one (or
+// when the gathering's time is up); the people are told apart by place, not by the track ids,
+// which the sender swaps; one hidden past the stale timeout stops the cell (no data) though the
+// other is seen; a third body with both monitors taken stops it (too many people).
+TEST(CellWatch, SeveralPeopleAreGatheredPerCameraFrameAndToldApartByPlace) {
+  TwoPeopleCell f;
+  CellWatch w(f.cell, f.robot);
+  constexpr double kPeriod = 1.0 / 30.0;
+  constexpr double kApart = 2.0;  // m along y between the two
+  std::map<std::uint32_t, std::uint64_t> seq;  // per track id
+  const auto send = [&](std::size_t k, std::uint32_t track, double dy, double arrival) {
+    return w.on_message(person_frame(k, kEpoch + static_cast<double>(k) * kPeriod, track, dy, ++seq[track]), arrival);
+  };
+  std::uint64_t state_seq = 0;
+  const auto robot_at = [&](std::size_t k) {
+    const double t = kEpoch + static_cast<double>(k) * kPeriod;
+    (void)w.on_message(robot_message(t, ++state_seq), t);
+  };
+  // Frame 0: nobody expected yet, so both wait for the gathering's time (watch has published
+  // since it started: the gathering ends at the next heartbeat at the latest).
+  robot_at(0);
+  (void)w.heartbeat(kEpoch);
+  EXPECT_EQ(send(0, 7, 0.0, kEpoch + 0.0001), nullptr);
+  EXPECT_DOUBLE_EQ(w.gathered_due_s(), kEpoch + 0.0001 + f.cell.frame_gather_s);
+  EXPECT_EQ(send(0, 3, kApart, kEpoch + 0.0002), nullptr);
+  const MonitorEvent* first = w.judge_gathered(kEpoch + 0.0001 + f.cell.frame_gather_s);
+  ASSERT_NE(first, nullptr);
+  EXPECT_EQ(w.people().last_event().people, 2U);
+  ASSERT_EQ(w.people().associations().size(), 2U);
+  const std::int32_t near_person = w.people().associations()[0].person;
+  const std::int32_t far_person = w.people().associations()[1].person;
+  EXPECT_NE(near_person, far_person);
+  EXPECT_EQ(w.gathered_due_s(), std::numeric_limits<double>::infinity());
+  // Frames 1..9: the second skeleton completes each; the track ids swap every frame.
+  std::uint64_t last_sequence = first->sequence;
+  for (std::size_t k = 1; k < 10; ++k) {
+    robot_at(k);
+    const double arrival = kEpoch + static_cast<double>(k) * kPeriod + 0.0001;
+    const bool swapped = k % 2 == 1;
+    EXPECT_EQ(send(k, swapped ? 3 : 7, 0.0, arrival), nullptr) << k;
+    const MonitorEvent* e = send(k, swapped ? 7 : 3, kApart, arrival);
+    ASSERT_NE(e, nullptr) << k;
+    EXPECT_GT(e->sequence, last_sequence);
+    last_sequence = e->sequence;
+    ASSERT_EQ(w.people().associations().size(), 2U);
+    EXPECT_EQ(w.people().associations()[0].person, near_person) << k;
+    EXPECT_EQ(w.people().associations()[1].person, far_person) << k;
+    EXPECT_EQ(e->verdict, Verdict::Clear) << k;  // the robot is far from both
+    EXPECT_EQ(e->verdict, w.people().last_event().verdict);
+    EXPECT_EQ(e->time, w.people().last_event().time);
+  }
+  EXPECT_EQ(w.counts().frames, 20U);
+  EXPECT_EQ(w.camera_counts()[0].accepted, 20U);
+  EXPECT_EQ(w.counts().rejected.total(), 0U);  // each track id numbers its own frames
+  // The far one hidden: the near one's frames wait for the gathering's time, then are judged; past
+  // the stale timeout since the far one was last seen the cell is blind.
+  const double hidden_from = 9.0 * kPeriod;
+  bool blind = false;
+  for (std::size_t k = 10; k < 16; ++k) {
+    robot_at(k);
+    const double arrival = kEpoch + static_cast<double>(k) * kPeriod + 0.0001;
+    EXPECT_EQ(send(k, 7, 0.0, arrival), nullptr) << k;
+    const MonitorEvent* e = w.judge_gathered(w.gathered_due_s());
+    ASSERT_NE(e, nullptr) << k;
+    EXPECT_TRUE(e->has_frame);
+    if (static_cast<double>(k) * kPeriod - hidden_from > f.cell.monitor.stale_timeout_s) {
+      EXPECT_EQ(e->verdict, Verdict::Stop) << k;
+      EXPECT_EQ(e->reason, VerdictReason::NoData) << k;
+      blind = true;
+    } else {
+      EXPECT_EQ(e->verdict, Verdict::Clear) << k;
+    }
+  }
+  EXPECT_TRUE(blind);
+  // A third body 4 m away while both monitors are taken (the hidden one is still expected).
+  robot_at(16);
+  const double arrival = kEpoch + 16.0 * kPeriod + 0.0001;
+  EXPECT_EQ(send(16, 7, 0.0, arrival), nullptr);
+  const MonitorEvent* e = send(16, 11, 2.0 * kApart, arrival);
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->verdict, Verdict::Stop);
+  EXPECT_EQ(e->reason, VerdictReason::TooManyPeople);
+  EXPECT_EQ(w.camera_counts()[0].unassociated, 1U);
+  EXPECT_EQ(w.people().last_event().overflow, 1U);
 }
 
 // A UR5 held at a configuration whose six angles all differ, far from the walker: a joint state

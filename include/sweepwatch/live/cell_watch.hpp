@@ -76,14 +76,16 @@ class CellWatch {
   void on_rejected(DatagramRejection reason) noexcept { counts_.rejected.count(reason); }
 
   /// When the camera frame being gathered (several people) is to be judged (shared clock): at
-  /// once when complete, else Cell::frame_gather_s after its first skeleton arrived, and never
-  /// after the next heartbeat; +inf when none is gathered.
+  /// once when complete, else Cell::frame_gather_s after its first skeleton arrived; +inf when
+  /// none is gathered.
   [[nodiscard]] double gathered_due_s() const noexcept;
   /// Judges the camera frame being gathered at `now_s`: its verdict; nullptr when none is.
   [[nodiscard]] const MonitorEvent* judge_gathered(double now_s) noexcept;
 
-  /// When the next heartbeat is due (shared clock): one camera period after the last verdict.
-  [[nodiscard]] double next_heartbeat_s() const noexcept { return last_publish_s_ + cell_.heartbeat_period_s; }
+  /// When the next heartbeat is due (shared clock): one camera period after the last verdict, and
+  /// not before the frame being gathered is judged (its verdict, at most Cell::frame_gather_s
+  /// later, is the one due).
+  [[nodiscard]] double next_heartbeat_s() const noexcept;
   /// A verdict without a frame at `now_s` (a monitor tick on the schedule clock): `no data` once
   /// the last accepted frame is older than the stale timeout, `no robot state` once the last
   /// robot state is older than its timeout. Before the first robot state (schedule clock
