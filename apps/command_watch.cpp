@@ -153,11 +153,11 @@ int watch(const Args& a) {
     for (const auto& output : transport.outputs) (void)output->publish(e);  // a lost verdict is repeated by the next heartbeat
     if (!events.is_open()) return;
     if (w.from_the_monitor(e)) {
-      write_cycle_events(events, w.people());
+      write_cycle_events(events, w.people(), w.cell_event());
     } else if (w.people().max_people() == 1) {
       events << format_event(e) << '\n';
     } else {  // several people: watch's own stop as a cell line, nobody's
-      CellEvent c = w.people().last_event();
+      CellEvent c = w.cell_event();
       c.time = e.time;
       c.sequence = e.sequence;
       c.has_frame = false;

@@ -187,13 +187,21 @@ const MonitorEvent& CellWatch::judge(double now_s) noexcept {
       ++(people_.person(p).last_event().frame_accepted ? counts.accepted : counts.filtered);
     }
   }
+  double captured = -std::numeric_limits<double>::infinity();
+  for (const SkeletonFrame& f : gathered_) captured = std::max(captured, f.timestamp);
   gathered_.clear();
-  return cell_verdict();
+  return cell_verdict(captured);
 }
 
-const MonitorEvent& CellWatch::cell_verdict() noexcept {
+const MonitorEvent& CellWatch::cell_verdict(double captured_s) noexcept {
+  cell_event_ = people_.last_event();
+  // A frame's verdict carries the frame's time, as the one person's monitor's events do; it was
+  // decided at the cell's clock (PeopleMonitor: never back, so a heartbeat stamped later than a
+  // frame that arrived after it leaves the frame judged at the heartbeat's time: staler, never
+  // fresher).
+  if (cell_event_.has_frame && std::isfinite(captured_s)) cell_event_.time = captured_s;
   if (people_.max_people() == 1) return people_.person(0).last_event();
-  const CellEvent& c = people_.last_event();
+  const CellEvent& c = cell_event_;
   if (c.person != Association::kNone) {
     verdict_ = people_.person(static_cast<std::size_t>(c.person)).last_event();
   } else {  // nobody's verdict: too many people, a body nobody watches, nobody expected
@@ -245,12 +253,14 @@ const MonitorEvent& CellWatch::heartbeat(double now_s) noexcept {
   }
   check_robot_state(now_s);
   (void)people_.tick(schedule_time(now_s));
-  return cell_verdict();
+  return cell_verdict(std::numeric_limits<double>::quiet_NaN());
 }
 
 const MonitorEvent& CellWatch::final_stop(double now_s) noexcept {
-  blind_ = cell_verdict();
-  blind_.sequence = cell_verdict().sequence + 1;  // ≥ 1: after the blind stops' sequence 0 too
+  const bool one = people_.max_people() == 1;
+  blind_ = one ? people_.person(0).last_event() : verdict_;
+  // ≥ 1: after the blind stops' sequence 0 too
+  blind_.sequence = (one ? people_.person(0).last_event().sequence : people_.last_event().sequence) + 1;
   blind_.time = schedule_time(now_s);
   blind_.has_frame = false;
   blind_.frame_accepted = false;

@@ -123,7 +123,7 @@ std::string format_cell_event(const CellEvent& c) {
   return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
-void write_cycle_events(std::ostream& out, const PeopleMonitor& people) {
+void write_cycle_events(std::ostream& out, const PeopleMonitor& people, const CellEvent& cell) {
   const bool several = people.max_people() > 1;
   const auto person_line = [&](std::size_t p) {
     out << format_event(people.person(p).last_event(), several ? static_cast<std::int32_t>(p) : Association::kNone) << '\n';
@@ -135,7 +135,7 @@ void write_cycle_events(std::ostream& out, const PeopleMonitor& people) {
     for (std::size_t p = 0; p < people.max_people(); ++p)
       if (people.expected(p)) person_line(p);
   }
-  if (several) out << format_cell_event(people.last_event()) << '\n';
+  if (several) out << format_cell_event(cell) << '\n';
 }
 
 namespace {
@@ -199,7 +199,7 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
   // The cell's verdict after a cycle: the cycle's events written, what the robot is commanded,
   // and what the summary counts.
   auto emit_cell = [&](const CellEvent& c) {
-    if (o.events != nullptr) write_cycle_events(*o.events, people);
+    if (o.events != nullptr) write_cycle_events(*o.events, people, c);
     if (o.closed_loop) {
       commanded = c.speed_scale;
       sum.robot_clock.record(clock, commanded);

@@ -21,6 +21,11 @@ TEST(DdsLoopback, ARobotThatFollowsTheVerdictsGivesTheVerdictsOfRunsClosedLoop) 
   expect_the_verdicts_of_run(live);
 }
 
+TEST(DdsLoopback, SeveralPeopleGiveTheCellVerdictsOfRun) {
+  LiveRun live("dds:155", "dds:155", true, {}, kTwoWalkersCell);
+  expect_the_cell_verdicts_of_run(live, kTwoWalkers, 142, 71);
+}
+
 TEST(DdsLoopback, ListenReportsStopByItselfWhenWatchDies) {
   LiveRun live("dds:153", "dds:153");
   expect_listen_stops_when_watch_dies(live);

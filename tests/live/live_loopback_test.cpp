@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 
 #include "live_programs.hpp"
 #include "sweepwatch/live/cell.hpp"
@@ -95,19 +96,134 @@ TEST(LiveLoopback, ADelayedAndLossyCameraLinkKeepsTheVerdictsRight) {
   relay.signal(SIGTERM);
   EXPECT_EQ(relay.wait(), 0);
   live.stop_watch();
-  // The oracle's scenario: camera 1 20 ms late (its data path made absolute: the copy lives elsewhere).
-  std::string text = read_text(kTwoCameras);
-  const std::string data = "../../data/";
-  for (std::size_t at = text.find(data); at != std::string::npos; at = text.find(data, at))
-    text.replace(at, data.size(), (kRepo / "data").string() + "/");
-  const std::string camera1 = "start_offset: 0.009, seed: 2}";
-  const std::size_t at = text.find(camera1);
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, camera1.size(), "start_offset: 0.009, latency: 0.02, seed: 2}");
-  const std::filesystem::path late = live.dir / "late-camera.yaml";
-  std::ofstream(late) << text;
+  // The oracle's scenario: camera 1 20 ms late.
+  const std::filesystem::path late = edited_copy(kTwoCameras, live.dir / "late-camera.yaml",
+                                                 {{"start_offset: 0.009, seed: 2}", "start_offset: 0.009, latency: 0.02, seed: 2}"}});
   expect_right_through_a_lossy_link(live.events(), run_events(late, live.dir.path()), read_text(live.dir / "relay.out"),
                                     read_text(live.dir / "watch.out"));
+}
+
+// Several people (issue 13): the two walkers of scenarios/people, each skeleton of a camera frame
+// its own datagram under its track id, watched by one PeopleMonitor as run's.
+TEST(LiveLoopback, SeveralPeopleGiveTheCellVerdictsOfRun) {
+  LiveRun live(udp(17520), udp(17521), true, {}, kTwoWalkersCell);
+  expect_the_cell_verdicts_of_run(live, kTwoWalkers, 142, 71);
+}
+
+TEST(LiveLoopback, SeveralPeopleWithARobotThatFollowsGiveTheCellVerdictsOfRunsClosedLoop) {
+  LiveRun live(udp(17525), udp(17526), true, udp(17527), kTwoWalkersCell);
+  expect_the_cell_verdicts_of_run(live, kTwoWalkers, 142, 71);
+}
+
+// The worker of task 3, hit by the arm, and someone walking past 3 m out who leaves the cameras'
+// view half way (gone beyond monitor.leave_distance 2 m, so no longer expected): the cell's
+// verdict is the worker's stop for the predicted contact (the most severe), as run's, and the
+// passer's going gives no `no data`.
+TEST(LiveLoopback, TheCellStopsForTheWorkerWhileSomeoneElseWalksPastAndLeaves) {
+  test::TempDir files;
+  const std::filesystem::path scenario = edited_copy(
+      kCollision, files / "worker-and-passer.yaml",
+      {{"human:\n  source: ../data/mocap/cmu/79_13.bvh\n  placement: {xyz: [-1.03, 0.35, 0.0], yaw_deg: 90}\n  camera_rate: 27\n",
+        "humans:\n  - id: worker\n    source: ../data/mocap/cmu/79_13.bvh\n    placement: {xyz: [-1.03, 0.35, 0.0], yaw_deg: 90}\n"
+        "  - id: passer\n    source: ../data/mocap/cmu/07_01.bvh\n    placement: {xyz: [3.0, 0.0, 0.0], yaw_deg: 0}\n"
+        "tracking:\n  camera_rate: 27\n"},
+       {"monitor:\n", "monitor:\n  max_people: 2\n  leave_distance: 2.0\n"}});
+  const std::filesystem::path cell =
+      edited_copy(kCell, files / "worker-and-passer.cell.yaml", {{"monitor:\n", "monitor:\n  max_people: 2\n  leave_distance: 2.0\n"}});
+  LiveRun live(udp(17530), udp(17531), false, {}, cell);
+  ASSERT_EQ(live.play(scenario), 0) << read_text(live.dir / "play.err");
+  live.stop_watch();
+  const std::vector<Json> run = run_events(scenario, live.dir.path());
+  const std::vector<Json> watched = live.events();
+  expect_same_cell_verdicts(watched, run);
+  const std::vector<Json> cells = cell_verdicts_of_frames(watched);
+  std::optional<double> first_stop;
+  for (const Json& c : cells)
+    if (!first_stop && c["verdict"] == "stop" && c["reason"] == "collision predicted") {
+      first_stop = c["t"].get<double>();
+      EXPECT_EQ(c["people"], 2) << "the passer was watched too";
+    }
+  ASSERT_TRUE(first_stop.has_value());
+  const std::optional<double> run_stop = first_collision_stop(cell_verdicts_of_frames(run));
+  ASSERT_TRUE(run_stop.has_value());
+  EXPECT_LE(std::abs(*first_stop - *run_stop), 1.0 / 27.0);
+  // The passer's frames end well before the worker's; then one person is watched, never blind.
+  const std::vector<Json> a = frames_of_person(watched, 0);
+  const std::vector<Json> b = frames_of_person(watched, 1);
+  ASSERT_FALSE(a.empty());
+  ASSERT_FALSE(b.empty());
+  const double passer_gone = std::min(a.back()["t"].get<double>(), b.back()["t"].get<double>());
+  ASSERT_LT(passer_gone, cells.back()["t"].get<double>() - 1.0);
+  bool one_left = false;
+  for (const Json& c : cells) {
+    if (c["t"].get<double>() <= cells.front()["t"].get<double>() + 0.2) continue;
+    EXPECT_NE(c["reason"], "no data") << "at " << c["t"];
+    one_left |= c["people"] == 1;
+  }
+  EXPECT_TRUE(one_left) << "the passer never left";
+}
+
+// One of the two walkers hidden from the camera part way (its clip ends at 1.2 s; the other walks
+// on): past the stale timeout since it was last seen the cell is blind, `no data`, though frames
+// of the other keep coming — as run says of the same scenario.
+TEST(LiveLoopback, APersonHiddenPastTheStaleTimeoutGivesNoData) {
+  test::TempDir files;
+  const std::filesystem::path scenario =
+      edited_copy(kTwoWalkers, files / "one-hidden.yaml",
+                  {{"placement: {xyz: [2.169, 0.000, 0.0], yaw_deg: 180}", "placement: {xyz: [2.169, 0.000, 0.0], yaw_deg: 180}\n    clip: [0.0, 1.2]"}});
+  LiveRun live(udp(17535), udp(17536), false, {}, kTwoWalkersCell);
+  ASSERT_EQ(live.play(scenario), 0) << read_text(live.dir / "play.err");
+  live.stop_watch();
+  const std::vector<Json> watched = live.events();
+  const Cell cell = load_cell(kTwoWalkersCell);
+  // The hidden one: the person whose frames end first.
+  const std::vector<Json> a = frames_of_person(watched, 0);
+  const std::vector<Json> b = frames_of_person(watched, 1);
+  ASSERT_FALSE(a.empty());
+  ASSERT_FALSE(b.empty());
+  const double hidden_from = std::min(a.back()["t"].get<double>(), b.back()["t"].get<double>());
+  const double seen_until = std::max(a.back()["t"].get<double>(), b.back()["t"].get<double>());
+  ASSERT_LT(hidden_from, seen_until - 0.5);
+  // run's verdicts but within a period of the stale timeout's end (three periods after the last
+  // sighting: the frame there is on the boundary, and watch's clock may be a little ahead).
+  const double blind_from = hidden_from + cell.monitor.stale_timeout_s;
+  expect_same_cell_verdicts(watched, run_events(scenario, live.dir.path()), blind_from - 1.0 / 27.0, blind_from + 1.0 / 27.0);
+  std::size_t blind = 0;
+  for (const Json& c : cell_verdicts_of_frames(watched)) {
+    const double t = c["t"].get<double>();
+    if (t > blind_from + 1e-6) {
+      EXPECT_EQ(c["verdict"], "stop") << t;
+      EXPECT_EQ(c["reason"], "no data") << t;
+      ++blind;
+    } else if (t > 0.5) {
+      EXPECT_NE(c["reason"], "no data") << t;
+    }
+  }
+  EXPECT_GT(blind, 10U);  // frames of the other came on
+}
+
+// Three walkers where the cell watches at most two: `too many people`, every frame, as run says of
+// the same scenario with the same max_people.
+TEST(LiveLoopback, MorePeopleThanMaxPeopleGiveTooManyPeople) {
+  test::TempDir files;
+  const std::string third = "  - id: walker-far\n    source: ../../data/mocap/cmu/07_01.bvh\n    placement: {xyz: [3.0, 0.000, 0.0], yaw_deg: 0}\ntracking:";
+  const std::filesystem::path scenario =
+      edited_copy(kTwoWalkers, files / "three-walkers.yaml", {{"tracking:", third}, {"monitor:\n", "monitor:\n  max_people: 2\n"}});
+  const std::filesystem::path cell = edited_copy(kTwoWalkersCell, files / "two-at-most.cell.yaml", {{"max_people: 4", "max_people: 2"}});
+  LiveRun live(udp(17540), udp(17541), false, {}, cell);
+  ASSERT_EQ(live.play(scenario), 0) << read_text(live.dir / "play.err");
+  live.stop_watch();
+  const std::vector<Json> watched = live.events();
+  expect_same_cell_verdicts(watched, run_events(scenario, live.dir.path()));
+  const std::vector<Json> cells = cell_verdicts_of_frames(watched);
+  ASSERT_EQ(cells.size(), 71U);
+  for (const Json& c : cells) {
+    EXPECT_EQ(c["verdict"], "stop") << c["t"];
+    EXPECT_EQ(c["reason"], "too many people") << c["t"];
+  }
+  const std::string summary = read_text(live.dir / "watch.out");
+  EXPECT_EQ(figure_after(summary, "expected at the end (at most 2), "), 71U) << summary;  // one body each frame
+  EXPECT_NE(summary.find("71 given to nobody"), std::string::npos) << summary;
 }
 
 TEST(LiveLoopback, KillingTheSenderGivesNoDataWithinTheStaleTimeout) {

@@ -39,6 +39,8 @@ inline const std::filesystem::path kCollision = kRepo / "scenarios/task3-stays-i
 inline const std::filesystem::path kClear = kRepo / "scenarios/task3-walks-out-of-the-way-clear.yaml";
 inline const std::filesystem::path kTwoCameraCell = kRepo / "scenarios/cells/task3-two-cameras.cell.yaml";
 inline const std::filesystem::path kTwoCameras = kRepo / "scenarios/cells/task3-stays-in-the-way-two-cameras.yaml";
+inline const std::filesystem::path kTwoWalkersCell = kRepo / "scenarios/cells/two-walkers-pass-ur5.cell.yaml";
+inline const std::filesystem::path kTwoWalkers = kRepo / "scenarios/people/two-walkers-pass-ur5.yaml";
 inline constexpr double kProcessLimit_s = 120.0;
 
 using Json = nlohmann::json;
@@ -64,6 +66,23 @@ inline std::vector<Json> frames_of(const std::vector<Json>& events) {
   for (const Json& e : events)
     if (e["kind"] == "frame") frames.push_back(e);
   return frames;
+}
+
+// A copy at `to` of the bundled scenario or cell `from`, its data paths made absolute (the copy
+// lives elsewhere) and each of `edits` (text, replacement) made once (the text must be there).
+inline std::filesystem::path edited_copy(const std::filesystem::path& from, const std::filesystem::path& to,
+                                         const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string text = read_text(from);
+  for (const auto& [was, becomes] : edits) {
+    const std::size_t at = text.find(was);
+    EXPECT_NE(at, std::string::npos) << was << " not in " << from;
+    if (at != std::string::npos) text.replace(at, was.size(), becomes);
+  }
+  for (const std::string data : {"../../data/", "../data/"})
+    for (std::size_t at = text.find(data); at != std::string::npos; at = text.find(data, at))
+      text.replace(at, data.size(), (kRepo / "data").string() + "/");
+  std::ofstream(to) << text;
+  return to;
 }
 
 // One `sweepwatch ARGS...` (or another `program`) with standard output and error to files;
@@ -205,6 +224,50 @@ inline void expect_same_verdicts(const std::vector<Json>& live, const std::vecto
   }
 }
 
+// The cell's verdict after each camera frame (several people watched): of the cell lines of
+// frame cycles, the last of each frame (watch judges a frame's skeletons in two cycles when one
+// comes after the frame looked complete: more bodies than people expected).
+inline std::vector<Json> cell_verdicts_of_frames(const std::vector<Json>& events) {
+  std::vector<Json> out;
+  for (const Json& e : events) {
+    if (e["kind"] != "cell" || e["cycle"] != "frame") continue;
+    if (!out.empty() && std::abs(out.back()["t"].get<double>() - e["t"].get<double>()) < 1e-6) {
+      out.back() = e;
+    } else {
+      out.push_back(e);
+    }
+  }
+  return out;
+}
+
+// Frame by frame, the same cell verdict at the same time: verdict, reason, speed scale, the
+// deciding person and the people watched, except for run's frames in [skip_from, skip_to].
+inline void expect_same_cell_verdicts(const std::vector<Json>& live, const std::vector<Json>& run, double skip_from = INFINITY,
+                                      double skip_to = INFINITY) {
+  const std::vector<Json> a = cell_verdicts_of_frames(live);
+  const std::vector<Json> b = cell_verdicts_of_frames(run);
+  ASSERT_FALSE(b.empty());
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double t = b[i]["t"].get<double>();
+    ASSERT_NEAR(a[i]["t"].get<double>(), t, 1e-6) << i;
+    if (t >= skip_from && t <= skip_to) continue;
+    EXPECT_EQ(a[i]["verdict"], b[i]["verdict"]) << "frame " << i << " at " << t;
+    EXPECT_EQ(a[i]["reason"], b[i]["reason"]) << "frame " << i << " at " << t;
+    EXPECT_NEAR(a[i]["speed_scale"].get<double>(), b[i]["speed_scale"].get<double>(), 1e-6) << "frame " << i << " at " << t;
+    EXPECT_EQ(a[i]["person"], b[i]["person"]) << "frame " << i << " at " << t;
+    EXPECT_EQ(a[i]["people"], b[i]["people"]) << "frame " << i << " at " << t;
+  }
+}
+
+// Person p's frame events (several people watched).
+inline std::vector<Json> frames_of_person(const std::vector<Json>& events, int p) {
+  std::vector<Json> out;
+  for (const Json& e : frames_of(events))
+    if (e.contains("person") && e["person"] == p) out.push_back(e);
+  return out;
+}
+
 // The last verdict listen heard: watch's own stop as it shut down (after every other verdict).
 inline void expect_the_last_verdict_is_watchs_stop(const std::string& heard) {
   const std::size_t last = heard.rfind("verdict seq=");
@@ -244,6 +307,40 @@ inline void expect_the_verdicts_of_run(LiveRun& live, const PlayedScenario& play
   EXPECT_NE(heard.find("stop speed_scale=0.000 reason=\"collision predicted\""), std::string::npos);
   expect_the_last_verdict_is_watchs_stop(heard);
   const std::string counts = std::to_string(played.frames) + " frames, " + std::to_string(played.robot_states) + " robot states";
+  EXPECT_NE(read_text(live.dir / "watch.out").find(counts), std::string::npos) << read_text(live.dir / "watch.out");
+}
+
+// play → watch → listen on a scenario of several people: watch's cell verdicts are run's frame by
+// frame (run's closed loop when the played robot follows them, else its open loop), and so is
+// every person's own verdict under the monitor's index for that person; listen heard every cell
+// verdict and, last, watch's stop at its shutdown.
+inline void expect_the_cell_verdicts_of_run(LiveRun& live, const std::filesystem::path& scenario, std::size_t skeletons,
+                                            std::size_t robot_states) {
+  ASSERT_EQ(live.play(scenario), 0) << read_text(live.dir / "play.err");
+  live.stop_watch();
+  live.stop_listen();
+  const std::vector<Json> run = run_events(scenario, live.dir.path(), live.robot.empty() ? Loop::Open : Loop::Closed);
+  const std::vector<Json> watched = live.events();
+  expect_same_cell_verdicts(watched, run);
+  std::size_t person_frames = 0;
+  for (int p = 0; p < 8; ++p) {
+    const std::vector<Json> a = frames_of_person(watched, p);
+    const std::vector<Json> b = frames_of_person(run, p);
+    ASSERT_EQ(a.size(), b.size()) << "person " << p;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_NEAR(a[i]["t"].get<double>(), b[i]["t"].get<double>(), 1e-6) << "person " << p << " frame " << i;
+      EXPECT_EQ(a[i]["verdict"], b[i]["verdict"]) << "person " << p << " frame " << i;
+      EXPECT_EQ(a[i]["reason"], b[i]["reason"]) << "person " << p << " frame " << i;
+    }
+    person_frames += a.size();
+  }
+  EXPECT_EQ(person_frames, skeletons);
+  const std::string heard = read_text(live.dir / "listen.out");
+  std::size_t verdict_lines = 0;
+  for (std::size_t at = heard.find("verdict seq="); at != std::string::npos; at = heard.find("verdict seq=", at + 1)) ++verdict_lines;
+  EXPECT_GE(verdict_lines, cell_verdicts_of_frames(run).size());
+  expect_the_last_verdict_is_watchs_stop(heard);
+  const std::string counts = std::to_string(skeletons) + " frames, " + std::to_string(robot_states) + " robot states";
   EXPECT_NE(read_text(live.dir / "watch.out").find(counts), std::string::npos) << read_text(live.dir / "watch.out");
 }
 

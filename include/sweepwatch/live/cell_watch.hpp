@@ -100,7 +100,7 @@ class CellWatch {
   [[nodiscard]] const MonitorEvent& final_stop(double now_s) noexcept;
 
   /// Whether `e` (returned by this watch) is a cycle of the people's monitor, a judged camera
-  /// frame or a tick (its events: write_cycle_events(people())), rather than one of the watch's
+  /// frame or a tick (its events: write_cycle_events(people(), cell_event())), rather than one of the watch's
   /// own stops (before the clock or the first frame is known, and the final stop).
   [[nodiscard]] bool from_the_monitor(const MonitorEvent& e) const noexcept { return &e != &blind_; }
 
@@ -118,6 +118,10 @@ class CellWatch {
   [[nodiscard]] double epoch_s() const noexcept { return epoch_s_; }
   /// The people's monitors (their association, every person's monitor, the cell's verdict).
   [[nodiscard]] const PeopleMonitor& people() const noexcept { return people_; }
+  /// The cell's last cycle as published: people().last_event(), but a frame's at the time the
+  /// frame was captured (as the one person's events; PeopleMonitor's own is its clock, which a
+  /// heartbeat may have moved past the frame).
+  [[nodiscard]] const CellEvent& cell_event() const noexcept { return cell_event_; }
   /// Person 0's monitor: the one person's with Cell::people.max_people 1.
   [[nodiscard]] const Monitor& monitor() const noexcept { return people_.person(0); }
   /// The joints person monitors' estimators fused and gated from camera `id`, summed over the
@@ -134,8 +138,9 @@ class CellWatch {
   // The gathered camera frame through the people's monitor, its per-camera counts, its verdict.
   const MonitorEvent& judge(double now_s) noexcept;
   // The cell's verdict as the event published: the one person's own, or with several the
-  // deciding person's event carrying the cell's verdict, time and number.
-  const MonitorEvent& cell_verdict() noexcept;
+  // deciding person's event carrying the cell's verdict, time and number. A frame's at the time
+  // it was captured (`captured_s`, schedule clock); NaN: a tick.
+  const MonitorEvent& cell_verdict(double captured_s) noexcept;
   [[nodiscard]] std::optional<DatagramRejection> in_robot_order(const JointStateMessage& m) noexcept;
 
   const Cell& cell_;
@@ -157,6 +162,7 @@ class CellWatch {
   double gathered_since_s_ = 0.0;
   MonitorEvent blind_{};
   MonitorEvent verdict_{};  // the cell's verdict with several people (cell_verdict())
+  CellEvent cell_event_{};  // the cell's last cycle as published
   CellWatchCounts counts_;
   double epoch_s_ = std::numeric_limits<double>::quiet_NaN();
   double last_robot_arrival_s_ = -std::numeric_limits<double>::infinity();

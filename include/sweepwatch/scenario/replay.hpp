@@ -108,7 +108,8 @@ std::string format_cell_event(const CellEvent& event);
 /// The lines of the PeopleMonitor cycle just run (a camera frame's skeletons or a tick), as `run`
 /// and `watch` write them (README.md "Events"): the event of every person the frame's skeletons
 /// went to, in their order (a tick: of every expected person), each with its person when several
-/// are watched; then, with several, the cell's line.
-void write_cycle_events(std::ostream& out, const PeopleMonitor& people);
+/// are watched; then, with several, the cell's line `cell` (people.last_event(), or as `watch`
+/// published it).
+void write_cycle_events(std::ostream& out, const PeopleMonitor& people, const CellEvent& cell);
 
 }  // namespace sweepwatch
