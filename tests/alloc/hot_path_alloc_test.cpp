@@ -190,5 +190,70 @@ TEST(HotPath, CellWatchAllocatesNothingPerMessageInSteadyState) {
   EXPECT_EQ(watch.counts().rejected[DatagramRejection::RepeatedSequence], frames.size());
 }
 
+// The live monitor of several people per message (issue 13): the two walkers' skeletons, each in
+// its own message, gathered per camera frame and judged together; with a third body far out in
+// some frames (a person started, then hidden), an unassociable skeleton, heartbeats and the
+// gathering's time running out among them.
+TEST(HotPath, CellWatchOfSeveralPeopleAllocatesNothingPerMessageInSteadyState) {
+  const std::filesystem::path repo = SWEEPWATCH_SOURCE_DIR;
+  const Cell cell = load_cell(repo / "scenarios/cells/two-walkers-pass-ur5.cell.yaml");
+  const Scenario s = load_scenario(repo / "scenarios/people/two-walkers-pass-ur5.yaml");
+  ASSERT_GT(cell.people.max_people, 1U);
+  const SweptVolume robot = sweep_cell_schedule(cell);
+  CellWatch watch(cell, robot);
+  constexpr double kEpoch = 1766570000.0;
+  std::vector<InboundMessage> messages;
+  std::vector<std::uint64_t> seq(16, 0);
+  std::uint64_t state_seq = 0;
+  for (std::size_t d = 0; d < s.camera_deliveries.size(); ++d) {
+    const SkeletonFrame& f = s.camera_deliveries[d].frame;
+    if (d == 0 || s.camera_deliveries[d - 1].frame.timestamp != f.timestamp) {
+      const RobotState planned = planned_robot_state(s.schedule, f.timestamp);
+      InboundMessage state;
+      state.kind = InboundKind::JointState;
+      state.sequence = ++state_seq;
+      state.joints = {kEpoch + f.timestamp, planned.q, planned.qdot};
+      messages.push_back(state);
+    }
+    InboundMessage frame;
+    frame.kind = InboundKind::Skeleton;
+    frame.frame = f;
+    frame.frame.timestamp = kEpoch + f.timestamp;
+    frame.sequence = ++seq[f.person_id % 16];
+    messages.push_back(frame);
+    const std::size_t k = messages.size();
+    if (k % 23 == 0) {  // a third body 4 m out, under a track id of its own
+      frame.frame.transform(Eigen::Isometry3d(Eigen::Translation3d(4.0, 0.0, 0.0)));
+      frame.frame.person_id = 14;
+      frame.sequence = ++seq[14];
+      messages.push_back(frame);
+    }
+    if (k % 31 == 0) {  // a skeleton without a neck
+      frame.frame.clear(Joint::Neck);
+      frame.frame.person_id = 15;
+      frame.sequence = ++seq[15];
+      messages.push_back(frame);
+    }
+  }
+  std::size_t verdicts = 0;
+  auto run = [&](std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) {
+      const InboundMessage& m = messages[i];
+      const double arrival = (m.kind == InboundKind::JointState ? m.joints.stamp_s : m.frame.timestamp) + 0.001;
+      if (watch.on_message(m, arrival) != nullptr) ++verdicts;
+      if (i % 5 == 0) verdicts += watch.judge_gathered(watch.gathered_due_s()) != nullptr ? 1 : 0;
+      if (i % 11 == 0) (void)watch.heartbeat(arrival + 0.01);
+    }
+  };
+  const std::size_t half = messages.size() / 2;
+  run(0, half);  // warm-up
+  const std::size_t before = test::allocation_count();
+  run(half, messages.size());
+  EXPECT_EQ(test::allocation_count() - before, 0U);
+  EXPECT_GT(verdicts, s.camera_deliveries.size() / 4);
+  EXPECT_GE(watch.people().last_event().people, 2U);
+  EXPECT_GT(watch.people().last_event().unassociable, 0U);
+}
+
 }  // namespace
 }  // namespace sweepwatch
