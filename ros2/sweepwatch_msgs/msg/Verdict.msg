@@ -16,7 +16,9 @@ float64 time
 uint8 verdict
 # Why, as the events file says it: "no collision predicted", "collision predicted", "no data",
 # "frame rejected, previous verdict held", "frame time not increasing, dropped", "sweep failed",
-# "frames cannot be one body", "resuming", "no robot state".
+# "frames cannot be one body", "resuming", "no robot state", "robot off schedule", "too many people".
+# With several people watched, the cell's verdict (the most severe person's); the time to contact,
+# body part and link below are that person's. Which person is not said here (the events file does).
 string reason
 # The commanded speed scale in [0, 1]: 0 with STOP, 1 with CLEAR.
 float64 speed_scale
