@@ -107,8 +107,8 @@ void print_summary(std::ostream& out, const Cell& cell, const CellWatch& w, std:
     }
     if (several) out << ", " << k.unassociated << " given to nobody";
     if (fusing) {
-      const CameraCounts joints = w.estimator_counts(id);
-      out << "; joints " << joints.accepted << " fused, " << joints.gated << " gated";
+      const FusedJoints joints = w.fused_joints(id);
+      out << "; joints " << joints.fused << " fused, " << joints.gated << " gated";
     }
     out << "\n";
     out << "  clock offset (arrival - stamp), camera " << id << ": " << offset_text(w.camera_offsets()[i]) << "\n";

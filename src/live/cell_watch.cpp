@@ -219,20 +219,13 @@ const MonitorEvent& CellWatch::cell_verdict(double captured_s) noexcept {
   return verdict_;
 }
 
-CameraCounts CellWatch::estimator_counts(std::uint32_t id) const noexcept {
-  CameraCounts sum;
+FusedJoints CellWatch::fused_joints(std::uint32_t id) const noexcept {
+  FusedJoints sum;
   for (std::size_t p = 0; p < people_.max_people(); ++p) {
     const JointEstimator* e = people_.person(p).estimator();
     if (e == nullptr || id >= e->camera_count()) continue;
-    const CameraCounts& k = e->counts(id);
-    sum.frames += k.frames;
-    sum.bad_timestamps += k.bad_timestamps;
-    sum.accepted += k.accepted;
-    sum.started += k.started;
-    sum.gated += k.gated;
-    sum.non_finite += k.non_finite;
-    sum.too_old += k.too_old;
-    for (std::size_t j = 0; j < kJointCount; ++j) sum.gated_by_joint[j] += k.gated_by_joint[j];
+    sum.fused += e->counts(id).accepted;
+    sum.gated += e->counts(id).gated;
   }
   return sum;
 }

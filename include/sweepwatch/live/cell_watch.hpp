@@ -63,6 +63,12 @@ struct CellCameraCounts {
   RejectionCounts rejected;
 };
 
+/// One camera's joints in the joint estimators (CellWatch::fused_joints()).
+struct FusedJoints {
+  std::uint64_t fused = 0;  ///< accepted: updated a running joint (JointEstimator's CameraCounts)
+  std::uint64_t gated = 0;  ///< wild points outside the Mahalanobis gate
+};
+
 class CellWatch {
  public:
   /// `robot`: the cell's schedule sweep (sweep_cell_schedule); both must outlive the watch.
@@ -110,8 +116,7 @@ class CellWatch {
   [[nodiscard]] std::uint64_t robot_states_skipped() const noexcept { return robot_gate_.skipped(); }
   /// Per camera, in the cell's order.
   [[nodiscard]] const std::vector<ClockOffsetMeter>& camera_offsets() const noexcept { return camera_offsets_; }
-  /// Per camera, in the cell's order; the joints the estimator gated are its own counts
-  /// (monitor().estimator()->counts(id)).
+  /// Per camera, in the cell's order; the joints the estimators fused and gated: fused_joints().
   [[nodiscard]] const std::vector<CellCameraCounts>& camera_counts() const noexcept { return camera_counts_; }
   [[nodiscard]] const ClockOffsetMeter& robot_offset() const noexcept { return robot_offset_; }
   /// The shared clock's time of schedule time 0; NaN until known.
@@ -124,9 +129,9 @@ class CellWatch {
   [[nodiscard]] const CellEvent& cell_event() const noexcept { return cell_event_; }
   /// Person 0's monitor: the one person's with Cell::people.max_people 1.
   [[nodiscard]] const Monitor& monitor() const noexcept { return people_.person(0); }
-  /// The joints person monitors' estimators fused and gated from camera `id`, summed over the
-  /// people (PredictionMode::Estimator; zeros otherwise).
-  [[nodiscard]] CameraCounts estimator_counts(std::uint32_t id) const noexcept;
+  /// The joints the people's estimators took from camera `id`, summed over the people
+  /// (PredictionMode::Estimator; zeros otherwise).
+  [[nodiscard]] FusedJoints fused_joints(std::uint32_t id) const noexcept;
   /// Where the last joint state was found on the schedule (ScheduleTracker::last_match()).
   [[nodiscard]] const ScheduleTracker& robot_place() const noexcept { return tracker_; }
 
