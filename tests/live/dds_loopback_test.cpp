@@ -22,7 +22,7 @@ TEST(DdsLoopback, ARobotThatFollowsTheVerdictsGivesTheVerdictsOfRunsClosedLoop) 
 }
 
 TEST(DdsLoopback, SeveralPeopleGiveTheCellVerdictsOfRun) {
-  LiveRun live("dds:155", "dds:155", true, {}, kTwoWalkersCell);
+  LiveRun live("dds:157", "dds:157", true, {}, kTwoWalkersCell);
   expect_the_cell_verdicts_of_run(live, kTwoWalkers, 142, 71);
 }
 

@@ -210,7 +210,7 @@ TEST(LiveLoopback, MorePeopleThanMaxPeopleGiveTooManyPeople) {
   const std::filesystem::path scenario =
       edited_copy(kTwoWalkers, files / "three-walkers.yaml", {{"tracking:", third}, {"monitor:\n", "monitor:\n  max_people: 2\n"}});
   const std::filesystem::path cell = edited_copy(kTwoWalkersCell, files / "two-at-most.cell.yaml", {{"max_people: 4", "max_people: 2"}});
-  LiveRun live(udp(17540), udp(17541), false, {}, cell);
+  LiveRun live(udp(17545), udp(17546), false, {}, cell);
   ASSERT_EQ(live.play(scenario), 0) << read_text(live.dir / "play.err");
   live.stop_watch();
   const std::vector<Json> watched = live.events();
