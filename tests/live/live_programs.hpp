@@ -340,8 +340,12 @@ inline void expect_the_cell_verdicts_of_run(LiveRun& live, const std::filesystem
   for (std::size_t at = heard.find("verdict seq="); at != std::string::npos; at = heard.find("verdict seq=", at + 1)) ++verdict_lines;
   EXPECT_GE(verdict_lines, cell_verdicts_of_frames(run).size());
   expect_the_last_verdict_is_watchs_stop(heard);
+  const std::string summary = read_text(live.dir / "watch.out");
   const std::string counts = std::to_string(skeletons) + " frames, " + std::to_string(robot_states) + " robot states";
-  EXPECT_NE(read_text(live.dir / "watch.out").find(counts), std::string::npos) << read_text(live.dir / "watch.out");
+  EXPECT_NE(summary.find(counts), std::string::npos) << summary;
+  // play numbers each (camera, person) on its own: none skipped (one count per camera would skip
+  // every other number of each person).
+  EXPECT_NE(summary.find("sequence numbers skipped (lost on the way or in DDS's history): 0 frames"), std::string::npos) << summary;
 }
 
 // The shared clock's time a few seconds ahead, for the --start-at of hosts that play parts of one
