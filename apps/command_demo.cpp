@@ -112,10 +112,14 @@ int run_demo(const Args& a) {
     std::optional<double> predicted_contact_s;  // the contact the first stop predicted
     Progress progress(s.name, "frame", s.camera.frames.size(), 25);
     std::size_t frames = 0;
-    o.on_event = [&](const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
+    o.on_cell_event = [&](const CellEvent& c, const PeopleMonitor& people) {
+      if (view) view->publish_cell(c, people);
+      recorder.record_cell(c, viewer::expected_people(people));
+    };
+    o.on_person_event = [&](std::size_t person, const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
       if (e.has_frame) progress.update(++frames);
-      if (view) view->publish(e, m, input);
-      recorder.record(e, m, input);
+      if (view) view->publish(person, e, m, input);
+      recorder.record_person(person, e, m, input);
       if (predicted_contact_s || e.verdict != Verdict::Stop || e.reason != VerdictReason::CollisionPredicted) return;
       predicted_contact_s = e.collision.time;
       write_collision_plys(output, s.name, e, m, robot, colliding);

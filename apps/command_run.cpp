@@ -64,10 +64,15 @@ int run_scenario(const Args& a) {
   if (a.viewer.enabled) view.emplace(std::make_unique<viewer::LiveFeed>(s, robot), a.viewer);
   std::optional<viewer::RunRecorder> recorder;
   if (!a.report.empty()) recorder.emplace(s, robot);
-  o.on_event = [&](const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
+  // Every person's event and then the cell's verdict: the viewer and the report show every person.
+  o.on_person_event = [&](std::size_t person, const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
     if (e.has_frame) progress.update(++frames);
-    if (view) view->publish(e, m, input);
-    if (recorder) recorder->record(e, m, input);
+    if (view) view->publish(person, e, m, input);
+    if (recorder) recorder->record_person(person, e, m, input);
+  };
+  o.on_cell_event = [&](const CellEvent& c, const PeopleMonitor& people) {
+    if (view) view->publish_cell(c, people);
+    if (recorder) recorder->record_cell(c, viewer::expected_people(people));
   };
   const ReplaySummary r = replay(s, robot, o);
   if (recorder) {

@@ -15,7 +15,12 @@ class LiveView {
   /// The feed is made first (it coarsens the robot's sweep, sizes its buffers): a server being
   /// replaced is down only while the new one binds. Prints the viewer's address.
   LiveView(std::unique_ptr<viewer::LiveFeed> feed, const ViewerArgs& args);
-  void publish(const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) { feed_->publish(e, m, input); }
+  /// Person `person`'s event (0 with one person: LiveFeed::publish_person).
+  void publish(std::size_t person, const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
+    feed_->publish_person(person, e, m, input);
+  }
+  /// The cell's verdict after a cycle (several people; nothing with one: LiveFeed::publish_cell).
+  void publish_cell(const CellEvent& c, const PeopleMonitor& people) { feed_->publish_cell(c, viewer::expected_people(people)); }
   [[nodiscard]] int port() const { return server_.port(); }
   /// Keeps serving after the run: `seconds` < 0 until SIGINT / SIGTERM.
   void hold(double seconds) const;

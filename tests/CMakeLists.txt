@@ -119,7 +119,7 @@ sweepwatch_test(test_sweep
   collision/collision_check_test.cpp)
 
 if(SWEEPWATCH_BUILD_VIEWER)
-  sweepwatch_test(test_viewer viewer/viewer_test.cpp)
+  sweepwatch_test(test_viewer viewer/viewer_test.cpp viewer/people_view_test.cpp)
   target_link_libraries(test_viewer PRIVATE sweepwatch::viewer nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
   target_compile_definitions(test_viewer PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

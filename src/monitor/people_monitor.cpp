@@ -17,20 +17,6 @@ const PeopleSettings& checked(const PeopleSettings& s) {
   return s;
 }
 
-// The verdict a person gives the cell: the monitor's last, or `no data` when that person's last
-// accepted frame is older than the stale timeout at `time` (not seen this cycle).
-struct PersonVerdict {
-  Verdict verdict = Verdict::Stop;
-  VerdictReason reason = VerdictReason::NoData;
-  double speed_scale = 0.0;
-};
-
-PersonVerdict person_verdict(const MonitorEvent& e, double time, double stale_timeout_s) noexcept {
-  const double age = (time - e.time) + e.since_accepted_s;
-  if (!(age <= stale_timeout_s)) return {};
-  return {e.verdict, e.reason, e.speed_scale};
-}
-
 // The smaller speed scale is more severe; at equal scales the more severe verdict.
 bool more_severe(const PersonVerdict& a, const PersonVerdict& b) noexcept {
   if (a.speed_scale != b.speed_scale) return a.speed_scale < b.speed_scale;
@@ -42,6 +28,12 @@ bool associable(const SkeletonFrame& f) noexcept {
 }
 
 }  // namespace
+
+PersonVerdict person_verdict(const MonitorEvent& e, double time, double stale_timeout_s) noexcept {
+  const double age = (time - e.time) + e.since_accepted_s;
+  if (!(age <= stale_timeout_s)) return {};
+  return {e.verdict, e.reason, e.speed_scale};
+}
 
 PeopleMonitor::PeopleMonitor(const PeopleSettings& people, const MonitorSettings& monitor, const SweptVolume& robot,
                              const RobotModel* robot_model)

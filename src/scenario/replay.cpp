@@ -180,6 +180,7 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
   auto emit_person = [&](const MonitorEvent& e, std::size_t person, const SkeletonFrame* input) {
     if (o.events != nullptr) *o.events << format_event(e, several ? static_cast<std::int32_t>(person) : Association::kNone) << '\n';
     if (o.on_event) o.on_event(e, people.person(person), input);
+    if (o.on_person_event) o.on_person_event(person, e, people.person(person), input);
   };
   // The cell's verdict after a cycle: what the robot is commanded, and what the summary counts.
   auto emit_cell = [&](const CellEvent& c) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "sweepwatch/human/boundary_curves.hpp"
 #include "sweepwatch/scenario/replay.hpp"
@@ -19,6 +20,13 @@ void copy_curves(const CurveSet& from, CurveSet& to) noexcept {
   to.curves.clear();
   for (const Curve& c : from.curves)
     if (c.first + c.count <= points && to.curves.size() < to.curves.capacity()) to.curves.push_back(c);
+}
+
+// A person's time to contact as the cell counts it: none once the person's verdict is no longer
+// its last event's (stale: person_verdict).
+double time_to_contact(const MonitorEvent& last, const PersonVerdict& counted) noexcept {
+  if (counted.verdict != last.verdict || counted.reason != last.reason) return std::numeric_limits<double>::infinity();
+  return last.time_to_contact_s;
 }
 
 }  // namespace
@@ -53,19 +61,38 @@ SnapshotBuilder::SnapshotBuilder(const Scenario& s, const SweptVolume& robot_swe
       robot_sweep_(robot_sweep),
       checker_(s.monitor.grid_spacing_m, s.monitor.collision) {
   checker_.prepare(robot_sweep_);
+  stale_timeout_s_ = s.monitor.stale_timeout_s;
+  if (s.people.max_people > 1) people_.resize(std::min(s.people.max_people, kMaxPeople));
+}
+
+PeopleSet expected_people(const PeopleMonitor& monitor) noexcept {
+  PeopleSet out;
+  for (std::size_t p = 0; p < monitor.max_people() && p < out.size(); ++p) out[p] = monitor.expected(p);
+  return out;
 }
 
 void SnapshotBuilder::reserve(FrameSnapshot& snap) const {
+  reserve_person(snap);
+  snap.robot.reserve(kMaxRobotSegments);
+  snap.people.resize(people_.size());
+  for (FrameSnapshot& person : snap.people) reserve_person(person);
+}
+
+void SnapshotBuilder::reserve_person(FrameSnapshot& snap) {
   const CurveSet layout = make_human_curve_set();
   for (CurveSet* c : {&snap.curves, &snap.predicted_curves, &snap.window_from, &snap.window_to}) {
     c->points.reserve(layout.points.size());
     c->labels.reserve(layout.labels.size());
     c->curves.reserve(layout.curves.size());
   }
-  snap.robot.reserve(kMaxRobotSegments);
 }
 
 void SnapshotBuilder::capture(const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input, FrameSnapshot& out) noexcept {
+  capture_person(e, m, input, out);
+  capture_robot(e.time, m, out);
+}
+
+void SnapshotBuilder::capture_person(const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input, FrameSnapshot& out) noexcept {
   out.sequence = e.sequence;
   out.time = e.time;
   out.has_frame = e.has_frame;
@@ -106,11 +133,13 @@ void SnapshotBuilder::capture(const MonitorEvent& e, const Monitor& m, const Ske
   }
   out.human_sweep.cells.clear();
   out.collision_points.clear();
+}
 
+void SnapshotBuilder::capture_robot(double time, const Monitor& m, FrameSnapshot& out) noexcept {
   out.robot.clear();
   // Where the robot is as the monitor was told (closed loop: behind its plan), else its plan.
   const RobotState* state = m.robot_state();
-  forward_kinematics(robot_, state != nullptr ? state->q : joints_at(schedule_, e.time), pose_);
+  forward_kinematics(robot_, state != nullptr ? state->q : joints_at(schedule_, time), pose_);
   for (std::size_t b = 0; b < kRobotDof; ++b) {
     const auto& path = robot_.link_paths[b];
     for (std::size_t p = 0; p + 1 < path.size() && out.robot.size() < kMaxRobotSegments; ++p)
@@ -119,7 +148,95 @@ void SnapshotBuilder::capture(const MonitorEvent& e, const Monitor& m, const Ske
   }
 }
 
+void SnapshotBuilder::note_person(std::size_t person, const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) noexcept {
+  if (person >= people_.size()) return;
+  PersonSource& source = people_[person];
+  source.monitor = &m;
+  if (input != nullptr) {
+    source.input = *input;
+    source.has_input = true;
+  }
+  cycle_timing_.filter_repair_ms += e.timing.filter_repair_ms;
+  cycle_timing_.curves_ms += e.timing.curves_ms;
+  cycle_timing_.sweep_ms += e.timing.sweep_ms;
+  cycle_timing_.check_ms += e.timing.check_ms;
+  cycle_timing_.total_ms += e.timing.total_ms;
+  cycle_timing_.estimator_ms += e.timing.estimator_ms;
+  cycle_accepted_ = cycle_accepted_ || e.frame_accepted;
+}
+
+void SnapshotBuilder::capture_cell(const CellEvent& cell, PeopleSet expected, FrameSnapshot& out) noexcept {
+  out.cell = cell;
+  out.sequence = cell.sequence;
+  out.time = cell.time;
+  out.has_frame = cell.has_frame;
+  out.accepted = cycle_accepted_;
+  out.verdict = cell.verdict;
+  out.reason = cell.reason;
+  out.speed_scale = cell.speed_scale;
+  out.time_to_contact_s = std::numeric_limits<double>::infinity();
+  out.collision = {};
+  out.timing = cycle_timing_;
+  out.window_begin_s = std::numeric_limits<double>::infinity();
+  out.window_end_s = -std::numeric_limits<double>::infinity();
+  const Monitor* any = nullptr;
+  for (std::size_t p = 0; p < people_.size() && p < out.people.size(); ++p) {
+    FrameSnapshot& person = out.people[p];
+    const PersonSource& source = people_[p];
+    person.shown = expected[p] && source.monitor != nullptr;
+    if (!person.shown) continue;
+    const Monitor& m = *source.monitor;
+    any = &m;
+    capture_person(m.last_event(), m, source.has_input ? &source.input : nullptr, person);
+    // Its verdict as the cell counts it: a person not seen for the stale timeout is no data.
+    const PersonVerdict v = person_verdict(m.last_event(), cell.time, stale_timeout_s_);
+    person.verdict = v.verdict;
+    person.reason = v.reason;
+    person.speed_scale = v.speed_scale;
+    person.time_to_contact_s = time_to_contact(m.last_event(), v);
+    if (static_cast<std::int32_t>(p) == cell.person) out.time_to_contact_s = person.time_to_contact_s;
+    out.window_begin_s = std::min(out.window_begin_s, person.window_begin_s);
+    out.window_end_s = std::max(out.window_end_s, person.window_end_s);
+  }
+  if (any == nullptr) out.window_begin_s = out.window_end_s = cell.time;
+  // The people's own fields are in their entries; the cell's snapshot has none of its own.
+  out.curves.points.clear();
+  out.curves.curves.clear();
+  out.predicted_curves.points.clear();
+  out.predicted_curves.curves.clear();
+  out.sweep_spacing_m = 0.0;
+  out.human_sweep.cells.clear();
+  out.collision_points.clear();
+  out.joints = {};
+  if (any != nullptr) {
+    capture_robot(cell.time, *any, out);  // every person's monitor is told the same robot
+  } else {
+    out.robot.clear();
+  }
+}
+
+HistoryRecord SnapshotBuilder::end_cycle(const CellEvent& cell, std::uint64_t frames_rejected) noexcept {
+  HistoryRecord r;
+  r.sequence = cell.sequence;
+  r.time = cell.time;
+  r.timing = cycle_timing_;
+  r.verdict = cell.verdict;
+  r.reason = cell.reason;
+  r.has_frame = cell.has_frame;
+  r.accepted = cycle_accepted_;
+  r.speed_scale = cell.speed_scale;
+  r.frames_rejected = frames_rejected;
+  if (cell.person >= 0 && static_cast<std::size_t>(cell.person) < people_.size())
+    if (const Monitor* m = people_[static_cast<std::size_t>(cell.person)].monitor; m != nullptr)
+      r.time_to_contact_s = time_to_contact(m->last_event(), person_verdict(m->last_event(), cell.time, stale_timeout_s_));
+  cycle_timing_ = {};
+  cycle_accepted_ = false;
+  return r;
+}
+
 void SnapshotBuilder::complete(FrameSnapshot& snap) const {
+  for (FrameSnapshot& person : snap.people)
+    if (person.shown) complete(person);
   if (snap.sweep_spacing_m <= 0.0) return;  // nothing captured
   SweptVolume human(snap.sweep_spacing_m);
   // The whole window's sweep; a window that does not sweep (the monitor stopped for it) shows none.

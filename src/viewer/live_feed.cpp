@@ -22,37 +22,74 @@ bool LiveFeed::someone_watching() const noexcept {
   return idle < std::chrono::duration<double>(options_.idle_after_s);
 }
 
-void LiveFeed::publish(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input) noexcept {
+void LiveFeed::count_frame(const MonitorEvent& event) noexcept {
   if (event.has_frame) {
     ++frames_;
     if (!event.frame_accepted) ++rejected_;
   }
+}
+
+void LiveFeed::add_history(const HistoryRecord& row) noexcept {
   if (pending_.size() == pending_.capacity()) {
     pending_.erase(pending_.begin());  // the reader is far behind: the oldest row goes
     ++history_dropped_;
   }
-  pending_.push_back(history_record(event, rejected_));
+  pending_.push_back(row);
+}
 
-  // While somebody watches, at the snapshot rate and at every change of verdict; while nobody
-  // does, at changes of verdict only — so that a page that comes late (or whose browser stalled
-  // past idle_after_s) never shows a verdict the monitor has left, even after the run's end.
-  const bool verdict_changed = event.verdict != last_verdict_;
-  const bool due = event.time >= last_snapshot_time_ + options_.snapshot_period_s;
-  if (verdict_changed || (due && someone_watching())) {
-    builder_.capture(event, monitor, input, staging_);
-    staging_.frames = frames_;
-    staging_.frames_rejected = rejected_;
-    last_snapshot_time_ = event.time;
-    last_verdict_ = event.verdict;
-    fresh_ = true;
-  }
+// While somebody watches, at the snapshot rate and at every change of verdict; while nobody
+// does, at changes of verdict only — so that a page that comes late (or whose browser stalled
+// past idle_after_s) never shows a verdict the monitor has left, even after the run's end.
+bool LiveFeed::snapshot_due(double time, Verdict verdict) const noexcept {
+  const bool verdict_changed = verdict != last_verdict_;
+  const bool due = time >= last_snapshot_time_ + options_.snapshot_period_s;
+  return verdict_changed || (due && someone_watching());
+}
 
+void LiveFeed::snapshot_taken(double time, Verdict verdict) noexcept {
+  staging_.frames = frames_;
+  staging_.frames_rejected = rejected_;
+  last_snapshot_time_ = time;
+  last_verdict_ = verdict;
+  fresh_ = true;
+}
+
+void LiveFeed::try_hand_over() noexcept {
   std::unique_lock lock(mutex_, std::try_to_lock);
   if (!lock.owns_lock()) {
     ++skipped_;
     return;
   }
   hand_over();
+}
+
+void LiveFeed::publish(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input) noexcept {
+  count_frame(event);
+  add_history(history_record(event, rejected_));
+  if (snapshot_due(event.time, event.verdict)) {
+    builder_.capture(event, monitor, input, staging_);
+    snapshot_taken(event.time, event.verdict);
+  }
+  try_hand_over();
+}
+
+void LiveFeed::publish_person(std::size_t person, const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input) noexcept {
+  if (!builder_.several_people()) {
+    publish(event, monitor, input);
+    return;
+  }
+  count_frame(event);
+  builder_.note_person(person, event, monitor, input);
+}
+
+void LiveFeed::publish_cell(const CellEvent& cell, PeopleSet expected) noexcept {
+  if (!builder_.several_people()) return;
+  if (snapshot_due(cell.time, cell.verdict)) {
+    builder_.capture_cell(cell, expected, staging_);
+    snapshot_taken(cell.time, cell.verdict);
+  }
+  add_history(builder_.end_cycle(cell, rejected_));
+  try_hand_over();
 }
 
 void LiveFeed::flush() noexcept {

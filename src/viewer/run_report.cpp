@@ -49,6 +49,48 @@ void RunRecorder::record(const MonitorEvent& event, const Monitor& monitor, cons
   last_verdict_ = event.verdict;
 }
 
+void RunRecorder::record_person(std::size_t person, const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input) {
+  if (!builder_.several_people()) {
+    record(event, monitor, input);
+    return;
+  }
+  if (event.has_frame) {
+    ++frames_;
+    if (!event.frame_accepted) ++rejected_;
+  }
+  builder_.note_person(person, event, monitor, input);
+}
+
+namespace {
+
+// Whether a person's verdict, or who is shown, differs between two cell snapshots.
+bool people_changed(const FrameSnapshot& a, const FrameSnapshot& b) {
+  if (a.people.size() != b.people.size()) return true;
+  for (std::size_t p = 0; p < a.people.size(); ++p) {
+    const FrameSnapshot& x = a.people[p];
+    const FrameSnapshot& y = b.people[p];
+    if (x.shown != y.shown || (x.shown && (x.verdict != y.verdict || x.reason != y.reason))) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void RunRecorder::record_cell(const CellEvent& cell, PeopleSet expected) {
+  if (!builder_.several_people()) return;
+  builder_.capture_cell(cell, expected, scratch_);
+  history_.push_back(builder_.end_cycle(cell, rejected_));
+  const bool first = keyframes_.empty();
+  const bool changed = first || cell.verdict != last_verdict_ || people_changed(scratch_, keyframes_.back());
+  if (!changed && (!cell.has_frame || cell.time < last_keyframe_time_ + options_.keyframe_period_s)) return;
+  builder_.complete(scratch_);
+  FrameSnapshot& snap = keyframes_.emplace_back(scratch_);
+  snap.frames = frames_;
+  snap.frames_rejected = rejected_;
+  last_keyframe_time_ = cell.time;
+  last_verdict_ = cell.verdict;
+}
+
 void RunRecorder::write(const std::filesystem::path& html) const {
   const std::string_view page = viewer_page();
   const std::size_t tag = page.find(kScriptTag);

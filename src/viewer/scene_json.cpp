@@ -97,7 +97,10 @@ std::string scene_json(const SceneInfo& s) {
   return j.dump();
 }
 
-std::string snapshot_json(const FrameSnapshot& f, std::uint64_t version, std::uint64_t run_id) {
+namespace {
+
+// What the frame shows of one person (at the top with one person, in "people" with several).
+json person_fields(const FrameSnapshot& f) {
   json joints = json::array();
   for (const JointView& v : f.joints)
     joints.push_back({{"sensed", point(v.sensed)},
@@ -119,28 +122,66 @@ std::string snapshot_json(const FrameSnapshot& f, std::uint64_t version, std::ui
                  {"voxels", f.collision.colliding_voxels},
                  {"points", std::move(pts)}};
   }
+  return {{"t", f.time},
+          {"has_frame", f.has_frame},
+          {"accepted", f.accepted},
+          {"verdict", to_string(f.verdict)},
+          {"speed_scale", f.speed_scale},
+          {"reason", to_string(f.reason)},
+          {"time_to_contact", rounded(f.time_to_contact_s)},
+          {"window", {f.window_begin_s, f.window_end_s}},
+          {"joints", std::move(joints)},
+          {"curves", curves(f.curves)},
+          {"predicted_curves", curves(f.predicted_curves)},
+          {"human_sweep", cloud(f.human_sweep, f.window_begin_s)},
+          {"collision", std::move(collision)},
+          {"timing", timing(f.timing)}};
+}
+
+json robot_segments(const FrameSnapshot& f) {
   json robot = json::array();
   for (const RobotSegment& r : f.robot) robot.push_back({{"a", point(r.a)}, {"b", point(r.b)}, {"link", r.link + 1}});
-  const json j = {{"version", version},
-                  {"run", run_id},
-                  {"seq", f.sequence},
-                  {"t", f.time},
-                  {"has_frame", f.has_frame},
-                  {"accepted", f.accepted},
-                  {"verdict", to_string(f.verdict)},
-                  {"speed_scale", f.speed_scale},
-                  {"reason", to_string(f.reason)},
-                  {"time_to_contact", rounded(f.time_to_contact_s)},
-                  {"window", {f.window_begin_s, f.window_end_s}},
-                  {"joints", std::move(joints)},
-                  {"curves", curves(f.curves)},
-                  {"predicted_curves", curves(f.predicted_curves)},
-                  {"human_sweep", cloud(f.human_sweep, f.window_begin_s)},
-                  {"collision", std::move(collision)},
-                  {"robot", std::move(robot)},
-                  {"timing", timing(f.timing)},
-                  {"frames", f.frames},
-                  {"frames_rejected", f.frames_rejected}};
+  return robot;
+}
+
+json person_or_null(std::int32_t person) { return person < 0 ? json(nullptr) : json(person); }
+
+}  // namespace
+
+std::string snapshot_json(const FrameSnapshot& f, std::uint64_t version, std::uint64_t run_id) {
+  json j;
+  if (f.people.empty()) {
+    j = person_fields(f);
+  } else {
+    json people = json::array();
+    for (std::size_t p = 0; p < f.people.size(); ++p) {
+      if (!f.people[p].shown) continue;
+      json person = person_fields(f.people[p]);
+      person["person"] = p;
+      people.push_back(std::move(person));
+    }
+    j = {{"schema", 2},
+         {"t", f.time},
+         {"has_frame", f.has_frame},
+         {"accepted", f.accepted},
+         {"verdict", to_string(f.verdict)},
+         {"speed_scale", f.speed_scale},
+         {"reason", to_string(f.reason)},
+         {"time_to_contact", rounded(f.time_to_contact_s)},
+         {"window", {f.window_begin_s, f.window_end_s}},
+         {"timing", timing(f.timing)},
+         {"person", person_or_null(f.cell.person)},
+         {"people_expected", f.cell.people},
+         {"overflow", f.cell.overflow},
+         {"unassociable", f.cell.unassociable},
+         {"people", std::move(people)}};
+  }
+  j["version"] = version;
+  j["run"] = run_id;
+  j["seq"] = f.sequence;
+  j["robot"] = robot_segments(f);
+  j["frames"] = f.frames;
+  j["frames_rejected"] = f.frames_rejected;
   return j.dump();
 }
 

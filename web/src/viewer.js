@@ -26,6 +26,11 @@ function viridis(u, out, o) {
   for (let c = 0; c < 3; ++c) out[o + c] = VIRIDIS[i][c] * (1 - f) + VIRIDIS[i + 1][c] * f;
 }
 const VERDICT_COLOUR = { clear: '#1f6f3a', slow: '#b07a12', stop: '#b3261e' };
+// Several people: a colour per person (by the person's index in the events), none of them the
+// red, orange or grey above.
+const PERSON_COLOURS = ['#4fc3f7', '#aed581', '#f48fb1', '#ba68c8', '#4db6ac', '#fff176', '#9fa8da', '#bcaaa4'];
+const personColour = (id) => PERSON_COLOURS[id % PERSON_COLOURS.length];
+const SKELETON_COLOUR = 0xe8eaed;  // one person's skeleton
 
 // ---------------------------------------------------------------- scene
 const view = $('view');
@@ -97,7 +102,7 @@ const layers = {
   collisions: pointsObject('collision-points', 0.045, 1),
   sensed: pointsObject('skeleton-sensed', 0.035, 1),
   repairedJoints: pointsObject('repaired-joints', 0.06, 1),
-  skeleton: linesObject('skeleton', 0xe8eaed),
+  skeleton: linesObject('skeleton', SKELETON_COLOUR),
   curves: linesObject('boundary-curves', 0xf6c177, 0.9),
   predicted: linesObject('predicted-curves', 0xc4a7e7, 0.6),
   robot: new THREE.Group(),
@@ -157,53 +162,126 @@ function applyScene(info) {
   layers.robotNow.material.size = robotCells.cell;
 }
 
+// The commanded speed scale beside the verdict: SLOW 40 % (stop is 0 %, clear 100 %).
+function verdictText(v) { return v.verdict === 'slow' ? `SLOW ${Math.round(100 * v.speed_scale)} %` : v.verdict.toUpperCase(); }
+// The reason, or the predicted contact: when, which body part and which link.
+function verdictDetail(v) {
+  if (!v.collision) return v.reason.replaceAll('_', ' ');
+  const ttc = v.time_to_contact === null ? '?' : v.time_to_contact.toFixed(2);
+  return `contact in ${ttc} s (at ${v.collision.t.toFixed(3)} s): ${v.collision.body_part.replaceAll('_', ' ')} and link ${v.collision.link}` +
+    `, ${v.collision.voxels} voxels`;
+}
+
+// Several people (frames of schema 2): every person in f.people, the cell's verdict at the top.
+// One person: the frame is that person's.
+function framePeople(f) { return f.people || [f]; }
+
+// Several people: each person's verdict in the panel, the cell's decider marked.
+function showPeopleList(f) {
+  const table = $('people');
+  table.replaceChildren();
+  table.style.display = f.people ? '' : 'none';
+  if (!f.people) return;
+  for (const p of f.people) {
+    const row = document.createElement('tr');
+    row.className = `person ${p.verdict}`;
+    row.dataset.person = String(p.person);
+    const swatch = document.createElement('td');
+    swatch.className = 'swatch';
+    swatch.style.background = personColour(p.person);
+    const name = document.createElement('td');
+    name.className = 'name';
+    name.textContent = `person ${p.person}` + (p.person === f.person ? ' (cell)' : '');
+    const verdict = document.createElement('td');
+    verdict.className = `verdict ${p.verdict}`;
+    verdict.textContent = verdictText(p);
+    const detail = document.createElement('td');
+    detail.className = 'detail';
+    detail.textContent = verdictDetail(p);
+    row.append(swatch, name, verdict, detail);
+    table.appendChild(row);
+  }
+}
+
 function applyFrame(f) {
   lastFrame = f;
   const verdict = $('verdict');
-  // The commanded speed scale beside the verdict: SLOW 40 % (stop is 0 %, clear 100 %).
-  verdict.textContent = f.verdict === 'slow' ? `SLOW ${Math.round(100 * f.speed_scale)} %` : f.verdict.toUpperCase();
+  verdict.textContent = verdictText(f);
   verdict.className = f.verdict;
-  let detail = f.reason.replaceAll('_', ' ');
-  if (f.collision) {
-    const ttc = f.time_to_contact === null ? '?' : f.time_to_contact.toFixed(2);
-    detail = `contact in ${ttc} s (at ${f.collision.t.toFixed(3)} s): ${f.collision.body_part.replaceAll('_', ' ')} and link ${f.collision.link}` +
-      `, ${f.collision.voxels} voxels`;
+  if (f.people) {
+    // The cell's verdict is its deciding person's: say whose, and that person's contact.
+    const decider = f.people.find((p) => p.person === f.person);
+    const who = f.person === null ? `${f.people.length} people` : `person ${f.person}`;
+    $('detail').textContent = `${who}: ${decider ? verdictDetail(decider) : f.reason.replaceAll('_', ' ')}`;
+  } else {
+    $('detail').textContent = verdictDetail(f);
   }
-  $('detail').textContent = detail;
+  showPeopleList(f);
   $('now').textContent = `${f.t.toFixed(3)} s`;
   $('frames').textContent = `${f.frames} (${f.frames_rejected})`;
   $('window').textContent = `${f.window[0].toFixed(3)} – ${f.window[1].toFixed(3)} s`;
   $('cycle').textContent = `${f.timing.total.toFixed(3)} ms (sweep ${f.timing.sweep.toFixed(3)}, check ${f.timing.check.toFixed(3)})`;
 
-  // Skeleton: as sensed (grey points), as repaired (lines), repaired joints orange.
-  const sensed = [], sensedCol = [], rep = [], repCol = [], repairedNames = [];
-  for (let j = 0; j < f.joints.length; ++j) {
-    const jv = f.joints[j];
-    if (jv.sensed) { sensed.push(...jv.sensed); sensedCol.push(0.6, 0.62, 0.65); }
-    if (jv.status === 'repaired' && jv.position) {
-      rep.push(...jv.position); repCol.push(1.0, 0.55, 0.1);
-      repairedNames.push(`${sceneInfo.joints[j]}→${jv.mapped_to}`);
+  // Skeleton: as sensed (grey points), as repaired (lines: one person's light grey, several
+  // people's each in its colour, labelled), repaired joints orange.
+  const people = framePeople(f);
+  const several = Boolean(f.people);
+  const sensed = [], sensedCol = [], rep = [], repCol = [], repairedNames = [], bones = [], boneCol = [];
+  const curves = [], predicted = [], sweepPos = [], sweepCol = [], collisionPoints = [];
+  let sweepCell = 0;
+  personDrawn = [];
+  for (const p of people) {
+    const prefix = several ? `${p.person}: ` : '';
+    for (let j = 0; j < p.joints.length; ++j) {
+      const jv = p.joints[j];
+      if (jv.sensed) { sensed.push(...jv.sensed); sensedCol.push(0.6, 0.62, 0.65); }
+      if (jv.status === 'repaired' && jv.position) {
+        rep.push(...jv.position); repCol.push(1.0, 0.55, 0.1);
+        repairedNames.push(`${prefix}${sceneInfo.joints[j]}→${jv.mapped_to}`);
+      }
     }
+    const colour = several ? new THREE.Color(personColour(p.person)) : null;
+    let personBones = 0;
+    for (const [a, b] of sceneInfo.bones) {
+      const pa = p.joints[a].position, pb = p.joints[b].position;
+      if (pa && pb && p.joints[a].status !== 'missing' && p.joints[b].status !== 'missing') {
+        bones.push(...pa, ...pb);
+        if (colour) boneCol.push(colour.r, colour.g, colour.b, colour.r, colour.g, colour.b);
+        ++personBones;
+      }
+    }
+    if (several) personDrawn.push({ person: p.person, bones: personBones, colour: personColour(p.person), anchor: labelAnchor(p.joints) });
+    curves.push(...curveSegments(p.curves));
+    predicted.push(...curveSegments(p.predicted_curves));
+    // Each person's sweep coloured over that person's window.
+    const hs = cellCentres(p.human_sweep);
+    const w0 = p.window[0], span = Math.max(p.window[1] - w0, 1e-6), c = [0, 0, 0];
+    for (let i = 0; i < hs.n; ++i) {
+      sweepPos.push(hs.pos[3 * i], hs.pos[3 * i + 1], hs.pos[3 * i + 2]);
+      viridis((hs.t0[i] - w0) / span, c, 0);
+      sweepCol.push(c[0], c[1], c[2]);
+    }
+    sweepCell = sweepCell || hs.cell;
+    if (p.collision) collisionPoints.push(...p.collision.points);
   }
   setPoints(layers.sensed, sensed, sensedCol);
   setPoints(layers.repairedJoints, rep, repCol);
   $('repaired').textContent = repairedNames.length ? repairedNames.join(', ') : 'none';
-  const bones = [];
-  for (const [a, b] of sceneInfo.bones) {
-    const pa = f.joints[a].position, pb = f.joints[b].position;
-    if (pa && pb && f.joints[a].status !== 'missing' && f.joints[b].status !== 'missing') bones.push(...pa, ...pb);
+  const skeletonMaterial = layers.skeleton.material;
+  if (skeletonMaterial.vertexColors !== several) {
+    skeletonMaterial.vertexColors = several;
+    skeletonMaterial.color.set(several ? 0xffffff : SKELETON_COLOUR);
+    skeletonMaterial.needsUpdate = true;
   }
-  setPoints(layers.skeleton, bones);
-  setPoints(layers.curves, curveSegments(f.curves));
-  setPoints(layers.predicted, curveSegments(f.predicted_curves));
+  setPoints(layers.skeleton, bones, several ? boneCol : null);
+  showPersonLabels();
+  setPoints(layers.curves, curves);
+  setPoints(layers.predicted, predicted);
 
-  // Human sweep coloured over its window; the robot's cells occupied within the window, likewise.
-  const hs = cellCentres(f.human_sweep);
+  // Human sweeps coloured over their windows; the robot's cells occupied within the frame's window, likewise.
   const w0 = f.window[0], w1 = f.window[1], span = Math.max(w1 - w0, 1e-6);
-  const hc = new Float32Array(3 * hs.n);
-  for (let i = 0; i < hs.n; ++i) viridis((hs.t0[i] - w0) / span, hc, 3 * i);
-  setPoints(layers.humanSweep, hs.pos, hc);
-  layers.humanSweep.material.size = hs.cell || 0.02;
+  setPoints(layers.humanSweep, sweepPos, sweepCol);
+  layers.humanSweep.material.size = sweepCell || 0.02;
   if (robotCells) {
     const pos = [], col = [], c = [0, 0, 0];
     for (let i = 0; i < robotCells.n; ++i) {
@@ -214,8 +292,7 @@ function applyFrame(f) {
     }
     setPoints(layers.robotNow, pos, col);
   }
-  const cp = f.collision ? f.collision.points : [];
-  setPoints(layers.collisions, cp, cp.map((_, i) => (i % 3 === 0 ? 1 : 0.05)));
+  setPoints(layers.collisions, collisionPoints, collisionPoints.map((_, i) => (i % 3 === 0 ? 1 : 0.05)));
 
   // Robot at the event's time: a cylinder per link piece.
   const links = layers.robot;
@@ -235,6 +312,46 @@ function applyFrame(f) {
     mesh.position.copy(a).add(b).multiplyScalar(0.5);
     mesh.quaternion.setFromUnitVectors(up, b.clone().sub(a).normalize());
     mesh.name = `link-${seg.link}`;
+  });
+}
+
+// Several people: a label over each person's skeleton, "person N" in the person's colour.
+let personDrawn = [];  // [{ person, bones, colour, anchor: [x, y, z] or null }] of the frame shown
+function labelAnchor(joints) {
+  const order = ['head', 'nose', 'neck'].map((n) => sceneInfo.joints.indexOf(n)).filter((i) => i >= 0);
+  for (const i of order) if (joints[i] && joints[i].position) return joints[i].position;
+  const any = joints.find((j) => j.position);
+  return any ? any.position : null;
+}
+function showPersonLabels() {
+  const box = $('labels');
+  while (box.children.length > personDrawn.length) box.removeChild(box.lastChild);
+  personDrawn.forEach((p, i) => {
+    let label = box.children[i];
+    if (!label) {
+      label = document.createElement('div');
+      label.className = 'person-label';
+      box.appendChild(label);
+    }
+    label.textContent = `person ${p.person}`;
+    label.dataset.person = String(p.person);
+    label.style.color = p.colour;
+    label.style.display = p.anchor ? '' : 'none';
+  });
+  placePersonLabels();
+}
+// Each label just above its person's head, where the camera sees it (after any camera move).
+function placePersonLabels() {
+  const box = $('labels');
+  const w = view.clientWidth, h = view.clientHeight, v = new THREE.Vector3();
+  personDrawn.forEach((p, i) => {
+    const label = box.children[i];
+    if (!label || !p.anchor) return;
+    v.set(p.anchor[0], p.anchor[1], p.anchor[2] + 0.25).project(camera);
+    const visible = v.z < 1;
+    label.style.visibility = visible ? 'visible' : 'hidden';
+    label.style.left = `${((v.x + 1) / 2) * w}px`;
+    label.style.top = `${((1 - v.y) / 2) * h}px`;
   });
 }
 
@@ -310,6 +427,7 @@ function frameLoop() {
   if (renderer && dirty) {
     dirty = false;
     renderer.render(scene, camera);
+    placePersonLabels();
   }
   requestAnimationFrame(frameLoop);
 }
@@ -325,6 +443,7 @@ function summary() {
     speedScale: lastFrame ? lastFrame.speed_scale : null,
     verdictText: document.getElementById('verdict').textContent,
     time: lastFrame ? lastFrame.t : null,
+    seq: lastFrame ? lastFrame.seq : null,
     robotSweepPoints: count(layers.robotSweep),
     robotWindowPoints: count(layers.robotNow),
     humanSweepPoints: count(layers.humanSweep),
@@ -336,6 +455,15 @@ function summary() {
     robotLinks: layers.robot.children.length,
     historyRows: history.t.length,
     verdictColour: lastFrame ? VERDICT_COLOUR[lastFrame.verdict] : null,
+    // Several people: each skeleton drawn (its person, bones, colour, label) and each person's verdict.
+    people: personDrawn.map((p, i) => {
+      const shown = lastFrame.people.find((q) => q.person === p.person);
+      const label = $('labels').children[i];
+      return { person: p.person, bones: p.bones, colour: p.colour, label: label ? label.textContent : null,
+        verdict: shown.verdict, speedScale: shown.speed_scale, reason: shown.reason };
+    }),
+    cellPerson: lastFrame && lastFrame.people ? lastFrame.person : null,
+    peopleRows: Array.from(document.querySelectorAll('#people tr.person')).map((r) => r.textContent),
   };
 }
 
@@ -412,7 +540,7 @@ function reportMode() {
     }, 100);
   });
   // Open at the first stop for a predicted collision, if there is one: that is what a report is read for.
-  const firstStop = keys.findIndex((f) => f.verdict === 'stop' && f.collision);
+  const firstStop = keys.findIndex((f) => f.verdict === 'stop' && framePeople(f).some((p) => p.collision));
   const start = firstStop >= 0 ? firstStop : 0;
   slider.value = String(start);
   show(start);

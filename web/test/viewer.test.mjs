@@ -7,7 +7,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn, execFileSync } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -195,6 +195,89 @@ test('run report of a clear scenario: never a collision point, never a reaction 
   }
   assert.ok(all.some((s) => s.verdict === 'clear'));
   await page.screenshot({ path: path.join(out, 'report-clear.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+// ---------------------------------------------------------------- several people (issue 13)
+const peopleScenario = path.join(scenarios, 'people', 'two-walkers-pass-ur5.yaml');
+
+// The oracle: `sweepwatch run --events` of the same scenario (deterministic: the frames, the
+// closed loop's robot and the verdicts do not depend on the wall clock). Cell events by their
+// seq; each person's events by person and time.
+function peopleEvents() {
+  const file = path.join(out, 'two-walkers.events.jsonl');
+  execFileSync(bin, ['run', peopleScenario, '--events', file], { stdio: 'ignore' });
+  const cells = new Map(), persons = new Map();
+  for (const line of readFileSync(file, 'utf8').split('\n')) {
+    if (!line) continue;
+    const e = JSON.parse(line);
+    if (e.kind === 'cell') cells.set(e.seq, e);
+    else persons.set(`${e.person}@${e.t}`, e);
+  }
+  return { cells, persons };
+}
+const verdictBoxText = (e) => (e.verdict === 'slow' ? `SLOW ${Math.round(100 * e.speed_scale)} %` : e.verdict.toUpperCase());
+
+// Two skeletons drawn with their people's ids, the cell's verdict in the box, each person's listed.
+function assertTwoPeople(s, oracle) {
+  assert.deepEqual(s.people.map((p) => p.person), [0, 1], JSON.stringify(s.people));
+  assert.deepEqual(s.people.map((p) => p.label), ['person 0', 'person 1']);
+  assert.notEqual(s.people[0].colour, s.people[1].colour, 'a colour per person');
+  for (const p of s.people) assert.ok(p.bones >= 12, `person ${p.person}: ${p.bones} bones drawn`);
+  assert.equal(s.skeletonBones, s.people[0].bones + s.people[1].bones);
+  const cell = oracle.cells.get(s.seq);
+  assert.ok(cell, `a cell event with seq ${s.seq}`);
+  assert.equal(s.time, cell.t);
+  assert.equal(s.verdict, cell.verdict, `cell verdict at ${cell.t}`);
+  assert.equal(s.speedScale, cell.speed_scale);
+  assert.equal(s.verdictText, verdictBoxText(cell));
+  assert.equal(s.cellPerson, cell.person);
+  assert.equal(s.peopleRows.length, 2);
+  for (const p of s.people) {
+    const e = oracle.persons.get(`${p.person}@${cell.t}`);
+    assert.ok(e, `person ${p.person} has an event at ${cell.t}`);
+    assert.equal(p.verdict, e.verdict, `person ${p.person} at ${cell.t}`);
+    assert.ok(s.peopleRows[p.person].includes(verdictBoxText(e)), `${s.peopleRows[p.person]} shows ${verdictBoxText(e)}`);
+  }
+}
+
+test('live viewer, two people: two labelled skeletons, the cell verdict in the box, each person listed', { timeout: 90000 }, async () => {
+  const oracle = peopleEvents();
+  const { child, port } = await startLive(peopleScenario);
+  try {
+    const { page, problems } = await openPage(`http://127.0.0.1:${port}/`);
+    let s = await waitForSummary(page, (x) => x.people.length === 2 && x.people.every((p) => p.bones >= 12), 'two skeletons', 30000);
+    assertTwoPeople(s, oracle);
+    const labels = await page.$$eval('#labels .person-label', (els) => els.map((e) => [e.textContent, e.style.visibility]));
+    assert.deepEqual(labels, [['person 0', 'visible'], ['person 1', 'visible']]);
+    await page.screenshot({ path: path.join(out, 'live-two-people.png') });
+    // Later frames too, up to the run's end.
+    const first = s.seq;
+    s = await waitForSummary(page, (x) => x.seq > first + 20 && x.people.length === 2, 'a later frame', 30000);
+    assertTwoPeople(s, oracle);
+    assert.deepEqual(problems, []);
+    await page.close();
+  } finally {
+    child.kill('SIGTERM');
+  }
+});
+
+test('run report, two people: every keyframe draws both, the box shows the cell verdict', { timeout: 90000 }, async () => {
+  const oracle = peopleEvents();
+  const html = path.join(out, 'two-walkers-report.html');
+  execFileSync(bin, ['run', peopleScenario, '--report', html], { stdio: 'ignore' });
+  const { page, problems } = await openPage(pathToFileURL(html).href);
+  const all = await page.evaluate(() => {
+    const seen = [];
+    for (let i = 0; i < window.sweepwatch.keyframes; ++i) seen.push(window.sweepwatch.showKeyframe(i));
+    return seen;
+  });
+  assert.ok(all.length >= 10, `${all.length} keyframes`);
+  for (const s of all) assertTwoPeople(s, oracle);
+  // The plots hold the cell's verdicts: one row per cell event.
+  assert.equal(all[0].historyRows, oracle.cells.size);
+  await page.screenshot({ path: path.join(out, 'report-two-people.png') });
   assert.deepEqual(problems, []);
   await page.close();
 });

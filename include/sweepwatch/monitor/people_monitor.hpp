@@ -67,6 +67,18 @@ struct CellEvent {
   std::uint64_t unassociable = 0;  ///< skeletons without neck or hips, since the start
 };
 
+/// The verdict a person gives the cell (docs/DESIGN.md 6.10).
+struct PersonVerdict {
+  Verdict verdict = Verdict::Stop;
+  VerdictReason reason = VerdictReason::NoData;
+  double speed_scale = 0.0;
+};
+
+/// What a person whose monitor's last event is `last` gives the cell at `time`: that event's
+/// verdict, or stop for `no data` once the person's last accepted frame is older than the stale
+/// timeout (a person not seen this cycle). The most severe of these is the cell's verdict.
+[[nodiscard]] PersonVerdict person_verdict(const MonitorEvent& last, double time, double stale_timeout_s) noexcept;
+
 /// The cell watchdog over several people.
 class PeopleMonitor {
  public:

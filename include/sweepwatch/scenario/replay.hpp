@@ -69,6 +69,8 @@ struct ReplaySummary {
 /// (nullptr for a clock tick). With several people, for each person's event with that person's
 /// monitor.
 using EventCallback = std::function<void(const MonitorEvent&, const Monitor&, const SkeletonFrame* input)>;
+/// The same as EventCallback with the person's index (the events' "person"; 0 with one person).
+using PersonEventCallback = std::function<void(std::size_t person, const MonitorEvent&, const Monitor&, const SkeletonFrame* input)>;
 /// Called after every cycle (a camera frame's skeletons, or a tick) with the cell's verdict: with
 /// one person that person's verdict, with several the most severe (people_monitor.hpp).
 using CellEventCallback = std::function<void(const CellEvent&, const PeopleMonitor&)>;
@@ -89,6 +91,8 @@ struct ReplayOptions {
   std::ostream* timing_csv = nullptr;  ///< per-frame milliseconds per submodule
   /// Called for every event (after it is written), e.g. for progress, a viewer or to save a sweep.
   EventCallback on_event;
+  /// Called for every event (after on_event) with its person's index, e.g. for a viewer of several people.
+  PersonEventCallback on_person_event;
   /// Called for every cell verdict (after its person events), e.g. for an evaluation.
   CellEventCallback on_cell_event;
 };

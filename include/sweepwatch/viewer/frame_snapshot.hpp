@@ -4,6 +4,7 @@
 /// of the monitor's thread so that serving it never touches the monitor.
 
 #include <array>
+#include <bitset>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -14,6 +15,7 @@
 
 #include "sweepwatch/collision/collision_check.hpp"
 #include "sweepwatch/monitor/monitor.hpp"
+#include "sweepwatch/monitor/people_monitor.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/viewer/display_cloud.hpp"
 
@@ -90,9 +92,27 @@ struct FrameSnapshot {
   FrameTiming timing{};
   std::uint64_t frames = 0;           ///< camera frames so far
   std::uint64_t frames_rejected = 0;  ///< of which rejected
+  /// Several people watched (a PeopleMonitor's cell, docs/DESIGN.md 6.7 "Several people"): entry p is person p's
+  /// own snapshot (its verdict, speed scale and reason as the cell counts it: person_verdict),
+  /// shown when that person is expected; the scalars above are then the cell's (verdict, reason,
+  /// speed_scale; time_to_contact the deciding person's; window the span of the shown people's;
+  /// timing the cycle's people's summed), and the per-person fields above stay empty. Empty with
+  /// one person: the fields above are that person's, as they always were.
+  std::vector<FrameSnapshot> people;
+  bool shown = false;  ///< an entry of `people`: the person is expected now
+  CellEvent cell{};    ///< several people: the cell's event the snapshot was taken at
 };
 
-/// One row of the timing and verdict plots (every event, Figs 11–12).
+/// Which people a cell expects now (bit p: person p).
+using PeopleSet = std::bitset<kMaxPeople>;
+
+/// The people `monitor` expects now.
+[[nodiscard]] PeopleSet expected_people(const PeopleMonitor& monitor) noexcept;
+
+/// One row of the timing and verdict plots (every event, Figs 11–12). Several people: one row per
+/// cell event (SnapshotBuilder::end_cycle): the cell's verdict, reason and speed scale, the
+/// deciding person's time to contact, the timing of the cycle's people's events summed, accepted
+/// when any of their frames was.
 struct HistoryRecord {
   std::uint64_t sequence = 0;
   double time = 0.0;
@@ -105,6 +125,7 @@ struct HistoryRecord {
   double speed_scale = 0.0;  ///< the commanded speed scale (MonitorEvent::speed_scale)
   std::uint64_t frames_rejected = 0;  ///< cumulative
 };
+
 
 /// The static scene of a scenario: its settings and the robot's sweep, coarsened.
 SceneInfo make_scene_info(const Scenario& scenario, const SweptVolume& robot_sweep, const SnapshotLimits& limits = {});
@@ -122,17 +143,48 @@ class SnapshotBuilder {
   /// `input` is the frame as the camera delivered it (nullptr for a tick). Counters
   /// (frames, frames_rejected) are the caller's. Allocation-free into a reserved snapshot.
   void capture(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input, FrameSnapshot& out) noexcept;
-  /// Fills human_sweep and collision_points from the captured window. Thread-safe (const;
-  /// allocates its own workspace).
+  /// Fills human_sweep and collision_points from the captured window (with several people, each
+  /// shown person's). Thread-safe (const; allocates its own workspace).
   void complete(FrameSnapshot& snapshot) const;
 
-  /// Sizes a snapshot's buffers to the limits (so that capturing into it allocates nothing).
+  /// Sizes a snapshot's buffers to the limits (so that capturing into it allocates nothing);
+  /// with several people, one entry of FrameSnapshot::people per person.
   void reserve(FrameSnapshot& snapshot) const;
+
+  /// Whether the scenario watches several people (Scenario::people.max_people > 1: the events
+  /// carry a person and a cell's line follows each cycle). Then the calls below apply.
+  [[nodiscard]] bool several_people() const noexcept { return !people_.empty(); }
+  /// Several people, monitor thread: person p's event of this cycle, with its monitor (which the
+  /// event is the last of, and which must outlive the builder's use) and the frame as the camera
+  /// delivered it (nullptr for a tick: the person's last delivered frame stays what is shown).
+  /// A person beyond max_people is ignored. Allocation-free.
+  void note_person(std::size_t person, const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input) noexcept;
+  /// Several people: the cell's snapshot after a cycle: every person in `expected` that was noted
+  /// captured into its entry of out.people (as capture() does for one), the cell's scalars at the
+  /// top, the robot once. Allocation-free into a reserved snapshot.
+  void capture_cell(const CellEvent& cell, PeopleSet expected, FrameSnapshot& out) noexcept;
+  /// Several people: the history row of the cycle that `cell` closes (see HistoryRecord), and the
+  /// start of the next cycle.
+  [[nodiscard]] HistoryRecord end_cycle(const CellEvent& cell, std::uint64_t frames_rejected) noexcept;
 
   [[nodiscard]] const SnapshotLimits& limits() const noexcept { return limits_; }
 
  private:
+  // What a person's snapshot is captured from (several people).
+  struct PersonSource {
+    const Monitor* monitor = nullptr;  // nullptr: not noted yet
+    SkeletonFrame input{};             // the last frame delivered
+    bool has_input = false;
+  };
+  static void reserve_person(FrameSnapshot& snapshot);
+  void capture_person(const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input, FrameSnapshot& out) noexcept;
+  void capture_robot(double time, const Monitor& m, FrameSnapshot& out) noexcept;
+
   SnapshotLimits limits_;
+  double stale_timeout_s_ = 0.0;
+  std::vector<PersonSource> people_;  // max_people entries with several people, else empty
+  FrameTiming cycle_timing_{};        // this cycle's people's, summed
+  bool cycle_accepted_ = false;
   RobotModel robot_;
   TaskSchedule schedule_;
   const SweptVolume& robot_sweep_;

@@ -41,6 +41,16 @@ class LiveFeed {
 
   /// Monitor thread, after every event. Never blocks; allocation-free in steady state.
   void publish(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input) noexcept;
+  /// Several people (SnapshotBuilder::several_people), monitor thread: after each person's event
+  /// of a cycle, that person's index, event, monitor and the frame as delivered (nullptr for a
+  /// tick); with one person the same as publish(). Never blocks; allocation-free in steady state.
+  void publish_person(std::size_t person, const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input) noexcept;
+  /// Several people, monitor thread: once per cycle, after its people's events, the cell's event
+  /// and the people it expects (expected_people of a PeopleMonitor): a history row for the cell,
+  /// and a snapshot of every expected person at the snapshot rate (while watched) and at every
+  /// change of the cell's verdict. With one person nothing (publish() did it all). Never blocks;
+  /// allocation-free in steady state.
+  void publish_cell(const CellEvent& cell, PeopleSet expected) noexcept;
   /// Monitor thread, when the run has ended: hands over what publish() could not (it waits for
   /// the lock), so that the last verdict is what a page shows.
   void flush() noexcept;
@@ -63,6 +73,12 @@ class LiveFeed {
  private:
   using Clock = std::chrono::steady_clock;
   [[nodiscard]] bool someone_watching() const noexcept;
+  // A snapshot is due at `time` with `verdict` (the rate while watched, every change of verdict).
+  [[nodiscard]] bool snapshot_due(double time, Verdict verdict) const noexcept;
+  void count_frame(const MonitorEvent& event) noexcept;
+  void add_history(const HistoryRecord& row) noexcept;
+  void snapshot_taken(double time, Verdict verdict) noexcept;
+  void try_hand_over() noexcept;
   void hand_over() noexcept;  // with mutex_ held
 
   LiveFeedOptions options_;

@@ -24,8 +24,17 @@ class RunRecorder {
  public:
   RunRecorder(const Scenario& scenario, const SweptVolume& robot_sweep, const RunReportOptions& options = {});
 
-  /// After every event of the replay.
+  /// After every event of the replay (one person).
   void record(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input);
+  /// Several people (SnapshotBuilder::several_people): after each person's event, that person's
+  /// index, event, monitor and the frame as delivered (nullptr for a tick); with one person the
+  /// same as record().
+  void record_person(std::size_t person, const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input);
+  /// Several people: after each cycle's people's events, the cell's event and the people it
+  /// expects. A keyframe holds every expected person; it is kept at the keyframe period, at every
+  /// change of the cell's verdict and at every change of a person's verdict (or of who is
+  /// expected). With one person nothing.
+  void record_cell(const CellEvent& cell, PeopleSet expected);
 
   /// Writes the report. Throws std::runtime_error naming the file when it cannot be written.
   void write(const std::filesystem::path& html) const;

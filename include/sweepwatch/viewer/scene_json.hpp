@@ -11,6 +11,13 @@
 namespace sweepwatch::viewer {
 
 std::string scene_json(const SceneInfo& scene);
+/// One frame. One person: that person's fields at the top (the form it always had). Several
+/// people (snapshot.people not empty): "schema": 2, the cell's verdict, speed_scale and reason at
+/// the top with "person" (whose verdict it is, null for nobody's), "people_expected", "overflow"
+/// and "unassociable" of the cell, and "people": one object per shown person with "person" (its
+/// index, as in the events) and the per-person fields of the one-person form (joints, curves,
+/// predicted_curves, human_sweep, collision, verdict, speed_scale, reason, time_to_contact,
+/// window, timing, t, has_frame, accepted); those fields are not at the top then.
 std::string snapshot_json(const FrameSnapshot& snapshot, std::uint64_t version, std::uint64_t run_id);
 std::string history_json(std::span<const HistoryRecord> rows);
 
