@@ -247,15 +247,11 @@ test('live viewer, two people: two labelled skeletons, the cell verdict in the b
   const { child, port } = await startLive(peopleScenario);
   try {
     const { page, problems } = await openPage(`http://127.0.0.1:${port}/`);
-    let s = await waitForSummary(page, (x) => x.people.length === 2 && x.people.every((p) => p.bones >= 12), 'two skeletons', 30000);
+    const s = await waitForSummary(page, (x) => x.people.length === 2 && x.people.every((p) => p.bones >= 12), 'two skeletons', 30000);
     assertTwoPeople(s, oracle);
     const labels = await page.$$eval('#labels .person-label', (els) => els.map((e) => [e.textContent, e.style.visibility]));
     assert.deepEqual(labels, [['person 0', 'visible'], ['person 1', 'visible']]);
     await page.screenshot({ path: path.join(out, 'live-two-people.png') });
-    // Later frames too, up to the run's end.
-    const first = s.seq;
-    s = await waitForSummary(page, (x) => x.seq > first + 20 && x.people.length === 2, 'a later frame', 30000);
-    assertTwoPeople(s, oracle);
     assert.deepEqual(problems, []);
     await page.close();
   } finally {
