@@ -99,6 +99,19 @@ std::string scene_json(const SceneInfo& s) {
 
 namespace {
 
+// The frame's verdict and its context: one person's, or (several people) the cell's.
+json verdict_fields(const FrameSnapshot& f) {
+  return {{"t", f.time},
+          {"has_frame", f.has_frame},
+          {"accepted", f.accepted},
+          {"verdict", to_string(f.verdict)},
+          {"speed_scale", f.speed_scale},
+          {"reason", to_string(f.reason)},
+          {"time_to_contact", rounded(f.time_to_contact_s)},
+          {"window", {f.window_begin_s, f.window_end_s}},
+          {"timing", timing(f.timing)}};
+}
+
 // What the frame shows of one person (at the top with one person, in "people" with several).
 json person_fields(const FrameSnapshot& f) {
   json joints = json::array();
@@ -122,20 +135,13 @@ json person_fields(const FrameSnapshot& f) {
                  {"voxels", f.collision.colliding_voxels},
                  {"points", std::move(pts)}};
   }
-  return {{"t", f.time},
-          {"has_frame", f.has_frame},
-          {"accepted", f.accepted},
-          {"verdict", to_string(f.verdict)},
-          {"speed_scale", f.speed_scale},
-          {"reason", to_string(f.reason)},
-          {"time_to_contact", rounded(f.time_to_contact_s)},
-          {"window", {f.window_begin_s, f.window_end_s}},
-          {"joints", std::move(joints)},
-          {"curves", curves(f.curves)},
-          {"predicted_curves", curves(f.predicted_curves)},
-          {"human_sweep", cloud(f.human_sweep, f.window_begin_s)},
-          {"collision", std::move(collision)},
-          {"timing", timing(f.timing)}};
+  json out = verdict_fields(f);
+  out["joints"] = std::move(joints);
+  out["curves"] = curves(f.curves);
+  out["predicted_curves"] = curves(f.predicted_curves);
+  out["human_sweep"] = cloud(f.human_sweep, f.window_begin_s);
+  out["collision"] = std::move(collision);
+  return out;
 }
 
 json robot_segments(const FrameSnapshot& f) {
@@ -160,21 +166,13 @@ std::string snapshot_json(const FrameSnapshot& f, std::uint64_t version, std::ui
       person["person"] = p;
       people.push_back(std::move(person));
     }
-    j = {{"schema", 2},
-         {"t", f.time},
-         {"has_frame", f.has_frame},
-         {"accepted", f.accepted},
-         {"verdict", to_string(f.verdict)},
-         {"speed_scale", f.speed_scale},
-         {"reason", to_string(f.reason)},
-         {"time_to_contact", rounded(f.time_to_contact_s)},
-         {"window", {f.window_begin_s, f.window_end_s}},
-         {"timing", timing(f.timing)},
-         {"person", person_or_null(f.cell.person)},
-         {"people_expected", f.cell.people},
-         {"overflow", f.cell.overflow},
-         {"unassociable", f.cell.unassociable},
-         {"people", std::move(people)}};
+    j = verdict_fields(f);  // the cell's
+    j["schema"] = 2;
+    j["person"] = person_or_null(f.cell.person);
+    j["people_expected"] = f.cell.people;
+    j["overflow"] = f.cell.overflow;
+    j["unassociable"] = f.cell.unassociable;
+    j["people"] = std::move(people);
   }
   j["version"] = version;
   j["run"] = run_id;

@@ -92,12 +92,12 @@ struct FrameSnapshot {
   FrameTiming timing{};
   std::uint64_t frames = 0;           ///< camera frames so far
   std::uint64_t frames_rejected = 0;  ///< of which rejected
-  /// Several people watched (a PeopleMonitor's cell, docs/DESIGN.md 6.7 "Several people"): entry p is person p's
-  /// own snapshot (its verdict, speed scale and reason as the cell counts it: person_verdict),
-  /// shown when that person is expected; the scalars above are then the cell's (verdict, reason,
-  /// speed_scale; time_to_contact the deciding person's; window the span of the shown people's;
-  /// timing the cycle's people's summed), and the per-person fields above stay empty. Empty with
-  /// one person: the fields above are that person's, as they always were.
+  /// Several people watched (a PeopleMonitor's cell, docs/DESIGN.md 6.7, "Several people"):
+  /// entry p is person p's own snapshot (its verdict, speed scale and reason as the cell counts
+  /// it: person_verdict), shown when that person is expected; the scalars above are then the
+  /// cell's (verdict, reason, speed_scale; time_to_contact the deciding person's; window the span
+  /// of the shown people's; timing the cycle's people's summed), and the per-person fields above
+  /// stay empty. Empty with one person: the fields above are that person's, as they always were.
   std::vector<FrameSnapshot> people;
   bool shown = false;  ///< an entry of `people`: the person is expected now
   CellEvent cell{};    ///< several people: the cell's event the snapshot was taken at
