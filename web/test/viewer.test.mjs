@@ -201,54 +201,72 @@ test('run report of a clear scenario: never a collision point, never a reaction 
 
 // ---------------------------------------------------------------- several people (issue 13)
 const peopleScenario = path.join(scenarios, 'people', 'two-walkers-pass-ur5.yaml');
+// One walks past while the other touches the still robot: their verdicts differ.
+const touchScenario = path.join(scenarios, 'people', 'passer-by-and-toucher-ur5.yaml');
 
 // The oracle: `sweepwatch run --events` of the same scenario (deterministic: the frames, the
-// closed loop's robot and the verdicts do not depend on the wall clock). Cell events by their
-// seq; each person's events by person and time.
-function peopleEvents() {
-  const file = path.join(out, 'two-walkers.events.jsonl');
-  execFileSync(bin, ['run', peopleScenario, '--events', file], { stdio: 'ignore' });
-  const cells = new Map(), persons = new Map();
+// closed loop's robot and the verdicts do not depend on the wall clock). Each cell event by its
+// seq, with every person's last event before it.
+function cellEvents(scenario, name) {
+  const file = path.join(out, `${name}.events.jsonl`);
+  execFileSync(bin, ['run', scenario, '--events', file], { stdio: 'ignore' });
+  const cells = new Map(), last = {};
   for (const line of readFileSync(file, 'utf8').split('\n')) {
     if (!line) continue;
     const e = JSON.parse(line);
-    if (e.kind === 'cell') cells.set(e.seq, e);
-    else persons.set(`${e.person}@${e.t}`, e);
+    if (e.kind === 'cell') cells.set(e.seq, { cell: e, persons: { ...last } });
+    else last[e.person] = e;
   }
-  return { cells, persons };
+  return cells;
 }
 const verdictBoxText = (e) => (e.verdict === 'slow' ? `SLOW ${Math.round(100 * e.speed_scale)} %` : e.verdict.toUpperCase());
 
-// Two skeletons drawn with their people's ids, the cell's verdict in the box, each person's listed.
-function assertTwoPeople(s, oracle) {
-  assert.deepEqual(s.people.map((p) => p.person), [0, 1], JSON.stringify(s.people));
-  assert.deepEqual(s.people.map((p) => p.label), ['person 0', 'person 1']);
-  assert.notEqual(s.people[0].colour, s.people[1].colour, 'a colour per person');
-  for (const p of s.people) assert.ok(p.bones >= 12, `person ${p.person}: ${p.bones} bones drawn`);
-  assert.equal(s.skeletonBones, s.people[0].bones + s.people[1].bones);
-  const cell = oracle.cells.get(s.seq);
-  assert.ok(cell, `a cell event with seq ${s.seq}`);
+// Every expected person's skeleton drawn and labelled with its id, a colour each, the cell's
+// verdict in the box, each person's in its row (for a person seen within the last 0.1 s: one
+// unseen longer may already count as no data).
+function assertPeopleShown(s, oracle) {
+  const entry = oracle.get(s.seq);
+  assert.ok(entry, `a cell event with seq ${s.seq}`);
+  const { cell, persons } = entry;
   assert.equal(s.time, cell.t);
+  assert.equal(s.people.length, cell.people, `people drawn at ${cell.t}: ${JSON.stringify(s.people)}`);
+  assert.equal(new Set(s.people.map((p) => p.colour)).size, s.people.length, 'a colour per person');
+  for (const p of s.people) {
+    assert.ok(p.person in persons, `person ${p.person} shown at ${cell.t} has had events`);
+    assert.equal(p.label, `person ${p.person}`);
+    assert.ok(p.bones >= 12, `person ${p.person}: ${p.bones} bones drawn`);
+  }
+  assert.equal(s.skeletonBones, s.people.reduce((n, p) => n + p.bones, 0));
   assert.equal(s.verdict, cell.verdict, `cell verdict at ${cell.t}`);
   assert.equal(s.speedScale, cell.speed_scale);
   assert.equal(s.verdictText, verdictBoxText(cell));
   assert.equal(s.cellPerson, cell.person);
-  assert.equal(s.peopleRows.length, 2);
-  for (const p of s.people) {
-    const e = oracle.persons.get(`${p.person}@${cell.t}`);
-    assert.ok(e, `person ${p.person} has an event at ${cell.t}`);
+  assert.equal(s.peopleRows.length, s.people.length);
+  s.people.forEach((p, i) => {
+    const e = persons[p.person];
+    if (cell.t - e.t > 0.1) return;
     assert.equal(p.verdict, e.verdict, `person ${p.person} at ${cell.t}`);
-    assert.ok(s.peopleRows[p.person].includes(verdictBoxText(e)), `${s.peopleRows[p.person]} shows ${verdictBoxText(e)}`);
-  }
+    assert.ok(s.peopleRows[i].includes(verdictBoxText(e)), `${s.peopleRows[i]} shows ${verdictBoxText(e)}`);
+  });
+}
+
+// A report's keyframes, each shown and summarised.
+async function everyKeyframe(page) {
+  return page.evaluate(() => {
+    const seen = [];
+    for (let i = 0; i < window.sweepwatch.keyframes; ++i) seen.push(window.sweepwatch.showKeyframe(i));
+    return seen;
+  });
 }
 
 test('live viewer, two people: two labelled skeletons, the cell verdict in the box, each person listed', { timeout: 90000 }, async () => {
-  const oracle = peopleEvents();
+  const oracle = cellEvents(peopleScenario, 'two-walkers');
   const { child, port } = await startLive(peopleScenario);
   try {
     const { page, problems } = await openPage(`http://127.0.0.1:${port}/`);
     const s = await waitForSummary(page, (x) => x.people.length === 2 && x.people.every((p) => p.bones >= 12), 'two skeletons', 30000);
-    assertTwoPeople(s, oracle);
+    assert.deepEqual(s.people.map((p) => p.person), [0, 1]);
+    assertPeopleShown(s, oracle);
     const labels = await page.$$eval('#labels .person-label', (els) => els.map((e) => [e.textContent, e.style.visibility]));
     assert.deepEqual(labels, [['person 0', 'visible'], ['person 1', 'visible']]);
     await page.screenshot({ path: path.join(out, 'live-two-people.png') });
@@ -260,20 +278,42 @@ test('live viewer, two people: two labelled skeletons, the cell verdict in the b
 });
 
 test('run report, two people: every keyframe draws both, the box shows the cell verdict', { timeout: 90000 }, async () => {
-  const oracle = peopleEvents();
+  const oracle = cellEvents(peopleScenario, 'two-walkers');
   const html = path.join(out, 'two-walkers-report.html');
   execFileSync(bin, ['run', peopleScenario, '--report', html], { stdio: 'ignore' });
   const { page, problems } = await openPage(pathToFileURL(html).href);
-  const all = await page.evaluate(() => {
-    const seen = [];
-    for (let i = 0; i < window.sweepwatch.keyframes; ++i) seen.push(window.sweepwatch.showKeyframe(i));
-    return seen;
-  });
+  const all = await everyKeyframe(page);
   assert.ok(all.length >= 10, `${all.length} keyframes`);
-  for (const s of all) assertTwoPeople(s, oracle);
+  for (const s of all) {
+    assert.deepEqual(s.people.map((p) => p.person), [0, 1]);
+    assertPeopleShown(s, oracle);
+  }
   // The plots hold the cell's verdicts: one row per cell event.
-  assert.equal(all[0].historyRows, oracle.cells.size);
+  assert.equal(all[0].historyRows, oracle.size);
   await page.screenshot({ path: path.join(out, 'report-two-people.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('run report, one person touches while the other walks past: the box shows the cell, not the last person', { timeout: 120000 }, async () => {
+  const oracle = cellEvents(touchScenario, 'passer-by-and-toucher');
+  const html = path.join(out, 'passer-by-and-toucher-report.html');
+  execFileSync(bin, ['run', touchScenario, '--report', html], { stdio: 'ignore' });
+  const { page, problems } = await openPage(pathToFileURL(html).href);
+  const all = await everyKeyframe(page);
+  let differing = 0;
+  for (const s of all) {
+    assertPeopleShown(s, oracle);
+    // Where the two people's verdicts differ, the box shows the cell's: the more severe.
+    if (s.people.length === 2 && s.people[0].verdict !== s.people[1].verdict) {
+      ++differing;
+      assert.ok(s.people.some((p) => p.verdict !== s.verdict), `t = ${s.time}`);
+    }
+  }
+  assert.ok(differing > 0, 'keyframes where the two people disagree');
+  assert.ok(all.some((s) => s.people.length === 1), 'the passer-by, gone beyond leave_distance, is no longer drawn');
+  assert.ok(all.some((s) => s.verdict === 'stop' && s.collisionPoints > 0), 'the toucher\'s predicted contact, in red');
+  await page.screenshot({ path: path.join(out, 'report-passer-by-and-toucher.png') });
   assert.deepEqual(problems, []);
   await page.close();
 });
