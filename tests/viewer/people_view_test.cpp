@@ -161,6 +161,45 @@ TEST_F(PeopleViewTest, FeedSnapshotHoldsEveryPersonWithThePoseTheMonitorWasGiven
   EXPECT_EQ(predicted, (std::set<std::int32_t>{0, 1}));  // constant velocity: each person's prediction is drawn
 }
 
+// Where the people's verdicts differ, the frame's verdict is the cell's and each person's is its own.
+TEST(PeopleView, WhereThePeopleDisagreeTheFrameHoldsTheCellsVerdictAndEachPersonsOwn) {
+  const test::SweptScenario swept(std::filesystem::path(SWEEPWATCH_SOURCE_DIR) / "scenarios" / "people" /
+                                  "passer-by-and-toucher-ur5.yaml");
+  LiveFeedOptions fo;
+  fo.snapshot_period_s = 0.0;
+  fo.idle_after_s = 1e9;
+  LiveFeed feed(swept.scenario, swept.robot, fo);
+  FrameSnapshot snap;
+  feed.latest(0, snap);
+  std::uint64_t version = 0;
+  std::size_t disagreeing = 0, checked = 0;
+  ReplayOptions o;
+  o.on_person_event = [&](std::size_t p, const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
+    feed.publish_person(p, e, m, input);
+  };
+  o.on_cell_event = [&](const CellEvent& c, const PeopleMonitor& people) {
+    feed.publish_cell(c, expected_people(people));
+    // The oracle: each expected person's monitor's last event, when it is of this cycle or the
+    // one before (fresh: its verdict is what the person gives the cell).
+    std::map<std::size_t, Verdict> verdicts;
+    for (std::size_t p = 0; p < people.max_people(); ++p)
+      if (people.expected(p) && c.time - people.person(p).last_event().time < 0.1) verdicts[p] = people.person(p).last_event().verdict;
+    if (verdicts.size() != 2 || verdicts.begin()->second == verdicts.rbegin()->second) return;
+    if (disagreeing++ % 8 != 0) return;  // a sample
+    const std::uint64_t v = feed.latest(version, snap);
+    ASSERT_NE(v, 0U);
+    version = v;
+    const json j = json::parse(snapshot_json(snap, v, feed.scene().run_id));
+    EXPECT_EQ(j["verdict"], to_string(c.verdict)) << c.time;
+    EXPECT_EQ(j["person"], c.person) << c.time;
+    ASSERT_EQ(j["people"].size(), 2U) << c.time;
+    for (const json& person : j["people"]) EXPECT_EQ(person["verdict"], to_string(verdicts.at(person["person"].get<std::size_t>()))) << c.time;
+    ++checked;
+  };
+  replay(swept.scenario, swept.robot, o);
+  EXPECT_GT(checked, 3U);
+}
+
 // The report's data (window.SWEEPWATCH_REPORT) as JSON.
 json report_data(const std::string& html) {
   const std::string start = "window.SWEEPWATCH_REPORT = ";
