@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -161,28 +162,58 @@ int watch(const Args& a) {
 
   // Every verdict published is the cell's; the events file holds what `run` writes for each cycle
   // (with several people every person's event and the cell's line), and watch's own stops.
+  // watch's own stop with several people: a cell line, nobody's.
+  const auto own_cell_line = [&](const MonitorEvent& e) {
+    CellEvent c = w.cell_event();
+    c.time = e.time;
+    c.sequence = e.sequence;
+    c.has_frame = false;
+    c.verdict = e.verdict;
+    c.reason = e.reason;
+    c.speed_scale = e.speed_scale;
+    c.person = Association::kNone;
+    return c;
+  };
   const auto record = [&](const MonitorEvent& e) {
     if (!events.is_open()) return;
     if (w.from_the_monitor(e)) {
       write_cycle_events(events, w.people(), w.cell_event());
     } else if (w.people().max_people() == 1) {
       events << format_event(e) << '\n';
-    } else {  // several people: watch's own stop as a cell line, nobody's
-      CellEvent c = w.cell_event();
-      c.time = e.time;
-      c.sequence = e.sequence;
-      c.has_frame = false;
-      c.verdict = e.verdict;
-      c.reason = e.reason;
-      c.speed_scale = e.speed_scale;
-      c.person = Association::kNone;
-      events << format_cell_event(c) << '\n';
+    } else {
+      events << format_cell_event(own_cell_line(e)) << '\n';
     }
+  };
+  // The viewer gets what `run` gives it: each person's event of the cycle (with the skeleton that
+  // person was given, on a frame), then the cell's verdict.
+  const auto show = [&](const MonitorEvent& e) {
+    const PeopleMonitor& people = w.people();
+    if (people.max_people() == 1) {
+      view->publish(0, e, w.monitor(), e.has_frame ? &w.last_frame() : nullptr);
+      return;
+    }
+    if (!w.from_the_monitor(e)) {
+      view->publish_cell(own_cell_line(e), people);
+      return;
+    }
+    if (people.last_event().has_frame) {
+      const std::span<const SkeletonFrame> frames = w.judged_frames();
+      const std::span<const Association> associated = people.associations();
+      for (std::size_t i = 0; i < frames.size() && i < associated.size(); ++i) {
+        if (associated[i].person == Association::kNone) continue;
+        const auto p = static_cast<std::size_t>(associated[i].person);
+        view->publish(p, people.person(p).last_event(), people.person(p), &frames[i]);
+      }
+    } else {
+      for (std::size_t p = 0; p < people.max_people(); ++p)
+        if (people.expected(p)) view->publish(p, people.person(p).last_event(), people.person(p), nullptr);
+    }
+    view->publish_cell(w.cell_event(), people);
   };
   const auto publish = [&](const MonitorEvent& e) {
     for (const auto& output : transport.outputs) (void)output->publish(e);  // a lost verdict is repeated by the next heartbeat
     record(e);
-    if (view) view->publish(e, w.monitor(), e.has_frame ? &w.last_frame() : nullptr);
+    if (view) show(e);
   };
   InboundMessage message;
   // One message (or none within `timeout_s`) through the watch; false when none came.

@@ -195,6 +195,7 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
   // One person's event, handed on (written with the cycle's, emit_cell).
   auto emit_person = [&](const MonitorEvent& e, std::size_t person, const SkeletonFrame* input) {
     if (o.on_event) o.on_event(e, people.person(person), input);
+    if (o.on_person_event) o.on_person_event(person, e, people.person(person), input);
   };
   // The cell's verdict after a cycle: the cycle's events written, what the robot is commanded,
   // and what the summary counts.
