@@ -232,6 +232,7 @@ Scenario cell_as_scenario(const Cell& cell) {
   s.robot_margin_m = cell.robot_margin_m;
   s.schedule = cell.schedule;
   s.monitor = cell.monitor;
+  s.people = cell.people;  // the viewer draws as many people as watch tells apart
   s.t_begin = 0.0;
   s.t_end = cell.schedule_end_s;
   return s;

@@ -28,14 +28,11 @@ using namespace live_test;
 
 constexpr double kJsonRounding_m = 1e-4;  // the viewer's JSON rounds positions to 0.1 mm
 
-// The bundled cell with a `viewer` section, its data paths made absolute (the copy lives elsewhere).
-std::filesystem::path cell_with_viewer(const std::filesystem::path& dir, const std::string& viewer) {
-  std::string text = read_text(kCell);
-  const std::string data = "../../data/";
-  for (std::size_t at = text.find(data); at != std::string::npos; at = text.find(data, at))
-    text.replace(at, data.size(), (kRepo / "data").string() + "/");
+// A bundled cell with a `viewer` section, its data paths made absolute (the copy lives elsewhere).
+std::filesystem::path cell_with_viewer(const std::filesystem::path& dir, const std::string& viewer,
+                                       const std::filesystem::path& bundled = kCell) {
   const std::filesystem::path cell = dir / "viewer.cell.yaml";
-  std::ofstream(cell) << text << viewer;
+  std::ofstream(cell) << with_absolute_data_paths(read_text(bundled), "../../data/") << viewer;
   return cell;
 }
 
@@ -71,10 +68,10 @@ TEST(WatchViewer, TheViewerShowsTheFramesAndVerdictsWatchPublished) {
   const std::filesystem::path cell_file = cell_with_viewer(dir.path(), "viewer: {port: 8765, threads: 8}\n");
   const Cell cell = load_cell(cell_file);
   const Scenario played = load_scenario(kCollision);
-  Program listen({"listen", "--from", udp(17521)}, dir / "listen.out", dir / "listen.err");
+  Program listen({"listen", "--from", udp(17581)}, dir / "listen.out", dir / "listen.err");
   ASSERT_TRUE(listen.wait_for("listening on"));
   // The cell names the viewer; the command line moves it to a free port.
-  Program watch({"watch", cell_file.string(), "--input", udp(17520), "--output", udp(17521), "--events", (dir / "watch.events").string(),
+  Program watch({"watch", cell_file.string(), "--input", udp(17580), "--output", udp(17581), "--events", (dir / "watch.events").string(),
                  "--viewer-port", "0"},
                 dir / "watch.out", dir / "watch.err");
   ASSERT_TRUE(watch.wait_for("watching")) << read_text(dir / "watch.err");
@@ -101,7 +98,7 @@ TEST(WatchViewer, TheViewerShowsTheFramesAndVerdictsWatchPublished) {
   std::atomic<bool> played_out{false};
   int play_status = -1;
   std::thread player([&] {
-    Program play({"play", kCollision.string(), "--to", udp(17520)}, dir / "play.out", dir / "play.err");
+    Program play({"play", kCollision.string(), "--to", udp(17580)}, dir / "play.out", dir / "play.err");
     play_status = play.wait();
     played_out = true;
   });
@@ -200,6 +197,98 @@ TEST(WatchViewer, TheViewerShowsTheFramesAndVerdictsWatchPublished) {
   EXPECT_FALSE(last["has_frame"].get<bool>());
   EXPECT_EQ(last["verdict"], "stop");
   EXPECT_EQ(last["reason"], "no data");
+}
+
+// Several people (issue 13): the two walkers' cell with a viewer, the walkers played. Every
+// snapshot of a frame shows the cell's verdict of a cell line watch wrote, and each person seen on
+// that frame with the skeleton of a frame play sent at that time (the scenario's deliveries: one
+// per walker), two people apart.
+TEST(WatchViewer, SeveralPeopleAreShownEachWithASkeletonPlaySentAndTheCellsVerdict) {
+  test::TempDir dir;
+  const std::filesystem::path cell_file = cell_with_viewer(dir.path(), "viewer: {port: 0, threads: 8}\n", kTwoWalkersCell);
+  const Scenario played = load_scenario(kTwoWalkers);
+  ASSERT_FALSE(played.camera_deliveries.empty());
+  Program watch({"watch", cell_file.string(), "--input", udp(17590), "--output", udp(17591), "--events", (dir / "watch.events").string()},
+                dir / "watch.out", dir / "watch.err");
+  ASSERT_TRUE(watch.wait_for("watching")) << read_text(dir / "watch.err");
+  const int port = viewer_port(read_text(dir / "watch.err"));
+  ASSERT_GT(port, 0) << read_text(dir / "watch.err");
+  httplib::Client client("127.0.0.1", port);
+  client.set_read_timeout(5, 0);
+  const auto scene_answer = client.Get("/api/scene");
+  ASSERT_TRUE(scene_answer && scene_answer->status == 200);
+  const std::string run = std::to_string(Json::parse(scene_answer->body)["run"].get<std::uint64_t>());
+  std::vector<Json> snapshots;
+  std::uint64_t version = 0;
+  std::atomic<bool> played_out{false};
+  int play_status = -1;
+  std::thread player([&] {
+    Program play({"play", kTwoWalkers.string(), "--to", udp(17590)}, dir / "play.out", dir / "play.err");
+    play_status = play.wait();
+    played_out = true;
+  });
+  for (int i = 0; i < static_cast<int>(kProcessLimit_s * 40) && !played_out; ++i) {  // bounded: 25 ms apart
+    const auto r = client.Get("/api/frame?after=" + std::to_string(version) + "&run=" + run);
+    if (r && r->status == 200) {
+      snapshots.push_back(Json::parse(r->body));
+      version = snapshots.back()["version"].get<std::uint64_t>();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  player.join();
+  ASSERT_EQ(play_status, 0) << read_text(dir / "play.err");
+  watch.signal(SIGTERM);
+  ASSERT_EQ(watch.wait(), 0) << read_text(dir / "watch.err");
+
+  std::map<std::pair<std::uint64_t, double>, const Json*> cell_lines;
+  const std::vector<Json> published = read_events(dir / "watch.events");
+  for (const Json& e : published)
+    if (e["kind"] == "cell") cell_lines[{e["seq"].get<std::uint64_t>(), e["t"].get<double>()}] = &e;
+  ASSERT_FALSE(cell_lines.empty());
+  std::size_t frames_shown = 0, two_seen = 0;
+  for (const Json& s : snapshots) {
+    if (!s["has_frame"].get<bool>()) continue;
+    ASSERT_EQ(s["schema"], 2) << s.dump().substr(0, 200);
+    const auto line = cell_lines.find({s["seq"].get<std::uint64_t>(), s["t"].get<double>()});
+    ASSERT_NE(line, cell_lines.end()) << "the viewer showed seq " << s["seq"] << " at " << s["t"] << ", a cell line watch never wrote";
+    EXPECT_EQ(s["verdict"], (*line->second)["verdict"]);
+    EXPECT_EQ(s["reason"], (*line->second)["reason"]);
+    EXPECT_EQ(s["speed_scale"].get<double>(), (*line->second)["speed_scale"].get<double>());
+    ++frames_shown;
+    const double t = s["t"].get<double>();
+    std::vector<const SkeletonFrame*> sent;  // the frames play sent captured at t: one per walker
+    for (const CameraDelivery& d : played.camera_deliveries)
+      if (std::abs(d.frame.timestamp - t) < 1e-6) sent.push_back(&d.frame);
+    ASSERT_FALSE(sent.empty()) << "no played frame at " << t;
+    std::vector<const SkeletonFrame*> matched;
+    for (const Json& person : s["people"]) {
+      if (std::abs(person["t"].get<double>() - t) > 1e-6) continue;  // not seen on this frame: its last one is shown
+      const SkeletonFrame* same = nullptr;
+      for (const SkeletonFrame* f : sent) {
+        bool all = true;
+        for (Joint j : kAllJoints) {
+          const Json& sensed = person["joints"][index(j)]["sensed"];
+          all = all && ((*f)[j].missing() ? sensed.is_null()
+                                          : !sensed.is_null() && (point_of(sensed) - (*f)[j].position).cwiseAbs().maxCoeff() <= kJsonRounding_m);
+        }
+        if (all) same = f;
+      }
+      ASSERT_NE(same, nullptr) << "person " << person["person"] << " at " << t << " shows no skeleton play sent then";
+      matched.push_back(same);
+    }
+    if (matched.size() == 2) {
+      EXPECT_NE(matched[0], matched[1]) << "two people shown with one skeleton at " << t;
+      ++two_seen;
+    }
+  }
+  ::testing::Test::RecordProperty("snapshots_of_frames", std::to_string(frames_shown));
+  ::testing::Test::RecordProperty("snapshots_with_both_walkers", std::to_string(two_seen));
+  // The page gets few frames of two people: the feed captures one every 0.1 s while watched, but a
+  // read completes the snapshot (every person's sweep) on the reader's thread, and reads came about
+  // a second apart (polling /api/frame every 25 ms during `run --realtime --viewer` of the two
+  // walkers: 5 versions in 5 s); the walk lasts 2.6 s.
+  EXPECT_GE(frames_shown, 1U);
+  EXPECT_GE(two_seen, 1U);
 }
 
 }  // namespace

@@ -99,8 +99,8 @@ struct Cell {
 /// malformed (and for errors in the files it refers to).
 Cell load_cell(const std::filesystem::path& path);
 
-/// The cell as a scenario without people: its name, robot, margin, schedule (time 0 to
-/// schedule_end_s) and monitor settings, at the fastest camera's rate. What the robot's sweep and
+/// The cell as a scenario without people's sources: its name, robot, margin, schedule (time 0 to
+/// schedule_end_s), monitor and people settings, at the fastest camera's rate. What the robot's sweep and
 /// the viewer's scene are made from, as a replayed scenario's.
 Scenario cell_as_scenario(const Cell& cell);
 
