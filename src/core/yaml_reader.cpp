@@ -111,6 +111,13 @@ double YamlReader::number_in(const YAML::Node& parent, const std::string& key, c
   return v;
 }
 
+double YamlReader::whole_number_in(const YAML::Node& parent, const std::string& key, const std::string& path, double fallback,
+                                   const ValueRange& range) const {
+  const double v = number_in(parent, key, path, fallback, range);
+  if (v != std::floor(v)) throw InputError(file_, line(parent[key]), path, "expected a whole number");
+  return v;
+}
+
 double YamlReader::positive(const YAML::Node& n, const std::string& path) const {
   const double v = number(n, path);
   if (!(v > 0.0)) throw InputError(file_, line(n), path, "must be > 0");

@@ -64,6 +64,9 @@ class YamlReader {
   /// [0, 0.3] m"), `fallback` when the key is absent (not checked: the caller's default).
   [[nodiscard]] double number_in(const YAML::Node& parent, const std::string& key, const std::string& path, double fallback,
                                  const ValueRange& range) const;
+  /// number_in, and a whole number ("expected a whole number").
+  [[nodiscard]] double whole_number_in(const YAML::Node& parent, const std::string& key, const std::string& path, double fallback,
+                                       const ValueRange& range) const;
   /// A list of exactly `count` finite numbers ("expected a list of N numbers"; an element's field
   /// is "PATH[i]").
   [[nodiscard]] std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::size_t count) const;

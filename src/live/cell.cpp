@@ -33,15 +33,6 @@ std::uint32_t ipv4(const Yaml& y, const YAML::Node& n, const std::string& path) 
   return address;
 }
 
-// parent[key] as a whole number inside `range`, `fallback` when the key is absent.
-int whole_number_in(const Yaml& y, const YAML::Node& parent, const char* key, const std::string& path, int fallback, const ValueRange& range) {
-  const YAML::Node n = parent[key];
-  if (!n) return fallback;
-  const int v = y.as<int>(n, path, "a whole number");
-  if (!range.contains(v)) throw InputError(y.file(), Yaml::line(n), path, range.describe());
-  return v;
-}
-
 // `viewer:` — the options of `run --viewer` under the same ranges; the address 127.0.0.1 unless
 // the file names another (an IPv4 address, as the sockets').
 viewer::ViewerOptions viewer_section(const Yaml& y, const YAML::Node& node) {
@@ -51,13 +42,13 @@ viewer::ViewerOptions viewer_section(const Yaml& y, const YAML::Node& node) {
     (void)ipv4(y, n["host"], "viewer.host");
     v.host = n["host"].Scalar();
   }
-  v.port = whole_number_in(y, n, "port", "viewer.port", v.port, viewer::kViewerPortRange);
+  v.port = static_cast<int>(y.whole_number_in(n, "port", "viewer.port", v.port, viewer::kViewerPortRange));
   v.read_timeout_s = y.number_in(n, "read_timeout", "viewer.read_timeout", v.read_timeout_s, viewer::kViewerTimeoutRange);
   v.write_timeout_s = y.number_in(n, "write_timeout", "viewer.write_timeout", v.write_timeout_s, viewer::kViewerTimeoutRange);
   v.idle_timeout_s = y.number_in(n, "idle_timeout", "viewer.idle_timeout", v.idle_timeout_s, viewer::kViewerTimeoutRange);
-  v.max_connections_per_client = whole_number_in(y, n, "max_per_client", "viewer.max_per_client", v.max_connections_per_client,
-                                                 viewer::kViewerConnectionsPerClientRange);
-  v.threads = whole_number_in(y, n, "threads", "viewer.threads", v.threads, viewer::kViewerThreadsRange);
+  v.max_connections_per_client = static_cast<int>(y.whole_number_in(n, "max_per_client", "viewer.max_per_client",
+                                                                    v.max_connections_per_client, viewer::kViewerConnectionsPerClientRange));
+  v.threads = static_cast<int>(y.whole_number_in(n, "threads", "viewer.threads", v.threads, viewer::kViewerThreadsRange));
   return v;
 }
 

@@ -217,11 +217,8 @@ void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings
 void read_people_section(const Yaml& y, const YAML::Node& root, PeopleSettings& people) {
   const YAML::Node mon = y.section(root["monitor"], "monitor");
   if (!mon) return;
-  if (mon["max_people"]) {
-    const double n = y.number_in(mon, "max_people", "monitor.max_people", 1.0, kMaxPeopleRange);
-    if (n != std::floor(n)) throw InputError(y.file(), Yaml::line(mon["max_people"]), "monitor.max_people", "expected a whole number");
-    people.max_people = static_cast<std::size_t>(n);
-  }
+  people.max_people = static_cast<std::size_t>(
+      y.whole_number_in(mon, "max_people", "monitor.max_people", static_cast<double>(people.max_people), kMaxPeopleRange));
   people.leave_distance_m = y.number_in(mon, "leave_distance", "monitor.leave_distance", people.leave_distance_m, kLeaveDistanceRange);
 }
 
