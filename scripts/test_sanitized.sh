@@ -15,8 +15,10 @@
 set -euo pipefail
 root_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 scope=full
+fuzz_seconds=20  # each bounded fuzz run (label fuzz); CI's are shorter: ROBUSTNESS.md, "Fuzzing"
 if [[ "${1:-}" == "--ci" ]]; then
   scope=ci
+  fuzz_seconds=6
   shift
 fi
 build_dir="${1:-${root_dir}/build-sanitize}"
@@ -29,7 +31,7 @@ cmake -S "${root_dir}" -B "${build_dir}" \
   -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
   -DSWEEPWATCH_SANITIZE=address,undefined \
-  -DSWEEPWATCH_BUILD_FUZZERS=ON \
+  -DSWEEPWATCH_BUILD_FUZZERS=ON -DSWEEPWATCH_FUZZ_SECONDS="${fuzz_seconds}" \
   -DSWEEPWATCH_BUILD_PYTHON=OFF \
   -DSWEEPWATCH_BUILD_BENCHMARKS=OFF
 if [[ "${scope}" == "ci" ]]; then

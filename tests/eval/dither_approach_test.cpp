@@ -16,6 +16,7 @@
 #include "sweepwatch/io/bvh.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
+#include "sanitized_scale.hpp"
 #include "test_support.hpp"
 
 namespace sweepwatch {
@@ -58,7 +59,7 @@ TEST(DitherApproach, AnApproachFromFartherOutStartsFartherOut) {
   two.prediction = PredictionMode::Estimator;
   constexpr double kFrom = 0.60;
   const double hand = HumanCapsuleRadii{}.hand;
-  const auto results = dither_test(base, standing, 2, {}, two, kFrom);
+  const auto results = dither_test(base, standing, test::scaled(2, 1), {}, two, kFrom);  // runs per location
   double farthest = 0.0;
   for (const DitherResult& r : results) {
     if (r.point == DitherPoint::Link2) continue;  // the link's middle need not lie inside a capsule

@@ -66,7 +66,7 @@ TEST(CheckDrivenSweep, TheBroadPhaseRefusesOnlyBoxesTheRobotCannotMeet) {
     const Eigen::Vector3d centre = 0.5 * (rlo + rhi).cast<double>() * kGrid;
     std::uniform_real_distribution<double> offset(-0.6, 0.6), size(0.0, 0.25), when(-1.0, 7.0), span(0.0, 0.6);
     int refused = 0, kept_near = 0, trials = 0;
-    for (; trials < 400; ++trials) {
+    for (const int n = test::scaled(400, 100); trials < n; ++trials) {
       const Eigen::Vector3d lo = centre + Eigen::Vector3d(offset(rng), offset(rng), offset(rng));
       SpaceTimeBox b{lo, lo + Eigen::Vector3d(size(rng), size(rng), size(rng)), when(rng), 0.0};
       b.t_end = b.t_begin + span(rng);
