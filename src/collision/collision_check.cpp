@@ -58,7 +58,14 @@ CollisionChecker::CollisionChecker(double spacing_m, const CollisionOptions& opt
 void CollisionChecker::prepare(const SweptVolume& robot) {
   prepared_ = nullptr;
   mask_.clear();
-  if (robot.empty() || std::abs(robot.spacing() - spacing_) > 1e-12) return;
+  if (std::abs(robot.spacing() - spacing_) > 1e-12) return;
+  if (robot.empty()) {  // nothing to meet: an empty mask refuses every box and stay
+    mask_origin_ = mask_size_ = Eigen::Vector3i::Zero();
+    slabs_.clear();
+    slab_count_ = 0;
+    prepared_ = &robot;
+    return;
+  }
   Eigen::Vector3i lo = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
   Eigen::Vector3i hi = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
   robot.for_each_voxel([&](VoxelKey k, std::uint32_t) {

@@ -291,5 +291,19 @@ TEST(CheckDrivenSweep, WithoutAPreparedRobotEverythingIsKept) {
   EXPECT_TRUE(checker.keep({Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0.0, 1.0}));
 }
 
+TEST(CheckDrivenSweep, AnEmptyRobotSweepHasNothingToMeet) {
+  const SweptVolume empty(kGrid, 0.1);
+  CollisionChecker checker(kGrid, {0.05, 0.05});
+  checker.prepare(empty);
+  EXPECT_FALSE(checker.keep({Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0.0, 1.0}));
+  EXPECT_FALSE(checker.keep_stay(Eigen::Vector3i::Zero(), 0.0, 1.0));
+  EXPECT_FALSE(checker.robot_ever_near(Eigen::Vector3i::Zero()));
+  EXPECT_FALSE(checker.robot_within(Eigen::Vector3d::Zero(), 1.0));
+  // Prepared for another spacing, it cannot judge, and keeps everything.
+  const SweptVolume other(2 * kGrid, 0.1);
+  checker.prepare(other);
+  EXPECT_TRUE(checker.keep({Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0.0, 1.0}));
+}
+
 }  // namespace
 }  // namespace sweepwatch

@@ -53,7 +53,8 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
   /// reject most human voxels with bit tests instead of hash lookups: the robot's whole schedule
   /// fills much of the cell, its next half second does not. `robot` must outlive the checker and
   /// not change; a check against another volume ignores the masks. The slabs are skipped when
-  /// they would take more than kMaxSlabBytes.
+  /// they would take more than kMaxSlabBytes. An empty `robot` (of this spacing) has nothing to
+  /// meet: every box and stay is refused, so a monitor over it sweeps nothing.
   void prepare(const SweptVolume& robot);
 
   static constexpr double kSlabDuration_s = 0.05;
@@ -72,7 +73,7 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
   /// The broad phase (docs/DESIGN.md 6.3): false only when no voxel of the box, grown by one
   /// voxel, has a voxel of the prepared robot sweep within the safety margin at a time within
   /// the time tolerance of [t_begin, t_end] — judged on the time slabs' blocks (coarse in space
-  /// and time, so never falsely false). True when prepare() was not called or found no robot.
+  /// and time, so never falsely false). True when prepare() was not called.
   [[nodiscard]] bool keep(const SpaceTimeBox& box) const noexcept override;
   /// The narrow phase (docs/DESIGN.md 6.3): false only when no voxel of the prepared robot sweep
   /// lies within the safety margin of `voxel` at a time within the time tolerance of [t_begin,
