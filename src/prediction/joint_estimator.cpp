@@ -10,24 +10,32 @@ namespace sweepwatch {
 namespace {
 
 using Row = Eigen::RowVector3d;  // a measurement or an innovation: one value per axis
-using Gain = Eigen::Vector3d;    // over position, velocity, acceleration
 
 constexpr bool is_trunk(Joint j) noexcept { return j == Joint::Neck || j == Joint::RHip || j == Joint::LHip; }
 
 bool positive(double v) noexcept { return v > 0.0 && std::isfinite(v); }
 
+// The model's order per axis: N = 2 derivatives (position, velocity) for constant velocity, 3 (and
+// acceleration) for constant acceleration. State and Covariance always hold three; constant
+// velocity's acceleration row (and P's row and column) is exactly zero and stays so, so its
+// arithmetic runs on the top N rows and the top-left N×N block only: the same numbers (the terms
+// left out are products with those zeros) at 2×2 instead of 3×3 cost.
+template <int N>
+using Square = Eigen::Matrix<double, N, N>;
+template <int N>
+using Derivatives = Eigen::Matrix<double, N, 1>;  // a gain: over position, velocity (, acceleration)
+
+constexpr int order(MotionModel m) noexcept { return m == MotionModel::ConstantAcceleration ? 3 : 2; }
+
 // Transition F(τ) of the discretized model (Bar-Shalom, Li, Kirubarajan 2001, §6.2.2 eq. for the
-// CWNA model, §6.2.3 for the Wiener process acceleration model). Constant velocity leaves the
-// acceleration row zero, so that one 3×3 form serves both models: its acceleration stays 0 with
-// variance 0.
-Eigen::Matrix3d transition(MotionModel m, double tau) noexcept {
-  Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+// CWNA model, §6.2.3 for the Wiener process acceleration model).
+template <int N>
+Square<N> transition(double tau) noexcept {
+  Square<N> F = Square<N>::Identity();
   F(0, 1) = tau;
-  if (m == MotionModel::ConstantAcceleration) {
+  if constexpr (N == 3) {
     F(0, 2) = 0.5 * tau * tau;
     F(1, 2) = tau;
-  } else {
-    F(2, 2) = 0.0;
   }
   return F;
 }
@@ -35,21 +43,65 @@ Eigen::Matrix3d transition(MotionModel m, double tau) noexcept {
 // Process noise Q(τ) of the same models, for spectral density q (ibid.):
 //   CWNA:  q [τ³/3 τ²/2; τ²/2 τ]
 //   CWPA:  q [τ⁵/20 τ⁴/8 τ³/6; τ⁴/8 τ³/3 τ²/2; τ³/6 τ²/2 τ]
-Eigen::Matrix3d process_noise(MotionModel m, double q, double tau) noexcept {
+template <int N>
+Square<N> process_noise(double q, double tau) noexcept {
   const double t = std::abs(tau);
   const double t2 = t * t;
   const double t3 = t2 * t;
-  Eigen::Matrix3d Q = Eigen::Matrix3d::Zero();
-  if (m == MotionModel::ConstantAcceleration) {
+  Square<N> Q;
+  if constexpr (N == 3) {
     Q << t3 * t2 / 20.0, t2 * t2 / 8.0, t3 / 6.0,  //
         t2 * t2 / 8.0, t3 / 3.0, t2 / 2.0,         //
         t3 / 6.0, t2 / 2.0, t;
   } else {
-    Q(0, 0) = t3 / 3.0;
-    Q(0, 1) = Q(1, 0) = t2 / 2.0;
-    Q(1, 1) = t;
+    Q << t3 / 3.0, t2 / 2.0,  //
+        t2 / 2.0, t;
   }
   return q * Q;
+}
+
+// Prediction over τ (Thrun et al. 2005, Table 3.1, lines 2–3): x ← F x, P ← F P Fᵀ + Q. x may be
+// x0 and P may be P0 (Eigen evaluates a product into a temporary before assigning it).
+template <int N>
+void time_update(const JointEstimator::State& x0, const JointEstimator::Covariance& P0, double q, double tau,
+                 JointEstimator::State& x, JointEstimator::Covariance& P) noexcept {
+  const Square<N> F = transition<N>(tau);
+  x.template topRows<N>() = F * x0.template topRows<N>();
+  P.template topLeftCorner<N, N>() = F * P0.template topLeftCorner<N, N>() * F.transpose() + process_noise<N>(q, tau);
+  if constexpr (N == 2) {  // constant velocity: no acceleration, with variance 0
+    x.row(2).setZero();
+    P.row(2).setZero();
+    P.col(2).setZero();
+  }
+}
+
+// Update by a position measurement z of variance r per axis (Thrun et al. 2005, Table 3.1, lines
+// 4–6), the three axes at once since they share P: ν = z − H x (given), S = H P Hᵀ + r (given),
+// K = P Hᵀ / S, x ← x + K ν, P ← (I − K H) P (I − K H)ᵀ + K r Kᵀ (Joseph form: stays symmetric
+// positive semi-definite). H = [1 0 (0)]: the measurement sees the position.
+template <int N>
+void measurement_update(const Row& nu, double S, double r, JointEstimator::State& x, JointEstimator::Covariance& P) noexcept {
+  const Derivatives<N> K = P.template topLeftCorner<N, N>().col(0) / S;
+  x.template topRows<N>() += K * nu;
+  const Square<N> I_KH = Square<N>::Identity() - K * Derivatives<N>::Unit(0).transpose();
+  P.template topLeftCorner<N, N>() = I_KH * P.template topLeftCorner<N, N>() * I_KH.transpose() + (K * r) * K.transpose();
+}
+
+void time_update(MotionModel m, const JointEstimator::State& x0, const JointEstimator::Covariance& P0, double q, double tau,
+                 JointEstimator::State& x, JointEstimator::Covariance& P) noexcept {
+  if (order(m) == 2) {
+    time_update<2>(x0, P0, q, tau, x, P);
+  } else {
+    time_update<3>(x0, P0, q, tau, x, P);
+  }
+}
+
+void measurement_update(MotionModel m, const Row& nu, double S, double r, JointEstimator::State& x, JointEstimator::Covariance& P) noexcept {
+  if (order(m) == 2) {
+    measurement_update<2>(nu, S, r, x, P);
+  } else {
+    measurement_update<3>(nu, S, r, x, P);
+  }
 }
 
 // Displacement of a state over s under its own model: v·s + a·s²/2 (a = 0 for constant velocity).
@@ -124,10 +176,7 @@ double JointEstimator::measurement_variance(Joint j, const JointState& s, std::u
 void JointEstimator::propagate(const JointFilter& f, Joint j, double t, State& x, Covariance& P) const noexcept {
   // Prediction (Thrun et al. 2005, Table 3.1, lines 2–3): x ← F x, P ← F P Fᵀ + Q. Backwards in
   // time (t before the joint's time) Q(|τ|) is still added: the answer is never surer than it is.
-  const double tau = t - f.time;
-  const Eigen::Matrix3d F = transition(settings_.model, tau);
-  x = F * f.x;
-  P = F * f.P * F.transpose() + process_noise(settings_.model, settings_.process_noise.of(j), tau);
+  time_update(settings_.model, f.x, f.P, settings_.process_noise.of(j), t - f.time, x, P);
 }
 
 bool JointEstimator::lost(const JointFilter& f, double t, double position_variance) const noexcept {
@@ -196,30 +245,19 @@ JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const E
   Covariance P;
   propagate(f, j, t, x, P);
   if (lost(f, t, P(0, 0))) return start_tentative();  // coasted past the bound
-  // Update (Thrun et al. 2005, Table 3.1, lines 4–6), the three axes at once since they share P:
-  //   ν = z − H x,  S = H P Hᵀ + R,  K = P Hᵀ / S,  x ← x + K ν,
-  //   P ← (I − K H) P (I − K H)ᵀ + K R Kᵀ   (Joseph form: stays symmetric positive semi-definite).
-  const Gain H_row = Gain(1.0, 0.0, 0.0);  // H as a column: the measurement sees the position
-  const Row nu = z.transpose() - H_row.transpose() * x;
-  const double S = H_row.dot(P * H_row) + r;
+  // Update (Thrun et al. 2005, Table 3.1, lines 4–6; measurement_update above).
+  const Row nu = z.transpose() - x.row(0);
+  const double S = P(0, 0) + r;
   // Validation gate: the normalized innovation squared νᵀ S⁻¹ ν, χ² with 3 degrees of freedom. A
   // gated measurement leaves the joint as it was.
   if (nu.squaredNorm() / S > s.gate_chi2) return rejected(Outcome::Gated);
-  const Gain K = P * H_row / S;
-  x += K * nu;
-  const Eigen::Matrix3d I_KH = Eigen::Matrix3d::Identity() - K * H_row.transpose();
-  f.P = I_KH * P * I_KH.transpose() + (K * r) * K.transpose();
+  measurement_update(s.model, nu, S, r, x, P);
+  f.P = P;
   // The prediction filter takes the same measurement, by the same equations with its own q.
-  const double q_slow = s.prediction_process_noise.of(j);
-  const Eigen::Matrix3d F = transition(s.model, t - f.time);
-  f.slow_x = F * f.slow_x;
-  f.slow_P = F * f.slow_P * F.transpose() + process_noise(s.model, q_slow, t - f.time);
-  const Row nu_slow = z.transpose() - H_row.transpose() * f.slow_x;
-  const double S_slow = H_row.dot(f.slow_P * H_row) + r;
-  const Gain K_slow = f.slow_P * H_row / S_slow;
-  f.slow_x += K_slow * nu_slow;
-  const Eigen::Matrix3d I_KH_slow = Eigen::Matrix3d::Identity() - K_slow * H_row.transpose();
-  f.slow_P = I_KH_slow * f.slow_P * I_KH_slow.transpose() + (K_slow * r) * K_slow.transpose();
+  time_update(s.model, f.slow_x, f.slow_P, s.prediction_process_noise.of(j), t - f.time, f.slow_x, f.slow_P);
+  const Row nu_slow = z.transpose() - f.slow_x.row(0);
+  const double S_slow = f.slow_P(0, 0) + r;
+  measurement_update(s.model, nu_slow, S_slow, r, f.slow_x, f.slow_P);
   f.x = x;
   f.time = t;
   // Manoeuvre detection: the prediction filter's averaged NIS past its χ² bound (settings).
@@ -385,11 +423,12 @@ void JointEstimator::predict(double t, const PredictionSettings& prediction, Pos
     // The prediction filter, whose velocity moves the joint, at t and then over the shift: its
     // position variance (F(s) P_t Fᵀ(s) + Q(s))₀₀, P_t = F(τ) P Fᵀ(τ) + Q(τ), τ = t − time.
     const double q_slow = settings_.prediction_process_noise.of(j);
-    const Eigen::Matrix3d F_t = transition(settings_.model, t - f.time);
-    slow[index(j)] = F_t * f.slow_x;
-    const Covariance P_t = F_t * f.slow_P * F_t.transpose() + process_noise(settings_.model, q_slow, t - f.time);
-    const Eigen::Matrix3d F = transition(settings_.model, shift);
-    shifted_variance[index(j)] = (F * P_t * F.transpose() + process_noise(settings_.model, q_slow, shift))(0, 0);
+    Covariance P_t;
+    time_update(settings_.model, f.slow_x, f.slow_P, q_slow, t - f.time, slow[index(j)], P_t);
+    State slow_ahead;  // its variance only: the displacement is predict()'s rule below
+    Covariance P_shifted;
+    time_update(settings_.model, slow[index(j)], P_t, q_slow, shift, slow_ahead, P_shifted);
+    shifted_variance[index(j)] = P_shifted(0, 0);
   }
   // The body's motion: the mean of the trunk joints the filter has.
   Eigen::Vector3d body_shift = Eigen::Vector3d::Zero();
