@@ -57,7 +57,8 @@ sweepwatch_test(test_robot
 sweepwatch_test(test_prediction
   prediction/constant_velocity_predictor_test.cpp
   prediction/hidden_joint_carry_test.cpp
-  prediction/joint_estimator_test.cpp)
+  prediction/joint_estimator_test.cpp
+  prediction/joint_estimator_reference_test.cpp)
 sweepwatch_test(test_monitor
   monitor/monitor_test.cpp
   monitor/reaction_test.cpp
