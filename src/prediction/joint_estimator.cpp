@@ -61,17 +61,31 @@ Square<N> process_noise(double q, double tau) noexcept {
 }
 
 // Prediction over τ (Thrun et al. 2005, Table 3.1, lines 2–3): x ← F x, P ← F P Fᵀ + Q. x may be
-// x0 and P may be P0 (Eigen evaluates a product into a temporary before assigning it).
+// x0 and P may be P0.
 template <int N>
 void time_update(const JointEstimator::State& x0, const JointEstimator::Covariance& P0, double q, double tau,
                  JointEstimator::State& x, JointEstimator::Covariance& P) noexcept {
-  const Square<N> F = transition<N>(tau);
-  x.template topRows<N>() = F * x0.template topRows<N>();
-  P.template topLeftCorner<N, N>() = F * P0.template topLeftCorner<N, N>() * F.transpose() + process_noise<N>(q, tau);
-  if constexpr (N == 2) {  // constant velocity: no acceleration, with variance 0
+  const Square<N> Q = process_noise<N>(q, tau);
+  if constexpr (N == 2) {
+    // F = [1 τ; 0 1] written out: each entry the sum of the same two products as the matrix
+    // products give (their other terms are products with F's exact zeros and ones), so the same
+    // numbers; P's third row and column (acceleration) zero.
+    x.row(0) = x0.row(0) + tau * x0.row(1);
+    x.row(1) = x0.row(1);
     x.row(2).setZero();
-    P.row(2).setZero();
-    P.col(2).setZero();
+    const double FP00 = P0(0, 0) + tau * P0(1, 0);
+    const double FP01 = P0(0, 1) + tau * P0(1, 1);
+    const double FP10 = P0(1, 0);
+    const double FP11 = P0(1, 1);
+    P.setZero();
+    P(0, 0) = (FP00 + FP01 * tau) + Q(0, 0);
+    P(0, 1) = FP01 + Q(0, 1);
+    P(1, 0) = (FP10 + FP11 * tau) + Q(1, 0);
+    P(1, 1) = FP11 + Q(1, 1);
+  } else {
+    const Square<N> F = transition<N>(tau);
+    x = F * x0;  // Eigen evaluates a product into a temporary before assigning it: x may be x0
+    P = F * P0 * F.transpose() + Q;
   }
 }
 
@@ -81,10 +95,29 @@ void time_update(const JointEstimator::State& x0, const JointEstimator::Covarian
 // positive semi-definite). H = [1 0 (0)]: the measurement sees the position.
 template <int N>
 void measurement_update(const Row& nu, double S, double r, JointEstimator::State& x, JointEstimator::Covariance& P) noexcept {
-  const Derivatives<N> K = P.template topLeftCorner<N, N>().col(0) / S;
-  x.template topRows<N>() += K * nu;
-  const Square<N> I_KH = Square<N>::Identity() - K * Derivatives<N>::Unit(0).transpose();
-  P.template topLeftCorner<N, N>() = I_KH * P.template topLeftCorner<N, N>() * I_KH.transpose() + (K * r) * K.transpose();
+  if constexpr (N == 2) {
+    // I − K H = [1 − K₀ 0; −K₁ 1] written out, as time_update<2>: the same numbers.
+    const double K0 = P(0, 0) / S;
+    const double K1 = P(1, 0) / S;
+    x.row(0) += K0 * nu;
+    x.row(1) += K1 * nu;
+    const double A00 = 1.0 - K0;
+    const double B00 = A00 * P(0, 0);
+    const double B01 = A00 * P(0, 1);
+    const double B10 = P(1, 0) - K1 * P(0, 0);
+    const double B11 = P(1, 1) - K1 * P(0, 1);
+    const double rK0 = K0 * r;
+    const double rK1 = K1 * r;
+    P(0, 0) = B00 * A00 + rK0 * K0;
+    P(0, 1) = (B01 - B00 * K1) + rK0 * K1;
+    P(1, 0) = B10 * A00 + rK1 * K0;
+    P(1, 1) = (B11 - B10 * K1) + rK1 * K1;
+  } else {
+    const Derivatives<N> K = P.col(0) / S;
+    x += K * nu;
+    const Square<N> I_KH = Square<N>::Identity() - K * Derivatives<N>::Unit(0).transpose();
+    P = I_KH * P * I_KH.transpose() + (K * r) * K.transpose();
+  }
 }
 
 void time_update(MotionModel m, const JointEstimator::State& x0, const JointEstimator::Covariance& P0, double q, double tau,
@@ -273,7 +306,9 @@ JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const E
 
 JointEstimator::KeptMeasurement& JointEstimator::kept(Joint j, std::size_t k) noexcept {
   const std::size_t slots = settings_.history_per_joint + std::size_t{1};
-  return history_[index(j) * slots + (histories_[index(j)].first + k) % slots];
+  std::size_t slot = histories_[index(j)].first + k;  // first < slots and k < slots
+  if (slot >= slots) slot -= slots;
+  return history_[index(j) * slots + slot];
 }
 
 JointEstimator::Outcome JointEstimator::take(Joint j, const Eigen::Vector3d& z, double r, double t) noexcept {
@@ -312,7 +347,11 @@ JointEstimator::Outcome JointEstimator::take(Joint j, const Eigen::Vector3d& z, 
   ++h.size;
   if (k + 1 == h.size) {  // in time order: the usual case
     const Outcome outcome = measure(now, j, z, r, t);
-    kept(j, h.size) = KeptMeasurement{t, z, r, now};
+    KeptMeasurement& m = kept(j, h.size);
+    m.time = t;
+    m.z = z;
+    m.r = r;
+    m.after = now;
     return outcome;
   }
   for (std::size_t i = h.size; i > k + 1; --i) kept(j, i) = kept(j, i - 1);
