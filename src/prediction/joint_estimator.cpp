@@ -17,9 +17,10 @@ bool positive(double v) noexcept { return v > 0.0 && std::isfinite(v); }
 
 // The model's order per axis: N = 2 derivatives (position, velocity) for constant velocity, 3 (and
 // acceleration) for constant acceleration. State and Covariance always hold three; constant
-// velocity's acceleration row (and P's row and column) is exactly zero and stays so, so its
-// arithmetic runs on the top N rows and the top-left N×N block only: the same numbers (the terms
-// left out are products with those zeros) at 2×2 instead of 3×3 cost.
+// velocity's acceleration row (and P's row and column) is exactly zero and stays so, so its filter
+// needs only the top two rows and the top-left 2×2 block, written out entry by entry in
+// time_update<2> and measurement_update<2>: the same numbers as the 3×3 products (the terms left
+// out are products with those zeros) at a fraction of their cost (docs/DESIGN.md 6.9, "Cost").
 template <int N>
 using Square = Eigen::Matrix<double, N, N>;
 template <int N>
