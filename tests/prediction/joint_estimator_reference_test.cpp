@@ -184,6 +184,8 @@ class FullMatrixEstimator {
   explicit FullMatrixEstimator(const EstimatorSettings& s) : s_(s) {
     for (Joint j : kAllJoints) joints_.emplace_back(s_, j);
   }
+  FullMatrixEstimator(const FullMatrixEstimator&) = delete;  // the joints refer to s_
+  FullMatrixEstimator& operator=(const FullMatrixEstimator&) = delete;
   void update(const SkeletonFrame& f) {
     for (Joint j : kAllJoints) {
       const JointState& m = f[j];
