@@ -2,15 +2,19 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 
 #include "sweepwatch/human/boundary_curves.hpp"
 #include "sweepwatch/scenario/replay.hpp"
+#include "sweepwatch/sweep/sweep.hpp"
 
 namespace sweepwatch::viewer {
 namespace {
 
 constexpr std::size_t kMaxRobotSegments = 32;
+// The largest window box complete() indexes densely (8 bytes a cell): the monitor's own bound.
+constexpr double kMaxDenseCells = 1 << 22;
 
 // Copies `from` into `to` within to's capacity (a layout never grows past the human curve set's).
 void copy_curves(const CurveSet& from, CurveSet& to) noexcept {
@@ -234,22 +238,40 @@ HistoryRecord SnapshotBuilder::end_cycle(const CellEvent& cell, std::uint64_t fr
   return r;
 }
 
-void SnapshotBuilder::complete(FrameSnapshot& snap) const {
+CompletionWorkspace::CompletionWorkspace(double grid_spacing_m, const SnapshotLimits& limits)
+    : human_(grid_spacing_m), decimator_(limits.max_sweep_cells) {
+  colliding_.reserve(limits.max_collision_points);
+}
+
+void SnapshotBuilder::complete(FrameSnapshot& snap, CompletionWorkspace& w) const {
   for (FrameSnapshot& person : snap.people)
-    if (person.shown) complete(person);
+    if (person.shown) complete(person, w);
+  snap.human_sweep.cells.clear();
+  snap.collision_points.clear();
   if (snap.sweep_spacing_m <= 0.0) return;  // nothing captured
-  SweptVolume human(snap.sweep_spacing_m);
+  if (std::abs(snap.sweep_spacing_m - w.human_.spacing()) > 1e-12) return;  // another grid than the scenario's: nothing to show
+  SweptVolume& human = w.human_;
+  human.clear();
+  // The window's box indexed densely (sweep.hpp, curve_box), as the monitor does: an array
+  // lookup instead of a hash probe per sample. A box beyond kMaxDenseCells hashes.
+  const CurveSet* poses[2] = {&snap.window_from, &snap.window_to};
+  Eigen::Vector3i lo, hi;
+  if (curve_box(poses, snap.sweep_spacing_m, lo, hi)) {
+    const Eigen::Vector3d dims = (hi - lo + Eigen::Vector3i::Ones()).cast<double>();
+    if (const double cells = dims.prod(); cells <= static_cast<double>(kMaxDenseCells)) {
+      human.reserve_dense(static_cast<std::size_t>(cells));
+      (void)human.set_dense_box(lo, hi);  // fits its reservation: cannot fail (a refusal only hashes)
+    }
+  }
   // The whole window's sweep; a window that does not sweep (the monitor stopped for it) shows none.
   if (sweep_window(snap.window_from, snap.window_begin_s, snap.window_to, snap.window_end_s, snap.sweep_options, human) !=
       SweepStatus::Ok)
     human.clear();
-  Decimator decimator(limits_.max_sweep_cells);
   snap.human_sweep.cells.reserve(limits_.max_sweep_cells);
-  decimator.decimate(human, limits_.sweep_cell_voxels, 0.0, snap.human_sweep);
-  snap.collision_points.clear();
+  w.decimator_.decimate_to_fit(human, limits_.sweep_cell_voxels, 0.0, snap.human_sweep);
   if (snap.reason != VerdictReason::CollisionPredicted) return;
-  std::vector<VoxelKey> colliding;
-  colliding.reserve(limits_.max_collision_points);
+  std::vector<VoxelKey>& colliding = w.colliding_;
+  colliding.clear();
   CollisionResult r;
   if (checker_.check(human, robot_sweep_, r, &colliding) != CheckStatus::Ok) return;  // grids differ: no points to show
   for (VoxelKey k : colliding) snap.collision_points.push_back(voxel_center(k, snap.sweep_spacing_m).cast<float>());

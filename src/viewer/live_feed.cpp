@@ -7,7 +7,8 @@ namespace sweepwatch::viewer {
 LiveFeed::LiveFeed(const Scenario& scenario, const SweptVolume& robot_sweep, const LiveFeedOptions& options)
     : options_(options),
       scene_(make_scene_info(scenario, robot_sweep, options.limits)),
-      builder_(scenario, robot_sweep, options.limits) {
+      builder_(scenario, robot_sweep, options.limits),
+      workspace_(scenario.monitor.grid_spacing_m, options.limits) {
   options_.history_capacity = std::max<std::size_t>(options_.history_capacity, 1);
   builder_.reserve(staging_);
   builder_.reserve(shared_);
@@ -116,15 +117,19 @@ void LiveFeed::hand_over() noexcept {
 
 std::uint64_t LiveFeed::latest(std::uint64_t after_version, FrameSnapshot& out) const {
   mark_watched();
-  std::uint64_t version = 0;
-  {
-    const std::lock_guard lock(mutex_);
-    version = version_.load(std::memory_order_relaxed);
-    if (version <= after_version) return 0;
-    out = shared_;
+  const std::lock_guard completing(complete_mutex_);
+  if (version() > completed_version_) {
+    {
+      const std::lock_guard lock(mutex_);
+      completed_version_ = version_.load(std::memory_order_relaxed);
+      completed_ = shared_;
+    }
+    builder_.complete(completed_, workspace_);  // the expensive part, on the reader's thread, once per version
+    completions_.fetch_add(1, std::memory_order_relaxed);
   }
-  builder_.complete(out);  // the expensive part, on the reader's thread
-  return version;
+  if (completed_version_ <= after_version) return 0;
+  out = completed_;
+  return completed_version_;
 }
 
 void LiveFeed::history(std::uint64_t from_sequence, std::vector<HistoryRecord>& out) const {
@@ -140,7 +145,9 @@ void LiveFeed::history(std::uint64_t from_sequence, std::vector<HistoryRecord>& 
 
 FeedStats LiveFeed::stats() const {
   const std::lock_guard lock(mutex_);
-  return stats_;
+  FeedStats s = stats_;
+  s.completed = completions_.load(std::memory_order_relaxed);
+  return s;
 }
 
 }  // namespace sweepwatch::viewer

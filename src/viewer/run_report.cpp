@@ -26,7 +26,8 @@ constexpr std::string_view kScriptTag = R"(<script src="viewer.js"></script>)";
 }  // namespace
 
 RunRecorder::RunRecorder(const Scenario& scenario, const SweptVolume& robot_sweep, const RunReportOptions& options)
-    : options_(options), scene_(make_scene_info(scenario, robot_sweep, options.limits)), builder_(scenario, robot_sweep, options.limits) {
+    : options_(options), scene_(make_scene_info(scenario, robot_sweep, options.limits)), builder_(scenario, robot_sweep, options.limits),
+      workspace_(scenario.monitor.grid_spacing_m, options.limits) {
   builder_.reserve(scratch_);
 }
 
@@ -40,7 +41,7 @@ void RunRecorder::record(const MonitorEvent& event, const Monitor& monitor, cons
   if (!first && event.time < last_keyframe_time_ + options_.keyframe_period_s && event.verdict == last_verdict_) return;
   if (input == nullptr && !first && event.verdict == last_verdict_) return;  // ticks only when the verdict changes
   builder_.capture(event, monitor, input, scratch_);
-  builder_.complete(scratch_);
+  builder_.complete(scratch_, workspace_);
   FrameSnapshot& snap = keyframes_.emplace_back(scratch_);
   if (input == nullptr && keyframes_.size() > 1) snap.joints = keyframes_[keyframes_.size() - 2].joints;  // a tick shows the last pose
   snap.frames = frames_;
@@ -83,7 +84,7 @@ void RunRecorder::record_cell(const CellEvent& cell, PeopleSet expected) {
   const bool first = keyframes_.empty();
   const bool changed = first || cell.verdict != last_verdict_ || people_changed(scratch_, keyframes_.back());
   if (!changed && (!cell.has_frame || cell.time < last_keyframe_time_ + options_.keyframe_period_s)) return;
-  builder_.complete(scratch_);
+  builder_.complete(scratch_, workspace_);
   FrameSnapshot& snap = keyframes_.emplace_back(scratch_);
   snap.frames = frames_;
   snap.frames_rejected = rejected_;

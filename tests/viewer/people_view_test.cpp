@@ -3,6 +3,7 @@
 // frames, told apart by their track ids), and the cell's verdict (oracle: the replay's cell
 // events, as `run --events` writes them).
 
+#include <array>
 #include <map>
 #include <optional>
 #include <set>
@@ -159,6 +160,57 @@ TEST_F(PeopleViewTest, FeedSnapshotHoldsEveryPersonWithThePoseTheMonitorWasGiven
   ASSERT_EQ(poses.tracks().size(), 2U);
   EXPECT_NE(poses.tracks().at(0), poses.tracks().at(1)) << "both people shown as the same walker";
   EXPECT_EQ(predicted, (std::set<std::int32_t>{0, 1}));  // constant velocity: each person's prediction is drawn
+}
+
+// Pages polling the live feed of a two-person run after every cycle see every snapshot the feed
+// captures — at least one per snapshot period of the run's time (the capture rate; oracle: the
+// cycles' span and the camera rate) — and each snapshot is completed once, however many read it.
+TEST_F(PeopleViewTest, PagesPollingTheFeedSeeEveryCapturedFrameAndEachIsCompletedOnce) {
+  const Scenario& s = swept_->scenario;
+  LiveFeedOptions fo;  // the live rate: a snapshot every 0.1 s of monitor time
+  fo.idle_after_s = 1e9;
+  LiveFeed feed(s, swept_->robot, fo);
+  constexpr std::size_t kPages = 3;
+  std::array<FrameSnapshot, kPages> snaps;
+  std::array<std::uint64_t, kPages> after{};
+  std::array<std::set<std::uint64_t>, kPages> seen;
+  for (FrameSnapshot& snap : snaps) (void)feed.latest(0, snap);  // watched from the start
+  std::size_t compared = 0;
+  double first_cycle_s = 0.0, last_cycle_s = 0.0;
+  ReplayOptions o;
+  o.on_person_event = [&](std::size_t p, const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
+    feed.publish_person(p, e, m, input);
+  };
+  o.on_cell_event = [&](const CellEvent& c, const PeopleMonitor& people) {
+    feed.publish_cell(c, expected_people(people));
+    if (c.sequence == 0) first_cycle_s = c.time;
+    last_cycle_s = c.time;
+    for (std::size_t k = 0; k < kPages; ++k) {
+      const std::uint64_t v = feed.latest(after[k], snaps[k]);
+      if (v == 0) continue;
+      EXPECT_GT(v, after[k]);
+      after[k] = v;
+      seen[k].insert(v);
+      EXPECT_EQ(feed.latest(v, snaps[k]), 0U);  // nothing newer: nothing completed
+    }
+    // The pages were given one completed snapshot: the same display clouds.
+    if (after[0] == after[kPages - 1] && c.sequence % 10 == 0) {
+      EXPECT_EQ(snapshot_json(snaps[0], after[0], 1), snapshot_json(snaps[kPages - 1], after[0], 1));
+      ++compared;
+    }
+  };
+  replay(s, swept_->robot, o);
+  const FeedStats stats = feed.stats();
+  EXPECT_EQ(stats.skipped, 0U);  // nobody held the lock as the monitor handed over
+  // A snapshot is due every period and taken at the first cycle after (a camera period late at most).
+  const auto at_capture_rate =
+      static_cast<std::size_t>((last_cycle_s - first_cycle_s) / (fo.snapshot_period_s + 1.0 / s.camera_rate_hz));
+  for (std::size_t k = 0; k < kPages; ++k) {
+    EXPECT_EQ(seen[k].size(), stats.published) << "page " << k;
+    EXPECT_GE(seen[k].size(), at_capture_rate) << "page " << k;
+  }
+  EXPECT_EQ(stats.completed, stats.published);  // kPages reads of each, one completion
+  EXPECT_GT(compared, 3U);
 }
 
 // Where the people's verdicts differ, the frame's verdict is the cell's and each person's is its own.

@@ -130,10 +130,26 @@ struct HistoryRecord {
 /// The static scene of a scenario: its settings and the robot's sweep, coarsened.
 SceneInfo make_scene_info(const Scenario& scenario, const SweptVolume& robot_sweep, const SnapshotLimits& limits = {});
 
+/// What SnapshotBuilder::complete() sweeps, coarsens and checks in, kept from one snapshot to the
+/// next: a swept volume indexed densely over the window's box (as the monitor's own), the
+/// decimator's table and the colliding voxels, grown by the first snapshots and reused after —
+/// a fresh workspace per snapshot spent most of its time growing and first-touching its hash
+/// table (docs/DESIGN.md 6.7). One per thread that completes; not thread-safe.
+class CompletionWorkspace {
+ public:
+  CompletionWorkspace(double grid_spacing_m, const SnapshotLimits& limits);
+
+ private:
+  friend class SnapshotBuilder;
+  SweptVolume human_;
+  Decimator decimator_;
+  std::vector<VoxelKey> colliding_;
+};
+
 /// Fills snapshots from monitor events in two steps: capture() on the monitor's thread copies
 /// what the event and monitor hold (scalars, joints, curves, the swept window's poses, the
 /// robot's pose) — cheap, and allocation-free into a snapshot sized by reserve(); complete() on
-/// any other thread sweeps the whole window (the monitor's check-driven sweep holds only the part
+/// any other thread (in a CompletionWorkspace of its own) sweeps the whole window (the monitor's check-driven sweep holds only the part
 /// near the robot), coarsens it for display and lists the collision points (the expensive part,
 /// kept off the monitor's thread). `robot_sweep` must outlive the builder.
 class SnapshotBuilder {
@@ -144,8 +160,10 @@ class SnapshotBuilder {
   /// (frames, frames_rejected) are the caller's. Allocation-free into a reserved snapshot.
   void capture(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input, FrameSnapshot& out) noexcept;
   /// Fills human_sweep and collision_points from the captured window (with several people, each
-  /// shown person's). Thread-safe (const; allocates its own workspace).
-  void complete(FrameSnapshot& snapshot) const;
+  /// shown person's) in `workspace`. The display cloud has the limits' cell size, or the next
+  /// larger that holds the whole sweep within max_sweep_cells (Decimator::decimate_to_fit).
+  /// Thread-safe with one workspace per thread (const).
+  void complete(FrameSnapshot& snapshot, CompletionWorkspace& workspace) const;
 
   /// Sizes a snapshot's buffers to the limits (so that capturing into it allocates nothing);
   /// with several people, one entry of FrameSnapshot::people per person.

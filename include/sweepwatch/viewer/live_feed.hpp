@@ -2,8 +2,11 @@
 /// \file
 /// The hand-over from the monitor's thread to the viewer's: the monitor publishes after each
 /// event and never waits — it captures the snapshot (a copy, no coarsening) in a buffer of its
-/// own and swaps it in only when no reader holds the lock (try_lock); readers copy out under the
-/// lock, then coarsen, list collision points and serialise outside it. A busy, slow or absent browser costs the monitor at most one skipped hand-over.
+/// own and swaps it in only when no reader holds the lock (try_lock). The first reader of a
+/// snapshot version copies it out under the lock and completes it outside it (sweep, coarsening,
+/// collision points: SnapshotBuilder::complete) in the feed's one workspace; every reader of that
+/// version is then given the completed copy. A busy, slow or absent browser costs the monitor at
+/// most one skipped hand-over.
 
 #include <atomic>
 #include <chrono>
@@ -32,6 +35,7 @@ struct FeedStats {
   std::uint64_t published = 0;  ///< snapshots swapped in
   std::uint64_t skipped = 0;    ///< hand-overs given up because a reader held the lock
   std::uint64_t history_dropped = 0;
+  std::uint64_t completed = 0;  ///< snapshots completed for readers (each version once, however many read it)
 };
 
 class LiveFeed {
@@ -60,9 +64,10 @@ class LiveFeed {
   /// Version of the newest snapshot handed over (0: none yet). Any thread, lock-free.
   [[nodiscard]] std::uint64_t version() const noexcept { return version_.load(std::memory_order_acquire); }
 
-  /// Reader threads. The latest snapshot when it is newer than `after_version`: copied into
-  /// `out` and completed there (display cloud, collision points: SnapshotBuilder::complete), its
-  /// version returned; 0 (out untouched) when there is none newer.
+  /// Reader threads. The latest snapshot when it is newer than `after_version`: completed
+  /// (display cloud, collision points: SnapshotBuilder::complete) once per version by the first
+  /// reader that asks for it — the others wait for that one and share its result — and copied
+  /// into `out`, its version returned; 0 (out untouched) when there is none newer.
   std::uint64_t latest(std::uint64_t after_version, FrameSnapshot& out) const;
   /// History rows with sequence ≥ `from_sequence`, oldest first.
   void history(std::uint64_t from_sequence, std::vector<HistoryRecord>& out) const;
@@ -106,6 +111,14 @@ class LiveFeed {
   std::uint64_t history_dropped_ = 0;  // likewise
 
   mutable std::atomic<Clock::rep> last_read_{0};  // wall time of the last reader, Clock ticks
+
+  // Readers only, under complete_mutex_ (never held with mutex_ but for the copy out of shared_,
+  // so that a completion never makes the monitor skip a hand-over).
+  mutable std::mutex complete_mutex_;
+  mutable CompletionWorkspace workspace_;
+  mutable FrameSnapshot completed_;             // the newest version read, completed
+  mutable std::uint64_t completed_version_ = 0;  // its version (0: none)
+  mutable std::atomic<std::uint64_t> completions_{0};
 };
 
 }  // namespace sweepwatch::viewer

@@ -46,6 +46,7 @@ class RunRecorder {
   SceneInfo scene_;
   SnapshotBuilder builder_;
   FrameSnapshot scratch_;  // captured into, then copied without its raw sweep
+  CompletionWorkspace workspace_;  // the keyframes are completed in
   std::vector<FrameSnapshot> keyframes_;
   std::vector<HistoryRecord> history_;
   double last_keyframe_time_ = -1e300;
