@@ -91,14 +91,4 @@ void Decimator::decimate(const SweptVolume& volume, int factor, double merge_gap
   if (dead_ > 0) out.cells.erase(std::remove_if(out.cells.begin(), out.cells.end(), dead), out.cells.end());
 }
 
-void Decimator::decimate_to_fit(const SweptVolume& volume, int factor, double merge_gap_s, DisplayCloud& out) noexcept {
-  factor = std::max(factor, 1);
-  const double least = std::ceil(std::cbrt(static_cast<double>(volume.voxel_count()) / static_cast<double>(std::max<std::size_t>(max_cells_, 1))));
-  if (least > factor) factor = static_cast<int>(std::min(least, 1024.0));
-  for (int tries = 1;; ++tries, ++factor) {
-    decimate(volume, factor, merge_gap_s, out);
-    if (!out.truncated || tries == kFitTries) return;
-  }
-}
-
 }  // namespace sweepwatch::viewer

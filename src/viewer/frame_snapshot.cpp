@@ -239,41 +239,62 @@ HistoryRecord SnapshotBuilder::end_cycle(const CellEvent& cell, std::uint64_t fr
 }
 
 CompletionWorkspace::CompletionWorkspace(double grid_spacing_m, const SnapshotLimits& limits)
-    : human_(grid_spacing_m), decimator_(limits.max_sweep_cells) {
+    : fine_(grid_spacing_m), decimator_(limits.max_sweep_cells) {
+  const int first = std::max(limits.sweep_cell_voxels, 1);
+  for (int cell = first; cell < first + std::max(limits.sweep_cell_tries, 1); ++cell) {
+    int sweep = cell;
+    while (sweep > 1 && (cell % sweep != 0 || grid_spacing_m * sweep > kMaxGridSpacing_m + 1e-12)) --sweep;
+    display_.push_back({SweptVolume(grid_spacing_m * sweep), cell / sweep});
+  }
   colliding_.reserve(limits.max_collision_points);
 }
+
+namespace {
+
+// Sweeps a snapshot's captured window into `out` (cleared first; its box indexed densely when it
+// has at most kMaxDenseCells, as the monitor does: an array lookup instead of a hash probe).
+SweepStatus sweep_captured_window(const FrameSnapshot& snap, const SweepFilter* filter, SweptVolume& out) {
+  out.clear();
+  const CurveSet* poses[2] = {&snap.window_from, &snap.window_to};
+  Eigen::Vector3i lo, hi;
+  if (curve_box(poses, out.spacing(), lo, hi)) {
+    const double cells = (hi - lo + Eigen::Vector3i::Ones()).cast<double>().prod();
+    if (cells <= kMaxDenseCells) {
+      out.reserve_dense(static_cast<std::size_t>(cells));
+      (void)out.set_dense_box(lo, hi);  // within its reservation and empty: cannot refuse (a refusal would only hash)
+    }
+  }
+  return sweep_window(snap.window_from, snap.window_begin_s, snap.window_to, snap.window_end_s, snap.sweep_options, out, filter);
+}
+
+}  // namespace
 
 void SnapshotBuilder::complete(FrameSnapshot& snap, CompletionWorkspace& w) const {
   for (FrameSnapshot& person : snap.people)
     if (person.shown) complete(person, w);
   snap.human_sweep.cells.clear();
+  snap.human_sweep.source_voxels = 0;
+  snap.human_sweep.truncated = false;
   snap.collision_points.clear();
-  if (snap.sweep_spacing_m <= 0.0) return;  // nothing captured
-  if (std::abs(snap.sweep_spacing_m - w.human_.spacing()) > 1e-12) return;  // another grid than the scenario's: nothing to show
-  SweptVolume& human = w.human_;
-  human.clear();
-  // The window's box indexed densely (sweep.hpp, curve_box), as the monitor does: an array
-  // lookup instead of a hash probe per sample. A box beyond kMaxDenseCells hashes.
-  const CurveSet* poses[2] = {&snap.window_from, &snap.window_to};
-  Eigen::Vector3i lo, hi;
-  if (curve_box(poses, snap.sweep_spacing_m, lo, hi)) {
-    const Eigen::Vector3d dims = (hi - lo + Eigen::Vector3i::Ones()).cast<double>();
-    if (const double cells = dims.prod(); cells <= static_cast<double>(kMaxDenseCells)) {
-      human.reserve_dense(static_cast<std::size_t>(cells));
-      (void)human.set_dense_box(lo, hi);  // fits its reservation: cannot fail (a refusal only hashes)
-    }
-  }
-  // The whole window's sweep; a window that does not sweep (the monitor stopped for it) shows none.
-  if (sweep_window(snap.window_from, snap.window_begin_s, snap.window_to, snap.window_end_s, snap.sweep_options, human) !=
-      SweepStatus::Ok)
-    human.clear();
+  if (snap.sweep_spacing_m <= 0.0) return;                                  // nothing captured
+  if (std::abs(snap.sweep_spacing_m - w.fine_.spacing()) > 1e-12) return;  // not the scenario's grid: nothing to show
+  if (snap.reason == VerdictReason::SweepFailed) return;                    // the monitor could not sweep it: none shown
+  // The window swept at the display's cell size, the next larger while the cells exceed the
+  // budget; a window that does not sweep shows none.
   snap.human_sweep.cells.reserve(limits_.max_sweep_cells);
-  w.decimator_.decimate_to_fit(human, limits_.sweep_cell_voxels, 0.0, snap.human_sweep);
+  for (CompletionWorkspace::DisplayTry& display : w.display_) {
+    if (sweep_captured_window(snap, nullptr, display.volume) != SweepStatus::Ok) display.volume.clear();
+    w.decimator_.decimate(display.volume, display.factor, 0.0, snap.human_sweep);
+    if (!snap.human_sweep.truncated) break;
+  }
   if (snap.reason != VerdictReason::CollisionPredicted) return;
+  // The colliding voxels on the monitor's grid: only what is near the robot can collide, so only
+  // that is swept (the checker is the sweep's filter, as in the monitor's check-driven sweep).
+  if (sweep_captured_window(snap, &checker_, w.fine_) != SweepStatus::Ok) return;
   std::vector<VoxelKey>& colliding = w.colliding_;
   colliding.clear();
   CollisionResult r;
-  if (checker_.check(human, robot_sweep_, r, &colliding) != CheckStatus::Ok) return;  // grids differ: no points to show
+  if (checker_.check(w.fine_, robot_sweep_, r, &colliding) != CheckStatus::Ok) return;  // grids differ: no points to show
   for (VoxelKey k : colliding) snap.collision_points.push_back(voxel_center(k, snap.sweep_spacing_m).cast<float>());
 }
 

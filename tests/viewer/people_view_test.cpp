@@ -4,11 +4,13 @@
 // events, as `run --events` writes them).
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -211,6 +213,74 @@ TEST_F(PeopleViewTest, PagesPollingTheFeedSeeEveryCapturedFrameAndEachIsComplete
   }
   EXPECT_EQ(stats.completed, stats.published);  // kPages reads of each, one completion
   EXPECT_GT(compared, 3U);
+}
+
+// Each shown person's display cloud is that person's whole window swept at the cloud's cell size:
+// oracle, the monitor's own full sweep of the window (Monitor::full_human_sweep, at its grid)
+// coarsened to that cell size. Sampled at a coarser spacing, a cell the body only grazes may be
+// missed or gained, and a first time move by the stretch (SweepOptions::max_stretch_s).
+TEST_F(PeopleViewTest, EachPersonsDisplayCloudIsTheWholeSweepOfItsWindowAtTheCellSize) {
+  const Scenario& s = swept_->scenario;
+  LiveFeedOptions fo;
+  fo.snapshot_period_s = 0.0;  // a snapshot every cycle: the monitors' windows are the snapshot's
+  fo.idle_after_s = 1e9;
+  LiveFeed feed(s, swept_->robot, fo);
+  FrameSnapshot snap;
+  (void)feed.latest(0, snap);
+  const double h = s.monitor.grid_spacing_m;
+  std::uint64_t version = 0;
+  std::size_t compared = 0;
+  ReplayOptions o;
+  o.on_person_event = [&](std::size_t p, const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
+    feed.publish_person(p, e, m, input);
+  };
+  o.on_cell_event = [&](const CellEvent& c, const PeopleMonitor& people) {
+    feed.publish_cell(c, expected_people(people));
+    if (c.sequence % 20 != 3) return;  // a sample
+    const std::uint64_t v = feed.latest(version, snap);
+    ASSERT_NE(v, 0U);
+    version = v;
+    for (std::size_t p = 0; p < snap.people.size(); ++p) {
+      const FrameSnapshot& person = snap.people[p];
+      if (!person.shown || person.sweep_spacing_m <= 0.0) continue;
+      SweptVolume full(h);
+      ASSERT_EQ(people.person(p).full_human_sweep(full), SweepStatus::Ok);
+      const DisplayCloud& got = person.human_sweep;
+      const int factor = static_cast<int>(std::lround(got.cell_m / h));
+      EXPECT_NEAR(got.cell_m, factor * h, 1e-12);
+      EXPECT_GE(factor, fo.limits.sweep_cell_voxels);
+      EXPECT_LT(factor, fo.limits.sweep_cell_voxels + fo.limits.sweep_cell_tries);
+      EXPECT_FALSE(got.truncated);
+      EXPECT_LE(got.cells.size(), fo.limits.max_sweep_cells);
+      Decimator d(std::size_t{1} << 21);
+      DisplayCloud want;
+      d.decimate(full, factor, 0.0, want);
+      ASSERT_FALSE(want.truncated);
+      using Cell = std::tuple<int, int, int>;
+      const auto first_times = [](const DisplayCloud& cloud) {
+        std::map<Cell, float> t;
+        for (const DisplayCell& e : cloud.cells) {
+          const auto [it, fresh] = t.emplace(Cell{e.i, e.j, e.k}, e.t_begin);
+          if (!fresh) it->second = std::min(it->second, e.t_begin);
+        }
+        return t;
+      };
+      const std::map<Cell, float> want_t = first_times(want), got_t = first_times(got);
+      std::size_t shared = 0, near_in_time = 0;
+      for (const auto& [cell, t] : want_t)
+        if (const auto it = got_t.find(cell); it != got_t.end()) {
+          ++shared;
+          if (std::abs(it->second - t) <= person.sweep_options.max_stretch_s) ++near_in_time;
+        }
+      ASSERT_GT(want_t.size(), 1000U);
+      EXPECT_GE(static_cast<double>(shared), 0.95 * static_cast<double>(want_t.size())) << "cells of the sweep not shown";
+      EXPECT_LE(static_cast<double>(got_t.size() - shared), 0.01 * static_cast<double>(got_t.size())) << "cells shown the sweep has not";
+      EXPECT_GE(static_cast<double>(near_in_time), 0.95 * static_cast<double>(shared)) << "first times moved beyond the stretch";
+      ++compared;
+    }
+  };
+  replay(s, swept_->robot, o);
+  EXPECT_GT(compared, 5U);
 }
 
 // Where the people's verdicts differ, the frame's verdict is the cell's and each person's is its own.

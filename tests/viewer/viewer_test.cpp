@@ -149,44 +149,6 @@ TEST(Decimator, BudgetTruncatesAndSaysSo) {
   EXPECT_EQ(out.source_voxels, 50U);
 }
 
-// A solid 12-voxel cube: 6³ cells at factor 2, 4³ at 3, 3³ at 4 (closed form).
-TEST(Decimator, FitGrowsTheCellsUntilTheWholeVolumeFitsTheBudget) {
-  SweptVolume v(0.01);
-  for (int i = 0; i < 12; ++i)
-    for (int j = 0; j < 12; ++j)
-      for (int k = 0; k < 12; ++k) v.add_interval(pack_voxel(i, j, k), {0.0, 1.0, 0});
-  DisplayCloud out;
-  Decimator roomy(1000);
-  roomy.decimate_to_fit(v, 2, 0.0, out);  // fits as asked
-  EXPECT_EQ(out.cells.size(), 216U);
-  EXPECT_DOUBLE_EQ(out.cell_m, 0.02);
-  EXPECT_FALSE(out.truncated);
-  Decimator tight(100);
-  tight.decimate_to_fit(v, 2, 0.0, out);  // 216 > 100 cells at 2, 64 at 3
-  EXPECT_EQ(out.cells.size(), 64U);
-  EXPECT_DOUBLE_EQ(out.cell_m, 0.03);
-  EXPECT_FALSE(out.truncated);
-  EXPECT_EQ(out.source_voxels, 1728U);
-  Decimator tiny(20);  // tried from 5 (5³·20 ≥ 1728 > 4³·20): 3³ cells; then 6: 2³
-  tiny.decimate_to_fit(v, 1, 0.0, out);
-  EXPECT_EQ(out.cells.size(), 8U);
-  EXPECT_DOUBLE_EQ(out.cell_m, 0.06);
-  EXPECT_FALSE(out.truncated);
-}
-
-// Voxels 10 apart stay one cell each at factors 2, 3 and 4 (the tries): the budget runs out.
-TEST(Decimator, FitSaysWhenEvenTheLastTryIsTruncated) {
-  SweptVolume v(0.01);
-  for (int i = 0; i < 50; ++i) v.add_interval(pack_voxel(10 * i, 0, 0), {0.0, 1.0, 0});
-  Decimator d(10);
-  DisplayCloud out;
-  d.decimate_to_fit(v, 1, 0.0, out);
-  static_assert(Decimator::kFitTries == 3);
-  EXPECT_DOUBLE_EQ(out.cell_m, 0.04);
-  EXPECT_EQ(out.cells.size(), 10U);
-  EXPECT_TRUE(out.truncated);
-}
-
 // Brute force: per cell, the union of its voxels' intervals must equal the union of its entries,
 // sampled finely in time, and entries of one cell must not overlap.
 TEST(Decimator, AgreesWithBruteForceOnRandomSweeps) {

@@ -44,11 +44,6 @@ class Decimator {
   /// Fills `out` from `volume` with cells of `factor` ≥ 1 voxels a side (clamped to 1). Intervals
   /// of one cell closer than `merge_gap_s` are merged.
   void decimate(const SweptVolume& volume, int factor, double merge_gap_s, DisplayCloud& out) noexcept;
-  /// decimate() with the smallest factor ≥ `factor` whose cloud holds the whole volume within
-  /// max_cells: the first tried is the least that can (a cell holds at most factor³ voxels), then
-  /// the next ones, at most kFitTries in all; out.truncated only when even the last does not fit.
-  void decimate_to_fit(const SweptVolume& volume, int factor, double merge_gap_s, DisplayCloud& out) noexcept;
-  static constexpr int kFitTries = 3;
 
   [[nodiscard]] std::size_t max_cells() const noexcept { return max_cells_; }
 

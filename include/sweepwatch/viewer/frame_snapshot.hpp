@@ -46,6 +46,9 @@ struct SceneInfo {
 struct SnapshotLimits {
   int sweep_cell_voxels = 2;                ///< human sweep cells: this many voxels a side
   std::size_t max_sweep_cells = 30000;      ///< ... at most this many
+  /// Cell sizes tried (sweep_cell_voxels, one voxel more, …) until the whole sweep fits
+  /// max_sweep_cells; the last is shown truncated when even it does not.
+  int sweep_cell_tries = 3;
   std::size_t max_collision_points = 4000;  ///< colliding human voxels listed
   int robot_cell_voxels = 3;                ///< robot sweep cells (SceneInfo::robot_sweep)
   std::size_t max_robot_cells = 150000;
@@ -131,17 +134,24 @@ struct HistoryRecord {
 SceneInfo make_scene_info(const Scenario& scenario, const SweptVolume& robot_sweep, const SnapshotLimits& limits = {});
 
 /// What SnapshotBuilder::complete() sweeps, coarsens and checks in, kept from one snapshot to the
-/// next: a swept volume indexed densely over the window's box (as the monitor's own), the
-/// decimator's table and the colliding voxels, grown by the first snapshots and reused after —
-/// a fresh workspace per snapshot spent most of its time growing and first-touching its hash
-/// table (docs/DESIGN.md 6.7). One per thread that completes; not thread-safe.
+/// next: a swept volume per display cell size tried (SnapshotLimits::sweep_cell_tries), one at the
+/// monitor's grid for the collision points, the decimator's table and the colliding voxels —
+/// grown by the first snapshots, reused after (each volume indexes the window's box densely, as
+/// the monitor's does). One per thread that completes; not thread-safe.
 class CompletionWorkspace {
  public:
   CompletionWorkspace(double grid_spacing_m, const SnapshotLimits& limits);
 
  private:
   friend class SnapshotBuilder;
-  SweptVolume human_;
+  // Display cell c = grid × (sweep_cell_voxels + i): swept at grid × s, s the largest divisor of
+  // c / grid within the volume's largest spacing (kMaxGridSpacing_m), then grouped by c / (grid × s).
+  struct DisplayTry {
+    SweptVolume volume;
+    int factor = 1;
+  };
+  std::vector<DisplayTry> display_;
+  SweptVolume fine_;                  // the monitor's grid
   Decimator decimator_;
   std::vector<VoxelKey> colliding_;
 };
@@ -149,9 +159,10 @@ class CompletionWorkspace {
 /// Fills snapshots from monitor events in two steps: capture() on the monitor's thread copies
 /// what the event and monitor hold (scalars, joints, curves, the swept window's poses, the
 /// robot's pose) — cheap, and allocation-free into a snapshot sized by reserve(); complete() on
-/// any other thread (in a CompletionWorkspace of its own) sweeps the whole window (the monitor's check-driven sweep holds only the part
-/// near the robot), coarsens it for display and lists the collision points (the expensive part,
-/// kept off the monitor's thread). `robot_sweep` must outlive the builder.
+/// any other thread (in a CompletionWorkspace of its own) sweeps the whole window at the
+/// display's cell size (the monitor's check-driven sweep holds only the part near the robot) and
+/// lists the collision points (the expensive part, kept off the monitor's thread). `robot_sweep`
+/// must outlive the builder.
 class SnapshotBuilder {
  public:
   SnapshotBuilder(const Scenario& scenario, const SweptVolume& robot_sweep, const SnapshotLimits& limits = {});
@@ -160,9 +171,12 @@ class SnapshotBuilder {
   /// (frames, frames_rejected) are the caller's. Allocation-free into a reserved snapshot.
   void capture(const MonitorEvent& event, const Monitor& monitor, const SkeletonFrame* input, FrameSnapshot& out) noexcept;
   /// Fills human_sweep and collision_points from the captured window (with several people, each
-  /// shown person's) in `workspace`. The display cloud has the limits' cell size, or the next
-  /// larger that holds the whole sweep within max_sweep_cells (Decimator::decimate_to_fit).
-  /// Thread-safe with one workspace per thread (const).
+  /// shown person's) in `workspace`: human_sweep is the window swept at the display's cell size
+  /// (the limits' cell, or the next larger that holds the whole sweep within max_sweep_cells),
+  /// not the monitor's grid coarsened (docs/DESIGN.md 6.7: the same cells but for ~2 % at the
+  /// body's edge, at a twentieth of the work); the collision points are the monitor's grid's
+  /// colliding voxels, swept only near the robot (the check-driven sweep, 6.3). Thread-safe with
+  /// one workspace per thread (const).
   void complete(FrameSnapshot& snapshot, CompletionWorkspace& workspace) const;
 
   /// Sizes a snapshot's buffers to the limits (so that capturing into it allocates nothing);
