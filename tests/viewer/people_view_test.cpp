@@ -3,11 +3,14 @@
 // frames, told apart by their track ids), and the cell's verdict (oracle: the replay's cell
 // events, as `run --events` writes them).
 
+#include <array>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -159,6 +162,125 @@ TEST_F(PeopleViewTest, FeedSnapshotHoldsEveryPersonWithThePoseTheMonitorWasGiven
   ASSERT_EQ(poses.tracks().size(), 2U);
   EXPECT_NE(poses.tracks().at(0), poses.tracks().at(1)) << "both people shown as the same walker";
   EXPECT_EQ(predicted, (std::set<std::int32_t>{0, 1}));  // constant velocity: each person's prediction is drawn
+}
+
+// Pages polling the live feed of a two-person run after every cycle see every snapshot the feed
+// captures — at least one per snapshot period of the run's time (the capture rate; oracle: the
+// cycles' span and the camera rate) — and each snapshot is completed once, however many read it.
+TEST_F(PeopleViewTest, PagesPollingTheFeedSeeEveryCapturedFrameAndEachIsCompletedOnce) {
+  const Scenario& s = swept_->scenario;
+  LiveFeedOptions fo;  // the live rate: a snapshot every 0.1 s of monitor time
+  fo.idle_after_s = 1e9;
+  LiveFeed feed(s, swept_->robot, fo);
+  constexpr std::size_t kPages = 3;
+  std::array<FrameSnapshot, kPages> snaps;
+  std::array<std::uint64_t, kPages> after{};
+  std::array<std::set<std::uint64_t>, kPages> seen;
+  for (FrameSnapshot& snap : snaps) (void)feed.latest(0, snap);  // watched from the start
+  std::size_t compared = 0;
+  double first_cycle_s = 0.0, last_cycle_s = 0.0;
+  ReplayOptions o;
+  o.on_person_event = [&](std::size_t p, const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
+    feed.publish_person(p, e, m, input);
+  };
+  o.on_cell_event = [&](const CellEvent& c, const PeopleMonitor& people) {
+    feed.publish_cell(c, expected_people(people));
+    if (c.sequence == 0) first_cycle_s = c.time;
+    last_cycle_s = c.time;
+    for (std::size_t k = 0; k < kPages; ++k) {
+      const std::uint64_t v = feed.latest(after[k], snaps[k]);
+      if (v == 0) continue;
+      EXPECT_GT(v, after[k]);
+      after[k] = v;
+      seen[k].insert(v);
+      EXPECT_EQ(feed.latest(v, snaps[k]), 0U);  // nothing newer: nothing completed
+    }
+    // The pages were given one completed snapshot: the same display clouds.
+    if (after[0] == after[kPages - 1] && c.sequence % 10 == 0) {
+      EXPECT_EQ(snapshot_json(snaps[0], after[0], 1), snapshot_json(snaps[kPages - 1], after[0], 1));
+      ++compared;
+    }
+  };
+  replay(s, swept_->robot, o);
+  const FeedStats stats = feed.stats();
+  EXPECT_EQ(stats.skipped, 0U);  // nobody held the lock as the monitor handed over
+  // A snapshot is due every period and taken at the first cycle after (a camera period late at most).
+  const auto at_capture_rate =
+      static_cast<std::size_t>((last_cycle_s - first_cycle_s) / (fo.snapshot_period_s + 1.0 / s.camera_rate_hz));
+  for (std::size_t k = 0; k < kPages; ++k) {
+    EXPECT_EQ(seen[k].size(), stats.published) << "page " << k;
+    EXPECT_GE(seen[k].size(), at_capture_rate) << "page " << k;
+  }
+  EXPECT_EQ(stats.completed, stats.published);  // kPages reads of each, one completion
+  EXPECT_GT(compared, 3U);
+}
+
+// Each shown person's display cloud is that person's whole window swept at the cloud's cell size:
+// oracle, the monitor's own full sweep of the window (Monitor::full_human_sweep, at its grid)
+// coarsened to that cell size. Sampled at a coarser spacing, a cell the body only grazes may be
+// missed or gained, and a first time move by the stretch (SweepOptions::max_stretch_s).
+TEST_F(PeopleViewTest, EachPersonsDisplayCloudIsTheWholeSweepOfItsWindowAtTheCellSize) {
+  const Scenario& s = swept_->scenario;
+  LiveFeedOptions fo;
+  fo.snapshot_period_s = 0.0;  // a snapshot every cycle: the monitors' windows are the snapshot's
+  fo.idle_after_s = 1e9;
+  LiveFeed feed(s, swept_->robot, fo);
+  FrameSnapshot snap;
+  (void)feed.latest(0, snap);
+  const double h = s.monitor.grid_spacing_m;
+  std::uint64_t version = 0;
+  std::size_t compared = 0;
+  ReplayOptions o;
+  o.on_person_event = [&](std::size_t p, const MonitorEvent& e, const Monitor& m, const SkeletonFrame* input) {
+    feed.publish_person(p, e, m, input);
+  };
+  o.on_cell_event = [&](const CellEvent& c, const PeopleMonitor& people) {
+    feed.publish_cell(c, expected_people(people));
+    if (c.sequence % 20 != 3) return;  // a sample
+    const std::uint64_t v = feed.latest(version, snap);
+    ASSERT_NE(v, 0U);
+    version = v;
+    for (std::size_t p = 0; p < snap.people.size(); ++p) {
+      const FrameSnapshot& person = snap.people[p];
+      if (!person.shown || person.sweep_spacing_m <= 0.0) continue;
+      SweptVolume full(h);
+      ASSERT_EQ(people.person(p).full_human_sweep(full), SweepStatus::Ok);
+      const DisplayCloud& got = person.human_sweep;
+      const int factor = static_cast<int>(std::lround(got.cell_m / h));
+      EXPECT_NEAR(got.cell_m, factor * h, 1e-12);
+      EXPECT_GE(factor, fo.limits.sweep_cell_voxels);
+      EXPECT_LT(factor, fo.limits.sweep_cell_voxels + fo.limits.sweep_cell_tries);
+      EXPECT_FALSE(got.truncated);
+      EXPECT_LE(got.cells.size(), fo.limits.max_sweep_cells);
+      Decimator d(std::size_t{1} << 21);
+      DisplayCloud want;
+      d.decimate(full, factor, 0.0, want);
+      ASSERT_FALSE(want.truncated);
+      using Cell = std::tuple<int, int, int>;
+      const auto first_times = [](const DisplayCloud& cloud) {
+        std::map<Cell, float> t;
+        for (const DisplayCell& e : cloud.cells) {
+          const auto [it, fresh] = t.emplace(Cell{e.i, e.j, e.k}, e.t_begin);
+          if (!fresh) it->second = std::min(it->second, e.t_begin);
+        }
+        return t;
+      };
+      const std::map<Cell, float> want_t = first_times(want), got_t = first_times(got);
+      std::size_t shared = 0, near_in_time = 0;
+      for (const auto& [cell, t] : want_t)
+        if (const auto it = got_t.find(cell); it != got_t.end()) {
+          ++shared;
+          if (std::abs(it->second - t) <= person.sweep_options.max_stretch_s) ++near_in_time;
+        }
+      ASSERT_GT(want_t.size(), 1000U);
+      EXPECT_GE(static_cast<double>(shared), 0.95 * static_cast<double>(want_t.size())) << "cells of the sweep not shown";
+      EXPECT_LE(static_cast<double>(got_t.size() - shared), 0.01 * static_cast<double>(got_t.size())) << "cells shown the sweep has not";
+      EXPECT_GE(static_cast<double>(near_in_time), 0.95 * static_cast<double>(shared)) << "first times moved beyond the stretch";
+      ++compared;
+    }
+  };
+  replay(s, swept_->robot, o);
+  EXPECT_GT(compared, 5U);
 }
 
 // Where the people's verdicts differ, the frame's verdict is the cell's and each person's is its own.
