@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/yaml_reader.hpp"
+#include "scenario/scenario_sections.hpp"
 
 #include "sweepwatch/skeleton/torso_frame.hpp"
 #include "sweepwatch/core/input_error.hpp"
@@ -304,6 +305,7 @@ Scenario load_suite_run(const SuiteRun& run) {
     }
   }
   if (run.tracker.prediction) s.monitor.prediction.mode = *run.tracker.prediction;
+  if (run.tracker.source_noise) s.source_noise = run.tracker.source_noise;
   place_human(s, Eigen::Isometry3d(Eigen::Translation3d(run.offset_m.x(), run.offset_m.y(), 0.0)));
   return s;
 }
@@ -385,6 +387,11 @@ Suite load_suite(const std::filesystem::path& path) {
         for (std::size_t k = 0; k < seeds.size(); ++k)
           tv.seeds.push_back(y.as<std::uint64_t>(seeds[k], base + ".seeds[" + std::to_string(k) + "]", "a non-negative integer"));
         if (tv.seeds.empty()) throw InputError(file, y.line(v), base + ".seeds", "give at least one seed");
+      }
+      if (v["noise"]) {
+        if (!tv.seeds.empty())
+          throw InputError(file, y.line(v["noise"]), base + ".noise", "is the clean frames' noise; a simulated camera's is noise_scale");
+        tv.source_noise = detail::read_camera_noise(y, v["noise"], base + ".noise", CameraNoise{});
       }
       trackers.push_back(tv);
     }

@@ -137,12 +137,7 @@ Cell load_cell(const std::filesystem::path& path) {
     cam.T_world_camera = camera_pose(y, n, base + ".T_world_camera");
     cam.rate_hz = y.number_in(n, "rate", base + ".rate", 0.0, kCameraRateRange);
     if (!n["rate"]) throw InputError(file, Yaml::line(n), base + ".rate", "missing (the camera's expected rate, Hz)");
-    if (const YAML::Node noise = y.section(n["noise"], base + ".noise")) {
-      PerJointClass& sigma = cam.noise.sigma_m;
-      sigma.torso = y.number_in(noise, "torso", base + ".noise.torso", sigma.torso, kTrackerNoiseRange);
-      sigma.limb = y.number_in(noise, "limb", base + ".noise.limb", sigma.limb, kTrackerNoiseRange);
-      sigma.extremity = y.number_in(noise, "extremity", base + ".noise.extremity", sigma.extremity, kTrackerNoiseRange);
-    }
+    if (n["noise"]) cam.noise = detail::read_camera_noise(y, n["noise"], base + ".noise", cam.noise);
     slowest = std::min(slowest, cam.rate_hz);
     fastest = std::max(fastest, cam.rate_hz);
     c.cameras.push_back(cam);

@@ -169,6 +169,15 @@ Eigen::Isometry3d read_placement(const Yaml& y, const YAML::Node& parent, const 
   return T;
 }
 
+CameraNoise read_camera_noise(const Yaml& y, const YAML::Node& node, const std::string& path, CameraNoise noise) {
+  const YAML::Node n = y.section(node, path);
+  PerJointClass& sigma = noise.sigma_m;
+  sigma.torso = y.number_in(n, "torso", path + ".torso", sigma.torso, kTrackerNoiseRange);
+  sigma.limb = y.number_in(n, "limb", path + ".limb", sigma.limb, kTrackerNoiseRange);
+  sigma.extremity = y.number_in(n, "extremity", path + ".extremity", sigma.extremity, kTrackerNoiseRange);
+  return noise;
+}
+
 void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings& m) {
   const std::string& file = y.file();
   if (const YAML::Node mon = y.section(root["monitor"], "monitor")) {
@@ -333,7 +342,7 @@ Recording at_camera_rate(const Recording& human, double rate_hz) {
 void match_estimator_to_cameras(Scenario& s) {
   const auto noise = [](const TrackerModel& t) { return CameraNoise{{t.noise_torso_m, t.noise_limb_m, t.noise_extremity_m}}; };
   std::vector<CameraNoise>& cameras = s.monitor.estimator.cameras;
-  cameras.assign(1, CameraNoise{});
+  cameras.assign(1, s.source_noise.value_or(CameraNoise{}));
   if (s.tracker) cameras.front() = noise(*s.tracker);
   if (!s.cameras.empty()) cameras.clear();
   for (const TrackerModel& t : s.cameras) {
@@ -441,6 +450,12 @@ Scenario load_scenario(const std::filesystem::path& path) {
       t.start_offset_s = y.number_in(c, "start_offset", base + ".start_offset", 0.0, kCameraStartOffsetRange);
       s.cameras.push_back(read_tracker(y, c, base, t));
     }
+  }
+  if (h && h["noise"]) {
+    if (s.tracker || !s.cameras.empty())
+      throw InputError(file, Yaml::line(h["noise"]), at + "noise",
+                       "is the recording's own noise; a simulated tracker's is its noise_torso, noise_limb, noise_extremity");
+    s.source_noise = detail::read_camera_noise(y, h["noise"], at + "noise", CameraNoise{});
   }
   if (s.cameras.size() > 1 && m.prediction.mode != PredictionMode::Estimator)
     throw InputError(file, Yaml::line(h["cameras"]), at + "cameras",

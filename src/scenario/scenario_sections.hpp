@@ -29,6 +29,11 @@ FileHeader read_file_header(const YamlReader& y, const YAML::Node& root, const c
 /// (identity when absent).
 Eigen::Isometry3d read_placement(const YamlReader& y, const YAML::Node& parent, const char* key, const std::string& path);
 
+/// `noise: {torso, limb, extremity}` at `node` (m per axis at confidence 1; absent keys keep
+/// `noise`'s): a sensor's position noise as the joint estimator is told it (a cell's camera, a
+/// scenario's unsimulated source).
+CameraNoise read_camera_noise(const YamlReader& y, const YAML::Node& node, const std::string& path, CameraNoise noise);
+
 /// `monitor:` (absent: the defaults) into `m`: grid, prediction, carry, stale timeout, reaction,
 /// collision options, caps, body profile.
 void read_monitor_section(const YamlReader& y, const YAML::Node& root, MonitorSettings& m);

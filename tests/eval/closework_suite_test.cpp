@@ -12,9 +12,11 @@
 
 #include <gtest/gtest.h>
 
+#include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/eval/evaluation.hpp"
 #include "sweepwatch/scenario/replay.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
+#include "test_support.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -35,6 +37,48 @@ TEST(CloseWorkSuite, TheSuiteRunsEveryCloseWorkScenarioAsPlacedWithThreeTrackers
   EXPECT_GE(on_disk.size(), 12U);
   EXPECT_EQ(suite.runs.size(), 3 * on_disk.size());
   EXPECT_FALSE(suite.dither);
+}
+
+TEST(CloseWorkSuite, TheEstimatorVariantRunsTheSameRunsWithEachSensorsNoiseToldToTheEstimator) {
+  // evaluation/closework-estimator.yaml: the close-work runs one for one, every monitor on the
+  // estimator; told 1 mm for the clean frames (its `noise:`), each simulated camera's own sigma
+  // (the suite file's noise_scale times the simulator's defaults).
+  const Suite cv = load_suite(kSource / "evaluation" / "closework.yaml");
+  const Suite est = load_suite(kSource / "evaluation" / "closework-estimator.yaml");
+  ASSERT_EQ(est.runs.size(), cv.runs.size());
+  const TrackerModel defaults;
+  for (std::size_t i = 0; i < est.runs.size(); ++i) {
+    EXPECT_EQ(est.runs[i].name, cv.runs[i].name);
+    EXPECT_EQ(est.runs[i].scenario.filename(), cv.runs[i].scenario.filename());
+    if (est.runs[i].scenario.filename() != "cw01-walk-across-ur5-m1.yaml") continue;  // loading one scenario's runs is enough
+    const Scenario s = load_suite_run(est.runs[i]);
+    EXPECT_EQ(s.monitor.prediction.mode, PredictionMode::Estimator) << s.name;
+    ASSERT_EQ(s.monitor.estimator.cameras.size(), 1U) << s.name;
+    const double scale = est.runs[i].tracker.name == "camera-b-noisy" ? 2.0 : 1.0;
+    const PerJointClass& sigma = s.monitor.estimator.cameras[0].sigma_m;
+    if (est.runs[i].tracker.name == "clean") {
+      EXPECT_FALSE(s.tracker.has_value());
+      EXPECT_EQ(sigma.torso, 0.001);
+      EXPECT_EQ(sigma.limb, 0.001);
+      EXPECT_EQ(sigma.extremity, 0.001);
+    } else {
+      ASSERT_TRUE(s.tracker.has_value()) << s.name;
+      EXPECT_DOUBLE_EQ(sigma.torso, scale * defaults.noise_torso_m) << s.name;
+      EXPECT_DOUBLE_EQ(sigma.limb, scale * defaults.noise_limb_m) << s.name;
+      EXPECT_DOUBLE_EQ(sigma.extremity, scale * defaults.noise_extremity_m) << s.name;
+    }
+  }
+  // A simulated camera's noise is its noise_scale: `noise:` there is refused, naming the field.
+  const test::TempDir dir;
+  test::write_file(dir / "bad.yaml", "sweepwatch_suite: 1\nscenarios: [" + (kSource / "scenarios" / "fig7-still-robot-touched.yaml").string() +
+                                         "]\ntrackers:\n  - {name: a, camera: [2, 2, 2], seeds: [1], noise: {limb: 0.001}}\n");
+  try {
+    (void)load_suite(dir / "bad.yaml");
+    ADD_FAILURE() << "noise of a simulated camera taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "trackers[0].noise") << e.what();
+    EXPECT_EQ(e.line(), 4U) << e.what();
+  }
 }
 
 TEST(CloseWorkSuite, EveryScenarioLoadsAndStatesTheClosestApproachItsGroundTruthMeasures) {

@@ -98,6 +98,9 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"camera_latency_negative", "  cameras:\n    - {latency: -0.1}\n", "", "", 6, "human.cameras[0].latency", "[0, 0.5] s"},
         Refusal{"camera_rate_1000", "  cameras:\n    - {}\n    - {rate: 1000}\n", "", "", 7, "human.cameras[1].rate", "[10, 240] Hz"},
         Refusal{"camera_noise_metres", "  cameras:\n    - {noise_torso: 2}\n", "", "", 6, "human.cameras[0].noise_torso", "[0, 0.5] m"},
+        Refusal{"source_noise_metres", "  noise: {limb: 3}\n", "", "", 5, "human.noise.limb", "[0, 0.5] m"},
+        Refusal{"source_noise_with_a_tracker", "  tracker: {}\n  noise: {limb: 0.002}\n", "", "", 6, "human.noise",
+                "the recording's own noise"},
         Refusal{"tracker_and_cameras", "  tracker: {}\n  cameras:\n    - {}\n", "", "", 7, "human.cameras", "not both"},
         Refusal{"cameras_not_a_list", "  cameras: 3\n", "", "", 5, "human.cameras", "expected a list"},
         Refusal{"several_cameras_without_the_estimator", "  cameras:\n    - {}\n    - {seed: 2}\n", "", "", 6, "human.cameras",
@@ -145,6 +148,28 @@ TEST(SettingRanges, SeveralCamerasAreReadAndSimulated) {
   ASSERT_EQ(s.monitor.estimator.cameras.size(), 2U);
   EXPECT_EQ(s.monitor.estimator.cameras[1].sigma_m.limb, 0.03);
   EXPECT_EQ(s.monitor.estimator.cameras[0].sigma_m.limb, TrackerModel{}.noise_limb_m);
+}
+
+TEST(SettingRanges, TheRecordingsOwnNoiseIsWhatTheEstimatorIsToldOfCleanFrames) {
+  // `human.noise` for a source seen as recorded (no tracker simulated): the estimator's one camera
+  // takes the file's sigma per joint class, the class not given keeps the simulator's default; and
+  // placing the person again (as a suite run does) keeps it.
+  const test::TempDir dir;
+  test::write_file(dir / "told.yaml", scenario_text("  noise: {torso: 0.001, limb: 0.002}\n", "", "monitor:\n  prediction: estimator\n"));
+  test::write_file(dir / "untold.yaml", scenario_text("", "", "monitor:\n  prediction: estimator\n"));
+  Scenario s = load_scenario(dir / "told.yaml");
+  for (int placed = 0; placed < 2; ++placed) {
+    ASSERT_EQ(s.monitor.estimator.cameras.size(), 1U);
+    const PerJointClass& sigma = s.monitor.estimator.cameras[0].sigma_m;
+    EXPECT_EQ(sigma.torso, 0.001);
+    EXPECT_EQ(sigma.limb, 0.002);
+    EXPECT_EQ(sigma.extremity, TrackerModel{}.noise_extremity_m);
+    EXPECT_FALSE(s.tracker.has_value());
+    place_human(s, Eigen::Isometry3d(Eigen::Translation3d(0.1, 0.0, 0.0)));
+  }
+  const Scenario untold = load_scenario(dir / "untold.yaml");
+  ASSERT_EQ(untold.monitor.estimator.cameras.size(), 1U);
+  EXPECT_EQ(untold.monitor.estimator.cameras[0].sigma_m.limb, TrackerModel{}.noise_limb_m);
 }
 
 TEST(SettingRanges, CameraRateOfThreeE38IsRefused) {

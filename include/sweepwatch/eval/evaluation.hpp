@@ -102,6 +102,9 @@ struct TrackerVariant {
   std::vector<TrackerModel> cameras;
   /// The monitor's prediction mode for this variant (Estimator with `cameras`); unset: the scenario's.
   std::optional<PredictionMode> prediction;
+  /// Clean frames only (no seeds): `noise: {torso, limb, extremity}`, the frames' noise the joint
+  /// estimator is told (Scenario::source_noise); unset: the scenario's.
+  std::optional<CameraNoise> source_noise;
   std::vector<std::uint64_t> seeds;
 };
 

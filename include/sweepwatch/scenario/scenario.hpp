@@ -73,6 +73,9 @@ struct Scenario {
   /// person's frames of camera 0; every person's frames are in `camera_deliveries`.
   Recording camera;
   std::optional<TrackerModel> tracker;
+  /// `human.noise` (`tracking.noise`): the recording's own position noise when no tracker is
+  /// simulated, what the joint estimator is told of it; unset: the tracker simulator's σ.
+  std::optional<CameraNoise> source_noise;
   TrackerStats tracker_stats;  ///< of `tracker`, or of camera 0 of `cameras`
   /// `human.cameras` (issue 13): several simulated cameras, ids 0, 1, ... in the file's order; what
   /// they deliver, in order of arrival, and per camera what each simulator did. `camera` holds
@@ -110,7 +113,7 @@ Recording at_camera_rate(const Recording& human, double rate_hz);
 
 /// The joint estimator's cameras (MonitorSettings::estimator): one CameraNoise per camera id of
 /// `cameras`, or of `tracker`, each with its simulator's σ per joint class (the tracker's noise
-/// taken as calibrated); the default σ for clean frames. load_scenario() and place_human() call it.
+/// taken as calibrated); for clean frames `source_noise`, or the default σ. load_scenario() and place_human() call it.
 void match_estimator_to_cameras(Scenario& scenario);
 
 /// Moves the scenario's humans (their 18 points and their hierarchies) by T (applied on top of its
