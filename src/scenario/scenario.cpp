@@ -172,9 +172,9 @@ Eigen::Isometry3d read_placement(const Yaml& y, const YAML::Node& parent, const 
 CameraNoise read_camera_noise(const Yaml& y, const YAML::Node& node, const std::string& path, CameraNoise noise) {
   const YAML::Node n = y.section(node, path);
   PerJointClass& sigma = noise.sigma_m;
-  sigma.torso = y.number_in(n, "torso", path + ".torso", sigma.torso, kTrackerNoiseRange);
-  sigma.limb = y.number_in(n, "limb", path + ".limb", sigma.limb, kTrackerNoiseRange);
-  sigma.extremity = y.number_in(n, "extremity", path + ".extremity", sigma.extremity, kTrackerNoiseRange);
+  sigma.torso = y.number_in(n, "torso", path + ".torso", sigma.torso, kMeasurementNoiseRange);
+  sigma.limb = y.number_in(n, "limb", path + ".limb", sigma.limb, kMeasurementNoiseRange);
+  sigma.extremity = y.number_in(n, "extremity", path + ".extremity", sigma.extremity, kMeasurementNoiseRange);
   return noise;
 }
 

@@ -147,7 +147,7 @@ TEST(Cell, BadCellFilesNameFileLineAndField) {
   expect(kHead + two + kOutputs, "c.yaml:7: cameras: several cameras are fused by the joint estimator: set monitor.prediction: estimator");
   expect(kHead + "monitor: {prediction: estimator}\ncameras:\n  - id: 0\n    rate: 30\n  - id: 16\n    rate: 30\n" + kOutputs,
          "c.yaml:10: cameras[1].id: the joint estimator takes camera ids 0 to 15");
-  expect(kHead + "cameras:\n  - id: 0\n    rate: 30\n    noise: {limb: 0.9}\n" + kOutputs, "c.yaml:9: cameras[0].noise.limb: must lie in");
+  expect(kHead + "cameras:\n  - id: 0\n    rate: 30\n    noise: {limb: 0.9}\n" + kOutputs, "c.yaml:9: cameras[0].noise.limb: must be > 0 and <= 0.5 m");
   // Several people.
   expect(kHead + kCamera + kOutputs + "monitor: {max_people: 0}\n", "c.yaml:10: monitor.max_people: must lie in");
   expect(kHead + kCamera + kOutputs + "monitor: {max_people: 9}\n", "c.yaml:10: monitor.max_people: must lie in");

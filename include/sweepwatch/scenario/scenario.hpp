@@ -34,6 +34,9 @@ inline constexpr ValueRange kHoldDurationRange{0.0, 3600.0, "s", true};
 /// From the first camera frame to the last: the replay emits at most span × rate events.
 inline constexpr double kMaxScenarioSpan_s = 3600.0;
 inline constexpr ValueRange kTrackerNoiseRange{0.0, 0.5, "m"};
+/// A sensor's noise as the joint estimator is told it (`human.noise`, a cell's `cameras[i].noise`):
+/// > 0, since the estimator weighs each measurement by its inverse.
+inline constexpr ValueRange kMeasurementNoiseRange{0.0, 0.5, "m", true};
 inline constexpr ValueRange kOcclusionEdgeRange{0.0, 1.0, "m"};
 inline constexpr ValueRange kProbabilityRange{0.0, 1.0, ""};
 /// `human.cameras[i]`: how late a camera's frames arrive, and when its first frame is taken after
