@@ -199,6 +199,27 @@ bool CollisionChecker::keep_stay(const Eigen::Vector3i& voxel, double t_begin, d
   return false;
 }
 
+StayRegions CollisionChecker::stay_regions() const noexcept {
+  static_assert(kSlabBlockVoxels == 2 && kBrick == 4, "a brick is 8 voxels a side");
+  if (prepared_ == nullptr || slab_count_ == 0) return {};
+  return {mask_origin_, 3};
+}
+
+// A brick's slab words side by side: a stay in it is kept only where one of them is non-zero in
+// a slab its interval reaches (keep_stay), so none of them in the slabs [t_begin, t_end] reaches
+// refuses every stay within that time.
+bool CollisionChecker::keep_region(const Eigen::Vector3i& region, double t_begin, double t_end) const noexcept {
+  if (prepared_ == nullptr || slab_count_ == 0) return true;
+  if ((region.array() < 0).any() || (region.array() >= slab_bricks_.array()).any()) return false;  // outside the mask
+  const double tol = options_.time_tolerance_s;
+  const double slab_end = slab_t0_ + kSlabDuration_s * static_cast<double>(slab_count_);
+  if (t_end + tol < slab_t0_ || t_begin - tol > slab_end) return false;  // the robot sweep holds no time then
+  const std::uint64_t* slabs = &slabs_[box_index(region, slab_bricks_) * slab_count_];
+  for (std::size_t s = slab_of(t_begin - tol), end = slab_of(t_end + tol); s <= end; ++s)
+    if (slabs[s] != 0) return true;
+  return false;
+}
+
 bool CollisionChecker::may_collide(const Eigen::Vector3i& voxel) const noexcept {
   const Eigen::Vector3i m = voxel - mask_origin_;
   if ((m.array() < 0).any() || (m.array() >= mask_size_.array()).any()) return false;

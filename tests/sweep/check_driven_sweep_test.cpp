@@ -286,6 +286,130 @@ TEST(CheckDrivenSweep, ItsIntervalsArePiecesOfTheFullSweepsAndAnswerAsThemWithAM
   }
 }
 
+TEST(CheckDrivenSweep, ARefusedRegionHoldsNoVoxelTheRobotMeets) {
+  // Brute force over the brick's 8³ voxels: a region (brick) the checker refuses over [t0, t1]
+  // has no robot interval within the margin of any of its voxels and within the tolerance of
+  // [t0, t1]. Bricks around random robot voxels, at random times over the task.
+  const Fixture& f = fixture();
+  std::vector<Eigen::Vector3i> robot_voxels;
+  f.robot.for_each_voxel([&](VoxelKey k, std::uint32_t) { robot_voxels.push_back(unpack_voxel(k)); });
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<std::size_t> pick(0, robot_voxels.size() - 1);
+  std::uniform_int_distribution<int> offset(-12, 12);
+  std::uniform_real_distribution<double> when(-0.5, 6.5), span(0.0, 0.3);
+  for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.03, 0.05}}) {
+    CollisionChecker checker(kGrid, o);
+    checker.prepare(f.robot);
+    const StayRegions regions = checker.stay_regions();
+    ASSERT_EQ(regions.size_log2, 3);
+    const int side = 1 << regions.size_log2;
+    int refused = 0, kept_near = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+      const Eigen::Vector3i v = robot_voxels[pick(rng)] + Eigen::Vector3i(offset(rng), offset(rng), offset(rng)) - regions.origin;
+      const Eigen::Vector3i region(v.x() >> 3, v.y() >> 3, v.z() >> 3);
+      const Eigen::Vector3i lo = regions.origin + side * region;
+      const double t0 = when(rng), t1 = t0 + span(rng);
+      const bool meets = robot_meets_box(f.robot, lo, lo + Eigen::Vector3i::Constant(side - 1), t0, t1, o);
+      if (!checker.keep_region(region, t0, t1)) {
+        ++refused;
+        ASSERT_FALSE(meets) << "trial " << trial;
+      } else if (meets) {
+        ++kept_near;
+      }
+    }
+    EXPECT_GT(refused, 100);
+    EXPECT_GT(kept_near, 100);
+  }
+}
+
+// The checker's narrow phase without its regions: every stay asked of keep_stay alone.
+class StaysOneByOne final : public StayFilter {
+ public:
+  explicit StaysOneByOne(const CollisionChecker& c) : checker_(c) {}
+  [[nodiscard]] bool keep_stay(const Eigen::Vector3i& v, double t_begin, double t_end) const noexcept override {
+    return checker_.keep_stay(v, t_begin, t_end);
+  }
+
+ private:
+  const CollisionChecker& checker_;
+};
+
+// The checker with its regions, counting the regions it refuses.
+class CountingRegions final : public StayFilter {
+ public:
+  explicit CountingRegions(const CollisionChecker& c) : checker_(c) {}
+  [[nodiscard]] bool keep_stay(const Eigen::Vector3i& v, double t_begin, double t_end) const noexcept override {
+    return checker_.keep_stay(v, t_begin, t_end);
+  }
+  [[nodiscard]] StayRegions stay_regions() const noexcept override { return checker_.stay_regions(); }
+  [[nodiscard]] bool keep_region(const Eigen::Vector3i& r, double t_begin, double t_end) const noexcept override {
+    const bool kept = checker_.keep_region(r, t_begin, t_end);
+    refused += kept ? 0 : 1;
+    return kept;
+  }
+  mutable int refused = 0;
+
+ private:
+  const CollisionChecker& checker_;
+};
+
+// Every voxel's list in `a` equals, node for node, its list in `b`, and both hold the same voxels.
+void expect_same_volume(const SweptVolume& a, const SweptVolume& b, int trial) {
+  ASSERT_EQ(a.voxel_count(), b.voxel_count()) << "trial " << trial;
+  ASSERT_EQ(a.samples(), b.samples()) << "trial " << trial;
+  a.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+    std::uint32_t m = b.first(k);
+    for (std::uint32_t n = head; n != SweptVolume::kNone; n = a.node(n).next, m = b.node(m).next) {
+      ASSERT_NE(m, SweptVolume::kNone) << "trial " << trial;
+      ASSERT_EQ(a.node(n).interval.t_begin, b.node(m).interval.t_begin) << "trial " << trial;
+      ASSERT_EQ(a.node(n).interval.t_end, b.node(m).interval.t_end) << "trial " << trial;
+      ASSERT_EQ(a.node(n).interval.label, b.node(m).interval.label) << "trial " << trial;
+    }
+    ASSERT_EQ(m, SweptVolume::kNone) << "trial " << trial;
+  });
+}
+
+TEST(CheckDrivenSweep, TheHierarchicalWalkAddsThePlainWalksKeptStays) {
+  // Random paths near the real UR5's sweep (from random robot voxels, up to 0.6 m long, some along
+  // a diagonal or an axis, over random half-second windows of the task, some with gaps between
+  // kept spans): traced with the checker's regions, they add exactly the stays the plain walk
+  // adds when keep_stay is asked of each, interval for interval.
+  const Fixture& f = fixture();
+  std::vector<Eigen::Vector3i> robot_voxels;
+  f.robot.for_each_voxel([&](VoxelKey k, std::uint32_t) { robot_voxels.push_back(unpack_voxel(k)); });
+  std::mt19937 rng(18);
+  std::uniform_int_distribution<std::size_t> pick(0, robot_voxels.size() - 1);
+  std::uniform_real_distribution<double> near(-0.15, 0.15), move(-0.6, 0.6), when(-0.3, 5.8), unit(0.0, 1.0);
+  std::uniform_int_distribution<int> kind(0, 3);
+  std::uniform_int_distribution<std::uint32_t> span_count(1, 64);
+  std::uniform_int_distribution<std::uint64_t> bits;
+  for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.03, 0.05}}) {
+    CollisionChecker checker(kGrid, o);
+    checker.prepare(f.robot);
+    const StaysOneByOne plain(checker);
+    const CountingRegions hierarchical(checker);
+    int kept_some = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+      SweptVolume by_stays(kGrid, 0.02), by_regions(kGrid, 0.02);
+      for (int path = 0; path < 40; ++path) {
+        const Eigen::Vector3d p0 = robot_voxels[pick(rng)].cast<double>() * kGrid + Eigen::Vector3d(near(rng), near(rng), near(rng));
+        Eigen::Vector3d d(move(rng), move(rng), move(rng));
+        const int k = kind(rng);
+        if (k == 1) d = Eigen::Vector3d::Constant(d.x());        // a diagonal: crossings on several axes at once
+        if (k == 2) d = Eigen::Vector3d(d.x(), 0.0, 0.0);         // along an axis
+        const double t0 = when(rng), t1 = t0 + 0.5 * unit(rng);
+        const PathSpans spans = k == 3 ? PathSpans{span_count(rng), bits(rng)} : PathSpans{};
+        by_stays.add_path(p0, p0 + d, t0, t1, 7, 1.0 / 30.0, spans, &plain);
+        by_regions.add_path(p0, p0 + d, t0, t1, 7, 1.0 / 30.0, spans, &hierarchical);
+      }
+      expect_same_volume(by_regions, by_stays, trial);
+      if (by_stays.voxel_count() > 0) ++kept_some;
+    }
+    EXPECT_GT(kept_some, 100) << "margin " << o.safety_margin_m;
+    EXPECT_GT(hierarchical.refused, 1000) << "margin " << o.safety_margin_m;
+  }
+}
+
 TEST(CheckDrivenSweep, WithoutAPreparedRobotEverythingIsKept) {
   const CollisionChecker checker(kGrid, {});
   EXPECT_TRUE(checker.keep({Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0.0, 1.0}));
