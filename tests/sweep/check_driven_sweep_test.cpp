@@ -301,12 +301,13 @@ TEST(CheckDrivenSweep, ARefusedRegionHoldsNoVoxelTheRobotMeets) {
     CollisionChecker checker(kGrid, o);
     checker.prepare(f.robot);
     const StayRegions regions = checker.stay_regions();
-    ASSERT_EQ(regions.size_log2, 3);
+    ASSERT_EQ(regions.size_log2, CollisionChecker::kStayRegionLog2);
     const int side = 1 << regions.size_log2;
     int refused = 0, kept_near = 0;
     for (int trial = 0; trial < 600; ++trial) {
       const Eigen::Vector3i v = robot_voxels[pick(rng)] + Eigen::Vector3i(offset(rng), offset(rng), offset(rng)) - regions.origin;
-      const Eigen::Vector3i region(v.x() >> 3, v.y() >> 3, v.z() >> 3);
+      const int n = regions.size_log2;
+      const Eigen::Vector3i region(v.x() >> n, v.y() >> n, v.z() >> n);
       const Eigen::Vector3i lo = regions.origin + side * region;
       const double t0 = when(rng), t1 = t0 + span(rng);
       const bool meets = robot_meets_box(f.robot, lo, lo + Eigen::Vector3i::Constant(side - 1), t0, t1, o);

@@ -59,6 +59,9 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
   static constexpr double kSlabDuration_s = 0.05;
   static constexpr int kSlabBlockVoxels = 2;
 
+  /// The narrow phase's regions are cubes of 2^kStayRegionLog2 voxels a side (stay_regions()).
+  static constexpr int kStayRegionLog2 = 2;
+
   static constexpr std::size_t kMaxSlabBytes = std::size_t{256} << 20;
   /// Bytes held by the masks (for memory budgets).
   [[nodiscard]] std::size_t mask_bytes() const noexcept {
