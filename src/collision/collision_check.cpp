@@ -199,32 +199,6 @@ bool CollisionChecker::keep_stay(const Eigen::Vector3i& voxel, double t_begin, d
   return false;
 }
 
-StayRegions CollisionChecker::stay_regions() const noexcept {
-  if (prepared_ == nullptr || slab_count_ == 0) return {};
-  return {mask_origin_, kStayRegionLog2};
-}
-
-// A region is a cube of blocks within one brick: a stay in it is kept only where the brick's
-// word has one of the region's blocks in a slab its interval reaches (keep_stay), so none in the
-// slabs [t_begin, t_end] reaches refuses every stay within that time.
-bool CollisionChecker::keep_region(const Eigen::Vector3i& region, double t_begin, double t_end) const noexcept {
-  static_assert(kSlabBlockVoxels == 2 && kBrick == 4 && kStayRegionLog2 >= 1 && kStayRegionLog2 <= 3, "a region is 2, 4 or 8 voxels a side");
-  if (prepared_ == nullptr || slab_count_ == 0) return true;
-  constexpr int kPerBrickLog2 = 3 - kStayRegionLog2;  // regions per brick side, log2
-  constexpr int kBlocks = 1 << (kStayRegionLog2 - 1);  // blocks per region side
-  const Eigen::Vector3i brick(region.x() >> kPerBrickLog2, region.y() >> kPerBrickLog2, region.z() >> kPerBrickLog2);
-  if ((brick.array() < 0).any() || (brick.array() >= slab_bricks_.array()).any()) return false;  // outside the mask
-  const Eigen::Vector3i lo = (region - (brick * (1 << kPerBrickLog2))) * kBlocks;
-  const std::uint64_t blocks = brick_mask(lo, lo + Eigen::Vector3i::Constant(kBlocks - 1));
-  const double tol = options_.time_tolerance_s;
-  const double slab_end = slab_t0_ + kSlabDuration_s * static_cast<double>(slab_count_);
-  if (t_end + tol < slab_t0_ || t_begin - tol > slab_end) return false;  // the robot sweep holds no time then
-  const std::uint64_t* slabs = &slabs_[box_index(brick, slab_bricks_) * slab_count_];
-  for (std::size_t s = slab_of(t_begin - tol), end = slab_of(t_end + tol); s <= end; ++s)
-    if ((slabs[s] & blocks) != 0) return true;
-  return false;
-}
-
 bool CollisionChecker::may_collide(const Eigen::Vector3i& voxel) const noexcept {
   const Eigen::Vector3i m = voxel - mask_origin_;
   if ((m.array() < 0).any() || (m.array() >= mask_size_.array()).any()) return false;

@@ -176,45 +176,7 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
     if (stays != nullptr && !stays->keep_stay(v, iv.t_begin - slack, iv.t_end + slack)) return;
     add_voxel(v, iv);
   };
-  // The hierarchical walk (docs/DESIGN.md 6.3): on entering a region of the filter's lattice,
-  // the region is judged whole over the time the line spends in it (from u to the first crossing
-  // of one of its faces); refused, the walk moves on to the region's last voxel with the state a
-  // walk from the start has there (every crossing before the exit stepped, none at it), so that
-  // the exit and all after it are stepped as before.
-  const StayRegions regions = stays != nullptr ? stays->stay_regions() : StayRegions{};
-  const int region_size = 1 << regions.size_log2;
-  // True when the path is done (its remaining stays all lie in a refused region).
-  const auto skip_refused_region = [&]() {
-    Eigen::Vector3i region;
-    double exit = kNever;
-    for (int a = 0; a < 3; ++a) {
-      region[a] = (v[a] - regions.origin[a]) >> regions.size_log2;
-      const int face = regions.origin[a] + ((region[a] + (step[a] > 0 ? 1 : 0)) << regions.size_log2);  // the one the line moves to
-      const int k = step[a] > 0 ? face - (first[a] + 1) : first[a] - face;  // its index among the line's crossings on a
-      if (k < faces[a]) exit = std::min(exit, crossing(a, k));
-    }
-    // The region's stays lie within these (stay(): entered at u or later, left at the exit or earlier).
-    const double t_enter = std::max(t0, t0 + u * span - stretch);
-    const double t_leave = exit >= 1.0 ? t1 : std::min(t1, t0 + exit * span + stretch);
-    if (stays->keep_region(region, t_enter - slack, t_leave + slack)) return false;
-    if (exit == kNever) return true;
-    double last = u;
-    for (int a = 0; a < 3; ++a) {
-      while (crossed[a] < faces[a] && next[a] < exit) {
-        last = std::max(last, next[a]);
-        next[a] = ++crossed[a] == faces[a] ? kNever : crossing(a, crossed[a]);
-      }
-      v[a] = first[a] + step[a] * crossed[a];
-    }
-    u = std::min(last, 1.0);
-    return false;
-  };
-  bool entered_region = regions.size_log2 > 0;
   while (u <= u_to) {
-    if (entered_region) {
-      entered_region = false;
-      if (skip_refused_region()) return;
-    }
     // The axis whose face comes first, the lowest on a tie (without branches: which axis it is
     // follows no pattern a predictor could learn).
     const int a01 = next[1] < next[0] ? 1 : 0;
@@ -228,7 +190,6 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
     u = leave;
     v[a] += step[a];
     next[a] = ++crossed[a] == faces[a] ? kNever : crossing(a, crossed[a]);
-    entered_region = regions.size_log2 > 0 && ((v[a] - regions.origin[a]) & (region_size - 1)) == (step[a] > 0 ? 0 : region_size - 1);
   }
 }
 

@@ -59,9 +59,6 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
   static constexpr double kSlabDuration_s = 0.05;
   static constexpr int kSlabBlockVoxels = 2;
 
-  /// The narrow phase's regions are cubes of 2^kStayRegionLog2 voxels a side (stay_regions()).
-  static constexpr int kStayRegionLog2 = 2;
-
   static constexpr std::size_t kMaxSlabBytes = std::size_t{256} << 20;
   /// Bytes held by the masks (for memory budgets).
   [[nodiscard]] std::size_t mask_bytes() const noexcept {
@@ -82,14 +79,6 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
   /// t_end] — judged on the spatial mask and the time slabs' blocks, as check() judges a voxel
   /// before it looks at the robot's intervals. True when prepare() was not called.
   [[nodiscard]] bool keep_stay(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept override;
-  /// The narrow phase's regions (docs/DESIGN.md 6.3): the slabs' bricks (4³ blocks of 2 voxels
-  /// from the mask's origin); none when prepare() was not called or kept no slabs.
-  [[nodiscard]] StayRegions stay_regions() const noexcept override;
-  /// False only when no voxel of the prepared robot sweep lies within the safety margin of a
-  /// voxel of brick `region` at a time within the time tolerance of [t_begin, t_end] — judged on
-  /// the brick's slab words, so false only where keep_stay is false for each of its voxels and
-  /// every interval within [t_begin, t_end].
-  [[nodiscard]] bool keep_region(const Eigen::Vector3i& region, double t_begin, double t_end) const noexcept override;
   /// keep_stay at any time: false only when no voxel of the prepared robot sweep ever lies within
   /// the safety margin of `voxel`. True when prepare() was not called.
   [[nodiscard]] bool robot_ever_near(const Eigen::Vector3i& voxel) const noexcept { return prepared_ == nullptr || may_collide(voxel); }

@@ -256,15 +256,6 @@ class Monitor {
       reach_->to_schedule_time(t_begin, t_end);
       return checker_->keep_stay(voxel, t_begin, t_end);
     }
-    [[nodiscard]] StayRegions stay_regions() const noexcept override {
-      if (checker_ == nullptr || !reach_ || !stay_times_) return {};
-      return checker_->stay_regions();
-    }
-    [[nodiscard]] bool keep_region(const Eigen::Vector3i& region, double t_begin, double t_end) const noexcept override {
-      if (checker_ == nullptr || !reach_ || !stay_times_) return true;
-      reach_->to_schedule_time(t_begin, t_end);
-      return checker_->keep_region(region, t_begin, t_end);
-    }
     [[nodiscard]] const StayFilter* stay_filter() const noexcept override { return this; }
 
    private:

@@ -41,25 +41,10 @@ struct PathSpans {
 /// only when no answer asked of the volume depends on any interval of that voxel within
 /// [t_begin, t_end]; add_path widens a stay's interval by the volume's merge slack (merge gap and
 /// touch tolerance) before it asks, so that a dropped stay bridged no gap that mattered.
-///
-/// A filter may also judge a whole region of the grid at once (the hierarchical walk, docs/DESIGN.md
-/// 6.3): stay_regions() names a lattice of cubes of 2^size_log2 voxels a side, cube R holding the
-/// voxels origin + 2^size_log2·R + [0, 2^size_log2)³ (size_log2 = 0: no regions), and
-/// keep_region(R, t_begin, t_end) may be false only when keep_stay is false for every voxel of
-/// cube R and every interval within [t_begin, t_end]; add_path then steps over the cube's stays
-/// without asking of each.
-struct StayRegions {
-  Eigen::Vector3i origin = Eigen::Vector3i::Zero();
-  int size_log2 = 0;
-};
 class StayFilter {
  public:
   virtual ~StayFilter() = default;
   [[nodiscard]] virtual bool keep_stay(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept = 0;
-  [[nodiscard]] virtual StayRegions stay_regions() const noexcept { return {}; }
-  [[nodiscard]] virtual bool keep_region(const Eigen::Vector3i& /*region*/, double /*t_begin*/, double /*t_end*/) const noexcept {
-    return true;
-  }
 
  protected:
   StayFilter() = default;
