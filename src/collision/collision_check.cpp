@@ -87,6 +87,8 @@ void CollisionChecker::prepare(const SweptVolume& robot) {
 void CollisionChecker::build_time_slabs(const SweptVolume& robot) {
   slabs_.clear();
   slab_count_ = 0;
+  slab_count_d_ = 0.0;
+  slab_end_ = 0.0;
   slab_t0_ = robot.t_min() - options_.time_tolerance_s;
   const double span = robot.t_max() + options_.time_tolerance_s - slab_t0_;
   slab_blocks_ = (mask_size_ + Eigen::Vector3i::Constant(kSlabBlockVoxels - 1)) / kSlabBlockVoxels;
@@ -96,6 +98,8 @@ void CollisionChecker::build_time_slabs(const SweptVolume& robot) {
   const auto count = static_cast<std::size_t>(std::floor(span / kSlabDuration_s)) + 1;
   if (!std::isfinite(span) || count * slab_words_ * sizeof(std::uint64_t) > kMaxSlabBytes) return;  // the spatial mask alone
   slab_count_ = count;
+  slab_count_d_ = static_cast<double>(slab_count_);
+  slab_end_ = slab_t0_ + kSlabDuration_s * slab_count_d_;
   slabs_.assign(slab_count_ * slab_words_, 0);
   const double tol = options_.time_tolerance_s;
   robot.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
@@ -171,8 +175,7 @@ bool CollisionChecker::keep(const SpaceTimeBox& box) const noexcept {
   const Eigen::Vector3i hi = unpack_voxel(b) + Eigen::Vector3i::Ones();
   if (slab_count_ == 0) return robot_near_in_mask(lo, hi);
   const double tol = options_.time_tolerance_s;
-  const double slab_end = slab_t0_ + kSlabDuration_s * static_cast<double>(slab_count_);
-  if (box.t_end + tol < slab_t0_ || box.t_begin - tol > slab_end) return false;  // the robot sweep holds no time then
+  if (box.t_end + tol < slab_t0_ || box.t_begin - tol > slab_end_) return false;  // the robot sweep holds no time then
   return robot_near_in_slabs(lo, hi, slab_of(box.t_begin - tol), slab_of(box.t_end + tol));
 }
 
@@ -187,8 +190,7 @@ bool CollisionChecker::keep_stay(const Eigen::Vector3i& voxel, double t_begin, d
   if (((mask_[bit / 64] >> (bit % 64)) & 1U) == 0) return false;
   if (slab_count_ == 0) return true;
   const double tol = options_.time_tolerance_s;
-  const double slab_end = slab_t0_ + kSlabDuration_s * static_cast<double>(slab_count_);
-  if (t_end + tol < slab_t0_ || t_begin - tol > slab_end) return false;  // the robot sweep holds no time then
+  if (t_end + tol < slab_t0_ || t_begin - tol > slab_end_) return false;  // the robot sweep holds no time then
   static_assert(kSlabBlockVoxels == 2 && kBrick == 4, "the shifts below");
   const Eigen::Vector3i block(m.x() >> 1, m.y() >> 1, m.z() >> 1);
   const Eigen::Vector3i brick(block.x() >> 2, block.y() >> 2, block.z() >> 2);
@@ -232,7 +234,7 @@ CheckStatus CollisionChecker::check(const SweptVolume& human, const SweptVolume&
   const std::size_t s0 = slabbed ? slab_of(human.t_min() - tol) : 0;
   const std::size_t s1 = slabbed ? slab_of(human.t_max() + tol) : 0;
   const bool window_outside = slabbed && (human.t_max() + tol < slab_t0_ ||
-                                          human.t_min() - tol > slab_t0_ + kSlabDuration_s * static_cast<double>(slab_count_));
+                                          human.t_min() - tol > slab_end_);
   if (window_outside) return CheckStatus::Ok;  // the robot sweep holds no time near the window
   Eigen::Vector3i human_lo, human_hi;
   if (slabbed && human.bounds(human_lo, human_hi) && !robot_near_in_slabs(human_lo, human_hi, s0, s1))

@@ -102,8 +102,8 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
     constexpr double kSlabsPerSecond = 1.0 / kSlabDuration_s;
     const double x = (t - slab_t0_) * kSlabsPerSecond;
     if (!(x > 0.0)) return 0;  // also NaN
-    if (!(x < static_cast<double>(slab_count_))) return slab_count_ - 1;
-    return static_cast<std::size_t>(x);  // truncation is floor here: x > 0
+    if (!(x < slab_count_d_)) return slab_count_ - 1;
+    return static_cast<std::size_t>(static_cast<std::int64_t>(x));  // truncation is floor here: 0 < x < 2⁶³
   }
   /// The word (brick) and bit of a block in a slab.
   [[nodiscard]] std::uint64_t slab_bit(const Eigen::Vector3i& block, std::size_t& word) const noexcept;
@@ -120,6 +120,8 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
   // (slab_bit()).
   double slab_t0_ = 0.0;
   std::size_t slab_count_ = 0;
+  double slab_count_d_ = 0.0;  // slab_count_ as a double, and the end of the last slab (per stay: keep_stay)
+  double slab_end_ = 0.0;
   std::size_t slab_words_ = 0;
   Eigen::Vector3i slab_blocks_ = Eigen::Vector3i::Zero();
   Eigen::Vector3i slab_bricks_ = Eigen::Vector3i::Zero();
