@@ -59,7 +59,7 @@ struct Transport {
 Transport open_transport(const Cell& cell) {
   Transport t;
   if (cell.input.transport == LiveTransport::Dds) {
-    t.input = std::make_unique<DdsLiveInput>(cell.input.dds_domain, cell.dds);
+    t.input = std::make_unique<DdsLiveInput>(cell.input.dds_domain, cell.dds, cell.allowed_senders);
   } else {
     auto udp = std::make_unique<UdpLiveInput>(cell.input.udp, cell.allowed_senders);
     t.udp_input = udp.get();

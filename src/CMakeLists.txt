@@ -132,6 +132,7 @@ target_include_directories(sweepwatch_dds_types PUBLIC ${idl_generated_dir})
 target_link_libraries(sweepwatch_dds_types PUBLIC fastrtps fastcdr)
 
 add_library(sweepwatch_dds STATIC
+  dds/dds_allowed_senders.cpp
   dds/dds_participant.cpp
   dds/dds_messages.cpp
   dds/dds_transport.cpp)

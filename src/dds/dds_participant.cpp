@@ -64,9 +64,12 @@ dds::DomainParticipantQos dds_participant_qos(const DdsNetwork& network, const s
   return q;
 }
 
-DdsParticipant::DdsParticipant(std::uint32_t domain, const DdsNetwork& network, const std::string& name) {
+DdsParticipant::DdsParticipant(std::uint32_t domain, const DdsNetwork& network, const std::string& name,
+                               dds::DomainParticipantListener* discovery) {
+  // StatusMask::none(): the readers' own listeners keep their data callbacks (a participant
+  // listener with on_data_on_readers enabled would take them); discovery is reported regardless.
   participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
-      static_cast<dds::DomainId_t>(domain), dds_participant_qos(network, name));
+      static_cast<dds::DomainId_t>(domain), dds_participant_qos(network, name), discovery, dds::StatusMask::none());
   if (participant_ == nullptr)
     throw std::runtime_error("Fast DDS could not create a participant on domain " + std::to_string(domain) + ", interface " +
                              dotted(network.interface_address));

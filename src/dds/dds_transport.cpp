@@ -4,6 +4,7 @@
 #include <chrono>
 #include <initializer_list>
 #include <thread>
+#include <utility>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -83,8 +84,9 @@ bool DdsArrivals::wait_past(std::uint64_t seen, double timeout_s) noexcept {
   return arrived_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return count_ > seen; });
 }
 
-DdsLiveInput::DdsLiveInput(std::uint32_t domain, const DdsNetwork& network)
-    : participant_(domain, network, "sweepwatch watch"),
+DdsLiveInput::DdsLiveInput(std::uint32_t domain, const DdsNetwork& network, std::vector<std::uint32_t> allowed)
+    : senders_(std::move(allowed)),
+      participant_(domain, network, "sweepwatch watch", &senders_),
       joint_states_(participant_.reader(ros2::kJointStatesTopic, reader_type<JointStateType>(refused_), &arrivals_)),
       frames_(participant_.reader(ros2::kSkeletonFramesTopic, reader_type<SkeletonFrameType>(refused_), &arrivals_)) {}
 
@@ -98,10 +100,13 @@ InputPoll DdsLiveInput::poll(double timeout_s, InboundMessage& message, double& 
   return poll_readers(arrivals_, timeout_s, [&]() -> std::optional<InputPoll> {
     dds::SampleInfo info;
     std::optional<DatagramRejection> r;
+    // A sample from a participant the allow-list refuses is counted before it is decoded.
+    const auto refused = [&] { return !senders_.admits(info.sample_identity.writer_guid().guidPrefix); };
     if (take(joint_states_, &joint_state_, info)) {
-      r = from_dds(joint_state_, static_cast<std::uint64_t>(info.sample_identity.sequence_number().to64long()), message);
+      r = refused() ? DatagramRejection::SenderRefused
+                    : from_dds(joint_state_, static_cast<std::uint64_t>(info.sample_identity.sequence_number().to64long()), message);
     } else if (take(frames_, &frame_, info)) {
-      r = from_dds(frame_, message);
+      r = refused() ? DatagramRejection::SenderRefused : from_dds(frame_, message);
     } else if (report_refused(refused_, refused_reported_)) {
       r = DatagramRejection::BadCdr;
     } else {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -31,7 +32,10 @@ inline constexpr std::uint32_t kDdsParticipantsPerHost = 12;
 class DdsParticipant {
  public:
   /// Throws std::runtime_error when Fast DDS refuses (a domain id out of range, no such interface).
-  DdsParticipant(std::uint32_t domain, const DdsNetwork& network, const std::string& name);
+  /// `discovery`: told of every remote participant discovered (on_participant_discovery only:
+  /// no status of the participant's entities goes to it); must outlive the participant.
+  DdsParticipant(std::uint32_t domain, const DdsNetwork& network, const std::string& name,
+                 eprosima::fastdds::dds::DomainParticipantListener* discovery = nullptr);
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;

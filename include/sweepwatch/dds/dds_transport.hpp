@@ -10,9 +10,11 @@
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
+#include <vector>
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
+#include "sweepwatch/dds/dds_allowed_senders.hpp"
 #include "sweepwatch/dds/dds_messages.hpp"
 #include "sweepwatch/dds/dds_participant.hpp"
 #include "sweepwatch/live/live_transport.hpp"
@@ -36,8 +38,10 @@ class DdsArrivals final : public eprosima::fastdds::dds::DataReaderListener {
 
 class DdsLiveInput final : public LiveInput {
  public:
-  /// Throws std::runtime_error when Fast DDS refuses.
-  DdsLiveInput(std::uint32_t domain, const DdsNetwork& network);
+  /// `allowed`: the cell's sender allow-list (IPv4, host order; empty: any sender): a sample of a
+  /// participant that announces no allowed address is Rejected as SenderRefused
+  /// (dds/dds_allowed_senders.hpp). Throws std::runtime_error when Fast DDS refuses.
+  DdsLiveInput(std::uint32_t domain, const DdsNetwork& network, std::vector<std::uint32_t> allowed = {});
   ~DdsLiveInput() override;
   DdsLiveInput(const DdsLiveInput&) = delete;
   DdsLiveInput& operator=(const DdsLiveInput&) = delete;
@@ -48,6 +52,7 @@ class DdsLiveInput final : public LiveInput {
 
  private:
   DdsArrivals arrivals_;  // outlives the participant that calls it
+  DdsAllowedSenders senders_;  // outlives the participant that calls it
   std::atomic<std::uint64_t> refused_{0};  // the samples its types could not decode; outlives the participant
   std::uint64_t refused_reported_ = 0;
   DdsParticipant participant_;

@@ -70,7 +70,8 @@ struct Cell {
   std::vector<CellCamera> cameras;
   /// Where skeleton frames and joint states arrive: a UDP address or a DDS domain.
   LiveEndpoint input{LiveTransport::Udp, UdpEndpoint{0x7F000001, 7400}};
-  std::vector<std::uint32_t> allowed_senders;  ///< empty: any sender (UDP)
+  /// empty: any sender; UDP: the datagrams' source address, DDS: the addresses a participant announces
+  std::vector<std::uint32_t> allowed_senders;
   /// Where each verdict goes (UDP addresses, and at most one DDS domain: the input's, when DDS).
   std::vector<LiveEndpoint> outputs;
   DdsNetwork dds;  ///< the network of the DDS endpoints
