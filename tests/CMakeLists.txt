@@ -80,6 +80,10 @@ sweepwatch_test(test_dds SERIAL ASAN_ALSO new_delete_type_mismatch=0  # its tran
   dds/cdr_bytes_test.cpp
   dds/dds_transport_test.cpp)
 target_link_libraries(test_dds PRIVATE sweepwatch::dds)
+# The DDS input's sender allow-list, on loopback (DDS domain 159): a process of its own, whose
+# participants discovery can still reach (dds/dds_participant.hpp, kDdsParticipantsPerHost).
+sweepwatch_test(test_dds_allow_list SERIAL dds/dds_allow_list_test.cpp)
+target_link_libraries(test_dds_allow_list PRIVATE sweepwatch::dds)
 sweepwatch_test(test_live
   live/cell_test.cpp
   live/cell_watch_test.cpp
