@@ -128,8 +128,8 @@ TEST(Cell, BadCellFilesNameFileLineAndField) {
   expect(kHead + kCamera + kOutputs + "input: tcp://127.0.0.1:7400\n", "c.yaml:10: input: expected udp://ADDR:PORT");
   expect(kHead + kCamera + kOutputs + "allow: [localhost]\n", "c.yaml:10: allow[0]: expected an IPv4 address");
   // The allow-list serves a DDS input too (the addresses its participants announce): read alike.
-  expect(kHead + kCamera + "input: dds:7\noutputs: [dds:7]\nallow: 127.0.0.1\n", "c.yaml:12: allow: expected a list");
-  expect(kHead + kCamera + "input: dds:7\noutputs: [dds:7]\nallow: [127.0.0.1, 127.0.0.256]\n", "c.yaml:12: allow[1]: expected an IPv4 address");
+  expect(kHead + kCamera + "input: dds:7\noutputs: [dds:7]\nallow: 127.0.0.1\n", "c.yaml:11: allow: expected a list");
+  expect(kHead + kCamera + "input: dds:7\noutputs: [dds:7]\nallow: [127.0.0.1, 127.0.0.256]\n", "c.yaml:11: allow[1]: expected an IPv4 address");
   expect(kHead + "cameras:\n  - id: 0\n    rate: 30\n  - id: 0\n    rate: 30\n" + kOutputs, "c.yaml:9: cameras[1].id: camera 0 listed twice");
   expect(kHead + "cameras:\n  - id: 0\n    rate: 5\n" + kOutputs, "c.yaml:8: cameras[0].rate: must lie in");
   expect(kHead + "cameras:\n  - id: 0\n" + kOutputs, "cameras[0].rate: missing");
