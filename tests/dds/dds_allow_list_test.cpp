@@ -10,7 +10,6 @@
 #include <thread>
 #include <vector>
 
-#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/rtps/builtin/data/ParticipantProxyData.h>
 
 #include "sweepwatch/dds/dds_allowed_senders.hpp"
