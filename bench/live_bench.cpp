@@ -169,12 +169,17 @@ void send_to_verdict(benchmark::State& state, LiveLink& link, bool flood) {
   transport.publish(state, "transport_");
 }
 
+// Each iteration plays the scenario's 150 frames once, through a `watch` loop of its own; the
+// percentiles are over a repetition's kPlays plays (900 frames: the p99 is the 9th-worst, not
+// the 3rd-worst of 300, which swung with a few preempted frames from one sitting to the next).
+constexpr int kPlays = 6;
+
 // Arg flood: 0 alone, 1 beside 10,000 malformed datagrams per second from a third thread.
 void BM_LiveSendToVerdictUdp(benchmark::State& state) {
   LiveLink link = udp_link();
   send_to_verdict(state, link, state.range(0) != 0);
 }
-BENCHMARK(BM_LiveSendToVerdictUdp)->ArgName("flood")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_LiveSendToVerdictUdp)->ArgName("flood")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(kPlays);
 
 // The same over Fast DDS on loopback (SkeletonFrame, JointState and Verdict topics, ROS 2 QoS).
 // One link for the process: Fast DDS numbers a process's participants on, and discovery on
@@ -183,7 +188,7 @@ void BM_LiveSendToVerdictDds(benchmark::State& state) {
   static LiveLink link = dds_link();
   send_to_verdict(state, link, false);
 }
-BENCHMARK(BM_LiveSendToVerdictDds)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_LiveSendToVerdictDds)->Unit(benchmark::kMillisecond)->Iterations(kPlays);
 
 }  // namespace
 }  // namespace sweepwatch::bench

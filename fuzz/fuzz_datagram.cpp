@@ -3,7 +3,8 @@
 /// net/inbound_datagram.hpp) and one a robot-side adapter receives (decode_verdict_datagram).
 /// Neither may throw (both are noexcept: an exception would terminate) and a decoded message must
 /// come back the same after encoding it again: a skeleton frame or joint state that survives the
-/// decoder is one the sender could have meant. ROBUSTNESS.md.
+/// decoder is one the sender could have meant, and a verdict that survives it reads back the same
+/// from the writer's datagram (VerdictDatagramWriter). ROBUSTNESS.md.
 
 #include <cstddef>
 #include <cstdint>
@@ -27,6 +28,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (m.kind == InboundKind::Skeleton && back.frame.timestamp != m.frame.timestamp) std::abort();
   }
   VerdictMessage v;
-  if (!decode_verdict_datagram(bytes, v).has_value() && !(v.speed_scale >= 0.0 && v.speed_scale <= 1.0)) std::abort();
+  if (!decode_verdict_datagram(bytes, v).has_value()) {
+    if (!(v.speed_scale >= 0.0 && v.speed_scale <= 1.0)) std::abort();
+    static VerdictDatagramWriter writer;
+    VerdictMessage back;
+    if (decode_verdict_datagram(writer.write(v), back).has_value() || back.sequence != v.sequence || back.time_s != v.time_s ||
+        back.verdict != v.verdict || back.reason != v.reason || back.speed_scale != v.speed_scale ||
+        back.time_to_contact_s != v.time_to_contact_s || back.body_part != v.body_part || back.link != v.link)
+      std::abort();
+  }
   return 0;
 }

@@ -59,6 +59,7 @@ add_library(sweepwatch_core
   net/datagram_rejection.cpp
   net/skeleton_datagram.cpp
   net/joint_state_message.cpp
+  net/datagram_json.cpp
   net/inbound_datagram.cpp
   net/sequence_gate.cpp
   net/verdict_datagram.cpp

@@ -72,6 +72,7 @@ sweepwatch_test(test_net
   net/sequence_gate_test.cpp
   net/udp_socket_test.cpp
   net/verdict_datagram_test.cpp)
+target_compile_definitions(test_net PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # the fuzz seed of a verdict
 # The DDS transport: the CDR bytes of the ROS 2-shaped types against bytes worked out by hand,
 # and the transport in one process on loopback (DDS domain 151).
 # Fast DDS 2.9 deletes its statistics writers through a base of another size (inside

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <string>
 
-#include "sweepwatch/human/body_part.hpp"
 
 namespace sweepwatch {
 
@@ -98,15 +97,16 @@ std::optional<DatagramRejection> from_dds(const dds_msgs::JointState& in, std::u
 }
 
 void to_dds(const MonitorEvent& event, dds_msgs::Verdict& out) {
-  out.sequence_(event.sequence);
-  out.time_(event.time);
-  out.verdict_(static_cast<std::uint8_t>(event.verdict));
-  out.reason_(to_string(event.reason));
-  out.speed_scale_(event.speed_scale);
-  const bool contact = event.reason == VerdictReason::CollisionPredicted && event.collision.collision;
-  out.time_to_contact_(contact ? event.time_to_contact_s : std::numeric_limits<double>::infinity());
-  out.body_part_(contact ? std::string(body_part_name(label_body_part(event.collision.human_label))) : std::string());
-  out.link_(contact ? static_cast<std::int32_t>(event.collision.robot_label + 1) : 0);
+  VerdictMessage m;
+  verdict_message_of(event, m);  // the same fields as the UDP verdict datagram
+  out.sequence_(m.sequence);
+  out.time_(m.time_s);
+  out.verdict_(static_cast<std::uint8_t>(m.verdict));
+  out.reason_(to_string(m.reason));
+  out.speed_scale_(m.speed_scale);
+  out.time_to_contact_(m.time_to_contact_s);
+  out.body_part_(std::move(m.body_part));
+  out.link_(static_cast<std::int32_t>(m.link));
 }
 
 std::optional<DatagramRejection> from_dds(const dds_msgs::Verdict& in, VerdictMessage& out) noexcept {

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "sweepwatch/net/skeleton_datagram.hpp"
-#include "sweepwatch/scenario/replay.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -61,13 +60,15 @@ InputPoll UdpLiveInput::poll(double timeout_s, InboundMessage& message, double& 
 UdpVerdictOutput::UdpVerdictOutput(std::vector<UdpEndpoint> outputs) : socket_(sending_end(outputs)), outputs_(std::move(outputs)) {}
 
 bool UdpVerdictOutput::publish(const MonitorEvent& event) noexcept {
+  std::string_view datagram;
   try {
-    line_ = format_event(event);
+    verdict_message_of(event, message_);
+    datagram = writer_.write(message_);
   } catch (...) {  // std::bad_alloc only: this verdict is lost, the next heartbeat repeats it
     return false;
   }
   bool all = true;
-  for (const UdpEndpoint& to : outputs_) all = socket_.send_to(line_, to) == SendStatus::Sent && all;
+  for (const UdpEndpoint& to : outputs_) all = socket_.send_to(datagram, to) == SendStatus::Sent && all;
   return all;
 }
 

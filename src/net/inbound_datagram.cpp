@@ -4,57 +4,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/json_reader.hpp"
 #include "io/recording_record.hpp"
+#include "net/datagram_json.hpp"
 
 namespace sweepwatch {
 namespace {
 
 using nlohmann::json;
-
-// Deeper than kMaxDatagramNesting, counting brackets outside strings: checked on the bytes, so
-// that no parse of a deep document is begun.
-bool nested_too_deep(std::string_view bytes) noexcept {
-  int depth = 0;
-  bool in_string = false;
-  bool escaped = false;
-  for (const char c : bytes) {
-    if (in_string) {
-      if (escaped) {
-        escaped = false;
-      } else if (c == '\\') {
-        escaped = true;
-      } else if (c == '"') {
-        in_string = false;
-      }
-      continue;
-    }
-    if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxDatagramNesting) return true;
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-  return false;
-}
-
-// A syntax error where a non-finite number was written (NaN, Infinity: not JSON) or a number too
-// large for a double.
-bool error_at_non_finite(std::string_view bytes, const detail::JsonError& e) noexcept {
-  if (e.message.find("overflow") != std::string::npos) return true;
-  std::size_t at = 0;  // the error's byte offset (a datagram may hold newlines)
-  for (std::size_t line = 1; line < e.line && at < bytes.size(); ++at)
-    if (bytes[at] == '\n') ++line;
-  at += e.column > 0 ? e.column - 1 : 0;
-  if (at >= bytes.size()) return false;
-  std::string_view rest = bytes.substr(at);
-  if (!rest.empty() && (rest.front() == '-' || rest.front() == '+')) rest.remove_prefix(1);
-  for (const std::string_view word : {"NaN", "nan", "Infinity", "inf", "Inf"})
-    if (rest.substr(0, word.size()) == word) return true;
-  return false;
-}
 
 bool read_sequence(const json& doc, std::uint64_t& sequence) noexcept {
   const auto it = doc.find("seq");
@@ -125,13 +81,9 @@ std::optional<DatagramRejection> decode_skeleton(const json& doc, InboundMessage
 }  // namespace
 
 std::optional<DatagramRejection> decode_inbound_datagram(std::string_view bytes, InboundMessage& out) noexcept {
-  if (bytes.size() > kMaxDatagramBytes) return DatagramRejection::Oversize;
-  if (nested_too_deep(bytes)) return DatagramRejection::TooDeep;
-  try {  // nothing below throws but std::bad_alloc, bounded by the size checked above
+  try {  // nothing below throws but std::bad_alloc, bounded by the size parse_datagram() checks
     json doc;
-    detail::JsonError error;
-    if (!detail::parse_json(bytes, doc, error))
-      return error_at_non_finite(bytes, error) ? DatagramRejection::NotFinite : DatagramRejection::BadJson;
+    if (const auto r = detail::parse_datagram(bytes, doc)) return r;
     if (!doc.is_object()) return DatagramRejection::BadField;
     if (doc.contains("joints")) return decode_skeleton(doc, out);
     if (doc.contains("positions")) return decode_joint_state(doc, out);

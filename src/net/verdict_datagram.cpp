@@ -1,18 +1,48 @@
 #include "sweepwatch/net/verdict_datagram.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
 
-#include "io/json_reader.hpp"
+#include "net/datagram_json.hpp"
+#include "sweepwatch/human/body_part.hpp"
 #include "sweepwatch/net/inbound_datagram.hpp"
+#include "sweepwatch/robot/robot_model.hpp"
 
 namespace sweepwatch {
 namespace {
 
 using nlohmann::json;
+using nlohmann::ordered_json;
+
+// The datagram's keys, in the order written (README "Messages").
+constexpr std::array<const char*, 8> kKeys = {"seq", "t", "verdict", "speed_scale", "reason", "time_to_contact", "body_part", "link"};
+enum Field : std::size_t { Seq, Time, VerdictName, SpeedScale, ReasonName, TimeToContact, BodyPartName, Link };
+
+bool body_part_named(std::string_view name) noexcept {
+  for (std::size_t p = 0; p < kBodyPartCount; ++p)
+    if (name == body_part_name(static_cast<BodyPart>(p))) return true;
+  return false;
+}
 
 }  // namespace
+
+void verdict_message_of(const MonitorEvent& event, VerdictMessage& out) {
+  out.sequence = event.sequence;
+  out.time_s = event.time;
+  out.verdict = event.verdict;
+  out.reason = event.reason;
+  out.speed_scale = event.speed_scale;
+  const bool contact = event.reason == VerdictReason::CollisionPredicted && event.collision.collision;
+  out.time_to_contact_s = contact ? event.time_to_contact_s : std::numeric_limits<double>::infinity();
+  if (contact)
+    out.body_part.assign(body_part_name(label_body_part(event.collision.human_label)));
+  else
+    out.body_part.clear();
+  out.link = contact ? static_cast<int>(event.collision.robot_label + 1) : 0;
+}
 
 bool verdict_named(std::string_view name, Verdict& out) noexcept {
   for (int v = 0; v < kVerdictCount; ++v)
@@ -32,33 +62,99 @@ bool reason_named(std::string_view name, VerdictReason& out) noexcept {
   return false;
 }
 
+// Two documents built once, a verdict with a contact and one without (a value that changed
+// between a string and null would be allocated anew), whose values are overwritten in place, and
+// nlohmann's serializer bound once to the buffer (json::dump() makes a new string and adapter
+// each call). Non-finite numbers are written null, as format_event() writes them.
+struct VerdictDatagramWriter::Documents {
+  using Serializer = nlohmann::detail::serializer<ordered_json>;
+  struct Document {
+    explicit Document(bool contact) {
+      for (const char* key : kKeys) doc[key] = nullptr;
+      for (Field f : {VerdictName, ReasonName}) doc[kKeys[f]] = std::string();
+      if (contact) doc[kKeys[BodyPartName]] = std::string();
+      for (std::size_t f = 0; f < kKeys.size(); ++f) value[f] = &doc[kKeys[f]];  // stable: no key is added after
+      std::size_t longest = 0;  // every name fits without growing
+      for (int r = 0; r < kVerdictReasonCount; ++r) longest = std::max(longest, std::string_view(to_string(static_cast<VerdictReason>(r))).size());
+      for (Field f : {VerdictName, ReasonName}) value[f]->get_ref<std::string&>().reserve(longest);
+    }
+    ordered_json doc;
+    std::array<ordered_json*, kKeys.size()> value{};
+  };
+  Documents()
+      : with_contact(true),
+        without_contact(false),
+        serializer(std::make_shared<nlohmann::detail::output_string_adapter<char, std::string>>(bytes), ' ',
+                   nlohmann::detail::error_handler_t::replace) {
+    bytes.reserve(kMaxDatagramBytes);
+  }
+  Document with_contact, without_contact;
+  std::string bytes;
+  Serializer serializer;
+};
+
+VerdictDatagramWriter::VerdictDatagramWriter() : documents_(std::make_unique<Documents>()) {}
+VerdictDatagramWriter::~VerdictDatagramWriter() = default;
+
+std::string_view VerdictDatagramWriter::write(const VerdictMessage& m) {
+  const bool contact = m.link > 0;
+  Documents::Document& d = contact ? documents_->with_contact : documents_->without_contact;
+  *d.value[Seq] = m.sequence;
+  *d.value[Time] = m.time_s;
+  d.value[VerdictName]->get_ref<std::string&>().assign(to_string(m.verdict));
+  *d.value[SpeedScale] = m.speed_scale;
+  d.value[ReasonName]->get_ref<std::string&>().assign(to_string(m.reason));
+  if (contact) {
+    *d.value[TimeToContact] = m.time_to_contact_s;
+    d.value[BodyPartName]->get_ref<std::string&>().assign(m.body_part);
+    *d.value[Link] = m.link;
+  }
+  documents_->bytes.clear();
+  documents_->serializer.dump(d.doc, false, false, 0);
+  return documents_->bytes;
+}
+
 std::optional<DatagramRejection> decode_verdict_datagram(std::string_view bytes, VerdictMessage& out) noexcept {
-  if (bytes.size() > kMaxDatagramBytes) return DatagramRejection::Oversize;
-  try {  // nothing below throws but std::bad_alloc, bounded by the size checked above
+  try {  // nothing below throws but std::bad_alloc, bounded by the size parse_datagram() checks
     json doc;
-    detail::JsonError error;
-    if (!detail::parse_json(bytes, doc, error)) return DatagramRejection::BadJson;
-    if (!doc.is_object()) return DatagramRejection::BadField;
-    VerdictMessage m;
-    const auto seq = doc.find("seq");
-    const auto t = doc.find("t");
-    const auto verdict = doc.find("verdict");
-    const auto reason = doc.find("reason");
-    const auto scale = doc.find("speed_scale");
-    if (seq == doc.end() || !seq->is_number_unsigned() || t == doc.end() || !t->is_number() || verdict == doc.end() ||
-        !verdict->is_string() || reason == doc.end() || !reason->is_string() || scale == doc.end() || !scale->is_number())
+    if (const auto r = detail::parse_datagram(bytes, doc)) return r;
+    if (!doc.is_object() || doc.size() != kKeys.size()) return DatagramRejection::BadField;
+    std::array<const json*, kKeys.size()> value{};
+    for (std::size_t f = 0; f < kKeys.size(); ++f) {
+      const auto it = doc.find(kKeys[f]);
+      if (it == doc.end()) return DatagramRejection::BadField;  // missing, or (the count is right) another in its place
+      value[f] = &*it;
+    }
+    const auto is_string = [](const json* v) { return v->is_string(); };
+    if (!value[Seq]->is_number_unsigned() || !value[Time]->is_number() || !is_string(value[VerdictName]) ||
+        !value[SpeedScale]->is_number() || !is_string(value[ReasonName]))
       return DatagramRejection::BadField;
-    m.sequence = seq->get<std::uint64_t>();
-    m.time_s = t->get<double>();
-    m.speed_scale = scale->get<double>();
+    VerdictMessage m;
+    m.sequence = value[Seq]->get<std::uint64_t>();
+    m.time_s = value[Time]->get<double>();
+    m.speed_scale = value[SpeedScale]->get<double>();
     if (!std::isfinite(m.time_s)) return DatagramRejection::NotFinite;
     if (!(m.speed_scale >= 0.0 && m.speed_scale <= 1.0)) return DatagramRejection::BadField;
-    if (!verdict_named(verdict->get<std::string>(), m.verdict) || !reason_named(reason->get<std::string>(), m.reason))
+    if (!verdict_named(value[VerdictName]->get_ref<const std::string&>(), m.verdict) ||
+        !reason_named(value[ReasonName]->get_ref<const std::string&>(), m.reason))
       return DatagramRejection::BadField;
-    if (const auto c = doc.find("collision"); c != doc.end() && c->is_object()) {
-      if (const auto ttc = c->find("time_to_contact"); ttc != c->end() && ttc->is_number()) m.time_to_contact_s = ttc->get<double>();
-      if (const auto part = c->find("body_part"); part != c->end() && part->is_string()) m.body_part = part->get<std::string>();
-      if (const auto link = c->find("link"); link != c->end() && link->is_number_integer()) m.link = link->get<int>();
+    const json& ttc = *value[TimeToContact];
+    const json& part = *value[BodyPartName];
+    const json& link = *value[Link];
+    if (!ttc.is_null() && !ttc.is_number()) return DatagramRejection::BadField;
+    if (ttc.is_number()) {
+      m.time_to_contact_s = ttc.get<double>();
+      if (!std::isfinite(m.time_to_contact_s)) return DatagramRejection::NotFinite;
+    }
+    if (part.is_null() != link.is_null()) return DatagramRejection::BadField;  // a contact names both or neither
+    if (!part.is_null()) {
+      if (!part.is_string() || !body_part_named(part.get_ref<const std::string&>())) return DatagramRejection::BadField;
+      if (!link.is_number_integer() || link.get<std::int64_t>() < 1 || link.get<std::int64_t>() > static_cast<std::int64_t>(kRobotDof))
+        return DatagramRejection::BadField;
+      m.body_part = part.get<std::string>();
+      m.link = static_cast<int>(link.get<std::int64_t>());
+    } else if (ttc.is_number()) {
+      return DatagramRejection::BadField;  // a time to contact without a contact
     }
     out = std::move(m);
     return std::nullopt;

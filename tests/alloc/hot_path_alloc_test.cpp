@@ -9,6 +9,7 @@
 #include "sweepwatch/collision/collision_check.hpp"
 #include "sweepwatch/live/cell.hpp"
 #include "sweepwatch/live/cell_watch.hpp"
+#include "sweepwatch/live/udp_transport.hpp"
 #include "sweepwatch/human/boundary_curves.hpp"
 #include "sweepwatch/monitor/monitor.hpp"
 #include "sweepwatch/robot/robot_state.hpp"
@@ -172,6 +173,41 @@ TEST(HotPath, CellWatchAllocatesNothingPerMessageInSteadyState) {
   EXPECT_GT(stops, 0U);  // the person is hit: the monitor ran its whole cycle
   EXPECT_GT(watch.counts().robot_states_off_schedule, 0U);
   EXPECT_EQ(watch.counts().rejected[DatagramRejection::RepeatedSequence], frames.size());
+}
+
+// The UDP verdict output on the monitor's thread (issue 14): every verdict of the bundled cell's
+// frames and heartbeats written as the compact verdict datagram and sent, without an allocation
+// once warmed up; each one heard on loopback as the event said it.
+TEST(HotPath, UdpVerdictOutputPublishAllocatesNothingInSteadyState) {
+  const test::BundledCell bundled;
+  CellWatch watch(bundled.cell, bundled.robot);
+  const test::PlayedMessages played = test::played_messages(bundled.played, 1766570000.0);
+  UdpVerdictInput robot(UdpEndpoint{0x7F000001, 0});
+  UdpVerdictOutput output({robot.local()});
+  std::size_t allocations = 0, heard = 0, contacts = 0, published = 0;
+  const std::size_t half = played.frames.size() / 2;
+  const auto publish = [&](const MonitorEvent& e, bool counted) {
+    const std::size_t before = test::allocation_count();
+    const bool sent = output.publish(e);
+    if (counted) allocations += test::allocation_count() - before;
+    ++published;
+    VerdictMessage v;
+    DatagramRejection reason{};
+    if (sent && robot.poll(1.0, v, reason) == InputPoll::Message && v.sequence == e.sequence && v.verdict == e.verdict &&
+        v.reason == e.reason && v.speed_scale == e.speed_scale && v.time_s == e.time)
+      ++heard;
+    contacts += v.link > 0 ? 1 : 0;
+  };
+  for (std::size_t i = 0; i < played.frames.size(); ++i) {
+    const bool counted = i >= half;  // the first half warms up
+    const double arrival = played.frames[i].frame.timestamp + 0.001;
+    (void)watch.on_message(played.states[i], arrival);
+    if (const MonitorEvent* e = watch.on_message(played.frames[i], arrival)) publish(*e, counted);
+    if (i % 5 == 0) publish(watch.heartbeat(arrival + 0.01), counted);
+  }
+  EXPECT_EQ(allocations, 0U);
+  EXPECT_EQ(heard, published);
+  EXPECT_GT(contacts, 0U);  // the person is hit: datagrams with a contact were written too
 }
 
 // The live monitor of several people per message (issue 13): the two walkers' skeletons, each in

@@ -1,9 +1,9 @@
 #pragma once
 /// \file
 /// The UDP JSON transport of a live cell: one socket receives skeleton-frame and joint-state
-/// datagrams (net/inbound_datagram.hpp), another sends each verdict as the event's JSON line
-/// (format_event(), README "Events") to every output; `play` sends the datagrams, `listen`
-/// decodes the verdicts (net/verdict_datagram.hpp).
+/// datagrams (net/inbound_datagram.hpp), another sends each verdict as the compact verdict
+/// datagram (net/verdict_datagram.hpp, README "Messages") to every output; `play` sends the
+/// datagrams, `listen` decodes the verdicts.
 
 #include <array>
 #include <string>
@@ -39,7 +39,8 @@ class UdpVerdictOutput final : public VerdictOutput {
  private:
   UdpSocket socket_;
   std::vector<UdpEndpoint> outputs_;
-  std::string line_;
+  VerdictMessage message_;  // reused: publishing allocates nothing in steady state
+  VerdictDatagramWriter writer_;
 };
 
 class UdpLiveSender final : public LiveSender {

@@ -1,11 +1,16 @@
 #pragma once
 /// \file
-/// The verdict a live cell publishes, as a robot-side adapter reads it. The datagram is the
-/// monitor's event line (README "Events", written by format_event(): one writer for the events
-/// file and the wire); this reads the fields an adapter acts on.
+/// The verdict a live cell publishes over UDP, as a robot-side adapter reads it: one JSON object
+/// of exactly the fields an adapter acts on (README "Messages"), in this order:
+///   {"seq":34,"t":1.2666616,"verdict":"slow","speed_scale":0.3154,"reason":"collision predicted",
+///    "time_to_contact":0.467,"body_part":"head","link":5}
+/// with "time_to_contact", "body_part" and "link" null when no contact is predicted (a non-finite
+/// number is written null, as in the events file). The events file keeps the whole event line
+/// (format_event(), README "Events").
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -26,13 +31,36 @@ struct VerdictMessage {
   int link = 0;           ///< 1–6; 0: no contact predicted
 };
 
+/// The verdict an event publishes: its contact (time to contact, body part, link) when the
+/// reason is a predicted collision, as the events file's "collision" reports it. Allocation-free
+/// into an `out` reused between calls (a body part's name fits a string's own buffer).
+void verdict_message_of(const MonitorEvent& event, VerdictMessage& out);
+
 /// The verdict and the reason named as to_string() names them (the events file, README
 /// "Events"); false for another name.
 [[nodiscard]] bool verdict_named(std::string_view name, Verdict& out) noexcept;
 [[nodiscard]] bool reason_named(std::string_view name, VerdictReason& out) noexcept;
 
-/// `bytes` into `out`, or why not (a speed scale outside [0, 1], an unknown verdict or reason:
-/// BadField). Bounded as the inbound decoder is.
+/// Writes verdicts as the datagram above, with nlohmann's serializer into a buffer it keeps:
+/// allocation-free in steady state (once every name has been written once).
+class VerdictDatagramWriter {
+ public:
+  VerdictDatagramWriter();
+  ~VerdictDatagramWriter();
+  VerdictDatagramWriter(const VerdictDatagramWriter&) = delete;
+  VerdictDatagramWriter& operator=(const VerdictDatagramWriter&) = delete;
+  /// The datagram of `m`, valid until the next call. Throws std::bad_alloc only.
+  [[nodiscard]] std::string_view write(const VerdictMessage& m);
+
+ private:
+  struct Documents;
+  std::unique_ptr<Documents> documents_;
+};
+
+/// `bytes` into `out`, or why not: not one JSON object (BadJson; bounded as the inbound decoder
+/// is: Oversize, TooDeep), a field missing, unknown or of the wrong type, a speed scale outside
+/// [0, 1], an unknown verdict, reason or body part, a link outside 1–6, a contact given in part
+/// (BadField), a time or time to contact beyond a double (NotFinite).
 [[nodiscard]] std::optional<DatagramRejection> decode_verdict_datagram(std::string_view bytes, VerdictMessage& out) noexcept;
 
 }  // namespace sweepwatch
