@@ -17,7 +17,7 @@ namespace {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-// The datagram's keys, in the order written (README "Messages").
+// The datagram's keys, in the order written (README "Datagrams").
 constexpr std::array<const char*, 8> kKeys = {"seq", "t", "verdict", "speed_scale", "reason", "time_to_contact", "body_part", "link"};
 enum Field : std::size_t { Seq, Time, VerdictName, SpeedScale, ReasonName, TimeToContact, BodyPartName, Link };
 

@@ -27,7 +27,7 @@ MonitorEvent slow_for_a_predicted_contact() {
   return e;
 }
 
-// The bytes README "Messages" shows, worked out by hand from the event: the fields in order, the
+// The datagram (README "Datagrams"), its bytes worked out by hand from the event: the fields in order, the
 // contact's three null without one.
 TEST(VerdictDatagram, WritesTheVerdictsFieldsAndNothingElse) {
   VerdictDatagramWriter writer;

@@ -2,7 +2,7 @@
 /// \file
 /// The UDP JSON transport of a live cell: one socket receives skeleton-frame and joint-state
 /// datagrams (net/inbound_datagram.hpp), another sends each verdict as the compact verdict
-/// datagram (net/verdict_datagram.hpp, README "Messages") to every output; `play` sends the
+/// datagram (net/verdict_datagram.hpp, README "Datagrams") to every output; `play` sends the
 /// datagrams, `listen` decodes the verdicts.
 
 #include <array>

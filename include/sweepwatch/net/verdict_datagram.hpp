@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The verdict a live cell publishes over UDP, as a robot-side adapter reads it: one JSON object
-/// of exactly the fields an adapter acts on (README "Messages"), in this order:
+/// of exactly the fields an adapter acts on (README "Datagrams"), in this order:
 ///   {"seq":34,"t":1.2666616,"verdict":"slow","speed_scale":0.3154,"reason":"collision predicted",
 ///    "time_to_contact":0.467,"body_part":"head","link":5}
 /// with "time_to_contact", "body_part" and "link" null when no contact is predicted (a non-finite
