@@ -59,6 +59,7 @@ add_library(sweepwatch_core
   net/datagram_rejection.cpp
   net/skeleton_datagram.cpp
   net/joint_state_message.cpp
+  net/datagram_json.cpp
   net/inbound_datagram.cpp
   net/sequence_gate.cpp
   net/verdict_datagram.cpp
@@ -132,6 +133,7 @@ target_include_directories(sweepwatch_dds_types PUBLIC ${idl_generated_dir})
 target_link_libraries(sweepwatch_dds_types PUBLIC fastrtps fastcdr)
 
 add_library(sweepwatch_dds STATIC
+  dds/dds_allowed_senders.cpp
   dds/dds_participant.cpp
   dds/dds_messages.cpp
   dds/dds_transport.cpp)

@@ -73,6 +73,7 @@ sweepwatch_test(test_net
   net/sequence_gate_test.cpp
   net/udp_socket_test.cpp
   net/verdict_datagram_test.cpp)
+target_compile_definitions(test_net PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # the fuzz seed of a verdict
 # The DDS transport: the CDR bytes of the ROS 2-shaped types against bytes worked out by hand,
 # and the transport in one process on loopback (DDS domain 151).
 # Fast DDS 2.9 deletes its statistics writers through a base of another size (inside
@@ -81,6 +82,10 @@ sweepwatch_test(test_dds SERIAL ASAN_ALSO new_delete_type_mismatch=0  # its tran
   dds/cdr_bytes_test.cpp
   dds/dds_transport_test.cpp)
 target_link_libraries(test_dds PRIVATE sweepwatch::dds)
+# The DDS input's sender allow-list, on loopback (DDS domain 159): a process of its own, whose
+# participants discovery can still reach (dds/dds_participant.hpp, kDdsParticipantsPerHost).
+sweepwatch_test(test_dds_allow_list SERIAL dds/dds_allow_list_test.cpp)
+target_link_libraries(test_dds_allow_list PRIVATE sweepwatch::dds)
 sweepwatch_test(test_live
   live/cell_test.cpp
   live/cell_watch_test.cpp
