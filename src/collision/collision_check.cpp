@@ -58,11 +58,13 @@ CollisionChecker::CollisionChecker(double spacing_m, const CollisionOptions& opt
 void CollisionChecker::prepare(const SweptVolume& robot) {
   prepared_ = nullptr;
   mask_.clear();
+  mask_origin_ = mask_size_ = Eigen::Vector3i::Zero();
+  slabs_.clear();
+  slab_count_ = 0;
+  slab_count_d_ = 0.0;
+  slab_end_ = 0.0;
   if (std::abs(robot.spacing() - spacing_) > 1e-12) return;
-  if (robot.empty()) {  // nothing to meet: an empty mask refuses every box and stay
-    mask_origin_ = mask_size_ = Eigen::Vector3i::Zero();
-    slabs_.clear();
-    slab_count_ = 0;
+  if (robot.empty()) {  // nothing to meet: the empty mask refuses every box and stay
     prepared_ = &robot;
     return;
   }
@@ -91,19 +93,16 @@ void CollisionChecker::prepare(const SweptVolume& robot) {
   prepared_ = &robot;
 }
 
-void CollisionChecker::build_time_slabs(const SweptVolume& robot) {
-  slabs_.clear();
-  slab_count_ = 0;
-  slab_count_d_ = 0.0;
-  slab_end_ = 0.0;
+void CollisionChecker::build_time_slabs(const SweptVolume& robot) {  // after prepare()'s reset
   slab_t0_ = robot.t_min() - options_.time_tolerance_s;
   const double span = robot.t_max() + options_.time_tolerance_s - slab_t0_;
   slab_blocks_ = (mask_size_ + Eigen::Vector3i::Constant(kSlabBlockVoxels - 1)) / kSlabBlockVoxels;
   slab_bricks_ = (slab_blocks_ + Eigen::Vector3i::Constant(kBrick - 1)) / kBrick;
   slab_words_ = static_cast<std::size_t>(slab_bricks_.x()) * static_cast<std::size_t>(slab_bricks_.y()) *
                 static_cast<std::size_t>(slab_bricks_.z());
+  if (!std::isfinite(span)) return;  // the spatial mask alone
   const auto count = static_cast<std::size_t>(std::floor(span / kSlabDuration_s)) + 1;
-  if (!std::isfinite(span) || count * slab_words_ * sizeof(std::uint64_t) > kMaxSlabBytes) return;  // the spatial mask alone
+  if (count * slab_words_ * sizeof(std::uint64_t) > kMaxSlabBytes) return;  // the spatial mask alone
   slab_count_ = count;
   slab_count_d_ = static_cast<double>(slab_count_);
   slab_end_ = slab_t0_ + kSlabDuration_s * slab_count_d_;

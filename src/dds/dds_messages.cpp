@@ -113,8 +113,6 @@ std::optional<DatagramRejection> from_dds(const dds_msgs::Verdict& in, VerdictMe
   if (in.verdict_() >= kVerdictCount) return DatagramRejection::BadField;
   VerdictReason reason = VerdictReason::NoData;
   if (!reason_named(in.reason_(), reason)) return DatagramRejection::BadField;
-  if (!std::isfinite(in.time_())) return DatagramRejection::NotFinite;
-  if (!(in.speed_scale_() >= 0.0 && in.speed_scale_() <= 1.0)) return DatagramRejection::BadField;
   try {  // std::bad_alloc only, for a body part's name
     out.body_part = in.body_part_();
   } catch (...) {
@@ -127,7 +125,7 @@ std::optional<DatagramRejection> from_dds(const dds_msgs::Verdict& in, VerdictMe
   out.speed_scale = in.speed_scale_();
   out.time_to_contact_s = in.time_to_contact_();
   out.link = in.link_();
-  return std::nullopt;
+  return check_verdict_message(out);  // the UDP datagram's rules
 }
 
 }  // namespace sweepwatch

@@ -44,6 +44,18 @@ void verdict_message_of(const MonitorEvent& event, VerdictMessage& out) {
   out.link = contact ? static_cast<int>(event.collision.robot_label + 1) : 0;
 }
 
+std::optional<DatagramRejection> check_verdict_message(const VerdictMessage& m) noexcept {
+  if (!std::isfinite(m.time_s)) return DatagramRejection::NotFinite;
+  if (!(m.speed_scale >= 0.0 && m.speed_scale <= 1.0)) return DatagramRejection::BadField;
+  if (std::isnan(m.time_to_contact_s) || m.time_to_contact_s == -std::numeric_limits<double>::infinity())
+    return DatagramRejection::NotFinite;
+  const bool named = !m.body_part.empty() || m.link != 0;
+  if (!named) return std::isfinite(m.time_to_contact_s) ? std::optional(DatagramRejection::BadField) : std::nullopt;  // a time without a contact
+  if (m.reason != VerdictReason::CollisionPredicted) return DatagramRejection::BadField;  // a contact the reason does not report
+  if (!body_part_named(m.body_part) || m.link < 1 || m.link > static_cast<int>(kRobotDof)) return DatagramRejection::BadField;
+  return std::nullopt;
+}
+
 bool verdict_named(std::string_view name, Verdict& out) noexcept {
   for (int v = 0; v < kVerdictCount; ++v)
     if (name == to_string(static_cast<Verdict>(v))) {
@@ -133,8 +145,6 @@ std::optional<DatagramRejection> decode_verdict_datagram(std::string_view bytes,
     m.sequence = value[Seq]->get<std::uint64_t>();
     m.time_s = value[Time]->get<double>();
     m.speed_scale = value[SpeedScale]->get<double>();
-    if (!std::isfinite(m.time_s)) return DatagramRejection::NotFinite;
-    if (!(m.speed_scale >= 0.0 && m.speed_scale <= 1.0)) return DatagramRejection::BadField;
     if (!verdict_named(value[VerdictName]->get_ref<const std::string&>(), m.verdict) ||
         !reason_named(value[ReasonName]->get_ref<const std::string&>(), m.reason))
       return DatagramRejection::BadField;
@@ -148,14 +158,13 @@ std::optional<DatagramRejection> decode_verdict_datagram(std::string_view bytes,
     }
     if (part.is_null() != link.is_null()) return DatagramRejection::BadField;  // a contact names both or neither
     if (!part.is_null()) {
-      if (!part.is_string() || !body_part_named(part.get_ref<const std::string&>())) return DatagramRejection::BadField;
-      if (!link.is_number_integer() || link.get<std::int64_t>() < 1 || link.get<std::int64_t>() > static_cast<std::int64_t>(kRobotDof))
+      if (!part.is_string() || !link.is_number_integer() || link.get<std::int64_t>() < 1 ||
+          link.get<std::int64_t>() > static_cast<std::int64_t>(kRobotDof))
         return DatagramRejection::BadField;
       m.body_part = part.get<std::string>();
       m.link = static_cast<int>(link.get<std::int64_t>());
-    } else if (ttc.is_number()) {
-      return DatagramRejection::BadField;  // a time to contact without a contact
     }
+    if (const auto r = check_verdict_message(m)) return r;
     out = std::move(m);
     return std::nullopt;
   } catch (...) {

@@ -119,12 +119,16 @@ std::uint64_t LiveFeed::latest(std::uint64_t after_version, FrameSnapshot& out) 
   mark_watched();
   const std::lock_guard completing(complete_mutex_);
   if (version() > completed_version_) {
+    std::uint64_t copied = 0;
     {
       const std::lock_guard lock(mutex_);
-      completed_version_ = version_.load(std::memory_order_relaxed);
+      copied = version_.load(std::memory_order_relaxed);
       completed_ = shared_;
     }
-    builder_.complete(completed_, workspace_);  // the expensive part, on the reader's thread, once per version
+    // The expensive part, on the reader's thread, once per version; the version counts as
+    // completed only once it is (a throw leaves it to the next reader, never half done).
+    builder_.complete(completed_, workspace_);
+    completed_version_ = copied;
     completions_.fetch_add(1, std::memory_order_relaxed);
   }
   if (completed_version_ <= after_version) return 0;

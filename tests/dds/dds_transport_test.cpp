@@ -338,6 +338,35 @@ TEST(DdsMessages, BadMessagesAreRefusedByReason) {
   dds_msgs::Verdict fast = verdict;
   fast.speed_scale_(1.5);
   EXPECT_EQ(from_dds(fast, v), DatagramRejection::BadField);
+  // A contact is read as the UDP datagram reads it (check_verdict_message): whole, and only
+  // under the reason that reports one.
+  dds_msgs::Verdict contact = verdict;
+  contact.verdict_(static_cast<std::uint8_t>(Verdict::Slow));
+  contact.reason_("collision predicted");
+  contact.speed_scale_(0.5);
+  contact.time_to_contact_(0.3);
+  contact.body_part_("head");
+  contact.link_(6);
+  ASSERT_FALSE(from_dds(contact, v).has_value());
+  EXPECT_EQ(v.link, 6);
+  dds_msgs::Verdict unreported = contact;
+  unreported.reason_("no collision predicted");
+  EXPECT_EQ(from_dds(unreported, v), DatagramRejection::BadField);
+  dds_msgs::Verdict no_link = contact;
+  no_link.link_(0);
+  EXPECT_EQ(from_dds(no_link, v), DatagramRejection::BadField);
+  dds_msgs::Verdict far_link = contact;
+  far_link.link_(7);
+  EXPECT_EQ(from_dds(far_link, v), DatagramRejection::BadField);
+  dds_msgs::Verdict no_part = contact;
+  no_part.body_part_("elbow");
+  EXPECT_EQ(from_dds(no_part, v), DatagramRejection::BadField);
+  dds_msgs::Verdict nan_time = contact;
+  nan_time.time_to_contact_(NAN);
+  EXPECT_EQ(from_dds(nan_time, v), DatagramRejection::NotFinite);
+  dds_msgs::Verdict lone_time = verdict;
+  lone_time.time_to_contact_(0.3);
+  EXPECT_EQ(from_dds(lone_time, v), DatagramRejection::BadField);
 }
 
 }  // namespace

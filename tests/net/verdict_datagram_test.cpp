@@ -131,6 +131,9 @@ TEST(VerdictDatagram, RefusesWhatAnAdapterMustNotActOn) {
   EXPECT_EQ(refused(contact + R"("time_to_contact":0.3,"body_part":null,"link":null})"), bad);
   EXPECT_EQ(refused(contact + R"("time_to_contact":"soon","body_part":"head","link":2})"), bad);
   EXPECT_EQ(refused(contact + R"("time_to_contact":-1e999,"body_part":"head","link":2})"), DatagramRejection::NotFinite);
+  // A contact the reason does not report (a clear or a no-data verdict naming a link).
+  EXPECT_EQ(refused(head + R"("time_to_contact":0.3,"body_part":"head","link":2})"), bad);
+  EXPECT_EQ(refused(head + R"("time_to_contact":null,"body_part":"head","link":2})"), bad);
   EXPECT_EQ(refused(head + R"("time_to_contact":null,"body_part":null,"link":null,"link":null})"), DatagramRejection::BadJson);
   EXPECT_EQ(refused("[1,2,3,4,5,6,7,8]"), bad);
   EXPECT_EQ(refused("{"), DatagramRejection::BadJson);

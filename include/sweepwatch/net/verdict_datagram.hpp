@@ -41,6 +41,13 @@ void verdict_message_of(const MonitorEvent& event, VerdictMessage& out);
 [[nodiscard]] bool verdict_named(std::string_view name, Verdict& out) noexcept;
 [[nodiscard]] bool reason_named(std::string_view name, VerdictReason& out) noexcept;
 
+/// Whether `m` is a verdict an adapter may act on, or why not — the one rule for every transport
+/// (the UDP datagram and the DDS Verdict message): a finite time (else NotFinite), a speed scale in
+/// [0, 1], and a contact (time to contact, body part, link) only with the reason `collision
+/// predicted`, named whole — a known body part and a link in 1–6 together, a time to contact only
+/// with them (BadField; a time to contact that is NaN or −inf: NotFinite).
+[[nodiscard]] std::optional<DatagramRejection> check_verdict_message(const VerdictMessage& m) noexcept;
+
 /// Writes verdicts as the datagram above, with nlohmann's serializer into a buffer it keeps:
 /// allocation-free in steady state (once every name has been written once).
 class VerdictDatagramWriter {
@@ -59,8 +66,9 @@ class VerdictDatagramWriter {
 
 /// `bytes` into `out`, or why not: not one JSON object (BadJson; bounded as the inbound decoder
 /// is: Oversize, TooDeep), a field missing, unknown or of the wrong type, a speed scale outside
-/// [0, 1], an unknown verdict, reason or body part, a link outside 1–6, a contact given in part
-/// (BadField), a time or time to contact beyond a double (NotFinite).
+/// [0, 1], an unknown verdict, reason or body part, a link outside 1–6, a contact given in part or
+/// with a reason other than `collision predicted` (BadField), a time or time to contact beyond a
+/// double (NotFinite): check_verdict_message() on what it read.
 [[nodiscard]] std::optional<DatagramRejection> decode_verdict_datagram(std::string_view bytes, VerdictMessage& out) noexcept;
 
 }  // namespace sweepwatch
