@@ -329,15 +329,15 @@ TEST(DdsMessages, BadMessagesAreRefusedByReason) {
   ASSERT_FALSE(from_dds(verdict, v).has_value());
   EXPECT_EQ(v.verdict, Verdict::Stop);
   EXPECT_EQ(v.reason, VerdictReason::NoData);
-  dds_msgs::Verdict unknown = verdict;
-  unknown.verdict_(3);
-  EXPECT_EQ(from_dds(unknown, v), DatagramRejection::BadField);
-  dds_msgs::Verdict reason = verdict;
-  reason.reason_("all fine");
-  EXPECT_EQ(from_dds(reason, v), DatagramRejection::BadField);
-  dds_msgs::Verdict fast = verdict;
-  fast.speed_scale_(1.5);
-  EXPECT_EQ(from_dds(fast, v), DatagramRejection::BadField);
+  // `base` with one change, read back.
+  const auto read_changed = [&v](dds_msgs::Verdict base, const auto& change) {
+    change(base);
+    return from_dds(base, v);
+  };
+  const auto bad = DatagramRejection::BadField;
+  EXPECT_EQ(read_changed(verdict, [](dds_msgs::Verdict& d) { d.verdict_(3); }), bad);
+  EXPECT_EQ(read_changed(verdict, [](dds_msgs::Verdict& d) { d.reason_("all fine"); }), bad);
+  EXPECT_EQ(read_changed(verdict, [](dds_msgs::Verdict& d) { d.speed_scale_(1.5); }), bad);
   // A contact is read as the UDP datagram reads it (check_verdict_message): whole, and only
   // under the reason that reports one.
   dds_msgs::Verdict contact = verdict;
@@ -349,24 +349,12 @@ TEST(DdsMessages, BadMessagesAreRefusedByReason) {
   contact.link_(6);
   ASSERT_FALSE(from_dds(contact, v).has_value());
   EXPECT_EQ(v.link, 6);
-  dds_msgs::Verdict unreported = contact;
-  unreported.reason_("no collision predicted");
-  EXPECT_EQ(from_dds(unreported, v), DatagramRejection::BadField);
-  dds_msgs::Verdict no_link = contact;
-  no_link.link_(0);
-  EXPECT_EQ(from_dds(no_link, v), DatagramRejection::BadField);
-  dds_msgs::Verdict far_link = contact;
-  far_link.link_(7);
-  EXPECT_EQ(from_dds(far_link, v), DatagramRejection::BadField);
-  dds_msgs::Verdict no_part = contact;
-  no_part.body_part_("elbow");
-  EXPECT_EQ(from_dds(no_part, v), DatagramRejection::BadField);
-  dds_msgs::Verdict nan_time = contact;
-  nan_time.time_to_contact_(NAN);
-  EXPECT_EQ(from_dds(nan_time, v), DatagramRejection::NotFinite);
-  dds_msgs::Verdict lone_time = verdict;
-  lone_time.time_to_contact_(0.3);
-  EXPECT_EQ(from_dds(lone_time, v), DatagramRejection::BadField);
+  EXPECT_EQ(read_changed(contact, [](dds_msgs::Verdict& d) { d.reason_("no collision predicted"); }), bad);
+  EXPECT_EQ(read_changed(contact, [](dds_msgs::Verdict& d) { d.link_(0); }), bad);
+  EXPECT_EQ(read_changed(contact, [](dds_msgs::Verdict& d) { d.link_(7); }), bad);
+  EXPECT_EQ(read_changed(contact, [](dds_msgs::Verdict& d) { d.body_part_("elbow"); }), bad);
+  EXPECT_EQ(read_changed(contact, [](dds_msgs::Verdict& d) { d.time_to_contact_(NAN); }), DatagramRejection::NotFinite);
+  EXPECT_EQ(read_changed(verdict, [](dds_msgs::Verdict& d) { d.time_to_contact_(0.3); }), bad);  // a time without a contact
 }
 
 }  // namespace
