@@ -71,6 +71,7 @@ target_compile_definitions(test_monitor PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT
 sweepwatch_test(test_net
   net/inbound_datagram_test.cpp
   net/sequence_gate_test.cpp
+  net/skeleton_datagram_test.cpp
   net/udp_socket_test.cpp
   net/verdict_datagram_test.cpp)
 target_compile_definitions(test_net PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # the fuzz seed of a verdict

@@ -1,5 +1,6 @@
 #include "sweepwatch/io/recording_jsonl.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -92,21 +93,33 @@ bool read_recording_record(const json& doc, SkeletonFrame& out, LineError& e, Re
 }
 
 nlohmann::ordered_json recording_record(const SkeletonFrame& f) {
-  nlohmann::ordered_json joints = nlohmann::ordered_json::array();
-  for (Joint j : kAllJoints) {
-    const JointState& js = f[j];
-    if (js.missing()) {
-      joints.push_back(nullptr);
-    } else {
-      joints.push_back({js.position.x(), js.position.y(), js.position.z(), shortest_decimal(js.confidence)});
-    }
-  }
   nlohmann::ordered_json record;
+  HeldJoints held;
+  write_recording_record(f, record, held);
+  return record;
+}
+
+void write_recording_record(const SkeletonFrame& f, nlohmann::ordered_json& record, HeldJoints& held) {
   record["t"] = f.timestamp;
   record["camera"] = f.camera_id;
   record["person"] = f.person_id;
-  record["joints"] = std::move(joints);
-  return record;
+  nlohmann::ordered_json& joints = record["joints"];
+  if (!joints.is_array()) joints = nlohmann::ordered_json::array();
+  while (joints.size() < kJointCount) joints.push_back(nullptr);
+  for (Joint j : kAllJoints) {
+    const JointState& js = f[j];
+    nlohmann::ordered_json& slot = joints[index(j)];
+    nlohmann::ordered_json& hold = held[index(j)];
+    if (js.missing()) {
+      if (slot.is_array()) slot.swap(hold);  // its numbers held for when it is seen again
+      slot = nullptr;
+      continue;
+    }
+    if (!slot.is_array() && hold.is_array()) slot.swap(hold);
+    const std::array<double, 4> values = {js.position.x(), js.position.y(), js.position.z(), shortest_decimal(js.confidence)};
+    if (!slot.is_array()) slot = {values[0], values[1], values[2], values[3]};
+    for (std::size_t k = 0; k < values.size(); ++k) slot[k] = values[k];  // in place: no allocation
+  }
 }
 
 }  // namespace detail

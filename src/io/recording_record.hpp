@@ -3,6 +3,8 @@
 // (io/recording_jsonl.hpp) as a JSON object, read and written. A JSONL line is one such object;
 // a live skeleton datagram (net/skeleton_datagram.hpp) is one with a sequence number added.
 
+#include <array>
+
 #include <nlohmann/json.hpp>
 
 #include "sweepwatch/io/recording_jsonl.hpp"
@@ -23,5 +25,14 @@ bool read_recording_record(const nlohmann::json& doc, SkeletonFrame& out, LineEr
 /// The frame as the record's object, keys in the order t, camera, person, joints; numbers in a
 /// form that reads back exactly (format_recording_line()).
 nlohmann::ordered_json recording_record(const SkeletonFrame& frame);
+
+/// The four numbers of each joint a record written in place does not show (held for when the
+/// joint is seen again, so that it need not be allocated anew).
+using HeldJoints = std::array<nlohmann::ordered_json, kJointCount>;
+
+/// The same object written into `record` (null, or a record written before with the same `held`:
+/// its values are overwritten in place, keys it holds after these kept). Allocation-free once
+/// every joint has been seen once. Throws std::bad_alloc only.
+void write_recording_record(const SkeletonFrame& frame, nlohmann::ordered_json& record, HeldJoints& held);
 
 }  // namespace sweepwatch::detail

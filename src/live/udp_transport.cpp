@@ -76,7 +76,7 @@ UdpLiveSender::UdpLiveSender(const UdpEndpoint& to) : socket_(sending_end({to}))
 
 bool UdpLiveSender::send(const SkeletonFrame& frame, std::uint64_t sequence) noexcept {
   try {
-    return socket_.send_to(encode_skeleton_datagram(frame, sequence), to_) == SendStatus::Sent;
+    return socket_.send_to(frame_writer_.write(frame, sequence), to_) == SendStatus::Sent;
   } catch (...) {  // std::bad_alloc only
     return false;
   }

@@ -1,5 +1,6 @@
 #include "net/datagram_json.hpp"
 
+#include <memory>
 #include <string>
 
 #include "io/json_reader.hpp"
@@ -60,6 +61,18 @@ std::optional<DatagramRejection> parse_datagram(std::string_view bytes, nlohmann
   JsonError error;
   if (!parse_json(bytes, doc, error)) return error_at_non_finite(bytes, error) ? DatagramRejection::NotFinite : DatagramRejection::BadJson;
   return std::nullopt;
+}
+
+DatagramSerializer::DatagramSerializer()
+    : serializer_(std::make_shared<nlohmann::detail::output_string_adapter<char, std::string>>(bytes_), ' ',
+                  nlohmann::detail::error_handler_t::replace) {
+  bytes_.reserve(kMaxDatagramBytes);
+}
+
+std::string_view DatagramSerializer::write(const nlohmann::ordered_json& doc) {
+  bytes_.clear();
+  serializer_.dump(doc, false, false, 0);
+  return bytes_;
 }
 
 }  // namespace sweepwatch::detail

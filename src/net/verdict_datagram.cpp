@@ -76,10 +76,9 @@ bool reason_named(std::string_view name, VerdictReason& out) noexcept {
 
 // Two documents built once, a verdict with a contact and one without (a value that changed
 // between a string and null would be allocated anew), whose values are overwritten in place, and
-// nlohmann's serializer bound once to the buffer (json::dump() makes a new string and adapter
-// each call). Non-finite numbers are written null, as format_event() writes them.
+// written through one DatagramSerializer. Non-finite numbers are written null, as format_event()
+// writes them.
 struct VerdictDatagramWriter::Documents {
-  using Serializer = nlohmann::detail::serializer<ordered_json>;
   struct Document {
     explicit Document(bool contact) {
       for (const char* key : kKeys) doc[key] = nullptr;
@@ -93,16 +92,9 @@ struct VerdictDatagramWriter::Documents {
     ordered_json doc;
     std::array<ordered_json*, kKeys.size()> value{};
   };
-  Documents()
-      : with_contact(true),
-        without_contact(false),
-        serializer(std::make_shared<nlohmann::detail::output_string_adapter<char, std::string>>(bytes), ' ',
-                   nlohmann::detail::error_handler_t::replace) {
-    bytes.reserve(kMaxDatagramBytes);
-  }
+  Documents() : with_contact(true), without_contact(false) {}
   Document with_contact, without_contact;
-  std::string bytes;
-  Serializer serializer;
+  detail::DatagramSerializer serializer;
 };
 
 VerdictDatagramWriter::VerdictDatagramWriter() : documents_(std::make_unique<Documents>()) {}
@@ -121,9 +113,7 @@ std::string_view VerdictDatagramWriter::write(const VerdictMessage& m) {
     d.value[BodyPartName]->get_ref<std::string&>().assign(m.body_part);
     *d.value[Link] = m.link;
   }
-  documents_->bytes.clear();
-  documents_->serializer.dump(d.doc, false, false, 0);
-  return documents_->bytes;
+  return documents_->serializer.write(d.doc);
 }
 
 std::optional<DatagramRejection> decode_verdict_datagram(std::string_view bytes, VerdictMessage& out) noexcept {

@@ -210,6 +210,40 @@ TEST(HotPath, UdpVerdictOutputPublishAllocatesNothingInSteadyState) {
   EXPECT_GT(contacts, 0U);  // the person is hit: datagrams with a contact were written too
 }
 
+// The UDP sender's frames (issue 14; `play`, the latency benchmark's sender): every frame of the
+// bundled cell's scenario, with one joint missing in turn, written and sent without an
+// allocation once each pattern of missing joints has been sent once; each one heard on loopback
+// as the frame it was.
+TEST(HotPath, UdpLiveSenderSendsFramesWithoutAllocatingInSteadyState) {
+  const test::BundledCell bundled;
+  const test::PlayedMessages played = test::played_messages(bundled.played, 1766570000.0);
+  UdpLiveInput monitor(UdpEndpoint{0x7F000001, 0});
+  UdpLiveSender sender(monitor.local());
+  std::size_t allocations = 0, heard = 0, sent = 0;
+  const std::size_t half = played.frames.size() / 2;
+  ASSERT_GT(half, kJointCount);  // the first half sends every pattern below once
+  InboundMessage m;
+  for (std::size_t i = 0; i < played.frames.size(); ++i) {
+    SkeletonFrame f = played.frames[i].frame;
+    f.clear(static_cast<Joint>(i % kJointCount));
+    const std::size_t before = test::allocation_count();
+    const bool ok = sender.send(f, i + 1);
+    if (i >= half) allocations += test::allocation_count() - before;
+    ASSERT_TRUE(ok);
+    ++sent;
+    double arrival = 0.0;
+    DatagramRejection reason{};
+    if (monitor.poll(1.0, m, arrival, reason) != InputPoll::Message || m.kind != InboundKind::Skeleton || m.sequence != i + 1 ||
+        m.frame.timestamp != f.timestamp)
+      continue;
+    bool same = true;
+    for (Joint j : kAllJoints) same = same && m.frame[j].missing() == f[j].missing() && (f[j].missing() || m.frame[j].position == f[j].position);
+    heard += same ? 1 : 0;
+  }
+  EXPECT_EQ(allocations, 0U);
+  EXPECT_EQ(heard, sent);
+}
+
 // The live monitor of several people per message (issue 13): the two walkers' skeletons, each in
 // its own message, gathered per camera frame and judged together; with a third body far out in
 // some frames (a person started, then hidden), an unassociable skeleton, heartbeats and the

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sweepwatch/live/live_transport.hpp"
+#include "sweepwatch/net/skeleton_datagram.hpp"
 #include "sweepwatch/net/udp_socket.hpp"
 
 namespace sweepwatch {
@@ -49,12 +50,14 @@ class UdpLiveSender final : public LiveSender {
   explicit UdpLiveSender(const UdpEndpoint& to);
   [[nodiscard]] bool wait_for_receiver(double) noexcept override { return true; }
   [[nodiscard]] bool wait_until_delivered(double) noexcept override { return true; }
+  /// Allocation-free in steady state (SkeletonDatagramWriter).
   [[nodiscard]] bool send(const SkeletonFrame& frame, std::uint64_t sequence) noexcept override;
   [[nodiscard]] bool send(const JointStateMessage& state, std::uint64_t sequence) noexcept override;
 
  private:
   UdpSocket socket_;
   UdpEndpoint to_;
+  SkeletonDatagramWriter frame_writer_;
 };
 
 class UdpVerdictInput final : public VerdictInput {

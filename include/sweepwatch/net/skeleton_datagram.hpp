@@ -6,13 +6,33 @@
 /// `t` the tracker's stamp (s, on the cell's shared clock), positions in the camera's frame (m).
 
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <string_view>
 
 #include "sweepwatch/skeleton/skeleton_frame.hpp"
 
 namespace sweepwatch {
 
-/// The datagram's bytes (numbers that read back exactly).
+/// Writes frames as the datagram above into a document and a buffer it keeps (the record's
+/// values overwritten in place, a joint's four numbers held while it is missing, nlohmann's
+/// serializer bound once): allocation-free in steady state, once every joint has been seen.
+class SkeletonDatagramWriter {
+ public:
+  SkeletonDatagramWriter();
+  ~SkeletonDatagramWriter();
+  SkeletonDatagramWriter(const SkeletonDatagramWriter&) = delete;
+  SkeletonDatagramWriter& operator=(const SkeletonDatagramWriter&) = delete;
+  /// The datagram's bytes (numbers that read back exactly), valid until the next call. Throws
+  /// std::bad_alloc only.
+  [[nodiscard]] std::string_view write(const SkeletonFrame& frame, std::uint64_t sequence);
+
+ private:
+  struct Document;
+  std::unique_ptr<Document> document_;
+};
+
+/// The datagram's bytes, as a writer of its own writes them.
 std::string encode_skeleton_datagram(const SkeletonFrame& frame, std::uint64_t sequence);
 
 }  // namespace sweepwatch
