@@ -14,6 +14,14 @@ option(SWEEPWATCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SWEEPWATCH_BUILD_VIEWER "Build the web viewer and HTML run reports (needs web/node_modules: scripts/setup.sh)" ON)
 option(SWEEPWATCH_BUILD_PYTHON "Build the Python module `sweepwatch` (pybind11, NumPy: scripts/setup.sh)" ON)
 
+# Unity builds (CMake's UNITY_BUILD, batches of 8 files): each test program, the command line
+# program, the benchmarks and the Python module compile as a few sources instead of one per file,
+# which parses and instantiates the headers they share (GoogleTest, CLI11, nlohmann-json, Eigen,
+# pybind11) once per batch: a third of the Release build's CPU (README, "Building"). The library
+# is always compiled file by file, and the sanitizer tree (scripts/test_sanitized.sh) turns this
+# off, so that every test file still compiles on its own includes in CI.
+option(SWEEPWATCH_UNITY_BUILD "Compile the tests, the program, the benchmarks and the Python module in unity batches" ON)
+
 option(SWEEPWATCH_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang++ only; needs SWEEPWATCH_SANITIZE with address: ROBUSTNESS.md)" OFF)
 set(SWEEPWATCH_SANITIZE "" CACHE STRING
     "Sanitizers for the library, program and tests, e.g. address,undefined (clang++ or g++; any UB is fatal): ROBUSTNESS.md")
@@ -60,6 +68,8 @@ if(SWEEPWATCH_BUILD_APPS AND NOT SWEEPWATCH_BUILD_VIEWER)
 endif()
 
 add_subdirectory(src)
+set(CMAKE_UNITY_BUILD ${SWEEPWATCH_UNITY_BUILD})  # for the targets below, not the library's
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 if(SWEEPWATCH_BUILD_APPS)
   add_subdirectory(apps)
 endif()

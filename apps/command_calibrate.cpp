@@ -15,7 +15,7 @@
 namespace sweepwatch::app {
 
 Command add_calibrate_command(CLI::App& program) {
-  struct Args {
+  struct CalibrateArgs {
     SourceArgs source;
     std::string out = "body_profile.yaml";
     std::string csv;
@@ -23,7 +23,7 @@ Command add_calibrate_command(CLI::App& program) {
     std::string name = "calibrated";
     CalibrationOptions options;
   };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<CalibrateArgs>();
   CLI::App* cmd = program.add_subcommand("calibrate", "measure a body profile (segment lengths, tolerances, histograms) from a recording");
   a->source.add_to(*cmd, "RECORDING", "skeleton source taken under good conditions");
   cmd->add_option("-o,--output", a->out, "body profile to write (YAML)")->capture_default_str();

@@ -11,11 +11,11 @@
 namespace sweepwatch::app {
 
 Command add_convert_command(CLI::App& program) {
-  struct Args {
+  struct ConvertArgs {
     SourceArgs source;
     std::string out;
   };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<ConvertArgs>();
   CLI::App* cmd = program.add_subcommand("convert", "convert any skeleton source to a sweepwatch recording (.jsonl)");
   a->source.add_to(*cmd, "IN", "skeleton source");
   cmd->add_option("OUT", a->out, "output recording (.jsonl)")->required();

@@ -29,7 +29,7 @@
 namespace sweepwatch::app {
 namespace {
 
-struct Args {
+struct DemoArgs {
   std::string scenarios = SWEEPWATCH_SCENARIO_DIR;
   std::string output = "sweepwatch-demo";
   bool open_loop = false;  // the robot runs its plan instead of following the monitor
@@ -61,7 +61,7 @@ const char* closed_loop_outcome(const RunMetrics& r) {
 
 // Runs every *.yaml in `scenarios`; returns 3 when a true contact was missed (open loop) or came
 // while the robot moved (closed loop).
-int run_demo(const Args& a) {
+int run_demo(const DemoArgs& a) {
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(a.scenarios))
     if (e.path().extension() == ".yaml") files.push_back(e.path());
@@ -155,7 +155,7 @@ int run_demo(const Args& a) {
 }  // namespace
 
 Command add_demo_command(CLI::App& program) {
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<DemoArgs>();
   CLI::App* cmd = program.add_subcommand("demo", "run the bundled scenarios: predicted collisions, true contacts, Table II");
   cmd->add_option("--scenarios", a->scenarios, "folder of scenarios")->capture_default_str()->check(CLI::ExistingDirectory);
   cmd->add_option("-o,--output", a->output, "output folder")->capture_default_str();

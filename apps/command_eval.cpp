@@ -26,14 +26,14 @@
 namespace sweepwatch::app {
 namespace {
 
-struct Args {
+struct EvalArgs {
   std::string suite;
   std::string output = "sweepwatch-eval";
   std::string standing_clip = std::string(SWEEPWATCH_SCENARIO_DIR) + "/../data/mocap/cmu/79_13.bvh";
   bool no_reports = false;
 };
 
-int run_eval(const Args& a) {
+int run_eval(const EvalArgs& a) {
   const Suite suite = load_suite(a.suite);
   const std::filesystem::path reports = std::filesystem::path(a.output) / "reports";
   if (!a.no_reports) std::filesystem::create_directories(reports);
@@ -82,7 +82,7 @@ int run_eval(const Args& a) {
 }  // namespace
 
 Command add_eval_command(CLI::App& program) {
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<EvalArgs>();
   CLI::App* cmd = program.add_subcommand("eval", "run an evaluation suite against ground truth and write a report (Markdown, CSV, SVG plots)");
   cmd->add_option("SUITE", a->suite, "suite file (YAML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", a->output, "report folder")->capture_default_str();

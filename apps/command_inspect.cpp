@@ -14,11 +14,11 @@
 namespace sweepwatch::app {
 
 Command add_inspect_command(CLI::App& program) {
-  struct Args {
+  struct InspectArgs {
     SourceArgs source;
     std::string profile;
   };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<InspectArgs>();
   CLI::App* cmd = program.add_subcommand("inspect", "read a skeleton source and report frames, rate, missing joints, rejections, repairs");
   a->source.add_to(*cmd, "SOURCE", "recording (.jsonl), BVH, OpenPose .json or folder, COCO-17 .json, upper-body .txt");
   cmd->add_option("--profile", a->profile, "body profile (YAML) for the filter; default: the built-in adult profile")->check(CLI::ExistingFile);

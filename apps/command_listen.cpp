@@ -16,7 +16,7 @@
 namespace sweepwatch::app {
 namespace {
 
-struct Args {
+struct ListenArgs {
   std::string from;
   double heartbeat_s = 1.0 / 27.0;
   DdsNetworkArgs dds;
@@ -30,7 +30,7 @@ void print_verdict(const VerdictMessage& m) {
   std::cout << std::endl;
 }
 
-int listen(const Args& a) {
+int listen(const ListenArgs& a) {
   install_stop_signal_handlers();  // first: a signal while the input opens (DDS discovery) is a clean shutdown too
   LiveEndpoint from;
   const std::unique_ptr<VerdictInput> input = open_verdict_input(a.from, "--from", a.dds, from);
@@ -73,7 +73,7 @@ int listen(const Args& a) {
 }  // namespace
 
 Command add_listen_command(CLI::App& program) {
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<ListenArgs>();
   CLI::App* cmd = program.add_subcommand("listen", "robot-side reference adapter: print verdicts and speed scales, stop when heartbeats stop");
   cmd->add_option("--from", a->from, "where to receive verdicts: udp://ADDR:PORT, dds or dds:DOMAIN")->required();
   cmd->add_option("--heartbeat", a->heartbeat_s, "the cell's heartbeat period, s (its fastest camera's period); two missed mean stop")

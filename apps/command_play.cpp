@@ -35,7 +35,7 @@
 namespace sweepwatch::app {
 namespace {
 
-struct Args {
+struct PlayArgs {
   std::string scenario;
   std::string to;
   double lead_s = 0.2;
@@ -155,7 +155,7 @@ std::unique_ptr<LiveSender> open_sender(const LiveEndpoint& to, const DdsNetwork
   return std::make_unique<UdpLiveSender>(to.udp);
 }
 
-int play(const Args& a) {
+int play(const PlayArgs& a) {
   const Scenario s = load_scenario(a.scenario);
   LiveEndpoint to;
   std::string problem;
@@ -242,7 +242,7 @@ int play(const Args& a) {
 }  // namespace
 
 Command add_play_command(CLI::App& program) {
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<PlayArgs>();
   CLI::App* cmd = program.add_subcommand("play", "play a scenario into a live cell in real time: camera frames and robot joint states over UDP or DDS");
   cmd->add_option("SCENARIO", a->scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--to", a->to, "where the cell listens: udp://ADDR:PORT, dds or dds:DOMAIN")->required();

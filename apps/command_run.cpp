@@ -22,7 +22,7 @@
 namespace sweepwatch::app {
 namespace {
 
-struct Args {
+struct RunArgs {
   std::string scenario;
   std::string events;       // JSON Lines events, "-" = stdout
   std::string timing_csv;
@@ -34,7 +34,7 @@ struct Args {
   ViewerArgs viewer;
 };
 
-int run_scenario(const Args& a) {
+int run_scenario(const RunArgs& a) {
   const Scenario s = load_scenario(a.scenario);
   spdlog::info("scenario {}: {} camera frames at {} Hz, {} robot tasks", s.name, s.camera.frames.size(), s.camera_rate_hz,
                s.schedule.size());
@@ -93,7 +93,7 @@ int run_scenario(const Args& a) {
 }  // namespace
 
 Command add_run_command(CLI::App& program) {
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<RunArgs>();
   CLI::App* cmd = program.add_subcommand("run", "replay a scenario through the monitor: verdict per frame, Table II summary");
   cmd->add_option("SCENARIO", a->scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--events", a->events, "write events as JSON Lines to this file ('-': standard output)");

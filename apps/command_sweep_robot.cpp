@@ -25,7 +25,7 @@
 namespace sweepwatch::app {
 namespace {
 
-struct Args {
+struct SweepRobotArgs {
   std::string robot = "ur5";
   std::string urdf;
   std::string base_link = "base_link";
@@ -44,7 +44,7 @@ struct Args {
 std::string mib(std::size_t bytes) { return format_fixed(static_cast<double>(bytes) / (1024.0 * 1024.0), 1); }
 
 // True (and says so) when the cache is up to date and may be kept; says why when it is recomputed.
-bool keep_cache(const Args& a, const RobotSweepKey& key) {
+bool keep_cache(const SweepRobotArgs& a, const RobotSweepKey& key) {
   if (a.force) return false;
   std::string why_not;
   if (const std::optional<SweptVolume> cached = load_current_robot_sweep(a.out, key, why_not)) {
@@ -55,7 +55,7 @@ bool keep_cache(const Args& a, const RobotSweepKey& key) {
   return false;
 }
 
-int sweep_scenario(const Args& a) {
+int sweep_scenario(const SweepRobotArgs& a) {
   const Scenario s = load_scenario(a.scenario);
   const RobotSweepKey key = schedule_sweep_key(s, a.merge_gap_s);
   if (keep_cache(a, key)) return 0;
@@ -66,7 +66,7 @@ int sweep_scenario(const Args& a) {
   return 0;
 }
 
-int sweep_trajectory(const Args& a) {
+int sweep_trajectory(const SweepRobotArgs& a) {
   if (a.trajectory.empty()) throw InputError("sweep-robot", 0, "--trajectory", "give --trajectory FILE or --scenario FILE");
   RobotModel model = a.urdf.empty() ? builtin_robot(a.robot) : load_urdf_robot(a.urdf, a.base_link, a.tip_link);
   if (a.base_pose.size() == 4)
@@ -100,7 +100,7 @@ int sweep_trajectory(const Args& a) {
 }  // namespace
 
 Command add_sweep_robot_command(CLI::App& program) {
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<SweepRobotArgs>();
   CLI::App* cmd = program.add_subcommand("sweep-robot", "compute a robot task's swept volume offline and save it as a cache");
   cmd->add_option("--robot", a->robot, "built-in model: ur5, ur5e, ur10e")->capture_default_str();
   cmd->add_option("--urdf", a->urdf, "URDF file instead of a built-in model")->check(CLI::ExistingFile);

@@ -34,7 +34,7 @@ namespace {
 constexpr int kMaxDrainedAtStop = 10000;
 constexpr double kFinalStopDelivery_s = 1.0;  // bounded: a receiver that is gone cannot hold the shutdown
 
-struct Args {
+struct WatchArgs {
   std::string cell;
   std::string events;  // JSON Lines, every published verdict
   std::string input;   // overrides the cell's input
@@ -121,7 +121,7 @@ void print_summary(std::ostream& out, const Cell& cell, const CellWatch& w, std:
   out << "  clock offset (arrival - stamp), robot: " << offset_text(w.robot_offset()) << "\n";
 }
 
-int watch(const Args& a) {
+int watch(const WatchArgs& a) {
   // First: a signal during the start-up (the robot sweep takes seconds) is the same clean shutdown
   // after it, not the default action's death half way through writing the sweep cache.
   install_stop_signal_handlers();
@@ -263,7 +263,7 @@ int watch(const Args& a) {
 }  // namespace
 
 Command add_watch_command(CLI::App& program) {
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<WatchArgs>();
   CLI::App* cmd = program.add_subcommand("watch", "guard a live cell: skeletons and joint states in over UDP or DDS, verdicts out, until SIGINT/SIGTERM");
   cmd->add_option("CELL", a->cell, "cell file (YAML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--events", a->events, "write every published verdict as JSON Lines to this file");

@@ -63,6 +63,7 @@ if(SWEEPWATCH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_python_alloc tests/process_alloc_test.cpp ${PROJECT_SOURCE_DIR}/tests/alloc/counting_new.cpp)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/alloc/counting_new.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)  # as in tests/
   target_include_directories(test_python_alloc PRIVATE ${PROJECT_SOURCE_DIR}/tests/alloc)
   target_link_libraries(test_python_alloc PRIVATE pybind11::embed GTest::gtest_main)
   target_compile_definitions(test_python_alloc PRIVATE

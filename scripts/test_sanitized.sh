@@ -3,7 +3,8 @@
 # (any UB aborts its test), the libFuzzer harnesses of fuzz/ included, builds it and runs ctest in
 # it. ROBUSTNESS.md says what is covered and how long it takes.
 # Needs the packages of scripts/setup.sh (clang and libclang-rt-14-dev among them).
-#   scripts/test_sanitized.sh [--ci] [BUILD_DIR] [CTEST_ARG...]   (default BUILD_DIR: build-sanitize)
+#   scripts/test_sanitized.sh [--ci] [--build-only] [BUILD_DIR] [CTEST_ARG...]
+#   (default BUILD_DIR: build-sanitize; --build-only configures and builds the scope, runs no test)
 # Without --ci: the whole suite — GoogleTest, CLI, structure and package tests, the fuzz regression
 #   corpus and the short bounded fuzz runs (label `fuzz`).
 # With --ci (what .ci/run calls): the fuzz regressions and bounded runs, and the unit tests of the
@@ -21,23 +22,32 @@ if [[ "${1:-}" == "--ci" ]]; then
   fuzz_seconds=6
   shift
 fi
+build_only=false
+if [[ "${1:-}" == "--build-only" ]]; then
+  build_only=true
+  shift
+fi
 build_dir="${1:-${root_dir}/build-sanitize}"
 shift $(($# > 0 ? 1 : 0))
 jobs=2  # the CI machine and the shared development machine have 2 cores
 ci_tests=(test_core test_skeleton test_io test_human test_robot test_prediction test_sweep test_eval test_net test_viewer test_dds)
 
-# Release's optimisation with line tables, so that a report names file and line.
+# Release's optimisation with line tables, so that a report names file and line; every file
+# compiled on its own (no unity batches: CMakeLists.txt), so that each still builds on its includes.
 cmake -S "${root_dir}" -B "${build_dir}" \
   -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
   -DSWEEPWATCH_SANITIZE=address,undefined \
   -DSWEEPWATCH_BUILD_FUZZERS=ON -DSWEEPWATCH_FUZZ_SECONDS="${fuzz_seconds}" \
-  -DSWEEPWATCH_BUILD_PYTHON=OFF \
+  -DSWEEPWATCH_BUILD_PYTHON=OFF -DSWEEPWATCH_UNITY_BUILD=OFF \
   -DSWEEPWATCH_BUILD_BENCHMARKS=OFF
 if [[ "${scope}" == "ci" ]]; then
   cmake --build "${build_dir}" -j"${jobs}" --target fuzzers "${ci_tests[@]}"
 else
   cmake --build "${build_dir}" -j"${jobs}"
+fi
+if [[ "${build_only}" == true ]]; then
+  exit 0
 fi
 
 # detect_leaks: LeakSanitizer on (the default on x86-64 Linux, said here so that it stays on);

@@ -117,6 +117,9 @@ sweepwatch_test(test_alloc
   alloc/estimator_alloc_test.cpp
   alloc/people_alloc_test.cpp)
 target_compile_definitions(test_alloc PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The replaced operator new / delete stay a source of their own: in a unity batch with the tests
+# they would be inlined into the code whose allocations they count (and GCC warns of a mismatch).
+set_source_files_properties(alloc/counting_new.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 if(SWEEPWATCH_BUILD_VIEWER)
   target_sources(test_alloc PRIVATE alloc/live_feed_alloc_test.cpp alloc/cell_view_alloc_test.cpp)
   target_link_libraries(test_alloc PRIVATE sweepwatch::viewer)

@@ -22,10 +22,10 @@
 namespace sweepwatch {
 namespace {
 
-const std::filesystem::path kSource(SWEEPWATCH_SOURCE_DIR);
+const std::filesystem::path kRepository(SWEEPWATCH_SOURCE_DIR);
 
 std::string suite_with_dither(const std::string& dither) {
-  return "sweepwatch_suite: 1\nname: t\nscenarios: [" + (kSource / "scenarios" / "fig7-still-robot-touched.yaml").string() +
+  return "sweepwatch_suite: 1\nname: t\nscenarios: [" + (kRepository / "scenarios" / "fig7-still-robot-touched.yaml").string() +
          "]\ntrackers:\n  - {name: clean}\ndither:\n" + dither;
 }
 
@@ -48,8 +48,8 @@ TEST(DitherApproach, TheSuiteReadsWhereTheHandStartsAndRefusesAStartOutsideItsRa
 }
 
 TEST(DitherApproach, AnApproachFromFartherOutStartsFartherOut) {
-  const Scenario base = load_scenario(kSource / "scenarios" / "fig7-still-robot-touched.yaml");
-  const Recording standing = read_bvh(kSource / "data" / "mocap" / "cmu" / "79_13.bvh");
+  const Scenario base = load_scenario(kRepository / "scenarios" / "fig7-still-robot-touched.yaml");
+  const Recording standing = read_bvh(kRepository / "data" / "mocap" / "cmu" / "79_13.bvh");
   EXPECT_THROW((void)dither_test(base, standing, 1, {}, {}, 0.1), std::invalid_argument);
   // Two cameras: the estimator's uncertainty margin makes the monitor non-clear from the
   // approach's first frames (EVALUATION.md, "Dither test"), so the flicker starts near the start.

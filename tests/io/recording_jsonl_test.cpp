@@ -10,7 +10,7 @@ namespace {
 
 const std::string kNulls18 = "null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null";
 
-std::string error_of(const std::string& text) {
+std::string recording_error(const std::string& text) {
   test::TempDir dir;
   test::write_file(dir / "r.jsonl", text);
   try {
@@ -53,33 +53,33 @@ TEST(RecordingJsonl, RealFramesRoundTripExactly) {
 
 TEST(RecordingJsonl, TruncatedLine) {
   // Cut after a comma: the error is at the end of the record, one past its 24 bytes.
-  const std::string e = error_of(line(0.0) + line(0.1) + "{\"t\":0.2,\"joints\":[null,");
+  const std::string e = recording_error(line(0.0) + line(0.1) + "{\"t\":0.2,\"joints\":[null,");
   EXPECT_NE(e.find("r.jsonl:3: column 25: not valid JSON: "), std::string::npos) << e;
   EXPECT_NE(e.find("unexpected end of input"), std::string::npos) << e;
   // Cut inside a literal: "nu" is no literal, found when the record ends (byte 27).
-  const std::string lit = error_of(line(0.0) + line(0.1) + "{\"t\":0.2,\"joints\":[null,nu");
+  const std::string lit = recording_error(line(0.0) + line(0.1) + "{\"t\":0.2,\"joints\":[null,nu");
   EXPECT_NE(lit.find("r.jsonl:3: column 27: not valid JSON: "), std::string::npos) << lit;
 }
 
 TEST(RecordingJsonl, SyntaxErrorGivesItsColumn) {
   // "t" misspelt as a bare word: the parser stops at its first letter, byte 6 of the record.
   const std::string bad = std::string("{\"t\":oops,\"joints\":[") + kNulls18 + "]}\n";
-  const std::string e = error_of(line(0.0) + bad);
+  const std::string e = recording_error(line(0.0) + bad);
   EXPECT_NE(e.find("r.jsonl:2: column 6: not valid JSON: "), std::string::npos) << e;
 }
 
 TEST(RecordingJsonl, DuplicateKeysAreRefused) {
   // nlohmann's parser keeps one of the two; which one the monitor saw would be an accident.
   const std::string twice = std::string("{\"t\":99,\"t\":0,\"joints\":[") + kNulls18 + "]}\n";
-  const std::string e = error_of(line(0.0) + twice);
+  const std::string e = recording_error(line(0.0) + twice);
   EXPECT_NE(e.find("r.jsonl:2: t: column 9: duplicate key"), std::string::npos) << e;
   // In a nested object too, and with an escaped quote inside the key (the column is the key's).
   const std::string nested = std::string("{\"t\":1,\"x\":{\"a\\\"b\":1,\"a\\\"b\":2},\"joints\":[") + kNulls18 + "]}\n";
-  const std::string n = error_of(line(0.0) + nested);
+  const std::string n = recording_error(line(0.0) + nested);
   EXPECT_NE(n.find("r.jsonl:2: a\"b: column 22: duplicate key"), std::string::npos) << n;
   // The same key in two different objects is no duplicate.
   const std::string apart = std::string("{\"t\":1,\"x\":{\"t\":2},\"joints\":[") + kNulls18 + "]}\n";
-  EXPECT_EQ(error_of(line(0.0) + apart), "");
+  EXPECT_EQ(recording_error(line(0.0) + apart), "");
   SkeletonFrame f;
   LineError le;
   EXPECT_FALSE(parse_recording_line(twice, f, le));
@@ -88,42 +88,42 @@ TEST(RecordingJsonl, DuplicateKeysAreRefused) {
 }
 
 TEST(RecordingJsonl, WrongJointCount) {
-  const std::string e = error_of(line(0.0, "null,null"));
+  const std::string e = recording_error(line(0.0, "null,null"));
   EXPECT_NE(e.find("r.jsonl:1: joints: expected 18 joints (COCO-18), got 2"), std::string::npos) << e;
 }
 
 TEST(RecordingJsonl, WrongValueCountAndBadConfidence) {
   std::string j = kNulls18;
   j.replace(0, 4, "[1,2,3]");
-  EXPECT_NE(error_of(line(0.0, j)).find("joints[0] (nose): expected null or [x, y, z, confidence]"), std::string::npos);
+  EXPECT_NE(recording_error(line(0.0, j)).find("joints[0] (nose): expected null or [x, y, z, confidence]"), std::string::npos);
   std::string c = kNulls18;
   c.replace(5, 4, "[1,2,3,1.5]");
-  EXPECT_NE(error_of(line(0.0, c)).find("joints[1] (neck): confidence outside [0, 1]"), std::string::npos) << error_of(line(0.0, c));
+  EXPECT_NE(recording_error(line(0.0, c)).find("joints[1] (neck): confidence outside [0, 1]"), std::string::npos) << recording_error(line(0.0, c));
 }
 
 TEST(RecordingJsonl, NanAndInfAreRefused) {
   std::string n = kNulls18;
   n.replace(0, 4, "[NaN,0,0,1]");
-  EXPECT_NE(error_of(line(0.0, n)).find("not valid JSON"), std::string::npos);
+  EXPECT_NE(recording_error(line(0.0, n)).find("not valid JSON"), std::string::npos);
   std::string inf = kNulls18;
   inf.replace(0, 4, "[1e999,0,0,1]");
   // JSON has no Inf; an overflowing literal is refused by the parser.
-  const std::string e = error_of(line(0.0, inf));
+  const std::string e = recording_error(line(0.0, inf));
   EXPECT_NE(e.find("r.jsonl:1: column "), std::string::npos) << e;
   EXPECT_NE(e.find(": not valid JSON: number overflow parsing '1e999'"), std::string::npos) << e;
 }
 
 TEST(RecordingJsonl, TimestampGoingBackwards) {
-  const std::string e = error_of(line(1.0) + line(2.0) + line(1.5));
+  const std::string e = recording_error(line(1.0) + line(2.0) + line(1.5));
   EXPECT_NE(e.find("r.jsonl:3: t: timestamp 1.500000 s does not increase"), std::string::npos) << e;
   // Another camera has its own clock order.
-  EXPECT_EQ(error_of(line(1.0) + "{\"t\":0.5,\"camera\":1,\"joints\":[" + kNulls18 + "]}\n"), "");
+  EXPECT_EQ(recording_error(line(1.0) + "{\"t\":0.5,\"camera\":1,\"joints\":[" + kNulls18 + "]}\n"), "");
 }
 
 TEST(RecordingJsonl, MissingTimeAndEmptyFile) {
-  EXPECT_NE(error_of("{\"joints\":[]}\n").find("r.jsonl:1: t: missing"), std::string::npos);
-  EXPECT_NE(error_of("").find("empty: no frames"), std::string::npos);
-  EXPECT_NE(error_of("\n  \n").find("empty: no frames"), std::string::npos);
+  EXPECT_NE(recording_error("{\"joints\":[]}\n").find("r.jsonl:1: t: missing"), std::string::npos);
+  EXPECT_NE(recording_error("").find("empty: no frames"), std::string::npos);
+  EXPECT_NE(recording_error("\n  \n").find("empty: no frames"), std::string::npos);
 }
 
 TEST(RecordingJsonl, LenientPolicyCountsRejectionsByReason) {

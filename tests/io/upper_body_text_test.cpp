@@ -30,7 +30,7 @@ TEST(UpperBodyText, RealTrialHasConstantBoneLengthsPerColumnMapping) {
   EXPECT_DOUBLE_EQ(r.frames[30].timestamp, 1.0);
 }
 
-std::string error_of(const std::string& text, double rate = 30.0) {
+std::string upper_body_error(const std::string& text, double rate = 30.0) {
   test::TempDir dir;
   test::write_file(dir / "t.txt", text);
   try {
@@ -43,13 +43,13 @@ std::string error_of(const std::string& text, double rate = 30.0) {
 
 TEST(UpperBodyText, BadInputNamesLineAndField) {
   const std::string row = "1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18\n";
-  EXPECT_NE(error_of(row + "1 2 3 4 5\n").find("t.txt:2: expected 18 values, found 5 (truncated line?)"), std::string::npos);
-  EXPECT_NE(error_of(row + "1 2 3 4 nan 6 7 8 9 10 11 12 13 14 15 16 17 18\n").find("t.txt:2: r_wrist.y: column 5: 'nan' is not a finite number"), std::string::npos)
-      << error_of(row + "1 2 3 4 nan 6 7 8 9 10 11 12 13 14 15 16 17 18\n");
-  EXPECT_NE(error_of("1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 x\n").find("t.txt:1: r_shoulder.z: column 18: 'x' is not a finite number"), std::string::npos);
-  EXPECT_NE(error_of(row + row.substr(0, row.size() - 1) + " 19\n").find("more than 18 values"), std::string::npos);
-  EXPECT_NE(error_of("").find("empty: no frames"), std::string::npos);
-  EXPECT_NE(error_of(row, 0.0).find("--rate HZ"), std::string::npos);
+  EXPECT_NE(upper_body_error(row + "1 2 3 4 5\n").find("t.txt:2: expected 18 values, found 5 (truncated line?)"), std::string::npos);
+  EXPECT_NE(upper_body_error(row + "1 2 3 4 nan 6 7 8 9 10 11 12 13 14 15 16 17 18\n").find("t.txt:2: r_wrist.y: column 5: 'nan' is not a finite number"), std::string::npos)
+      << upper_body_error(row + "1 2 3 4 nan 6 7 8 9 10 11 12 13 14 15 16 17 18\n");
+  EXPECT_NE(upper_body_error("1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 x\n").find("t.txt:1: r_shoulder.z: column 18: 'x' is not a finite number"), std::string::npos);
+  EXPECT_NE(upper_body_error(row + row.substr(0, row.size() - 1) + " 19\n").find("more than 18 values"), std::string::npos);
+  EXPECT_NE(upper_body_error("").find("empty: no frames"), std::string::npos);
+  EXPECT_NE(upper_body_error(row, 0.0).find("--rate HZ"), std::string::npos);
 }
 
 TEST(UpperBodyText, LastNumberCutWithoutFinalNewlineIsRefused) {
@@ -57,10 +57,10 @@ TEST(UpperBodyText, LastNumberCutWithoutFinalNewlineIsRefused) {
   const std::string row = "1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 4.9170\n";
   const std::string cut = row.substr(0, row.size() - 3);
   ASSERT_EQ(cut.substr(cut.size() - 4), "4.91");
-  EXPECT_EQ(error_of(row + row), "");
-  EXPECT_NE(error_of(row + cut).find("t.txt:2: last line has no final newline: file cut short?"), std::string::npos)
-      << error_of(row + cut);
-  EXPECT_NE(error_of(row + "\n" + cut).find("t.txt:3: last line has no final newline"), std::string::npos);
+  EXPECT_EQ(upper_body_error(row + row), "");
+  EXPECT_NE(upper_body_error(row + cut).find("t.txt:2: last line has no final newline: file cut short?"), std::string::npos)
+      << upper_body_error(row + cut);
+  EXPECT_NE(upper_body_error(row + "\n" + cut).find("t.txt:3: last line has no final newline"), std::string::npos);
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ struct FarCell {
   }
 };
 
-constexpr double kEpoch = 1766570000.0;  // the shared clock's time of the first robot state
+using test::kEpoch;
 
 InboundMessage frame_message(std::size_t walk_frame, double stamp, std::uint64_t seq, std::uint32_t camera = 4) {
   InboundMessage m;

@@ -21,7 +21,7 @@
 namespace sweepwatch {
 namespace {
 
-constexpr double kEpoch = 1766570000.0;  // the shared clock's time of the first robot state
+using test::kEpoch;
 constexpr double kStatePeriod = 0.01;    // a 100 Hz controller
 constexpr double kFramePeriod = 1.0 / 30.0;
 constexpr double kWristRate = 0.2;       // rad/s of the last joint, throughout the plan

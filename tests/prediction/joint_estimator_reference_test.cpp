@@ -11,6 +11,7 @@
 
 #include "sweepwatch/prediction/joint_estimator.hpp"
 #include "sweepwatch/sim/tracker_simulator.hpp"
+#include "sanitized_scale.hpp"
 #include "test_support.hpp"
 
 // The joint estimator against an independent formulation of the same filter: per joint, the
@@ -362,8 +363,9 @@ TEST(JointEstimatorReference, RandomSequencesGiveTheFullMatrixFiltersEstimate) {
   std::size_t frames = 0;
   std::uint64_t gated = 0;
   std::uint64_t started = 0;
+  const int runs = test::scaled(3, 1);  // per motion model
   for (MotionModel model : {MotionModel::ConstantVelocity, MotionModel::ConstantAcceleration}) {
-    for (int run = 0; run < 3; ++run) {
+    for (int run = 0; run < runs; ++run) {
       EstimatorSettings s;
       s.model = model;
       const std::vector<CameraDelivery> in = random_deliveries(rng, s);
@@ -380,8 +382,8 @@ TEST(JointEstimatorReference, RandomSequencesGiveTheFullMatrixFiltersEstimate) {
   }
   // The cases are there: late frames, wild points gated, joints (re)started after coasting or jumps.
   EXPECT_GT(late, frames / 10);
-  EXPECT_GT(gated, 100U);
-  EXPECT_GT(started, 6U * 2U * kJointCount);
+  EXPECT_GT(gated, 100U * static_cast<unsigned>(runs) / 3U);
+  EXPECT_GT(started, 2U * 2U * kJointCount * static_cast<unsigned>(runs));
 }
 
 TEST(JointEstimatorReference, TheRecordedWalkSeenByThreeCamerasGivesTheFullMatrixFiltersEstimate) {

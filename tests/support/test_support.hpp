@@ -16,6 +16,9 @@
 
 namespace sweepwatch::test {
 
+/// The shared clock's time of the first robot state in the live monitor's tests.
+inline constexpr double kEpoch = 1766570000.0;
+
 /// A file of the repository's data/ (the real recordings, data/README.md). Fails the test when it
 /// is absent: tests that need real data must not pass without it.
 inline std::filesystem::path data_file(const std::string& relative) {

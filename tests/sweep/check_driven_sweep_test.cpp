@@ -195,7 +195,7 @@ TEST(CheckDrivenSweep, AnswersTheCheckAsTheFullSweepDoesNearTheMovingArm) {
   checker.prepare(f.robot);
   std::mt19937 rng(7);
   int contacts = 0, skipped_some = 0;
-  const int trials = test::scaled(60, 18);
+  const int trials = test::scaled(60, 10);
   for (int trial = 0; trial < trials; ++trial) {
     const auto [from, to, t0] = random_window_near_the_arm(rng, 0.25);
     SweptVolume full(kGrid), culled(kGrid);
@@ -253,7 +253,7 @@ TEST(CheckDrivenSweep, ItsIntervalsArePiecesOfTheFullSweepsAndAnswerAsThemWithAM
   // every fourth trial).
   const Fixture& f = fixture();
   std::mt19937 rng(11);
-  const int trials = test::scaled(32, 12);
+  const int trials = test::scaled(32, 6);
   for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.03, 0.05}}) {
     CollisionChecker checker(kGrid, o);
     checker.prepare(f.robot);

@@ -129,7 +129,7 @@ TEST(SolidSweep, EveryVoxelHoldsTheInstantsTheSolidBodyIsThereAndNoOthers) {
     return false;
   };
   std::size_t early = 0, late = 0;
-  const int intervals = test::scaled(200, 60);
+  const int intervals = test::scaled(200, 24);
   for (int k = 0; k < intervals; ++k) {
     const auto& [key, iv] = all[std::uniform_int_distribution<std::size_t>(0, all.size() - 1)(rng)];
     const double stretch = options.max_stretch_s;
