@@ -292,7 +292,7 @@ void BM_FullCyclePaperSetting(benchmark::State& state, bool check_driven) {
   settings.prediction.mode = PredictionMode::None;
   settings.check_driven_sweep = check_driven;
   CycleLatency latency;
-  std::size_t stops = 0, n = 0;
+  std::size_t stops = 0, meeting = 0, n = 0;
   for (auto _ : state) {
     Monitor monitor(settings, robot);
     // The walk played forwards and backwards across the task, 30 frames a second.
@@ -303,9 +303,12 @@ void BM_FullCyclePaperSetting(benchmark::State& state, bool check_driven) {
       const MonitorEvent& e = monitor.process(f);
       latency.stop(e);
       stops += e.verdict == Verdict::Stop ? 1 : 0;
+      meeting += e.reason == VerdictReason::CollisionPredicted ? e.collision.colliding_voxels : 0;
     }
   }
   latency.publish(state);
+  // Human voxels that meet the robot (within the margin and tolerance), per frame: all the check needs.
+  state.counters["meeting_voxels"] = static_cast<double>(meeting) / static_cast<double>(std::max<std::size_t>(n, 1));
   state.counters["frames"] = static_cast<double>(n);
   state.counters["stop_rate"] = static_cast<double>(stops) / static_cast<double>(std::max<std::size_t>(n, 1));
   state.counters["robot_voxels"] = static_cast<double>(robot.voxel_count());
@@ -355,7 +358,7 @@ void BM_PressedAgainstTheArm(benchmark::State& state, bool check_driven) {
   settings.prediction.mode = PredictionMode::ConstantVelocity;
   settings.check_driven_sweep = check_driven;
   CycleLatency latency;
-  std::size_t contacts = 0, n = 0;
+  std::size_t contacts = 0, meeting = 0, n = 0;
   for (auto _ : state) {
     Monitor monitor(settings, robot);
     for (const SkeletonFrame& f : frames) {
@@ -363,12 +366,15 @@ void BM_PressedAgainstTheArm(benchmark::State& state, bool check_driven) {
       const MonitorEvent& e = monitor.process(f);
       latency.stop(e);
       contacts += e.reason == VerdictReason::CollisionPredicted ? 1 : 0;
+      meeting += e.reason == VerdictReason::CollisionPredicted ? e.collision.colliding_voxels : 0;
       ++n;
     }
   }
   latency.publish(state);
   state.counters["frames"] = static_cast<double>(n);
   state.counters["contact_rate"] = static_cast<double>(contacts) / static_cast<double>(std::max<std::size_t>(n, 1));
+  // Human voxels that meet the robot (within the margin and tolerance), per frame: all the check needs.
+  state.counters["meeting_voxels"] = static_cast<double>(meeting) / static_cast<double>(std::max<std::size_t>(n, 1));
 }
 BENCHMARK_CAPTURE(BM_PressedAgainstTheArm, CheckDriven, true)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PressedAgainstTheArm, FullSweep, false)->Unit(benchmark::kMillisecond)->Iterations(2);

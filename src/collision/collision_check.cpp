@@ -13,7 +13,7 @@ namespace {
 // A slab's blocks are stored in bricks of 4×4×4 blocks, one 64-bit word each (bit x + 4y + 16z
 // of a brick for its block (x, y, z)): a brick that holds none is one zero word, and the blocks of a
 // box within a brick are one AND with the product of three axis masks.
-constexpr int kBrick = 4;
+constexpr int kBrick = NearRobotMask::kBrick;
 constexpr std::uint64_t kXMaskUnit = 0x1111111111111111ULL;  // bit x=0 of every (y, z) row
 constexpr std::uint64_t kYMaskUnit = 0x000F000F000F000FULL;  // the row y=0 of every z layer
 constexpr std::uint64_t kZMaskUnit = 0x000000000000FFFFULL;  // the layer z=0
@@ -57,12 +57,8 @@ CollisionChecker::CollisionChecker(double spacing_m, const CollisionOptions& opt
 
 void CollisionChecker::prepare(const SweptVolume& robot) {
   prepared_ = nullptr;
-  mask_.clear();
-  mask_origin_ = mask_size_ = Eigen::Vector3i::Zero();
-  slabs_.clear();
-  slab_count_ = 0;
-  slab_count_d_ = 0.0;
-  slab_end_ = 0.0;
+  near_ = NearRobotMask{};
+  near_.time_tolerance_s = options_.time_tolerance_s;
   if (std::abs(robot.spacing() - spacing_) > 1e-12) return;
   if (robot.empty()) {  // nothing to meet: the empty mask refuses every box and stay
     prepared_ = &robot;
@@ -77,16 +73,16 @@ void CollisionChecker::prepare(const SweptVolume& robot) {
   });
   int reach = 0;
   for (const Eigen::Vector3i& o : offsets_) reach = std::max(reach, o.cwiseAbs().maxCoeff());
-  mask_origin_ = lo - Eigen::Vector3i::Constant(reach);
-  mask_size_ = hi - lo + Eigen::Vector3i::Constant(2 * reach + 1);
-  const std::size_t bits = static_cast<std::size_t>(mask_size_.x()) * static_cast<std::size_t>(mask_size_.y()) *
-                           static_cast<std::size_t>(mask_size_.z());
-  mask_.assign((bits + 63) / 64, 0);
+  near_.origin = lo - Eigen::Vector3i::Constant(reach);
+  near_.size = hi - lo + Eigen::Vector3i::Constant(2 * reach + 1);
+  const std::size_t bits = static_cast<std::size_t>(near_.size.x()) * static_cast<std::size_t>(near_.size.y()) *
+                           static_cast<std::size_t>(near_.size.z());
+  near_.mask.assign((bits + 63) / 64, 0);
   robot.for_each_voxel([&](VoxelKey k, std::uint32_t) {
-    const Eigen::Vector3i v = unpack_voxel(k) - mask_origin_;
+    const Eigen::Vector3i v = unpack_voxel(k) - near_.origin;
     for (const Eigen::Vector3i& o : offsets_) {  // a human voxel at v − o has this robot voxel within the margin
-      const std::size_t bit = box_index(v - o, mask_size_);
-      mask_[bit / 64] |= std::uint64_t{1} << (bit % 64);
+      const std::size_t bit = box_index(v - o, near_.size);
+      near_.mask[bit / 64] |= std::uint64_t{1} << (bit % 64);
     }
   });
   build_time_slabs(robot);
@@ -94,30 +90,30 @@ void CollisionChecker::prepare(const SweptVolume& robot) {
 }
 
 void CollisionChecker::build_time_slabs(const SweptVolume& robot) {  // after prepare()'s reset
-  slab_t0_ = robot.t_min() - options_.time_tolerance_s;
-  const double span = robot.t_max() + options_.time_tolerance_s - slab_t0_;
-  slab_blocks_ = (mask_size_ + Eigen::Vector3i::Constant(kSlabBlockVoxels - 1)) / kSlabBlockVoxels;
-  slab_bricks_ = (slab_blocks_ + Eigen::Vector3i::Constant(kBrick - 1)) / kBrick;
-  slab_words_ = static_cast<std::size_t>(slab_bricks_.x()) * static_cast<std::size_t>(slab_bricks_.y()) *
-                static_cast<std::size_t>(slab_bricks_.z());
+  near_.slab_t0 = robot.t_min() - options_.time_tolerance_s;
+  const double span = robot.t_max() + options_.time_tolerance_s - near_.slab_t0;
+  slab_blocks_ = (near_.size + Eigen::Vector3i::Constant(kSlabBlockVoxels - 1)) / kSlabBlockVoxels;
+  near_.slab_bricks = (slab_blocks_ + Eigen::Vector3i::Constant(kBrick - 1)) / kBrick;
+  slab_words_ = static_cast<std::size_t>(near_.slab_bricks.x()) * static_cast<std::size_t>(near_.slab_bricks.y()) *
+                static_cast<std::size_t>(near_.slab_bricks.z());
   if (!std::isfinite(span)) return;  // the spatial mask alone
   const auto count = static_cast<std::size_t>(std::floor(span / kSlabDuration_s)) + 1;
   if (count * slab_words_ * sizeof(std::uint64_t) > kMaxSlabBytes) return;  // the spatial mask alone
-  slab_count_ = count;
-  slab_count_d_ = static_cast<double>(slab_count_);
-  slab_end_ = slab_t0_ + kSlabDuration_s * slab_count_d_;
-  slabs_.assign(slab_count_ * slab_words_, 0);
+  near_.slab_count = count;
+  near_.slab_count_d = static_cast<double>(near_.slab_count);
+  near_.slab_end = near_.slab_t0 + kSlabDuration_s * near_.slab_count_d;
+  near_.slabs.assign(near_.slab_count * slab_words_, 0);
   const double tol = options_.time_tolerance_s;
   robot.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
-    const Eigen::Vector3i v = unpack_voxel(k) - mask_origin_;
+    const Eigen::Vector3i v = unpack_voxel(k) - near_.origin;
     for (std::uint32_t n = head; n != SweptVolume::kNone; n = robot.node(n).next) {
       const OccupancyInterval& iv = robot.node(n).interval;
-      const std::size_t s0 = slab_of(iv.t_begin - tol);
-      const std::size_t s1 = slab_of(iv.t_end + tol);
+      const std::size_t s0 = near_.slab_of(iv.t_begin - tol);
+      const std::size_t s1 = near_.slab_of(iv.t_end + tol);
       for (const Eigen::Vector3i& o : offsets_) {
         std::size_t word = 0;
         const std::uint64_t bit = slab_bit((v - o) / kSlabBlockVoxels, word);
-        std::uint64_t* brick = &slabs_[word * slab_count_];
+        std::uint64_t* brick = &near_.slabs[word * near_.slab_count];
         for (std::size_t s = s0; s <= s1; ++s) brick[s] |= bit;
       }
     }
@@ -127,7 +123,7 @@ void CollisionChecker::build_time_slabs(const SweptVolume& robot) {  // after pr
 std::uint64_t CollisionChecker::slab_bit(const Eigen::Vector3i& block, std::size_t& word) const noexcept {
   const Eigen::Vector3i brick = block / kBrick;
   const Eigen::Vector3i in = block - brick * kBrick;
-  word = box_index(brick, slab_bricks_);
+  word = box_index(brick, near_.slab_bricks);
   return std::uint64_t{1} << (in.x() + kBrick * in.y() + kBrick * kBrick * in.z());
 }
 
@@ -138,8 +134,8 @@ bool CollisionChecker::robot_near_in_slabs(const Eigen::Vector3i& lo, const Eige
   // The box in blocks, clipped to the masks (outside them the robot never is).
   Eigen::Vector3i b0, b1;
   for (int a = 0; a < 3; ++a) {
-    b0[a] = std::max(floor_div(lo[a] - mask_origin_[a], kSlabBlockVoxels), 0);
-    b1[a] = std::min(floor_div(hi[a] - mask_origin_[a], kSlabBlockVoxels), slab_blocks_[a] - 1);
+    b0[a] = std::max(floor_div(lo[a] - near_.origin[a], kSlabBlockVoxels), 0);
+    b1[a] = std::min(floor_div(hi[a] - near_.origin[a], kSlabBlockVoxels), slab_blocks_[a] - 1);
     if (b0[a] > b1[a]) return false;
   }
   const Eigen::Vector3i k0 = b0 / kBrick;
@@ -150,7 +146,7 @@ bool CollisionChecker::robot_near_in_slabs(const Eigen::Vector3i& lo, const Eige
         const Eigen::Vector3i brick(x, y, z);
         const Eigen::Vector3i first = brick * kBrick;
         const std::uint64_t mask = brick_mask((b0 - first).cwiseMax(0), (b1 - first).cwiseMin(kBrick - 1));
-        const std::uint64_t* slabs = &slabs_[box_index(brick, slab_bricks_) * slab_count_];
+        const std::uint64_t* slabs = &near_.slabs[box_index(brick, near_.slab_bricks) * near_.slab_count];
         for (std::size_t s = s0; s <= s1; ++s)
           if (slabs[s] & mask) return true;
       }
@@ -159,14 +155,14 @@ bool CollisionChecker::robot_near_in_slabs(const Eigen::Vector3i& lo, const Eige
 
 // Whether any voxel of [lo, hi] has its bit in the spatial mask (the robot at any time).
 bool CollisionChecker::robot_near_in_mask(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const noexcept {
-  const Eigen::Vector3i m0 = (lo - mask_origin_).cwiseMax(0);
-  const Eigen::Vector3i m1 = (hi - mask_origin_).cwiseMin(mask_size_ - Eigen::Vector3i::Ones());
+  const Eigen::Vector3i m0 = (lo - near_.origin).cwiseMax(0);
+  const Eigen::Vector3i m1 = (hi - near_.origin).cwiseMin(near_.size - Eigen::Vector3i::Ones());
   if ((m0.array() > m1.array()).any()) return false;
   for (int z = m0.z(); z <= m1.z(); ++z)
     for (int y = m0.y(); y <= m1.y(); ++y)
       for (int x = m0.x(); x <= m1.x(); ++x) {
-        const std::size_t bit = box_index({x, y, z}, mask_size_);
-        if ((mask_[bit / 64] >> (bit % 64)) & 1U) return true;
+        const std::size_t bit = box_index({x, y, z}, near_.size);
+        if ((near_.mask[bit / 64] >> (bit % 64)) & 1U) return true;
       }
   return false;
 }
@@ -179,39 +175,23 @@ bool CollisionChecker::keep(const SpaceTimeBox& box) const noexcept {
   // One voxel of slack: a sample computed from the corners may round across a voxel face.
   const Eigen::Vector3i lo = unpack_voxel(a) - Eigen::Vector3i::Ones();
   const Eigen::Vector3i hi = unpack_voxel(b) + Eigen::Vector3i::Ones();
-  if (slab_count_ == 0) return robot_near_in_mask(lo, hi);
+  if (near_.slab_count == 0) return robot_near_in_mask(lo, hi);
   const double tol = options_.time_tolerance_s;
-  if (box.t_end + tol < slab_t0_ || box.t_begin - tol > slab_end_) return false;  // the robot sweep holds no time then
-  return robot_near_in_slabs(lo, hi, slab_of(box.t_begin - tol), slab_of(box.t_end + tol));
+  if (box.t_end + tol < near_.slab_t0 || box.t_begin - tol > near_.slab_end) return false;  // the robot sweep holds no time then
+  return robot_near_in_slabs(lo, hi, near_.slab_of(box.t_begin - tol), near_.slab_of(box.t_end + tol));
 }
 
-// Called for every stay the sweep's tiles keep (tens of thousands a frame near the robot): the
-// mask's bit and the slabs' words computed here in line, with shifts (voxels inside the mask have
-// non-negative mask coordinates).
+// Called per stay only through the closed loop's ScheduleBroadPhase and tests: the open loop's
+// sweep reads the same NearRobotMask::keeps in line (near_robot_mask()).
 bool CollisionChecker::keep_stay(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept {
-  if (prepared_ == nullptr) return true;
-  const Eigen::Vector3i m = voxel - mask_origin_;
-  if ((m.array() < 0).any() || (m.array() >= mask_size_.array()).any()) return false;  // = may_collide()
-  const std::size_t bit = box_index(m, mask_size_);
-  if (((mask_[bit / 64] >> (bit % 64)) & 1U) == 0) return false;
-  if (slab_count_ == 0) return true;
-  const double tol = options_.time_tolerance_s;
-  if (t_end + tol < slab_t0_ || t_begin - tol > slab_end_) return false;  // the robot sweep holds no time then
-  static_assert(kSlabBlockVoxels == 2 && kBrick == 4, "the shifts below");
-  const Eigen::Vector3i block(m.x() >> 1, m.y() >> 1, m.z() >> 1);
-  const Eigen::Vector3i brick(block.x() >> 2, block.y() >> 2, block.z() >> 2);
-  const std::uint64_t in_brick = std::uint64_t{1} << ((block.x() & 3) + kBrick * (block.y() & 3) + kBrick * kBrick * (block.z() & 3));  // = slab_bit()
-  const std::uint64_t* slabs = &slabs_[box_index(brick, slab_bricks_) * slab_count_];
-  for (std::size_t s = slab_of(t_begin - tol), end = slab_of(t_end + tol); s <= end; ++s)
-    if (slabs[s] & in_brick) return true;
-  return false;
+  return prepared_ == nullptr || near_.keeps(voxel, t_begin, t_end);
 }
 
 bool CollisionChecker::may_collide(const Eigen::Vector3i& voxel) const noexcept {
-  const Eigen::Vector3i m = voxel - mask_origin_;
-  if ((m.array() < 0).any() || (m.array() >= mask_size_.array()).any()) return false;
-  const std::size_t bit = box_index(m, mask_size_);
-  return (mask_[bit / 64] >> (bit % 64)) & 1U;
+  const Eigen::Vector3i m = voxel - near_.origin;
+  if ((m.array() < 0).any() || (m.array() >= near_.size.array()).any()) return false;
+  const std::size_t bit = box_index(m, near_.size);
+  return (near_.mask[bit / 64] >> (bit % 64)) & 1U;
 }
 
 bool CollisionChecker::robot_within(const Eigen::Vector3d& p, double radius_m) const noexcept {
@@ -236,11 +216,11 @@ CheckStatus CollisionChecker::check(const SweptVolume& human, const SweptVolume&
   double best_time = 0.0;
   const bool masked = prepared_ == &robot;
   // The robot's time slabs that the human's window (with the tolerance) reaches.
-  const bool slabbed = masked && slab_count_ > 0;
-  const std::size_t s0 = slabbed ? slab_of(human.t_min() - tol) : 0;
-  const std::size_t s1 = slabbed ? slab_of(human.t_max() + tol) : 0;
-  const bool window_outside = slabbed && (human.t_max() + tol < slab_t0_ ||
-                                          human.t_min() - tol > slab_end_);
+  const bool slabbed = masked && near_.slab_count > 0;
+  const std::size_t s0 = slabbed ? near_.slab_of(human.t_min() - tol) : 0;
+  const std::size_t s1 = slabbed ? near_.slab_of(human.t_max() + tol) : 0;
+  const bool window_outside = slabbed && (human.t_max() + tol < near_.slab_t0 ||
+                                          human.t_min() - tol > near_.slab_end);
   if (window_outside) return CheckStatus::Ok;  // the robot sweep holds no time near the window
   Eigen::Vector3i human_lo, human_hi;
   if (slabbed && human.bounds(human_lo, human_hi) && !robot_near_in_slabs(human_lo, human_hi, s0, s1))
@@ -250,12 +230,12 @@ CheckStatus CollisionChecker::check(const SweptVolume& human, const SweptVolume&
     if (masked && !may_collide(base)) return;
     if (slabbed) {  // the robot near this voxel's block in a slab of one of its own intervals
       std::size_t word = 0;
-      const std::uint64_t bit = slab_bit((base - mask_origin_) / kSlabBlockVoxels, word);
+      const std::uint64_t bit = slab_bit((base - near_.origin) / kSlabBlockVoxels, word);
       bool near_in_time = false;
       for (std::uint32_t h = head; h != SweptVolume::kNone && !near_in_time; h = human.node(h).next) {
         const OccupancyInterval& hi = human.node(h).interval;
-        for (std::size_t s = slab_of(hi.t_begin - tol), end = slab_of(hi.t_end + tol); s <= end && !near_in_time; ++s)
-          near_in_time = (slabs_[word * slab_count_ + s] & bit) != 0;
+        for (std::size_t s = near_.slab_of(hi.t_begin - tol), end = near_.slab_of(hi.t_end + tol); s <= end && !near_in_time; ++s)
+          near_in_time = (near_.slabs[word * near_.slab_count + s] & bit) != 0;
       }
       if (!near_in_time) return;
     }

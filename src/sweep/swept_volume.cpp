@@ -164,6 +164,18 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
   const auto run = static_cast<int>(highest - lowest) + 1;
   const bool one_run = (spans.kept >> static_cast<int>(lowest)) == (run == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << run) - 1);
   const auto count = static_cast<double>(spans.count);
+  // The narrow phase in line when the filter has a NearRobotMask (docs/DESIGN.md 6.3, "The
+  // narrow phase"): the voxel's index into its mask stepped with the walk (±1, ±size_x,
+  // ±size_x·size_y a crossing; exact integers, read only while the voxel is inside the mask).
+  const NearRobotMask* near = stays != nullptr ? stays->near_robot_mask() : nullptr;
+  std::array<std::int64_t, 3> bit_step{};
+  std::int64_t bit = 0;
+  if (near != nullptr) {
+    const std::int64_t sx = near->size.x(), sxy = sx * near->size.y();
+    bit_step = {step[0], step[1] * sx, step[2] * sxy};
+    const Eigen::Vector3i m = v - near->origin;
+    bit = m.x() + sx * m.y() + sxy * m.z();
+  }
   // The voxel v from u_enter to u_leave (of the line's parameter), if its stretched stay reaches a kept span.
   const auto stay = [&](double u_enter, double u_leave, double enter, double leave) {
     if (!one_run) {
@@ -173,7 +185,11 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
       if ((spans.kept & reach) == 0) return;
     }
     const OccupancyInterval iv{std::max(t0, enter - stretch), std::min(t1, leave + stretch), label};
-    if (stays != nullptr && !stays->keep_stay(v, iv.t_begin - slack, iv.t_end + slack)) return;
+    if (near != nullptr) {
+      if (!near->keeps(v, static_cast<std::size_t>(bit), iv.t_begin - slack, iv.t_end + slack)) return;
+    } else if (stays != nullptr && !stays->keep_stay(v, iv.t_begin - slack, iv.t_end + slack)) {
+      return;
+    }
     add_voxel(v, iv);
   };
   while (u <= u_to) {
@@ -189,6 +205,7 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
     stay(u, leave, t0 + u * span, leave == 1.0 ? t1 : t0 + leave * span);
     u = leave;
     v[a] += step[a];
+    bit += bit_step[a];
     next[a] = ++crossed[a] == faces[a] ? kNever : crossing(a, crossed[a]);
   }
 }

@@ -286,6 +286,86 @@ TEST(CheckDrivenSweep, ItsIntervalsArePiecesOfTheFullSweepsAndAnswerAsThemWithAM
   }
 }
 
+// The checker's narrow phase asked per stay through the virtual keep_stay (its mask index
+// computed from the voxel afresh each time), as before add_path read the mask in line.
+class AskedPerStay final : public StayFilter {
+ public:
+  explicit AskedPerStay(const CollisionChecker& checker) : checker_(checker) {}
+  [[nodiscard]] bool keep_stay(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept override {
+    return checker_.keep_stay(voxel, t_begin, t_end);
+  }
+
+ private:
+  const CollisionChecker& checker_;
+};
+
+// Whether two volumes hold the same voxels with the same interval lists, in the same order.
+bool same_volume(const SweptVolume& a, const SweptVolume& b) {
+  if (a.voxel_count() != b.voxel_count() || a.interval_count() != b.interval_count() || a.samples() != b.samples()) return false;
+  bool same = true;
+  a.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+    std::uint32_t m = b.first(k);
+    for (std::uint32_t n = head; n != SweptVolume::kNone && same; n = a.node(n).next, m = b.node(m).next) {
+      if (m == SweptVolume::kNone) {
+        same = false;
+        break;
+      }
+      const OccupancyInterval &x = a.node(n).interval, &y = b.node(m).interval;
+      same = x.t_begin == y.t_begin && x.t_end == y.t_end && x.label == y.label;
+    }
+    same = same && m == SweptVolume::kNone;
+  });
+  return same;
+}
+
+TEST(CheckDrivenSweep, TheInLineNarrowPhaseAddsExactlyTheStaysKeepStayKeeps) {
+  // add_path reads the checker's NearRobotMask itself, its mask index stepped along the walk
+  // (docs/DESIGN.md 6.3). Against the same paths with keep_stay asked of every stay: random paths
+  // near and through the real UR5's sweep (some along an axis, some starting outside the mask's
+  // box and crossing into it, some with gaps between kept spans), with a 3 cm margin and a 0.05 s
+  // tolerance and without, each volume equal interval for interval.
+  const Fixture& f = fixture();
+  std::vector<Eigen::Vector3i> robot_voxels;
+  f.robot.for_each_voxel([&](VoxelKey k, std::uint32_t) { robot_voxels.push_back(unpack_voxel(k)); });
+  std::mt19937 rng(15);
+  std::uniform_int_distribution<std::size_t> pick(0, robot_voxels.size() - 1);
+  std::uniform_real_distribution<double> jitter(-0.06, 0.06), far(-0.6, 0.6), when(-0.5, 6.0), length(0.0, 1.0), unit(0.0, 1.0);
+  std::uniform_int_distribution<int> axis(0, 2), kind(0, 3);
+  std::uniform_int_distribution<std::uint32_t> span_count(1, 64);
+  const int trials = test::scaled(6000, 1500);
+  for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.03, 0.05}}) {
+    CollisionChecker checker(kGrid, o);
+    checker.prepare(f.robot);
+    ASSERT_NE(checker.near_robot_mask(), nullptr);
+    const AskedPerStay per_stay(checker);
+    ASSERT_EQ(per_stay.near_robot_mask(), nullptr);
+    std::size_t kept = 0, refused = 0;
+    for (int trial = 0; trial < trials; ++trial) {
+      const Eigen::Vector3i r = robot_voxels[pick(rng)];
+      const Eigen::Vector3d near = voxel_center(pack_voxel(r.x(), r.y(), r.z()), kGrid);
+      const int k = kind(rng);
+      const Eigen::Vector3d p0 = near + (k == 3 ? Eigen::Vector3d(far(rng), far(rng), far(rng)) : Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng)));
+      Eigen::Vector3d d = Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng)).normalized() * length(rng);
+      if (k == 0) d = Eigen::Vector3d::Unit(axis(rng)) * (length(rng) - 0.5);
+      const Eigen::Vector3d p1 = k == 3 ? near : p0 + d;
+      const double t0 = when(rng), t1 = t0 + 0.5 * unit(rng);
+      PathSpans spans{};
+      if (kind(rng) == 0) spans = {span_count(rng), std::uniform_int_distribution<std::uint64_t>()(rng)};
+      SweptVolume in_line(kGrid), asked(kGrid);
+      in_line.add_path(p0, p1, t0, t1, 7, 0.02, spans, &checker);
+      asked.add_path(p0, p1, t0, t1, 7, 0.02, spans, &per_stay);
+      ASSERT_TRUE(same_volume(in_line, asked)) << "trial " << trial << ", margin " << o.safety_margin_m;
+      SweptVolume all(kGrid);
+      all.add_path(p0, p1, t0, t1, 7, 0.02, spans);
+      kept += in_line.samples();
+      refused += all.samples() - in_line.samples();
+    }
+    // Both answers occur often.
+    EXPECT_GT(kept, static_cast<std::size_t>(trials)) << "margin " << o.safety_margin_m;
+    EXPECT_GT(refused, static_cast<std::size_t>(trials)) << "margin " << o.safety_margin_m;
+  }
+}
+
 TEST(CheckDrivenSweep, WithoutAPreparedRobotEverythingIsKept) {
   const CollisionChecker checker(kGrid, {});
   EXPECT_TRUE(checker.keep({Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0.0, 1.0}));

@@ -57,13 +57,13 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
   /// meet: every box and stay is refused, so a monitor over it sweeps nothing.
   void prepare(const SweptVolume& robot);
 
-  static constexpr double kSlabDuration_s = 0.05;
-  static constexpr int kSlabBlockVoxels = 2;
+  static constexpr double kSlabDuration_s = NearRobotMask::kSlabDuration_s;
+  static constexpr int kSlabBlockVoxels = NearRobotMask::kSlabBlockVoxels;
 
   static constexpr std::size_t kMaxSlabBytes = std::size_t{256} << 20;
   /// Bytes held by the masks (for memory budgets).
   [[nodiscard]] std::size_t mask_bytes() const noexcept {
-    return (mask_.capacity() + slabs_.capacity()) * sizeof(std::uint64_t);
+    return (near_.mask.capacity() + near_.slabs.capacity()) * sizeof(std::uint64_t);
   }
 
   /// Whether any voxel of the prepared robot sweep (at any time, within the safety margin) lies
@@ -84,6 +84,8 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
   /// the safety margin of `voxel`. True when prepare() was not called.
   [[nodiscard]] bool robot_ever_near(const Eigen::Vector3i& voxel) const noexcept { return prepared_ == nullptr || may_collide(voxel); }
   [[nodiscard]] const StayFilter* stay_filter() const noexcept override { return this; }
+  /// keep_stay's data, read in line by the sweep (nullptr when prepare() was not called).
+  [[nodiscard]] const NearRobotMask* near_robot_mask() const noexcept override { return prepared_ != nullptr ? &near_ : nullptr; }
   /// Kept patches are judged again in tiles down to this many samples a side.
   static constexpr std::uint32_t kBroadPhaseTileSamples = 8;
   [[nodiscard]] std::uint32_t tile_samples() const noexcept override { return kBroadPhaseTileSamples; }
@@ -99,13 +101,6 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
   [[nodiscard]] bool robot_near_in_slabs(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, std::size_t s0,
                                          std::size_t s1) const noexcept;
   [[nodiscard]] bool robot_near_in_mask(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const noexcept;
-  [[nodiscard]] std::size_t slab_of(double t) const noexcept {
-    constexpr double kSlabsPerSecond = 1.0 / kSlabDuration_s;
-    const double x = (t - slab_t0_) * kSlabsPerSecond;
-    if (!(x > 0.0)) return 0;  // also NaN
-    if (!(x < slab_count_d_)) return slab_count_ - 1;
-    return static_cast<std::size_t>(static_cast<std::int64_t>(x));  // truncation is floor here: 0 < x < 2⁶³
-  }
   /// The word (brick) and bit of a block in a slab.
   [[nodiscard]] std::uint64_t slab_bit(const Eigen::Vector3i& block, std::size_t& word) const noexcept;
 
@@ -113,21 +108,10 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
   CollisionOptions options_;
   std::vector<Eigen::Vector3i> offsets_;  // voxel offsets within the safety margin (0,0,0 first)
   const SweptVolume* prepared_ = nullptr;
-  Eigen::Vector3i mask_origin_ = Eigen::Vector3i::Zero();
-  Eigen::Vector3i mask_size_ = Eigen::Vector3i::Zero();
-  std::vector<std::uint64_t> mask_;  // bit (x, y, z) at x + size_x·(y + size_y·z)
-  // Time slabs: slab s covers [slab_t0_ + s·Δ, slab_t0_ + (s+1)·Δ); its blocks (mask coordinates
-  // / kSlabBlockVoxels) in bricks of 4³ blocks, a word each, at slabs_[brick·slab_count_ + s] (a brick's slabs side by side)
-  // (slab_bit()).
-  double slab_t0_ = 0.0;
-  std::size_t slab_count_ = 0;
-  double slab_count_d_ = 0.0;  // slab_count_ as a double, and the end of the last slab (per stay: keep_stay)
-  double slab_end_ = 0.0;
+  // The spatial mask and the time slabs (their layout: NearRobotMask).
+  NearRobotMask near_;
   std::size_t slab_words_ = 0;
   Eigen::Vector3i slab_blocks_ = Eigen::Vector3i::Zero();
-  Eigen::Vector3i slab_bricks_ = Eigen::Vector3i::Zero();
-  std::vector<std::uint64_t> slabs_;
-
 };
 
 }  // namespace sweepwatch

@@ -12,6 +12,7 @@
 
 #include <tsl/robin_map.h>
 
+#include "sweepwatch/sweep/near_robot_mask.hpp"
 #include "sweepwatch/sweep/voxel_grid.hpp"
 
 namespace sweepwatch {
@@ -45,6 +46,9 @@ class StayFilter {
  public:
   virtual ~StayFilter() = default;
   [[nodiscard]] virtual bool keep_stay(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept = 0;
+  /// A mask whose NearRobotMask::keeps is exactly this filter's keep_stay, or nullptr: add_path
+  /// then judges each stay in line, without a call (docs/DESIGN.md 6.3).
+  [[nodiscard]] virtual const NearRobotMask* near_robot_mask() const noexcept { return nullptr; }
 
  protected:
   StayFilter() = default;
