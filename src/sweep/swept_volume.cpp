@@ -184,13 +184,13 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
       const std::uint64_t reach = (k1 >= 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << (k1 + 1)) - 1) & ~((std::uint64_t{1} << k0) - 1);
       if ((spans.kept & reach) == 0) return;
     }
-    const OccupancyInterval iv{std::max(t0, enter - stretch), std::min(t1, leave + stretch), label};
+    const double t_begin = std::max(t0, enter - stretch), t_end = std::min(t1, leave + stretch);
     if (near != nullptr) {
-      if (!near->keeps(v, static_cast<std::size_t>(bit), iv.t_begin - slack, iv.t_end + slack)) return;
-    } else if (stays != nullptr && !stays->keep_stay(v, iv.t_begin - slack, iv.t_end + slack)) {
+      if (!near->keeps(v, static_cast<std::size_t>(bit), t_begin - slack, t_end + slack)) return;
+    } else if (stays != nullptr && !stays->keep_stay(v, t_begin - slack, t_end + slack)) {
       return;
     }
-    add_voxel(v, iv);
+    add_voxel(v, {t_begin, t_end, label});  // the interval built only for a kept stay
   };
   while (u <= u_to) {
     // The axis whose face comes first, the lowest on a tie (without branches: which axis it is
