@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// Where and when a prepared robot sweep may be near a human voxel, in the form the narrow phase
-/// of the check-driven sweep reads per stay (docs/DESIGN.md 6.3, "The narrow phase"): a bit per
+/// of the check-driven sweep reads per stay (the check of §4 driving the sweep of §3.5;
+/// docs/DESIGN.md 6.3, "The narrow phase" and "In line"): a bit per
 /// voxel of the robot's box (the robot there at some time, within the safety margin) and time
 /// slabs (per slab, a bit per block of 2³ voxels). CollisionChecker::prepare() fills it;
 /// SweptVolume::add_path reads it in line, without a call per stay.
