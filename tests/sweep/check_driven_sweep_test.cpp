@@ -103,13 +103,18 @@ bool robot_meets_voxel(const SweptVolume& robot, const Eigen::Vector3i& v, doubl
   return false;
 }
 
+std::vector<Eigen::Vector3i> voxels_of(const SweptVolume& v) {
+  std::vector<Eigen::Vector3i> out;
+  v.for_each_voxel([&](VoxelKey k, std::uint32_t) { out.push_back(unpack_voxel(k)); });
+  return out;
+}
+
 TEST(CheckDrivenSweep, TheNarrowPhaseRefusesOnlyStaysTheRobotCannotMeet) {
   // Brute force, voxel by voxel: a stay the checker drops has no robot interval within the margin
   // of its voxel and within the time tolerance of its times. Voxels up to 4 voxels from random
   // robot voxels, at random times over the task.
   const Fixture& f = fixture();
-  std::vector<Eigen::Vector3i> robot_voxels;
-  f.robot.for_each_voxel([&](VoxelKey k, std::uint32_t) { robot_voxels.push_back(unpack_voxel(k)); });
+  const std::vector<Eigen::Vector3i> robot_voxels = voxels_of(f.robot);
   std::mt19937 rng(16);
   std::uniform_int_distribution<std::size_t> pick(0, robot_voxels.size() - 1);
   std::uniform_int_distribution<int> offset(-4, 4);
@@ -325,8 +330,7 @@ TEST(CheckDrivenSweep, TheInLineNarrowPhaseAddsExactlyTheStaysKeepStayKeeps) {
   // box and crossing into it, some with gaps between kept spans), with a 3 cm margin and a 0.05 s
   // tolerance and without, each volume equal interval for interval.
   const Fixture& f = fixture();
-  std::vector<Eigen::Vector3i> robot_voxels;
-  f.robot.for_each_voxel([&](VoxelKey k, std::uint32_t) { robot_voxels.push_back(unpack_voxel(k)); });
+  const std::vector<Eigen::Vector3i> robot_voxels = voxels_of(f.robot);
   std::mt19937 rng(15);
   std::uniform_int_distribution<std::size_t> pick(0, robot_voxels.size() - 1);
   std::uniform_real_distribution<double> jitter(-0.06, 0.06), far(-0.6, 0.6), when(-0.5, 6.0), length(0.0, 1.0), unit(0.0, 1.0);
