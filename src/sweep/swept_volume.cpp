@@ -168,14 +168,10 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
   // narrow phase"): the voxel's index into its mask stepped with the walk (±1, ±size_x,
   // ±size_x·size_y a crossing; exact integers, read only while the voxel is inside the mask).
   const NearRobotMask* near = stays != nullptr ? stays->near_robot_mask() : nullptr;
-  std::array<std::int64_t, 3> bit_step{};
-  std::int64_t bit = 0;
-  if (near != nullptr) {
-    const std::int64_t sx = near->size.x(), sxy = sx * near->size.y();
-    bit_step = {step[0], step[1] * sx, step[2] * sxy};
-    const Eigen::Vector3i m = v - near->origin;
-    bit = m.x() + sx * m.y() + sxy * m.z();
-  }
+  const std::int64_t sx = near != nullptr ? near->size.x() : 0, sxy = near != nullptr ? sx * near->size.y() : 0;
+  const std::array<std::int64_t, 3> bit_step{step[0], step[1] * sx, step[2] * sxy};
+  const Eigen::Vector3i m0 = near != nullptr ? Eigen::Vector3i(v - near->origin) : Eigen::Vector3i::Zero();
+  std::int64_t bit = m0.x() + sx * m0.y() + sxy * m0.z();
   // The voxel v from u_enter to u_leave (of the line's parameter), if its stretched stay reaches a kept span.
   const auto stay = [&](double u_enter, double u_leave, double enter, double leave) {
     if (!one_run) {

@@ -52,9 +52,10 @@ struct NearRobotMask {
   /// caller that steps it along a walk (box_index(voxel − origin, size) when inside).
   [[nodiscard]] bool keeps(const Eigen::Vector3i& voxel, std::size_t bit, double t_begin, double t_end) const noexcept {
     const Eigen::Vector3i m = voxel - origin;
-    if (static_cast<unsigned>(m.x()) >= static_cast<unsigned>(size.x()) || static_cast<unsigned>(m.y()) >= static_cast<unsigned>(size.y()) ||
-        static_cast<unsigned>(m.z()) >= static_cast<unsigned>(size.z()))
-      return false;  // outside the robot's box (a negative coordinate wraps to a large one)
+    const bool outside = (static_cast<unsigned>(m.x()) >= static_cast<unsigned>(size.x())) |
+                         (static_cast<unsigned>(m.y()) >= static_cast<unsigned>(size.y())) |
+                         (static_cast<unsigned>(m.z()) >= static_cast<unsigned>(size.z()));  // one branch, not three
+    if (outside) return false;  // outside the robot's box (a negative coordinate wraps to a large one)
     if (((mask[bit / 64] >> (bit % 64)) & 1U) == 0) return false;
     if (slab_count == 0) return true;
     const double tol = time_tolerance_s;
