@@ -47,9 +47,13 @@ constexpr std::array<Clip, 4> kClips = {{
 }};
 
 // The predictors compared, each a row of the table.
-enum class Method : std::uint8_t { ZeroVelocity = 0, ConstantVelocity, EstimatorCv, EstimatorCvExtrapolated, EstimatorCa };
-constexpr std::array<const char*, 5> kMethodNames = {"zero velocity", "constant velocity (today)", "estimator, CV (limb horizon)",
-                                                     "estimator, CV (pure extrapolation)", "estimator, CA (limb horizon)"};
+enum class Method : std::uint8_t { ZeroVelocity = 0, ConstantVelocity, EstimatorCv, EstimatorCvExtrapolated, EstimatorCa, EstimatorImm };
+constexpr std::array<const char*, 6> kMethodNames = {"zero velocity",
+                                                     "constant velocity (today)",
+                                                     "estimator, CV (limb horizon)",
+                                                     "estimator, CV (pure extrapolation)",
+                                                     "estimator, CA (limb horizon)",
+                                                     "estimator, IMM still + CV (limb horizon)"};
 constexpr std::size_t kMethods = kMethodNames.size();
 
 struct Errors {
@@ -95,7 +99,8 @@ TrackerModel default_camera(const Recording& clean) {
   return m;
 }
 
-Errors run(const Recording& clean, const Recording& camera, const EstimatorSettings& cv, const EstimatorSettings& ca) {
+Errors run(const Recording& clean, const Recording& camera, const EstimatorSettings& cv, const EstimatorSettings& ca,
+           const EstimatorSettings& imm) {
   Errors out;
   const BodyProfile profile = default_adult_profile();
   std::array<ConstantVelocityPredictor, kHorizons.size()> constant_velocity = {
@@ -106,6 +111,7 @@ Errors run(const Recording& clean, const Recording& camera, const EstimatorSetti
   const CollisionChecker no_robot(0.01, {});
   JointEstimator estimator_cv(cv);
   JointEstimator estimator_ca(ca);
+  JointEstimator estimator_imm(imm);
   const double t_first = clean.frames.front().timestamp;
   const double t_last = clean.frames.back().timestamp;
   std::array<Eigen::Vector3d, kJointCount> truth;
@@ -120,6 +126,7 @@ Errors run(const Recording& clean, const Recording& camera, const EstimatorSetti
     if (!check_plausibility(cleaned, profile).accepted()) continue;  // the monitor drops it: nothing learns from it
     (void)estimator_cv.update(cleaned);
     (void)estimator_ca.update(cleaned);
+    (void)estimator_imm.update(cleaned);
     (void)carry.carry(cleaned, t, no_robot);
     if (!repair(cleaned, profile).ok()) continue;
     carry.remember(cleaned, t);
@@ -148,6 +155,8 @@ Errors run(const Recording& clean, const Recording& camera, const EstimatorSetti
       add(Method::EstimatorCvExtrapolated, estimate.pose);
       estimator_ca.predict(t, p, estimate);
       add(Method::EstimatorCa, estimate.pose);
+      estimator_imm.predict(t, p, estimate);
+      add(Method::EstimatorImm, estimate.pose);
     }
   }
   return out;
@@ -197,15 +206,14 @@ EstimatorSettings with_q(MotionModel model, const PerJointClass& q) {
   return s;
 }
 
-// The grid of the prediction filter's process noise, on the tuning clips only. Objective: the mean
-// error at 0.25 s, each tuning clip and each of the exact and the noisy condition weighing the same.
-void tune() {
-  struct Case {
-    Recording clean;
-    Recording camera;
-    Condition condition;
-  };
-  std::vector<Case> cases;
+// The tuning clips, each exact and with noise.
+struct TuningCase {
+  Recording clean;
+  Recording camera;
+  Condition condition;
+};
+std::vector<TuningCase> tuning_cases() {
+  std::vector<TuningCase> cases;
   for (const Clip& c : kClips)
     if (c.tuning)
       for (Condition condition : {Condition::Exact, Condition::Noise}) {
@@ -213,6 +221,13 @@ void tune() {
         Recording camera = camera_frames(clean, condition);
         cases.push_back({std::move(clean), std::move(camera), condition});
       }
+  return cases;
+}
+
+// The grid of the prediction filter's process noise, on the tuning clips only. Objective: the mean
+// error at 0.25 s, each tuning clip and each of the exact and the noisy condition weighing the same.
+void tune() {
+  const std::vector<TuningCase> cases = tuning_cases();
   std::printf("model q_trunk q_limb q_extremity objective_mm exact_mm noise_mm (mean error at 0.25 s over the tuning clips)\n");
   for (MotionModel model : {MotionModel::ConstantVelocity, MotionModel::ConstantAcceleration}) {
     const std::vector<double> base = model == MotionModel::ConstantVelocity ? std::vector<double>{1e-5, 1e-4, 1e-3, 0.01, 0.1, 1}
@@ -225,7 +240,8 @@ void tune() {
           std::array<double, 2> by_condition{};  // exact, noise: mean of the clips' means
           for (std::size_t i = 0; i < cases.size(); ++i) {
             const Errors e = run(cases[i].clean, cases[i].camera, told_its_camera(with_q(MotionModel::ConstantVelocity, pq), cases[i].condition),
-                                 told_its_camera(with_q(MotionModel::ConstantAcceleration, pq), cases[i].condition));
+                                 told_its_camera(with_q(MotionModel::ConstantAcceleration, pq), cases[i].condition),
+                                 told_its_camera(with_q(MotionModel::InteractingMultipleModel, pq), cases[i].condition));
             by_condition[i % 2] += mean(e.e[method][1]) / static_cast<double>(cases.size() / 2);
           }
           std::printf("%s %s %s %s %s %s %s\n", model == MotionModel::ConstantVelocity ? "cv" : "ca", format_shortest(pq.torso).c_str(),
@@ -236,12 +252,38 @@ void tune() {
   }
 }
 
+// The IMM's grid (`--tune-imm`): the still model's process noise (alike for every joint class) and
+// the mode sojourn time, the moving model's q the constant velocity filter's. Same objective.
+void tune_imm() {
+  const std::vector<TuningCase> cases = tuning_cases();
+  std::printf("q_moving_scale q_still sojourn_s objective_mm exact_mm noise_mm (mean error at 0.25 s over the tuning clips)\n");
+  const PerJointClass cv_q = EstimatorSettings{}.prediction_process_noise;
+  for (double scale : {0.1, 1.0, 10.0, 100.0})
+  for (double q : {1e-5, 1e-4, 1e-3, 1e-2})
+    for (double sojourn : {0.25, 1.0, 4.0}) {
+      EstimatorSettings imm =
+          with_q(MotionModel::InteractingMultipleModel, PerJointClass{cv_q.torso * scale, cv_q.limb * scale, cv_q.extremity * scale});
+      imm.stationary_process_noise = PerJointClass{q, q, q};
+      imm.mode_sojourn_s = sojourn;
+      std::array<double, 2> by_condition{};
+      for (std::size_t i = 0; i < cases.size(); ++i) {
+        const EstimatorSettings told = told_its_camera(imm, cases[i].condition);
+        const Errors e = run(cases[i].clean, cases[i].camera, told, told_its_camera(EstimatorSettings{}, cases[i].condition), told);
+        by_condition[i % 2] += mean(e.e[static_cast<std::size_t>(Method::EstimatorImm)][1]) / static_cast<double>(cases.size() / 2);
+      }
+      std::printf("%s %s %s %s %s %s\n", format_shortest(scale).c_str(), format_shortest(q).c_str(), format_shortest(sojourn).c_str(),
+                  format_fixed((by_condition[0] + by_condition[1]) / 2 * 1000, 1).c_str(), format_fixed(by_condition[0] * 1000, 1).c_str(),
+                  format_fixed(by_condition[1] * 1000, 1).c_str());
+    }
+}
+
 // The constant-acceleration model's process noise (jerk, m²/s⁵), from `--tune`.
 constexpr PerJointClass kConstantAccelerationProcessNoise{0.01, 0.01, 0.01};
 
 void table() {
   const EstimatorSettings cv = with_q(MotionModel::ConstantVelocity, EstimatorSettings{}.prediction_process_noise);
   EstimatorSettings ca = with_q(MotionModel::ConstantAcceleration, kConstantAccelerationProcessNoise);
+  const EstimatorSettings imm = with_q(MotionModel::InteractingMultipleModel, EstimatorSettings{}.prediction_process_noise);
   for (Condition condition : {Condition::Exact, Condition::Noise, Condition::Occlusion}) {
     std::printf("\n%s:\n\n", kConditionNames[static_cast<std::size_t>(condition)]);
     std::printf("| clip | predictor | mean 0.1 s | p95 0.1 s | mean 0.25 s | p95 0.25 s | mean 0.5 s | p95 0.5 s |\n");
@@ -249,7 +291,8 @@ void table() {
     Errors pooled;
     for (const Clip& c : kClips) {
       const Recording clean = load(c);
-      const Errors e = run(clean, camera_frames(clean, condition), told_its_camera(cv, condition), told_its_camera(ca, condition));
+      const Errors e = run(clean, camera_frames(clean, condition), told_its_camera(cv, condition), told_its_camera(ca, condition),
+                           told_its_camera(imm, condition));
       for (std::size_t m = 0; m < kMethods; ++m) {
         std::printf("| %s%s | %s |", c.name, c.tuning ? " (tuning)" : "", kMethodNames[m]);
         for (std::size_t h = 0; h < kHorizons.size(); ++h) {
@@ -279,6 +322,8 @@ int main(int argc, char** argv) {
   try {
     if (argc > 1 && std::strcmp(argv[1], "--tune") == 0) {
       sweepwatch::tune();
+    } else if (argc > 1 && std::strcmp(argv[1], "--tune-imm") == 0) {
+      sweepwatch::tune_imm();
     } else {
       sweepwatch::table();
     }

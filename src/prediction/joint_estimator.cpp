@@ -26,7 +26,7 @@ using Square = Eigen::Matrix<double, N, N>;
 template <int N>
 using Derivatives = Eigen::Matrix<double, N, 1>;  // a gain: over position, velocity (, acceleration)
 
-constexpr int order(MotionModel m) noexcept { return m == MotionModel::ConstantAcceleration ? 3 : 2; }
+constexpr int order(MotionModel m) noexcept { return m == MotionModel::ConstantAcceleration ? 3 : 2; }  // IMM: tracks as CV
 
 // Transition F(τ) of the discretized model (Bar-Shalom, Li, Kirubarajan 2001, §6.2.2 eq. for the
 // CWNA model, §6.2.3 for the Wiener process acceleration model).
@@ -143,6 +143,119 @@ Eigen::Vector3d displacement(const JointEstimator::State& x, double s) noexcept 
   return (x.row(1) * s + x.row(2) * (0.5 * s * s)).transpose();
 }
 
+// The interacting multiple model of one joint's axis (Blom, Bar-Shalom 1988; Bar-Shalom, Li,
+// Kirubarajan 2001, §11.6.6): model m = moving (constant velocity, state [p v], density q_m of
+// white-noise acceleration) and s = still (constant position, state [p] and a velocity that is
+// zero exactly, density q_s of white-noise velocity). Each measurement is one cycle of the four
+// steps below; the axes are independent, as the filters' (R and Q are isotropic), each with its
+// own mode probability (a hand moving sideways keeps its height: that axis is still).
+using AxisModes = JointEstimator::AxisModes;
+
+// Markov switching between the models over τ: a continuous-time chain whose mean stay in each model
+// is the sojourn T, p_ms = p_sm = (1 − e^(−2|τ|/T)) / 2, p_mm = p_ss = 1 − p_ms (the textbook's
+// transition matrix Π for a fixed sampling interval, here for the measurement's own interval).
+double switch_probability(double tau, double sojourn) noexcept { return 0.5 * (1.0 - std::exp(-2.0 * std::abs(tau) / sojourn)); }
+
+// Step 1, interaction (mixing): the predicted mode probabilities c̄_j = Σᵢ p_ij μᵢ, the mixing
+// probabilities μ_i|j = p_ij μᵢ / c̄_j and each model's mixed initial condition
+// x₀ⱼ = Σᵢ μ_i|j xᵢ, P₀ⱼ = Σᵢ μ_i|j (Pᵢ + (xᵢ − x₀ⱼ)(xᵢ − x₀ⱼ)ᵀ), the still model's state taken as
+// [p 0] with covariance [P 0; 0 0] where the moving one mixes it, and the moving one's position
+// part where the still one does. A model with c̄_j = 0 (τ = 0 and μ_j = 0) keeps its own state.
+// The answer's still_probability is c̄_s (c̄_m = 1 − c̄_s).
+AxisModes mix(const AxisModes& m, double p_switch) noexcept {
+  const double mu_s = m.still_probability;
+  const double mu_m = 1.0 - mu_s;
+  const double c_s = (1.0 - p_switch) * mu_s + p_switch * mu_m;
+  const double c_m = p_switch * mu_s + (1.0 - p_switch) * mu_m;
+  AxisModes out = m;
+  out.still_probability = c_s;
+  if (c_m > 0.0) {
+    const double w_m = (1.0 - p_switch) * mu_m / c_m;  // μ_m|m
+    const double w_s = p_switch * mu_s / c_m;          // μ_s|m
+    const Eigen::Vector2d still_as_moving(m.still_x, 0.0);
+    const Eigen::Vector2d x0 = w_m * m.moving_x + w_s * still_as_moving;
+    const Eigen::Vector2d dm = m.moving_x - x0;
+    const Eigen::Vector2d ds = still_as_moving - x0;
+    Eigen::Matrix2d P_still = Eigen::Matrix2d::Zero();
+    P_still(0, 0) = m.still_P;
+    out.moving_x = x0;
+    out.moving_P = w_m * (m.moving_P + dm * dm.transpose()) + w_s * (P_still + ds * ds.transpose());
+  }
+  if (c_s > 0.0) {
+    const double w_m = p_switch * mu_m / c_s;          // μ_m|s
+    const double w_s = (1.0 - p_switch) * mu_s / c_s;  // μ_s|s
+    const double x0 = w_m * m.moving_x(0) + w_s * m.still_x;
+    out.still_x = x0;
+    out.still_P = w_m * (m.moving_P(0, 0) + (m.moving_x(0) - x0) * (m.moving_x(0) - x0)) +
+                        w_s * (m.still_P + (m.still_x - x0) * (m.still_x - x0));
+  }
+  return out;
+}
+
+// Step 2a, mode-matched prediction over τ: moving x ← F x, P ← F P Fᵀ + Q(q_m, τ) (§6.2.2, as
+// time_update); still P ← P + q_s |τ| (its position a random walk).
+void predict_modes(AxisModes& m, double q_moving, double q_still, double tau) noexcept {
+  const Square<2> F = transition<2>(tau);
+  m.moving_x = F * m.moving_x;
+  m.moving_P = F * m.moving_P * F.transpose() + process_noise<2>(q_moving, tau);
+  m.still_P += q_still * std::abs(tau);
+}
+
+// Step 2b, mode-matched update by the position z of variance r (Thrun et al. 2005, Table 3.1,
+// lines 4–6, Joseph form), and step 3's likelihoods Λⱼ = N(νⱼ; 0, Sⱼ), as logarithms. Returns
+// the moving model's normalized innovation squared (the manoeuvre detection's).
+double update_modes(AxisModes& m, double z, double r, double& log_likelihood_moving, double& log_likelihood_still) noexcept {
+  constexpr double kLog2Pi = 1.8378770664093453;
+  const double nu_m = z - m.moving_x(0);
+  const double S_m = m.moving_P(0, 0) + r;
+  const Eigen::Vector2d K = m.moving_P.col(0) / S_m;
+  m.moving_x += K * nu_m;
+  const Eigen::Matrix2d I_KH = Eigen::Matrix2d::Identity() - K * Eigen::RowVector2d(1.0, 0.0);
+  m.moving_P = I_KH * m.moving_P * I_KH.transpose() + (K * r) * K.transpose();
+  const double nu_s = z - m.still_x;
+  const double S_s = m.still_P + r;
+  const double K_s = m.still_P / S_s;
+  m.still_x += K_s * nu_s;
+  m.still_P = (1.0 - K_s) * (1.0 - K_s) * m.still_P + K_s * K_s * r;
+  log_likelihood_moving = -0.5 * (kLog2Pi + std::log(S_m) + nu_m * nu_m / S_m);
+  log_likelihood_still = -0.5 * (kLog2Pi + std::log(S_s) + nu_s * nu_s / S_s);
+  return nu_m * nu_m / S_m;
+}
+
+// Step 3, mode probability update: μⱼ = Λⱼ c̄ⱼ / Σᵢ Λᵢ c̄ᵢ (c̄ from step 1), in logarithms so that
+// neither underflows.
+double still_probability(double c_still, double log_likelihood_moving, double log_likelihood_still) noexcept {
+  const double a = std::log(c_still) + log_likelihood_still;
+  const double b = std::log(1.0 - c_still) + log_likelihood_moving;
+  return 1.0 / (1.0 + std::exp(b - a));
+}
+
+// Step 4, combination (output only, not fed back): x = Σⱼ μⱼ xⱼ, P = Σⱼ μⱼ (Pⱼ + (xⱼ − x)(xⱼ − x)ᵀ).
+void combine(const AxisModes& m, Eigen::Vector2d& x, Eigen::Matrix2d& P) noexcept {
+  const double mu_s = m.still_probability;
+  const double mu_m = 1.0 - mu_s;
+  const Eigen::Vector2d still_as_moving(m.still_x, 0.0);
+  x = mu_m * m.moving_x + mu_s * still_as_moving;
+  const Eigen::Vector2d dm = m.moving_x - x;
+  const Eigen::Vector2d ds = still_as_moving - x;
+  Eigen::Matrix2d P_still = Eigen::Matrix2d::Zero();
+  P_still(0, 0) = m.still_P;
+  P = mu_m * (m.moving_P + dm * dm.transpose()) + mu_s * (P_still + ds * ds.transpose());
+}
+
+// The IMM's two models started from a tracking filter that has just started (or restarted).
+void start_modes(std::array<AxisModes, 3>& modes, const JointEstimator::State& x, const JointEstimator::Covariance& P,
+                 double still_probability) noexcept {
+  for (int a = 0; a < 3; ++a) {
+    AxisModes& m = modes[static_cast<std::size_t>(a)];
+    m.moving_x = Eigen::Vector2d(x(0, a), x(1, a));
+    m.moving_P = P.topLeftCorner<2, 2>();
+    m.still_x = x(0, a);
+    m.still_P = P(0, 0);
+    m.still_probability = still_probability;
+  }
+}
+
 }  // namespace
 
 JointNoiseClass noise_class(Joint j) noexcept {
@@ -176,8 +289,11 @@ JointEstimator::JointEstimator(EstimatorSettings settings) : settings_(std::move
   for (std::size_t c = 0; c < s.cameras.size(); ++c)
     if (!all_positive(s.cameras[c].sigma_m))
       throw std::invalid_argument("camera " + std::to_string(c) + ": measurement noise must be > 0 m for every joint class");
-  if (!all_positive(s.process_noise) || !all_positive(s.prediction_process_noise))
+  if (!all_positive(s.process_noise) || !all_positive(s.prediction_process_noise) || !all_positive(s.stationary_process_noise))
     throw std::invalid_argument("process noise must be > 0 for every joint class");
+  if (!positive(s.mode_sojourn_s)) throw std::invalid_argument("mode sojourn time must be > 0 s");
+  if (!(s.initial_stationary_probability > 0.0 && s.initial_stationary_probability < 1.0))
+    throw std::invalid_argument("initial stationary probability must be in (0, 1)");
   if (!positive(s.min_confidence) || s.min_confidence > 1.0) throw std::invalid_argument("minimum confidence must be in (0, 1]");
   if (!positive(s.gate_chi2)) throw std::invalid_argument("gate must be > 0");
   if (!positive(s.missing_sigma_m)) throw std::invalid_argument("missing bound must be > 0 m");
@@ -269,6 +385,7 @@ JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const E
     f.slow_x = f.x;
     f.slow_P = f.P;
     f.slow_nis = 3.0;
+    if (s.model == MotionModel::InteractingMultipleModel) start_modes(f.modes, f.x, f.P, s.initial_stationary_probability);
     f.track = Track::Running;
     f.rejected_in_a_row = 0;
     return Outcome::Started;
@@ -287,6 +404,13 @@ JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const E
   if (nu.squaredNorm() / S > s.gate_chi2) return rejected(Outcome::Gated);
   measurement_update(s.model, nu, S, r, x, P);
   f.P = P;
+  if (s.model == MotionModel::InteractingMultipleModel) {
+    f.x = x;  // before: a manoeuvre restarts the IMM from it
+    imm_update(f, j, z, r, t - f.time);  // also the manoeuvre detection, on its moving model
+    f.time = t;
+    f.rejected_in_a_row = 0;
+    return Outcome::Accepted;
+  }
   // The prediction filter takes the same measurement, by the same equations with its own q.
   time_update(s.model, f.slow_x, f.slow_P, s.prediction_process_noise.of(j), t - f.time, f.slow_x, f.slow_P);
   const Row nu_slow = z.transpose() - f.slow_x.row(0);
@@ -303,6 +427,50 @@ JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const E
   }
   f.rejected_in_a_row = 0;
   return Outcome::Accepted;
+}
+
+void JointEstimator::imm_update(JointFilter& f, Joint j, const Eigen::Vector3d& z, double r, double tau) const noexcept {
+  const EstimatorSettings& s = settings_;
+  const double p_switch = switch_probability(tau, s.mode_sojourn_s);
+  double nis = 0.0;  // the moving model's, summed over the axes: χ² with 3 degrees of freedom
+  for (std::size_t a = 0; a < 3; ++a) {
+    AxisModes& m = f.modes[a];
+    m = mix(m, p_switch);  // step 1; m.still_probability is now c̄_s
+    predict_modes(m, s.prediction_process_noise.of(j), s.stationary_process_noise.of(j), tau);  // step 2
+    double log_moving = 0.0;
+    double log_still = 0.0;
+    nis += update_modes(m, z(static_cast<Eigen::Index>(a)), r, log_moving, log_still);
+    m.still_probability = still_probability(m.still_probability, log_moving, log_still);  // step 3
+  }
+  // Manoeuvre detection (beyond the textbook, as the constant velocity prediction filter's): the
+  // moving model's averaged NIS past its bound restarts both models from the tracking filter, each
+  // axis keeping its mode probability (the still model's likelihood then decides it afresh).
+  f.slow_nis = s.manoeuvre_memory * f.slow_nis + (1.0 - s.manoeuvre_memory) * nis;
+  if (f.slow_nis > s.manoeuvre_nis) {
+    std::array<double, 3> kept_probability{};
+    for (std::size_t a = 0; a < 3; ++a) kept_probability[a] = f.modes[a].still_probability;
+    start_modes(f.modes, f.x, f.P, 0.0);
+    for (std::size_t a = 0; a < 3; ++a) f.modes[a].still_probability = kept_probability[a];
+    f.slow_nis = 3.0;
+  }
+}
+
+void JointEstimator::imm_predict(const JointFilter& f, Joint j, double tau, State& x, Eigen::Vector3d& variance) const noexcept {
+  // The IMM's prediction without a measurement: steps 1 and 2a, then step 4 with the predicted
+  // mode probabilities c̄ⱼ (no likelihood to update them by).
+  const EstimatorSettings& s = settings_;
+  const double p_switch = switch_probability(tau, s.mode_sojourn_s);
+  x.setZero();
+  for (std::size_t a = 0; a < 3; ++a) {
+    AxisModes m = mix(f.modes[a], p_switch);
+    predict_modes(m, s.prediction_process_noise.of(j), s.stationary_process_noise.of(j), tau);
+    Eigen::Vector2d combined;
+    Eigen::Matrix2d P;
+    combine(m, combined, P);
+    x(0, static_cast<Eigen::Index>(a)) = combined(0);
+    x(1, static_cast<Eigen::Index>(a)) = combined(1);
+    variance(static_cast<Eigen::Index>(a)) = P(0, 0);
+  }
 }
 
 JointEstimator::KeptMeasurement& JointEstimator::kept(Joint j, std::size_t k) noexcept {
@@ -462,6 +630,17 @@ void JointEstimator::predict(double t, const PredictionSettings& prediction, Pos
     running[index(j)] = !lost(f, t, P(0, 0));  // the tracking filter decides what is missing
     // The prediction filter, whose velocity moves the joint, at t and then over the shift: its
     // position variance (F(s) P_t Fᵀ(s) + Q(s))₀₀, P_t = F(τ) P Fᵀ(τ) + Q(τ), τ = t − time.
+    if (settings_.model == MotionModel::InteractingMultipleModel) {
+      // The combined estimate at t moves the joint; the variance is the combined one a shift
+      // later, the largest of the three axes' (the covariance is within it × identity).
+      Eigen::Vector3d variance_at_t;
+      imm_predict(f, j, t - f.time, slow[index(j)], variance_at_t);
+      State ahead;
+      Eigen::Vector3d variance_ahead;
+      imm_predict(f, j, t + shift - f.time, ahead, variance_ahead);
+      shifted_variance[index(j)] = variance_ahead.maxCoeff();
+      continue;
+    }
     const double q_slow = settings_.prediction_process_noise.of(j);
     Covariance P_t;
     time_update(settings_.model, f.slow_x, f.slow_P, q_slow, t - f.time, slow[index(j)], P_t);
@@ -503,6 +682,25 @@ void JointEstimator::predict(double t, const PredictionSettings& prediction, Pos
     out.velocity[i] = slow[i].row(1).transpose();
     out.position_variance[i] = shifted_variance[i];
   }
+}
+
+const char* to_string(MotionModel model) noexcept {
+  switch (model) {
+    case MotionModel::ConstantVelocity: return "constant-velocity";
+    case MotionModel::ConstantAcceleration: return "constant-acceleration";
+    case MotionModel::InteractingMultipleModel: return "imm";
+  }
+  return "constant-velocity";
+}
+
+bool motion_model_from_name(const std::string& name, MotionModel& model) noexcept {
+  for (MotionModel m : {MotionModel::ConstantVelocity, MotionModel::ConstantAcceleration, MotionModel::InteractingMultipleModel}) {
+    if (name == to_string(m)) {
+      model = m;
+      return true;
+    }
+  }
+  return false;
 }
 
 const char* to_string(EstimatorStatus status) noexcept {

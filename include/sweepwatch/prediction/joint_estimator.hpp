@@ -13,10 +13,18 @@
 /// §6.2.3). Every measurement is the joint's position with isotropic noise σ² / c: σ by joint
 /// class and camera, c the tracker's confidence (clamped from below). Because R and Q are
 /// isotropic, the three axes share one covariance matrix P (3×3 over the derivatives).
+///
+/// The interacting multiple model (MotionModel::InteractingMultipleModel) tracks as constant
+/// velocity and predicts from an IMM (Blom, Bar-Shalom, "The interacting multiple model algorithm
+/// for systems with Markovian switching coefficients", IEEE TAC 33(8), 1988; Bar-Shalom, Li,
+/// Kirubarajan 2001, §11.6.6) of two models per joint and axis: constant position (a random walk of
+/// small density) and constant velocity; a still joint's predicted velocity shrinks toward zero, a
+/// moving one keeps its velocity (docs/DESIGN.md, "Joint estimator").
 
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -30,7 +38,15 @@ namespace sweepwatch {
 enum class MotionModel : std::uint8_t {
   ConstantVelocity = 0,  ///< state position, velocity; white-noise acceleration of density q (m²/s³)
   ConstantAcceleration,  ///< state position, velocity, acceleration; white-noise jerk of density q (m²/s⁵)
+  /// Tracking as ConstantVelocity; the prediction from an IMM per joint and axis of a constant
+  /// position model (stationary_process_noise) and a constant velocity one (prediction_process_noise).
+  InteractingMultipleModel,
 };
+
+/// "constant-velocity", "constant-acceleration", "imm" (the settings' names).
+[[nodiscard]] const char* to_string(MotionModel model) noexcept;
+/// The model of that name; false when the name is unknown.
+[[nodiscard]] bool motion_model_from_name(const std::string& name, MotionModel& model) noexcept;
 
 /// Which noise class a joint belongs to (as the tracker simulator's noise classes).
 enum class JointNoiseClass : std::uint8_t {
@@ -76,6 +92,15 @@ struct EstimatorSettings {
   /// fits its measurements crosses it on 1 % of them.
   double manoeuvre_memory = 0.8;
   double manoeuvre_nis = 5.2;
+  /// InteractingMultipleModel only. The constant position model's process noise: white-noise
+  /// velocity of spectral density q (m²/s) per joint class, the position a random walk (a still
+  /// person sways by millimetres).
+  PerJointClass stationary_process_noise{1e-4, 1e-4, 1e-4};
+  /// The mean time the motion of a joint's axis stays in one model before it switches: a
+  /// continuous-time two-state Markov chain, switching with probability (1 − e^(−2τ/T)) / 2 over τ.
+  double mode_sojourn_s = 1.0;
+  /// A fresh joint's probability of the constant position model.
+  double initial_stationary_probability = 0.5;
   /// One entry per camera id 0, 1, ...; a frame of any other camera is rejected (counted).
   std::vector<CameraNoise> cameras = std::vector<CameraNoise>(1);
   /// The tracker's confidence c scales a measurement's variance to σ² / max(c, min_confidence).
@@ -196,6 +221,18 @@ class JointEstimator {
   using State = Eigen::Matrix3d;       ///< rows: position, velocity, acceleration; columns: x, y, z
   using Covariance = Eigen::Matrix3d;  ///< over position, velocity, acceleration; the same for every axis
 
+  /// The IMM's two models on one axis of one joint (InteractingMultipleModel).
+  struct AxisModes {
+    Eigen::Vector2d moving_x = Eigen::Vector2d::Zero();  ///< constant velocity: position, velocity
+    Eigen::Matrix2d moving_P = Eigen::Matrix2d::Zero();
+    double still_x = 0.0;  ///< constant position: position (its velocity is zero, exactly)
+    double still_P = 0.0;
+    double still_probability = 0.5;  ///< μ of the constant position model; the other's is 1 − μ
+  };
+  /// Joint j's IMM after its newest measurement (x, y, z; meaningful while the joint is running
+  /// with MotionModel::InteractingMultipleModel).
+  [[nodiscard]] const std::array<AxisModes, 3>& modes(Joint j) const noexcept { return joints_[index(j)].modes; }
+
  private:
   enum class Track : std::uint8_t { Empty = 0, Tentative, Running };
   struct JointFilter {
@@ -206,6 +243,7 @@ class JointEstimator {
     State slow_x = State::Zero();  ///< the prediction filter: prediction_process_noise
     Covariance slow_P = Covariance::Zero();
     double slow_nis = 3.0;  ///< averaged normalized innovation squared of the prediction filter
+    std::array<AxisModes, 3> modes{};  ///< the prediction's IMM (InteractingMultipleModel) instead of slow_x, slow_P
     std::uint8_t rejected_in_a_row = 0;
   };
 
@@ -239,6 +277,11 @@ class JointEstimator {
   /// Position k (0: the forgotten ones, 1..size: the kept ones) of joint j's ring.
   [[nodiscard]] KeptMeasurement& kept(Joint j, std::size_t k) noexcept;
   void propagate(const JointFilter& f, Joint j, double t, State& x, Covariance& P) const noexcept;
+  /// The IMM's prediction filter takes measurement z of variance r at f.time + tau (one IMM cycle per axis).
+  void imm_update(JointFilter& f, Joint j, const Eigen::Vector3d& z, double r, double tau) const noexcept;
+  /// The IMM's combined estimate tau after f.time without a measurement: positions and velocities
+  /// into x (rows 0, 1), each axis's position variance into variance.
+  void imm_predict(const JointFilter& f, Joint j, double tau, State& x, Eigen::Vector3d& variance) const noexcept;
 
   EstimatorSettings settings_;
   std::array<JointFilter, kJointCount> joints_{};  ///< each joint's filter after its newest measurement
