@@ -48,6 +48,7 @@ void BM_JointEstimatorCycle(benchmark::State& state) {
   const bool late = state.range(0) != 0;
   EstimatorSettings settings;
   settings.cameras.assign(2, CameraNoise{});
+  settings.model = state.range(1) != 0 ? MotionModel::InteractingMultipleModel : MotionModel::ConstantVelocity;
   JointEstimator estimator(settings);
   PoseEstimate now;
   PoseEstimate ahead;
@@ -75,7 +76,7 @@ void BM_JointEstimatorCycle(benchmark::State& state) {
   }
   lat.publish(state);
 }
-BENCHMARK(BM_JointEstimatorCycle)->ArgName("late_camera")->Arg(0)->Arg(1);
+BENCHMARK(BM_JointEstimatorCycle)->ArgNames({"late_camera", "imm"})->ArgsProduct({{0, 1}, {0, 1}});
 
 // The estimator inside the monitor (issue 13), per person per cycle: task3-stays-in-the-way seen by
 // the evaluation suite's two cameras (a, and b at twice the noise), every delivery a cycle of

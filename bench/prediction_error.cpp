@@ -241,7 +241,8 @@ void tune() {
           for (std::size_t i = 0; i < cases.size(); ++i) {
             const Errors e = run(cases[i].clean, cases[i].camera, told_its_camera(with_q(MotionModel::ConstantVelocity, pq), cases[i].condition),
                                  told_its_camera(with_q(MotionModel::ConstantAcceleration, pq), cases[i].condition),
-                                 told_its_camera(with_q(MotionModel::InteractingMultipleModel, pq), cases[i].condition));
+                                 told_its_camera(with_q(MotionModel::InteractingMultipleModel, EstimatorSettings{}.prediction_process_noise),
+                                                 cases[i].condition));
             by_condition[i % 2] += mean(e.e[method][1]) / static_cast<double>(cases.size() / 2);
           }
           std::printf("%s %s %s %s %s %s %s\n", model == MotionModel::ConstantVelocity ? "cv" : "ca", format_shortest(pq.torso).c_str(),
@@ -252,8 +253,8 @@ void tune() {
   }
 }
 
-// The IMM's grid (`--tune-imm`): the still model's process noise (alike for every joint class) and
-// the mode sojourn time, the moving model's q the constant velocity filter's. Same objective.
+// The IMM's grid (`--tune-imm`): its moving model's process noise (a multiple of the prediction
+// filter's), the still model's (alike for every joint class) and the mode sojourn time. Same objective.
 void tune_imm() {
   const std::vector<TuningCase> cases = tuning_cases();
   std::printf("q_moving_scale q_still sojourn_s objective_mm exact_mm noise_mm (mean error at 0.25 s over the tuning clips)\n");
@@ -261,8 +262,9 @@ void tune_imm() {
   for (double scale : {0.1, 1.0, 10.0, 100.0})
   for (double q : {1e-5, 1e-4, 1e-3, 1e-2})
     for (double sojourn : {0.25, 1.0, 4.0}) {
-      EstimatorSettings imm =
-          with_q(MotionModel::InteractingMultipleModel, PerJointClass{cv_q.torso * scale, cv_q.limb * scale, cv_q.extremity * scale});
+      EstimatorSettings imm;
+      imm.model = MotionModel::InteractingMultipleModel;
+      imm.moving_process_noise = PerJointClass{cv_q.torso * scale, cv_q.limb * scale, cv_q.extremity * scale};
       imm.stationary_process_noise = PerJointClass{q, q, q};
       imm.mode_sojourn_s = sojourn;
       std::array<double, 2> by_condition{};
@@ -283,7 +285,7 @@ constexpr PerJointClass kConstantAccelerationProcessNoise{0.01, 0.01, 0.01};
 void table() {
   const EstimatorSettings cv = with_q(MotionModel::ConstantVelocity, EstimatorSettings{}.prediction_process_noise);
   EstimatorSettings ca = with_q(MotionModel::ConstantAcceleration, kConstantAccelerationProcessNoise);
-  const EstimatorSettings imm = with_q(MotionModel::InteractingMultipleModel, EstimatorSettings{}.prediction_process_noise);
+  const EstimatorSettings imm = with_q(MotionModel::InteractingMultipleModel, EstimatorSettings{}.prediction_process_noise);  // its defaults
   for (Condition condition : {Condition::Exact, Condition::Noise, Condition::Occlusion}) {
     std::printf("\n%s:\n\n", kConditionNames[static_cast<std::size_t>(condition)]);
     std::printf("| clip | predictor | mean 0.1 s | p95 0.1 s | mean 0.25 s | p95 0.25 s | mean 0.5 s | p95 0.5 s |\n");

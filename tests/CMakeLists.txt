@@ -58,7 +58,8 @@ sweepwatch_test(test_prediction
   prediction/constant_velocity_predictor_test.cpp
   prediction/hidden_joint_carry_test.cpp
   prediction/joint_estimator_test.cpp
-  prediction/joint_estimator_reference_test.cpp)
+  prediction/joint_estimator_reference_test.cpp
+  prediction/joint_estimator_imm_test.cpp)
 sweepwatch_test(test_monitor
   monitor/monitor_test.cpp
   monitor/reaction_test.cpp
@@ -108,7 +109,8 @@ sweepwatch_test(test_eval
   eval/ground_truth_model_test.cpp
   eval/run_targets_test.cpp
   eval/closework_suite_test.cpp
-  eval/dither_approach_test.cpp)
+  eval/dither_approach_test.cpp
+  eval/suite_estimator_noise_test.cpp)
 target_compile_definitions(test_eval PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_alloc
   alloc/counting_new.cpp

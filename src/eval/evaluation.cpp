@@ -305,6 +305,23 @@ Scenario load_suite_run(const SuiteRun& run) {
     }
   }
   if (run.tracker.prediction) s.monitor.prediction.mode = *run.tracker.prediction;
+  if (run.tracker.estimator_model) s.monitor.estimator.model = *run.tracker.estimator_model;
+  const TrackerVariant& tv = run.tracker;
+  if (tv.source_noise && (s.tracker || !s.cameras.empty()))
+    throw InputError(tv.suite_file, tv.noise_line, tv.field + ".noise",
+                     "is the clean frames' noise, but " + run.scenario.string() +
+                         " simulates its own tracker, whose sigma the estimator is told: remove noise, or give the variant seeds");
+  if (s.monitor.prediction.mode == PredictionMode::Estimator) {
+    // The estimator weighs each measurement by 1 / sigma^2: a simulated camera without noise
+    // (noise_scale: 0, or the scenario's noise_* = 0) is refused, naming the variant.
+    const auto noiseless = [](const TrackerModel& m) { return !(m.noise_torso_m > 0.0 && m.noise_limb_m > 0.0 && m.noise_extremity_m > 0.0); };
+    bool refused = s.tracker && noiseless(*s.tracker);
+    for (const TrackerModel& m : s.cameras) refused = refused || noiseless(m);
+    if (refused)
+      throw InputError(tv.suite_file, tv.line, tv.field + (tv.model || !tv.cameras.empty() ? ".noise_scale" : ".prediction"),
+                       "a camera of " + run.scenario.string() +
+                           " has noise 0, and the estimator (monitor.prediction: estimator) weighs each measurement by 1/sigma^2");
+  }
   if (run.tracker.source_noise) s.source_noise = run.tracker.source_noise;
   place_human(s, Eigen::Isometry3d(Eigen::Translation3d(run.offset_m.x(), run.offset_m.y(), 0.0)));
   return s;
@@ -325,13 +342,26 @@ std::optional<PredictionMode> read_prediction_mode(const detail::YamlReader& y, 
   return mode;
 }
 
-// One camera of a tracker variant: its pose, noise scale, dropout and wild points.
-TrackerModel read_variant_camera(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
+// A variant's `estimator_model` (unset when absent).
+std::optional<MotionModel> read_estimator_model(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
+  if (!v["estimator_model"]) return std::nullopt;
+  MotionModel model{};
+  if (!motion_model_from_name(y.as<std::string>(v["estimator_model"], base + ".estimator_model", "a motion model"), model))
+    throw InputError(y.file(), y.line(v["estimator_model"]), base + ".estimator_model", "expected constant-velocity, constant-acceleration or imm");
+  return model;
+}
+
+// One camera of a tracker variant: its pose, noise scale, dropout and wild points. `fused`: the
+// variant's monitor is on the estimator, which weighs each measurement by 1 / sigma^2 (no scale 0).
+TrackerModel read_variant_camera(const detail::YamlReader& y, const YAML::Node& v, const std::string& base, bool fused) {
   TrackerModel m;
   if (v["camera"]) m.camera_position = y.vec3(v["camera"], base + ".camera");
   if (v["look_at"]) m.look_at = y.vec3(v["look_at"], base + ".look_at");
   // 10× the default noise (8-20 mm) is 8-20 cm: far past any tracker worth evaluating.
   const double scale = y.number_in(v, "noise_scale", base + ".noise_scale", 1.0, kNoiseScaleRange);
+  if (fused && !(scale > 0.0))
+    throw InputError(y.file(), y.line(v["noise_scale"]), base + ".noise_scale",
+                     "must be > 0 with prediction: estimator, which weighs each measurement by 1/sigma^2");
   m.noise_torso_m *= scale;
   m.noise_limb_m *= scale;
   m.noise_extremity_m *= scale;
@@ -369,6 +399,10 @@ Suite load_suite(const std::filesystem::path& path) {
       TrackerVariant tv;
       tv.name = y.as<std::string>(y.require(v, "name", base + ".name"), base + ".name", "a string");
       tv.prediction = read_prediction_mode(y, v, base);
+      tv.suite_file = file;
+      tv.line = y.line(v);
+      tv.field = base;
+      tv.estimator_model = read_estimator_model(y, v, base);
       if (const YAML::Node seeds = y.list(v["seeds"], base + ".seeds")) {
         if (const YAML::Node cams = y.list(v["cameras"], base + ".cameras")) {
           if (v["camera"] || v["look_at"])
@@ -376,13 +410,13 @@ Suite load_suite(const std::filesystem::path& path) {
           if (cams.size() < 2) throw InputError(file, y.line(cams), base + ".cameras", "give at least two cameras (one: camera)");
           for (std::size_t c = 0; c < cams.size(); ++c) {
             const std::string cb = base + ".cameras[" + std::to_string(c) + "]";
-            tv.cameras.push_back(read_variant_camera(y, y.section(cams[c], cb), cb));
+            tv.cameras.push_back(read_variant_camera(y, y.section(cams[c], cb), cb, true));
           }
           if (tv.prediction && *tv.prediction != PredictionMode::Estimator)
             throw InputError(file, y.line(v["prediction"]), base + ".prediction", "several cameras are fused by the estimator");
           tv.prediction = PredictionMode::Estimator;
         } else {
-          tv.model = read_variant_camera(y, v, base);
+          tv.model = read_variant_camera(y, v, base, tv.prediction == PredictionMode::Estimator);
         }
         for (std::size_t k = 0; k < seeds.size(); ++k)
           tv.seeds.push_back(y.as<std::uint64_t>(seeds[k], base + ".seeds[" + std::to_string(k) + "]", "a non-negative integer"));
@@ -392,6 +426,7 @@ Suite load_suite(const std::filesystem::path& path) {
         if (!tv.seeds.empty())
           throw InputError(file, y.line(v["noise"]), base + ".noise", "is the clean frames' noise; a simulated camera's is noise_scale");
         tv.source_noise = detail::read_camera_noise(y, v["noise"], base + ".noise", CameraNoise{});
+        tv.noise_line = y.line(v["noise"]);
       }
       trackers.push_back(tv);
     }
@@ -438,6 +473,7 @@ Suite load_suite(const std::filesystem::path& path) {
               throw InputError(file, y.line(v["cameras"]), base + ".cameras", "must lie in [1, " + std::to_string(kMaxDitherCameras) + "]");
           }
           dv.prediction = read_prediction_mode(y, v, base);
+          dv.estimator_model = read_estimator_model(y, v, base);
           if (dv.cameras > 1 && dv.prediction.value_or(PredictionMode::Estimator) != PredictionMode::Estimator)
             throw InputError(file, y.line(v), base + ".prediction", "several cameras are fused by the estimator");
           if (dv.cameras > 1) dv.prediction = PredictionMode::Estimator;
@@ -500,6 +536,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
   still.trajectory.q = {home, home};
   Scenario s = base;
   if (variant.prediction) s.monitor.prediction.mode = *variant.prediction;
+  if (variant.estimator_model) s.monitor.estimator.model = *variant.estimator_model;
   s.schedule = {still};
   s.t_begin = 0.0;
   s.t_end = duration + 0.6;

@@ -289,7 +289,8 @@ JointEstimator::JointEstimator(EstimatorSettings settings) : settings_(std::move
   for (std::size_t c = 0; c < s.cameras.size(); ++c)
     if (!all_positive(s.cameras[c].sigma_m))
       throw std::invalid_argument("camera " + std::to_string(c) + ": measurement noise must be > 0 m for every joint class");
-  if (!all_positive(s.process_noise) || !all_positive(s.prediction_process_noise) || !all_positive(s.stationary_process_noise))
+  if (!all_positive(s.process_noise) || !all_positive(s.prediction_process_noise) || !all_positive(s.moving_process_noise) ||
+      !all_positive(s.stationary_process_noise))
     throw std::invalid_argument("process noise must be > 0 for every joint class");
   if (!positive(s.mode_sojourn_s)) throw std::invalid_argument("mode sojourn time must be > 0 s");
   if (!(s.initial_stationary_probability > 0.0 && s.initial_stationary_probability < 1.0))
@@ -436,7 +437,7 @@ void JointEstimator::imm_update(JointFilter& f, Joint j, const Eigen::Vector3d& 
   for (std::size_t a = 0; a < 3; ++a) {
     AxisModes& m = f.modes[a];
     m = mix(m, p_switch);  // step 1; m.still_probability is now c̄_s
-    predict_modes(m, s.prediction_process_noise.of(j), s.stationary_process_noise.of(j), tau);  // step 2
+    predict_modes(m, s.moving_process_noise.of(j), s.stationary_process_noise.of(j), tau);  // step 2
     double log_moving = 0.0;
     double log_still = 0.0;
     nis += update_modes(m, z(static_cast<Eigen::Index>(a)), r, log_moving, log_still);
@@ -463,7 +464,7 @@ void JointEstimator::imm_predict(const JointFilter& f, Joint j, double tau, Stat
   x.setZero();
   for (std::size_t a = 0; a < 3; ++a) {
     AxisModes m = mix(f.modes[a], p_switch);
-    predict_modes(m, s.prediction_process_noise.of(j), s.stationary_process_noise.of(j), tau);
+    predict_modes(m, s.moving_process_noise.of(j), s.stationary_process_noise.of(j), tau);
     Eigen::Vector2d combined;
     Eigen::Matrix2d P;
     combine(m, combined, P);

@@ -59,6 +59,18 @@ TrackerModel read_tracker(const Yaml& y, const YAML::Node& tr, const std::string
   return t;
 }
 
+// The joint estimator weighs each measurement by 1 / σ²: a simulated camera that monitor.prediction:
+// estimator is told has σ = 0 is refused here, naming the field (as `human.noise: 0` is), rather
+// than by the estimator's constructor.
+void refuse_noiseless_camera_for_the_estimator(const Yaml& y, const YAML::Node& tr, const std::string& path, const TrackerModel& t) {
+  const std::pair<const char*, double> sigmas[] = {
+      {"noise_torso", t.noise_torso_m}, {"noise_limb", t.noise_limb_m}, {"noise_extremity", t.noise_extremity_m}};
+  for (const auto& [key, sigma] : sigmas)
+    if (!(sigma > 0.0))
+      throw InputError(y.file(), tr[key] ? Yaml::line(tr[key]) : Yaml::line(tr), path + "." + key,
+                       "must be > 0 with monitor.prediction: estimator, which weighs each measurement by 1/sigma^2");
+}
+
 // What the cameras of `s.cameras` deliver, camera 0's frames as s.camera (the one stream the monitor
 // takes today).
 void simulate_scenario_cameras(Scenario& s) {
@@ -186,6 +198,12 @@ void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings
       const auto mode = y.as<std::string>(mon["prediction"], "monitor.prediction", "paper, none, constant-velocity or estimator");
       if (!prediction_mode_from_name(mode, m.prediction.mode))
         throw InputError(file, Yaml::line(mon["prediction"]), "monitor.prediction", "expected paper, none, constant-velocity or estimator");
+    }
+    if (mon["estimator_model"]) {
+      const auto name = y.as<std::string>(mon["estimator_model"], "monitor.estimator_model", "constant-velocity, constant-acceleration or imm");
+      if (!motion_model_from_name(name, m.estimator.model))
+        throw InputError(file, Yaml::line(mon["estimator_model"]), "monitor.estimator_model",
+                         "expected constant-velocity, constant-acceleration or imm");
     }
     PredictionSettings& p = m.prediction;
     p.shift_s = y.number_in(mon, "prediction_shift", "monitor.prediction_shift", p.shift_s, kPredictionShiftRange);
@@ -436,6 +454,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
     TrackerModel t;
     t.rate_hz = s.camera_rate_hz;
     s.tracker = read_tracker(y, tr, at + "tracker", t);
+    if (m.prediction.mode == PredictionMode::Estimator) refuse_noiseless_camera_for_the_estimator(y, tr, at + "tracker", *s.tracker);
   }
   if (const YAML::Node cams = h ? y.list(h["cameras"], at + "cameras") : YAML::Node(YAML::NodeType::Undefined)) {
     if (s.tracker) throw InputError(file, Yaml::line(cams), at + "cameras", "give either tracker (one camera) or cameras, not both");
@@ -449,6 +468,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
       t.latency_s = y.number_in(c, "latency", base + ".latency", 0.0, kCameraLatencyRange);
       t.start_offset_s = y.number_in(c, "start_offset", base + ".start_offset", 0.0, kCameraStartOffsetRange);
       s.cameras.push_back(read_tracker(y, c, base, t));
+      if (m.prediction.mode == PredictionMode::Estimator) refuse_noiseless_camera_for_the_estimator(y, c, base, s.cameras.back());
     }
   }
   if (h && h["noise"]) {

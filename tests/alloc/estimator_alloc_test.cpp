@@ -1,5 +1,6 @@
 // Proves that the joint estimator allocates nothing per frame: update() with two cameras' frames,
-// estimate() and predict() once per cycle, over the real walk, with every global operator new counted.
+// estimate() and predict() once per cycle, over the real walk, with every global operator new counted;
+// for every motion model.
 
 #include <gtest/gtest.h>
 
@@ -23,24 +24,28 @@ TEST(HotPath, JointEstimatorAllocatesNothingPerFrame) {
   b.camera_position = Eigen::Vector3d(-2.5, 1.0, 2.0);
   const std::vector<TrackerModel> cameras = {a, b};
   const std::vector<CameraDelivery> in = simulate_cameras(test::cmu_walk(), ur, {}, cameras);
-  EstimatorSettings s;
-  s.cameras.assign(2, CameraNoise{});
-  JointEstimator estimator(s);
-  PoseEstimate now;
-  PoseEstimate ahead;
-  PredictionSettings p;
-  std::size_t accepted = 0;
-  const auto cycle = [&](const CameraDelivery& d) {
-    const FrameUpdate u = estimator.update(d.frame);
-    accepted += u.accepted;
-    estimator.estimate(d.arrival_s, now);
-    estimator.predict(d.arrival_s, p, ahead);
-  };
-  for (std::size_t i = 0; i < in.size() / 2; ++i) cycle(in[i]);  // warm-up
-  const std::size_t before = test::allocation_count();
-  for (std::size_t i = in.size() / 2; i < in.size(); ++i) cycle(in[i]);
-  EXPECT_EQ(test::allocation_count() - before, 0U);
-  EXPECT_GT(accepted, in.size());  // the path really ran: measurements were fused
+  for (MotionModel model : {MotionModel::ConstantVelocity, MotionModel::ConstantAcceleration, MotionModel::InteractingMultipleModel}) {
+    SCOPED_TRACE(to_string(model));
+    EstimatorSettings s;
+    s.model = model;
+    s.cameras.assign(2, CameraNoise{});
+    JointEstimator estimator(s);
+    PoseEstimate now;
+    PoseEstimate ahead;
+    PredictionSettings p;
+    std::size_t accepted = 0;
+    const auto cycle = [&](const CameraDelivery& d) {
+      const FrameUpdate u = estimator.update(d.frame);
+      accepted += u.accepted;
+      estimator.estimate(d.arrival_s, now);
+      estimator.predict(d.arrival_s, p, ahead);
+    };
+    for (std::size_t i = 0; i < in.size() / 2; ++i) cycle(in[i]);  // warm-up
+    const std::size_t before = test::allocation_count();
+    for (std::size_t i = in.size() / 2; i < in.size(); ++i) cycle(in[i]);
+    EXPECT_EQ(test::allocation_count() - before, 0U);
+    EXPECT_GT(accepted, in.size());  // the path really ran: measurements were fused
+  }
 }
 
 }  // namespace

@@ -102,6 +102,12 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"source_noise_zero", "  noise: {torso: 0}\n", "", "", 5, "human.noise.torso", "must be > 0"},
         Refusal{"source_noise_with_a_tracker", "  tracker: {}\n  noise: {limb: 0.002}\n", "", "", 6, "human.noise",
                 "the recording's own noise"},
+        Refusal{"tracker_noise_zero_with_the_estimator", "  tracker: {noise_limb: 0}\n", "", "monitor:\n  prediction: estimator\n", 5,
+                "human.tracker.noise_limb", "must be > 0 with monitor.prediction: estimator"},
+        Refusal{"camera_noise_zero_with_the_estimator", "  cameras:\n    - {}\n    - {noise_extremity: 0}\n", "",
+                "monitor:\n  prediction: estimator\n", 7, "human.cameras[1].noise_extremity", "must be > 0 with monitor.prediction: estimator"},
+        Refusal{"estimator_model_unknown", "", "", "monitor:\n  estimator_model: kalman\n", 12, "monitor.estimator_model",
+                "expected constant-velocity, constant-acceleration or imm"},
         Refusal{"tracker_and_cameras", "  tracker: {}\n  cameras:\n    - {}\n", "", "", 7, "human.cameras", "not both"},
         Refusal{"cameras_not_a_list", "  cameras: 3\n", "", "", 5, "human.cameras", "expected a list"},
         Refusal{"several_cameras_without_the_estimator", "  cameras:\n    - {}\n    - {seed: 2}\n", "", "", 6, "human.cameras",
@@ -171,6 +177,19 @@ TEST(SettingRanges, TheRecordingsOwnNoiseIsWhatTheEstimatorIsToldOfCleanFrames) 
   const Scenario untold = load_scenario(dir / "untold.yaml");
   ASSERT_EQ(untold.monitor.estimator.cameras.size(), 1U);
   EXPECT_EQ(untold.monitor.estimator.cameras[0].sigma_m.limb, TrackerModel{}.noise_limb_m);
+}
+
+TEST(SettingRanges, TheEstimatorsModelIsReadAndANoiselessTrackerNeedsNoEstimator) {
+  const test::TempDir dir;
+  test::write_file(dir / "imm.yaml", scenario_text("", "", "monitor:\n  prediction: estimator\n  estimator_model: imm\n"));
+  EXPECT_EQ(load_scenario(dir / "imm.yaml").monitor.estimator.model, MotionModel::InteractingMultipleModel);
+  test::write_file(dir / "default.yaml", scenario_text("", "", "monitor:\n  prediction: estimator\n"));
+  EXPECT_EQ(load_scenario(dir / "default.yaml").monitor.estimator.model, MotionModel::ConstantVelocity);
+  // Exact frames through the simulator (σ 0) stay possible for the constant velocity prediction.
+  test::write_file(dir / "exact.yaml", scenario_text("  tracker: {noise_torso: 0, noise_limb: 0, noise_extremity: 0}\n", "", ""));
+  const Scenario exact = load_scenario(dir / "exact.yaml");
+  ASSERT_TRUE(exact.tracker.has_value());
+  EXPECT_EQ(exact.tracker->noise_limb_m, 0.0);
 }
 
 TEST(SettingRanges, CameraRateOfThreeE38IsRefused) {

@@ -105,7 +105,15 @@ struct TrackerVariant {
   /// Clean frames only (no seeds): `noise: {torso, limb, extremity}`, the frames' noise the joint
   /// estimator is told (Scenario::source_noise); unset: the scenario's.
   std::optional<CameraNoise> source_noise;
+  /// The joint estimator's motion model for this variant (`estimator_model`); unset: the scenario's.
+  std::optional<MotionModel> estimator_model;
   std::vector<std::uint64_t> seeds;
+  /// Where the variant stands in its suite file (its entry's line; `noise:`'s line), for the
+  /// refusals load_suite_run() can only make once it has the scenario.
+  std::string suite_file;
+  std::size_t line = 0;
+  std::size_t noise_line = 0;
+  std::string field;  ///< "trackers[i]"
 };
 
 /// The runs a suite file describes: every scenario × every placement offset × every tracker
@@ -125,6 +133,8 @@ struct DitherVariant {
   std::size_t cameras = 1;  ///< 1 to kMaxDitherCameras
   /// The monitor's prediction mode; unset: the base scenario's. Several cameras need Estimator.
   std::optional<PredictionMode> prediction;
+  /// The joint estimator's motion model (`estimator_model`); unset: the base scenario's.
+  std::optional<MotionModel> estimator_model;
 };
 inline constexpr std::size_t kMaxDitherCameras = 3;
 /// Where the dither test's hand starts: this far from each point (m), to 0.05 m past it.

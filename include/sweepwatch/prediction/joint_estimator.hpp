@@ -39,7 +39,7 @@ enum class MotionModel : std::uint8_t {
   ConstantVelocity = 0,  ///< state position, velocity; white-noise acceleration of density q (m²/s³)
   ConstantAcceleration,  ///< state position, velocity, acceleration; white-noise jerk of density q (m²/s⁵)
   /// Tracking as ConstantVelocity; the prediction from an IMM per joint and axis of a constant
-  /// position model (stationary_process_noise) and a constant velocity one (prediction_process_noise).
+  /// position model (stationary_process_noise) and a constant velocity one (moving_process_noise).
   InteractingMultipleModel,
 };
 
@@ -92,10 +92,16 @@ struct EstimatorSettings {
   /// fits its measurements crosses it on 1 % of them.
   double manoeuvre_memory = 0.8;
   double manoeuvre_nis = 5.2;
-  /// InteractingMultipleModel only. The constant position model's process noise: white-noise
-  /// velocity of spectral density q (m²/s) per joint class, the position a random walk (a still
-  /// person sways by millimetres).
-  PerJointClass stationary_process_noise{1e-4, 1e-4, 1e-4};
+  /// InteractingMultipleModel only (its prediction; tracking stays process_noise's constant
+  /// velocity). The constant velocity model's process noise, m²/s³ per joint class, and the
+  /// constant position model's, m²/s (white-noise velocity: the position a random walk). Chosen
+  /// so that the two models differ: the still model far surer of a joint's next position than the
+  /// moving one (with the still model's q larger, as a random walk of centimetres per second, it
+  /// wins on moving joints too and the mode probabilities no longer tell still from moving). From
+  /// `sweepwatch_prediction_error --tune-imm`, the best of the grid with the still model at 1e-5:
+  /// 76.2 mm against the grid's best 73.9 (still 1e-3) and the prediction filter's 83.1.
+  PerJointClass moving_process_noise{1e-3, 1e-2, 1e-2};
+  PerJointClass stationary_process_noise{1e-5, 1e-5, 1e-5};
   /// The mean time the motion of a joint's axis stays in one model before it switches: a
   /// continuous-time two-state Markov chain, switching with probability (1 − e^(−2τ/T)) / 2 over τ.
   double mode_sojourn_s = 1.0;

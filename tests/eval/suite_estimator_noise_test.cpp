@@ -1,0 +1,125 @@
+// A suite's tracker variants and the joint estimator's measurement noise: a camera the estimator
+// is told has no noise (noise_scale: 0, a scenario's noise_* = 0) is refused naming the suite's file,
+// line and field (the estimator weighs each measurement by 1/σ²; its constructor's bare refusal
+// named none), and a clean-frames `noise:` over a scenario that simulates its own tracker (whose σ
+// the estimator is told) is refused instead of silently dropped.
+
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sweepwatch/core/input_error.hpp"
+#include "sweepwatch/eval/evaluation.hpp"
+#include "sweepwatch/scenario/scenario.hpp"
+#include "test_support.hpp"
+
+namespace sweepwatch {
+namespace {
+
+// The CMU walk beside a UR5 holding still; `human_extra` and `monitor_block` spliced in.
+std::string scenario_text(const std::string& human_extra, const std::string& monitor_block) {
+  return "sweepwatch_scenario: 1\n"
+         "human:\n"
+         "  source: " + test::data_file("mocap/cmu/07_01.bvh").string() + "\n"
+         "  camera_rate: 27\n"
+         + human_extra +
+         "robot:\n"
+         "  model: ur5\n"
+         "  base: {xyz: [1.5, 0.0, 0.8]}\n"
+         "  tasks:\n"
+         "    - hold: [0, -1.57, 0, -1.57, 0, 0]\n"
+         "      duration: 2\n"
+         + monitor_block;
+}
+
+// A suite of the one scenario s.yaml in `dir` and the tracker variant `tracker` (its line 4).
+std::filesystem::path suite_with(const test::TempDir& dir, const std::string& scenario, const std::string& tracker) {
+  test::write_file(dir / "s.yaml", scenario);
+  test::write_file(dir / "suite.yaml", "sweepwatch_suite: 1\nscenarios: [s.yaml]\ntrackers:\n" + tracker + "dither: false\n");
+  return dir / "suite.yaml";
+}
+
+// The refusal's "file:line: field: " from loading the suite and then its first run.
+std::string refusal(const std::filesystem::path& suite) {
+  try {
+    const Suite s = load_suite(suite);
+    (void)load_suite_run(s.runs.front());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+const std::string kEstimatorScenario = scenario_text("", "monitor:\n  prediction: estimator\n");
+const std::string kConstantVelocityScenario = scenario_text("", "");
+
+TEST(SuiteEstimatorNoise, NoiseScaleZeroWithTheVariantsEstimatorIsRefusedWhereItIsRead) {
+  const test::TempDir dir;
+  const std::string m =
+      refusal(suite_with(dir, kConstantVelocityScenario, "  - {name: a, prediction: estimator, camera: [2, 2, 2], seeds: [1],\n"
+                                                         "     noise_scale: 0}\n"));
+  EXPECT_NE(m.find("suite.yaml:5: trackers[0].noise_scale: must be > 0"), std::string::npos) << m;
+}
+
+TEST(SuiteEstimatorNoise, NoiseScaleZeroOfOneOfSeveralCamerasIsRefused) {
+  const test::TempDir dir;
+  const std::string m = refusal(suite_with(dir, kConstantVelocityScenario,
+                                           "  - name: two\n    cameras: [{camera: [2, 2, 2]}, {camera: [-2, 1, 2], noise_scale: 0}]\n"
+                                           "    seeds: [1]\n"));
+  EXPECT_NE(m.find("trackers[0].cameras[1].noise_scale: must be > 0"), std::string::npos) << m;
+}
+
+TEST(SuiteEstimatorNoise, NoiseScaleZeroOverAScenarioOnTheEstimatorIsRefusedNamingTheVariant) {
+  const test::TempDir dir;
+  const std::string m = refusal(suite_with(dir, kEstimatorScenario, "  - {name: a, camera: [2, 2, 2], seeds: [1], noise_scale: 0}\n"));
+  EXPECT_NE(m.find("suite.yaml:4: trackers[0].noise_scale: "), std::string::npos) << m;
+  EXPECT_NE(m.find("1/sigma^2"), std::string::npos) << m;
+}
+
+TEST(SuiteEstimatorNoise, NoiseScaleZeroWithoutTheEstimatorStillRuns) {
+  // The constant velocity prediction needs no σ: exact frames through the simulator are fine.
+  const test::TempDir dir;
+  const Suite s = load_suite(suite_with(dir, kConstantVelocityScenario, "  - {name: a, camera: [2, 2, 2], seeds: [1], noise_scale: 0}\n"));
+  const Scenario run = load_suite_run(s.runs.front());
+  ASSERT_TRUE(run.tracker.has_value());
+  EXPECT_EQ(run.tracker->noise_limb_m, 0.0);
+}
+
+TEST(SuiteEstimatorNoise, AScenariosNoiselessTrackerPutOnTheEstimatorByTheSuiteIsRefused) {
+  const test::TempDir dir;
+  const std::string m = refusal(
+      suite_with(dir, scenario_text("  tracker: {noise_torso: 0}\n", ""), "  - {name: clean-estimator, prediction: estimator}\n"));
+  EXPECT_NE(m.find("suite.yaml:4: trackers[0].prediction: "), std::string::npos) << m;
+}
+
+TEST(SuiteEstimatorNoise, CleanFramesNoiseOverAScenarioWithItsOwnTrackerIsRefused) {
+  // Was: the scenario's tracker σ silently replaced the suite's `noise:`.
+  const test::TempDir dir;
+  const std::string m =
+      refusal(suite_with(dir, scenario_text("  tracker: {seed: 3}\n", "monitor:\n  prediction: estimator\n"),
+                         "  - {name: told, prediction: estimator,\n     noise: {torso: 0.001, limb: 0.001, extremity: 0.001}}\n"));
+  EXPECT_NE(m.find("suite.yaml:5: trackers[0].noise: is the clean frames' noise"), std::string::npos) << m;
+}
+
+TEST(SuiteEstimatorNoise, CleanFramesNoiseIsToldToTheEstimatorAndTheVariantsModelIsTaken) {
+  const test::TempDir dir;
+  const Suite s = load_suite(suite_with(dir, kConstantVelocityScenario,
+                                        "  - {name: told, prediction: estimator, estimator_model: imm, noise: {limb: 0.003}}\n"));
+  const Scenario run = load_suite_run(s.runs.front());
+  EXPECT_EQ(run.monitor.prediction.mode, PredictionMode::Estimator);
+  EXPECT_EQ(run.monitor.estimator.model, MotionModel::InteractingMultipleModel);
+  ASSERT_EQ(run.monitor.estimator.cameras.size(), 1U);
+  EXPECT_EQ(run.monitor.estimator.cameras[0].sigma_m.limb, 0.003);
+}
+
+TEST(SuiteEstimatorNoise, AnUnknownEstimatorModelIsRefused) {
+  const test::TempDir dir;
+  const std::string m = refusal(suite_with(dir, kConstantVelocityScenario, "  - {name: a, estimator_model: kalman}\n"));
+  EXPECT_NE(m.find("suite.yaml:4: trackers[0].estimator_model: expected constant-velocity, constant-acceleration or imm"),
+            std::string::npos)
+      << m;
+}
+
+}  // namespace
+}  // namespace sweepwatch
