@@ -311,7 +311,7 @@ void table() {
         std::printf(" %s | %s |", format_fixed(mean(pooled.e[m][h]) * 1000, 1).c_str(), format_fixed(p95(pooled.e[m][h]) * 1000, 1).c_str());
       std::printf("\n");
     }
-    std::printf("\nmm; %zu joint predictions in all (per predictor and horizon); the three estimator rows had %zu joint predictions "
+    std::printf("\nmm; %zu joint predictions in all (per predictor and horizon); the four estimator rows had %zu joint predictions "
                 "missing (held at the last frame instead).\n",
                 pooled.e[0][1].size(), pooled.estimator_fallbacks);
   }
