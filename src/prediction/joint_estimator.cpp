@@ -158,10 +158,11 @@ double switch_probability(double tau, double sojourn) noexcept { return 0.5 * (1
 
 // Step 1, interaction (mixing): the predicted mode probabilities c̄_j = Σᵢ p_ij μᵢ, the mixing
 // probabilities μ_i|j = p_ij μᵢ / c̄_j and each model's mixed initial condition
-// x₀ⱼ = Σᵢ μ_i|j xᵢ, P₀ⱼ = Σᵢ μ_i|j (Pᵢ + (xᵢ − x₀ⱼ)(xᵢ − x₀ⱼ)ᵀ), the still model's state taken as
+// x₀ⱼ = Σᵢ μ_i|j xᵢ, P₀ⱼ = Σᵢ μ_i|j (Pᵢ + (xᵢ − x₀ⱼ)(xᵢ − x₀ⱼ)ᵀ), the still model taken as
 // [p 0] with covariance [P 0; 0 0] where the moving one mixes it, and the moving one's position
 // part where the still one does. A model with c̄_j = 0 (τ = 0 and μ_j = 0) keeps its own state.
-// The answer's still_probability is c̄_s (c̄_m = 1 − c̄_s).
+// The answer's still_probability is c̄_s (c̄_m = 1 − c̄_s). Here and below the 2×2 products are
+// written out entry by entry on the symmetric P (P₁₀ = P₀₁; docs/DESIGN.md 6.9, "Cost").
 AxisModes mix(const AxisModes& m, double p_switch) noexcept {
   const double mu_s = m.still_probability;
   const double mu_m = 1.0 - mu_s;
@@ -172,14 +173,17 @@ AxisModes mix(const AxisModes& m, double p_switch) noexcept {
   if (c_m > 0.0) {
     const double w_m = (1.0 - p_switch) * mu_m / c_m;  // μ_m|m
     const double w_s = p_switch * mu_s / c_m;          // μ_s|m
-    const Eigen::Vector2d still_as_moving(m.still_x, 0.0);
-    const Eigen::Vector2d x0 = w_m * m.moving_x + w_s * still_as_moving;
-    const Eigen::Vector2d dm = m.moving_x - x0;
-    const Eigen::Vector2d ds = still_as_moving - x0;
-    Eigen::Matrix2d P_still = Eigen::Matrix2d::Zero();
-    P_still(0, 0) = m.still_P;
-    out.moving_x = x0;
-    out.moving_P = w_m * (m.moving_P + dm * dm.transpose()) + w_s * (P_still + ds * ds.transpose());
+    const double x0 = w_m * m.moving_x(0) + w_s * m.still_x;
+    const double v0 = w_m * m.moving_x(1);  // the still model's velocity is 0
+    const double dm0 = m.moving_x(0) - x0;
+    const double dm1 = m.moving_x(1) - v0;
+    const double ds0 = m.still_x - x0;
+    const double ds1 = -v0;
+    out.moving_x = Eigen::Vector2d(x0, v0);
+    const double P00 = w_m * (m.moving_P(0, 0) + dm0 * dm0) + w_s * (m.still_P + ds0 * ds0);
+    const double P01 = w_m * (m.moving_P(0, 1) + dm0 * dm1) + w_s * (ds0 * ds1);
+    const double P11 = w_m * (m.moving_P(1, 1) + dm1 * dm1) + w_s * (ds1 * ds1);
+    out.moving_P << P00, P01, P01, P11;
   }
   if (c_s > 0.0) {
     const double w_m = p_switch * mu_m / c_s;          // μ_m|s
@@ -187,60 +191,75 @@ AxisModes mix(const AxisModes& m, double p_switch) noexcept {
     const double x0 = w_m * m.moving_x(0) + w_s * m.still_x;
     out.still_x = x0;
     out.still_P = w_m * (m.moving_P(0, 0) + (m.moving_x(0) - x0) * (m.moving_x(0) - x0)) +
-                        w_s * (m.still_P + (m.still_x - x0) * (m.still_x - x0));
+                  w_s * (m.still_P + (m.still_x - x0) * (m.still_x - x0));
   }
   return out;
 }
 
-// Step 2a, mode-matched prediction over τ: moving x ← F x, P ← F P Fᵀ + Q(q_m, τ) (§6.2.2, as
-// time_update); still P ← P + q_s |τ| (its position a random walk).
+// Step 2a, mode-matched prediction over τ: moving x ← F x, P ← F P Fᵀ + Q(q_m, τ) with
+// F = [1 τ; 0 1] and Q = q_m [t³/3 t²/2; t²/2 t], t = |τ| (§6.2.2, as time_update); still
+// P ← P + q_s t (its position a random walk).
 void predict_modes(AxisModes& m, double q_moving, double q_still, double tau) noexcept {
-  const Square<2> F = transition<2>(tau);
-  m.moving_x = F * m.moving_x;
-  m.moving_P = F * m.moving_P * F.transpose() + process_noise<2>(q_moving, tau);
-  m.still_P += q_still * std::abs(tau);
+  const double t = std::abs(tau);
+  const double P00 = m.moving_P(0, 0);
+  const double P01 = m.moving_P(0, 1);
+  const double P11 = m.moving_P(1, 1);
+  m.moving_x(0) += tau * m.moving_x(1);
+  const double Q01 = q_moving * t * t / 2.0;
+  const double N01 = P01 + tau * P11 + Q01;
+  m.moving_P << P00 + tau * (2.0 * P01 + tau * P11) + q_moving * t * t * t / 3.0, N01, N01, P11 + q_moving * t;
+  m.still_P += q_still * t;
 }
 
 // Step 2b, mode-matched update by the position z of variance r (Thrun et al. 2005, Table 3.1,
-// lines 4–6, Joseph form), and step 3's likelihoods Λⱼ = N(νⱼ; 0, Sⱼ), as logarithms. Returns
-// the moving model's normalized innovation squared (the manoeuvre detection's).
-double update_modes(AxisModes& m, double z, double r, double& log_likelihood_moving, double& log_likelihood_still) noexcept {
-  constexpr double kLog2Pi = 1.8378770664093453;
+// lines 4–6, Joseph form: P ← (I − K H) P (I − K H)ᵀ + K r Kᵀ, H = [1 0]), and step 3, the mode
+// probability update μⱼ = Λⱼ c̄ⱼ / Σᵢ Λᵢ c̄ᵢ with Λⱼ = N(νⱼ; 0, Sⱼ): written as
+// μ_s = 1 / (1 + (c̄_m / c̄_s) Λ_m / Λ_s), the likelihood ratio
+// Λ_m / Λ_s = √(S_s / S_m) exp(−(ν_m² / S_m − ν_s² / S_s) / 2) — one exponential per axis instead
+// of two densities, and neither density's underflow (an overflow gives μ_s = 0, as it should).
+// m.still_probability holds c̄_s on entry (from mix()), μ_s on return. Returns the moving model's
+// normalized innovation squared (the manoeuvre detection's).
+double update_modes(AxisModes& m, double z, double r) noexcept {
+  const double P00 = m.moving_P(0, 0);
+  const double P01 = m.moving_P(0, 1);
+  const double P11 = m.moving_P(1, 1);
   const double nu_m = z - m.moving_x(0);
-  const double S_m = m.moving_P(0, 0) + r;
-  const Eigen::Vector2d K = m.moving_P.col(0) / S_m;
-  m.moving_x += K * nu_m;
-  const Eigen::Matrix2d I_KH = Eigen::Matrix2d::Identity() - K * Eigen::RowVector2d(1.0, 0.0);
-  m.moving_P = I_KH * m.moving_P * I_KH.transpose() + (K * r) * K.transpose();
+  const double S_m = P00 + r;
+  const double K0 = P00 / S_m;
+  const double K1 = P01 / S_m;
+  m.moving_x(0) += K0 * nu_m;
+  m.moving_x(1) += K1 * nu_m;
+  // (I − K H) P with I − K H = [1 − K₀ 0; −K₁ 1], then times its transpose, plus K r Kᵀ.
+  const double A00 = (1.0 - K0) * P00;
+  const double A01 = (1.0 - K0) * P01;
+  const double A10 = P01 - K1 * P00;
+  const double A11 = P11 - K1 * P01;
+  const double N01 = (A01 - A00 * K1) + r * K0 * K1;
+  m.moving_P << A00 * (1.0 - K0) + r * K0 * K0, N01, N01, (A11 - A10 * K1) + r * K1 * K1;
   const double nu_s = z - m.still_x;
   const double S_s = m.still_P + r;
   const double K_s = m.still_P / S_s;
   m.still_x += K_s * nu_s;
   m.still_P = (1.0 - K_s) * (1.0 - K_s) * m.still_P + K_s * K_s * r;
-  log_likelihood_moving = -0.5 * (kLog2Pi + std::log(S_m) + nu_m * nu_m / S_m);
-  log_likelihood_still = -0.5 * (kLog2Pi + std::log(S_s) + nu_s * nu_s / S_s);
-  return nu_m * nu_m / S_m;
+  const double nis_m = nu_m * nu_m / S_m;
+  const double c_s = m.still_probability;
+  if (c_s > 0.0 && c_s < 1.0) {
+    const double ratio = std::sqrt(S_s / S_m) * std::exp(-0.5 * (nis_m - nu_s * nu_s / S_s));
+    m.still_probability = 1.0 / (1.0 + (1.0 - c_s) / c_s * ratio);
+  }  // c̄_s = 0 or 1 (τ = 0 and μ_s = 0 or 1): μ_s stays
+  return nis_m;
 }
 
-// Step 3, mode probability update: μⱼ = Λⱼ c̄ⱼ / Σᵢ Λᵢ c̄ᵢ (c̄ from step 1), in logarithms so that
-// neither underflows.
-double still_probability(double c_still, double log_likelihood_moving, double log_likelihood_still) noexcept {
-  const double a = std::log(c_still) + log_likelihood_still;
-  const double b = std::log(1.0 - c_still) + log_likelihood_moving;
-  return 1.0 / (1.0 + std::exp(b - a));
-}
-
-// Step 4, combination (output only, not fed back): x = Σⱼ μⱼ xⱼ, P = Σⱼ μⱼ (Pⱼ + (xⱼ − x)(xⱼ − x)ᵀ).
-void combine(const AxisModes& m, Eigen::Vector2d& x, Eigen::Matrix2d& P) noexcept {
+// Step 4, combination (output only, not fed back): x = Σⱼ μⱼ xⱼ, P = Σⱼ μⱼ (Pⱼ + (xⱼ − x)(xⱼ − x)ᵀ);
+// the position and velocity, and the position's variance (all predict() needs).
+void combine(const AxisModes& m, double& position, double& velocity, double& position_variance) noexcept {
   const double mu_s = m.still_probability;
   const double mu_m = 1.0 - mu_s;
-  const Eigen::Vector2d still_as_moving(m.still_x, 0.0);
-  x = mu_m * m.moving_x + mu_s * still_as_moving;
-  const Eigen::Vector2d dm = m.moving_x - x;
-  const Eigen::Vector2d ds = still_as_moving - x;
-  Eigen::Matrix2d P_still = Eigen::Matrix2d::Zero();
-  P_still(0, 0) = m.still_P;
-  P = mu_m * (m.moving_P + dm * dm.transpose()) + mu_s * (P_still + ds * ds.transpose());
+  position = mu_m * m.moving_x(0) + mu_s * m.still_x;
+  velocity = mu_m * m.moving_x(1);
+  const double dm = m.moving_x(0) - position;
+  const double ds = m.still_x - position;
+  position_variance = mu_m * (m.moving_P(0, 0) + dm * dm) + mu_s * (m.still_P + ds * ds);
 }
 
 // The IMM's two models started from a tracking filter that has just started (or restarted).
@@ -437,11 +456,8 @@ void JointEstimator::imm_update(JointFilter& f, Joint j, const Eigen::Vector3d& 
   for (std::size_t a = 0; a < 3; ++a) {
     AxisModes& m = f.modes[a];
     m = mix(m, p_switch);  // step 1; m.still_probability is now c̄_s
-    predict_modes(m, s.moving_process_noise.of(j), s.stationary_process_noise.of(j), tau);  // step 2
-    double log_moving = 0.0;
-    double log_still = 0.0;
-    nis += update_modes(m, z(static_cast<Eigen::Index>(a)), r, log_moving, log_still);
-    m.still_probability = still_probability(m.still_probability, log_moving, log_still);  // step 3
+    predict_modes(m, s.moving_process_noise.of(j), s.stationary_process_noise.of(j), tau);  // step 2a
+    nis += update_modes(m, z(static_cast<Eigen::Index>(a)), r);                             // steps 2b, 3
   }
   // Manoeuvre detection (beyond the textbook, as the constant velocity prediction filter's): the
   // moving model's averaged NIS past its bound restarts both models from the tracking filter, each
@@ -465,12 +481,8 @@ void JointEstimator::imm_predict(const JointFilter& f, Joint j, double tau, Stat
   for (std::size_t a = 0; a < 3; ++a) {
     AxisModes m = mix(f.modes[a], p_switch);
     predict_modes(m, s.moving_process_noise.of(j), s.stationary_process_noise.of(j), tau);
-    Eigen::Vector2d combined;
-    Eigen::Matrix2d P;
-    combine(m, combined, P);
-    x(0, static_cast<Eigen::Index>(a)) = combined(0);
-    x(1, static_cast<Eigen::Index>(a)) = combined(1);
-    variance(static_cast<Eigen::Index>(a)) = P(0, 0);
+    const auto i = static_cast<Eigen::Index>(a);
+    combine(m, x(0, i), x(1, i), variance(i));
   }
 }
 
