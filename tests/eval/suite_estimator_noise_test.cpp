@@ -17,22 +17,6 @@
 namespace sweepwatch {
 namespace {
 
-// The CMU walk beside a UR5 holding still; `human_extra` and `monitor_block` spliced in.
-std::string scenario_text(const std::string& human_extra, const std::string& monitor_block) {
-  return "sweepwatch_scenario: 1\n"
-         "human:\n"
-         "  source: " + test::data_file("mocap/cmu/07_01.bvh").string() + "\n"
-         "  camera_rate: 27\n"
-         + human_extra +
-         "robot:\n"
-         "  model: ur5\n"
-         "  base: {xyz: [1.5, 0.0, 0.8]}\n"
-         "  tasks:\n"
-         "    - hold: [0, -1.57, 0, -1.57, 0, 0]\n"
-         "      duration: 2\n"
-         + monitor_block;
-}
-
 // A suite of the one scenario s.yaml in `dir` and the tracker variant `tracker` (its line 4).
 std::filesystem::path suite_with(const test::TempDir& dir, const std::string& scenario, const std::string& tracker) {
   test::write_file(dir / "s.yaml", scenario);
@@ -51,8 +35,8 @@ std::string refusal(const std::filesystem::path& suite) {
   return "(accepted)";
 }
 
-const std::string kEstimatorScenario = scenario_text("", "monitor:\n  prediction: estimator\n");
-const std::string kConstantVelocityScenario = scenario_text("", "");
+const std::string kEstimatorScenario = test::walk_beside_still_ur5("", "monitor:\n  prediction: estimator\n");
+const std::string kConstantVelocityScenario = test::walk_beside_still_ur5("", "");
 
 TEST(SuiteEstimatorNoise, NoiseScaleZeroWithTheVariantsEstimatorIsRefusedWhereItIsRead) {
   const test::TempDir dir;
@@ -89,7 +73,7 @@ TEST(SuiteEstimatorNoise, NoiseScaleZeroWithoutTheEstimatorStillRuns) {
 TEST(SuiteEstimatorNoise, AScenariosNoiselessTrackerPutOnTheEstimatorByTheSuiteIsRefused) {
   const test::TempDir dir;
   const std::string m = refusal(
-      suite_with(dir, scenario_text("  tracker: {noise_torso: 0}\n", ""), "  - {name: clean-estimator, prediction: estimator}\n"));
+      suite_with(dir, test::walk_beside_still_ur5("  tracker: {noise_torso: 0}\n", ""), "  - {name: clean-estimator, prediction: estimator}\n"));
   EXPECT_NE(m.find("suite.yaml:4: trackers[0].prediction: "), std::string::npos) << m;
 }
 
@@ -97,7 +81,7 @@ TEST(SuiteEstimatorNoise, CleanFramesNoiseOverAScenarioWithItsOwnTrackerIsRefuse
   // Was: the scenario's tracker σ silently replaced the suite's `noise:`.
   const test::TempDir dir;
   const std::string m =
-      refusal(suite_with(dir, scenario_text("  tracker: {seed: 3}\n", "monitor:\n  prediction: estimator\n"),
+      refusal(suite_with(dir, test::walk_beside_still_ur5("  tracker: {seed: 3}\n", "monitor:\n  prediction: estimator\n"),
                          "  - {name: told, prediction: estimator,\n     noise: {torso: 0.001, limb: 0.001, extremity: 0.001}}\n"));
   EXPECT_NE(m.find("suite.yaml:5: trackers[0].noise: is the clean frames' noise"), std::string::npos) << m;
 }

@@ -129,21 +129,12 @@ TEST(EstimatorMonitor, AJointHiddenFromCameraAAndSeenByCameraBStaysObserved) {
 // A scenario of the real CMU walk beside a UR5 holding still, seen by two cameras (issue 13's
 // `human.cameras`), fused by the estimator.
 Scenario two_camera_walk(const test::TempDir& dir) {
-  test::write_file(dir / "two.yaml", "sweepwatch_scenario: 1\n"
-                                     "human:\n"
-                                     "  source: " + test::data_file("mocap/cmu/07_01.bvh").string() + "\n"
-                                     "  camera_rate: 27\n"
-                                     "  cameras:\n"
-                                     "    - {camera: [2.5, 0.0, 1.6], occlusion: false, dropout: 0, seed: 5}\n"
-                                     "    - {camera: [-2.0, 1.0, 2.2], occlusion: false, dropout: 0, start_offset: 0.018, seed: 6}\n"
-                                     "robot:\n"
-                                     "  model: ur5\n"
-                                     "  base: {xyz: [1.5, 0.0, 0.8]}\n"
-                                     "  tasks:\n"
-                                     "    - hold: [0, -1.57, 0, -1.57, 0, 0]\n"
-                                     "      duration: 2\n"
-                                     "monitor:\n"
-                                     "  prediction: estimator\n");
+  test::write_file(dir / "two.yaml",
+                   test::walk_beside_still_ur5("  cameras:\n"
+                                               "    - {camera: [2.5, 0.0, 1.6], occlusion: false, dropout: 0, seed: 5}\n"
+                                               "    - {camera: [-2.0, 1.0, 2.2], occlusion: false, dropout: 0, start_offset: 0.018, seed: 6}\n",
+                                               "monitor:\n"
+                                               "  prediction: estimator\n"));
   return load_scenario(dir / "two.yaml");
 }
 

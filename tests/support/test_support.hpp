@@ -57,6 +57,23 @@ inline std::string read_file(const std::filesystem::path& p) {
 }
 
 /// The real CMU walk (07_01), all 18 joints, in metres, Z up.
+// A scenario file's text: the CMU walk at 27 Hz beside a UR5 holding still for 2 s, with
+// `human_extra` spliced in as the human section's last lines and `monitor_block` at the end.
+inline std::string walk_beside_still_ur5(const std::string& human_extra, const std::string& monitor_block) {
+  return "sweepwatch_scenario: 1\n"
+         "human:\n"
+         "  source: " + data_file("mocap/cmu/07_01.bvh").string() + "\n"
+         "  camera_rate: 27\n"
+         + human_extra +
+         "robot:\n"
+         "  model: ur5\n"
+         "  base: {xyz: [1.5, 0.0, 0.8]}\n"
+         "  tasks:\n"
+         "    - hold: [0, -1.57, 0, -1.57, 0, 0]\n"
+         "      duration: 2\n"
+         + monitor_block;
+}
+
 inline const Recording& cmu_walk() {
   static const Recording r = read_bvh(data_file("mocap/cmu/07_01.bvh"));
   return r;
