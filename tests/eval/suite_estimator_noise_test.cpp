@@ -97,6 +97,19 @@ TEST(SuiteEstimatorNoise, CleanFramesNoiseIsToldToTheEstimatorAndTheVariantsMode
   EXPECT_EQ(run.monitor.estimator.cameras[0].sigma_m.limb, 0.003);
 }
 
+TEST(SuiteEstimatorNoise, ADitherVariantTakesItsEstimatorModel) {
+  const test::TempDir dir;
+  test::write_file(dir / "s.yaml", kConstantVelocityScenario);
+  test::write_file(dir / "suite.yaml", "sweepwatch_suite: 1\nscenarios: [s.yaml]\ndither:\n  variants:\n"
+                                       "    - {name: cv, prediction: estimator}\n"
+                                       "    - {name: imm, cameras: 2, estimator_model: imm}\n");
+  const Suite s = load_suite(dir / "suite.yaml");
+  ASSERT_EQ(s.dither_variants.size(), 2U);
+  EXPECT_FALSE(s.dither_variants[0].estimator_model.has_value());
+  ASSERT_TRUE(s.dither_variants[1].estimator_model.has_value());
+  EXPECT_EQ(*s.dither_variants[1].estimator_model, MotionModel::InteractingMultipleModel);
+}
+
 TEST(SuiteEstimatorNoise, AnUnknownEstimatorModelIsRefused) {
   const test::TempDir dir;
   const std::string m = refusal(suite_with(dir, kConstantVelocityScenario, "  - {name: a, estimator_model: kalman}\n"));
