@@ -96,8 +96,9 @@ struct EstimatorSettings {
   /// velocity). The constant velocity model's process noise, m²/s³ per joint class, and the
   /// constant position model's, m²/s (white-noise velocity: the position a random walk). Chosen
   /// so that the two models differ: the still model far surer of a joint's next position than the
-  /// moving one (with the still model's q larger, as a random walk of centimetres per second, it
-  /// wins on moving joints too and the mode probabilities no longer tell still from moving). From
+  /// moving one (with the still model's q at 1e-3, a random walk of 6 mm per frame, a still joint's
+  /// probability of the still model stayed at 0.17–0.33: the mode no longer told still from
+  /// moving; JointEstimatorImm's still neck, docs/DESIGN.md 6.9). From
   /// `sweepwatch_prediction_error --tune-imm`, the best of the grid with the still model at 1e-5:
   /// 76.2 mm against the grid's best 73.9 (still 1e-3) and the prediction filter's 83.1.
   PerJointClass moving_process_noise{1e-3, 1e-2, 1e-2};
