@@ -26,7 +26,7 @@ using Square = Eigen::Matrix<double, N, N>;
 template <int N>
 using Derivatives = Eigen::Matrix<double, N, 1>;  // a gain: over position, velocity (, acceleration)
 
-constexpr int order(MotionModel m) noexcept { return m == MotionModel::ConstantAcceleration ? 3 : 2; }
+constexpr int order(MotionModel m) noexcept { return m == MotionModel::ConstantAcceleration ? 3 : 2; }  // IMM: tracks as CV
 
 // Transition F(τ) of the discretized model (Bar-Shalom, Li, Kirubarajan 2001, §6.2.2 eq. for the
 // CWNA model, §6.2.3 for the Wiener process acceleration model).
@@ -143,6 +143,138 @@ Eigen::Vector3d displacement(const JointEstimator::State& x, double s) noexcept 
   return (x.row(1) * s + x.row(2) * (0.5 * s * s)).transpose();
 }
 
+// The interacting multiple model of one joint's axis (Blom, Bar-Shalom 1988; Bar-Shalom, Li,
+// Kirubarajan 2001, §11.6.6): model m = moving (constant velocity, state [p v], density q_m of
+// white-noise acceleration) and s = still (constant position, state [p] and a velocity that is
+// zero exactly, density q_s of white-noise velocity). Each measurement is one cycle of the four
+// steps below; the axes are independent, as the filters' (R and Q are isotropic), each with its
+// own mode probability (a hand moving sideways keeps its height: that axis is still).
+using AxisModes = JointEstimator::AxisModes;
+
+// Markov switching between the models over τ: a continuous-time chain whose mean stay in each model
+// is the sojourn T, p_ms = p_sm = (1 − e^(−2|τ|/T)) / 2, p_mm = p_ss = 1 − p_ms (the textbook's
+// transition matrix Π for a fixed sampling interval, here for the measurement's own interval).
+double switch_probability(double tau, double sojourn) noexcept { return 0.5 * (1.0 - std::exp(-2.0 * std::abs(tau) / sojourn)); }
+
+// Step 1, interaction (mixing): the predicted mode probabilities c̄_j = Σᵢ p_ij μᵢ, the mixing
+// probabilities μ_i|j = p_ij μᵢ / c̄_j and each model's mixed initial condition
+// x₀ⱼ = Σᵢ μ_i|j xᵢ, P₀ⱼ = Σᵢ μ_i|j (Pᵢ + (xᵢ − x₀ⱼ)(xᵢ − x₀ⱼ)ᵀ), the still model taken as
+// [p 0] with covariance [P 0; 0 0] where the moving one mixes it, and the moving one's position
+// part where the still one does. A model with c̄_j = 0 (τ = 0 and μ_j = 0) keeps its own state.
+// The answer's still_probability is c̄_s (c̄_m = 1 − c̄_s). Here and below the 2×2 products are
+// written out entry by entry on the symmetric P (P₁₀ = P₀₁; docs/DESIGN.md 6.9, "Cost").
+AxisModes mix(const AxisModes& m, double p_switch) noexcept {
+  const double mu_s = m.still_probability;
+  const double mu_m = 1.0 - mu_s;
+  const double c_s = (1.0 - p_switch) * mu_s + p_switch * mu_m;
+  const double c_m = p_switch * mu_s + (1.0 - p_switch) * mu_m;
+  AxisModes out = m;
+  out.still_probability = c_s;
+  if (c_m > 0.0) {
+    const double w_m = (1.0 - p_switch) * mu_m / c_m;  // μ_m|m
+    const double w_s = p_switch * mu_s / c_m;          // μ_s|m
+    const double x0 = w_m * m.moving_x(0) + w_s * m.still_x;
+    const double v0 = w_m * m.moving_x(1);  // the still model's velocity is 0
+    const double dm0 = m.moving_x(0) - x0;
+    const double dm1 = m.moving_x(1) - v0;
+    const double ds0 = m.still_x - x0;
+    const double ds1 = -v0;
+    out.moving_x = Eigen::Vector2d(x0, v0);
+    const double P00 = w_m * (m.moving_P(0, 0) + dm0 * dm0) + w_s * (m.still_P + ds0 * ds0);
+    const double P01 = w_m * (m.moving_P(0, 1) + dm0 * dm1) + w_s * (ds0 * ds1);
+    const double P11 = w_m * (m.moving_P(1, 1) + dm1 * dm1) + w_s * (ds1 * ds1);
+    out.moving_P << P00, P01, P01, P11;
+  }
+  if (c_s > 0.0) {
+    const double w_m = p_switch * mu_m / c_s;          // μ_m|s
+    const double w_s = (1.0 - p_switch) * mu_s / c_s;  // μ_s|s
+    const double x0 = w_m * m.moving_x(0) + w_s * m.still_x;
+    out.still_x = x0;
+    out.still_P = w_m * (m.moving_P(0, 0) + (m.moving_x(0) - x0) * (m.moving_x(0) - x0)) +
+                  w_s * (m.still_P + (m.still_x - x0) * (m.still_x - x0));
+  }
+  return out;
+}
+
+// Step 2a, mode-matched prediction over τ: moving x ← F x, P ← F P Fᵀ + Q(q_m, τ) with
+// F = [1 τ; 0 1] and Q = q_m [t³/3 t²/2; t²/2 t], t = |τ| (§6.2.2, as time_update); still
+// P ← P + q_s t (its position a random walk).
+void predict_modes(AxisModes& m, double q_moving, double q_still, double tau) noexcept {
+  const double t = std::abs(tau);
+  const double P00 = m.moving_P(0, 0);
+  const double P01 = m.moving_P(0, 1);
+  const double P11 = m.moving_P(1, 1);
+  m.moving_x(0) += tau * m.moving_x(1);
+  const double Q01 = q_moving * t * t / 2.0;
+  const double N01 = P01 + tau * P11 + Q01;
+  m.moving_P << P00 + tau * (2.0 * P01 + tau * P11) + q_moving * t * t * t / 3.0, N01, N01, P11 + q_moving * t;
+  m.still_P += q_still * t;
+}
+
+// Step 2b, mode-matched update by the position z of variance r (Thrun et al. 2005, Table 3.1,
+// lines 4–6, Joseph form: P ← (I − K H) P (I − K H)ᵀ + K r Kᵀ, H = [1 0]), and step 3, the mode
+// probability update μⱼ = Λⱼ c̄ⱼ / Σᵢ Λᵢ c̄ᵢ with Λⱼ = N(νⱼ; 0, Sⱼ): written as
+// μ_s = 1 / (1 + (c̄_m / c̄_s) Λ_m / Λ_s), the likelihood ratio
+// Λ_m / Λ_s = √(S_s / S_m) exp(−(ν_m² / S_m − ν_s² / S_s) / 2) — one exponential per axis instead
+// of two densities, and neither density's underflow (an overflow gives μ_s = 0, as it should).
+// m.still_probability holds c̄_s on entry (from mix()), μ_s on return. Returns the moving model's
+// normalized innovation squared (the manoeuvre detection's).
+double update_modes(AxisModes& m, double z, double r) noexcept {
+  const double P00 = m.moving_P(0, 0);
+  const double P01 = m.moving_P(0, 1);
+  const double P11 = m.moving_P(1, 1);
+  const double nu_m = z - m.moving_x(0);
+  const double S_m = P00 + r;
+  const double K0 = P00 / S_m;
+  const double K1 = P01 / S_m;
+  m.moving_x(0) += K0 * nu_m;
+  m.moving_x(1) += K1 * nu_m;
+  // (I − K H) P with I − K H = [1 − K₀ 0; −K₁ 1], then times its transpose, plus K r Kᵀ.
+  const double A00 = (1.0 - K0) * P00;
+  const double A01 = (1.0 - K0) * P01;
+  const double A10 = P01 - K1 * P00;
+  const double A11 = P11 - K1 * P01;
+  const double N01 = (A01 - A00 * K1) + r * K0 * K1;
+  m.moving_P << A00 * (1.0 - K0) + r * K0 * K0, N01, N01, (A11 - A10 * K1) + r * K1 * K1;
+  const double nu_s = z - m.still_x;
+  const double S_s = m.still_P + r;
+  const double K_s = m.still_P / S_s;
+  m.still_x += K_s * nu_s;
+  m.still_P = (1.0 - K_s) * (1.0 - K_s) * m.still_P + K_s * K_s * r;
+  const double nis_m = nu_m * nu_m / S_m;
+  const double c_s = m.still_probability;
+  if (c_s > 0.0 && c_s < 1.0) {
+    const double ratio = std::sqrt(S_s / S_m) * std::exp(-0.5 * (nis_m - nu_s * nu_s / S_s));
+    m.still_probability = 1.0 / (1.0 + (1.0 - c_s) / c_s * ratio);
+  }  // c̄_s = 0 or 1 (τ = 0 and μ_s = 0 or 1): μ_s stays
+  return nis_m;
+}
+
+// Step 4, combination (output only, not fed back): x = Σⱼ μⱼ xⱼ, P = Σⱼ μⱼ (Pⱼ + (xⱼ − x)(xⱼ − x)ᵀ);
+// the position and velocity, and the position's variance (all predict() needs).
+void combine(const AxisModes& m, double& position, double& velocity, double& position_variance) noexcept {
+  const double mu_s = m.still_probability;
+  const double mu_m = 1.0 - mu_s;
+  position = mu_m * m.moving_x(0) + mu_s * m.still_x;
+  velocity = mu_m * m.moving_x(1);
+  const double dm = m.moving_x(0) - position;
+  const double ds = m.still_x - position;
+  position_variance = mu_m * (m.moving_P(0, 0) + dm * dm) + mu_s * (m.still_P + ds * ds);
+}
+
+// The IMM's two models started from a tracking filter that has just started (or restarted).
+void start_modes(std::array<AxisModes, 3>& modes, const JointEstimator::State& x, const JointEstimator::Covariance& P,
+                 double still_probability) noexcept {
+  for (int a = 0; a < 3; ++a) {
+    AxisModes& m = modes[static_cast<std::size_t>(a)];
+    m.moving_x = Eigen::Vector2d(x(0, a), x(1, a));
+    m.moving_P = P.topLeftCorner<2, 2>();
+    m.still_x = x(0, a);
+    m.still_P = P(0, 0);
+    m.still_probability = still_probability;
+  }
+}
+
 }  // namespace
 
 JointNoiseClass noise_class(Joint j) noexcept {
@@ -176,8 +308,12 @@ JointEstimator::JointEstimator(EstimatorSettings settings) : settings_(std::move
   for (std::size_t c = 0; c < s.cameras.size(); ++c)
     if (!all_positive(s.cameras[c].sigma_m))
       throw std::invalid_argument("camera " + std::to_string(c) + ": measurement noise must be > 0 m for every joint class");
-  if (!all_positive(s.process_noise) || !all_positive(s.prediction_process_noise))
+  if (!all_positive(s.process_noise) || !all_positive(s.prediction_process_noise) || !all_positive(s.moving_process_noise) ||
+      !all_positive(s.stationary_process_noise))
     throw std::invalid_argument("process noise must be > 0 for every joint class");
+  if (!positive(s.mode_sojourn_s)) throw std::invalid_argument("mode sojourn time must be > 0 s");
+  if (!(s.initial_stationary_probability > 0.0 && s.initial_stationary_probability < 1.0))
+    throw std::invalid_argument("initial stationary probability must be in (0, 1)");
   if (!positive(s.min_confidence) || s.min_confidence > 1.0) throw std::invalid_argument("minimum confidence must be in (0, 1]");
   if (!positive(s.gate_chi2)) throw std::invalid_argument("gate must be > 0");
   if (!positive(s.missing_sigma_m)) throw std::invalid_argument("missing bound must be > 0 m");
@@ -269,6 +405,7 @@ JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const E
     f.slow_x = f.x;
     f.slow_P = f.P;
     f.slow_nis = 3.0;
+    if (s.model == MotionModel::InteractingMultipleModel) start_modes(f.modes, f.x, f.P, s.initial_stationary_probability);
     f.track = Track::Running;
     f.rejected_in_a_row = 0;
     return Outcome::Started;
@@ -287,6 +424,13 @@ JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const E
   if (nu.squaredNorm() / S > s.gate_chi2) return rejected(Outcome::Gated);
   measurement_update(s.model, nu, S, r, x, P);
   f.P = P;
+  if (s.model == MotionModel::InteractingMultipleModel) {
+    f.x = x;  // before: a manoeuvre restarts the IMM from it
+    imm_update(f, j, z, r, t - f.time);  // also the manoeuvre detection, on its moving model
+    f.time = t;
+    f.rejected_in_a_row = 0;
+    return Outcome::Accepted;
+  }
   // The prediction filter takes the same measurement, by the same equations with its own q.
   time_update(s.model, f.slow_x, f.slow_P, s.prediction_process_noise.of(j), t - f.time, f.slow_x, f.slow_P);
   const Row nu_slow = z.transpose() - f.slow_x.row(0);
@@ -303,6 +447,43 @@ JointEstimator::Outcome JointEstimator::measure(JointFilter& f, Joint j, const E
   }
   f.rejected_in_a_row = 0;
   return Outcome::Accepted;
+}
+
+void JointEstimator::imm_update(JointFilter& f, Joint j, const Eigen::Vector3d& z, double r, double tau) const noexcept {
+  const EstimatorSettings& s = settings_;
+  const double p_switch = switch_probability(tau, s.mode_sojourn_s);
+  double nis = 0.0;  // the moving model's, summed over the axes: χ² with 3 degrees of freedom
+  for (std::size_t a = 0; a < 3; ++a) {
+    AxisModes& m = f.modes[a];
+    m = mix(m, p_switch);  // step 1; m.still_probability is now c̄_s
+    predict_modes(m, s.moving_process_noise.of(j), s.stationary_process_noise.of(j), tau);  // step 2a
+    nis += update_modes(m, z(static_cast<Eigen::Index>(a)), r);                             // steps 2b, 3
+  }
+  // Manoeuvre detection (beyond the textbook, as the constant velocity prediction filter's): the
+  // moving model's averaged NIS past its bound restarts both models from the tracking filter, each
+  // axis keeping its mode probability (the still model's likelihood then decides it afresh).
+  f.slow_nis = s.manoeuvre_memory * f.slow_nis + (1.0 - s.manoeuvre_memory) * nis;
+  if (f.slow_nis > s.manoeuvre_nis) {
+    std::array<double, 3> kept_probability{};
+    for (std::size_t a = 0; a < 3; ++a) kept_probability[a] = f.modes[a].still_probability;
+    start_modes(f.modes, f.x, f.P, 0.0);
+    for (std::size_t a = 0; a < 3; ++a) f.modes[a].still_probability = kept_probability[a];
+    f.slow_nis = 3.0;
+  }
+}
+
+void JointEstimator::imm_predict(const JointFilter& f, Joint j, double tau, State& x, Eigen::Vector3d& variance) const noexcept {
+  // The IMM's prediction without a measurement: steps 1 and 2a, then step 4 with the predicted
+  // mode probabilities c̄ⱼ (no likelihood to update them by).
+  const EstimatorSettings& s = settings_;
+  const double p_switch = switch_probability(tau, s.mode_sojourn_s);
+  x.setZero();
+  for (std::size_t a = 0; a < 3; ++a) {
+    AxisModes m = mix(f.modes[a], p_switch);
+    predict_modes(m, s.moving_process_noise.of(j), s.stationary_process_noise.of(j), tau);
+    const auto i = static_cast<Eigen::Index>(a);
+    combine(m, x(0, i), x(1, i), variance(i));
+  }
 }
 
 JointEstimator::KeptMeasurement& JointEstimator::kept(Joint j, std::size_t k) noexcept {
@@ -462,6 +643,17 @@ void JointEstimator::predict(double t, const PredictionSettings& prediction, Pos
     running[index(j)] = !lost(f, t, P(0, 0));  // the tracking filter decides what is missing
     // The prediction filter, whose velocity moves the joint, at t and then over the shift: its
     // position variance (F(s) P_t Fᵀ(s) + Q(s))₀₀, P_t = F(τ) P Fᵀ(τ) + Q(τ), τ = t − time.
+    if (settings_.model == MotionModel::InteractingMultipleModel) {
+      // The combined estimate at t moves the joint; the variance is the combined one a shift
+      // later, the largest of the three axes' (the covariance is within it × identity).
+      Eigen::Vector3d variance_at_t;
+      imm_predict(f, j, t - f.time, slow[index(j)], variance_at_t);
+      State ahead;
+      Eigen::Vector3d variance_ahead;
+      imm_predict(f, j, t + shift - f.time, ahead, variance_ahead);
+      shifted_variance[index(j)] = variance_ahead.maxCoeff();
+      continue;
+    }
     const double q_slow = settings_.prediction_process_noise.of(j);
     Covariance P_t;
     time_update(settings_.model, f.slow_x, f.slow_P, q_slow, t - f.time, slow[index(j)], P_t);
@@ -503,6 +695,25 @@ void JointEstimator::predict(double t, const PredictionSettings& prediction, Pos
     out.velocity[i] = slow[i].row(1).transpose();
     out.position_variance[i] = shifted_variance[i];
   }
+}
+
+const char* to_string(MotionModel model) noexcept {
+  switch (model) {
+    case MotionModel::ConstantVelocity: return "constant-velocity";
+    case MotionModel::ConstantAcceleration: return "constant-acceleration";
+    case MotionModel::InteractingMultipleModel: return "imm";
+  }
+  return "constant-velocity";
+}
+
+bool motion_model_from_name(const std::string& name, MotionModel& model) noexcept {
+  for (MotionModel m : {MotionModel::ConstantVelocity, MotionModel::ConstantAcceleration, MotionModel::InteractingMultipleModel}) {
+    if (name == to_string(m)) {
+      model = m;
+      return true;
+    }
+  }
+  return false;
 }
 
 const char* to_string(EstimatorStatus status) noexcept {
