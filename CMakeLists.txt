@@ -17,9 +17,10 @@ option(SWEEPWATCH_BUILD_PYTHON "Build the Python module `sweepwatch` (pybind11, 
 # Unity builds (CMake's UNITY_BUILD, batches of 8 files): each test program, the command line
 # program, the benchmarks and the Python module compile as a few sources instead of one per file,
 # which parses and instantiates the headers they share (GoogleTest, CLI11, nlohmann-json, Eigen,
-# pybind11) once per batch: a third of the Release build's CPU (README, "Building"). The library
-# is always compiled file by file, and the sanitizer tree (scripts/test_sanitized.sh) turns this
-# off, so that every test file still compiles on its own includes in CI.
+# pybind11) once per batch (ROBUSTNESS.md, "CI time", has the measured saving). The library is
+# always compiled file by file, and so is the sanitizer tree (scripts/test_sanitized.sh turns this
+# off), so that CI still compiles the library, the fuzzers and the unit tests of its scope each on
+# their own includes.
 option(SWEEPWATCH_UNITY_BUILD "Compile the tests, the program, the benchmarks and the Python module in unity batches" ON)
 
 option(SWEEPWATCH_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang++ only; needs SWEEPWATCH_SANITIZE with address: ROBUSTNESS.md)" OFF)

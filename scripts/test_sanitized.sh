@@ -17,29 +17,31 @@ set -euo pipefail
 root_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 scope=full
 fuzz_seconds=20  # each bounded fuzz run (label fuzz); CI's are shorter: ROBUSTNESS.md, "Fuzzing"
-if [[ "${1:-}" == "--ci" ]]; then
-  scope=ci
-  fuzz_seconds=6
-  shift
-fi
 build_only=false
-if [[ "${1:-}" == "--build-only" ]]; then
-  build_only=true
+while [[ "${1:-}" == --* ]]; do
+  case "$1" in
+    --ci) scope=ci; fuzz_seconds=6 ;;
+    --build-only) build_only=true ;;
+    *) echo "test_sanitized.sh: unknown option $1" >&2; exit 2 ;;
+  esac
   shift
-fi
+done
 build_dir="${1:-${root_dir}/build-sanitize}"
 shift $(($# > 0 ? 1 : 0))
 jobs=2  # the CI machine and the shared development machine have 2 cores
 ci_tests=(test_core test_skeleton test_io test_human test_robot test_prediction test_sweep test_eval test_net test_viewer test_dds)
 
 # Release's optimisation with line tables, so that a report names file and line; every file
-# compiled on its own (no unity batches: CMakeLists.txt), so that each still builds on its includes.
+# compiled on its own (no unity batches: CMakeLists.txt), so that each still builds on its includes;
+# the GoogleTest lists read when ctest starts, not after each link: .ci/run builds this tree at the
+# lowest priority, where a test program's listing could outlast gtest_discover_tests' 60 s.
 cmake -S "${root_dir}" -B "${build_dir}" \
   -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
   -DSWEEPWATCH_SANITIZE=address,undefined \
   -DSWEEPWATCH_BUILD_FUZZERS=ON -DSWEEPWATCH_FUZZ_SECONDS="${fuzz_seconds}" \
   -DSWEEPWATCH_BUILD_PYTHON=OFF -DSWEEPWATCH_UNITY_BUILD=OFF \
+  -DCMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE=PRE_TEST \
   -DSWEEPWATCH_BUILD_BENCHMARKS=OFF
 if [[ "${scope}" == "ci" ]]; then
   cmake --build "${build_dir}" -j"${jobs}" --target fuzzers "${ci_tests[@]}"

@@ -35,20 +35,22 @@ std::string refusal(const std::filesystem::path& suite) {
   return "(accepted)";
 }
 
-const std::string kEstimatorScenario = test::walk_beside_still_ur5("", "monitor:\n  prediction: estimator\n");
-const std::string kConstantVelocityScenario = test::walk_beside_still_ur5("", "");
+// Functions, not namespace-scope strings: the scenario names a data file (test::data_file, which
+// asserts that it exists), and an assertion must run inside a test, not at static initialisation.
+std::string estimator_scenario() { return test::walk_beside_still_ur5("", "monitor:\n  prediction: estimator\n"); }
+std::string constant_velocity_scenario() { return test::walk_beside_still_ur5("", ""); }
 
 TEST(SuiteEstimatorNoise, NoiseScaleZeroWithTheVariantsEstimatorIsRefusedWhereItIsRead) {
   const test::TempDir dir;
   const std::string m =
-      refusal(suite_with(dir, kConstantVelocityScenario, "  - {name: a, prediction: estimator, camera: [2, 2, 2], seeds: [1],\n"
+      refusal(suite_with(dir, constant_velocity_scenario(), "  - {name: a, prediction: estimator, camera: [2, 2, 2], seeds: [1],\n"
                                                          "     noise_scale: 0}\n"));
   EXPECT_NE(m.find("suite.yaml:5: trackers[0].noise_scale: must be > 0"), std::string::npos) << m;
 }
 
 TEST(SuiteEstimatorNoise, NoiseScaleZeroOfOneOfSeveralCamerasIsRefused) {
   const test::TempDir dir;
-  const std::string m = refusal(suite_with(dir, kConstantVelocityScenario,
+  const std::string m = refusal(suite_with(dir, constant_velocity_scenario(),
                                            "  - name: two\n    cameras: [{camera: [2, 2, 2]}, {camera: [-2, 1, 2], noise_scale: 0}]\n"
                                            "    seeds: [1]\n"));
   EXPECT_NE(m.find("trackers[0].cameras[1].noise_scale: must be > 0"), std::string::npos) << m;
@@ -56,7 +58,7 @@ TEST(SuiteEstimatorNoise, NoiseScaleZeroOfOneOfSeveralCamerasIsRefused) {
 
 TEST(SuiteEstimatorNoise, NoiseScaleZeroOverAScenarioOnTheEstimatorIsRefusedNamingTheVariant) {
   const test::TempDir dir;
-  const std::string m = refusal(suite_with(dir, kEstimatorScenario, "  - {name: a, camera: [2, 2, 2], seeds: [1], noise_scale: 0}\n"));
+  const std::string m = refusal(suite_with(dir, estimator_scenario(), "  - {name: a, camera: [2, 2, 2], seeds: [1], noise_scale: 0}\n"));
   EXPECT_NE(m.find("suite.yaml:4: trackers[0].noise_scale: "), std::string::npos) << m;
   EXPECT_NE(m.find("1/sigma^2"), std::string::npos) << m;
 }
@@ -64,7 +66,7 @@ TEST(SuiteEstimatorNoise, NoiseScaleZeroOverAScenarioOnTheEstimatorIsRefusedNami
 TEST(SuiteEstimatorNoise, NoiseScaleZeroWithoutTheEstimatorStillRuns) {
   // The constant velocity prediction needs no σ: exact frames through the simulator are fine.
   const test::TempDir dir;
-  const Suite s = load_suite(suite_with(dir, kConstantVelocityScenario, "  - {name: a, camera: [2, 2, 2], seeds: [1], noise_scale: 0}\n"));
+  const Suite s = load_suite(suite_with(dir, constant_velocity_scenario(), "  - {name: a, camera: [2, 2, 2], seeds: [1], noise_scale: 0}\n"));
   const Scenario run = load_suite_run(s.runs.front());
   ASSERT_TRUE(run.tracker.has_value());
   EXPECT_EQ(run.tracker->noise_limb_m, 0.0);
@@ -88,7 +90,7 @@ TEST(SuiteEstimatorNoise, CleanFramesNoiseOverAScenarioWithItsOwnTrackerIsRefuse
 
 TEST(SuiteEstimatorNoise, CleanFramesNoiseIsToldToTheEstimatorAndTheVariantsModelIsTaken) {
   const test::TempDir dir;
-  const Suite s = load_suite(suite_with(dir, kConstantVelocityScenario,
+  const Suite s = load_suite(suite_with(dir, constant_velocity_scenario(),
                                         "  - {name: told, prediction: estimator, estimator_model: imm, noise: {limb: 0.003}}\n"));
   const Scenario run = load_suite_run(s.runs.front());
   EXPECT_EQ(run.monitor.prediction.mode, PredictionMode::Estimator);
@@ -99,7 +101,7 @@ TEST(SuiteEstimatorNoise, CleanFramesNoiseIsToldToTheEstimatorAndTheVariantsMode
 
 TEST(SuiteEstimatorNoise, ADitherVariantTakesItsEstimatorModel) {
   const test::TempDir dir;
-  test::write_file(dir / "s.yaml", kConstantVelocityScenario);
+  test::write_file(dir / "s.yaml", constant_velocity_scenario());
   test::write_file(dir / "suite.yaml", "sweepwatch_suite: 1\nscenarios: [s.yaml]\ndither:\n  variants:\n"
                                        "    - {name: cv, prediction: estimator}\n"
                                        "    - {name: imm, cameras: 2, estimator_model: imm}\n");
@@ -112,7 +114,7 @@ TEST(SuiteEstimatorNoise, ADitherVariantTakesItsEstimatorModel) {
 
 TEST(SuiteEstimatorNoise, AnUnknownEstimatorModelIsRefused) {
   const test::TempDir dir;
-  const std::string m = refusal(suite_with(dir, kConstantVelocityScenario, "  - {name: a, estimator_model: kalman}\n"));
+  const std::string m = refusal(suite_with(dir, constant_velocity_scenario(), "  - {name: a, estimator_model: kalman}\n"));
   EXPECT_NE(m.find("suite.yaml:4: trackers[0].estimator_model: expected constant-velocity, constant-acceleration or imm"),
             std::string::npos)
       << m;

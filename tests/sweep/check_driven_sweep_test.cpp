@@ -258,7 +258,7 @@ TEST(CheckDrivenSweep, ItsIntervalsArePiecesOfTheFullSweepsAndAnswerAsThemWithAM
   // every fourth trial).
   const Fixture& f = fixture();
   std::mt19937 rng(11);
-  const int trials = test::scaled(32, 6);
+  const int trials = test::scaled(32, 12);
   for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.03, 0.05}}) {
     CollisionChecker checker(kGrid, o);
     checker.prepare(f.robot);
