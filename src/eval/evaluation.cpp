@@ -294,6 +294,7 @@ Scenario load_suite_run(const SuiteRun& run) {
     m.rate_hz = s.camera_rate_hz;
     m.seed = run.seed;
     s.tracker = m;
+    s.cameras.clear();  // the variant's one camera instead of the scenario's (which would win: scenario.cpp)
   }
   if (!run.tracker.cameras.empty()) {
     s.tracker.reset();
@@ -307,6 +308,10 @@ Scenario load_suite_run(const SuiteRun& run) {
   if (run.tracker.prediction) s.monitor.prediction.mode = *run.tracker.prediction;
   if (run.tracker.estimator_model) s.monitor.estimator.model = *run.tracker.estimator_model;
   const TrackerVariant& tv = run.tracker;
+  if (tv.estimator_model && s.monitor.prediction.mode != PredictionMode::Estimator)
+    throw InputError(tv.suite_file, tv.line, tv.field + ".estimator_model",
+                     "is the joint estimator's motion model, but the run does not predict with the estimator: add prediction: "
+                     "estimator to the variant or to " + run.scenario.string());
   if (tv.source_noise && (s.tracker || !s.cameras.empty()))
     throw InputError(tv.suite_file, tv.noise_line, tv.field + ".noise",
                      "is the clean frames' noise, but " + run.scenario.string() +

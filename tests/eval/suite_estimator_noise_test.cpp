@@ -120,5 +120,29 @@ TEST(SuiteEstimatorNoise, AnUnknownEstimatorModelIsRefused) {
       << m;
 }
 
+TEST(SuiteEstimatorNoise, AnEstimatorModelOnARunThatDoesNotUseTheEstimatorIsRefused) {
+  // Reported as the IMM while the constant-velocity predictor ran: refused at the variant's line.
+  const test::TempDir dir;
+  const std::string m = refusal(suite_with(dir, constant_velocity_scenario(), "  - {name: a, estimator_model: imm}\n"));
+  EXPECT_NE(m.find("suite.yaml:4: trackers[0].estimator_model: is the joint estimator's motion model"), std::string::npos) << m;
+  // With the estimator (the variant's or the scenario's) it is taken.
+  EXPECT_EQ(refusal(suite_with(dir, constant_velocity_scenario(), "  - {name: b, prediction: estimator, estimator_model: imm}\n")),
+            "(accepted)");
+  EXPECT_EQ(refusal(suite_with(dir, estimator_scenario(), "  - {name: c, estimator_model: imm}\n")), "(accepted)");
+}
+
+TEST(SuiteEstimatorNoise, AOneCameraVariantReplacesTheScenariosCameras) {
+  // The scenario's two cameras would win over the variant's one tracker (the cameras are simulated
+  // when there are any): the variant's camera is the run's only one.
+  const test::TempDir dir;
+  const std::string two_cameras = test::walk_beside_still_ur5("  cameras:\n    - {}\n    - {}\n", "monitor:\n  prediction: estimator\n");
+  const Suite s = load_suite(suite_with(dir, two_cameras, "  - {name: one, camera: [2, 2, 2], seeds: [5]}\n"));
+  ASSERT_EQ(s.runs.size(), 1U);
+  const Scenario run = load_suite_run(s.runs.front());
+  EXPECT_TRUE(run.cameras.empty());
+  ASSERT_TRUE(run.tracker.has_value());
+  EXPECT_EQ(run.tracker->seed, 5U);
+}
+
 }  // namespace
 }  // namespace sweepwatch
