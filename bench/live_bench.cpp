@@ -170,9 +170,10 @@ void send_to_verdict(benchmark::State& state, LiveLink& link, bool flood) {
 }
 
 // Each iteration plays the scenario's 150 frames once, through a `watch` loop of its own; the
-// percentiles are over a repetition's kPlays plays (900 frames: the p99 is the 9th-worst, not
-// the 3rd-worst of 300, which swung with a few preempted frames from one sitting to the next).
-constexpr int kPlays = 6;
+// percentiles are over a repetition's kPlays plays (2,700 frames: the p99 is the 27th-worst; at
+// 900 frames a repetition its 9th-worst swung by up to a third between repetitions of one quiet
+// sitting, at 300 the 3rd-worst by several times: BENCHMARKS.md, issue 14).
+constexpr int kPlays = 18;
 
 // Arg flood: 0 alone, 1 beside 10,000 malformed datagrams per second from a third thread.
 void BM_LiveSendToVerdictUdp(benchmark::State& state) {
