@@ -93,16 +93,20 @@ double half_width(Joint j, const BodyDimensions& d) noexcept {
 
 class Builder {
  public:
-  Builder(const SkeletonFrame& f, const TorsoFrame& torso, double hand_length)
-      : f_(f), uz_(torso.u_z()), ux_(torso.u_x()), hand_length_(hand_length) {}
+  Builder(const SkeletonFrame& f, const TorsoFrame& torso, const BodyDimensions& d, const JointWidening* widening)
+      : f_(f), uz_(torso.u_z()), ux_(torso.u_x()), d_(d), widening_(widening) {}
+
+  // The joint's half-width: the profile's, grown by its widening.
+  [[nodiscard]] double width(Joint j) const noexcept { return half_width(j, d_) + grown(j); }
 
   // Where a joint's boundary points are centred: the joint itself, except for the hands, whose
-  // points sit hand_length beyond the wrist along the forearm (3-D, not projected).
+  // points sit the hand's length (grown by the wrist's widening) beyond the wrist along the forearm
+  // (3-D, not projected).
   [[nodiscard]] Eigen::Vector3d centre(Joint j) const noexcept {
     if (j != Joint::RWrist && j != Joint::LWrist) return p(j);
     const Eigen::Vector3d forearm = p(j) - p(*parent(j));
     const double n = forearm.norm();
-    return n > kTiny ? Eigen::Vector3d(p(j) + (hand_length_ / n) * forearm) : p(j);
+    return n > kTiny ? Eigen::Vector3d(p(j) + ((d_.hand_length_m + grown(j)) / n) * forearm) : p(j);
   }
 
   // eq. 20: projection into the torso plane (u_z is unit).
@@ -151,10 +155,13 @@ class Builder {
   }
 
  private:
+  [[nodiscard]] double grown(Joint j) const noexcept { return widening_ != nullptr ? (*widening_)[index(j)] : 0.0; }
+
   const SkeletonFrame& f_;
   Eigen::Vector3d uz_;
   Eigen::Vector3d ux_;
-  double hand_length_;
+  const BodyDimensions& d_;
+  const JointWidening* widening_;
 };
 
 void set_layout(CurveSet& c) {
@@ -196,8 +203,8 @@ CurveSet make_human_curve_set() {
   return c;
 }
 
-CurveStatus build_human_curves(const SkeletonFrame& f, const BodyProfile& profile, CurveSet& out,
-                               HumanCurveFrames* frames) noexcept {
+CurveStatus build_human_curves(const SkeletonFrame& f, const BodyProfile& profile, CurveSet& out, HumanCurveFrames* frames,
+                               const JointWidening* widening) noexcept {
   for (const JointState& s : f.joints) {
     if (s.missing()) return CurveStatus::NotRepaired;
     if (!s.position.allFinite()) return CurveStatus::NonFinite;
@@ -205,14 +212,14 @@ CurveStatus build_human_curves(const SkeletonFrame& f, const BodyProfile& profil
   const BodyDimensions& d = profile.dimensions;
   const TorsoFrame torso = torso_frame(f[J::Neck].position, f[J::RHip].position, f[J::LHip].position);
   const HeadFrame head = head_frame(f, torso, d);
-  const Builder b(f, torso, d.hand_length_m);
+  const Builder b(f, torso, d, widening);
 
   for (std::uint32_t k = 0; k < kPrimaryCurvePoints; ++k) {
     const PointSpec& s = kPrimary[k];
     Eigen::Vector3d& q = out.points[k];
     switch (s.rule) {
-      case Rule::Inner: q = b.centre(s.joint) + half_width(s.joint, d) * b.boundary_direction(s.joint); break;
-      case Rule::Outer: q = b.centre(s.joint) - half_width(s.joint, d) * b.boundary_direction(s.joint); break;
+      case Rule::Inner: q = b.centre(s.joint) + b.width(s.joint) * b.boundary_direction(s.joint); break;
+      case Rule::Outer: q = b.centre(s.joint) - b.width(s.joint) * b.boundary_direction(s.joint); break;
       case Rule::Neck7: q = torso.T * d.neck_right_torso; break;  // eq. 8
       case Rule::Head8: q = head.T * d.head_right_head; break;    // eq. 16
       case Rule::Head9: q = head.T * d.head_left_head; break;     // eq. 17
@@ -228,7 +235,7 @@ CurveStatus build_human_curves(const SkeletonFrame& f, const BodyProfile& profil
     Eigen::Vector3d* q = &out.points[out.curves[l + 1].first];
     const Joint chain[3] = {s.root, s.middle, s.end};
     for (int k = 0; k < 3; ++k) {
-      const double w = half_width(chain[k], d);
+      const double w = b.width(chain[k]);
       q[k] = b.centre(chain[k]) + w * uz;
       q[5 - k] = b.centre(chain[k]) - w * uz;
     }

@@ -207,6 +207,7 @@ void Monitor::predict_from_estimate(double t) noexcept {
         predicted_estimate_.pose[j].observed() ? predicted_estimate_.pose[j].position : Eigen::Vector3d(event_.repaired[j].position + body);
   event_.uncertainty = uncertainty_margins(event_.repaired, predicted_frame_, predicted_estimate_, settings_.prediction);
   predicted_profile_.dimensions = grown_dimensions(settings_.profile.dimensions, event_.uncertainty);
+  predicted_widening_ = limb_widening(event_.uncertainty);
   event_.timing.estimator_ms += ms_since(start);
 }
 
@@ -424,7 +425,8 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
     // A predicted pose is as complete as the frame it came from; a non-finite velocity (a wild
     // point the filter let through) makes its curves fail: never a sweep from stale curves.
     const BodyProfile& profile = fusing ? predicted_profile_ : settings_.profile;
-    if (build_human_curves(predicted_frame_, profile, predicted_) != CurveStatus::Ok) status = SweepStatus::NonFinite;
+    if (build_human_curves(predicted_frame_, profile, predicted_, nullptr, fusing ? &predicted_widening_ : nullptr) != CurveStatus::Ok)
+      status = SweepStatus::NonFinite;
     from = &current_;
     to = &predicted_;
   }

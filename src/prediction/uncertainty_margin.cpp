@@ -22,10 +22,14 @@ PartMargins uncertainty_margins(const SkeletonFrame& present, const SkeletonFram
     return m;
   };
   PartMargins out;
-  out.arm = largest({Joint::RShoulder, Joint::LShoulder, Joint::RElbow, Joint::LElbow});
-  out.hand = largest({Joint::RWrist, Joint::LWrist});
-  out.leg = largest({Joint::RHip, Joint::LHip, Joint::RKnee, Joint::LKnee});
-  out.foot = largest({Joint::RAnkle, Joint::LAnkle});
+  out.r_arm = largest({Joint::RShoulder, Joint::RElbow});
+  out.l_arm = largest({Joint::LShoulder, Joint::LElbow});
+  out.r_hand = largest({Joint::RWrist});
+  out.l_hand = largest({Joint::LWrist});
+  out.r_leg = largest({Joint::RHip, Joint::RKnee});
+  out.l_leg = largest({Joint::LHip, Joint::LKnee});
+  out.r_foot = largest({Joint::RAnkle});
+  out.l_foot = largest({Joint::LAnkle});
   out.torso = largest({Joint::Neck, Joint::RHip, Joint::LHip});
   out.head = largest({Joint::Nose, Joint::REye, Joint::LEye, Joint::REar, Joint::LEar});
   return out;
@@ -33,11 +37,6 @@ PartMargins uncertainty_margins(const SkeletonFrame& present, const SkeletonFram
 
 BodyDimensions grown_dimensions(const BodyDimensions& base, const PartMargins& m) noexcept {
   BodyDimensions d = base;
-  d.arm_half_width_m += m.arm;
-  d.hand_half_width_m += m.hand;
-  d.hand_length_m += m.hand;
-  d.leg_half_width_m += m.leg;
-  d.foot_half_width_m += m.foot;
   d.torso_half_depth_m += m.torso;
   d.neck_right_torso.y() -= m.torso;  // torso frame: y to the person's left
   d.neck_left_torso.y() += m.torso;
@@ -45,6 +44,19 @@ BodyDimensions grown_dimensions(const BodyDimensions& base, const PartMargins& m
   d.head_right_head += Eigen::Vector3d(-m.head, m.head, 0.0);  // head frame: x right to left, y up
   d.head_left_head += Eigen::Vector3d(m.head, m.head, 0.0);
   return d;
+}
+
+JointWidening limb_widening(const PartMargins& m) noexcept {
+  JointWidening w{};
+  w[index(Joint::RShoulder)] = w[index(Joint::RElbow)] = m.r_arm;
+  w[index(Joint::LShoulder)] = w[index(Joint::LElbow)] = m.l_arm;
+  w[index(Joint::RWrist)] = m.r_hand;
+  w[index(Joint::LWrist)] = m.l_hand;
+  w[index(Joint::RHip)] = w[index(Joint::RKnee)] = m.r_leg;
+  w[index(Joint::LHip)] = w[index(Joint::LKnee)] = m.l_leg;
+  w[index(Joint::RAnkle)] = m.r_foot;
+  w[index(Joint::LAnkle)] = m.l_foot;
+  return w;
 }
 
 }  // namespace sweepwatch

@@ -73,7 +73,8 @@ std::string format_event(const MonitorEvent& e, std::int32_t person) {
     j["estimator"] = {{"status", to_string(u.status)}, {"accepted", u.accepted}, {"started", u.started}, {"gated", u.gated}, {"rejected", u.rejected}};
     if (e.frame_accepted) {
       const PartMargins& m = e.uncertainty;
-      j["uncertainty"] = {{"arm", m.arm}, {"hand", m.hand}, {"leg", m.leg}, {"foot", m.foot}, {"torso", m.torso}, {"head", m.head}};
+      j["uncertainty"] = {{"r_arm", m.r_arm},   {"l_arm", m.l_arm},   {"r_hand", m.r_hand}, {"l_hand", m.l_hand}, {"r_leg", m.r_leg},
+                          {"l_leg", m.l_leg},   {"r_foot", m.r_foot}, {"l_foot", m.l_foot}, {"torso", m.torso},   {"head", m.head}};
     }
   }
   if (e.frame_accepted) {

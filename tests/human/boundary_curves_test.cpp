@@ -102,6 +102,46 @@ TEST(BoundaryCurves, JointPointsLieOnTheBisectorAtHalfWidth) {
   EXPECT_TRUE((0.5 * (bp(at_wrist, 3) + bp(at_wrist, 4))).isApprox(w, 1e-12));
 }
 
+TEST(BoundaryCurves, AWideningMovesOnlyItsJointsPointsAndByItsAmount) {
+  const SkeletonFrame f = standing();
+  const BodyProfile profile = default_adult_profile();
+  const BodyDimensions& d = profile.dimensions;
+  const CurveSet plain = curves_of(f);
+  JointWidening widen{};
+  widen[index(Joint::RWrist)] = 0.03;
+  widen[index(Joint::LElbow)] = 0.02;
+  CurveSet grown = make_human_curve_set();
+  ASSERT_EQ(build_human_curves(f, profile, grown, nullptr, &widen), CurveStatus::Ok);
+  // The right hand: 3 cm wider either side of a centre 3 cm farther beyond the wrist.
+  const Eigen::Vector3d w = f[Joint::RWrist].position;
+  const Eigen::Vector3d e = f[Joint::RElbow].position;
+  const Eigen::Vector3d hand = w + (d.hand_length_m + 0.03) * (w - e).normalized();
+  EXPECT_TRUE((0.5 * (bp(grown, 3) + bp(grown, 4))).isApprox(hand, 1e-12));
+  EXPECT_NEAR((bp(grown, 3) - hand).norm(), d.hand_half_width_m + 0.03, 1e-12);
+  // The left elbow: BP12 (outer) and BP15 (inner) 2 cm farther out along the same direction.
+  const Eigen::Vector3d le = f[Joint::LElbow].position;
+  for (const std::uint32_t k : {12U, 15U}) {
+    EXPECT_NEAR((bp(grown, k) - le).norm(), d.arm_half_width_m + 0.02, 1e-12) << "BP" << k;
+    EXPECT_TRUE((bp(grown, k) - le).normalized().isApprox((bp(plain, k) - le).normalized(), 1e-12)) << "BP" << k;
+  }
+  // Every other point where it was, bit for bit: the primary curve's and the side profiles'.
+  const Curve& r_arm = plain.curves[static_cast<std::size_t>(HumanCurve::RArmSide)];
+  const Curve& l_arm = plain.curves[static_cast<std::size_t>(HumanCurve::LArmSide)];
+  std::size_t moved = 0;
+  for (std::uint32_t i = 0; i < plain.points.size(); ++i) {
+    const bool widened = i == 2 || i == 3 || i == 11 || i == 14 || i == r_arm.first + 2 || i == r_arm.first + 3 ||
+                         i == l_arm.first + 1 || i == l_arm.first + 4;
+    if (widened) {
+      moved += grown.points[i] != plain.points[i];
+    } else {
+      EXPECT_EQ(grown.points[i], plain.points[i]) << "point " << i;
+    }
+  }
+  EXPECT_EQ(moved, 8U);
+  // The side profile's right hand: ±(half-width + 3 cm) along u_z (+x here) about the grown centre.
+  EXPECT_TRUE(grown.points[r_arm.first + 2].isApprox(hand + Eigen::Vector3d(d.hand_half_width_m + 0.03, 0, 0), 1e-12));
+}
+
 TEST(BoundaryCurves, SideProfilesAreOffsetAlongTheChestNormal) {
   const SkeletonFrame f = standing();
   const CurveSet c = curves_of(f);

@@ -204,24 +204,34 @@ TEST(UncertaintyMargin, FollowsItsLawJointByJoint) {
   to[Joint::RAnkle].position = Eigen::Vector3d(0.79, 0.0, 0.0);  // 1 cm short of the ISO reach: 1 cm
   predicted.pose.clear(Joint::Nose);                              // not estimated: as unsure as the bounds allow
   const PartMargins m = uncertainty_margins(present, to, predicted, p);
-  EXPECT_NEAR(m.arm, 0.02, 1e-12);
-  EXPECT_NEAR(m.hand, 0.05, 1e-12);
-  EXPECT_NEAR(m.leg, 0.02, 1e-12);
-  EXPECT_NEAR(m.foot, 0.02, 1e-12);  // the left ankle's 2 cm beats the right's 1 cm
+  EXPECT_NEAR(m.r_arm, 0.02, 1e-12);
+  EXPECT_NEAR(m.l_arm, 0.02, 1e-12);
+  EXPECT_NEAR(m.r_hand, 0.02, 1e-12);  // the left wrist's doubt is not the right hand's
+  EXPECT_NEAR(m.l_hand, 0.05, 1e-12);
+  EXPECT_NEAR(m.r_leg, 0.02, 1e-12);
+  EXPECT_NEAR(m.l_leg, 0.02, 1e-12);
+  EXPECT_NEAR(m.r_foot, 0.01, 1e-12);  // the ISO reach bounds it
+  EXPECT_NEAR(m.l_foot, 0.02, 1e-12);
   EXPECT_NEAR(m.torso, 0.02, 1e-12);
   EXPECT_NEAR(m.head, 0.05, 1e-12);
   to[Joint::LAnkle].position = Eigen::Vector3d(0.0, 0.795, 0.0);
-  EXPECT_NEAR(uncertainty_margins(present, to, predicted, p).foot, 0.01, 1e-12);
+  EXPECT_NEAR(uncertainty_margins(present, to, predicted, p).l_foot, 0.005, 1e-12);  // 0.8 − 0.795
   p.max_uncertainty_margin_m = 0.0;  // off
   const PartMargins off = uncertainty_margins(present, to, predicted, p);
-  EXPECT_EQ(off.hand + off.arm + off.leg + off.foot + off.torso + off.head, 0.0);
+  EXPECT_EQ(off.r_arm + off.l_arm + off.r_hand + off.l_hand + off.r_leg + off.l_leg + off.r_foot + off.l_foot + off.torso + off.head, 0.0);
 
   const BodyDimensions base;
   const BodyDimensions grown = grown_dimensions(base, m);
-  EXPECT_DOUBLE_EQ(grown.arm_half_width_m, base.arm_half_width_m + 0.02);
-  EXPECT_DOUBLE_EQ(grown.hand_half_width_m, base.hand_half_width_m + 0.05);
+  EXPECT_DOUBLE_EQ(grown.arm_half_width_m, base.arm_half_width_m);  // limbs grow per side, below
+  EXPECT_DOUBLE_EQ(grown.hand_half_width_m, base.hand_half_width_m);
   EXPECT_DOUBLE_EQ(grown.torso_half_depth_m, base.torso_half_depth_m + 0.02);
   EXPECT_DOUBLE_EQ(grown.head_left_head.x(), base.head_left_head.x() + 0.05);
+  const JointWidening w = limb_widening(m);
+  EXPECT_DOUBLE_EQ(w[index(Joint::RWrist)], 0.02);
+  EXPECT_DOUBLE_EQ(w[index(Joint::LWrist)], 0.05);
+  EXPECT_DOUBLE_EQ(w[index(Joint::RAnkle)], m.r_foot);
+  EXPECT_DOUBLE_EQ(w[index(Joint::LKnee)], 0.02);
+  EXPECT_DOUBLE_EQ(w[index(Joint::Neck)], 0.0);  // the trunk grows through the dimensions
 }
 
 }  // namespace

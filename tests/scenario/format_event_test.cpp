@@ -90,11 +90,12 @@ TEST(FormatEvent, AnEstimatedFrameCarriesTheEstimatorsCountsAndMargins) {
   e.window_end_s = 1.0;
   e.estimated = true;
   e.estimator_update = FrameUpdate{EstimatorStatus::Ok, 15, 1, 2, 0};
-  e.uncertainty = PartMargins{0.25, 0.5, 0.125, 0.0, 0.0625, 0.0};
+  e.uncertainty = PartMargins{0.25, 0.5, 0.125, 0.0, 0.0625, 0.0, 0.375, 1.0, 0.75, 0.0};
   EXPECT_EQ(format_event(e),
             R"({"seq":4,"t":0.5,"kind":"frame","camera":1,"verdict":"clear","speed_scale":1.0,"reason":"no collision predicted",)"
             R"("accepted":true,"since_accepted":0.0,"estimator":{"status":"ok","accepted":15,"started":1,"gated":2,"rejected":0},)"
-            R"("uncertainty":{"arm":0.25,"hand":0.5,"leg":0.125,"foot":0.0,"torso":0.0625,"head":0.0},"repaired":[],)"
+            R"("uncertainty":{"r_arm":0.25,"l_arm":0.5,"r_hand":0.125,"l_hand":0.0,"r_leg":0.0625,"l_leg":0.0,"r_foot":0.375,"l_foot":1.0,"torso":0.75,)"
+            R"("head":0.0},"repaired":[],)"
             R"("window":[0.5,1.0],"collision":null})");
   // A frame that reached the estimator but was not accepted after it: its counts, no margins.
   e.frame_accepted = false;

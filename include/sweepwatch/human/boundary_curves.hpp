@@ -13,6 +13,7 @@
 /// limb's half-width; a hand or foot its two points normal to the direction to its parent (a hand's
 /// centred `hand_length_m` beyond the wrist: the tracker's wrist is not the fingertip).
 
+#include <array>
 #include <cstdint>
 
 #include "sweepwatch/human/body_part.hpp"
@@ -47,12 +48,18 @@ struct HumanCurveFrames {
   HeadFrame head;
 };
 
+/// Extra half-width per joint (m, indexed by `index(Joint)`): a limb joint's boundary points lie this
+/// much farther out than the profile's half-width, a wrist's hand is this much longer. The trunk's
+/// and face's entries are not read (the torso and head grow through BodyDimensions).
+using JointWidening = std::array<double, kJointCount>;
+
 /// Fills `out` (which must have the human layout) from a repaired frame, in the frame's
-/// coordinates. Always finite for finite input, including degenerate poses (collinear torso
-/// points, a straight limb whose bisector vanishes, a joint repaired onto its parent).
-/// Allocation-free.
+/// coordinates; `widening`, when given, grows each limb joint (the predicted pose's uncertainty,
+/// prediction/uncertainty_margin.hpp). Always finite for finite input, including degenerate poses
+/// (collinear torso points, a straight limb whose bisector vanishes, a joint repaired onto its
+/// parent). Allocation-free.
 CurveStatus build_human_curves(const SkeletonFrame& frame, const BodyProfile& profile, CurveSet& out,
-                               HumanCurveFrames* frames = nullptr) noexcept;
+                               HumanCurveFrames* frames = nullptr, const JointWidening* widening = nullptr) noexcept;
 
 /// 1-based paper index (BP1–BP27) of the primary curve point for an inner/outer side of a joint,
 /// e.g. the right armpit is BP1; for tests and reports.

@@ -290,7 +290,8 @@ class Monitor {
   std::optional<JointEstimator> estimator_;  // PredictionMode::Estimator
   PoseEstimate estimate_{};                  // at the cycle's time
   PoseEstimate predicted_estimate_{};        // at the cycle's time + shift
-  BodyProfile predicted_profile_;            // the profile with the uncertainty margins (Estimator)
+  BodyProfile predicted_profile_;            // the profile with the torso's and head's uncertainty margins (Estimator)
+  JointWidening predicted_widening_{};       // each limb joint's uncertainty margin (Estimator)
   SpeedGovernor governor_;
   std::optional<SeparationMeter> separation_;
   std::vector<VoxelKey> colliding_;  // closed loop: the check's colliding human voxels (reserved)

@@ -10,9 +10,11 @@
 ///
 /// — no joint's envelope reaches past where an approach at v could bring it. A joint the estimator
 /// does not have (carried or repaired) is as unsure as the bound lets it be: k·σ_j = ∞. A body part
-/// grows by the largest m_j of its joints: the half-widths of arms, hands, legs and feet, the hand's
-/// length, the torso's and head's depths and the neck and head points, each by its part's margin.
+/// and side grows by the largest m_j of its joints: the half-widths of each arm, hand, leg and foot
+/// and each hand's length by its side's margin, the torso's and head's depths and the neck and head
+/// points by theirs.
 
+#include "sweepwatch/human/boundary_curves.hpp"
 #include "sweepwatch/prediction/joint_estimator.hpp"
 #include "sweepwatch/prediction/prediction_settings.hpp"
 #include "sweepwatch/skeleton/body_profile.hpp"
@@ -20,14 +22,19 @@
 
 namespace sweepwatch {
 
-/// Extra radius per body part, m.
+/// Extra radius per body part and side, m: one hand's uncertainty says nothing of the other's
+/// (a hidden left wrist grew the approaching right hand by the whole cap: docs/DESIGN.md 6.9).
 struct PartMargins {
-  double arm = 0.0;    ///< shoulders, elbows
-  double hand = 0.0;   ///< wrists
-  double leg = 0.0;    ///< hips, knees
-  double foot = 0.0;   ///< ankles
-  double torso = 0.0;  ///< neck, hips
-  double head = 0.0;   ///< nose, eyes, ears
+  double r_arm = 0.0;   ///< right shoulder, elbow
+  double l_arm = 0.0;   ///< left shoulder, elbow
+  double r_hand = 0.0;  ///< right wrist
+  double l_hand = 0.0;  ///< left wrist
+  double r_leg = 0.0;   ///< right hip, knee
+  double l_leg = 0.0;   ///< left hip, knee
+  double r_foot = 0.0;  ///< right ankle
+  double l_foot = 0.0;  ///< left ankle
+  double torso = 0.0;   ///< neck, hips
+  double head = 0.0;    ///< nose, eyes, ears
 };
 
 /// The margins of the law above: `present` is the pose at the cycle's time, `to` the pose the sweep
@@ -36,8 +43,13 @@ struct PartMargins {
 [[nodiscard]] PartMargins uncertainty_margins(const SkeletonFrame& present, const SkeletonFrame& to, const PoseEstimate& predicted,
                                               const PredictionSettings& settings) noexcept;
 
-/// `base` with every part grown by its margin (the boundary points of §3.3 placed that much farther
-/// out). Allocation-free.
+/// `base` with the torso and the head grown by their margins (the torso's and head's depths, the
+/// neck and head points of §3.3 placed that much farther out); the limbs grow per side through
+/// limb_widening(). Allocation-free.
 [[nodiscard]] BodyDimensions grown_dimensions(const BodyDimensions& base, const PartMargins& margins) noexcept;
+
+/// Each limb joint's extra half-width: its side's arm, hand, leg or foot margin (the hand's length
+/// grows by it too; build_human_curves()).
+[[nodiscard]] JointWidening limb_widening(const PartMargins& margins) noexcept;
 
 }  // namespace sweepwatch
