@@ -535,7 +535,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
   pose0.observe(Joint::RWrist, pose0[Joint::RElbow].position + fore * fwd);
 
   constexpr double kSpeed = 0.05, kEnd = -0.05, kClip = 120.0;
-  const double duration = (approach_from_m - kEnd) / kSpeed;
+  const double duration = kDitherLeadIn_s + (approach_from_m - kEnd) / kSpeed;
   RobotTask still;
   still.trajectory.t = {0.0, duration + 2.0};
   still.trajectory.q = {home, home};
@@ -584,7 +584,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
     clean.source = "dither approach";
     for (std::size_t i = 0; i <= static_cast<std::size_t>(duration * kClip); ++i) {
       const double t = static_cast<double>(i) / kClip;
-      SkeletonFrame f = posed(d, approach_from_m - kSpeed * t, R, wrist0);
+      SkeletonFrame f = posed(d, approach_from_m - kSpeed * std::max(0.0, t - kDitherLeadIn_s), R, wrist0);
       f.timestamp = t;
       clean.frames.push_back(f);
     }
@@ -633,6 +633,7 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
         // A held verdict is what the last fresh one said: blind if that was "no data".
         if (e.reason != VerdictReason::HeldAfterRejection && e.reason != VerdictReason::TimeNotIncreasing) fresh = e.reason;
         const VerdictReason why = e.reason == VerdictReason::HeldAfterRejection ? fresh : e.reason;
+        if (e.time < kDitherLeadIn_s) return;  // standing at the start: the monitor settles
         if (dist >= 0.0) last_before_contact = why;
         // Blind frames say nothing about distance; after contact the test is over.
         if (why == VerdictReason::NoData || dist < 0.0) return;

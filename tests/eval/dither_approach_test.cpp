@@ -51,15 +51,13 @@ TEST(DitherApproach, AnApproachFromFartherOutStartsFartherOut) {
   const Scenario base = load_scenario(kRepository / "scenarios" / "fig7-still-robot-touched.yaml");
   const Recording standing = read_bvh(kRepository / "data" / "mocap" / "cmu" / "79_13.bvh");
   EXPECT_THROW((void)dither_test(base, standing, 1, {}, {}, 0.1), std::invalid_argument);
-  // Two cameras: the estimator's uncertainty margin makes the monitor non-clear from the
-  // approach's first frames (EVALUATION.md, "Dither test"), so the flicker starts near the start.
-  DitherVariant two;
-  two.name = "two cameras";
-  two.cameras = 2;
-  two.prediction = PredictionMode::Estimator;
+  // A robot grown by 0.45 m is within reach of every frame of either approach, so the flicker
+  // starts at the farthest frame measured: where the approach begins (after the lead-in).
+  Scenario fat = base;
+  fat.robot_margin_m = 0.45;
   constexpr double kFrom = 0.60;
   const double hand = HumanCapsuleRadii{}.hand;
-  const auto results = dither_test(base, standing, test::scaled(2, 1), {}, two, kFrom);  // runs per location
+  const auto results = dither_test(fat, standing, 1, {}, {}, kFrom);
   double farthest = 0.0;
   for (const DitherResult& r : results) {
     if (r.point == DitherPoint::Link2) continue;  // the link's middle need not lie inside a capsule

@@ -139,6 +139,10 @@ struct DitherVariant {
 inline constexpr std::size_t kMaxDitherCameras = 3;
 /// Where the dither test's hand starts: this far from each point (m), to 0.05 m past it.
 inline constexpr double kDitherApproachFrom_m = 0.40;
+/// Before it approaches, the dither test's person stands this long at the start (s), seen by the
+/// cameras and left out of the band: the monitor's first frames of a person (the estimator just
+/// started, every joint as unsure as the bounds allow) are its start, not its dither.
+inline constexpr double kDitherLeadIn_s = 1.0;
 /// The starts `dither.approach_from` may give (m); at most 1.00: a run of 21 s at 5 cm/s.
 inline constexpr ValueRange kDitherApproachFromRange{0.20, 1.00, "m"};
 
@@ -181,7 +185,8 @@ struct DitherRun {
 };
 
 /// Table I: the robot of `base` still at the first pose of its schedule; the first frame of
-/// `standing` (a real standing pose) with its right arm held straight out forward approaches
+/// `standing` (a real standing pose) with its right arm held straight out forward stands
+/// kDitherLeadIn_s at the start and then approaches
 /// each point at 5 cm/s, hand first, from `approach_from_m` away to 0.05 m past it, through the
 /// simulated tracker (a camera 2 m to the side; `runs` seeds; `variant` adds cameras and sets the
 /// prediction mode); distances are the ground truth's surface distances. Throws
