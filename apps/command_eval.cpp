@@ -61,7 +61,8 @@ int run_eval(const EvalArgs& a) {
   progress.update(runs.size());
   std::vector<DitherRun> dither;
   if (suite.dither) {
-    const Scenario base = load_scenario(suite.runs.front().scenario);
+    Scenario base = load_scenario(suite.runs.front().scenario);
+    if (suite.plausibility) base.monitor.plausibility = *suite.plausibility;
     const Recording standing = read_bvh(a.standing_clip);
     const std::size_t per_variant = kDitherPoints * suite.dither_runs;
     Progress dither_progress("dither test", "run", per_variant * suite.dither_variants.size());

@@ -82,6 +82,9 @@ int run_scenario(const RunArgs& a) {
   std::ostream& out = a.events == "-" ? std::cerr : std::cout;
   out << s.name << ": " << r.frames << " frames, " << r.frames_accepted << " accepted, " << r.stops << " stop, " << r.slows
       << " slow events\n";
+  if (r.wild_joints_dropped + r.joints_dropped_beyond > 0)
+    out << "per-joint plausibility: " << r.wild_joints_dropped << " wild joints dropped, " << r.joints_dropped_beyond
+        << " beyond them\n";
   if (r.first_stop_s) out << "first stop for a predicted collision at " << format_fixed(*r.first_stop_s, 3) << " s\n";
   out << format_timing_summary(r.timing);
   if (!a.report.empty()) out << "run report: " << a.report << "\n";

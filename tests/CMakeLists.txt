@@ -34,6 +34,7 @@ target_link_libraries(test_core PRIVATE yaml-cpp)
 sweepwatch_test(test_skeleton
   skeleton/joint_test.cpp
   skeleton/plausibility_filter_test.cpp
+  skeleton/wild_joint_drop_test.cpp
   skeleton/repair_test.cpp
   skeleton/calibration_test.cpp
   skeleton/body_profile_test.cpp
@@ -111,7 +112,8 @@ sweepwatch_test(test_eval
   eval/run_targets_test.cpp
   eval/closework_suite_test.cpp
   eval/dither_approach_test.cpp
-  eval/suite_estimator_noise_test.cpp)
+  eval/suite_estimator_noise_test.cpp
+  eval/suite_plausibility_test.cpp)
 target_compile_definitions(test_eval PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sweepwatch_test(test_alloc
   alloc/counting_new.cpp

@@ -305,6 +305,7 @@ Scenario load_suite_run(const SuiteRun& run) {
       s.cameras[i].seed = i == 0 ? run.seed : run.seed * 1000 + i;  // camera 0 as one camera with this seed
     }
   }
+  if (run.plausibility) s.monitor.plausibility = *run.plausibility;
   if (run.tracker.prediction) s.monitor.prediction.mode = *run.tracker.prediction;
   if (run.tracker.estimator_model) s.monitor.estimator.model = *run.tracker.estimator_model;
   const TrackerVariant& tv = run.tracker;
@@ -436,13 +437,14 @@ Suite load_suite(const std::filesystem::path& path) {
       trackers.push_back(tv);
     }
   }
+  if (root["plausibility"]) suite.plausibility = detail::read_plausibility_rule(y, root["plausibility"], "plausibility");
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const std::filesystem::path p = y.relative_path(scenarios[i], "scenarios[" + std::to_string(i) + "]");
     for (const Eigen::Vector2d& off : placements)
       for (const TrackerVariant& tv : trackers) {
         const std::vector<std::uint64_t> seeds = tv.model ? tv.seeds : std::vector<std::uint64_t>{0};
         for (std::uint64_t seed : seeds) {
-          SuiteRun r{p, off, tv, seed, ""};
+          SuiteRun r{p, off, tv, seed, "", suite.plausibility};
           char buf[96];
           std::snprintf(buf, sizeof buf, "%+.2f%+.2f", off.x(), off.y());
           r.name = p.stem().string() + " @" + buf + " " + tv.name + (tv.model ? " s" + std::to_string(seed) : "");

@@ -364,6 +364,14 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   event_.clean = CleanResult{};
   event_.clean.face_points_dropped = drop_wild_face_points(event_.repaired);
   event_.clean.filter = check_plausibility(event_.repaired, settings_.profile);
+  const FilterResult whole_frame = event_.clean.filter;
+  if (settings_.plausibility == PlausibilityRule::PerJoint && !event_.clean.filter.accepted()) {
+    const WildJointDrop d = drop_wild_joints(event_.repaired, settings_.profile, event_.clean.filter);
+    event_.clean.filter = d.filter;
+    event_.clean.wild_joints_dropped = d.wild;
+    event_.clean.joints_dropped_beyond = d.beyond;
+    event_.clean.joints_dropped = d.joints;
+  }
   if (event_.clean.filter.accepted()) {
     // Another body than the last one (an identity swap, two people under one id): nothing of the
     // last body's history may shape this one's carry, velocity or sweep.
@@ -378,8 +386,21 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
     }
     if (fusing) fuse(t);
     const std::uint8_t carried = carry_.carry(event_.repaired, t, checker_);
-    event_.clean.repair = repair(event_.repaired, settings_.profile);
-    if (event_.clean.repair.ok()) event_.clean.repair.joints_repaired = static_cast<std::uint8_t>(event_.clean.repair.joints_repaired + carried);
+    // A joint dropped as wild that neither the carry nor the estimator could fill in from a
+    // plausible sighting would be repaired onto its parent: a hand the monitor cannot see would
+    // vanish into the arm, which may read clear. Such a frame is rejected as the paper rejects it
+    // (its stale timeout stops). With the estimator, the frame's sound joints are fused by then.
+    bool unseen = false;
+    for (Joint j : kAllJoints) unseen = unseen || ((event_.clean.joints_dropped >> index(j) & 1U) != 0 && event_.repaired[j].missing());
+    if (unseen) {
+      event_.clean.filter = whole_frame;
+      event_.clean.wild_joints_dropped = 0;
+      event_.clean.joints_dropped_beyond = 0;
+      event_.clean.joints_dropped = 0;
+    } else {
+      event_.clean.repair = repair(event_.repaired, settings_.profile);
+      if (event_.clean.repair.ok()) event_.clean.repair.joints_repaired = static_cast<std::uint8_t>(event_.clean.repair.joints_repaired + carried);
+    }
   }
   event_.timing.filter_repair_ms = ms_since(start);
   if (!event_.clean.accepted()) {

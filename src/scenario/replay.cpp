@@ -76,6 +76,12 @@ std::string format_event(const MonitorEvent& e, std::int32_t person) {
       j["uncertainty"] = {{"arm", m.arm}, {"hand", m.hand}, {"leg", m.leg}, {"foot", m.foot}, {"torso", m.torso}, {"head", m.head}};
     }
   }
+  if (e.frame_accepted && e.clean.joints_dropped != 0) {  // monitor.plausibility: per-joint
+    nlohmann::ordered_json dropped = nlohmann::ordered_json::array();
+    for (Joint joint : kAllJoints)
+      if ((e.clean.joints_dropped >> index(joint) & 1U) != 0) dropped.push_back(joint_name(joint));
+    j["dropped"] = std::move(dropped);
+  }
   if (e.frame_accepted) {
     nlohmann::ordered_json repaired = nlohmann::ordered_json::array();
     for (Joint joint : kAllJoints)
@@ -265,6 +271,8 @@ ReplaySummary replay(const Scenario& scenario, const SweptVolume& robot, const R
       if (e.frame_accepted) {
         ++sum.frames_accepted;
         sum.joints_repaired += e.clean.repair.joints_repaired;
+        sum.wild_joints_dropped += e.clean.wild_joints_dropped;
+        sum.joints_dropped_beyond += e.clean.joints_dropped_beyond;
         filter_repair.push_back(e.timing.filter_repair_ms);
         curves.push_back(e.timing.curves_ms);
         sweep.push_back(e.timing.sweep_ms);

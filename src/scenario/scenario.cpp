@@ -190,6 +190,13 @@ CameraNoise read_camera_noise(const Yaml& y, const YAML::Node& node, const std::
   return noise;
 }
 
+PlausibilityRule read_plausibility_rule(const Yaml& y, const YAML::Node& node, const std::string& path) {
+  PlausibilityRule rule{};
+  if (!plausibility_rule_from_name(y.as<std::string>(node, path, "whole-frame or per-joint"), rule))
+    throw InputError(y.file(), Yaml::line(node), path, "expected whole-frame or per-joint");
+  return rule;
+}
+
 void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings& m) {
   const std::string& file = y.file();
   if (const YAML::Node mon = y.section(root["monitor"], "monitor")) {
@@ -238,6 +245,7 @@ void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings
                        "(docs/DESIGN.md 6.3), not as split caps");
     if (mon["interior"]) m.sweep.interior = y.as<bool>(mon["interior"], "monitor.interior", "true or false");
     if (mon["profile"]) m.profile = load_body_profile(y.relative_path(mon["profile"], "monitor.profile"));
+    if (mon["plausibility"]) m.plausibility = read_plausibility_rule(y, mon["plausibility"], "monitor.plausibility");
   }
 }
 

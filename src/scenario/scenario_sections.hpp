@@ -34,8 +34,11 @@ Eigen::Isometry3d read_placement(const YamlReader& y, const YAML::Node& parent, 
 /// scenario's unsimulated source).
 CameraNoise read_camera_noise(const YamlReader& y, const YAML::Node& node, const std::string& path, CameraNoise noise);
 
+/// `whole-frame` or `per-joint` at `node` (InputError naming file, line and `path` otherwise).
+PlausibilityRule read_plausibility_rule(const YamlReader& y, const YAML::Node& node, const std::string& path);
+
 /// `monitor:` (absent: the defaults) into `m`: grid, prediction, carry, stale timeout, reaction,
-/// collision options, caps, body profile.
+/// collision options, caps, body profile, plausibility rule.
 void read_monitor_section(const YamlReader& y, const YAML::Node& root, MonitorSettings& m);
 
 /// `monitor.max_people` (a whole number in kMaxPeopleRange) and `monitor.leave_distance` (m) into

@@ -88,9 +88,13 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
   const RobotTask& task = swept.task;
   const SweptVolume& robot = swept.robot;
   const Recording& walk = test::cmu_walk();
+  // The per-joint plausibility rule drops the wild wrist below (and carries it) instead of
+  // rejecting the frame.
+  for (const PlausibilityRule rule : {PlausibilityRule::WholeFrame, PlausibilityRule::PerJoint})
   for (const bool closed_loop : {false, true}) {
     for (PredictionMode mode : {PredictionMode::Paper, PredictionMode::ConstantVelocity, PredictionMode::None, PredictionMode::Estimator}) {
       MonitorSettings settings;
+      settings.plausibility = rule;
       settings.prediction.mode = mode;
       const bool fusing = mode == PredictionMode::Estimator;
       settings.estimator.cameras.assign(2, CameraNoise{});  // the estimator: two cameras, the second late at times
@@ -100,6 +104,7 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
       const TaskSchedule schedule{task};
       Monitor monitor(settings, robot, &model);  // with the robot's state: the reaction measures speed and separation
       std::size_t collisions = 0;
+      std::size_t dropped = 0;  // joints dropped as wild from accepted frames
       double t = task.trajectory.start();
       ScheduleClock clock(robot_clock_limits(settings.reaction), t, t, 0.0);
       std::size_t k = 0;  // one continuous motion across both runs
@@ -110,7 +115,7 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
           SkeletonFrame f = walk.frames[4 * (i < period / 2 + 1 ? i : period - i)];
           f.transform(Eigen::Isometry3d(Eigen::Translation3d(0.3, -0.5, 0.0)));
           if (k % 7 == 0) f.clear(Joint::LElbow);
-          if (k % 11 == 0) f.observe(Joint::RWrist, f[Joint::RWrist].position + Eigen::Vector3d(0, 0, 2.0));  // rejected
+          if (k % 11 == 0) f.observe(Joint::RWrist, f[Joint::RWrist].position + Eigen::Vector3d(0, 0, 2.0));  // rejected, or dropped
           t += 0.1;  // 10 Hz: the run covers 32 s of the robot's task
           f.timestamp = t;
           clock.advance_to(t, monitor.last_event().speed_scale);
@@ -119,6 +124,7 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
           if (fusing) f.camera_id = static_cast<std::uint32_t>(k % 2);
           const MonitorEvent& e = monitor.process(f);
           collisions += e.reason == VerdictReason::CollisionPredicted && std::isfinite(e.separation_m) ? 1 : 0;
+          dropped += e.frame_accepted ? e.clean.wild_joints_dropped : 0;
           if (fusing && k % 5 == 0) {  // a frame of the other camera, captured 30 ms before the newest
             f.camera_id = 1 - f.camera_id;
             f.timestamp = t - 0.03;
@@ -130,7 +136,12 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
       run(160);  // warm-up: one period of the ping-pong and more
       const std::size_t before = test::allocation_count();
       run(160);
-      EXPECT_EQ(test::allocation_count() - before, 0U) << to_string(mode) << (closed_loop ? " closed loop" : "");
+      EXPECT_EQ(test::allocation_count() - before, 0U) << to_string(mode) << (closed_loop ? " closed loop " : " ") << to_string(rule);
+      if (rule == PlausibilityRule::PerJoint) {
+        EXPECT_GT(dropped, 0U) << to_string(mode);
+      } else {
+        EXPECT_EQ(dropped, 0U) << to_string(mode);
+      }
       // Closed loop the robot lags its plan, and `none`'s past windows then meet it nowhere here.
       if (!(closed_loop && mode == PredictionMode::None)) {
         EXPECT_GT(collisions, 0U) << to_string(mode) << (closed_loop ? " closed loop" : "");

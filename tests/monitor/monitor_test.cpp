@@ -9,6 +9,7 @@
 #include "sweepwatch/collision/segment_distance.hpp"
 #include "sweepwatch/core/input_error.hpp"
 #include "sweepwatch/eval/evaluation.hpp"
+#include "sweepwatch/human/body_part.hpp"
 #include "sweepwatch/scenario/replay.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
@@ -262,6 +263,89 @@ TEST(Monitor, OneWildEyeCannotTurnStopsIntoClears) {
   const auto wild = frame_verdicts(s, robot);
   ASSERT_EQ(wild.size(), clean.size());
   for (std::size_t i = 0; i < clean.size(); ++i) EXPECT_EQ(wild[i], clean[i]) << "frame " << i;
+}
+
+// Per frame of a replay: what the per-joint plausibility test below reads.
+struct FrameOutcome {
+  Verdict verdict = Verdict::Stop;
+  VerdictReason reason = VerdictReason::NoData;
+  bool accepted = false;
+  JointStatus wrist = JointStatus::Missing;
+  Joint wrist_from = Joint::Neck;
+};
+
+std::vector<FrameOutcome> frame_outcomes(const Scenario& s, const SweptVolume& robot, Joint wrist) {
+  std::vector<FrameOutcome> out;
+  ReplayOptions o;
+  o.on_event = [&](const MonitorEvent& e, const Monitor&, const SkeletonFrame*) {
+    if (e.has_frame) out.push_back({e.verdict, e.reason, e.frame_accepted, e.repaired[wrist].status, e.repaired[wrist].mapped_to});
+  };
+  replay(s, robot, o);
+  return out;
+}
+
+TEST(Monitor, AHandDroppedAsWildNearTheRobotDoesNotTurnAStopIntoAClear) {
+  // fig7: a hand reaches for the still robot. From three frames before the clean run's first
+  // stop predicted for a hand to the end, that hand's wrist is reported 1 m off (wild). The paper's rule
+  // rejects every such frame: held, then `no data` stops. The per-joint rule drops the wrist and
+  // keeps the frame only because the carry holds the hand at its last plausible offset from the
+  // elbow (HiddenJointCarry: hands while hidden, and near the robot): no frame the clean run stops
+  // on may read clear. Without the carry the dropped wrist would be repaired onto the elbow, so the
+  // monitor rejects those frames as the paper does.
+  Scenario s = load_scenario(scenario_file("fig7-still-robot-touched"));
+  const SweptVolume robot = sweep_schedule(s);
+  std::optional<std::size_t> first_stop;
+  BodyPart part = BodyPart::Torso;
+  std::size_t frame = 0;
+  ReplayOptions o;
+  o.on_event = [&](const MonitorEvent& e, const Monitor&, const SkeletonFrame*) {
+    if (!e.has_frame) return;
+    const BodyPart p = label_body_part(e.collision.human_label);
+    if (!first_stop && e.verdict == Verdict::Stop && e.reason == VerdictReason::CollisionPredicted && (p == BodyPart::RHand || p == BodyPart::LHand)) {
+      first_stop = frame;
+      part = p;
+    }
+    ++frame;
+  };
+  replay(s, robot, o);
+  ASSERT_TRUE(first_stop.has_value());
+  ASSERT_TRUE(part == BodyPart::RHand || part == BodyPart::LHand) << body_part_name(part);
+  const Joint wrist = part == BodyPart::RHand ? Joint::RWrist : Joint::LWrist;
+  const std::vector<FrameOutcome> clean = frame_outcomes(s, robot, wrist);
+  ASSERT_GT(*first_stop, 3U);
+  const std::size_t from = *first_stop - 3;
+  for (std::size_t i = from; i < s.camera.frames.size(); ++i) {
+    SkeletonFrame& f = s.camera.frames[i];
+    f.observe(wrist, f[wrist].position + Eigen::Vector3d(0.0, 0.0, 1.0));
+  }
+  const std::vector<FrameOutcome> whole = frame_outcomes(s, robot, wrist);
+  s.monitor.plausibility = PlausibilityRule::PerJoint;
+  const std::vector<FrameOutcome> per_joint = frame_outcomes(s, robot, wrist);
+  s.monitor.carry.hidden_s = 0.0;
+  const std::vector<FrameOutcome> uncarried = frame_outcomes(s, robot, wrist);
+  ASSERT_EQ(whole.size(), clean.size());
+  ASSERT_EQ(per_joint.size(), clean.size());
+  ASSERT_EQ(uncarried.size(), clean.size());
+  std::size_t clean_stops = 0, per_joint_stops = 0, per_joint_accepted = 0;
+  for (std::size_t i = from; i < clean.size(); ++i) {
+    EXPECT_FALSE(whole[i].accepted) << "frame " << i;
+    EXPECT_FALSE(uncarried[i].accepted) << "frame " << i;
+    if (clean[i].verdict != Verdict::Stop) continue;
+    ++clean_stops;
+    EXPECT_NE(per_joint[i].verdict, Verdict::Clear) << "frame " << i;
+    EXPECT_NE(whole[i].verdict, Verdict::Clear) << "frame " << i;
+    EXPECT_NE(uncarried[i].verdict, Verdict::Clear) << "frame " << i;
+  }
+  for (std::size_t i = from; i < clean.size(); ++i) {
+    if (!per_joint[i].accepted) continue;
+    ++per_joint_accepted;
+    EXPECT_EQ(per_joint[i].wrist, JointStatus::Repaired) << "frame " << i;
+    EXPECT_EQ(per_joint[i].wrist_from, wrist) << "frame " << i;  // carried, not mapped onto the elbow
+    per_joint_stops += per_joint[i].verdict == Verdict::Stop && per_joint[i].reason == VerdictReason::CollisionPredicted ? 1 : 0;
+  }
+  EXPECT_GT(clean_stops, 0U);
+  EXPECT_EQ(per_joint_accepted, clean.size() - from);  // the rule's point: the frames are kept
+  EXPECT_GT(per_joint_stops, 0U);                      // and the carried hand is still predicted to touch
 }
 
 TEST(Monitor, TwoPeopleAlternatingInOneStreamNeverClear) {

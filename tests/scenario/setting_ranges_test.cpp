@@ -108,6 +108,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "monitor:\n  prediction: estimator\n", 7, "human.cameras[1].noise_extremity", "must be > 0 with monitor.prediction: estimator"},
         Refusal{"estimator_model_unknown", "", "", "monitor:\n  estimator_model: kalman\n", 12, "monitor.estimator_model",
                 "expected constant-velocity, constant-acceleration or imm"},
+        Refusal{"plausibility_unknown", "", "", "monitor:\n  plausibility: per-limb\n", 12, "monitor.plausibility",
+                "expected whole-frame or per-joint"},
+        Refusal{"plausibility_not_a_name", "", "", "monitor:\n  plausibility: [per-joint]\n", 12, "monitor.plausibility",
+                "whole-frame or per-joint"},
         Refusal{"tracker_and_cameras", "  tracker: {}\n  cameras:\n    - {}\n", "", "", 7, "human.cameras", "not both"},
         Refusal{"cameras_not_a_list", "  cameras: 3\n", "", "", 5, "human.cameras", "expected a list"},
         Refusal{"several_cameras_without_the_estimator", "  cameras:\n    - {}\n    - {seed: 2}\n", "", "", 6, "human.cameras",
@@ -190,6 +194,16 @@ TEST(SettingRanges, TheEstimatorsModelIsReadAndANoiselessTrackerNeedsNoEstimator
   const Scenario exact = load_scenario(dir / "exact.yaml");
   ASSERT_TRUE(exact.tracker.has_value());
   EXPECT_EQ(exact.tracker->noise_limb_m, 0.0);
+}
+
+TEST(SettingRanges, ThePlausibilityRuleIsReadAndDefaultsToThePapers) {
+  const test::TempDir dir;
+  test::write_file(dir / "joints.yaml", scenario_text("", "", "monitor:\n  plausibility: per-joint\n"));
+  EXPECT_EQ(load_scenario(dir / "joints.yaml").monitor.plausibility, PlausibilityRule::PerJoint);
+  test::write_file(dir / "frame.yaml", scenario_text("", "", "monitor:\n  plausibility: whole-frame\n"));
+  EXPECT_EQ(load_scenario(dir / "frame.yaml").monitor.plausibility, PlausibilityRule::WholeFrame);
+  test::write_file(dir / "default.yaml", scenario_text("", "", ""));
+  EXPECT_EQ(load_scenario(dir / "default.yaml").monitor.plausibility, PlausibilityRule::WholeFrame);
 }
 
 TEST(SettingRanges, CameraRateOfThreeE38IsRefused) {

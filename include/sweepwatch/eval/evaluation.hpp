@@ -124,6 +124,7 @@ struct SuiteRun {
   TrackerVariant tracker;
   std::uint64_t seed = 0;
   std::string name;
+  std::optional<PlausibilityRule> plausibility;  ///< the suite's `plausibility` (unset: the scenario's)
 };
 
 /// One camera set-up of the dither test (issue 13): the side camera of Table I alone, or with the
@@ -150,6 +151,8 @@ struct Suite {
   /// The dither test once per variant (`dither.variants`); by default the side camera alone.
   std::vector<DitherVariant> dither_variants{DitherVariant{}};
   double dither_approach_from_m = kDitherApproachFrom_m;  ///< `dither.approach_from`
+  /// `plausibility`: every run's and the dither test's monitor.plausibility (unset: each scenario's).
+  std::optional<PlausibilityRule> plausibility;
 };
 
 /// Reads a suite file (README.md "Evaluation suite"). Throws InputError naming file, line, field.

@@ -80,6 +80,10 @@ struct MonitorSettings {
   ReactionSettings reaction{};     ///< how a predicted contact becomes a speed scale (reaction.hpp)
   CollisionOptions collision{};
   BodyProfile profile = default_adult_profile();
+  /// A frame with a segment out of tolerance: rejected whole (§3.2), or kept without the joints
+  /// that explain it (drop_wild_joints), each of which must then be carried from where it was last
+  /// seen plausibly (HiddenJointCarry) or the frame is rejected all the same.
+  PlausibilityRule plausibility = PlausibilityRule::WholeFrame;
   SweepOptions sweep{};
   /// The check-driven sweep (docs/DESIGN.md 6.3): only the patches and wedges whose
   /// space-time box may meet the robot sweep are sampled; every answer (verdict, contact time,

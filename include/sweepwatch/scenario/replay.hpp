@@ -52,6 +52,10 @@ struct ReplaySummary {
   std::size_t frames_accepted = 0;
   std::map<std::string, std::size_t> rejected_by_reason;
   std::size_t joints_repaired = 0;
+  /// monitor.plausibility: per-joint: joints dropped from accepted frames as the ends of
+  /// out-of-tolerance segments, and as the joints beyond them along their limb.
+  std::size_t wild_joints_dropped = 0;
+  std::size_t joints_dropped_beyond = 0;
   std::size_t events = 0;
   std::size_t stops = 0;
   std::size_t slows = 0;

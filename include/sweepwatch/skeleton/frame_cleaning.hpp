@@ -15,12 +15,18 @@ struct [[nodiscard]] CleanResult {
   FilterResult filter;
   RepairResult repair;  ///< only meaningful when the filter accepted
   std::uint8_t face_points_dropped = 0;  ///< wild face points removed before the filter (drop_wild_face_points)
+  /// PlausibilityRule::PerJoint (the monitor only): joints dropped by drop_wild_joints, as the
+  /// ends of out-of-tolerance segments and as the joints beyond them along their limb.
+  std::uint8_t wild_joints_dropped = 0;
+  std::uint8_t joints_dropped_beyond = 0;
+  std::uint32_t joints_dropped = 0;  ///< both kinds: bit index(j) set for each
 
   [[nodiscard]] bool accepted() const noexcept { return filter.accepted() && repair.ok(); }
 };
 
-/// Drops wild face points, filters `frame`, and repairs it in place when the filter accepts it.
-/// Allocation-free.
+/// Drops wild face points, filters `frame` by the paper's whole-frame rule, and repairs it in place
+/// when the filter accepts it (the per-joint rule needs the monitor's carry of hidden joints:
+/// Monitor). Allocation-free.
 CleanResult clean_frame(SkeletonFrame& frame, const BodyProfile& profile) noexcept;
 
 /// Short reason for a rejected frame, grouped for counting: "r_forearm out of tolerance",
