@@ -115,6 +115,9 @@ TEST(Cell, TheTwoWalkersCellWatchesThePeopleItsScenarioDoes) {
   EXPECT_EQ(set.people.max_people, 3U);
   EXPECT_EQ(set.people.leave_distance_m, 2.5);
   EXPECT_EQ(set.frame_gather_s, 0.01);
+  EXPECT_EQ(set.monitor.plausibility, PlausibilityRule::WholeFrame);  // the paper's, by default
+  test::write_file(dir / "joints.yaml", kHead + kCamera + kOutputs + "monitor: {plausibility: per-joint}\n");
+  EXPECT_EQ(load_cell(dir / "joints.yaml").monitor.plausibility, PlausibilityRule::PerJoint);
 }
 
 TEST(Cell, BadCellFilesNameFileLineAndField) {
@@ -158,6 +161,7 @@ TEST(Cell, BadCellFilesNameFileLineAndField) {
   expect(kHead + kCamera + kOutputs + "monitor: {max_people: two}\n", "c.yaml:10: monitor.max_people: expected a number");
   expect(kHead + kCamera + kOutputs + "monitor: {leave_distance: 0}\n", "c.yaml:10: monitor.leave_distance: must be > 0");
   expect(kHead + kCamera + kOutputs + "monitor: {leave_distance: -1}\n", "c.yaml:10: monitor.leave_distance: must be > 0");
+  expect(kHead + kCamera + kOutputs + "monitor: {plausibility: per-limb}\n", "c.yaml:10: monitor.plausibility: expected whole-frame or per-joint");
   expect(kHead + kCamera + kOutputs + "frame_gather: 0.05\n", "c.yaml:10: frame_gather: must lie in");
   expect(kHead + "cameras:\n  - id: 0\n    rate: 200\n" + kOutputs + "frame_gather: 0.004\n",
          "c.yaml:10: frame_gather: must be at most half the fastest camera's period");
