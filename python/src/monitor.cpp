@@ -197,6 +197,12 @@ void bind_monitor(py::module_& m) {
           [](MonitorSettings& s, double v) { s.carry.near_robot_m = v; }, "m");
   settings_class.def_property("carry_hands", [](const MonitorSettings& s) { return s.carry.hands_while_hidden; },
           [](MonitorSettings& s, bool v) { s.carry.hands_while_hidden = v; }, "a hidden hand is carried while hidden");
+  settings_class.def_property("plausibility", [](const MonitorSettings& s) { return to_string(s.plausibility); },
+          [](MonitorSettings& s, const std::string& name) {
+            if (!plausibility_rule_from_name(name, s.plausibility))
+              throw py::value_error("unknown plausibility '" + name + "' (whole-frame, per-joint)");
+          },
+          "'whole-frame' (the paper's §3.2) or 'per-joint' (drop_wild_joints; README, \"Filter\")");
   settings_class.def_property("resume_after", [](const MonitorSettings& s) { return s.reaction.resume_after_s; },
           [](MonitorSettings& s, double v) { s.reaction.resume_after_s = v; }, "s without a predicted contact before a stop is left");
   settings_class.def_property("speed_ramp_up", [](const MonitorSettings& s) { return s.reaction.speed_ramp_up_per_s; },
