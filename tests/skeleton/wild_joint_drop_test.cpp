@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "sweepwatch/skeleton/plausibility_filter.hpp"
 #include "test_support.hpp"
@@ -48,70 +49,63 @@ void place_wild(SkeletonFrame& f, Joint j, double distance) {
 
 WildJointDrop drop_by_rule(SkeletonFrame& f, const BodyProfile& p) { return drop_wild_joints(f, p, check_plausibility(f, p)); }
 
-std::uint32_t joint_bits(std::initializer_list<Joint> js) {
+std::uint32_t joint_bits(const std::vector<Joint>& js) {
   std::uint32_t b = 0;
   for (Joint j : js) b |= 1U << index(j);
   return b;
 }
 
-TEST(WildJointDrop, OneWildWristDropsExactlyTheWristAndKeepsEveryOtherJoint) {
+TEST(WildJointDrop, OneWildLimbJointDropsWhatTheRuleNamesAndKeepsEveryOtherJoint) {
+  // Each case: the joint moved, the segments that then fail and pass (checked first, so that the
+  // expectation follows from the rule), and what goes.
+  struct Case {
+    Joint moved;
+    double distance;
+    std::vector<Segment> failing, passing;
+    std::vector<Joint> dropped;
+    int wild, beyond;
+  };
+  const std::vector<Case> cases = {
+      // A wild wrist: its forearm fails, the elbow is vouched for by the upper arm.
+      {Joint::LWrist, 0.8, {Segment::LForearm}, {Segment::LUpperArm}, {Joint::LWrist}, 1, 0},
+      // A wild elbow: both its segments fail; the shoulder has no other segment to vouch for it,
+      // the wrist's one segment is the failing forearm: the arm goes, nothing else.
+      {Joint::RElbow, 0.6, {Segment::RUpperArm, Segment::RForearm}, {}, {Joint::RShoulder, Joint::RElbow, Joint::RWrist}, 3, 0},
+      // A wild shoulder: the upper arm fails, the forearm passes; the elbow is the failing segment's
+      // distal end and the wrist hangs beyond it.
+      {Joint::LShoulder, 0.6, {Segment::LUpperArm}, {Segment::LForearm}, {Joint::LShoulder, Joint::LElbow, Joint::LWrist}, 2, 1},
+      // A wild knee (in this frame its shin still passes): the hip is vouched for by its torso
+      // segment; the knee goes, the ankle beyond it.
+      {Joint::RKnee, 0.6, {Segment::RThigh}, {Segment::RTorso, Segment::RShin}, {Joint::RKnee, Joint::RAnkle}, 1, 1},
+  };
   const BodyProfile p = default_adult_profile();
-  SkeletonFrame f = plausible_walk_frame();
-  ASSERT_TRUE(check_plausibility(f, p).accepted());
-  place_wild(f, Joint::LWrist, 0.8);
-  ASSERT_FALSE(within_tolerance(f, p, Segment::LForearm));
-  const SkeletonFrame before = f;
-  const WildJointDrop d = drop_by_rule(f, p);
-  ASSERT_TRUE(d.kept());
-  EXPECT_EQ(d.joints, joint_bits({Joint::LWrist}));
-  EXPECT_EQ(d.wild, 1);
-  EXPECT_EQ(d.beyond, 0);
-  EXPECT_TRUE(f[Joint::LWrist].missing());
-  for (Joint j : kAllJoints)
-    if (j != Joint::LWrist) EXPECT_TRUE(joint_bytes_equal(f[j], before[j])) << joint_name(j);
-  EXPECT_EQ(d.filter.segments_checked, kSegmentCount - 1);
-}
-
-TEST(WildJointDrop, AWildElbowDropsItsArm) {
-  // Both of the elbow's segments fail; the shoulder has no other segment to vouch for it, and the
-  // wrist's one segment is the failing forearm: the arm goes, nothing else.
-  const BodyProfile p = default_adult_profile();
-  SkeletonFrame f = plausible_walk_frame();
-  place_wild(f, Joint::RElbow, 0.6);
-  ASSERT_FALSE(within_tolerance(f, p, Segment::RUpperArm));
-  ASSERT_FALSE(within_tolerance(f, p, Segment::RForearm));
-  const SkeletonFrame before = f;
-  const WildJointDrop d = drop_by_rule(f, p);
-  ASSERT_TRUE(d.kept());
-  EXPECT_EQ(d.joints, joint_bits({Joint::RShoulder, Joint::RElbow, Joint::RWrist}));
-  EXPECT_EQ(d.wild, 3);
-  for (Joint j : kAllJoints)
-    if (!d.dropped(j)) EXPECT_TRUE(joint_bytes_equal(f[j], before[j])) << joint_name(j);
-}
-
-TEST(WildJointDrop, AWildShoulderTakesTheArmBeyondIt) {
-  // The upper arm fails, the forearm passes: the shoulder is not vouched for, the elbow is the
-  // failing segment's distal end, and the wrist hangs beyond it.
-  const BodyProfile p = default_adult_profile();
-  SkeletonFrame f = plausible_walk_frame();
-  place_wild(f, Joint::LShoulder, 0.6);
-  ASSERT_FALSE(within_tolerance(f, p, Segment::LUpperArm));
-  ASSERT_TRUE(within_tolerance(f, p, Segment::LForearm));
-  const WildJointDrop d = drop_by_rule(f, p);
-  ASSERT_TRUE(d.kept());
-  EXPECT_EQ(d.joints, joint_bits({Joint::LShoulder, Joint::LElbow, Joint::LWrist}));
-  EXPECT_EQ(d.wild, 2);
-  EXPECT_EQ(d.beyond, 1);
-}
-
-TEST(WildJointDrop, AWildKneeDropsKneeAndAnkleAndKeepsTheHip) {
-  const BodyProfile p = default_adult_profile();
-  SkeletonFrame f = plausible_walk_frame();
-  place_wild(f, Joint::RKnee, 0.6);
-  const WildJointDrop d = drop_by_rule(f, p);
-  ASSERT_TRUE(d.kept());
-  EXPECT_EQ(d.joints, joint_bits({Joint::RKnee, Joint::RAnkle}));
-  EXPECT_TRUE(f[Joint::RHip].observed());
+  for (const Case& c : cases) {
+    SkeletonFrame f = plausible_walk_frame();
+    ASSERT_TRUE(check_plausibility(f, p).accepted());
+    place_wild(f, c.moved, c.distance);
+    for (Segment s : c.failing) ASSERT_FALSE(within_tolerance(f, p, s)) << joint_name(c.moved) << " " << segment_name(s);
+    for (Segment s : c.passing) ASSERT_TRUE(within_tolerance(f, p, s)) << joint_name(c.moved) << " " << segment_name(s);
+    const SkeletonFrame before = f;
+    const WildJointDrop d = drop_by_rule(f, p);
+    ASSERT_TRUE(d.kept()) << joint_name(c.moved);
+    EXPECT_EQ(d.joints, joint_bits(c.dropped)) << joint_name(c.moved);
+    EXPECT_EQ(d.wild, c.wild) << joint_name(c.moved);
+    EXPECT_EQ(d.beyond, c.beyond) << joint_name(c.moved);
+    for (Joint j : kAllJoints) {
+      if (d.dropped(j)) {
+        EXPECT_TRUE(f[j].missing()) << joint_name(c.moved) << " " << joint_name(j);
+      } else {
+        EXPECT_TRUE(joint_bytes_equal(f[j], before[j])) << joint_name(c.moved) << " " << joint_name(j);
+      }
+    }
+    std::uint8_t judged = 0;
+    for (Segment s : kAllSegments) {
+      if (!both_ends_observed(f, s)) continue;
+      ++judged;
+      EXPECT_TRUE(within_tolerance(f, p, s)) << joint_name(c.moved) << " " << segment_name(s);
+    }
+    EXPECT_EQ(d.filter.segments_checked, judged) << joint_name(c.moved);
+  }
 }
 
 TEST(WildJointDrop, AWildNoseDropsTheNoseOnly) {
