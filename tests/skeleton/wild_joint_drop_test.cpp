@@ -219,7 +219,9 @@ TEST(WildJointDrop, RandomFramesKeepOnlyPlausibleSegmentsAndLoseOnlyWhatTheRuleN
       ASSERT_TRUE(d.kept());
       ASSERT_EQ(d.joints, 0U);
     }
-    if (torso_fails) ASSERT_FALSE(d.kept()) << trial;
+    if (torso_fails) {
+      ASSERT_FALSE(d.kept()) << trial;
+    }
     if (!d.kept()) {
       ++rejected;
       ASSERT_EQ(d.joints, 0U);
@@ -229,8 +231,11 @@ TEST(WildJointDrop, RandomFramesKeepOnlyPlausibleSegmentsAndLoseOnlyWhatTheRuleN
     ++kept;
     dropped_any += d.joints != 0 ? 1 : 0;
     ASSERT_LE(d.wild + d.beyond, kMaxWildJointsDropped);
-    for (Segment s : kAllSegments)
-      if (both_ends_observed(f, s)) ASSERT_TRUE(within_tolerance(f, p, s)) << trial << " " << segment_name(s);
+    for (Segment s : kAllSegments) {
+      if (both_ends_observed(f, s)) {
+        ASSERT_TRUE(within_tolerance(f, p, s)) << trial << " " << segment_name(s);
+      }
+    }
     for (Joint j : kAllJoints) {
       if (!d.dropped(j)) {
         ASSERT_TRUE(joint_bytes_equal(f[j], input[j])) << trial << " " << joint_name(j);
