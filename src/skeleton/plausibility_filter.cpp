@@ -93,8 +93,7 @@ WildJointDrop drop_wild_joints(SkeletonFrame& frame, const BodyProfile& profile,
       drop[index(ends.from)] = true;
     }
   }
-  // Rule 3, in joint order: a limb's joints come after their parents, so one pass carries a drop to
-  // the end of the limb.
+  // Rule 3: the rest of the limb beyond each dropped joint.
   for (Joint j : kAllJoints) {
     if (!drop[index(j)]) continue;
     for (std::optional<Joint> c = child(j); c; c = child(*c))
