@@ -251,15 +251,18 @@ double update_modes(AxisModes& m, double z, double r) noexcept {
 }
 
 // Step 4, combination (output only, not fed back): x = Σⱼ μⱼ xⱼ, P = Σⱼ μⱼ (Pⱼ + (xⱼ − x)(xⱼ − x)ᵀ);
-// the position and velocity, and the position's variance (all predict() needs).
-void combine(const AxisModes& m, double& position, double& velocity, double& position_variance) noexcept {
+// the position and velocity (combine), and the position's variance about that position
+// (combined_variance): all predict() needs.
+void combine(const AxisModes& m, double& position, double& velocity) noexcept {
   const double mu_s = m.still_probability;
-  const double mu_m = 1.0 - mu_s;
-  position = mu_m * m.moving_x(0) + mu_s * m.still_x;
-  velocity = mu_m * m.moving_x(1);
+  position = (1.0 - mu_s) * m.moving_x(0) + mu_s * m.still_x;
+  velocity = (1.0 - mu_s) * m.moving_x(1);
+}
+double combined_variance(const AxisModes& m, double position) noexcept {
+  const double mu_s = m.still_probability;
   const double dm = m.moving_x(0) - position;
   const double ds = m.still_x - position;
-  position_variance = mu_m * (m.moving_P(0, 0) + dm * dm) + mu_s * (m.still_P + ds * ds);
+  return (1.0 - mu_s) * (m.moving_P(0, 0) + dm * dm) + mu_s * (m.still_P + ds * ds);
 }
 
 // The IMM's two models started from a tracking filter that has just started (or restarted).
@@ -472,7 +475,7 @@ void JointEstimator::imm_update(JointFilter& f, Joint j, const Eigen::Vector3d& 
   }
 }
 
-void JointEstimator::imm_predict(const JointFilter& f, Joint j, double tau, State& x, Eigen::Vector3d& variance) const noexcept {
+void JointEstimator::imm_predict(const JointFilter& f, Joint j, double tau, State& x, Eigen::Vector3d* variance) const noexcept {
   // The IMM's prediction without a measurement: steps 1 and 2a, then step 4 with the predicted
   // mode probabilities c̄ⱼ (no likelihood to update them by).
   const EstimatorSettings& s = settings_;
@@ -482,7 +485,8 @@ void JointEstimator::imm_predict(const JointFilter& f, Joint j, double tau, Stat
     AxisModes m = mix(f.modes[a], p_switch);
     predict_modes(m, s.moving_process_noise.of(j), s.stationary_process_noise.of(j), tau);
     const auto i = static_cast<Eigen::Index>(a);
-    combine(m, x(0, i), x(1, i), variance(i));
+    combine(m, x(0, i), x(1, i));
+    if (variance != nullptr) (*variance)(i) = combined_variance(m, x(0, i));
   }
 }
 
@@ -646,11 +650,10 @@ void JointEstimator::predict(double t, const PredictionSettings& prediction, Pos
     if (settings_.model == MotionModel::InteractingMultipleModel) {
       // The combined estimate at t moves the joint; the variance is the combined one a shift
       // later, the largest of the three axes' (the covariance is within it × identity).
-      Eigen::Vector3d variance_at_t;
-      imm_predict(f, j, t - f.time, slow[index(j)], variance_at_t);
-      State ahead;
+      imm_predict(f, j, t - f.time, slow[index(j)], nullptr);
+      State ahead;  // its variance only: the displacement is predict()'s rule below
       Eigen::Vector3d variance_ahead;
-      imm_predict(f, j, t + shift - f.time, ahead, variance_ahead);
+      imm_predict(f, j, t + shift - f.time, ahead, &variance_ahead);
       shifted_variance[index(j)] = variance_ahead.maxCoeff();
       continue;
     }

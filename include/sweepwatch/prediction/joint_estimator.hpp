@@ -287,8 +287,8 @@ class JointEstimator {
   /// The IMM's prediction filter takes measurement z of variance r at f.time + tau (one IMM cycle per axis).
   void imm_update(JointFilter& f, Joint j, const Eigen::Vector3d& z, double r, double tau) const noexcept;
   /// The IMM's combined estimate tau after f.time without a measurement: positions and velocities
-  /// into x (rows 0, 1), each axis's position variance into variance.
-  void imm_predict(const JointFilter& f, Joint j, double tau, State& x, Eigen::Vector3d& variance) const noexcept;
+  /// into x (rows 0, 1), each axis's position variance into *variance when it is given.
+  void imm_predict(const JointFilter& f, Joint j, double tau, State& x, Eigen::Vector3d* variance) const noexcept;
 
   EstimatorSettings settings_;
   std::array<JointFilter, kJointCount> joints_{};  ///< each joint's filter after its newest measurement
