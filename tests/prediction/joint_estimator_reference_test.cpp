@@ -386,6 +386,80 @@ TEST(JointEstimatorReference, RandomSequencesGiveTheFullMatrixFiltersEstimate) {
   EXPECT_GT(started, 2U * 2U * kJointCount * static_cast<unsigned>(runs));
 }
 
+// |a − b| ≤ 1e-9 max(|b|, unit): relative, with a floor for values near zero.
+void expect_near_relative(double a, double b, double unit, const std::string& what) {
+  EXPECT_LE(std::abs(a - b), 1e-9 * std::max(std::abs(b), unit)) << what << ": " << a << " against " << b;
+}
+
+TEST(JointEstimatorReference, TheImmOfFramesInOrderOfArrivalIsTheImmOfFramesInTimeOrder) {
+  // The IMM (DESIGN.md 6.9) has no full-matrix oracle above; its out-of-sequence update is checked
+  // against itself in time order: random motion seen by 2–3 cameras, some late by up to 0.15 s
+  // (random_deliveries), fed in order of arrival; every 23 arrivals a second estimator is fed
+  // every frame so far sorted by capture time (equal times in order of arrival), from scratch.
+  // Each joint's two models and mode probabilities (modes()) and the prediction at the newest
+  // capture time and 0.1 s later must agree within 1e-9 relative.
+  std::mt19937 rng(14);
+  std::size_t late = 0, frames = 0, comparisons = 0, undecided = 0;
+  const int runs = test::scaled(3, 1);
+  for (int run = 0; run < runs; ++run) {
+    EstimatorSettings s;
+    s.model = MotionModel::InteractingMultipleModel;
+    const std::vector<CameraDelivery> in = random_deliveries(rng, s);
+    frames += in.size();
+    JointEstimator arriving(s);
+    std::vector<std::pair<double, std::size_t>> by_time;  // (capture time, arrival index)
+    double newest = -1e9;
+    PredictionSettings p;
+    p.shift_s = 0.25;
+    PoseEstimate a, b;
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      late += in[k].frame.timestamp < newest ? 1U : 0U;
+      newest = std::max(newest, in[k].frame.timestamp);
+      static_cast<void>(arriving.update(in[k].frame));
+      by_time.emplace_back(in[k].frame.timestamp, k);
+      if (k % 23 != 22 && k + 1 != in.size()) continue;
+      std::vector<std::pair<double, std::size_t>> sorted = by_time;
+      std::stable_sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      JointEstimator in_time_order(s);
+      for (const auto& [time, i] : sorted) static_cast<void>(in_time_order.update(in[i].frame));
+      ++comparisons;
+      const std::string where = "run " + std::to_string(run) + ", after arrival " + std::to_string(k);
+      for (Joint j : kAllJoints) {
+        const std::string what = where + ", " + std::string(joint_name(j));
+        for (std::size_t axis = 0; axis < 3; ++axis) {
+          const JointEstimator::AxisModes& x = arriving.modes(j)[axis];
+          const JointEstimator::AxisModes& y = in_time_order.modes(j)[axis];
+          expect_near_relative(x.still_probability, y.still_probability, 1.0, what + " mode probability");
+          undecided += y.still_probability > 0.01 && y.still_probability < 0.99 ? 1U : 0U;
+          for (int i = 0; i < 2; ++i) {
+            expect_near_relative(x.moving_x(i), y.moving_x(i), 1.0, what + " moving model's state");
+            for (int c = 0; c < 2; ++c) expect_near_relative(x.moving_P(i, c), y.moving_P(i, c), 1e-12, what + " moving model's covariance");
+          }
+          expect_near_relative(x.still_x, y.still_x, 1.0, what + " still model's position");
+          expect_near_relative(x.still_P, y.still_P, 1e-12, what + " still model's variance");
+        }
+      }
+      for (double t : {newest, newest + 0.1}) {
+        arriving.predict(t, p, a);
+        in_time_order.predict(t, p, b);
+        for (Joint j : kAllJoints) {
+          const std::string what = where + ", t " + std::to_string(t) + ", " + std::string(joint_name(j));
+          ASSERT_EQ(a.pose[j].missing(), b.pose[j].missing()) << what;
+          if (b.pose[j].missing()) continue;
+          expect_close(a.pose[j].position, b.pose[j].position, 1.0, what + " predicted position");
+          expect_close(a.velocity[index(j)], b.velocity[index(j)], 1.0, what + " predicted velocity");
+          expect_near_relative(a.position_variance[index(j)], b.position_variance[index(j)], 1e-12, what + " predicted variance");
+        }
+      }
+      ASSERT_FALSE(HasFailure()) << where;
+    }
+  }
+  // The cases are there: late frames, and joints whose modes are mixed (neither model certain).
+  EXPECT_GT(late, frames / 10);
+  EXPECT_GT(comparisons, 10U * static_cast<unsigned>(runs));
+  EXPECT_GT(undecided, 0U);
+}
+
 TEST(JointEstimatorReference, TheRecordedWalkSeenByThreeCamerasGivesTheFullMatrixFiltersEstimate) {
   // The CMU walk through the tracker simulator: its noise, dropouts, occlusion behind the person and
   // wild points at occlusion edges; cameras 1 and 2 late by 60 and 120 ms.
