@@ -10,6 +10,7 @@
 #include "sweepwatch/sweep/sweep.hpp"
 #include "brute_force_check.hpp"
 #include "robot_oracle.hpp"
+#include "sequenced_draws.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -24,7 +25,9 @@ void random_fill(SweptVolume& v, std::mt19937& rng, int voxels, int extent, doub
   std::uniform_int_distribution<std::uint32_t> label(0, 50);
   for (int n = 0; n < voxels; ++n) {
     const double t0 = t(rng);
-    v.add_interval(pack_voxel(c(rng), c(rng), c(rng)), {t0, t0 + len(rng), label(rng)});
+    const Eigen::Vector3i voxel = test::draw3(c, rng);
+    const double length = len(rng);
+    v.add_interval(pack_voxel(voxel.x(), voxel.y(), voxel.z()), {t0, t0 + length, label(rng)});
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "sweepwatch/skeleton/repair.hpp"
 #include "test_support.hpp"
+#include "sequenced_draws.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -116,8 +117,10 @@ TEST(BoundaryCurves, RigidMotionMovesEveryPointByTheSameMotion) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (std::size_t i = 0; i < test::cmu_walk().frames.size(); i += 40) {
     const SkeletonFrame& f = test::cmu_walk().frames[i];
-    const Eigen::Isometry3d T = Eigen::Translation3d(u(rng), u(rng), u(rng)) *
-                                Eigen::AngleAxisd(3.0 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized());
+    const Eigen::Vector3d shift = test::draw3(u, rng);
+    const double angle = 3.0 * u(rng);
+    const Eigen::Vector3d axis = test::draw3(u, rng).normalized();
+    const Eigen::Isometry3d T = Eigen::Translation3d(shift) * Eigen::AngleAxisd(angle, axis);
     SkeletonFrame g = f;
     g.transform(T);
     const CurveSet a = curves_of(f);

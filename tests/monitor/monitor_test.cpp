@@ -13,6 +13,7 @@
 #include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
 #include "test_support.hpp"
+#include "sequenced_draws.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -510,8 +511,8 @@ TEST(SegmentDistance, AgreesWithDenseSampling) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int n = 0; n < 300; ++n) {
-    const Eigen::Vector3d p0(u(rng), u(rng), u(rng)), p1(u(rng), u(rng), u(rng)), q0(u(rng), u(rng), u(rng));
-    const Eigen::Vector3d q1 = n % 10 == 0 ? q0 : Eigen::Vector3d(u(rng), u(rng), u(rng));  // some points
+    const Eigen::Vector3d p0 = test::draw3(u, rng), p1 = test::draw3(u, rng), q0 = test::draw3(u, rng);
+    const Eigen::Vector3d q1 = n % 10 == 0 ? q0 : test::draw3(u, rng);  // some points
     double brute = 1e9;
     for (int i = 0; i <= 200; ++i)
       for (int j = 0; j <= 200; ++j)

@@ -147,7 +147,8 @@ TEST(Separation, AgreesWithDenseSamplingOfTheCapsules) {
     RobotPose pose;
     forward_kinematics(robot, q, pose);
     SkeletonFrame f;  // only a forearm: elbow → wrist (radius arm_half_width) and the hand beyond it
-    const Eigen::Vector3d elbow(u(rng), u(rng), 0.5 + 0.5 * u(rng));
+    const double elbow_x = u(rng), elbow_y = u(rng), elbow_z = 0.5 + 0.5 * u(rng);
+    const Eigen::Vector3d elbow(elbow_x, elbow_y, elbow_z);
     const Eigen::Vector3d wrist = elbow + Eigen::Vector3d(0.25, 0.0, 0.0);
     f.observe(Joint::RElbow, elbow, 1.0F);
     f.observe(Joint::RWrist, wrist, 1.0F);

@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "sweepwatch/prediction/joint_estimator.hpp"
+#include "sequenced_draws.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -182,12 +183,12 @@ TEST(JointEstimatorImm, RandomSequencesGiveTheTextbookImm) {
     PoseEstimate predicted;
     for (int k = 0; k < 90; ++k) {
       if (k % 15 == 0) {  // stretches of standing still and of moving
-        velocity = unit(rng) < 0.5 ? Vector3d(Vector3d::Zero()) : Vector3d(Vector3d(normal(rng), normal(rng), normal(rng)) * 0.4);
+        velocity = unit(rng) < 0.5 ? Vector3d(Vector3d::Zero()) : Vector3d(test::draw3(normal, rng) * 0.4);
       }
       const double dt = k == 0 ? 0.0 : (0.7 + 0.6 * unit(rng)) / 30.0;
       t += dt;
       truth += velocity * dt;
-      const Vector3d z = truth + sigma * Vector3d(normal(rng), normal(rng), normal(rng));
+      const Vector3d z = truth + sigma * test::draw3(normal, rng);
       const float confidence = static_cast<float>(0.3 + 0.7 * unit(rng));
       const double r = sigma * sigma / std::max(static_cast<double>(confidence), s.min_confidence);
       const FrameUpdate u = estimator.update(neck_at(t, z, confidence));
@@ -254,10 +255,7 @@ Outcome seen_for_three_seconds(const Vector3d& velocity, unsigned seed) {
   for (int k = 0; k <= 90; ++k) {
     t = k / 30.0;
     const Vector3d truth = Vector3d(0.2, 0.1, 1.45) + velocity * t;
-    // Drawn in sequence: the order in which a constructor's arguments are evaluated is the
-    // compiler's (g++ and clang++ differ), and the sample must be the same under both.
-    const double nx = noise(rng), ny = noise(rng), nz = noise(rng);
-    const FrameUpdate u = estimator.update(neck_at(t, truth + Vector3d(nx, ny, nz), 1.0F));
+    const FrameUpdate u = estimator.update(neck_at(t, truth + test::draw3(noise, rng), 1.0F));
     EXPECT_EQ(u.gated, 0);
   }
   Outcome out;

@@ -13,6 +13,7 @@
 #include "sweepwatch/sim/tracker_simulator.hpp"
 #include "sanitized_scale.hpp"
 #include "test_support.hpp"
+#include "sequenced_draws.hpp"
 
 // The joint estimator against an independent formulation of the same filter: per joint, the
 // textbook Kalman filter over the full state of the three axes together (6 numbers for constant
@@ -311,11 +312,17 @@ std::vector<CameraDelivery> random_deliveries(std::mt19937& rng, EstimatorSettin
   };
   std::array<Motion, kJointCount> motion;
   for (Motion& m : motion) {
-    m.p0 = Vector3d(in(-1, 1), in(-1, 1), in(0, 2));
-    m.v = Vector3d(in(-0.8, 0.8), in(-0.8, 0.8), in(-0.1, 0.1));
-    m.amplitude = Vector3d(in(0, 0.3), in(0, 0.3), in(0, 0.2));
-    m.omega = Vector3d(in(1, 8), in(1, 8), in(1, 8));
-    m.phase = Vector3d(in(0, 6.3), in(0, 6.3), in(0, 6.3));
+    // Each component a named draw, in order (sequenced_draws.hpp says why).
+    const double p0x = in(-1, 1), p0y = in(-1, 1), p0z = in(0, 2);
+    m.p0 = Vector3d(p0x, p0y, p0z);
+    const double vx = in(-0.8, 0.8), vy = in(-0.8, 0.8), vz = in(-0.1, 0.1);
+    m.v = Vector3d(vx, vy, vz);
+    const double ax = in(0, 0.3), ay = in(0, 0.3), az = in(0, 0.2);
+    m.amplitude = Vector3d(ax, ay, az);
+    const double wx = in(1, 8), wy = in(1, 8), wz = in(1, 8);
+    m.omega = Vector3d(wx, wy, wz);
+    const double phx = in(0, 6.3), phy = in(0, 6.3), phz = in(0, 6.3);
+    m.phase = Vector3d(phx, phy, phz);
   }
   const double duration = 4.0;
   const auto hidden_joint = static_cast<std::size_t>(rng() % kJointCount);
@@ -346,8 +353,12 @@ std::vector<CameraDelivery> random_deliveries(std::mt19937& rng, EstimatorSettin
       for (std::size_t j = 0; j < kJointCount; ++j) {
         if (u(rng) < 0.1 || (j == hidden_joint && t >= hidden_from && t < hidden_to)) continue;
         std::normal_distribution<double> noise(0.0, s.cameras[c].sigma_m.of(kAllJoints[j]));
-        Vector3d p = truth(j, t) + Vector3d(noise(rng), noise(rng), noise(rng));
-        if (u(rng) < 0.03) p += Vector3d(in(-1, 1), in(-1, 1), in(-1, 1)).normalized() * in(0.3, 1.0);
+        Vector3d p = truth(j, t) + test::draw3(noise, rng);
+        if (u(rng) < 0.03) {  // a wild point
+          const double wild_x = in(-1, 1), wild_y = in(-1, 1), wild_z = in(-1, 1);
+          const double wild_distance = in(0.3, 1.0);
+          p += Vector3d(wild_x, wild_y, wild_z).normalized() * wild_distance;
+        }
         d.frame.observe(kAllJoints[j], p, static_cast<float>(in(0.1, 1.0)));
       }
       out.push_back(d);

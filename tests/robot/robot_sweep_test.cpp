@@ -18,6 +18,7 @@
 #include "robot_oracle.hpp"
 #include "sanitized_scale.hpp"
 #include "test_support.hpp"
+#include "sequenced_draws.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -56,7 +57,7 @@ TEST(RobotSolid, EveryPointInsideALinkCapsuleLiesInAVoxelOccupiedThen) {
     const std::size_t s = std::min(path.size() - 2, static_cast<std::size_t>(u(rng) * static_cast<double>(path.size() - 1)));
     const double r = ur.link_radius_m[body];
     Eigen::Vector3d offset;
-    do offset = Eigen::Vector3d(2.0 * u(rng) - 1.0, 2.0 * u(rng) - 1.0, 2.0 * u(rng) - 1.0) * r;
+    do offset = (2.0 * test::draw3(u, rng) - Eigen::Vector3d::Ones()) * r;
     while (offset.norm() > r);
     const Eigen::Vector3d p = pose.body[body] * (path[s] + u(rng) * (path[s + 1] - path[s])) + offset;
     const double d = test::distance_to_link_axis(ur, pose, body, p);
@@ -148,7 +149,7 @@ TEST(RobotSolid, ASlowlyMovingLinksInteriorIsOccupiedWithoutAGap) {
     const std::size_t body = 1 + n % 2;  // upper arm and forearm, the long links
     const double r = ur.link_radius_m[body];
     VoxelKey key = 0;
-    ASSERT_TRUE(voxel_of(middle.body[body] * (0.5 * ur.link_paths[body].back()) + Eigen::Vector3d(u(rng), u(rng), u(rng)) * r, h, key));
+    ASSERT_TRUE(voxel_of(middle.body[body] * (0.5 * ur.link_paths[body].back()) + test::draw3(u, rng) * r, h, key));
     const Eigen::Vector3d c = voxel_center(key, h);
     // When the centre is inside, sampled every 4 ms (the oracle).
     double first = -1.0, last = -1.0;

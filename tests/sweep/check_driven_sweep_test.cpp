@@ -15,6 +15,7 @@
 #include "sweepwatch/collision/collision_check.hpp"
 #include "sweepwatch/robot/robot_sweep.hpp"
 #include "sweepwatch/sweep/sweep.hpp"
+#include "sequenced_draws.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -67,8 +68,8 @@ TEST(CheckDrivenSweep, TheBroadPhaseRefusesOnlyBoxesTheRobotCannotMeet) {
     std::uniform_real_distribution<double> offset(-0.6, 0.6), size(0.0, 0.25), when(-1.0, 7.0), span(0.0, 0.6);
     int refused = 0, kept_near = 0, trials = 0;
     for (const int n = test::scaled(400, 100); trials < n; ++trials) {
-      const Eigen::Vector3d lo = centre + Eigen::Vector3d(offset(rng), offset(rng), offset(rng));
-      SpaceTimeBox b{lo, lo + Eigen::Vector3d(size(rng), size(rng), size(rng)), when(rng), 0.0};
+      const Eigen::Vector3d lo = centre + test::draw3(offset, rng);
+      SpaceTimeBox b{lo, lo + test::draw3(size, rng), when(rng), 0.0};
       b.t_end = b.t_begin + span(rng);
       VoxelKey a = 0, c = 0;
       ASSERT_TRUE(voxel_of(b.lo, kGrid, a) && voxel_of(b.hi, kGrid, c));
@@ -125,7 +126,8 @@ TEST(CheckDrivenSweep, TheNarrowPhaseRefusesOnlyStaysTheRobotCannotMeet) {
     ASSERT_EQ(checker.stay_filter(), &checker);
     int dropped = 0, dropped_for_times = 0, kept_near = 0;
     for (int trial = 0; trial < 4000; ++trial) {
-      const Eigen::Vector3i v = robot_voxels[pick(rng)] + Eigen::Vector3i(offset(rng), offset(rng), offset(rng));
+      const Eigen::Vector3i robot_voxel = robot_voxels[pick(rng)];
+      const Eigen::Vector3i v = robot_voxel + test::draw3(offset, rng);
       const double t0 = when(rng), t1 = t0 + span(rng);
       const bool meets = robot_meets_voxel(f.robot, v, t0, t1, o);
       const bool kept = checker.keep_stay(v, t0, t1);
@@ -152,7 +154,7 @@ TEST(CheckDrivenSweep, TheNarrowPhaseRefusesOnlyStaysTheRobotCannotMeet) {
 CurveSet random_loop(std::mt19937& rng, const Eigen::Vector3d& c, std::uint32_t label) {
   std::uniform_int_distribution<int> points(4, 8);
   std::uniform_real_distribution<double> radius(0.02, 0.12), angle(0.0, 6.283185307179586);
-  const Eigen::Vector3d axis = Eigen::Vector3d(angle(rng) - 3.0, angle(rng) - 3.0, angle(rng) - 3.0).normalized();
+  const Eigen::Vector3d axis = (test::draw3(angle, rng) - Eigen::Vector3d::Constant(3.0)).normalized();
   const Eigen::Vector3d u = axis.unitOrthogonal(), w = axis.cross(u);
   const double r1 = radius(rng), r2 = radius(rng);
   CurveSet s;
@@ -181,10 +183,10 @@ LoopWindow random_window_near_the_arm(std::mt19937& rng, double jitter_m) {
   RobotPose pose;
   forward_kinematics(f.model, f.task.trajectory.at(f.task.trajectory.start() + w.t0), pose);
   const auto body = static_cast<std::size_t>(link(rng));
-  const Eigen::Vector3d near = pose.body[body] * f.model.link_paths[body].back() + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
+  const Eigen::Vector3d near = pose.body[body] * f.model.link_paths[body].back() + test::draw3(jitter, rng);
   w.from = random_loop(rng, near, 100);
   w.to = w.from;
-  const Eigen::Vector3d move(step(rng), step(rng), step(rng));
+  const Eigen::Vector3d move = test::draw3(step, rng);
   for (Eigen::Vector3d& p : w.to.points) p += move;
   return w;
 }
@@ -348,8 +350,9 @@ TEST(CheckDrivenSweep, TheInLineNarrowPhaseAddsExactlyTheStaysKeepStayKeeps) {
       const Eigen::Vector3i r = robot_voxels[pick(rng)];
       const Eigen::Vector3d near = voxel_center(pack_voxel(r.x(), r.y(), r.z()), kGrid);
       const int k = kind(rng);
-      const Eigen::Vector3d p0 = near + (k == 3 ? Eigen::Vector3d(far(rng), far(rng), far(rng)) : Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng)));
-      Eigen::Vector3d d = Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng)).normalized() * length(rng);
+      const Eigen::Vector3d p0 = near + (k == 3 ? test::draw3(far, rng) : test::draw3(jitter, rng));
+      const Eigen::Vector3d direction = test::draw3(jitter, rng).normalized();
+      Eigen::Vector3d d = direction * length(rng);
       if (k == 0) d = Eigen::Vector3d::Unit(axis(rng)) * (length(rng) - 0.5);
       const Eigen::Vector3d p1 = k == 3 ? near : p0 + d;
       const double t0 = when(rng), t1 = t0 + 0.5 * unit(rng);

@@ -8,6 +8,7 @@
 
 #include "sweepwatch/human/boundary_curves.hpp"
 #include "test_support.hpp"
+#include "sequenced_draws.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -20,7 +21,7 @@ Eigen::Vector3d bilinear(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, c
 TEST(Sweep, PatchPointsAreLessThanASpacingApartAtEveryInstantWithExactEnds) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-0.5, 0.5);
-  auto rnd = [&] { return Eigen::Vector3d(u(rng), u(rng), u(rng)); };
+  auto rnd = [&] { return test::draw3(u, rng); };
   for (int n = 0; n < 50; ++n) {
     const Eigen::Vector3d a0 = rnd(), b0 = rnd(), a1 = rnd(), b1 = rnd();
     const double h = 0.01;
@@ -50,8 +51,8 @@ TEST(SweptVolume, APathOccupiesEveryVoxelItCrossesExactlyWhileItIsThere) {
   std::uniform_real_distribution<double> u(-0.4, 0.4);
   const double h = 0.01;
   for (int trial = 0; trial < 30; ++trial) {
-    const Eigen::Vector3d p0(u(rng), u(rng), u(rng));
-    const Eigen::Vector3d p1 = trial % 5 == 0 ? p0 + Eigen::Vector3d(0.0, 0.0, u(rng) * 0.1) : Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d p0 = test::draw3(u, rng);
+    const Eigen::Vector3d p1 = trial % 5 == 0 ? p0 + Eigen::Vector3d(0.0, 0.0, u(rng) * 0.1) : test::draw3(u, rng);
     const double t0 = 2.0, t1 = 2.0 + 0.5 * (1.0 + u(rng));
     SweptVolume v(h);
     v.add_path(p0, p1, t0, t1, 7, 0.0);
@@ -110,10 +111,12 @@ TEST(SweptVolume, APathWithSpansAddsTheFullTracesStaysThatReachAKeptSpanBitForBi
   const double slack = 0.1 + SweptVolume::kTouchTolerance_s;
   int reached = 0, dropped = 0, walked_part = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    const Eigen::Vector3d p0(u(rng), u(rng), u(rng));
-    const Eigen::Vector3d p1 = trial % 7 == 0 ? p0 + Eigen::Vector3d(0.0, 0.0, 0.03 * unit(rng)) : Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d p0 = test::draw3(u, rng);
+    const Eigen::Vector3d p1 = trial % 7 == 0 ? p0 + Eigen::Vector3d(0.0, 0.0, 0.03 * unit(rng)) : test::draw3(u, rng);
     const double t0 = 1.0, t1 = 1.0 + 0.5 * unit(rng), stretch = trial % 3 == 0 ? 0.0 : 1.0 / 30.0;
-    PathSpans spans{1 + static_cast<std::uint32_t>(rng() % 64), (static_cast<std::uint64_t>(rng()) << 32) | rng()};
+    const auto count = 1 + static_cast<std::uint32_t>(rng() % 64);
+    const auto high = static_cast<std::uint64_t>(rng());
+    PathSpans spans{count, (high << 32) | rng()};
     if (trial % 2 == 0) {  // one run of kept spans
       const auto a = static_cast<std::uint32_t>(rng() % spans.count), b = a + static_cast<std::uint32_t>(rng() % (spans.count - a));
       spans.kept = 0;

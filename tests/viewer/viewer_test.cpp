@@ -29,6 +29,7 @@
 
 // After Eigen: <resolv.h>, which cpp-httplib pulls in, defines a macro `_res` that Eigen uses as a name.
 #include <httplib.h>
+#include "sequenced_draws.hpp"
 
 namespace sweepwatch::viewer {
 namespace {
@@ -159,7 +160,8 @@ TEST(Decimator, AgreesWithBruteForceOnRandomSweeps) {
     SweptVolume v(0.01);
     for (int n = 0; n < 600; ++n) {
       const double t0 = t(rng);
-      v.add_interval(pack_voxel(c(rng), c(rng), c(rng)), {t0, t0 + len(rng), 0});
+      const Eigen::Vector3i voxel = test::draw3(c, rng);
+      v.add_interval(pack_voxel(voxel.x(), voxel.y(), voxel.z()), {t0, t0 + len(rng), 0});
     }
     Decimator d(100000);
     DisplayCloud out;
