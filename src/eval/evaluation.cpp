@@ -317,11 +317,10 @@ Scenario load_suite_run(const SuiteRun& run) {
                      "is the clean frames' noise, but " + run.scenario.string() +
                          " simulates its own tracker, whose sigma the estimator is told: remove noise, or give the variant seeds");
   if (s.monitor.prediction.mode == PredictionMode::Estimator) {
-    // The estimator weighs each measurement by 1 / sigma^2: a simulated camera without noise
-    // (noise_scale: 0, or the scenario's noise_* = 0) is refused, naming the variant.
-    const auto noiseless = [](const TrackerModel& m) { return !(m.noise_torso_m > 0.0 && m.noise_limb_m > 0.0 && m.noise_extremity_m > 0.0); };
-    bool refused = s.tracker && noiseless(*s.tracker);
-    for (const TrackerModel& m : s.cameras) refused = refused || noiseless(m);
+    // A simulated camera without noise (noise_scale: 0, or the scenario's noise_* = 0: zero_noise_key)
+    // is refused, naming the variant.
+    bool refused = s.tracker && zero_noise_key(*s.tracker) != nullptr;
+    for (const TrackerModel& m : s.cameras) refused = refused || zero_noise_key(m) != nullptr;
     if (refused)
       throw InputError(tv.suite_file, tv.line, tv.field + (tv.model || !tv.cameras.empty() ? ".noise_scale" : ".prediction"),
                        "a camera of " + run.scenario.string() +
@@ -339,21 +338,15 @@ constexpr std::size_t kMaxDitherRuns = 1000;  // per location: 1000 × 5 locatio
 constexpr std::size_t kMaxDitherVariants = 8;
 
 // A variant's `prediction` (unset when absent).
-std::optional<PredictionMode> read_prediction_mode(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
+std::optional<PredictionMode> read_variant_prediction(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
   if (!v["prediction"]) return std::nullopt;
-  PredictionMode mode{};
-  if (!prediction_mode_from_name(y.as<std::string>(v["prediction"], base + ".prediction", "a prediction mode"), mode))
-    throw InputError(y.file(), y.line(v["prediction"]), base + ".prediction", "expected paper, none, constant-velocity or estimator");
-  return mode;
+  return detail::read_prediction_mode(y, v["prediction"], base + ".prediction");
 }
 
 // A variant's `estimator_model` (unset when absent).
-std::optional<MotionModel> read_estimator_model(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
+std::optional<MotionModel> read_variant_estimator_model(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
   if (!v["estimator_model"]) return std::nullopt;
-  MotionModel model{};
-  if (!motion_model_from_name(y.as<std::string>(v["estimator_model"], base + ".estimator_model", "a motion model"), model))
-    throw InputError(y.file(), y.line(v["estimator_model"]), base + ".estimator_model", "expected constant-velocity, constant-acceleration or imm");
-  return model;
+  return detail::read_motion_model(y, v["estimator_model"], base + ".estimator_model");
 }
 
 // One camera of a tracker variant: its pose, noise scale, dropout and wild points. `fused`: the
@@ -364,12 +357,12 @@ TrackerModel read_variant_camera(const detail::YamlReader& y, const YAML::Node& 
   if (v["look_at"]) m.look_at = y.vec3(v["look_at"], base + ".look_at");
   // 10× the default noise (8-20 mm) is 8-20 cm: far past any tracker worth evaluating.
   const double scale = y.number_in(v, "noise_scale", base + ".noise_scale", 1.0, kNoiseScaleRange);
-  if (fused && !(scale > 0.0))
-    throw InputError(y.file(), y.line(v["noise_scale"]), base + ".noise_scale",
-                     "must be > 0 with prediction: estimator, which weighs each measurement by 1/sigma^2");
   m.noise_torso_m *= scale;
   m.noise_limb_m *= scale;
   m.noise_extremity_m *= scale;
+  if (fused && zero_noise_key(m) != nullptr)
+    throw InputError(y.file(), y.line(v["noise_scale"]), base + ".noise_scale",
+                     "must be > 0 with prediction: estimator, which weighs each measurement by 1/sigma^2");
   m.dropout_probability = y.number_in(v, "dropout", base + ".dropout", m.dropout_probability, kProbabilityRange);
   m.wild_probability = y.number_in(v, "wild", base + ".wild", m.wild_probability, kProbabilityRange);
   return m;
@@ -403,11 +396,11 @@ Suite load_suite(const std::filesystem::path& path) {
       const YAML::Node v = y.section(t[i], base);
       TrackerVariant tv;
       tv.name = y.as<std::string>(y.require(v, "name", base + ".name"), base + ".name", "a string");
-      tv.prediction = read_prediction_mode(y, v, base);
+      tv.prediction = read_variant_prediction(y, v, base);
       tv.suite_file = file;
       tv.line = y.line(v);
       tv.field = base;
-      tv.estimator_model = read_estimator_model(y, v, base);
+      tv.estimator_model = read_variant_estimator_model(y, v, base);
       if (const YAML::Node seeds = y.list(v["seeds"], base + ".seeds")) {
         if (const YAML::Node cams = y.list(v["cameras"], base + ".cameras")) {
           if (v["camera"] || v["look_at"])
@@ -477,8 +470,8 @@ Suite load_suite(const std::filesystem::path& path) {
             if (dv.cameras < 1 || dv.cameras > kMaxDitherCameras)
               throw InputError(file, y.line(v["cameras"]), base + ".cameras", "must lie in [1, " + std::to_string(kMaxDitherCameras) + "]");
           }
-          dv.prediction = read_prediction_mode(y, v, base);
-          dv.estimator_model = read_estimator_model(y, v, base);
+          dv.prediction = read_variant_prediction(y, v, base);
+          dv.estimator_model = read_variant_estimator_model(y, v, base);
           if (dv.cameras > 1 && dv.prediction.value_or(PredictionMode::Estimator) != PredictionMode::Estimator)
             throw InputError(file, y.line(v), base + ".prediction", "several cameras are fused by the estimator");
           if (dv.cameras > 1) dv.prediction = PredictionMode::Estimator;

@@ -59,16 +59,12 @@ TrackerModel read_tracker(const Yaml& y, const YAML::Node& tr, const std::string
   return t;
 }
 
-// The joint estimator weighs each measurement by 1 / σ²: a simulated camera that monitor.prediction:
-// estimator is told has σ = 0 is refused here, naming the field (as `human.noise: 0` is), rather
-// than by the estimator's constructor.
+// A simulated camera that monitor.prediction: estimator is told has σ = 0 (zero_noise_key) is
+// refused here, naming the field (as `human.noise: 0` is), rather than by the estimator's constructor.
 void refuse_noiseless_camera_for_the_estimator(const Yaml& y, const YAML::Node& tr, const std::string& path, const TrackerModel& t) {
-  const std::pair<const char*, double> sigmas[] = {
-      {"noise_torso", t.noise_torso_m}, {"noise_limb", t.noise_limb_m}, {"noise_extremity", t.noise_extremity_m}};
-  for (const auto& [key, sigma] : sigmas)
-    if (!(sigma > 0.0))
-      throw InputError(y.file(), tr[key] ? Yaml::line(tr[key]) : Yaml::line(tr), path + "." + key,
-                       "must be > 0 with monitor.prediction: estimator, which weighs each measurement by 1/sigma^2");
+  if (const char* key = zero_noise_key(t))
+    throw InputError(y.file(), tr[key] ? Yaml::line(tr[key]) : Yaml::line(tr), path + "." + key,
+                     "must be > 0 with monitor.prediction: estimator, which weighs each measurement by 1/sigma^2");
 }
 
 // What the cameras of `s.cameras` deliver, camera 0's frames as s.camera (the one stream the monitor
@@ -190,21 +186,28 @@ CameraNoise read_camera_noise(const Yaml& y, const YAML::Node& node, const std::
   return noise;
 }
 
+PredictionMode read_prediction_mode(const Yaml& y, const YAML::Node& node, const std::string& field) {
+  constexpr const char* kModes = "paper, none, constant-velocity or estimator";
+  PredictionMode mode{};
+  if (!prediction_mode_from_name(y.as<std::string>(node, field, kModes), mode))
+    throw InputError(y.file(), Yaml::line(node), field, std::string("expected ") + kModes);
+  return mode;
+}
+
+MotionModel read_motion_model(const Yaml& y, const YAML::Node& node, const std::string& field) {
+  constexpr const char* kModels = "constant-velocity, constant-acceleration or imm";
+  MotionModel model{};
+  if (!motion_model_from_name(y.as<std::string>(node, field, kModels), model))
+    throw InputError(y.file(), Yaml::line(node), field, std::string("expected ") + kModels);
+  return model;
+}
+
 void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings& m) {
   const std::string& file = y.file();
   if (const YAML::Node mon = y.section(root["monitor"], "monitor")) {
     m.grid_spacing_m = y.number_in(mon, "grid", "monitor.grid", m.grid_spacing_m, kGridSpacingRange);
-    if (mon["prediction"]) {
-      const auto mode = y.as<std::string>(mon["prediction"], "monitor.prediction", "paper, none, constant-velocity or estimator");
-      if (!prediction_mode_from_name(mode, m.prediction.mode))
-        throw InputError(file, Yaml::line(mon["prediction"]), "monitor.prediction", "expected paper, none, constant-velocity or estimator");
-    }
-    if (mon["estimator_model"]) {
-      const auto name = y.as<std::string>(mon["estimator_model"], "monitor.estimator_model", "constant-velocity, constant-acceleration or imm");
-      if (!motion_model_from_name(name, m.estimator.model))
-        throw InputError(file, Yaml::line(mon["estimator_model"]), "monitor.estimator_model",
-                         "expected constant-velocity, constant-acceleration or imm");
-    }
+    if (mon["prediction"]) m.prediction.mode = read_prediction_mode(y, mon["prediction"], "monitor.prediction");
+    if (mon["estimator_model"]) m.estimator.model = read_motion_model(y, mon["estimator_model"], "monitor.estimator_model");
     PredictionSettings& p = m.prediction;
     p.shift_s = y.number_in(mon, "prediction_shift", "monitor.prediction_shift", p.shift_s, kPredictionShiftRange);
     p.max_speed_mps = y.number_in(mon, "max_prediction_speed", "monitor.max_prediction_speed", p.max_speed_mps, kMaxPredictionSpeedRange);
@@ -343,6 +346,13 @@ RobotSection read_robot_section(const Yaml& y, const YAML::Node& root, double t_
 }
 
 }  // namespace detail
+
+const char* zero_noise_key(const TrackerModel& camera) noexcept {
+  if (!(camera.noise_torso_m > 0.0)) return "noise_torso";
+  if (!(camera.noise_limb_m > 0.0)) return "noise_limb";
+  if (!(camera.noise_extremity_m > 0.0)) return "noise_extremity";
+  return nullptr;
+}
 
 Recording at_camera_rate(const Recording& human, double rate_hz) {
   Recording camera = human;

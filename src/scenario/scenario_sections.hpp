@@ -34,6 +34,14 @@ Eigen::Isometry3d read_placement(const YamlReader& y, const YAML::Node& parent, 
 /// scenario's unsimulated source).
 CameraNoise read_camera_noise(const YamlReader& y, const YAML::Node& node, const std::string& path, CameraNoise noise);
 
+/// `node` (at `field`) as a prediction mode's name (prediction_mode_from_name); InputError naming
+/// the modes otherwise.
+PredictionMode read_prediction_mode(const YamlReader& y, const YAML::Node& node, const std::string& field);
+
+/// `node` (at `field`) as a motion model's name (motion_model_from_name); InputError naming the
+/// models otherwise.
+MotionModel read_motion_model(const YamlReader& y, const YAML::Node& node, const std::string& field);
+
 /// `monitor:` (absent: the defaults) into `m`: grid, prediction, carry, stale timeout, reaction,
 /// collision options, caps, body profile.
 void read_monitor_section(const YamlReader& y, const YAML::Node& root, MonitorSettings& m);

@@ -111,6 +111,12 @@ struct Scenario {
   }
 };
 
+/// The first of a simulated camera's noise keys ("noise_torso", "noise_limb", "noise_extremity")
+/// whose sigma is not > 0, or nullptr. The joint estimator weighs each measurement by 1/sigma^2,
+/// so a camera it is told has no noise is refused where it is read: a scenario's camera at that
+/// key, a suite's variant at its noise_scale.
+[[nodiscard]] const char* zero_noise_key(const TrackerModel& camera) noexcept;
+
 /// Every frame of `human` at least 1 / rate_hz after the previous one kept (mocap → camera rate).
 Recording at_camera_rate(const Recording& human, double rate_hz);
 
