@@ -198,6 +198,13 @@ if(SWEEPWATCH_BUILD_APPS)
   sweepwatch_cli_test(cli.run_missing_scenario_exits_2 2 "${missing}.yaml" run ${missing}.yaml)
   sweepwatch_cli_test(cli.truth_missing_scenario_exits_2 2 "${missing}.yaml" truth ${missing}.yaml)
   sweepwatch_cli_test(cli.eval_missing_suite_exits_2 2 "${missing}.yaml" eval ${missing}.yaml)
+  # A suite whose last run is refused (its variant's estimator_model, with no estimator to read it)
+  # is refused before the first run is computed: no report folder is made (review 12, #8).
+  set(refused_output ${CMAKE_CURRENT_BINARY_DIR}/eval_refused_at_load)
+  add_test(NAME cli.eval_refuses_a_late_bad_variant_before_any_run
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_STATUS=2 "-DEXPECT_OUTPUT=late_bad_variant.suite.yaml:7: trackers.1..estimator_model: "
+                   -DEXPECT_ABSENT=${refused_output} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake --
+                   $<TARGET_FILE:sweepwatch> eval ${CMAKE_CURRENT_SOURCE_DIR}/data/late_bad_variant.suite.yaml -o ${refused_output})
   sweepwatch_cli_test(cli.demo_missing_folder_exits_2 2 "${missing}" demo --scenarios ${missing})
   sweepwatch_cli_test(cli.inspect_missing_source_exits_2 2 "${missing}.bvh" inspect ${missing}.bvh)
   sweepwatch_cli_test(cli.inspect_missing_profile_exits_2 2 "${missing}.yaml" inspect ${PROJECT_SOURCE_DIR}/data/mocap/cmu/07_01.bvh

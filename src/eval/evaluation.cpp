@@ -286,9 +286,14 @@ RunTargets run_targets(const RunMetrics& r) noexcept {
   return judge_targets(f);
 }
 
-Scenario load_suite_run(const SuiteRun& run) {
-  Scenario s = load_scenario(run.scenario);
-  s.name = run.name;
+namespace {
+
+// The run's tracker variant applied to its scenario `s` (as load_scenario() gave it), without
+// simulating the cameras: the variant's camera or cameras (at the scenario's camera rate, with the
+// run's seed), prediction mode, motion model and clean frames' noise. Refuses, naming the suite's
+// file, line and field, what the variant cannot mean over this scenario; load_suite() calls it
+// for every variant over every scenario, so that a suite is refused before any run is computed.
+void apply_variant(const SuiteRun& run, Scenario& s) {
   if (run.tracker.model) {
     TrackerModel m = *run.tracker.model;
     m.rate_hz = s.camera_rate_hz;
@@ -312,6 +317,8 @@ Scenario load_suite_run(const SuiteRun& run) {
     throw InputError(tv.suite_file, tv.line, tv.field + ".estimator_model",
                      "is the joint estimator's motion model, but the run does not predict with the estimator: add prediction: "
                      "estimator to the variant or to " + run.scenario.string());
+  // Told by the variant or by the scenario; a scenario's own estimator_model without the estimator
+  // is refused by load_scenario().
   if (tv.source_noise && (s.tracker || !s.cameras.empty()))
     throw InputError(tv.suite_file, tv.noise_line, tv.field + ".noise",
                      "is the clean frames' noise, but " + run.scenario.string() +
@@ -327,6 +334,14 @@ Scenario load_suite_run(const SuiteRun& run) {
                            " has noise 0, and the estimator (monitor.prediction: estimator) weighs each measurement by 1/sigma^2");
   }
   if (run.tracker.source_noise) s.source_noise = run.tracker.source_noise;
+}
+
+}  // namespace
+
+Scenario load_suite_run(const SuiteRun& run) {
+  Scenario s = load_scenario(run.scenario);
+  s.name = run.name;
+  apply_variant(run, s);
   place_human(s, Eigen::Isometry3d(Eigen::Translation3d(run.offset_m.x(), run.offset_m.y(), 0.0)));
   return s;
 }
@@ -481,6 +496,17 @@ Suite load_suite(const std::filesystem::path& path) {
     }
   }
   if (suite.runs.empty()) throw InputError(file, 0, "scenarios", "no runs");
+  // Every tracker variant over every scenario, judged now: as each run began, a bad variant late
+  // in a suite was refused only after every earlier run had been computed (minutes in the
+  // close-work suite).
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const std::filesystem::path p = y.relative_path(scenarios[i], "scenarios[" + std::to_string(i) + "]");
+    const Scenario loaded = load_scenario(p);
+    for (const TrackerVariant& tv : trackers) {
+      Scenario s = loaded;
+      apply_variant(SuiteRun{p, Eigen::Vector2d::Zero(), tv, tv.seeds.empty() ? 0 : tv.seeds.front(), ""}, s);
+    }
+  }
   return suite;
 }
 

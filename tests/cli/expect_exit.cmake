@@ -1,6 +1,6 @@
 # Runs a command and checks its exit status and, optionally, its output (standard output and error
-# together) against a regular expression:
-#   cmake -DEXPECT_STATUS=2 [-DEXPECT_OUTPUT=REGEX] -P expect_exit.cmake -- PROGRAM ARG...
+# together) against a regular expression, and that it left a path absent (removed before it runs):
+#   cmake -DEXPECT_STATUS=2 [-DEXPECT_OUTPUT=REGEX] [-DEXPECT_ABSENT=PATH] -P expect_exit.cmake -- PROGRAM ARG...
 if(NOT DEFINED EXPECT_STATUS)
   message(FATAL_ERROR "give -DEXPECT_STATUS=N")
 endif()
@@ -17,6 +17,9 @@ endforeach()
 if(NOT command)
   message(FATAL_ERROR "give the command after --")
 endif()
+if(DEFINED EXPECT_ABSENT)
+  file(REMOVE_RECURSE "${EXPECT_ABSENT}")
+endif()
 execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(output "${out}${err}")
 if(NOT status STREQUAL "${EXPECT_STATUS}")
@@ -24,5 +27,8 @@ if(NOT status STREQUAL "${EXPECT_STATUS}")
 endif()
 if(DEFINED EXPECT_OUTPUT AND NOT output MATCHES "${EXPECT_OUTPUT}")
   message(FATAL_ERROR "output does not match '${EXPECT_OUTPUT}':\n${output}")
+endif()
+if(DEFINED EXPECT_ABSENT AND EXISTS "${EXPECT_ABSENT}")
+  message(FATAL_ERROR "the command made ${EXPECT_ABSENT}; output:\n${output}")
 endif()
 message(STATUS "exit status ${status} as expected")

@@ -131,6 +131,53 @@ TEST(SuiteEstimatorNoise, AnEstimatorModelOnARunThatDoesNotUseTheEstimatorIsRefu
   EXPECT_EQ(refusal(suite_with(dir, estimator_scenario(), "  - {name: c, estimator_model: imm}\n")), "(accepted)");
 }
 
+// A suite of the scenarios fine.yaml, then late.yaml (`late`, its last runs), with the variants
+// `trackers` from line 4: its refusal as load_suite() gives it (no run computed), or "(loaded)".
+std::string load_refusal(const test::TempDir& dir, const std::string& late, const std::string& trackers, const std::string& dither = "false") {
+  test::write_file(dir / "fine.yaml", constant_velocity_scenario());
+  test::write_file(dir / "late.yaml", late);
+  test::write_file(dir / "suite.yaml",
+                   "sweepwatch_suite: 1\nscenarios: [fine.yaml, late.yaml]\ntrackers:\n" + trackers + "dither: " + dither + "\n");
+  try {
+    (void)load_suite(dir / "suite.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
+TEST(SuiteEstimatorNoise, AVariantBadOnlyOverTheLastScenarioIsRefusedWhenTheSuiteIsLoaded) {
+  // Each variant below is fine over fine.yaml (the first runs) and meaningless over late.yaml,
+  // whose runs come last: refused by load_suite(), naming the suite's file, line and field, before
+  // `sweepwatch eval` computes any run (it refused as the bad run began, after every earlier one).
+  const test::TempDir dir;
+  // A noiseless camera over a scenario on the estimator.
+  std::string m = load_refusal(dir, estimator_scenario(),
+                               "  - {name: clean}\n  - {name: exact, camera: [2, 2, 2], seeds: [1], noise_scale: 0}\n");
+  EXPECT_NE(m.find("suite.yaml:5: trackers[1].noise_scale: "), std::string::npos) << m;
+  EXPECT_NE(m.find("late.yaml has noise 0"), std::string::npos) << m;
+  // The clean frames' noise over a scenario that simulates its own tracker.
+  m = load_refusal(dir, test::walk_beside_still_ur5("  tracker: {seed: 3}\n", ""),
+                   "  - {name: clean}\n  - {name: told, prediction: estimator,\n     noise: {limb: 0.001}}\n");
+  EXPECT_NE(m.find("suite.yaml:6: trackers[1].noise: is the clean frames' noise, but "), std::string::npos) << m;
+  // An estimator model over a scenario that does not predict with the estimator: the first
+  // scenario predicts with it, the last does not.
+  test::write_file(dir / "est.yaml", estimator_scenario());
+  test::write_file(dir / "cv.yaml", constant_velocity_scenario());
+  test::write_file(dir / "order.yaml", "sweepwatch_suite: 1\nscenarios: [est.yaml, cv.yaml]\ntrackers:\n"
+                                       "  - {name: clean}\n  - {name: imm, estimator_model: imm}\ndither: false\n");
+  try {
+    (void)load_suite(dir / "order.yaml");
+    ADD_FAILURE() << "an estimator model over cv.yaml taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 5U) << e.what();
+    EXPECT_EQ(e.field(), "trackers[1].estimator_model") << e.what();
+  }
+  // Fine over both: loaded.
+  EXPECT_EQ(load_refusal(dir, constant_velocity_scenario(), "  - {name: clean}\n  - {name: a, camera: [2, 2, 2], seeds: [1]}\n"),
+            "(loaded)");
+}
+
 TEST(SuiteEstimatorNoise, AOneCameraVariantReplacesTheScenariosCameras) {
   // The scenario's two cameras would win over the variant's one tracker (the cameras are simulated
   // when there are any): the variant's camera is the run's only one.

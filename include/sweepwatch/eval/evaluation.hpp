@@ -109,7 +109,7 @@ struct TrackerVariant {
   std::optional<MotionModel> estimator_model;
   std::vector<std::uint64_t> seeds;
   /// Where the variant stands in its suite file (its entry's line; `noise:`'s line), for the
-  /// refusals load_suite_run() can only make once it has the scenario.
+  /// refusals that need the scenario (load_suite() makes them over each scenario).
   std::string suite_file;
   std::size_t line = 0;
   std::size_t noise_line = 0;
@@ -152,12 +152,15 @@ struct Suite {
   double dither_approach_from_m = kDitherApproachFrom_m;  ///< `dither.approach_from`
 };
 
-/// Reads a suite file (README.md "Evaluation suite"). Throws InputError naming file, line, field.
+/// Reads a suite file (README.md "Evaluation suite") and loads each of its scenarios, to judge
+/// every tracker variant over it: a variant the scenario makes meaningless is refused here, before any run is computed. Throws InputError
+/// naming file, line, field.
 Suite load_suite(const std::filesystem::path& path);
 
 /// The scenario of one run of a suite, prepared as `sweepwatch eval` runs it: the scenario file
 /// loaded and named after the run, its tracker variant applied (at the scenario's camera rate,
-/// with the run's seed) and the person moved by the run's offset. Throws like load_scenario().
+/// with the run's seed) and the person moved by the run's offset. Throws like load_scenario() and
+/// load_suite().
 Scenario load_suite_run(const SuiteRun& run);
 
 /// The five points of Table I on a UR5 at its home pose.
