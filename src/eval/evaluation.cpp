@@ -458,6 +458,7 @@ Suite load_suite(const std::filesystem::path& path) {
         }
       }
   }
+  std::vector<std::size_t> dither_lines{0};  // each dither variant's estimator_model line
   if (const YAML::Node d = root["dither"]) {
     if (d.IsScalar()) {
       suite.dither = y.as<bool>(d, "dither", "true or false");
@@ -475,6 +476,7 @@ Suite load_suite(const std::filesystem::path& path) {
         if (vs.size() < 1 || vs.size() > kMaxDitherVariants)
           throw InputError(file, y.line(vs), "dither.variants", "give 1 to " + std::to_string(kMaxDitherVariants) + " variants");
         suite.dither_variants.clear();
+        dither_lines.clear();
         for (std::size_t i = 0; i < vs.size(); ++i) {
           const std::string base = "dither.variants[" + std::to_string(i) + "]";
           const YAML::Node v = y.section(vs[i], base);
@@ -491,20 +493,29 @@ Suite load_suite(const std::filesystem::path& path) {
             throw InputError(file, y.line(v), base + ".prediction", "several cameras are fused by the estimator");
           if (dv.cameras > 1) dv.prediction = PredictionMode::Estimator;
           suite.dither_variants.push_back(dv);
+          dither_lines.push_back(v["estimator_model"] ? y.line(v["estimator_model"]) : y.line(v));
         }
       }
     }
   }
   if (suite.runs.empty()) throw InputError(file, 0, "scenarios", "no runs");
-  // Every tracker variant over every scenario, judged now: as each run began, a bad variant late
-  // in a suite was refused only after every earlier run had been computed (minutes in the
-  // close-work suite).
+  // Every tracker variant over every scenario, and the dither test's variants over its base (the
+  // first scenario), judged now: as each run began, a bad variant late in a suite was refused
+  // only after every earlier run had been computed (minutes in the close-work suite).
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const std::filesystem::path p = y.relative_path(scenarios[i], "scenarios[" + std::to_string(i) + "]");
     const Scenario loaded = load_scenario(p);
     for (const TrackerVariant& tv : trackers) {
       Scenario s = loaded;
       apply_variant(SuiteRun{p, Eigen::Vector2d::Zero(), tv, tv.seeds.empty() ? 0 : tv.seeds.front(), ""}, s);
+    }
+    if (i > 0 || !suite.dither) continue;
+    for (std::size_t k = 0; k < suite.dither_variants.size(); ++k) {
+      const DitherVariant& dv = suite.dither_variants[k];
+      if (dv.estimator_model && dv.prediction.value_or(loaded.monitor.prediction.mode) != PredictionMode::Estimator)
+        throw InputError(file, dither_lines[k], "dither.variants[" + std::to_string(k) + "].estimator_model",
+                         "is the joint estimator's motion model, but the dither test does not predict with the estimator: add "
+                         "prediction: estimator to the variant or to " + p.string());
     }
   }
   return suite;

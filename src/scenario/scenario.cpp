@@ -207,7 +207,13 @@ void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings
   if (const YAML::Node mon = y.section(root["monitor"], "monitor")) {
     m.grid_spacing_m = y.number_in(mon, "grid", "monitor.grid", m.grid_spacing_m, kGridSpacingRange);
     if (mon["prediction"]) m.prediction.mode = read_prediction_mode(y, mon["prediction"], "monitor.prediction");
-    if (mon["estimator_model"]) m.estimator.model = read_motion_model(y, mon["estimator_model"], "monitor.estimator_model");
+    if (mon["estimator_model"]) {
+      m.estimator.model = read_motion_model(y, mon["estimator_model"], "monitor.estimator_model");
+      if (m.prediction.mode != PredictionMode::Estimator)
+        throw InputError(file, Yaml::line(mon["estimator_model"]), "monitor.estimator_model",
+                         "is the joint estimator's motion model, but the monitor does not predict with the estimator: "
+                         "set monitor.prediction: estimator, or remove estimator_model");
+    }
     PredictionSettings& p = m.prediction;
     p.shift_s = y.number_in(mon, "prediction_shift", "monitor.prediction_shift", p.shift_s, kPredictionShiftRange);
     p.max_speed_mps = y.number_in(mon, "max_prediction_speed", "monitor.max_prediction_speed", p.max_speed_mps, kMaxPredictionSpeedRange);

@@ -43,7 +43,8 @@ PredictionMode read_prediction_mode(const YamlReader& y, const YAML::Node& node,
 MotionModel read_motion_model(const YamlReader& y, const YAML::Node& node, const std::string& field);
 
 /// `monitor:` (absent: the defaults) into `m`: grid, prediction, carry, stale timeout, reaction,
-/// collision options, caps, body profile.
+/// collision options, caps, body profile. An estimator_model without prediction: estimator is
+/// refused at its line (nothing would read it).
 void read_monitor_section(const YamlReader& y, const YAML::Node& root, MonitorSettings& m);
 
 /// `monitor.max_people` (a whole number in kMaxPeopleRange) and `monitor.leave_distance` (m) into

@@ -178,6 +178,18 @@ TEST(SuiteEstimatorNoise, AVariantBadOnlyOverTheLastScenarioIsRefusedWhenTheSuit
             "(loaded)");
 }
 
+TEST(SuiteEstimatorNoise, ADitherVariantsEstimatorModelWithoutTheEstimatorIsRefusedAtItsLine) {
+  // The dither test runs over the first scenario (constant velocity here): a one-camera variant's
+  // model would be unused and the band reported as the IMM's.
+  const test::TempDir dir;
+  const std::string m = load_refusal(dir, constant_velocity_scenario(), "  - {name: clean}\n",
+                                     "\n  variants:\n    - {name: one}\n    - {name: imm, estimator_model: imm}");
+  EXPECT_NE(m.find("suite.yaml:8: dither.variants[1].estimator_model: is the joint estimator's motion model"), std::string::npos) << m;
+  EXPECT_EQ(load_refusal(dir, constant_velocity_scenario(), "  - {name: clean}\n",
+                         "\n  variants:\n    - {name: imm, prediction: estimator, estimator_model: imm}"),
+            "(loaded)");
+}
+
 TEST(SuiteEstimatorNoise, AOneCameraVariantReplacesTheScenariosCameras) {
   // The scenario's two cameras would win over the variant's one tracker (the cameras are simulated
   // when there are any): the variant's camera is the run's only one.

@@ -108,6 +108,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "monitor:\n  prediction: estimator\n", 7, "human.cameras[1].noise_extremity", "must be > 0 with monitor.prediction: estimator"},
         Refusal{"estimator_model_unknown", "", "", "monitor:\n  estimator_model: kalman\n", 12, "monitor.estimator_model",
                 "expected constant-velocity, constant-acceleration or imm"},
+        // Nothing would read it: the monitor predicts without the estimator (review 12, #9).
+        Refusal{"estimator_model_without_the_estimator", "", "", "monitor:\n  estimator_model: imm\n", 12, "monitor.estimator_model",
+                "does not predict with the estimator"},
+        Refusal{"estimator_model_with_constant_velocity", "", "", "monitor:\n  prediction: constant-velocity\n  estimator_model: imm\n", 13,
+                "monitor.estimator_model", "set monitor.prediction: estimator"},
         Refusal{"tracker_and_cameras", "  tracker: {}\n  cameras:\n    - {}\n", "", "", 7, "human.cameras", "not both"},
         Refusal{"cameras_not_a_list", "  cameras: 3\n", "", "", 5, "human.cameras", "expected a list"},
         Refusal{"several_cameras_without_the_estimator", "  cameras:\n    - {}\n    - {seed: 2}\n", "", "", 6, "human.cameras",

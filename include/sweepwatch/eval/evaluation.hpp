@@ -153,7 +153,8 @@ struct Suite {
 };
 
 /// Reads a suite file (README.md "Evaluation suite") and loads each of its scenarios, to judge
-/// every tracker variant over it: a variant the scenario makes meaningless is refused here, before any run is computed. Throws InputError
+/// every tracker variant over it (and the dither test's variants over the first): a variant the
+/// scenario makes meaningless is refused here, before any run is computed. Throws InputError
 /// naming file, line, field.
 Suite load_suite(const std::filesystem::path& path);
 
