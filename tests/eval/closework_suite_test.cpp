@@ -81,6 +81,40 @@ TEST(CloseWorkSuite, TheEstimatorVariantRunsTheSameRunsWithEachSensorsNoiseToldT
   }
 }
 
+TEST(CloseWorkSuite, TheImmSuitesOfEvaluationMdAreTheirBaseSuitesWithTheImm) {
+  // EVALUATION.md's IMM figures come from evaluation/closework-imm.yaml, dither-imm.yaml and
+  // dither-imm-060.yaml: the runs and dither tests of closework-estimator.yaml, suite.yaml and
+  // dither-approach-060.yaml, every estimator on the IMM (and so every one of them loads).
+  const Suite cv = load_suite(kSource / "evaluation" / "closework-estimator.yaml");
+  const Suite imm = load_suite(kSource / "evaluation" / "closework-imm.yaml");
+  ASSERT_EQ(imm.runs.size(), cv.runs.size());
+  for (std::size_t i = 0; i < imm.runs.size(); ++i) {
+    EXPECT_EQ(imm.runs[i].name, cv.runs[i].name);
+    EXPECT_EQ(imm.runs[i].tracker.prediction, cv.runs[i].tracker.prediction) << imm.runs[i].name;
+    EXPECT_EQ(imm.runs[i].tracker.estimator_model, MotionModel::InteractingMultipleModel) << imm.runs[i].name;
+    EXPECT_FALSE(cv.runs[i].tracker.estimator_model.has_value()) << cv.runs[i].name;
+  }
+  EXPECT_FALSE(imm.dither);
+  for (const char* file : {"dither-imm.yaml", "dither-imm-060.yaml"}) {
+    const Suite d = load_suite(kSource / "evaluation" / file);
+    ASSERT_TRUE(d.dither) << file;
+    EXPECT_EQ(d.dither_runs, 10U) << file;
+    ASSERT_EQ(d.dither_variants.size(), 2U) << file;
+    for (const DitherVariant& v : d.dither_variants) {
+      EXPECT_EQ(v.prediction, PredictionMode::Estimator) << file << ": " << v.name;
+      EXPECT_EQ(v.estimator_model, MotionModel::InteractingMultipleModel) << file << ": " << v.name;
+    }
+  }
+  const Suite at_040 = load_suite(kSource / "evaluation" / "dither-imm.yaml");
+  EXPECT_DOUBLE_EQ(at_040.dither_approach_from_m, load_suite(kSource / "evaluation" / "suite.yaml").dither_approach_from_m);
+  EXPECT_EQ(at_040.dither_variants[0].cameras, 1U);
+  EXPECT_EQ(at_040.dither_variants[1].cameras, 2U);
+  const Suite at_060 = load_suite(kSource / "evaluation" / "dither-imm-060.yaml");
+  EXPECT_DOUBLE_EQ(at_060.dither_approach_from_m, load_suite(kSource / "evaluation" / "dither-approach-060.yaml").dither_approach_from_m);
+  EXPECT_EQ(at_060.dither_variants[0].cameras, 2U);
+  EXPECT_EQ(at_060.dither_variants[1].cameras, 3U);
+}
+
 TEST(CloseWorkSuite, EveryScenarioLoadsAndStatesTheClosestApproachItsGroundTruthMeasures) {
   const std::regex near_miss(
       R"(closest approach (-?[0-9.]+) m at ([0-9.]+) s, ([a-z_]+) to link ([1-6]), whose surface point there moves at ([0-9.]+) m/s)");
