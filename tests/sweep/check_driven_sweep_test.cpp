@@ -345,7 +345,8 @@ TEST(CheckDrivenSweep, TheInLineNarrowPhaseAddsExactlyTheStaysKeepStayKeeps) {
     ASSERT_NE(checker.near_robot_mask(), nullptr);
     const AskedPerStay per_stay(checker);
     ASSERT_EQ(per_stay.near_robot_mask(), nullptr);
-    std::size_t kept = 0, refused = 0;
+    std::size_t kept = 0, refused = 0, started_outside = 0;
+    const NearRobotMask& mask = *checker.near_robot_mask();
     for (int trial = 0; trial < trials; ++trial) {
       const Eigen::Vector3i r = robot_voxels[pick(rng)];
       const Eigen::Vector3d near = voxel_center(pack_voxel(r.x(), r.y(), r.z()), kGrid);
@@ -366,10 +367,16 @@ TEST(CheckDrivenSweep, TheInLineNarrowPhaseAddsExactlyTheStaysKeepStayKeeps) {
       all.add_path(p0, p1, t0, t1, 7, 0.02, spans);
       kept += in_line.samples();
       refused += all.samples() - in_line.samples();
+      VoxelKey first = 0;
+      ASSERT_TRUE(voxel_of(p0, kGrid, first));
+      const Eigen::Vector3i m = unpack_voxel(first) - mask.origin;
+      const bool outside = (m.array() < 0).any() || (m.array() >= mask.size.array()).any();
+      started_outside += outside && in_line.samples() > 0 ? 1U : 0U;  // crossed into the box and kept some
     }
-    // Both answers occur often.
+    // Both answers occur often, and paths from outside the mask's box cross into it.
     EXPECT_GT(kept, static_cast<std::size_t>(trials)) << "margin " << o.safety_margin_m;
     EXPECT_GT(refused, static_cast<std::size_t>(trials)) << "margin " << o.safety_margin_m;
+    EXPECT_GT(started_outside, 0U) << "margin " << o.safety_margin_m;
   }
 }
 
