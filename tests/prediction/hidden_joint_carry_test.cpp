@@ -14,7 +14,8 @@ namespace {
 
 constexpr double kGrid = 0.01;
 
-SkeletonFrame pose(const Eigen::Vector3d& d = Eigen::Vector3d::Zero()) {
+// The CMU walk's first frame, every joint moved by d.
+SkeletonFrame walk_pose(const Eigen::Vector3d& d = Eigen::Vector3d::Zero()) {
   SkeletonFrame f = test::cmu_walk().frames.front();
   for (JointState& j : f.joints)
     if (j.present()) j.position += d;
@@ -48,10 +49,10 @@ void expect_carried(const SkeletonFrame& f, Joint j, const Eigen::Vector3d& expe
 
 TEST(HiddenJointCarry, AHiddenChainKeepsItsOffsetsFromTheParentsInTheNewFrame) {
   HiddenJointCarry carry(CarrySettings{});
-  const SkeletonFrame seen = pose();
+  const SkeletonFrame seen = walk_pose();
   carry.remember(seen, 1.0);
   // 0.2 s later the person has moved 10 cm; the right elbow and wrist are hidden.
-  SkeletonFrame now = pose({0.1, 0.0, 0.0});
+  SkeletonFrame now = walk_pose({0.1, 0.0, 0.0});
   now.clear(Joint::RElbow);
   now.clear(Joint::RWrist);
   EXPECT_EQ(carry.carry(now, 1.2, far_robot()), 2);
@@ -69,22 +70,22 @@ TEST(HiddenJointCarry, AfterTheCarryTimeAJointIsLeftToRepairButAHandStaysAHand) 
   CarrySettings s;
   s.hidden_s = 0.3;
   HiddenJointCarry carry(s);
-  const SkeletonFrame seen = pose();
+  const SkeletonFrame seen = walk_pose();
   carry.remember(seen, 0.0);
-  SkeletonFrame late = pose();
+  SkeletonFrame late = walk_pose();
   late.clear(Joint::LKnee);
   late.clear(Joint::LWrist);
   EXPECT_EQ(carry.carry(late, 0.301, far_robot()), 1);  // the knee: 301 ms > 300 ms
   EXPECT_TRUE(late[Joint::LKnee].missing());
   expect_carried(late, Joint::LWrist, late[Joint::LElbow].position + offset(seen, Joint::LWrist, Joint::LElbow));
-  SkeletonFrame much_later = pose();
+  SkeletonFrame much_later = walk_pose();
   much_later.clear(Joint::LWrist);
   EXPECT_EQ(carry.carry(much_later, 60.0, far_robot()), 1);  // a hidden hand, a minute on
   // Without that rule a hand is a joint like any other.
   s.hands_while_hidden = false;
   HiddenJointCarry plain(s);
   plain.remember(seen, 0.0);
-  SkeletonFrame hand = pose();
+  SkeletonFrame hand = walk_pose();
   hand.clear(Joint::LWrist);
   EXPECT_EQ(plain.carry(hand, 0.301, far_robot()), 0);
   EXPECT_TRUE(hand[Joint::LWrist].missing());
@@ -93,19 +94,19 @@ TEST(HiddenJointCarry, AfterTheCarryTimeAJointIsLeftToRepairButAHandStaysAHand) 
 
 TEST(HiddenJointCarry, TheTrunkIsCarriedFromTheNeckOrFromTheHips) {
   HiddenJointCarry carry(CarrySettings{});
-  const SkeletonFrame seen = pose();
+  const SkeletonFrame seen = walk_pose();
   carry.remember(seen, 0.0);
-  SkeletonFrame no_hip = pose({0.0, 0.05, 0.0});
+  SkeletonFrame no_hip = walk_pose({0.0, 0.05, 0.0});
   no_hip.clear(Joint::RHip);
   EXPECT_EQ(carry.carry(no_hip, 0.1, far_robot()), 1);
   expect_carried(no_hip, Joint::RHip, no_hip[Joint::Neck].position + offset(seen, Joint::RHip, Joint::Neck));
-  SkeletonFrame no_neck = pose({0.0, 0.05, 0.0});
+  SkeletonFrame no_neck = walk_pose({0.0, 0.05, 0.0});
   no_neck.clear(Joint::Neck);
   EXPECT_EQ(carry.carry(no_neck, 0.1, far_robot()), 1);
   const auto mid = [](const SkeletonFrame& f) { return Eigen::Vector3d(0.5 * (f[Joint::RHip].position + f[Joint::LHip].position)); };
   expect_carried(no_neck, Joint::Neck, mid(no_neck) + (seen[Joint::Neck].position - mid(seen)));
   // Neck and a hip both hidden: no anchor for the trunk, nothing else is carried either.
-  SkeletonFrame headless = pose();
+  SkeletonFrame headless = walk_pose();
   headless.clear(Joint::Neck);
   headless.clear(Joint::LHip);
   headless.clear(Joint::RWrist);
@@ -117,14 +118,14 @@ TEST(HiddenJointCarry, AJointThatVanishedNearTheRobotIsCarriedForAsLongAsItStays
   CarrySettings s;
   s.hidden_s = 0.3;
   s.near_robot_m = 0.15;
-  const SkeletonFrame seen = pose();
+  const SkeletonFrame seen = walk_pose();
   // One robot voxel 10 cm beside the right ankle (within 15 cm), on the side away from the left.
   const Eigen::Vector3d outward = (seen[Joint::RAnkle].position - seen[Joint::LAnkle].position).normalized();
   ASSERT_GT((seen[Joint::RAnkle].position - seen[Joint::LAnkle].position).norm(), 0.06);
   const OneVoxelRobot robot(seen[Joint::RAnkle].position + 0.10 * outward);
   HiddenJointCarry carry(s);
   carry.remember(seen, 0.0);
-  SkeletonFrame later = pose();
+  SkeletonFrame later = walk_pose();
   later.clear(Joint::RAnkle);
   later.clear(Joint::LAnkle);
   EXPECT_EQ(carry.carry(later, 5.0, robot.checker), 1);
@@ -134,22 +135,22 @@ TEST(HiddenJointCarry, AJointThatVanishedNearTheRobotIsCarriedForAsLongAsItStays
   s.near_robot_m = 0.0;
   HiddenJointCarry off(s);
   off.remember(seen, 0.0);
-  SkeletonFrame again = pose();
+  SkeletonFrame again = walk_pose();
   again.clear(Joint::RAnkle);
   EXPECT_EQ(off.carry(again, 5.0, robot.checker), 0);
 }
 
 TEST(HiddenJointCarry, NothingIsCarriedThatWasNeverSeenOrWhenDisabled) {
   HiddenJointCarry carry(CarrySettings{});
-  SkeletonFrame f = pose();
+  SkeletonFrame f = walk_pose();
   f.clear(Joint::RWrist);
   EXPECT_EQ(carry.carry(f, 1.0, far_robot()), 0);  // nothing remembered yet
   CarrySettings off;
   off.hidden_s = 0.0;
   HiddenJointCarry disabled(off);
-  disabled.remember(pose(), 0.0);
+  disabled.remember(walk_pose(), 0.0);
   EXPECT_EQ(disabled.carry(f, 0.01, far_robot()), 0);
-  carry.remember(pose(), 0.0);
+  carry.remember(walk_pose(), 0.0);
   carry.reset();
   EXPECT_EQ(carry.carry(f, 0.01, far_robot()), 0);
 }
