@@ -99,8 +99,10 @@ TrackerModel default_camera(const Recording& clean) {
   return m;
 }
 
+// Every method's errors over `camera`'s frames against `clean`; `imm_only`: the IMM estimator's
+// alone (the others' rows stay empty: --tune-imm reads no other).
 Errors run(const Recording& clean, const Recording& camera, const EstimatorSettings& cv, const EstimatorSettings& ca,
-           const EstimatorSettings& imm) {
+           const EstimatorSettings& imm, bool imm_only = false) {
   Errors out;
   const BodyProfile profile = default_adult_profile();
   std::array<ConstantVelocityPredictor, kHorizons.size()> constant_velocity = {
@@ -124,8 +126,10 @@ Errors run(const Recording& clean, const Recording& camera, const EstimatorSetti
     SkeletonFrame cleaned = raw;
     (void)drop_wild_face_points(cleaned);
     if (!check_plausibility(cleaned, profile).accepted()) continue;  // the monitor drops it: nothing learns from it
-    (void)estimator_cv.update(cleaned);
-    (void)estimator_ca.update(cleaned);
+    if (!imm_only) {
+      (void)estimator_cv.update(cleaned);
+      (void)estimator_ca.update(cleaned);
+    }
     (void)estimator_imm.update(cleaned);
     (void)carry.carry(cleaned, t, no_robot);
     if (!repair(cleaned, profile).ok()) continue;
@@ -147,14 +151,16 @@ Errors run(const Recording& clean, const Recording& camera, const EstimatorSetti
       add(Method::ConstantVelocity, predicted);
       PredictionSettings p;
       p.shift_s = kHorizons[h];
-      estimator_cv.predict(t, p, estimate);
-      add(Method::EstimatorCv, estimate.pose);
-      PredictionSettings pure = p;
-      pure.limb_horizon_s = kHorizons[h];
-      estimator_cv.predict(t, pure, estimate);
-      add(Method::EstimatorCvExtrapolated, estimate.pose);
-      estimator_ca.predict(t, p, estimate);
-      add(Method::EstimatorCa, estimate.pose);
+      if (!imm_only) {
+        estimator_cv.predict(t, p, estimate);
+        add(Method::EstimatorCv, estimate.pose);
+        PredictionSettings pure = p;
+        pure.limb_horizon_s = kHorizons[h];
+        estimator_cv.predict(t, pure, estimate);
+        add(Method::EstimatorCvExtrapolated, estimate.pose);
+        estimator_ca.predict(t, p, estimate);
+        add(Method::EstimatorCa, estimate.pose);
+      }
       estimator_imm.predict(t, p, estimate);
       add(Method::EstimatorImm, estimate.pose);
     }
@@ -260,23 +266,23 @@ void tune_imm() {
   std::printf("q_moving_scale q_still sojourn_s objective_mm exact_mm noise_mm (mean error at 0.25 s over the tuning clips)\n");
   const PerJointClass cv_q = EstimatorSettings{}.prediction_process_noise;
   for (double scale : {0.1, 1.0, 10.0, 100.0})
-  for (double q : {1e-5, 1e-4, 1e-3, 1e-2})
-    for (double sojourn : {0.25, 1.0, 4.0}) {
-      EstimatorSettings imm;
-      imm.model = MotionModel::InteractingMultipleModel;
-      imm.moving_process_noise = PerJointClass{cv_q.torso * scale, cv_q.limb * scale, cv_q.extremity * scale};
-      imm.stationary_process_noise = PerJointClass{q, q, q};
-      imm.mode_sojourn_s = sojourn;
-      std::array<double, 2> by_condition{};
-      for (std::size_t i = 0; i < cases.size(); ++i) {
-        const EstimatorSettings told = told_its_camera(imm, cases[i].condition);
-        const Errors e = run(cases[i].clean, cases[i].camera, told, told_its_camera(EstimatorSettings{}, cases[i].condition), told);
-        by_condition[i % 2] += mean(e.e[static_cast<std::size_t>(Method::EstimatorImm)][1]) / static_cast<double>(cases.size() / 2);
+    for (double q : {1e-5, 1e-4, 1e-3, 1e-2})
+      for (double sojourn : {0.25, 1.0, 4.0}) {
+        EstimatorSettings imm;
+        imm.model = MotionModel::InteractingMultipleModel;
+        imm.moving_process_noise = PerJointClass{cv_q.torso * scale, cv_q.limb * scale, cv_q.extremity * scale};
+        imm.stationary_process_noise = PerJointClass{q, q, q};
+        imm.mode_sojourn_s = sojourn;
+        std::array<double, 2> by_condition{};
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+          const EstimatorSettings told = told_its_camera(imm, cases[i].condition);
+          const Errors e = run(cases[i].clean, cases[i].camera, told, told, told, /*imm_only=*/true);
+          by_condition[i % 2] += mean(e.e[static_cast<std::size_t>(Method::EstimatorImm)][1]) / static_cast<double>(cases.size() / 2);
+        }
+        std::printf("%s %s %s %s %s %s\n", format_shortest(scale).c_str(), format_shortest(q).c_str(), format_shortest(sojourn).c_str(),
+                    format_fixed((by_condition[0] + by_condition[1]) / 2 * 1000, 1).c_str(), format_fixed(by_condition[0] * 1000, 1).c_str(),
+                    format_fixed(by_condition[1] * 1000, 1).c_str());
       }
-      std::printf("%s %s %s %s %s %s\n", format_shortest(scale).c_str(), format_shortest(q).c_str(), format_shortest(sojourn).c_str(),
-                  format_fixed((by_condition[0] + by_condition[1]) / 2 * 1000, 1).c_str(), format_fixed(by_condition[0] * 1000, 1).c_str(),
-                  format_fixed(by_condition[1] * 1000, 1).c_str());
-    }
 }
 
 // The constant-acceleration model's process noise (jerk, m²/s⁵), from `--tune`.
