@@ -112,19 +112,12 @@ void CollisionChecker::build_time_slabs(const SweptVolume& robot) {  // after pr
       const std::size_t s1 = near_.slab_of(iv.t_end + tol);
       for (const Eigen::Vector3i& o : offsets_) {
         std::size_t word = 0;
-        const std::uint64_t bit = slab_bit((v - o) / kSlabBlockVoxels, word);
+        const std::uint64_t bit = near_.slab_bit(v - o, word);
         std::uint64_t* brick = &near_.slabs[word * near_.slab_count];
         for (std::size_t s = s0; s <= s1; ++s) brick[s] |= bit;
       }
     }
   });
-}
-
-std::uint64_t CollisionChecker::slab_bit(const Eigen::Vector3i& block, std::size_t& word) const noexcept {
-  const Eigen::Vector3i brick = block / kBrick;
-  const Eigen::Vector3i in = block - brick * kBrick;
-  word = box_index(brick, near_.slab_bricks);
-  return std::uint64_t{1} << (in.x() + kBrick * in.y() + kBrick * kBrick * in.z());
 }
 
 // Whether any block of the slabs s0..s1 that holds a voxel of [lo, hi] (voxel indices) is set:
@@ -160,10 +153,8 @@ bool CollisionChecker::robot_near_in_mask(const Eigen::Vector3i& lo, const Eigen
   if ((m0.array() > m1.array()).any()) return false;
   for (int z = m0.z(); z <= m1.z(); ++z)
     for (int y = m0.y(); y <= m1.y(); ++y)
-      for (int x = m0.x(); x <= m1.x(); ++x) {
-        const std::size_t bit = box_index({x, y, z}, near_.size);
-        if ((near_.mask[bit / 64] >> (bit % 64)) & 1U) return true;
-      }
+      for (int x = m0.x(); x <= m1.x(); ++x)
+        if (near_.near_ever(box_index({x, y, z}, near_.size))) return true;
   return false;
 }
 
@@ -187,12 +178,7 @@ bool CollisionChecker::keep_stay(const Eigen::Vector3i& voxel, double t_begin, d
   return prepared_ == nullptr || near_.keeps(voxel, t_begin, t_end);
 }
 
-bool CollisionChecker::may_collide(const Eigen::Vector3i& voxel) const noexcept {
-  const Eigen::Vector3i m = voxel - near_.origin;
-  if ((m.array() < 0).any() || (m.array() >= near_.size.array()).any()) return false;
-  const std::size_t bit = box_index(m, near_.size);
-  return (near_.mask[bit / 64] >> (bit % 64)) & 1U;
-}
+bool CollisionChecker::may_collide(const Eigen::Vector3i& voxel) const noexcept { return near_.near_ever(voxel); }
 
 bool CollisionChecker::robot_within(const Eigen::Vector3d& p, double radius_m) const noexcept {
   VoxelKey key = 0;
@@ -230,7 +216,7 @@ CheckStatus CollisionChecker::check(const SweptVolume& human, const SweptVolume&
     if (masked && !may_collide(base)) return;
     if (slabbed) {  // the robot near this voxel's block in a slab of one of its own intervals
       std::size_t word = 0;
-      const std::uint64_t bit = slab_bit((base - near_.origin) / kSlabBlockVoxels, word);
+      const std::uint64_t bit = near_.slab_bit(base - near_.origin, word);
       bool near_in_time = false;
       for (std::uint32_t h = head; h != SweptVolume::kNone && !near_in_time; h = human.node(h).next) {
         const OccupancyInterval& hi = human.node(h).interval;

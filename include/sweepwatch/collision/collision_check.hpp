@@ -101,8 +101,6 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
   [[nodiscard]] bool robot_near_in_slabs(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, std::size_t s0,
                                          std::size_t s1) const noexcept;
   [[nodiscard]] bool robot_near_in_mask(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const noexcept;
-  /// The word (brick) and bit of a block in a slab.
-  [[nodiscard]] std::uint64_t slab_bit(const Eigen::Vector3i& block, std::size_t& word) const noexcept;
 
   double spacing_;
   CollisionOptions options_;

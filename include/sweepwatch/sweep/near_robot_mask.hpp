@@ -45,6 +45,34 @@ struct NearRobotMask {
     return static_cast<std::size_t>(static_cast<std::int64_t>(x));  // truncation is floor here: 0 < x < 2⁶³
   }
 
+  /// Whether `m` (a voxel − origin) lies outside the robot's box: one branch, not three (a
+  /// negative coordinate wraps to a large one).
+  [[nodiscard]] bool outside(const Eigen::Vector3i& m) const noexcept {
+    return (static_cast<unsigned>(m.x()) >= static_cast<unsigned>(size.x())) |
+           (static_cast<unsigned>(m.y()) >= static_cast<unsigned>(size.y())) |
+           (static_cast<unsigned>(m.z()) >= static_cast<unsigned>(size.z()));
+  }
+
+  /// The spatial mask's bit `bit` (box_index of a voxel inside the box): a robot voxel lies
+  /// within the margin of that voxel at some time.
+  [[nodiscard]] bool near_ever(std::size_t bit) const noexcept { return ((mask[bit / 64] >> (bit % 64)) & 1U) != 0; }
+  /// The spatial mask's judgement of `voxel`: inside the box, and its bit set.
+  [[nodiscard]] bool near_ever(const Eigen::Vector3i& voxel) const noexcept {
+    const Eigen::Vector3i m = voxel - origin;
+    return !outside(m) && near_ever(box_index(m, size));
+  }
+
+  /// The slabs' word and bit of the block that holds `m` (a voxel − origin, inside the box): the
+  /// block m / kSlabBlockVoxels lies in brick block / kBrick, whose words of every slab start at
+  /// slabs[brick · slab_count]; its bit there is x + 4y + 16z for the block's place (x, y, z) in the brick.
+  [[nodiscard]] std::uint64_t slab_bit(const Eigen::Vector3i& m, std::size_t& brick) const noexcept {
+    static_assert(kSlabBlockVoxels == 2 && kBrick == 4, "the shifts below");
+    const Eigen::Vector3i in_slabs(m.x() >> 3, m.y() >> 3, m.z() >> 3);  // (m / 2) / 4
+    const std::uint64_t bit = std::uint64_t{1} << (((m.x() >> 1) & 3) + kBrick * ((m.y() >> 1) & 3) + kBrick * kBrick * ((m.z() >> 1) & 3));
+    brick = box_index(in_slabs, slab_bricks);
+    return bit;
+  }
+
   /// The narrow phase's judgement of a stay of `voxel` during [t_begin, t_end] (the robot's
   /// clock): false only when no robot voxel lies within the margin of it at a time within the
   /// tolerance — judged on the spatial mask, then on the slabs' blocks, as check() judges a voxel
@@ -52,18 +80,14 @@ struct NearRobotMask {
   /// caller that steps it along a walk (box_index(voxel − origin, size) when inside).
   [[nodiscard]] bool keeps(const Eigen::Vector3i& voxel, std::size_t bit, double t_begin, double t_end) const noexcept {
     const Eigen::Vector3i m = voxel - origin;
-    const bool outside = (static_cast<unsigned>(m.x()) >= static_cast<unsigned>(size.x())) |
-                         (static_cast<unsigned>(m.y()) >= static_cast<unsigned>(size.y())) |
-                         (static_cast<unsigned>(m.z()) >= static_cast<unsigned>(size.z()));  // one branch, not three
-    if (outside) return false;  // outside the robot's box (a negative coordinate wraps to a large one)
-    if (((mask[bit / 64] >> (bit % 64)) & 1U) == 0) return false;
+    if (outside(m)) return false;  // outside the robot's box
+    if (!near_ever(bit)) return false;
     if (slab_count == 0) return true;
     const double tol = time_tolerance_s;
     if (t_end + tol < slab_t0 || t_begin - tol > slab_end) return false;  // the robot sweep holds no time then
-    static_assert(kSlabBlockVoxels == 2 && kBrick == 4, "the shifts below");
-    const Eigen::Vector3i brick(m.x() >> 3, m.y() >> 3, m.z() >> 3);  // (m / 2) / 4
-    const std::uint64_t in_brick = std::uint64_t{1} << (((m.x() >> 1) & 3) + kBrick * ((m.y() >> 1) & 3) + kBrick * kBrick * ((m.z() >> 1) & 3));
-    const std::uint64_t* words = &slabs[box_index(brick, slab_bricks) * slab_count];
+    std::size_t brick = 0;
+    const std::uint64_t in_brick = slab_bit(m, brick);
+    const std::uint64_t* words = &slabs[brick * slab_count];
     for (std::size_t s = slab_of(t_begin - tol), end = slab_of(t_end + tol); s <= end; ++s)
       if (words[s] & in_brick) return true;
     return false;
@@ -71,8 +95,7 @@ struct NearRobotMask {
   /// keeps() with the mask index computed here.
   [[nodiscard]] bool keeps(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept {
     const Eigen::Vector3i m = voxel - origin;
-    const bool inside = (m.array() >= 0).all() && (m.array() < size.array()).all();
-    return inside && keeps(voxel, box_index(m, size), t_begin, t_end);
+    return !outside(m) && keeps(voxel, box_index(m, size), t_begin, t_end);
   }
 };
 
