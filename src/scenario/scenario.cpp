@@ -186,20 +186,24 @@ CameraNoise read_camera_noise(const Yaml& y, const YAML::Node& node, const std::
   return noise;
 }
 
+namespace {
+
+// `node` as one of the names `from_name` reads (listed in `names`), refused naming them otherwise.
+template <typename Value, typename FromName>
+Value read_name(const Yaml& y, const YAML::Node& node, const std::string& field, FromName from_name, const char* names) {
+  Value value{};
+  if (!from_name(y.as<std::string>(node, field, names), value)) throw InputError(y.file(), Yaml::line(node), field, std::string("expected ") + names);
+  return value;
+}
+
+}  // namespace
+
 PredictionMode read_prediction_mode(const Yaml& y, const YAML::Node& node, const std::string& field) {
-  constexpr const char* kModes = "paper, none, constant-velocity or estimator";
-  PredictionMode mode{};
-  if (!prediction_mode_from_name(y.as<std::string>(node, field, kModes), mode))
-    throw InputError(y.file(), Yaml::line(node), field, std::string("expected ") + kModes);
-  return mode;
+  return read_name<PredictionMode>(y, node, field, prediction_mode_from_name, "paper, none, constant-velocity or estimator");
 }
 
 MotionModel read_motion_model(const Yaml& y, const YAML::Node& node, const std::string& field) {
-  constexpr const char* kModels = "constant-velocity, constant-acceleration or imm";
-  MotionModel model{};
-  if (!motion_model_from_name(y.as<std::string>(node, field, kModels), model))
-    throw InputError(y.file(), Yaml::line(node), field, std::string("expected ") + kModels);
-  return model;
+  return read_name<MotionModel>(y, node, field, motion_model_from_name, "constant-velocity, constant-acceleration or imm");
 }
 
 void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings& m) {
