@@ -458,7 +458,6 @@ Suite load_suite(const std::filesystem::path& path) {
         }
       }
   }
-  std::vector<std::size_t> dither_lines{0};  // each dither variant's estimator_model line
   if (const YAML::Node d = root["dither"]) {
     if (d.IsScalar()) {
       suite.dither = y.as<bool>(d, "dither", "true or false");
@@ -476,7 +475,6 @@ Suite load_suite(const std::filesystem::path& path) {
         if (vs.size() < 1 || vs.size() > kMaxDitherVariants)
           throw InputError(file, y.line(vs), "dither.variants", "give 1 to " + std::to_string(kMaxDitherVariants) + " variants");
         suite.dither_variants.clear();
-        dither_lines.clear();
         for (std::size_t i = 0; i < vs.size(); ++i) {
           const std::string base = "dither.variants[" + std::to_string(i) + "]";
           const YAML::Node v = y.section(vs[i], base);
@@ -489,11 +487,11 @@ Suite load_suite(const std::filesystem::path& path) {
           }
           dv.prediction = read_variant_prediction(y, v, base);
           dv.estimator_model = read_variant_estimator_model(y, v, base);
+          if (dv.estimator_model) dv.estimator_model_line = y.line(v["estimator_model"]);
           if (dv.cameras > 1 && dv.prediction.value_or(PredictionMode::Estimator) != PredictionMode::Estimator)
             throw InputError(file, y.line(v), base + ".prediction", "several cameras are fused by the estimator");
           if (dv.cameras > 1) dv.prediction = PredictionMode::Estimator;
           suite.dither_variants.push_back(dv);
-          dither_lines.push_back(v["estimator_model"] ? y.line(v["estimator_model"]) : y.line(v));
         }
       }
     }
@@ -513,7 +511,7 @@ Suite load_suite(const std::filesystem::path& path) {
     for (std::size_t k = 0; k < suite.dither_variants.size(); ++k) {
       const DitherVariant& dv = suite.dither_variants[k];
       if (dv.estimator_model && dv.prediction.value_or(loaded.monitor.prediction.mode) != PredictionMode::Estimator)
-        throw InputError(file, dither_lines[k], "dither.variants[" + std::to_string(k) + "].estimator_model",
+        throw InputError(file, dv.estimator_model_line, "dither.variants[" + std::to_string(k) + "].estimator_model",
                          "is the joint estimator's motion model, but the dither test does not predict with the estimator: add "
                          "prediction: estimator to the variant or to " + p.string());
     }

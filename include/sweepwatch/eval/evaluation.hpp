@@ -135,6 +135,8 @@ struct DitherVariant {
   std::optional<PredictionMode> prediction;
   /// The joint estimator's motion model (`estimator_model`); unset: the base scenario's.
   std::optional<MotionModel> estimator_model;
+  /// `estimator_model`'s line in the suite file, for its refusal over the base scenario (load_suite()).
+  std::size_t estimator_model_line = 0;
 };
 inline constexpr std::size_t kMaxDitherCameras = 3;
 /// Where the dither test's hand starts: this far from each point (m), to 0.05 m past it.
