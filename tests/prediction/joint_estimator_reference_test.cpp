@@ -14,6 +14,7 @@
 #include "sanitized_scale.hpp"
 #include "test_support.hpp"
 #include "sequenced_draws.hpp"
+#include "arrival_order.hpp"
 
 // The joint estimator against an independent formulation of the same filter: per joint, the
 // textbook Kalman filter over the full state of the three axes together (6 numbers for constant
@@ -273,7 +274,6 @@ void expect_same(const JointEstimator& est, const FullMatrixEstimator& ref, cons
 // 0.1 s later (coasting). Returns how many frames came after a newer one.
 std::size_t compare_along(const std::vector<CameraDelivery>& in, const EstimatorSettings& s, std::size_t every, const std::string& name) {
   JointEstimator est(s);
-  std::vector<std::pair<double, std::size_t>> by_time;
   double newest = -1e9;
   std::size_t late = 0;
   for (std::size_t k = 0; k < in.size(); ++k) {
@@ -282,12 +282,9 @@ std::size_t compare_along(const std::vector<CameraDelivery>& in, const Estimator
     const FrameUpdate u = est.update(in[k].frame);
     EXPECT_EQ(u.status, EstimatorStatus::Ok);
     EXPECT_EQ(u.rejected, 0) << "the sequences stay within max_lag_s: nothing is too old";
-    by_time.emplace_back(in[k].frame.timestamp, k);
     if (k % every != every - 1 && k + 1 != in.size()) continue;
-    std::vector<std::pair<double, std::size_t>> sorted = by_time;
-    std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     FullMatrixEstimator ref(s);
-    for (const auto& [time, i] : sorted) ref.update(in[i].frame);
+    test::feed_in_time_order(in, k + 1, ref);
     for (double t : {newest, newest + 0.1}) expect_same(est, ref, s, t, name + " after arrival " + std::to_string(k));
     if (::testing::Test::HasFailure()) return late;
   }
@@ -418,7 +415,6 @@ TEST(JointEstimatorReference, TheImmOfFramesInOrderOfArrivalIsTheImmOfFramesInTi
     const std::vector<CameraDelivery> in = random_deliveries(rng, s);
     frames += in.size();
     JointEstimator arriving(s);
-    std::vector<std::pair<double, std::size_t>> by_time;  // (capture time, arrival index)
     double newest = -1e9;
     PredictionSettings p;
     p.shift_s = 0.25;
@@ -427,12 +423,9 @@ TEST(JointEstimatorReference, TheImmOfFramesInOrderOfArrivalIsTheImmOfFramesInTi
       late += in[k].frame.timestamp < newest ? 1U : 0U;
       newest = std::max(newest, in[k].frame.timestamp);
       static_cast<void>(arriving.update(in[k].frame));
-      by_time.emplace_back(in[k].frame.timestamp, k);
       if (k % 23 != 22 && k + 1 != in.size()) continue;
-      std::vector<std::pair<double, std::size_t>> sorted = by_time;
-      std::stable_sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
       JointEstimator in_time_order(s);
-      for (const auto& [time, i] : sorted) static_cast<void>(in_time_order.update(in[i].frame));
+      test::feed_in_time_order(in, k + 1, in_time_order);
       ++comparisons;
       const std::string where = "run " + std::to_string(run) + ", after arrival " + std::to_string(k);
       for (Joint j : kAllJoints) {

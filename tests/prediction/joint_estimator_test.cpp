@@ -12,6 +12,7 @@
 
 #include "sweepwatch/sim/tracker_simulator.hpp"
 #include "test_support.hpp"
+#include "arrival_order.hpp"
 
 // The joint estimator against oracles: a predict/update step worked out by hand, and fusion,
 // gating and coasting measured against the true motion of the CMU walk seen by simulated cameras.
@@ -433,19 +434,15 @@ TEST(JointEstimator, FramesInOrderOfArrivalGiveTheEstimateOfFramesInTimeOrder) {
   const std::vector<CameraDelivery> in = deliveries(cams);
   ASSERT_GT(in.size(), 200U);
   JointEstimator arriving(settings_for(cams));
-  std::vector<std::pair<double, std::size_t>> by_time;  // (capture time, arrival index)
   std::size_t late = 0;
   double newest = -1e9;
   for (std::size_t n = 0; n < in.size(); ++n) {
     late += in[n].frame.timestamp < newest ? 1U : 0U;
     newest = std::max(newest, in[n].frame.timestamp);
     static_cast<void>(arriving.update(in[n].frame));
-    by_time.emplace_back(in[n].frame.timestamp, n);
     if (n % 25 != 24 && n + 1 != in.size()) continue;
-    std::vector<std::pair<double, std::size_t>> sorted = by_time;
-    std::stable_sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     JointEstimator in_time_order(settings_for(cams));
-    for (const auto& [time, k] : sorted) static_cast<void>(in_time_order.update(in[k].frame));
+    test::feed_in_time_order(in, n + 1, in_time_order);
     expect_same_estimate(arriving, in_time_order, in[n].arrival_s, "after arrival " + std::to_string(n));
   }
   EXPECT_GT(late, in.size() / 3);  // the case is there: many frames came after newer ones
