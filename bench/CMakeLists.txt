@@ -4,7 +4,7 @@ find_package(fcl 0.7 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(nanoflann REQUIRED)
 
-add_executable(sweepwatch_bench pipeline_bench.cpp peer_bench.cpp soak_bench.cpp live_bench.cpp)
+add_executable(sweepwatch_bench pipeline_bench.cpp peer_bench.cpp soak_bench.cpp live_bench.cpp datagram_bench.cpp)
 target_link_libraries(sweepwatch_bench PRIVATE sweepwatch::core sweepwatch::dds benchmark::benchmark fcl ${OCTOMAP_LIBRARIES} nanoflann::nanoflann
                                                sweepwatch_warnings)
 if(SWEEPWATCH_BUILD_VIEWER)
