@@ -286,9 +286,14 @@ RunTargets run_targets(const RunMetrics& r) noexcept {
   return judge_targets(f);
 }
 
-Scenario load_suite_run(const SuiteRun& run) {
-  Scenario s = load_scenario(run.scenario);
-  s.name = run.name;
+namespace {
+
+// The run's tracker variant applied to its scenario `s` (as load_scenario() gave it), without
+// simulating the cameras: the variant's camera or cameras (at the scenario's camera rate, with the
+// run's seed), prediction mode, motion model and clean frames' noise. Refuses, naming the suite's
+// file, line and field, what the variant cannot mean over this scenario; load_suite() calls it
+// for every variant over every scenario, so that a suite is refused before any run is computed.
+void apply_variant(const SuiteRun& run, Scenario& s) {
   if (run.tracker.model) {
     TrackerModel m = *run.tracker.model;
     m.rate_hz = s.camera_rate_hz;
@@ -313,22 +318,31 @@ Scenario load_suite_run(const SuiteRun& run) {
     throw InputError(tv.suite_file, tv.line, tv.field + ".estimator_model",
                      "is the joint estimator's motion model, but the run does not predict with the estimator: add prediction: "
                      "estimator to the variant or to " + run.scenario.string());
+  // Told by the variant or by the scenario; a scenario's own estimator_model without the estimator
+  // is refused by load_scenario().
   if (tv.source_noise && (s.tracker || !s.cameras.empty()))
     throw InputError(tv.suite_file, tv.noise_line, tv.field + ".noise",
                      "is the clean frames' noise, but " + run.scenario.string() +
                          " simulates its own tracker, whose sigma the estimator is told: remove noise, or give the variant seeds");
   if (s.monitor.prediction.mode == PredictionMode::Estimator) {
-    // The estimator weighs each measurement by 1 / sigma^2: a simulated camera without noise
-    // (noise_scale: 0, or the scenario's noise_* = 0) is refused, naming the variant.
-    const auto noiseless = [](const TrackerModel& m) { return !(m.noise_torso_m > 0.0 && m.noise_limb_m > 0.0 && m.noise_extremity_m > 0.0); };
-    bool refused = s.tracker && noiseless(*s.tracker);
-    for (const TrackerModel& m : s.cameras) refused = refused || noiseless(m);
+    // A simulated camera without noise (noise_scale: 0, or the scenario's noise_* = 0: zero_noise_key)
+    // is refused, naming the variant.
+    bool refused = s.tracker && zero_noise_key(*s.tracker) != nullptr;
+    for (const TrackerModel& m : s.cameras) refused = refused || zero_noise_key(m) != nullptr;
     if (refused)
       throw InputError(tv.suite_file, tv.line, tv.field + (tv.model || !tv.cameras.empty() ? ".noise_scale" : ".prediction"),
                        "a camera of " + run.scenario.string() +
                            " has noise 0, and the estimator (monitor.prediction: estimator) weighs each measurement by 1/sigma^2");
   }
   if (run.tracker.source_noise) s.source_noise = run.tracker.source_noise;
+}
+
+}  // namespace
+
+Scenario load_suite_run(const SuiteRun& run) {
+  Scenario s = load_scenario(run.scenario);
+  s.name = run.name;
+  apply_variant(run, s);
   place_human(s, Eigen::Isometry3d(Eigen::Translation3d(run.offset_m.x(), run.offset_m.y(), 0.0)));
   return s;
 }
@@ -340,21 +354,15 @@ constexpr std::size_t kMaxDitherRuns = 1000;  // per location: 1000 × 5 locatio
 constexpr std::size_t kMaxDitherVariants = 8;
 
 // A variant's `prediction` (unset when absent).
-std::optional<PredictionMode> read_prediction_mode(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
+std::optional<PredictionMode> read_variant_prediction(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
   if (!v["prediction"]) return std::nullopt;
-  PredictionMode mode{};
-  if (!prediction_mode_from_name(y.as<std::string>(v["prediction"], base + ".prediction", "a prediction mode"), mode))
-    throw InputError(y.file(), y.line(v["prediction"]), base + ".prediction", "expected paper, none, constant-velocity or estimator");
-  return mode;
+  return detail::read_prediction_mode(y, v["prediction"], base + ".prediction");
 }
 
 // A variant's `estimator_model` (unset when absent).
-std::optional<MotionModel> read_estimator_model(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
+std::optional<MotionModel> read_variant_estimator_model(const detail::YamlReader& y, const YAML::Node& v, const std::string& base) {
   if (!v["estimator_model"]) return std::nullopt;
-  MotionModel model{};
-  if (!motion_model_from_name(y.as<std::string>(v["estimator_model"], base + ".estimator_model", "a motion model"), model))
-    throw InputError(y.file(), y.line(v["estimator_model"]), base + ".estimator_model", "expected constant-velocity, constant-acceleration or imm");
-  return model;
+  return detail::read_motion_model(y, v["estimator_model"], base + ".estimator_model");
 }
 
 // One camera of a tracker variant: its pose, noise scale, dropout and wild points. `fused`: the
@@ -365,12 +373,12 @@ TrackerModel read_variant_camera(const detail::YamlReader& y, const YAML::Node& 
   if (v["look_at"]) m.look_at = y.vec3(v["look_at"], base + ".look_at");
   // 10× the default noise (8-20 mm) is 8-20 cm: far past any tracker worth evaluating.
   const double scale = y.number_in(v, "noise_scale", base + ".noise_scale", 1.0, kNoiseScaleRange);
-  if (fused && !(scale > 0.0))
-    throw InputError(y.file(), y.line(v["noise_scale"]), base + ".noise_scale",
-                     "must be > 0 with prediction: estimator, which weighs each measurement by 1/sigma^2");
   m.noise_torso_m *= scale;
   m.noise_limb_m *= scale;
   m.noise_extremity_m *= scale;
+  if (fused && zero_noise_key(m) != nullptr)
+    throw InputError(y.file(), y.line(v["noise_scale"]), base + ".noise_scale",
+                     "must be > 0 with prediction: estimator, which weighs each measurement by 1/sigma^2");
   m.dropout_probability = y.number_in(v, "dropout", base + ".dropout", m.dropout_probability, kProbabilityRange);
   m.wild_probability = y.number_in(v, "wild", base + ".wild", m.wild_probability, kProbabilityRange);
   return m;
@@ -404,11 +412,11 @@ Suite load_suite(const std::filesystem::path& path) {
       const YAML::Node v = y.section(t[i], base);
       TrackerVariant tv;
       tv.name = y.as<std::string>(y.require(v, "name", base + ".name"), base + ".name", "a string");
-      tv.prediction = read_prediction_mode(y, v, base);
+      tv.prediction = read_variant_prediction(y, v, base);
       tv.suite_file = file;
       tv.line = y.line(v);
       tv.field = base;
-      tv.estimator_model = read_estimator_model(y, v, base);
+      tv.estimator_model = read_variant_estimator_model(y, v, base);
       if (const YAML::Node seeds = y.list(v["seeds"], base + ".seeds")) {
         if (const YAML::Node cams = y.list(v["cameras"], base + ".cameras")) {
           if (v["camera"] || v["look_at"])
@@ -479,8 +487,9 @@ Suite load_suite(const std::filesystem::path& path) {
             if (dv.cameras < 1 || dv.cameras > kMaxDitherCameras)
               throw InputError(file, y.line(v["cameras"]), base + ".cameras", "must lie in [1, " + std::to_string(kMaxDitherCameras) + "]");
           }
-          dv.prediction = read_prediction_mode(y, v, base);
-          dv.estimator_model = read_estimator_model(y, v, base);
+          dv.prediction = read_variant_prediction(y, v, base);
+          dv.estimator_model = read_variant_estimator_model(y, v, base);
+          if (dv.estimator_model) dv.estimator_model_line = y.line(v["estimator_model"]);
           if (dv.cameras > 1 && dv.prediction.value_or(PredictionMode::Estimator) != PredictionMode::Estimator)
             throw InputError(file, y.line(v), base + ".prediction", "several cameras are fused by the estimator");
           if (dv.cameras > 1) dv.prediction = PredictionMode::Estimator;
@@ -490,6 +499,25 @@ Suite load_suite(const std::filesystem::path& path) {
     }
   }
   if (suite.runs.empty()) throw InputError(file, 0, "scenarios", "no runs");
+  // Every tracker variant over every scenario, and the dither test's variants over its base (the
+  // first scenario), judged now: as each run began, a bad variant late in a suite was refused
+  // only after every earlier run had been computed (minutes in the close-work suite).
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const std::filesystem::path p = y.relative_path(scenarios[i], "scenarios[" + std::to_string(i) + "]");
+    const Scenario loaded = load_scenario(p);
+    for (const TrackerVariant& tv : trackers) {
+      Scenario s = loaded;
+      apply_variant(SuiteRun{p, Eigen::Vector2d::Zero(), tv, tv.seeds.empty() ? 0 : tv.seeds.front(), ""}, s);
+    }
+    if (i > 0 || !suite.dither) continue;
+    for (std::size_t k = 0; k < suite.dither_variants.size(); ++k) {
+      const DitherVariant& dv = suite.dither_variants[k];
+      if (dv.estimator_model && dv.prediction.value_or(loaded.monitor.prediction.mode) != PredictionMode::Estimator)
+        throw InputError(file, dv.estimator_model_line, "dither.variants[" + std::to_string(k) + "].estimator_model",
+                         "is the joint estimator's motion model, but the dither test does not predict with the estimator: add "
+                         "prediction: estimator to the variant or to " + p.string());
+    }
+  }
   return suite;
 }
 

@@ -34,11 +34,20 @@ Eigen::Isometry3d read_placement(const YamlReader& y, const YAML::Node& parent, 
 /// scenario's unsimulated source).
 CameraNoise read_camera_noise(const YamlReader& y, const YAML::Node& node, const std::string& path, CameraNoise noise);
 
-/// `whole-frame` or `per-joint` at `node` (InputError naming file, line and `path` otherwise).
-PlausibilityRule read_plausibility_rule(const YamlReader& y, const YAML::Node& node, const std::string& path);
+/// `node` (at `field`) as a prediction mode's name (prediction_mode_from_name); InputError naming
+/// the modes otherwise.
+PredictionMode read_prediction_mode(const YamlReader& y, const YAML::Node& node, const std::string& field);
+
+/// `node` (at `field`) as a motion model's name (motion_model_from_name); InputError naming the
+/// models otherwise.
+MotionModel read_motion_model(const YamlReader& y, const YAML::Node& node, const std::string& field);
+
+/// `whole-frame` or `per-joint` at `node` (InputError naming file, line and `field` otherwise).
+PlausibilityRule read_plausibility_rule(const YamlReader& y, const YAML::Node& node, const std::string& field);
 
 /// `monitor:` (absent: the defaults) into `m`: grid, prediction, carry, stale timeout, reaction,
-/// collision options, caps, body profile, plausibility rule.
+/// collision options, caps, body profile, plausibility rule. An estimator_model without
+/// prediction: estimator is refused at its line (nothing would read it).
 void read_monitor_section(const YamlReader& y, const YAML::Node& root, MonitorSettings& m);
 
 /// `monitor.max_people` (a whole number in kMaxPeopleRange) and `monitor.leave_distance` (m) into

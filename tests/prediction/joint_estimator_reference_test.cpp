@@ -13,6 +13,8 @@
 #include "sweepwatch/sim/tracker_simulator.hpp"
 #include "sanitized_scale.hpp"
 #include "test_support.hpp"
+#include "sequenced_draws.hpp"
+#include "arrival_order.hpp"
 
 // The joint estimator against an independent formulation of the same filter: per joint, the
 // textbook Kalman filter over the full state of the three axes together (6 numbers for constant
@@ -272,7 +274,6 @@ void expect_same(const JointEstimator& est, const FullMatrixEstimator& ref, cons
 // 0.1 s later (coasting). Returns how many frames came after a newer one.
 std::size_t compare_along(const std::vector<CameraDelivery>& in, const EstimatorSettings& s, std::size_t every, const std::string& name) {
   JointEstimator est(s);
-  std::vector<std::pair<double, std::size_t>> by_time;
   double newest = -1e9;
   std::size_t late = 0;
   for (std::size_t k = 0; k < in.size(); ++k) {
@@ -281,12 +282,9 @@ std::size_t compare_along(const std::vector<CameraDelivery>& in, const Estimator
     const FrameUpdate u = est.update(in[k].frame);
     EXPECT_EQ(u.status, EstimatorStatus::Ok);
     EXPECT_EQ(u.rejected, 0) << "the sequences stay within max_lag_s: nothing is too old";
-    by_time.emplace_back(in[k].frame.timestamp, k);
     if (k % every != every - 1 && k + 1 != in.size()) continue;
-    std::vector<std::pair<double, std::size_t>> sorted = by_time;
-    std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     FullMatrixEstimator ref(s);
-    for (const auto& [time, i] : sorted) ref.update(in[i].frame);
+    test::feed_in_time_order(in, k + 1, ref);
     for (double t : {newest, newest + 0.1}) expect_same(est, ref, s, t, name + " after arrival " + std::to_string(k));
     if (::testing::Test::HasFailure()) return late;
   }
@@ -311,11 +309,17 @@ std::vector<CameraDelivery> random_deliveries(std::mt19937& rng, EstimatorSettin
   };
   std::array<Motion, kJointCount> motion;
   for (Motion& m : motion) {
-    m.p0 = Vector3d(in(-1, 1), in(-1, 1), in(0, 2));
-    m.v = Vector3d(in(-0.8, 0.8), in(-0.8, 0.8), in(-0.1, 0.1));
-    m.amplitude = Vector3d(in(0, 0.3), in(0, 0.3), in(0, 0.2));
-    m.omega = Vector3d(in(1, 8), in(1, 8), in(1, 8));
-    m.phase = Vector3d(in(0, 6.3), in(0, 6.3), in(0, 6.3));
+    // Each component a named draw, in order (sequenced_draws.hpp says why).
+    const double p0x = in(-1, 1), p0y = in(-1, 1), p0z = in(0, 2);
+    m.p0 = Vector3d(p0x, p0y, p0z);
+    const double vx = in(-0.8, 0.8), vy = in(-0.8, 0.8), vz = in(-0.1, 0.1);
+    m.v = Vector3d(vx, vy, vz);
+    const double ax = in(0, 0.3), ay = in(0, 0.3), az = in(0, 0.2);
+    m.amplitude = Vector3d(ax, ay, az);
+    const double wx = in(1, 8), wy = in(1, 8), wz = in(1, 8);
+    m.omega = Vector3d(wx, wy, wz);
+    const double phx = in(0, 6.3), phy = in(0, 6.3), phz = in(0, 6.3);
+    m.phase = Vector3d(phx, phy, phz);
   }
   const double duration = 4.0;
   const auto hidden_joint = static_cast<std::size_t>(rng() % kJointCount);
@@ -346,8 +350,12 @@ std::vector<CameraDelivery> random_deliveries(std::mt19937& rng, EstimatorSettin
       for (std::size_t j = 0; j < kJointCount; ++j) {
         if (u(rng) < 0.1 || (j == hidden_joint && t >= hidden_from && t < hidden_to)) continue;
         std::normal_distribution<double> noise(0.0, s.cameras[c].sigma_m.of(kAllJoints[j]));
-        Vector3d p = truth(j, t) + Vector3d(noise(rng), noise(rng), noise(rng));
-        if (u(rng) < 0.03) p += Vector3d(in(-1, 1), in(-1, 1), in(-1, 1)).normalized() * in(0.3, 1.0);
+        Vector3d p = truth(j, t) + test::draw3(noise, rng);
+        if (u(rng) < 0.03) {  // a wild point
+          const double wild_x = in(-1, 1), wild_y = in(-1, 1), wild_z = in(-1, 1);
+          const double wild_distance = in(0.3, 1.0);
+          p += Vector3d(wild_x, wild_y, wild_z).normalized() * wild_distance;
+        }
         d.frame.observe(kAllJoints[j], p, static_cast<float>(in(0.1, 1.0)));
       }
       out.push_back(d);
@@ -384,6 +392,76 @@ TEST(JointEstimatorReference, RandomSequencesGiveTheFullMatrixFiltersEstimate) {
   EXPECT_GT(late, frames / 10);
   EXPECT_GT(gated, 100U * static_cast<unsigned>(runs) / 3U);
   EXPECT_GT(started, 2U * 2U * kJointCount * static_cast<unsigned>(runs));
+}
+
+// |a − b| ≤ 1e-9 max(|b|, unit): relative, with a floor for values near zero.
+void expect_near_relative(double a, double b, double unit, const std::string& what) {
+  EXPECT_LE(std::abs(a - b), 1e-9 * std::max(std::abs(b), unit)) << what << ": " << a << " against " << b;
+}
+
+TEST(JointEstimatorReference, TheImmOfFramesInOrderOfArrivalIsTheImmOfFramesInTimeOrder) {
+  // The IMM (DESIGN.md 6.9) has no full-matrix oracle above; its out-of-sequence update is checked
+  // against itself in time order: random motion seen by 2–3 cameras, some late by up to 0.15 s
+  // (random_deliveries), fed in order of arrival; every 23 arrivals a second estimator is fed
+  // every frame so far sorted by capture time (equal times in order of arrival), from scratch.
+  // Each joint's two models and mode probabilities (modes()) and the prediction at the newest
+  // capture time and 0.1 s later must agree within 1e-9 relative.
+  std::mt19937 rng(14);
+  std::size_t late = 0, frames = 0, comparisons = 0, undecided = 0;
+  const int runs = test::scaled(3, 1);
+  for (int run = 0; run < runs; ++run) {
+    EstimatorSettings s;
+    s.model = MotionModel::InteractingMultipleModel;
+    const std::vector<CameraDelivery> in = random_deliveries(rng, s);
+    frames += in.size();
+    JointEstimator arriving(s);
+    double newest = -1e9;
+    PredictionSettings p;
+    p.shift_s = 0.25;
+    PoseEstimate a, b;
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      late += in[k].frame.timestamp < newest ? 1U : 0U;
+      newest = std::max(newest, in[k].frame.timestamp);
+      static_cast<void>(arriving.update(in[k].frame));
+      if (k % 23 != 22 && k + 1 != in.size()) continue;
+      JointEstimator in_time_order(s);
+      test::feed_in_time_order(in, k + 1, in_time_order);
+      ++comparisons;
+      const std::string where = "run " + std::to_string(run) + ", after arrival " + std::to_string(k);
+      for (Joint j : kAllJoints) {
+        const std::string what = where + ", " + std::string(joint_name(j));
+        for (std::size_t axis = 0; axis < 3; ++axis) {
+          const JointEstimator::AxisModes& x = arriving.modes(j)[axis];
+          const JointEstimator::AxisModes& y = in_time_order.modes(j)[axis];
+          expect_near_relative(x.still_probability, y.still_probability, 1.0, what + " mode probability");
+          undecided += y.still_probability > 0.01 && y.still_probability < 0.99 ? 1U : 0U;
+          for (int i = 0; i < 2; ++i) {
+            expect_near_relative(x.moving_x(i), y.moving_x(i), 1.0, what + " moving model's state");
+            for (int c = 0; c < 2; ++c) expect_near_relative(x.moving_P(i, c), y.moving_P(i, c), 1e-12, what + " moving model's covariance");
+          }
+          expect_near_relative(x.still_x, y.still_x, 1.0, what + " still model's position");
+          expect_near_relative(x.still_P, y.still_P, 1e-12, what + " still model's variance");
+        }
+      }
+      for (double t : {newest, newest + 0.1}) {
+        arriving.predict(t, p, a);
+        in_time_order.predict(t, p, b);
+        for (Joint j : kAllJoints) {
+          const std::string what = where + ", t " + std::to_string(t) + ", " + std::string(joint_name(j));
+          ASSERT_EQ(a.pose[j].missing(), b.pose[j].missing()) << what;
+          if (b.pose[j].missing()) continue;
+          expect_close(a.pose[j].position, b.pose[j].position, 1.0, what + " predicted position");
+          expect_close(a.velocity[index(j)], b.velocity[index(j)], 1.0, what + " predicted velocity");
+          expect_near_relative(a.position_variance[index(j)], b.position_variance[index(j)], 1e-12, what + " predicted variance");
+        }
+      }
+      ASSERT_FALSE(HasFailure()) << where;
+    }
+  }
+  // The cases are there: late frames, and joints whose modes are mixed (neither model certain).
+  EXPECT_GT(late, frames / 10);
+  EXPECT_GT(comparisons, 10U * static_cast<unsigned>(runs));
+  EXPECT_GT(undecided, 0U);
 }
 
 TEST(JointEstimatorReference, TheRecordedWalkSeenByThreeCamerasGivesTheFullMatrixFiltersEstimate) {

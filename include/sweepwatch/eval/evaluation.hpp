@@ -109,7 +109,7 @@ struct TrackerVariant {
   std::optional<MotionModel> estimator_model;
   std::vector<std::uint64_t> seeds;
   /// Where the variant stands in its suite file (its entry's line; `noise:`'s line), for the
-  /// refusals load_suite_run() can only make once it has the scenario.
+  /// refusals that need the scenario (load_suite() makes them over each scenario).
   std::string suite_file;
   std::size_t line = 0;
   std::size_t noise_line = 0;
@@ -136,6 +136,8 @@ struct DitherVariant {
   std::optional<PredictionMode> prediction;
   /// The joint estimator's motion model (`estimator_model`); unset: the base scenario's.
   std::optional<MotionModel> estimator_model;
+  /// `estimator_model`'s line in the suite file, for its refusal over the base scenario (load_suite()).
+  std::size_t estimator_model_line = 0;
 };
 inline constexpr std::size_t kMaxDitherCameras = 3;
 /// Where the dither test's hand starts: this far from each point (m), to 0.05 m past it.
@@ -159,12 +161,16 @@ struct Suite {
   std::optional<PlausibilityRule> plausibility;
 };
 
-/// Reads a suite file (README.md "Evaluation suite"). Throws InputError naming file, line, field.
+/// Reads a suite file (README.md "Evaluation suite") and loads each of its scenarios, to judge
+/// every tracker variant over it (and the dither test's variants over the first): a variant the
+/// scenario makes meaningless is refused here, before any run is computed. Throws InputError
+/// naming file, line, field.
 Suite load_suite(const std::filesystem::path& path);
 
 /// The scenario of one run of a suite, prepared as `sweepwatch eval` runs it: the scenario file
 /// loaded and named after the run, its tracker variant applied (at the scenario's camera rate,
-/// with the run's seed) and the person moved by the run's offset. Throws like load_scenario().
+/// with the run's seed) and the person moved by the run's offset. Throws like load_scenario() and
+/// load_suite().
 Scenario load_suite_run(const SuiteRun& run);
 
 /// The five points of Table I on a UR5 at its home pose.
