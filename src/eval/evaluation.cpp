@@ -507,7 +507,7 @@ Suite load_suite(const std::filesystem::path& path) {
     const Scenario loaded = load_scenario(p);
     for (const TrackerVariant& tv : trackers) {
       Scenario s = loaded;
-      apply_variant(SuiteRun{p, Eigen::Vector2d::Zero(), tv, tv.seeds.empty() ? 0 : tv.seeds.front(), ""}, s);
+      apply_variant(SuiteRun{p, Eigen::Vector2d::Zero(), tv, tv.seeds.empty() ? 0 : tv.seeds.front(), "", suite.plausibility}, s);
     }
     if (i > 0 || !suite.dither) continue;
     for (std::size_t k = 0; k < suite.dither_variants.size(); ++k) {

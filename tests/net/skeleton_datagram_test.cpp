@@ -60,7 +60,9 @@ TEST(SkeletonDatagram, AWriterKeptOverFramesWritesEachAsAFreshDocumentDumpsIt) {
     EXPECT_EQ(m.frame.timestamp, f.timestamp);
     for (Joint j : kAllJoints) {
       ASSERT_EQ(m.frame[j].missing(), f[j].missing()) << "frame " << i << ", joint " << index(j);
-      if (f[j].present()) ASSERT_EQ(m.frame[j].position, f[j].position);
+      if (f[j].present()) {
+        ASSERT_EQ(m.frame[j].position, f[j].position);
+      }
     }
   }
 }
