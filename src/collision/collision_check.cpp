@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <stdexcept>
 #include <limits>
+#include <stdexcept>
 #include <tuple>
 
 namespace sweepwatch {
@@ -185,6 +185,18 @@ bool CollisionChecker::keep(const SpaceTimeBox& box) const noexcept {
 // sweep reads the same NearRobotMask::keeps in line (near_robot_mask()).
 bool CollisionChecker::keep_stay(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept {
   return prepared_ == nullptr || near_.keeps(voxel, t_begin, t_end);
+}
+
+double CollisionChecker::contact_time(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept {
+  double earliest = std::numeric_limits<double>::infinity();
+  if (prepared_ == nullptr) return earliest;
+  const double tol = options_.time_tolerance_s;
+  for (std::uint32_t r = prepared_->first(pack_voxel(voxel.x(), voxel.y(), voxel.z())); r != SweptVolume::kNone; r = prepared_->node(r).next) {
+    const OccupancyInterval& ri = prepared_->node(r).interval;
+    if (t_begin > ri.t_end + tol || ri.t_begin > t_end + tol) continue;  // the check's overlap
+    earliest = std::min(earliest, std::max(t_begin, ri.t_begin));
+  }
+  return earliest;
 }
 
 bool CollisionChecker::may_collide(const Eigen::Vector3i& voxel) const noexcept {

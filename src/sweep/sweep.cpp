@@ -23,9 +23,14 @@ SpaceTimeBox box_of(std::initializer_list<Eigen::Vector3d> points, double t_begi
 // a block of a bilinear or multilinear map lies in the hull of its corners at every v, and at v
 // between v_a and v_b in the hull of its corners at both. The window is cut into spans over which
 // no corner moves more than `reach` (the tile's own size), each judged by its own box: the spans
-// kept (PathSpans), none when the filter refuses every one.
+// kept (PathSpans), none when the filter refuses every one. The spans that begin after `cut` (the
+// volume's contact bound, SweptVolume::cut_at_earliest_contact) are judged by one box, the hull
+// of them all, and kept together: a superset of the spans kept one by one (each one's box lies in
+// the hull), whose extra stays are the full sweep's and still pass the narrow phase, so the answer
+// is the same (docs/DESIGN.md 6.3, "Earliest contact first"); past the cut only a stay that began
+// before it is added at all.
 PathSpans block_spans(const SweepFilter& f, const std::array<Eigen::Vector3d, 4>& corners0, const std::array<Eigen::Vector3d, 4>& corners1,
-                      double t0, double t1, double reach) noexcept {
+                      double t0, double t1, double reach, double cut) noexcept {
   double travel = 0.0;
   for (std::size_t k = 0; k < 4; ++k) travel = std::max(travel, (corners1[k] - corners0[k]).norm());
   PathSpans spans{static_cast<std::uint32_t>(std::clamp(std::ceil(travel / reach), 1.0, 64.0)), 0};
@@ -33,6 +38,11 @@ PathSpans block_spans(const SweepFilter& f, const std::array<Eigen::Vector3d, 4>
   for (std::uint32_t k = 0; k < spans.count; ++k) {
     const double va = static_cast<double>(k) / spans.count, vb = static_cast<double>(k + 1) / spans.count;
     const double ta = k == 0 ? t0 : t0 + va * (t1 - t0), tb = k + 1 == spans.count ? t1 : t0 + vb * (t1 - t0);
+    if (ta > cut && k + 1 < spans.count) {
+      if (f.keep(box_of({at(0, va), at(1, va), at(2, va), at(3, va), corners1[0], corners1[1], corners1[2], corners1[3]}, ta, t1)))
+        spans.kept |= ~std::uint64_t{0} << k;  // add_path masks off the bits past the count
+      break;
+    }
     if (f.keep(box_of({at(0, va), at(1, va), at(2, va), at(3, va), at(0, vb), at(1, vb), at(2, vb), at(3, vb)}, ta, tb)))
       spans.kept |= std::uint64_t{1} << k;
   }
@@ -43,17 +53,17 @@ PathSpans block_spans(const SweepFilter& f, const std::array<Eigen::Vector3d, 4>
 // more than `tile`.
 template <typename Trace>
 void trace_patch_tiles(const PatchGrid& g, const SweepFilter& f, std::uint32_t tile, double reach, double t0, double t1,
-                       std::uint32_t is0, std::uint32_t is1, Trace& trace) noexcept {
+                       std::uint32_t is0, std::uint32_t is1, const SweptVolume& out, Trace& trace) noexcept {
   const Eigen::Vector3d a0 = g.point(is0, false), b0 = g.point(is1 - 1, false), a1 = g.point(is0, true), b1 = g.point(is1 - 1, true);
-  const PathSpans spans = block_spans(f, {a0, b0, a0, b0}, {a1, b1, a1, b1}, t0, t1, reach);
+  const PathSpans spans = block_spans(f, {a0, b0, a0, b0}, {a1, b1, a1, b1}, t0, t1, reach, out.contact_bound());
   if (spans.kept == 0) return;
   if (is1 - is0 <= tile) {
     for (std::uint32_t is = is0; is < is1; ++is) trace(g.point(is, false), g.point(is, true), spans);
     return;
   }
   const std::uint32_t mid = is0 + (is1 - is0) / 2;
-  trace_patch_tiles(g, f, tile, reach, t0, t1, is0, mid, trace);
-  trace_patch_tiles(g, f, tile, reach, t0, t1, mid, is1, trace);
+  trace_patch_tiles(g, f, tile, reach, t0, t1, is0, mid, out, trace);
+  trace_patch_tiles(g, f, tile, reach, t0, t1, mid, is1, out, trace);
 }
 
 // The samples of a ring of n_s ≥ 2 whose s = is / (n_s − 1) lies in [sigma0, sigma1), the sample
@@ -69,11 +79,12 @@ void ring_columns(std::uint32_t n_s, double sigma0, double sigma1, std::uint32_t
 // [sigma0, sigma1); kept tiles with more than `tile` points a side are split along the longer side.
 template <typename Trace>
 void trace_wedge_tiles(const WedgeGrid& g, const SweepFilter& f, std::uint32_t tile, double reach, double t0, double t1,
-                       std::uint32_t il0, std::uint32_t il1, double sigma0, double sigma1, Trace& trace) noexcept {
+                       std::uint32_t il0, std::uint32_t il1, double sigma0, double sigma1, const SweptVolume& out, Trace& trace) noexcept {
   const double l0 = g.lambda(il0), l1 = g.lambda(il1 - 1);
   const PathSpans spans =
       block_spans(f, {g.point(l0, sigma0, false), g.point(l0, sigma1, false), g.point(l1, sigma0, false), g.point(l1, sigma1, false)},
-                  {g.point(l0, sigma0, true), g.point(l0, sigma1, true), g.point(l1, sigma0, true), g.point(l1, sigma1, true)}, t0, t1, reach);
+                  {g.point(l0, sigma0, true), g.point(l0, sigma1, true), g.point(l1, sigma0, true), g.point(l1, sigma1, true)}, t0, t1, reach,
+                  out.contact_bound());
   if (spans.kept == 0) return;
   const double widest = (sigma1 - sigma0) * static_cast<double>(g.ring_samples(il1 - 1));
   const std::uint32_t rings = il1 - il0;
@@ -90,12 +101,12 @@ void trace_wedge_tiles(const WedgeGrid& g, const SweepFilter& f, std::uint32_t t
     }
   } else if (widest >= static_cast<double>(rings)) {
     const double mid = 0.5 * (sigma0 + sigma1);
-    trace_wedge_tiles(g, f, tile, reach, t0, t1, il0, il1, sigma0, mid, trace);
-    trace_wedge_tiles(g, f, tile, reach, t0, t1, il0, il1, mid, sigma1, trace);
+    trace_wedge_tiles(g, f, tile, reach, t0, t1, il0, il1, sigma0, mid, out, trace);
+    trace_wedge_tiles(g, f, tile, reach, t0, t1, il0, il1, mid, sigma1, out, trace);
   } else {
     const std::uint32_t mid = il0 + rings / 2;
-    trace_wedge_tiles(g, f, tile, reach, t0, t1, il0, mid, sigma0, sigma1, trace);
-    trace_wedge_tiles(g, f, tile, reach, t0, t1, mid, il1, sigma0, sigma1, trace);
+    trace_wedge_tiles(g, f, tile, reach, t0, t1, il0, mid, sigma0, sigma1, out, trace);
+    trace_wedge_tiles(g, f, tile, reach, t0, t1, mid, il1, sigma0, sigma1, out, trace);
   }
 }
 
@@ -122,7 +133,7 @@ bool add_patch(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen
   const std::uint32_t end = trace_end ? g.n_s : g.n_s - 1;
   auto trace = path_tracer(out, label, t0, t1, o, filter);
   if (filter != nullptr && filter->tile_samples() > 0) {
-    trace_patch_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * h, t0, t1, 0, end, trace);
+    trace_patch_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * h, t0, t1, 0, end, out, trace);
   } else if (filter == nullptr || filter->keep(box_of({a0, b0, a1, b1}, t0, t1))) {
     for (std::uint32_t is = 0; is < end; ++is) trace(g.point(is, false), g.point(is, true));
   }
@@ -150,7 +161,7 @@ bool add_solid(const CurveSet& c0, const CurveSet& c1, const Curve& curve, doubl
     const std::uint32_t label = c0.labels[i];
     auto trace = path_tracer(out, label, t0, t1, o, filter);
     if (filter != nullptr && filter->tile_samples() > 0) {
-      trace_wedge_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * out.spacing(), t0, t1, 0, g.n_l, 0.0, 1.0, trace);
+      trace_wedge_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * out.spacing(), t0, t1, 0, g.n_l, 0.0, 1.0, out, trace);
     } else if (filter == nullptr || filter->keep(box_of({centre0, c0.points[i], c0.points[j], centre1, c1.points[i], c1.points[j]}, t0, t1))) {
       g.for_each_point(trace);
     }

@@ -74,6 +74,8 @@ void SweptVolume::clear() noexcept {
   hi_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
   t_min_ = std::numeric_limits<double>::infinity();
   t_max_ = -std::numeric_limits<double>::infinity();
+  cutting_ = false;
+  contact_bound_ = std::numeric_limits<double>::infinity();
 }
 
 void SweptVolume::add(const Eigen::Vector3d& p, double t_begin, double t_end, std::uint32_t label) noexcept {
@@ -172,38 +174,45 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
   const std::array<std::int64_t, 3> bit_step{step[0], step[1] * sx, step[2] * sxy};
   const Eigen::Vector3i m0 = near != nullptr ? Eigen::Vector3i(v - near->origin) : Eigen::Vector3i::Zero();
   std::int64_t bit = m0.x() + sx * m0.y() + sxy * m0.z();
-  // The voxel v from u_enter to u_leave (of the line's parameter), if its stretched stay reaches a kept span.
+  // Earliest contact first (cut_at_earliest_contact()): no stay beginning after `cut` is added,
+  // and a kept stay that begins before the bound asks the filter for a lower one. Held in a local
+  // (add_voxel writes the volume) and stored back when the walk ends.
+  const bool probe = cutting_ && stays != nullptr;
+  double bound = contact_bound_;
+  // The voxel v from u_enter to u_leave (of the line's parameter), if its stretched stay reaches a
+  // kept span; false once it begins past the cut (every later stay of the path does too).
   const auto stay = [&](double u_enter, double u_leave, double enter, double leave) {
+    const double t_begin = std::max(t0, enter - stretch), t_end = std::min(t1, leave + stretch);
+    if (t_begin > bound + slack) return false;
     if (!one_run) {
       const auto span_of = [&](double w) { return static_cast<std::uint32_t>(std::clamp(std::floor(w * count), 0.0, count - 1.0)); };
       const std::uint32_t k0 = span_of(u_enter - stretch_u), k1 = span_of(u_leave + stretch_u);
       const std::uint64_t reach = (k1 >= 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << (k1 + 1)) - 1) & ~((std::uint64_t{1} << k0) - 1);
-      if ((spans.kept & reach) == 0) return;
+      if ((spans.kept & reach) == 0) return true;
     }
-    const double t_begin = std::max(t0, enter - stretch), t_end = std::min(t1, leave + stretch);
     if (near != nullptr) {
-      if (!near->keeps(v, static_cast<std::size_t>(bit), t_begin - slack, t_end + slack)) return;
+      if (!near->keeps(v, static_cast<std::size_t>(bit), t_begin - slack, t_end + slack)) return true;
     } else if (stays != nullptr && !stays->keep_stay(v, t_begin - slack, t_end + slack)) {
-      return;
+      return true;
     }
+    if (probe && t_begin < bound) bound = std::min(bound, stays->contact_time(v, t_begin, t_end));
     add_voxel(v, {t_begin, t_end, label});  // the interval built only for a kept stay
+    return true;
   };
   while (u <= u_to) {
     // The axis whose face comes first, the lowest on a tie (without branches: which axis it is
     // follows no pattern a predictor could learn).
     const int a01 = next[1] < next[0] ? 1 : 0;
     const int a = next[2] < std::min(next[0], next[1]) ? 2 : a01;
-    if (next[a] == kNever) {
-      stay(u, 1.0, t0 + u * span, t1);  // the end voxel, to the end
-      return;
-    }
-    const double leave = std::clamp(next[a], u, 1.0);
-    stay(u, leave, t0 + u * span, leave == 1.0 ? t1 : t0 + leave * span);
+    const bool last = next[a] == kNever;  // the end voxel, to the end
+    const double leave = last ? 1.0 : std::clamp(next[a], u, 1.0);
+    if (!stay(u, leave, t0 + u * span, leave == 1.0 ? t1 : t0 + leave * span) || last) break;  // one call: inlined
     u = leave;
     v[a] += step[a];
     bit += bit_step[a];
     next[a] = ++crossed[a] == faces[a] ? kNever : crossing(a, crossed[a]);
   }
+  contact_bound_ = bound;
 }
 
 void SweptVolume::add_interval(VoxelKey key, const OccupancyInterval& iv) noexcept {

@@ -4,6 +4,7 @@
 // swept volume, interval by interval.
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -289,6 +290,178 @@ TEST(CheckDrivenSweep, ItsIntervalsArePiecesOfTheFullSweepsAndAnswerAsThemWithAM
     EXPECT_LT(contacts, trials) << "margin " << o.safety_margin_m;
     EXPECT_GT(fewer, trials / 6) << "the check-driven sweep did leave stays out";
   }
+}
+
+// Voxels of `human` whose own intervals meet the robot's in that voxel first at exactly `t` (no
+// margin, no tolerance): the ties of a contact at t.
+int voxels_meeting_first_at(const SweptVolume& human, const SweptVolume& robot, double t) {
+  int ties = 0;
+  human.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+    double first = std::numeric_limits<double>::infinity();
+    for (std::uint32_t n = head; n != SweptVolume::kNone; n = human.node(n).next)
+      for (std::uint32_t r = robot.first(k); r != SweptVolume::kNone; r = robot.node(r).next) {
+        const OccupancyInterval &hi = human.node(n).interval, &ri = robot.node(r).interval;
+        if (hi.t_begin <= ri.t_end && ri.t_begin <= hi.t_end) first = std::min(first, std::max(hi.t_begin, ri.t_begin));
+      }
+    ties += first == t ? 1 : 0;
+  });
+  return ties;
+}
+
+TEST(CheckDrivenSweep, CutAtTheEarliestContactItAnswersAsWithoutTheCut) {
+  // SweptVolume::cut_at_earliest_contact (docs/DESIGN.md 6.3, "Earliest contact first"): random
+  // loops swept over half a second near the real UR5's moving links, pressed against them (a
+  // contact at the window's start, tied in many voxels) and approaching from up to 25 cm, with a
+  // 3 cm margin and a 0.05 s tolerance and without. The cut sweep's check names the contact, its
+  // time, voxel, link and body part as the uncut check-driven sweep's does (itself the full
+  // sweep's answer: the tests above), its intervals are pieces of the uncut one's, and its
+  // contact bound is never before the contact. It fails if the cut drops a stay that ties with
+  // the earliest contact or holds it.
+  const Fixture& f = fixture();
+  std::mt19937 rng(19);
+  const int trials = test::scaled(40, 12);
+  for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.03, 0.05}}) {
+    CollisionChecker checker(kGrid, o);
+    checker.prepare(f.robot);
+    int contacts = 0, cut_some = 0, tied = 0;
+    for (int trial = 0; trial < trials; ++trial) {
+      const auto [from, to, t0] = random_window_near_the_arm(rng, trial % 2 == 0 ? 0.04 : 0.25);
+      SweptVolume uncut(kGrid), cut(kGrid);
+      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, uncut, &checker), SweepStatus::Ok);
+      cut.cut_at_earliest_contact();
+      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, cut, &checker), SweepStatus::Ok);
+      ASSERT_TRUE(pieces_of(cut, uncut)) << "trial " << trial << ", margin " << o.safety_margin_m;
+      if (cut.samples() < uncut.samples()) ++cut_some;
+      CollisionResult want, got;
+      ASSERT_EQ(checker.check(uncut, f.robot, want), CheckStatus::Ok);
+      ASSERT_EQ(checker.check(cut, f.robot, got), CheckStatus::Ok);
+      ASSERT_EQ(got.collision, want.collision) << "trial " << trial << ", margin " << o.safety_margin_m;
+      if (!want.collision) {
+        ASSERT_EQ(cut.samples(), uncut.samples()) << "trial " << trial << ": no contact, nothing to cut at";
+        continue;
+      }
+      ++contacts;
+      ASSERT_EQ(got.time, want.time) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_EQ(got.human_voxel, want.human_voxel) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_EQ(got.robot_label, want.robot_label) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_EQ(got.human_label, want.human_label) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_LE(want.time, cut.contact_bound()) << "trial " << trial << ", margin " << o.safety_margin_m;
+      if (o.safety_margin_m == 0.0 && voxels_meeting_first_at(uncut, f.robot, want.time) > 1) ++tied;
+    }
+    EXPECT_GT(contacts, trials / 3) << "margin " << o.safety_margin_m;
+    EXPECT_GT(cut_some, trials / 4) << "margin " << o.safety_margin_m;
+    if (o.safety_margin_m == 0.0) EXPECT_GT(tied, trials / 6) << "contacts tied in several voxels";
+  }
+}
+
+// The checker as a sweep filter, without its contact_time: a volume cut at a known time stays cut there.
+class WithoutContactTimes final : public SweepFilter, public StayFilter {
+ public:
+  explicit WithoutContactTimes(const CollisionChecker& checker) : checker_(checker) {}
+  [[nodiscard]] bool keep(const SpaceTimeBox& box) const noexcept override { return checker_.keep(box); }
+  [[nodiscard]] std::uint32_t tile_samples() const noexcept override { return checker_.tile_samples(); }
+  [[nodiscard]] const StayFilter* stay_filter() const noexcept override { return this; }
+  [[nodiscard]] bool keep_stay(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept override {
+    return checker_.keep_stay(voxel, t_begin, t_end);
+  }
+  [[nodiscard]] const NearRobotMask* near_robot_mask() const noexcept override { return checker_.near_robot_mask(); }
+
+ private:
+  const CollisionChecker& checker_;
+};
+
+TEST(CheckDrivenSweep, CutAtATimeItHoldsEveryBeginningBeforeIt) {
+  // What the cut's exactness rests on (docs/DESIGN.md 6.3, "Earliest contact first"): cut at a
+  // random time B of the window, the check-driven volume still holds, at every voxel, an interval
+  // covering the beginning of each of the uncut one's intervals that begins by B — with its label
+  // when it begins there — and its intervals are pieces of the full sweep's. It fails if the cut,
+  // the walk's end or the broad phase's spans past the cut drop a stay that begins before it.
+  const Fixture& f = fixture();
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> when(0.0, 0.5);
+  const int trials = test::scaled(32, 12);
+  const CollisionOptions o{0.0, 0.0};
+  CollisionChecker checker(kGrid, o);
+  checker.prepare(f.robot);
+  const WithoutContactTimes filter(checker);
+  std::size_t early = 0, cut_some = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const auto [from, to, t0] = random_window_near_the_arm(rng, trial % 2 == 0 ? 0.04 : 0.25);
+    const double cut_at = t0 + when(rng);
+    SweptVolume full(kGrid), uncut(kGrid), cut(kGrid);
+    ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, full), SweepStatus::Ok);
+    ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, uncut, &filter), SweepStatus::Ok);
+    cut.cut_at_earliest_contact(cut_at);
+    ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, cut, &filter), SweepStatus::Ok);
+    ASSERT_EQ(cut.contact_bound(), cut_at);
+    ASSERT_TRUE(pieces_of(cut, full)) << "trial " << trial;
+    if (cut.samples() < uncut.samples()) ++cut_some;
+    uncut.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+      for (std::uint32_t n = head; n != SweptVolume::kNone; n = uncut.node(n).next) {
+        const OccupancyInterval& u = uncut.node(n).interval;
+        if (u.t_begin > cut_at) continue;
+        ++early;
+        bool covered = false;
+        for (std::uint32_t m = cut.first(k); m != SweptVolume::kNone && !covered; m = cut.node(m).next) {
+          const OccupancyInterval& c = cut.node(m).interval;
+          covered = c.t_begin <= u.t_begin && u.t_begin <= c.t_end && (c.t_begin < u.t_begin || c.label == u.label);
+        }
+        ASSERT_TRUE(covered) << "trial " << trial << ": an interval beginning at " << u.t_begin - t0 << " s, cut at " << cut_at - t0 << " s";
+      }
+    });
+  }
+  EXPECT_GT(early, static_cast<std::size_t>(trials) * 10);
+  EXPECT_GT(cut_some, static_cast<std::size_t>(trials / 3));
+}
+
+// A filter that keeps whatever reaches time `arrival` or later, anywhere: a robot arriving then.
+class ArrivesAt final : public SweepFilter, public StayFilter {
+ public:
+  explicit ArrivesAt(double arrival) : arrival_(arrival) {}
+  [[nodiscard]] bool keep(const SpaceTimeBox& box) const noexcept override { return box.t_end >= arrival_; }
+  [[nodiscard]] std::uint32_t tile_samples() const noexcept override { return CollisionChecker::kBroadPhaseTileSamples; }
+  [[nodiscard]] const StayFilter* stay_filter() const noexcept override { return this; }
+  [[nodiscard]] bool keep_stay(const Eigen::Vector3i&, double, double t_end) const noexcept override { return t_end >= arrival_; }
+
+ private:
+  double arrival_;
+};
+
+TEST(CheckDrivenSweep, CutJustBeforeTheRobotArrivesItHoldsTheStaysThatBeganBefore) {
+  // The broad phase's spans past the cut (docs/DESIGN.md 6.3, "Earliest contact first"): random
+  // loops moving across the window, a filter that keeps only what reaches time X (a robot arriving
+  // then), the volume cut just before X. A stay that began by the cut and lasts into X is kept
+  // although no span of its tile that begins by the cut is: the cut volume must cover the
+  // beginning of every uncut interval that begins by the cut.
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> where(-0.5, 0.5), when(0.1, 0.4), before(0.001, 0.02);
+  const int trials = test::scaled(40, 12);
+  std::size_t early = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    CurveSet from = random_loop(rng, Eigen::Vector3d(where(rng), where(rng), 1.0 + where(rng)), 100);
+    CurveSet to = from;
+    const Eigen::Vector3d move(where(rng), where(rng), where(rng));
+    for (Eigen::Vector3d& p : to.points) p += move;
+    const double arrival = when(rng), cut_at = arrival - before(rng);
+    const ArrivesAt filter(arrival);
+    SweptVolume uncut(kGrid), cut(kGrid);
+    ASSERT_EQ(sweep_window(from, 0.0, to, 0.5, {}, uncut, &filter), SweepStatus::Ok);
+    cut.cut_at_earliest_contact(cut_at);
+    ASSERT_EQ(sweep_window(from, 0.0, to, 0.5, {}, cut, &filter), SweepStatus::Ok);
+    ASSERT_TRUE(pieces_of(cut, uncut)) << "trial " << trial;
+    uncut.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+      for (std::uint32_t n = head; n != SweptVolume::kNone; n = uncut.node(n).next) {
+        const OccupancyInterval& u = uncut.node(n).interval;
+        if (u.t_begin > cut_at) continue;
+        ++early;
+        bool covered = false;
+        for (std::uint32_t m = cut.first(k); m != SweptVolume::kNone && !covered; m = cut.node(m).next)
+          covered = cut.node(m).interval.t_begin == u.t_begin && cut.node(m).interval.label == u.label;
+        ASSERT_TRUE(covered) << "trial " << trial << ": an interval beginning at " << u.t_begin << " s, cut at " << cut_at << " s";
+      }
+    });
+  }
+  EXPECT_GT(early, static_cast<std::size_t>(trials) * 10);
 }
 
 // The checker's narrow phase asked per stay through the virtual keep_stay (its mask index

@@ -83,6 +83,12 @@ class CollisionChecker final : public SweepFilter, public StayFilter {
   /// keep_stay at any time: false only when no voxel of the prepared robot sweep ever lies within
   /// the safety margin of `voxel`. True when prepare() was not called.
   [[nodiscard]] bool robot_ever_near(const Eigen::Vector3i& voxel) const noexcept { return prepared_ == nullptr || may_collide(voxel); }
+  /// The earliest time a stay of `voxel` during [t_begin, t_end] meets the prepared robot sweep
+  /// in that same voxel (within the time tolerance; neighbours within the margin are not looked
+  /// at), +∞ when it does not or prepare() was not called: a check against the prepared sweep of
+  /// any volume holding the stay finds a contact no later (its interval there begins no later and
+  /// overlaps as much).
+  [[nodiscard]] double contact_time(const Eigen::Vector3i& voxel, double t_begin, double t_end) const noexcept override;
   [[nodiscard]] const StayFilter* stay_filter() const noexcept override { return this; }
   /// keep_stay's data, read in line by the sweep (nullptr when prepare() was not called).
   [[nodiscard]] const NearRobotMask* near_robot_mask() const noexcept override { return prepared_ != nullptr ? &near_ : nullptr; }

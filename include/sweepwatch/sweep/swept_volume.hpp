@@ -49,6 +49,13 @@ class StayFilter {
   /// A mask whose NearRobotMask::keeps is exactly this filter's keep_stay, or nullptr: add_path
   /// then judges each stay in line, without a call (docs/DESIGN.md 6.3).
   [[nodiscard]] virtual const NearRobotMask* near_robot_mask() const noexcept { return nullptr; }
+  /// An upper bound of the earliest contact time the check finds in any volume that holds a stay
+  /// of `voxel` during [t_begin, t_end] (kept by keep_stay), or +∞ when this filter gives none:
+  /// what SweptVolume::cut_at_earliest_contact() cuts at (docs/DESIGN.md 6.3, "Earliest contact
+  /// first").
+  [[nodiscard]] virtual double contact_time(const Eigen::Vector3i& /*voxel*/, double /*t_begin*/, double /*t_end*/) const noexcept {
+    return std::numeric_limits<double>::infinity();
+  }
 
  protected:
   StayFilter() = default;
@@ -132,6 +139,19 @@ class SweptVolume {
   /// rejected whole.
   void add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double t0, double t1, std::uint32_t label,
                 double max_stretch_s, PathSpans spans = PathSpans{}, const StayFilter* stays = nullptr) noexcept;
+  /// From now until clear(), add_path keeps the least of `known` (a contact time already found,
+  /// or +∞) and StayFilter::contact_time() of the stays it adds (contact_bound()), and adds no
+  /// stay that begins more than the merge slack after it: a path's stays begin ever later, so its
+  /// walk ends there. The earliest contact the check finds, its voxel, link and body part are then
+  /// those of the volume without the cut, for a check against the robot sweep the filter was
+  /// prepared with, or one whose earliest contact is `known` (docs/DESIGN.md 6.3, "Earliest contact
+  /// first"); how many voxels collide is not: the stays after the cut are missing.
+  void cut_at_earliest_contact(double known = std::numeric_limits<double>::infinity()) noexcept {
+    cutting_ = true;
+    contact_bound_ = known;
+  }
+  /// The least contact_time() of the stays added since cut_at_earliest_contact() (+∞: none, or not cutting).
+  [[nodiscard]] double contact_bound() const noexcept { return contact_bound_; }
   /// Adds an interval to a voxel directly (tests, other producers), merging like add().
   void add_interval(VoxelKey key, const OccupancyInterval& interval) noexcept;
   /// add_interval() for each of the `count` voxels first, first + x̂, …, in that order (a row of a
@@ -232,6 +252,8 @@ class SweptVolume {
   Eigen::Vector3i hi_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
   double t_min_ = std::numeric_limits<double>::infinity();
   double t_max_ = -std::numeric_limits<double>::infinity();
+  bool cutting_ = false;
+  double contact_bound_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace sweepwatch
