@@ -141,6 +141,11 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
   const auto highest = static_cast<double>(63 - std::countl_zero(spans.kept));
   const double u_from = lowest / spans.count - stretch_u - kSpare;
   const double u_to = (highest + 1.0) / spans.count + stretch_u + kSpare;
+  // Cut (cut_at_earliest_contact()): the walk's first voxel is the one the line is in at u_from,
+  // entered at most √3 spacings of the line before it; when even that stay, stretched, begins
+  // past the cut, so does every later one, and the walk is not set up.
+  constexpr double kSqrt3 = 1.7320508075688772;
+  if (travel > 0.0 && t0 + (u_from - kSqrt3 / travel - kSpare) * span - stretch > contact_bound_ + slack) return;
   // The walk's state where it starts: per axis the faces crossed before u_from (crossed[a]) and
   // the next crossing, the voxel there, and u, the last crossing before u_from (0 at the start).
   std::array<int, 3> crossed{};
