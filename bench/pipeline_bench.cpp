@@ -293,7 +293,7 @@ void BM_FullCyclePaperSetting(benchmark::State& state, bool check_driven) {
   settings.prediction.mode = PredictionMode::None;
   settings.check_driven_sweep = check_driven;
   CycleLatency latency;
-  std::size_t stops = 0, meeting = 0, n = 0;
+  std::size_t stops = 0, n = 0;
   for (auto _ : state) {
     Monitor monitor(settings, robot);
     // The walk played forwards and backwards across the task, 30 frames a second.
@@ -304,12 +304,9 @@ void BM_FullCyclePaperSetting(benchmark::State& state, bool check_driven) {
       const MonitorEvent& e = monitor.process(f);
       latency.stop(e);
       stops += e.verdict == Verdict::Stop ? 1 : 0;
-      meeting += e.reason == VerdictReason::CollisionPredicted ? e.collision.colliding_voxels : 0;
     }
   }
   latency.publish(state);
-  // Human voxels that meet the robot (within the margin and tolerance), per frame: all the check needs.
-  state.counters["meeting_voxels"] = static_cast<double>(meeting) / static_cast<double>(std::max<std::size_t>(n, 1));
   state.counters["frames"] = static_cast<double>(n);
   state.counters["stop_rate"] = static_cast<double>(stops) / static_cast<double>(std::max<std::size_t>(n, 1));
   state.counters["robot_voxels"] = static_cast<double>(robot.voxel_count());
@@ -359,7 +356,7 @@ void BM_PressedAgainstTheArm(benchmark::State& state, bool check_driven) {
   settings.prediction.mode = PredictionMode::ConstantVelocity;
   settings.check_driven_sweep = check_driven;
   CycleLatency latency;
-  std::size_t contacts = 0, meeting = 0, n = 0;
+  std::size_t contacts = 0, n = 0;
   for (auto _ : state) {
     Monitor monitor(settings, robot);
     for (const SkeletonFrame& f : frames) {
@@ -367,22 +364,20 @@ void BM_PressedAgainstTheArm(benchmark::State& state, bool check_driven) {
       const MonitorEvent& e = monitor.process(f);
       latency.stop(e);
       contacts += e.reason == VerdictReason::CollisionPredicted ? 1 : 0;
-      meeting += e.reason == VerdictReason::CollisionPredicted ? e.collision.colliding_voxels : 0;
       ++n;
     }
   }
   latency.publish(state);
   state.counters["frames"] = static_cast<double>(n);
   state.counters["contact_rate"] = static_cast<double>(contacts) / static_cast<double>(std::max<std::size_t>(n, 1));
-  // Human voxels that meet the robot (within the margin and tolerance), per frame: all the check needs.
-  state.counters["meeting_voxels"] = static_cast<double>(meeting) / static_cast<double>(std::max<std::size_t>(n, 1));
 }
 BENCHMARK_CAPTURE(BM_PressedAgainstTheArm, CheckDriven, true)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PressedAgainstTheArm, FullSweep, false)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // How cost grows with work: grid spacing (mm), prediction horizon (frames swept ahead, 33 ms
 // each) and people (each a phase-shifted copy of the walk), one at a time around 10 mm / 1 / 1;
-// check_driven:1 sweeps through the checker's broad phase (the monitor's path), 0 everything.
+// check_driven:1 sweeps through the checker's broad phase and cuts at the earliest contact (the
+// monitor's open-loop path), 0 everything.
 // One iteration: every person's curves, sweep (caps on) and check against a 10 s UR5 task.
 void BM_CostGrowth(benchmark::State& state) {
   const double grid = 1e-3 * static_cast<double>(state.range(0));
@@ -419,6 +414,7 @@ void BM_CostGrowth(benchmark::State& state) {
       human.clear();
       Eigen::Vector3i lo, hi;
       if (curve_box(pose_ptrs, grid, lo, hi)) human.set_dense_box(lo, hi);
+      if (check_driven) human.cut_at_earliest_contact();  // as the monitor's open loop
       if (!ok_or_skip(state, sweep_sequence(poses, times, {}, human, check_driven ? &checker : nullptr), "human sweep")) return;
       CollisionResult r;
       if (!ok_or_skip(state, checker.check(human, robot, r), "check")) return;

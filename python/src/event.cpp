@@ -58,8 +58,7 @@ PyObject* collision_dict(const MonitorEvent& e) {
                   put(d, "body_part", new_ref(body_part_name_object(static_cast<std::uint32_t>(label_body_part(c.human_label))))) &&
                   put(d, "curve", PyLong_FromUnsignedLong(label_curve(c.human_label))) &&
                   put(d, "segment", PyLong_FromUnsignedLong(label_segment(c.human_label))) &&
-                  put(d, "link", PyLong_FromUnsignedLong(c.robot_label + 1)) &&
-                  put(d, "voxels", PyLong_FromSize_t(c.colliding_voxels));
+                  put(d, "link", PyLong_FromUnsignedLong(c.robot_label + 1));
   if (!ok) Py_CLEAR(d);
   return d;
 }
@@ -209,7 +208,7 @@ PyGetSetDef g_getset[] = {
     {"window", get_window, nullptr, "(begin, end) time span the human sweep covers, s (None: frame not accepted)", nullptr},
     {"collision", get_collision, nullptr,
      "None, or the earliest predicted contact: {t, time_to_contact, location [x, y, z], body_part, curve, segment, link "
-     "(1-6), voxels}",
+     "(1-6)}",
      nullptr},
     {"reaction", get_reaction, nullptr,
      "None, or how the predicted contact became the speed scale: {demand, stopping_time, scale_by_time, "

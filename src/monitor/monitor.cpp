@@ -311,6 +311,9 @@ void Monitor::name_contact_as_full_sweep(const ScheduleReach& reach) noexcept {
   const VoxelKey voxel = event_.collision.human_voxel;
   label_probe_.clear();
   if (!label_probe_.set_dense_box(unpack_voxel(voxel), unpack_voxel(voxel), SweptVolume::OutsideDenseBox::Drop)) return;
+  // Open loop the contact time is the probe's too: no later stay can change its label there
+  // (docs/DESIGN.md 6.3, "Earliest contact first").
+  if (!settings_.closed_loop) label_probe_.cut_at_earliest_contact(event_.collision.time);
   const ReachesVoxel reaches(voxel, settings_.grid_spacing_m);
   if (sweep_window(*window_from_, window_t0_, *window_to_, window_t1_, settings_.sweep, label_probe_, &reaches) != SweepStatus::Ok) return;
   if (settings_.closed_loop) label_probe_.retime([&reach](double& b, double& e) { reach.to_schedule_time(b, e); });
@@ -440,6 +443,9 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   const SweepFilter* near_robot = !settings_.check_driven_sweep ? nullptr
                                   : settings_.closed_loop      ? static_cast<const SweepFilter*>(&schedule_broad_phase_)
                                                                : &checker_;
+  // Open loop, the check-driven sweep adds no stay that begins after the earliest contact its
+  // kept stays already show (docs/DESIGN.md 6.3, "Earliest contact first").
+  if (near_robot == &checker_) human_.cut_at_earliest_contact();
   if (status == SweepStatus::Ok) status = sweep_window(*from, t0, *to, t1, settings_.sweep, human_, near_robot);
   event_.window_begin_s = t0;
   event_.window_end_s = t1;
@@ -465,6 +471,7 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   const CheckStatus checked = checker_.check(human_, robot_, event_.collision, settings_.closed_loop ? &colliding_ : nullptr);
   if (settings_.closed_loop && checked == CheckStatus::Ok && event_.collision.collision) contact_on_wall_clock(reach);
   if (checked == CheckStatus::Ok && event_.collision.collision && near_robot != nullptr) name_contact_as_full_sweep(reach);
+  event_.collision.colliding_voxels = 0;  // not the full sweep's after the cut: no event carries it (MonitorEvent::collision)
   event_.timing.check_ms = ms_since(t_check);
   if (checked != CheckStatus::Ok) {  // the constructor made both grids one: cannot happen; never read as clear
     stop_because_sweep_failed();

@@ -92,8 +92,7 @@ std::string format_event(const MonitorEvent& e, std::int32_t person) {
                       {"body_part", std::string(body_part_name(label_body_part(c.human_label)))},
                       {"curve", label_curve(c.human_label)},
                       {"segment", label_segment(c.human_label)},
-                      {"link", c.robot_label + 1},
-                      {"voxels", c.colliding_voxels}};
+                      {"link", c.robot_label + 1}};
     j["reaction"] = {{"demand", e.demand.speed_scale},
                      {"stopping_time", e.demand.stopping_time_s},
                      {"scale_by_time", e.demand.scale_by_time},

@@ -295,6 +295,7 @@ void SnapshotBuilder::complete(FrameSnapshot& snap, CompletionWorkspace& w) cons
   colliding.clear();
   CollisionResult r;
   if (checker_.check(w.fine_, robot_sweep_, r, &colliding) != CheckStatus::Ok) return;  // grids differ: no points to show
+  snap.collision.colliding_voxels = r.colliding_voxels;  // the event has none (MonitorEvent::collision): the whole window's count
   for (VoxelKey k : colliding) snap.collision_points.push_back(voxel_center(k, snap.sweep_spacing_m).cast<float>());
 }
 

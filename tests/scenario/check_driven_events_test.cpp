@@ -1,8 +1,9 @@
 // The check-driven sweep changes no answer (docs/DESIGN.md 6.3): every bundled scenario, every run
 // of the evaluation suite and randomised placements of its people near the robot, replayed with
 // the full sweep and with the check-driven one, write the same events, byte for byte (verdict,
-// reason, speed scale, contact time, body part, link, location, colliding voxel count); the
-// bundled scenarios and the placements also in the closed loop (the robot on its schedule clock).
+// reason, speed scale, contact time, body part, link, location; no event carries the colliding
+// voxel count, which the open loop's cut at the earliest contact does not keep); the bundled
+// scenarios and the placements also in the closed loop (the robot on its schedule clock).
 // The full sweep of a solid body costs tens of milliseconds a frame, so ctest runs every bundled
 // scenario both ways, every eleventh suite run (a stride that meets every tracker) and four
 // placements; SWEEPWATCH_EQUIVALENCE=all runs every one (84 suite runs, 12 placements: about an

@@ -41,7 +41,7 @@ TEST(FormatEvent, AcceptedFrameWithAPredictedCollision) {
   e.collision.location = Eigen::Vector3d(0.5, kNaN, 1.0);
   e.collision.human_label = human_label(1, 4, BodyPart::RForearm);
   e.collision.robot_label = 5;
-  e.collision.colliding_voxels = 12;
+  e.collision.colliding_voxels = 12;  // not written: no event carries the count (MonitorEvent::collision)
   e.speed_scale = 0.0;
   e.demand = ReactionDemand{0.0, 0.625, -0.75, 1.0};
   e.human_speed_mps = 1.25;
@@ -51,7 +51,7 @@ TEST(FormatEvent, AcceptedFrameWithAPredictedCollision) {
             R"({"seq":3,"t":2.25,"kind":"frame","camera":1,"verdict":"stop","speed_scale":0.0,"reason":"collision predicted",)"
             R"("accepted":true,"since_accepted":0.0,"repaired":["r_wrist->r_elbow"],"window":[2.25,2.75],)"
             R"("collision":{"t":2.5,"time_to_contact":0.25,"location":[0.5,null,1.0],"body_part":"r_forearm","curve":1,)"
-            R"("segment":4,"link":6,"voxels":12},"reaction":{"demand":0.0,"stopping_time":0.625,"scale_by_time":-0.75,)"
+            R"("segment":4,"link":6},"reaction":{"demand":0.0,"stopping_time":0.625,"scale_by_time":-0.75,)"
             R"("scale_by_separation":1.0,"human_speed":1.25,"robot_speed":0.5,"separation":null}})");
 }
 

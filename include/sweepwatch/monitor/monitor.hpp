@@ -128,7 +128,10 @@ struct MonitorEvent {
   PartMargins uncertainty{};
   ContinuityResult continuity{};  ///< this frame's trunk against the last accepted frame's
   SkeletonFrame repaired{};      ///< the frame after repair (joints mapped as recorded)
-  CollisionResult collision{};   ///< valid when reason == CollisionPredicted
+  /// Valid when reason == CollisionPredicted; its colliding_voxels is 0: open loop the sweep adds
+  /// no stay after the earliest contact (docs/DESIGN.md 6.3, "Earliest contact first"), so how
+  /// many voxels collide is not known, and no event says it in any mode.
+  CollisionResult collision{};
   double time_to_contact_s = std::numeric_limits<double>::infinity();
   /// The commanded speed scale: 0 with Stop, (0, 1) with Slow, 1 with Clear (SpeedGovernor).
   double speed_scale = 0.0;
@@ -177,8 +180,8 @@ class Monitor {
 
   [[nodiscard]] const MonitorEvent& last_event() const noexcept { return event_; }
   /// The part of the last accepted frame's human sweep that the check asked for: with
-  /// check_driven_sweep, only the stays in voxels the robot may be near then (docs/DESIGN.md 6.3);
-  /// otherwise all of it.
+  /// check_driven_sweep, only the stays in voxels the robot may be near then, and open loop none
+  /// that begins after the earliest contact (docs/DESIGN.md 6.3); otherwise all of it.
   [[nodiscard]] const SweptVolume& near_sweep() const noexcept { return human_; }
   /// The window the last accepted frame swept: its two poses' curves and times (sweep_window());
   /// `from` is nullptr before the first accepted frame. Valid until the next process().
