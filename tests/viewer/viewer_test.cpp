@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "sweepwatch/collision/collision_check.hpp"
 #include "sweepwatch/scenario/replay.hpp"
 #include "sweepwatch/viewer/live_feed.hpp"
 #include "sweepwatch/viewer/run_report.hpp"
@@ -274,6 +275,14 @@ TEST_F(LiveFeedTest, JsonHoldsWhatThePageDraws) {
       ASSERT_TRUE(voxel_of(p.cast<double>(), full.spacing(), k));
       EXPECT_NE(full.first(k), SweptVolume::kNone);
     }
+    // The event carries no colliding voxel count (the monitor's sweep stops at the earliest
+    // contact); the page's is the whole window's: the full sweep's, checked here.
+    EXPECT_EQ(e.collision.colliding_voxels, 0U);
+    CollisionChecker checker(monitor.settings().grid_spacing_m, monitor.settings().collision);
+    CollisionResult whole;
+    ASSERT_EQ(checker.check(full, swept_->robot, whole), CheckStatus::Ok);
+    EXPECT_GT(whole.colliding_voxels, 0U);
+    EXPECT_EQ(j["collision"]["voxels"], whole.colliding_voxels);
     saw_collision = true;
     break;
   }
