@@ -179,8 +179,9 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
   const std::array<std::int64_t, 3> bit_step{step[0], step[1] * sx, step[2] * sxy};
   const Eigen::Vector3i m0 = near != nullptr ? Eigen::Vector3i(v - near->origin) : Eigen::Vector3i::Zero();
   std::int64_t bit = m0.x() + sx * m0.y() + sxy * m0.z();
-  // Earliest contact first (cut_at_earliest_contact()): no stay beginning after `cut` is added,
-  // and a kept stay that begins before the bound asks the filter for a lower one. Held in a local
+  // Earliest contact first (cut_at_earliest_contact()): no stay beginning more than the slack
+  // after the bound is added, and a kept stay that begins before it asks the filter for a lower
+  // one (+∞ when not cutting: nothing is cut, nothing asked). Held in a local
   // (add_voxel writes the volume) and stored back when the walk ends.
   const bool probe = cutting_ && stays != nullptr;
   double bound = contact_bound_;
