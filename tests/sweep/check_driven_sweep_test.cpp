@@ -251,6 +251,16 @@ bool pieces_of(const SweptVolume& part, const SweptVolume& whole) {
   return inside;
 }
 
+// Whether two checks name the same contact: whether there is one, and its time, voxel and link.
+::testing::AssertionResult same_contact(const CollisionResult& got, const CollisionResult& want) {
+  if (got.collision != want.collision) return ::testing::AssertionFailure() << "contact " << got.collision << ", want " << want.collision;
+  if (!want.collision) return ::testing::AssertionSuccess();
+  if (got.time != want.time) return ::testing::AssertionFailure() << "time " << got.time << ", want " << want.time;
+  if (got.human_voxel != want.human_voxel) return ::testing::AssertionFailure() << "voxel " << got.human_voxel << ", want " << want.human_voxel;
+  if (got.robot_label != want.robot_label) return ::testing::AssertionFailure() << "link " << got.robot_label << ", want " << want.robot_label;
+  return ::testing::AssertionSuccess();
+}
+
 TEST(CheckDrivenSweep, ItsIntervalsArePiecesOfTheFullSweepsAndAnswerAsThemWithAMarginAndTolerance) {
   // Random loops swept over half a second near the real UR5's moving links, with a 3 cm margin and
   // a 0.05 s tolerance and without: every interval of the check-driven volume (the broad phase's
@@ -278,13 +288,9 @@ TEST(CheckDrivenSweep, ItsIntervalsArePiecesOfTheFullSweepsAndAnswerAsThemWithAM
         ASSERT_EQ(checker.check(full, f.robot, want), CheckStatus::Ok);
       }
       ASSERT_EQ(checker.check(culled, f.robot, got), CheckStatus::Ok);
-      ASSERT_EQ(got.collision, want.collision) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_TRUE(same_contact(got, want)) << "trial " << trial << ", margin " << o.safety_margin_m;
       ASSERT_EQ(got.colliding_voxels, want.colliding_voxels) << "trial " << trial << ", margin " << o.safety_margin_m;
-      if (!want.collision) continue;
-      ++contacts;
-      ASSERT_EQ(got.time, want.time) << "trial " << trial << ", margin " << o.safety_margin_m;
-      ASSERT_EQ(got.human_voxel, want.human_voxel) << "trial " << trial << ", margin " << o.safety_margin_m;
-      ASSERT_EQ(got.robot_label, want.robot_label) << "trial " << trial << ", margin " << o.safety_margin_m;
+      contacts += want.collision ? 1 : 0;
     }
     EXPECT_GT(contacts, trials / 6) << "margin " << o.safety_margin_m;
     EXPECT_LT(contacts, trials) << "margin " << o.safety_margin_m;
@@ -317,13 +323,14 @@ TEST(CheckDrivenSweep, CutAtTheEarliestContactItAnswersAsWithoutTheCut) {
   // sweep's answer: the tests above), its intervals are pieces of the uncut one's, and its
   // contact bound is never before the contact. It fails if the cut drops a stay that ties with
   // the earliest contact or holds it.
-  const Fixture& f = fixture();
+  const SweptVolume& robot = fixture().robot;
   std::mt19937 rng(19);
-  const int trials = test::scaled(40, 12);
-  for (const CollisionOptions o : {CollisionOptions{0.0, 0.0}, CollisionOptions{0.03, 0.05}}) {
-    CollisionChecker checker(kGrid, o);
-    checker.prepare(f.robot);
+  for (const double margin : {0.0, 0.03}) {
+    const CollisionOptions o{margin, margin > 0.0 ? 0.05 : 0.0};
+    const int trials = test::scaled(40, 12);
     int contacts = 0, cut_some = 0, tied = 0;
+    CollisionChecker checker(kGrid, o);
+    checker.prepare(robot);
     for (int trial = 0; trial < trials; ++trial) {
       const auto [from, to, t0] = random_window_near_the_arm(rng, trial % 2 == 0 ? 0.04 : 0.25);
       SweptVolume uncut(kGrid), cut(kGrid);
@@ -333,20 +340,17 @@ TEST(CheckDrivenSweep, CutAtTheEarliestContactItAnswersAsWithoutTheCut) {
       ASSERT_TRUE(pieces_of(cut, uncut)) << "trial " << trial << ", margin " << o.safety_margin_m;
       if (cut.samples() < uncut.samples()) ++cut_some;
       CollisionResult want, got;
-      ASSERT_EQ(checker.check(uncut, f.robot, want), CheckStatus::Ok);
-      ASSERT_EQ(checker.check(cut, f.robot, got), CheckStatus::Ok);
-      ASSERT_EQ(got.collision, want.collision) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_EQ(checker.check(uncut, robot, want), CheckStatus::Ok);
+      ASSERT_EQ(checker.check(cut, robot, got), CheckStatus::Ok);
+      ASSERT_TRUE(same_contact(got, want)) << "trial " << trial << ", margin " << o.safety_margin_m;
       if (!want.collision) {
         ASSERT_EQ(cut.samples(), uncut.samples()) << "trial " << trial << ": no contact, nothing to cut at";
         continue;
       }
       ++contacts;
-      ASSERT_EQ(got.time, want.time) << "trial " << trial << ", margin " << o.safety_margin_m;
-      ASSERT_EQ(got.human_voxel, want.human_voxel) << "trial " << trial << ", margin " << o.safety_margin_m;
-      ASSERT_EQ(got.robot_label, want.robot_label) << "trial " << trial << ", margin " << o.safety_margin_m;
       ASSERT_EQ(got.human_label, want.human_label) << "trial " << trial << ", margin " << o.safety_margin_m;
       ASSERT_LE(want.time, cut.contact_bound()) << "trial " << trial << ", margin " << o.safety_margin_m;
-      if (o.safety_margin_m == 0.0 && voxels_meeting_first_at(uncut, f.robot, want.time) > 1) ++tied;
+      if (o.safety_margin_m == 0.0 && voxels_meeting_first_at(uncut, robot, want.time) > 1) ++tied;
     }
     EXPECT_GT(contacts, trials / 3) << "margin " << o.safety_margin_m;
     EXPECT_GT(cut_some, trials / 4) << "margin " << o.safety_margin_m;
@@ -369,6 +373,27 @@ class WithoutContactTimes final : public SweepFilter, public StayFilter {
  private:
   const CollisionChecker& checker_;
 };
+
+// The beginning of the first interval of `uncut` that begins by `cut_at` and that no interval of
+// `cut` at its voxel covers (with its label, when one begins there too), NaN when there is none;
+// `early` counts the intervals that begin by `cut_at`.
+double first_uncovered_beginning(const SweptVolume& uncut, const SweptVolume& cut, double cut_at, std::size_t& early) {
+  double lost = std::numeric_limits<double>::quiet_NaN();
+  uncut.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+    for (std::uint32_t n = head; n != SweptVolume::kNone && std::isnan(lost); n = uncut.node(n).next) {
+      const OccupancyInterval& u = uncut.node(n).interval;
+      if (u.t_begin > cut_at) continue;
+      ++early;
+      bool covered = false;
+      for (std::uint32_t m = cut.first(k); m != SweptVolume::kNone && !covered; m = cut.node(m).next) {
+        const OccupancyInterval& c = cut.node(m).interval;
+        covered = c.t_begin <= u.t_begin && u.t_begin <= c.t_end && (c.t_begin < u.t_begin || c.label == u.label);
+      }
+      if (!covered) lost = u.t_begin;
+    }
+  });
+  return lost;
+}
 
 TEST(CheckDrivenSweep, CutAtATimeItHoldsEveryBeginningBeforeIt) {
   // What the cut's exactness rests on (docs/DESIGN.md 6.3, "Earliest contact first"): cut at a
@@ -396,19 +421,8 @@ TEST(CheckDrivenSweep, CutAtATimeItHoldsEveryBeginningBeforeIt) {
     ASSERT_EQ(cut.contact_bound(), cut_at);
     ASSERT_TRUE(pieces_of(cut, full)) << "trial " << trial;
     if (cut.samples() < uncut.samples()) ++cut_some;
-    uncut.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
-      for (std::uint32_t n = head; n != SweptVolume::kNone; n = uncut.node(n).next) {
-        const OccupancyInterval& u = uncut.node(n).interval;
-        if (u.t_begin > cut_at) continue;
-        ++early;
-        bool covered = false;
-        for (std::uint32_t m = cut.first(k); m != SweptVolume::kNone && !covered; m = cut.node(m).next) {
-          const OccupancyInterval& c = cut.node(m).interval;
-          covered = c.t_begin <= u.t_begin && u.t_begin <= c.t_end && (c.t_begin < u.t_begin || c.label == u.label);
-        }
-        ASSERT_TRUE(covered) << "trial " << trial << ": an interval beginning at " << u.t_begin - t0 << " s, cut at " << cut_at - t0 << " s";
-      }
-    });
+    const double lost = first_uncovered_beginning(uncut, cut, cut_at, early);
+    ASSERT_TRUE(std::isnan(lost)) << "trial " << trial << ": an interval beginning at " << lost - t0 << " s, cut at " << cut_at - t0 << " s";
   }
   EXPECT_GT(early, static_cast<std::size_t>(trials) * 10);
   EXPECT_GT(cut_some, static_cast<std::size_t>(trials / 3));
@@ -449,17 +463,8 @@ TEST(CheckDrivenSweep, CutJustBeforeTheRobotArrivesItHoldsTheStaysThatBeganBefor
     cut.cut_at_earliest_contact(cut_at);
     ASSERT_EQ(sweep_window(from, 0.0, to, 0.5, {}, cut, &filter), SweepStatus::Ok);
     ASSERT_TRUE(pieces_of(cut, uncut)) << "trial " << trial;
-    uncut.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
-      for (std::uint32_t n = head; n != SweptVolume::kNone; n = uncut.node(n).next) {
-        const OccupancyInterval& u = uncut.node(n).interval;
-        if (u.t_begin > cut_at) continue;
-        ++early;
-        bool covered = false;
-        for (std::uint32_t m = cut.first(k); m != SweptVolume::kNone && !covered; m = cut.node(m).next)
-          covered = cut.node(m).interval.t_begin == u.t_begin && cut.node(m).interval.label == u.label;
-        ASSERT_TRUE(covered) << "trial " << trial << ": an interval beginning at " << u.t_begin << " s, cut at " << cut_at << " s";
-      }
-    });
+    const double lost = first_uncovered_beginning(uncut, cut, cut_at, early);
+    ASSERT_TRUE(std::isnan(lost)) << "trial " << trial << ": an interval beginning at " << lost << " s, cut at " << cut_at << " s";
   }
   EXPECT_GT(early, static_cast<std::size_t>(trials) * 10);
 }
