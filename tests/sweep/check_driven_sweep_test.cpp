@@ -356,7 +356,9 @@ TEST(CheckDrivenSweep, CutAtTheEarliestContactItAnswersAsWithoutTheCut) {
     }
     EXPECT_GT(contacts, trials / 3) << "margin " << o.safety_margin_m;
     EXPECT_GT(cut_some, trials / 4) << "margin " << o.safety_margin_m;
-    if (o.safety_margin_m == 0.0) EXPECT_GT(tied, trials / 6) << "contacts tied in several voxels";
+    if (o.safety_margin_m == 0.0) {
+      EXPECT_GT(tied, trials / 6) << "contacts tied in several voxels";
+    }
   }
 }
 
