@@ -791,7 +791,8 @@ std::string write_report(const std::filesystem::path& folder, const std::string&
     static constexpr double kPaperStd[kDitherPoints] = {5.93, 4.34, 6.03, 3.48, 4.29};
     std::ostringstream dcsv;
     dcsv << "variant,point,run,flicker_start_m,solid_m,band_m\n";
-    md << "\n## Dither test (Table I)\n\nRobot still at home; an outstretched hand approaches each point at 5 cm/s through the "
+    md << "\n## Dither test (Table I)\n\nRobot still at home; an outstretched hand, after standing 1 s at the start (left out), "
+          "approaches each point at 5 cm/s through the "
           "simulated tracker (a camera to the side; with two cameras also one opposite it and above, with three also one behind "
           "the person and above); distances are the ground truth's surface distances, in mm.\n";
     std::vector<std::string> labels;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sweepwatch/skeleton/plausibility_filter.hpp"
+#include "sequenced_draws.hpp"
 #include "test_support.hpp"
 
 namespace sweepwatch {
@@ -201,13 +202,13 @@ TEST(WildJointDrop, RandomFramesKeepOnlyPlausibleSegmentsAndLoseOnlyWhatTheRuleN
         f.clear(j);
         continue;
       }
-      f.observe(j, f[j].position + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+      f.observe(j, f[j].position + test::draw3(noise, rng));
     }
     const int wild = static_cast<int>(unit(rng) * 4.0);
     for (int w = 0; w < wild; ++w) {
       const Joint j = kAllJoints[static_cast<std::size_t>(unit(rng) * kJointCount) % kJointCount];
       if (!f[j].observed()) continue;
-      const Eigen::Vector3d dir = Eigen::Vector3d(noise(rng), noise(rng), noise(rng)).normalized();
+      const Eigen::Vector3d dir = test::draw3(noise, rng).normalized();
       f.observe(j, f[j].position + unit(rng) * dir);
     }
     const SkeletonFrame input = f;

@@ -456,9 +456,10 @@ TEST(CheckDrivenSweep, CutJustBeforeTheRobotArrivesItHoldsTheStaysThatBeganBefor
   const int trials = test::scaled(40, 12);
   std::size_t early = 0;
   for (int trial = 0; trial < trials; ++trial) {
-    CurveSet from = random_loop(rng, Eigen::Vector3d(where(rng), where(rng), 1.0 + where(rng)), 100);
+    const Eigen::Vector3d centre = test::draw3(where, rng) + Eigen::Vector3d(0.0, 0.0, 1.0);
+    CurveSet from = random_loop(rng, centre, 100);
     CurveSet to = from;
-    const Eigen::Vector3d move(where(rng), where(rng), where(rng));
+    const Eigen::Vector3d move = test::draw3(where, rng);
     for (Eigen::Vector3d& p : to.points) p += move;
     const double arrival = when(rng), cut_at = arrival - before(rng);
     const ArrivesAt filter(arrival);
@@ -534,7 +535,10 @@ TEST(CheckDrivenSweep, TheInLineNarrowPhaseAddsExactlyTheStaysKeepStayKeeps) {
       const Eigen::Vector3d p0 = near + (k == 3 ? test::draw3(far, rng) : test::draw3(jitter, rng));
       const Eigen::Vector3d direction = test::draw3(jitter, rng).normalized();
       Eigen::Vector3d d = direction * length(rng);
-      if (k == 0) d = Eigen::Vector3d::Unit(axis(rng)) * (length(rng) - 0.5);
+      if (k == 0) {
+        const int along = axis(rng);
+        d = Eigen::Vector3d::Unit(along) * (length(rng) - 0.5);
+      }
       const Eigen::Vector3d p1 = k == 3 ? near : p0 + d;
       const double t0 = when(rng), t1 = t0 + 0.5 * unit(rng);
       PathSpans spans{};
