@@ -47,6 +47,25 @@ TEST(DitherApproach, TheSuiteReadsWhereTheHandStartsAndRefusesAStartOutsideItsRa
   }
 }
 
+// EVALUATION.md's 50-seed figures come from these suites: the default suite's dither test (its
+// variants' camera counts, its start, 0.40 m; and 0.60 m) with 50 seeds a location.
+TEST(DitherApproach, TheFiftySeedSuitesAreTheDitherTestWithFiftySeeds) {
+  const Suite near = load_suite(kRepository / "evaluation" / "dither-50-seeds.yaml");
+  const Suite far = load_suite(kRepository / "evaluation" / "dither-50-seeds-060.yaml");
+  const Suite base = load_suite(kRepository / "evaluation" / "suite.yaml");
+  EXPECT_EQ(near.dither_runs, 50U);
+  EXPECT_EQ(far.dither_runs, 50U);
+  EXPECT_DOUBLE_EQ(near.dither_approach_from_m, base.dither_approach_from_m);
+  EXPECT_DOUBLE_EQ(far.dither_approach_from_m, 0.60);
+  ASSERT_EQ(near.dither_variants.size(), 2U);
+  ASSERT_EQ(far.dither_variants.size(), 1U);
+  EXPECT_EQ(near.dither_variants[0].cameras, 1U);
+  EXPECT_EQ(near.dither_variants[1].cameras, 2U);
+  EXPECT_EQ(far.dither_variants[0].cameras, 2U);
+  EXPECT_EQ(near.runs.front().scenario, base.runs.front().scenario);
+  EXPECT_EQ(far.runs.front().scenario, base.runs.front().scenario);
+}
+
 TEST(DitherApproach, AnApproachFromFartherOutStartsFartherOut) {
   const Scenario base = load_scenario(kRepository / "scenarios" / "fig7-still-robot-touched.yaml");
   const Recording standing = read_bvh(kRepository / "data" / "mocap" / "cmu" / "79_13.bvh");

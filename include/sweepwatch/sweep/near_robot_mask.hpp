@@ -48,9 +48,8 @@ struct NearRobotMask {
   /// Whether `m` (a voxel − origin) lies outside the robot's box: one branch, not three (a
   /// negative coordinate wraps to a large one).
   [[nodiscard]] bool outside(const Eigen::Vector3i& m) const noexcept {
-    return (static_cast<unsigned>(m.x()) >= static_cast<unsigned>(size.x())) |
-           (static_cast<unsigned>(m.y()) >= static_cast<unsigned>(size.y())) |
-           (static_cast<unsigned>(m.z()) >= static_cast<unsigned>(size.z()));
+    const auto beyond = [](int c, int n) { return static_cast<unsigned>(static_cast<unsigned>(c) >= static_cast<unsigned>(n)); };
+    return (beyond(m.x(), size.x()) | beyond(m.y(), size.y()) | beyond(m.z(), size.z())) != 0U;  // `|` of bools warns in clang
   }
 
   /// The spatial mask's bit `bit` (box_index of a voxel inside the box): a robot voxel lies
