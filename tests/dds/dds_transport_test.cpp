@@ -191,21 +191,22 @@ TEST(DdsTransport, FramesAndJointStatesArriveAsTheyWereSent) {
 
   InboundMessage m;
   DatagramRejection reason = DatagramRejection::BadJson;
-  // Joint states are taken first; the writer numbers its samples 1, 2, ...
-  ASSERT_EQ(next(watch, m, reason), InputPoll::Message);
-  ASSERT_EQ(m.kind, InboundKind::JointState);
-  const std::uint64_t first = m.sequence;
-  EXPECT_NEAR(m.joints.stamp_s, state.stamp_s, 1e-6);
-  EXPECT_EQ(m.joints.q, state.q);
-  EXPECT_EQ(m.joints.qdot, state.qdot);
-  bool frame_seen = false, second_state_seen = false;
-  for (int i = 0; i < 2; ++i) {
+  // Two topics, two readers: which of the frame and the first joint state is taken first depends on
+  // which sample has arrived when the input is polled (a frame ahead of the state was seen in CI),
+  // so the order is asserted only within a topic. The writer numbers its joint states 1, 2, ...
+  std::vector<std::uint64_t> states;
+  bool frame_seen = false;
+  for (int i = 0; i < 3; ++i) {
     ASSERT_EQ(next(watch, m, reason), InputPoll::Message);
     if (m.kind == InboundKind::JointState) {
-      EXPECT_GT(m.sequence, first);
-      second_state_seen = true;
+      states.push_back(m.sequence);
+      EXPECT_NEAR(m.joints.stamp_s, state.stamp_s, 1e-6);
+      EXPECT_EQ(m.joints.q, state.q);
+      EXPECT_EQ(m.joints.qdot, state.qdot);
       continue;
     }
+    ASSERT_EQ(m.kind, InboundKind::Skeleton);
+    EXPECT_FALSE(frame_seen) << "one frame was sent";
     frame_seen = true;
     EXPECT_EQ(m.sequence, 41U);
     EXPECT_EQ(m.frame.camera_id, 2U);
@@ -219,7 +220,8 @@ TEST(DdsTransport, FramesAndJointStatesArriveAsTheyWereSent) {
     }
   }
   EXPECT_TRUE(frame_seen);
-  EXPECT_TRUE(second_state_seen);
+  ASSERT_EQ(states.size(), 2U);
+  EXPECT_LT(states[0], states[1]);  // one topic keeps its order
 }
 
 // A reader keeps the last 10 samples (ROS 2's default QoS): frames it could not keep are lost
