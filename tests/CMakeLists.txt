@@ -148,7 +148,7 @@ if(SWEEPWATCH_BUILD_APPS)
   add_executable(lossy_wire live/lossy_wire.cpp)
   target_link_libraries(lossy_wire PRIVATE sweepwatch_warnings)
   # The live path end to end over loopback UDP and DDS (play → watch → listen), against `run`.
-  sweepwatch_test(test_live_loopback live/live_loopback_test.cpp live/dds_loopback_test.cpp)
+  sweepwatch_test(test_live_loopback SERIAL live/live_loopback_test.cpp live/dds_loopback_test.cpp)
   target_link_libraries(test_live_loopback PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(test_live_loopback PRIVATE SWEEPWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              SWEEPWATCH_PROGRAM="$<TARGET_FILE:sweepwatch>" SWEEPWATCH_LOSSY_RELAY="$<TARGET_FILE:lossy_relay>")
