@@ -139,6 +139,11 @@ void Monitor::command(double demand, bool hazard, VerdictReason reason) noexcept
   const double k = governor_.update(event_.time, demand, hazard);
   event_.speed_scale = k;
   event_.verdict = k <= 0.0 ? Verdict::Stop : k < 1.0 ? Verdict::Slow : Verdict::Clear;
+  if (!(demand > 0.0)) held_stop_reason_ = reason;  // the governor reads NaN and negatives as a stop too
+  // While the last stop demand's own hold lasts (resume_after_s), that stop is why the robot is
+  // stopped: a contact predicted then that asks only for a slow does not stop it (a held `no data`
+  // stop stays a `no data` stop). Once only such contacts hold it, the stop is theirs.
+  if (reason == VerdictReason::CollisionPredicted && governor_.holding_last_stop()) reason = held_stop_reason_;
   if (reason == VerdictReason::NoCollision && k < 1.0) reason = VerdictReason::Resuming;
   event_.reason = last_reason_ = reason;
 }

@@ -13,6 +13,7 @@ double SpeedGovernor::update(double t, double demand, bool hazard) noexcept {
   demand = std::min(demand, 1.0);
   if (std::isfinite(last_t_)) t = std::max(t, last_t_);  // a dropped frame's stale time moves no clock back
   if (hazard || demand == 0.0) last_hazard_t_ = t;
+  if (demand == 0.0) last_stop_t_ = t;
   const double dt = std::isfinite(last_t_) ? std::max(0.0, t - last_t_) : 0.0;
   last_t_ = t;
   holding_ = false;

@@ -591,6 +591,65 @@ TEST(Monitor, GradedVerdictByTimeToContact) {
   }
 }
 
+TEST(Monitor, AStopHeldFromNoDataIsANoDataStopUntilOnlyPredictedContactsHoldIt) {
+  // The walk toward a still robot (as above, the default hysteresis), blind for 0.2 s while its
+  // predicted contacts ask for slows: the `no data` stop is held for resume_after_s, and the contacts
+  // predicted meanwhile that ask only for a slow keep it held. The event says why the robot is
+  // stopped: `no data` while the last stop demand's own hold lasts, `collision predicted` once only
+  // the contacts hold it or when a contact asks for the stop itself. Oracle: the times and demands
+  // of the events, the rule applied by hand.
+  RobotModel ur = ur5();
+  const std::vector<SkeletonFrame>& walk = test::cmu_walk().frames;
+  ur.T_world_base = Eigen::Translation3d(walk[0][Joint::Neck].position.x(), walk[0][Joint::Neck].position.y() - 2.0, 0.4) *
+                    Eigen::Isometry3d::Identity();
+  RobotTask still;
+  still.trajectory.t = {0.0, 100.0};
+  still.trajectory.q = {JointVector::Zero(), JointVector::Zero()};
+  SweptVolume robot(0.01);
+  ASSERT_EQ(sweep_robot_task(RobotCapsules(ur), still, {}, robot), SweepStatus::Ok);
+  MonitorSettings settings;
+  settings.prediction.mode = PredictionMode::ConstantVelocity;
+  settings.prediction.shift_s = 1.0;
+  const auto observe = [&](Monitor& m, double t) { m.observe_robot(RobotState{t, JointVector::Zero(), JointVector::Zero()}); };
+  Monitor m(settings, robot, &ur);
+  double last_stop_t = -1e9;
+  VerdictReason last_stop_reason = VerdictReason::NoData;
+  std::size_t held_no_data = 0, held_by_contacts = 0, asked = 0;
+  const auto judge = [&](const MonitorEvent& e) {
+    const bool contact = e.reason == VerdictReason::CollisionPredicted || (e.frame_accepted && e.collision.collision);
+    const bool stop_demand = contact ? !(e.demand.speed_scale > 0.0) : e.verdict == Verdict::Stop && e.reason != VerdictReason::Resuming;
+    if (stop_demand) {
+      last_stop_t = e.time;
+      last_stop_reason = contact ? VerdictReason::CollisionPredicted : e.reason;
+    }
+    if (!contact || e.verdict != Verdict::Stop) return;
+    if (stop_demand) {
+      EXPECT_EQ(e.reason, VerdictReason::CollisionPredicted) << e.time;
+      ++asked;
+    } else if (e.time - last_stop_t < settings.reaction.resume_after_s) {
+      EXPECT_EQ(e.reason, last_stop_reason) << e.time;
+      held_no_data += last_stop_reason == VerdictReason::NoData ? 1 : 0;
+    } else {
+      EXPECT_EQ(e.reason, VerdictReason::CollisionPredicted) << e.time;
+      ++held_by_contacts;
+    }
+  };
+  // The walker is predicted to meet the robot from its second frame on, asking for slows until
+  // 1.1 s; the frames of 0.5-0.7 s are not delivered.
+  const std::size_t blind_from = 60, blind_to = 84;
+  for (std::size_t i = 0; i < walk.size(); i += 4) {
+    if (i >= blind_from && i < blind_to) {
+      if (i + 4 >= blind_to) judge(m.tick(walk[i].timestamp));  // past the stale timeout: no data
+      continue;
+    }
+    observe(m, walk[i].timestamp);
+    judge(m.process(walk[i]));
+  }
+  EXPECT_GT(held_no_data, 0U) << "a predicted contact asking for a slow while the no data stop is held";
+  EXPECT_GT(held_by_contacts, 0U) << "contacts asking for slows hold the stop past the no data stop's own hold";
+  EXPECT_GT(asked, 0U) << "the walker reaches the robot: a contact asks for the stop";
+}
+
 TEST(SegmentDistance, AgreesWithDenseSampling) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

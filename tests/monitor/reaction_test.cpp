@@ -132,6 +132,37 @@ TEST(SpeedGovernor, StartsStoppedFallsAtOnceRisesAtTheRampAndHoldsAStop) {
   EXPECT_NEAR(g.update(2.0, std::numeric_limits<double>::quiet_NaN(), false), 0.0, 0.0);  // NaN is a stop
 }
 
+TEST(SpeedGovernor, AHoldIsTheLastStopsOwnUntilResumeAfterHasPassedSinceThatStop) {
+  ReactionSettings s;
+  s.resume_after_s = 0.3;
+  s.speed_ramp_up_per_s = 2.0;
+  SpeedGovernor g(s);
+  for (double t = 0.0; t < 0.9; t += 0.1) (void)g.update(t, 1.0, false);
+  ASSERT_EQ(g.commanded(), 1.0);
+  EXPECT_EQ(g.update(1.0, 0.0, true), 0.0);  // a stop demanded: not held, asked for
+  EXPECT_FALSE(g.holding_stop());
+  EXPECT_FALSE(g.holding_last_stop());
+  // Slow demands with a predicted contact: held; within 0.3 s of the stop the stop's own hold.
+  EXPECT_EQ(g.update(1.1, 0.5, true), 0.0);
+  EXPECT_TRUE(g.holding_last_stop());
+  EXPECT_EQ(g.update(1.25, 0.5, true), 0.0);
+  EXPECT_TRUE(g.holding_last_stop());
+  // 0.35 s after the stop, 0.1 s after the last contact: only the contacts (no stop) hold it.
+  EXPECT_EQ(g.update(1.35, 0.5, true), 0.0);
+  EXPECT_TRUE(g.holding_stop());
+  EXPECT_FALSE(g.holding_last_stop());
+  EXPECT_EQ(g.update(1.5, 0.5, true), 0.0);
+  EXPECT_FALSE(g.holding_last_stop());
+  // 0.35 s without a contact: leaves the stop, ramps from 0 over the 0.35 s since the last update.
+  EXPECT_NEAR(g.update(1.85, 1.0, false), 0.7, 1e-12);
+  EXPECT_FALSE(g.holding_stop());
+  EXPECT_FALSE(g.holding_last_stop());
+  // NaN is a stop demand too: the hold after it is its own.
+  EXPECT_EQ(g.update(2.0, std::numeric_limits<double>::quiet_NaN(), false), 0.0);
+  EXPECT_EQ(g.update(2.1, 0.5, true), 0.0);
+  EXPECT_TRUE(g.holding_last_stop());
+}
+
 // The robot at a pose and a person reduced to one bone: the separation against the capsules
 // sampled densely (points along each axis), an oracle that does not use segment_distance.
 TEST(Separation, AgreesWithDenseSamplingOfTheCapsules) {

@@ -312,6 +312,7 @@ class Monitor {
   double last_frame_time_ = -std::numeric_limits<double>::infinity();
   double last_accepted_time_ = -std::numeric_limits<double>::infinity();
   VerdictReason last_reason_ = VerdictReason::NoData;
+  VerdictReason held_stop_reason_ = VerdictReason::NoData;  // the reason of the last cycle that demanded a stop
   bool recovering_ = false;  // a "no data" stop was given since the last accepted frame
   bool new_body_ = false;    // a new body was seen and has not had two frames accepted (NotOneBody)
   std::uint64_t sequence_ = 0;

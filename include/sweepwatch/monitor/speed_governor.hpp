@@ -26,6 +26,10 @@ class SpeedGovernor {
   [[nodiscard]] CommandCeiling ceiling(double t) const noexcept;
   /// Whether the last update held a stop although its demand was higher (resume_after_s).
   [[nodiscard]] bool holding_stop() const noexcept { return holding_; }
+  /// Whether that hold is the last stop demand's own: less than resume_after_s since the last
+  /// update whose demand was a stop, so that stop alone keeps the robot stopped (the hazards since
+  /// may only have held it longer). False once only later hazards, which asked for no stop, hold it.
+  [[nodiscard]] bool holding_last_stop() const noexcept { return holding_ && last_t_ - last_stop_t_ < resume_after_s_; }
   /// Whether the last update limited a rise (speed_ramp_up_per_s).
   [[nodiscard]] bool ramping() const noexcept { return ramping_; }
 
@@ -35,6 +39,7 @@ class SpeedGovernor {
   double commanded_ = 0.0;  // the robot starts stopped: nothing has been seen yet
   double last_t_ = -std::numeric_limits<double>::infinity();
   double last_hazard_t_ = -std::numeric_limits<double>::infinity();
+  double last_stop_t_ = -std::numeric_limits<double>::infinity();  // the last update demanding 0
   bool holding_ = false;
   bool ramping_ = false;
 };
