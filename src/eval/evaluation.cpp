@@ -660,9 +660,12 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
         std::array<Eigen::Vector3d, kJointCount> p;
         joint_positions_at(s.human, e.time, p);  // the clean pose the tracker saw
         const double dist = human_robot_distance(p, ur, pose, HumanCapsuleRadii{});
-        // A held verdict is what the last fresh one said: blind if that was "no data".
-        if (e.reason != VerdictReason::HeldAfterRejection && e.reason != VerdictReason::TimeNotIncreasing) fresh = e.reason;
-        const VerdictReason why = e.reason == VerdictReason::HeldAfterRejection ? fresh : e.reason;
+        // A frame that predicted a contact detected it, whichever stop holds the robot (a held
+        // `no data` stop keeps its reason, docs/DESIGN.md 6.6). A held verdict is what the last
+        // fresh one said: blind if that was "no data".
+        const VerdictReason own = e.frame_accepted && e.collision.collision ? VerdictReason::CollisionPredicted : e.reason;
+        if (own != VerdictReason::HeldAfterRejection && own != VerdictReason::TimeNotIncreasing) fresh = own;
+        const VerdictReason why = own == VerdictReason::HeldAfterRejection ? fresh : own;
         if (e.time < kDitherLeadIn_s) return;  // standing at the start: the monitor settles
         if (dist >= 0.0) last_before_contact = why;
         // Blind frames say nothing about distance; after contact the test is over.
