@@ -296,7 +296,13 @@ void Monitor::react_to_contact(double t) noexcept {
   in.robot_speed_mps = settings_.reaction.stopping.reference_speed_mps;
   in.separation_m = std::numeric_limits<double>::quiet_NaN();
   if (separation_ && have_robot_state_) {
-    in.robot_speed_mps = robot_speed_at_full_scale();
+    // A robot at rest that obeys its monitor and is commanded to stand still stays at rest until
+    // the next verdict whatever this one asks for (a predicted contact is a hazard: the governor
+    // holds the stop, resume_after_s > 0), so its stopping time and distance are 0 until a later
+    // verdict, judged afresh, lets it move: v_r = 0 then, not the profile's reference speed.
+    const bool held_at_rest = settings_.closed_loop && settings_.robot_obeys_verdicts && settings_.reaction.resume_after_s > 0.0 &&
+                              governor_.commanded() <= 0.0 && !(robot_state_.speed_scale >= kRestingScale);
+    in.robot_speed_mps = held_at_rest ? 0.0 : robot_speed_at_full_scale();
     in.separation_m = separation_->measure(event_.repaired, robot_state_.q);
   }
   event_.human_speed_mps = in.human_speed_mps;

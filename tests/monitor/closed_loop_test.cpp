@@ -117,6 +117,42 @@ TEST(ClosedLoop, AContactAheadOnTheScheduleIsReportedWhenTheRobotCanFirstGetTher
   EXPECT_NEAR(open.collision.time, now, 1e-9) << "open loop the plan is inside the person already";
 }
 
+TEST(ClosedLoop, ARobotHeldAtRestStopsInNoTimeWhenItObeysAndAtTheProfilesSpeedWhenMeasured) {
+  // The arm away until schedule time 2.4, then into the person; the robot at rest at schedule 2.2
+  // (k = 0), commanded to stand still (it starts stopped). A contact is predicted for when it could
+  // have sped up. The robot that obeys stays at rest until the next verdict whatever this one says
+  // (the contact holds the stop), so the law takes v_r = 0: T_s = 0, the demand the time to
+  // contact less T_r over the window (the separation is wide: k_sep = 1). A measured robot (it may
+  // start at any moment) keeps the profile's reference speed: T_s = the profile's stopping time.
+  // Either way the verdict is a stop (held). Oracle: the law's closed form from the event's inputs.
+  const Cell cell;
+  const TaskSchedule schedule = task({0.0, 2.4, 2.45, 100.0}, {cell.away, cell.away, cell.into, cell.into});
+  const SweptVolume robot = sweep_of(cell.ur, schedule);
+  const auto at_rest = [&](double t) { return following_robot_state(schedule, t, 2.2, 0.0); };
+  for (const bool obeys : {true, false}) {
+    MonitorSettings closed;
+    closed.closed_loop = true;
+    closed.robot_obeys_verdicts = obeys;
+    closed.prediction.shift_s = 0.8;
+    const MonitorEvent e = second_frame(closed, robot, cell.ur, 3.0, at_rest);
+    ASSERT_TRUE(e.collision.collision) << obeys;
+    ASSERT_EQ(e.reason, VerdictReason::CollisionPredicted) << obeys;
+    EXPECT_EQ(e.verdict, Verdict::Stop) << obeys;
+    const double tr = closed.reaction.camera_period_s + closed.reaction.cycle_s;
+    const double window = e.window_end_s - e.window_begin_s;
+    if (obeys) {
+      EXPECT_EQ(e.robot_speed_mps, 0.0);
+      EXPECT_NEAR(e.demand.stopping_time_s, tr, 1e-12);
+      EXPECT_EQ(e.demand.scale_by_separation, 1.0);
+      EXPECT_GT(e.time_to_contact_s, tr) << "the test needs a contact the resting robot need not stop for";
+      EXPECT_NEAR(e.demand.speed_scale, std::min(1.0, (e.time_to_contact_s - tr) / window), 1e-9);
+    } else {
+      EXPECT_EQ(e.robot_speed_mps, closed.reaction.stopping.reference_speed_mps);
+      EXPECT_NEAR(e.demand.stopping_time_s, tr + closed.reaction.stopping.stopping_time_s, 1e-12);
+    }
+  }
+}
+
 TEST(ClosedLoop, TheReplayedRobotAdvancesAtTheCommandedScaleWithinItsLimits) {
   // A bundled contact run, closed loop. Oracle: the robot's schedule time integrated stepwise
   // (10 µs) from the events' commanded scales, each held until the next event, its scale moving
