@@ -543,22 +543,37 @@ TEST(Monitor, PredictionModesCoverTheirWindows) {
   }
 }
 
+// A still UR5 2 m beside the walk's start (its neck's y − 2 m), the walker predicted 1 s ahead
+// by constant velocity: the walk meets the robot.
+struct RobotBesideTheWalk {
+  RobotModel ur = ur5();
+  SweptVolume robot{0.01};
+  RobotBesideTheWalk() {
+    const SkeletonFrame& f0 = test::cmu_walk().frames[0];
+    ur.T_world_base =
+        Eigen::Translation3d(f0[Joint::Neck].position.x(), f0[Joint::Neck].position.y() - 2.0, 0.4) * Eigen::Isometry3d::Identity();
+    RobotTask still;
+    still.trajectory.t = {0.0, 100.0};
+    still.trajectory.q = {JointVector::Zero(), JointVector::Zero()};
+    EXPECT_EQ(sweep_robot_task(RobotCapsules(ur), still, {}, robot), SweepStatus::Ok);
+  }
+  [[nodiscard]] static MonitorSettings settings() {
+    MonitorSettings s;
+    s.prediction.mode = PredictionMode::ConstantVelocity;
+    s.prediction.shift_s = 1.0;
+    return s;
+  }
+};
+
 TEST(Monitor, GradedVerdictByTimeToContact) {
   // A still robot 2 m beside the walk's start, the walker predicted 1 s ahead. Given the robot's
   // state (at rest: T_s = 0), the robot must stop only when the contact is within T_r = camera
   // period + cycle; a contact predicted later slows it by min((ttc − T_r) / window, k_sep). Without
   // a state, v_r is the stopping profile's reference speed and T_r + 0.53 s decides.
-  RobotModel ur = ur5();
-  const SkeletonFrame& f0 = test::cmu_walk().frames[0];
-  ur.T_world_base = Eigen::Translation3d(f0[Joint::Neck].position.x(), f0[Joint::Neck].position.y() - 2.0, 0.4) * Eigen::Isometry3d::Identity();
-  RobotTask still;
-  still.trajectory.t = {0.0, 100.0};
-  still.trajectory.q = {JointVector::Zero(), JointVector::Zero()};
-  SweptVolume robot(0.01);
-  ASSERT_EQ(sweep_robot_task(RobotCapsules(ur), still, {}, robot), SweepStatus::Ok);
-  MonitorSettings settings;
-  settings.prediction.mode = PredictionMode::ConstantVelocity;
-  settings.prediction.shift_s = 1.0;
+  const RobotBesideTheWalk cell;
+  const RobotModel& ur = cell.ur;
+  const SweptVolume& robot = cell.robot;
+  MonitorSettings settings = cell.settings();
   settings.reaction.resume_after_s = 0.0;  // the law alone: no hold, no ramp
   settings.reaction.speed_ramp_up_per_s = 100.0;
   const double reaction_time = settings.reaction.camera_period_s + settings.reaction.cycle_s;
@@ -598,18 +613,11 @@ TEST(Monitor, AStopHeldFromNoDataIsANoDataStopUntilOnlyPredictedContactsHoldIt) 
   // stopped: `no data` while the last stop demand's own hold lasts, `collision predicted` once only
   // the contacts hold it or when a contact asks for the stop itself. Oracle: the times and demands
   // of the events, the rule applied by hand.
-  RobotModel ur = ur5();
   const std::vector<SkeletonFrame>& walk = test::cmu_walk().frames;
-  ur.T_world_base = Eigen::Translation3d(walk[0][Joint::Neck].position.x(), walk[0][Joint::Neck].position.y() - 2.0, 0.4) *
-                    Eigen::Isometry3d::Identity();
-  RobotTask still;
-  still.trajectory.t = {0.0, 100.0};
-  still.trajectory.q = {JointVector::Zero(), JointVector::Zero()};
-  SweptVolume robot(0.01);
-  ASSERT_EQ(sweep_robot_task(RobotCapsules(ur), still, {}, robot), SweepStatus::Ok);
-  MonitorSettings settings;
-  settings.prediction.mode = PredictionMode::ConstantVelocity;
-  settings.prediction.shift_s = 1.0;
+  const RobotBesideTheWalk cell;
+  const RobotModel& ur = cell.ur;
+  const SweptVolume& robot = cell.robot;
+  const MonitorSettings settings = cell.settings();
   const auto observe = [&](Monitor& m, double t) { m.observe_robot(RobotState{t, JointVector::Zero(), JointVector::Zero()}); };
   Monitor m(settings, robot, &ur);
   double last_stop_t = -1e9;
