@@ -139,6 +139,11 @@ void Monitor::command(double demand, bool hazard, VerdictReason reason) noexcept
   const double k = governor_.update(event_.time, demand, hazard);
   event_.speed_scale = k;
   event_.verdict = k <= 0.0 ? Verdict::Stop : k < 1.0 ? Verdict::Slow : Verdict::Clear;
+  if (!(demand > 0.0)) held_stop_reason_ = reason;  // the governor reads NaN and negatives as a stop too
+  // While the last stop demand's own hold lasts (resume_after_s), that stop is why the robot is
+  // stopped: a contact predicted then that asks only for a slow does not stop it (a held `no data`
+  // stop stays a `no data` stop). Once only such contacts hold it, the stop is theirs.
+  if (reason == VerdictReason::CollisionPredicted && governor_.holding_last_stop()) reason = held_stop_reason_;
   if (reason == VerdictReason::NoCollision && k < 1.0) reason = VerdictReason::Resuming;
   event_.reason = last_reason_ = reason;
 }
@@ -291,7 +296,13 @@ void Monitor::react_to_contact(double t) noexcept {
   in.robot_speed_mps = settings_.reaction.stopping.reference_speed_mps;
   in.separation_m = std::numeric_limits<double>::quiet_NaN();
   if (separation_ && have_robot_state_) {
-    in.robot_speed_mps = robot_speed_at_full_scale();
+    // A robot at rest that obeys its monitor and is commanded to stand still stays at rest until
+    // the next verdict whatever this one asks for (a predicted contact is a hazard: the governor
+    // holds the stop, resume_after_s > 0), so its stopping time and distance are 0 until a later
+    // verdict, judged afresh, lets it move: v_r = 0 then, not the profile's reference speed.
+    const bool held_at_rest = settings_.closed_loop && settings_.robot_obeys_verdicts && settings_.reaction.resume_after_s > 0.0 &&
+                              governor_.commanded() <= 0.0 && !(robot_state_.speed_scale >= kRestingScale);
+    in.robot_speed_mps = held_at_rest ? 0.0 : robot_speed_at_full_scale();
     in.separation_m = separation_->measure(event_.repaired, robot_state_.q);
   }
   event_.human_speed_mps = in.human_speed_mps;

@@ -543,22 +543,37 @@ TEST(Monitor, PredictionModesCoverTheirWindows) {
   }
 }
 
+// A still UR5 2 m beside the walk's start (its neck's y − 2 m), the walker predicted 1 s ahead
+// by constant velocity: the walk meets the robot.
+struct RobotBesideTheWalk {
+  RobotModel ur = ur5();
+  SweptVolume robot{0.01};
+  RobotBesideTheWalk() {
+    const SkeletonFrame& f0 = test::cmu_walk().frames[0];
+    ur.T_world_base =
+        Eigen::Translation3d(f0[Joint::Neck].position.x(), f0[Joint::Neck].position.y() - 2.0, 0.4) * Eigen::Isometry3d::Identity();
+    RobotTask still;
+    still.trajectory.t = {0.0, 100.0};
+    still.trajectory.q = {JointVector::Zero(), JointVector::Zero()};
+    EXPECT_EQ(sweep_robot_task(RobotCapsules(ur), still, {}, robot), SweepStatus::Ok);
+  }
+  [[nodiscard]] static MonitorSettings settings() {
+    MonitorSettings s;
+    s.prediction.mode = PredictionMode::ConstantVelocity;
+    s.prediction.shift_s = 1.0;
+    return s;
+  }
+};
+
 TEST(Monitor, GradedVerdictByTimeToContact) {
   // A still robot 2 m beside the walk's start, the walker predicted 1 s ahead. Given the robot's
   // state (at rest: T_s = 0), the robot must stop only when the contact is within T_r = camera
   // period + cycle; a contact predicted later slows it by min((ttc − T_r) / window, k_sep). Without
   // a state, v_r is the stopping profile's reference speed and T_r + 0.53 s decides.
-  RobotModel ur = ur5();
-  const SkeletonFrame& f0 = test::cmu_walk().frames[0];
-  ur.T_world_base = Eigen::Translation3d(f0[Joint::Neck].position.x(), f0[Joint::Neck].position.y() - 2.0, 0.4) * Eigen::Isometry3d::Identity();
-  RobotTask still;
-  still.trajectory.t = {0.0, 100.0};
-  still.trajectory.q = {JointVector::Zero(), JointVector::Zero()};
-  SweptVolume robot(0.01);
-  ASSERT_EQ(sweep_robot_task(RobotCapsules(ur), still, {}, robot), SweepStatus::Ok);
-  MonitorSettings settings;
-  settings.prediction.mode = PredictionMode::ConstantVelocity;
-  settings.prediction.shift_s = 1.0;
+  const RobotBesideTheWalk cell;
+  const RobotModel& ur = cell.ur;
+  const SweptVolume& robot = cell.robot;
+  MonitorSettings settings = cell.settings();
   settings.reaction.resume_after_s = 0.0;  // the law alone: no hold, no ramp
   settings.reaction.speed_ramp_up_per_s = 100.0;
   const double reaction_time = settings.reaction.camera_period_s + settings.reaction.cycle_s;
@@ -589,6 +604,58 @@ TEST(Monitor, GradedVerdictByTimeToContact) {
       EXPECT_TRUE(slowed) << "a person walking into a still robot slows it before the stop";
     }
   }
+}
+
+TEST(Monitor, AStopHeldFromNoDataIsANoDataStopUntilOnlyPredictedContactsHoldIt) {
+  // The walk toward a still robot (as above, the default hysteresis), blind for 0.2 s while its
+  // predicted contacts ask for slows: the `no data` stop is held for resume_after_s, and the contacts
+  // predicted meanwhile that ask only for a slow keep it held. The event says why the robot is
+  // stopped: `no data` while the last stop demand's own hold lasts, `collision predicted` once only
+  // the contacts hold it or when a contact asks for the stop itself. Oracle: the times and demands
+  // of the events, the rule applied by hand.
+  const std::vector<SkeletonFrame>& walk = test::cmu_walk().frames;
+  const RobotBesideTheWalk cell;
+  const RobotModel& ur = cell.ur;
+  const SweptVolume& robot = cell.robot;
+  const MonitorSettings settings = cell.settings();
+  const auto observe = [&](Monitor& m, double t) { m.observe_robot(RobotState{t, JointVector::Zero(), JointVector::Zero()}); };
+  Monitor m(settings, robot, &ur);
+  double last_stop_t = -1e9;
+  VerdictReason last_stop_reason = VerdictReason::NoData;
+  std::size_t held_no_data = 0, held_by_contacts = 0, asked = 0;
+  const auto judge = [&](const MonitorEvent& e) {
+    const bool contact = e.reason == VerdictReason::CollisionPredicted || (e.frame_accepted && e.collision.collision);
+    const bool stop_demand = contact ? !(e.demand.speed_scale > 0.0) : e.verdict == Verdict::Stop && e.reason != VerdictReason::Resuming;
+    if (stop_demand) {
+      last_stop_t = e.time;
+      last_stop_reason = contact ? VerdictReason::CollisionPredicted : e.reason;
+    }
+    if (!contact || e.verdict != Verdict::Stop) return;
+    if (stop_demand) {
+      EXPECT_EQ(e.reason, VerdictReason::CollisionPredicted) << e.time;
+      ++asked;
+    } else if (e.time - last_stop_t < settings.reaction.resume_after_s) {
+      EXPECT_EQ(e.reason, last_stop_reason) << e.time;
+      held_no_data += last_stop_reason == VerdictReason::NoData ? 1 : 0;
+    } else {
+      EXPECT_EQ(e.reason, VerdictReason::CollisionPredicted) << e.time;
+      ++held_by_contacts;
+    }
+  };
+  // The walker is predicted to meet the robot from its second frame on, asking for slows until
+  // 1.1 s; the frames of 0.5-0.7 s are not delivered.
+  const std::size_t blind_from = 60, blind_to = 84;
+  for (std::size_t i = 0; i < walk.size(); i += 4) {
+    if (i >= blind_from && i < blind_to) {
+      if (i + 4 >= blind_to) judge(m.tick(walk[i].timestamp));  // past the stale timeout: no data
+      continue;
+    }
+    observe(m, walk[i].timestamp);
+    judge(m.process(walk[i]));
+  }
+  EXPECT_GT(held_no_data, 0U) << "a predicted contact asking for a slow while the no data stop is held";
+  EXPECT_GT(held_by_contacts, 0U) << "contacts asking for slows hold the stop past the no data stop's own hold";
+  EXPECT_GT(asked, 0U) << "the walker reaches the robot: a contact asks for the stop";
 }
 
 TEST(SegmentDistance, AgreesWithDenseSampling) {
