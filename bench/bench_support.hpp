@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <ctime>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <random>
@@ -136,14 +139,24 @@ inline const std::vector<FrameSweep>& frame_sweeps() {
   return sweeps;
 }
 
-/// Records the wall time of each timed section and publishes p50 / p99 / max (µs) as counters.
+/// Whether Latency reads the calling thread's CPU time instead of the wall clock
+/// (SWEEPWATCH_BENCH_CLOCK=cpu): on a shared machine a section is preempted for other people's
+/// work, which the wall clock counts and the CPU time does not.
+inline bool bench_clock_is_cpu() {
+  static const bool cpu = [] {
+    const char* clock = std::getenv("SWEEPWATCH_BENCH_CLOCK");
+    return clock != nullptr && std::string_view(clock) == "cpu";
+  }();
+  return cpu;
+}
+
+/// Records the wall time (or with SWEEPWATCH_BENCH_CLOCK=cpu the thread's CPU time) of each timed
+/// section and publishes p50 / p99 / max (µs) as counters.
 class Latency {
  public:
-  explicit Latency(std::size_t expected = 1 << 16) { samples_.reserve(expected); }
-  void start() noexcept { t0_ = std::chrono::steady_clock::now(); }
-  void stop() noexcept {
-    samples_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0_).count());
-  }
+  explicit Latency(std::size_t expected = 1 << 16) : cpu_(bench_clock_is_cpu()) { samples_.reserve(expected); }
+  void start() noexcept { t0_us_ = now_us(); }
+  void stop() noexcept { samples_.push_back(now_us() - t0_us_); }
   /// A sample measured elsewhere (µs), e.g. the monitor's own per-submodule timing.
   void add(double us) { samples_.push_back(us); }
   /// Counters `<prefix>p50_us`, `<prefix>p99_us`, `<prefix>max_us`.
@@ -160,8 +173,18 @@ class Latency {
   }
 
  private:
+  [[nodiscard]] double now_us() const noexcept {
+    if (cpu_) {
+      timespec ts{};
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+      return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+    }
+    return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+
+  bool cpu_;
   std::vector<double> samples_;
-  std::chrono::steady_clock::time_point t0_;
+  double t0_us_ = 0.0;
 };
 
 /// The Table II columns of a run of monitor cycles: the whole process() timed here, the
