@@ -414,7 +414,7 @@ void BM_CostGrowth(benchmark::State& state) {
       human.clear();
       Eigen::Vector3i lo, hi;
       if (curve_box(pose_ptrs, grid, lo, hi)) human.set_dense_box(lo, hi);
-      if (check_driven) human.cut_at_earliest_contact();  // as the monitor's open loop
+      if (check_driven) human.cut_at_earliest_contact(std::numeric_limits<double>::infinity(), times.front());  // as the monitor's open loop
       if (!ok_or_skip(state, sweep_sequence(poses, times, {}, human, check_driven ? &checker : nullptr), "human sweep")) return;
       CollisionResult r;
       if (!ok_or_skip(state, checker.check(human, robot, r), "check")) return;

@@ -467,8 +467,9 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
                                   : settings_.closed_loop      ? static_cast<const SweepFilter*>(&schedule_broad_phase_)
                                                                : &checker_;
   // Open loop, the check-driven sweep adds no stay that begins after the earliest contact its
-  // kept stays already show (docs/DESIGN.md 6.3, "Earliest contact first").
-  if (near_robot == &checker_) human_.cut_at_earliest_contact();
+  // kept stays already show (docs/DESIGN.md 6.3, "Earliest contact first"), and once that is the
+  // window's start, none in a voxel after the least known to meet the robot then.
+  if (near_robot == &checker_) human_.cut_at_earliest_contact(std::numeric_limits<double>::infinity(), t0);
   if (status == SweepStatus::Ok) status = sweep_window(*from, t0, *to, t1, settings_.sweep, human_, near_robot);
   event_.window_begin_s = t0;
   event_.window_end_s = t1;

@@ -49,12 +49,32 @@ PathSpans block_spans(const SweepFilter& f, const std::array<Eigen::Vector3d, 4>
   return spans;
 }
 
+// Whether a block of a primitive's material points (corners as for block_spans) holds no stay the
+// volume adds: the contact is known to be at the volume's first instant, and every place the
+// block's points pass by the cut and the longest stretch after it (SweptVolume::add_path: later
+// ones enter their voxels too late) lies after the least voxel known to meet the robot then
+// (SweptVolume::least_contact_voxel; docs/DESIGN.md 6.3, "The least voxel at the first
+// instant"). Two voxels to spare below the block: one for a voxel entered through its upper face,
+// one for round-off between the corners and the points computed from them.
+bool after_the_least_contact(const SweptVolume& out, const std::array<Eigen::Vector3d, 4>& corners0,
+                             const std::array<Eigen::Vector3d, 4>& corners1, double t0, double t1, double max_stretch) noexcept {
+  Eigen::Vector3i least;
+  if (!out.least_contact_voxel(least)) return false;
+  const double v = t1 > t0 ? std::clamp((out.contact_bound() + out.merge_slack() + max_stretch - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
+  Eigen::Vector3d lo = corners0[0];
+  for (std::size_t k = 0; k < 4; ++k) lo = lo.cwiseMin(corners0[k]).cwiseMin((1.0 - v) * corners0[k] + v * corners1[k]);
+  VoxelKey key = 0;
+  if (!voxel_of(lo, out.spacing(), key)) return false;
+  return voxel_after(unpack_voxel(key) - Eigen::Vector3i::Constant(2), least);
+}
+
 // Traces the points [is0, is1) of a patch if the filter keeps them, splitting them while there are
 // more than `tile`.
 template <typename Trace>
 void trace_patch_tiles(const PatchGrid& g, const SweepFilter& f, std::uint32_t tile, double reach, double t0, double t1,
-                       std::uint32_t is0, std::uint32_t is1, const SweptVolume& out, Trace& trace) noexcept {
+                       std::uint32_t is0, std::uint32_t is1, const SweptVolume& out, double max_stretch, Trace& trace) noexcept {
   const Eigen::Vector3d a0 = g.point(is0, false), b0 = g.point(is1 - 1, false), a1 = g.point(is0, true), b1 = g.point(is1 - 1, true);
+  if (after_the_least_contact(out, {a0, b0, a0, b0}, {a1, b1, a1, b1}, t0, t1, max_stretch)) return;
   const PathSpans spans = block_spans(f, {a0, b0, a0, b0}, {a1, b1, a1, b1}, t0, t1, reach, out.contact_bound());
   if (spans.kept == 0) return;
   if (is1 - is0 <= tile) {
@@ -62,8 +82,8 @@ void trace_patch_tiles(const PatchGrid& g, const SweepFilter& f, std::uint32_t t
     return;
   }
   const std::uint32_t mid = is0 + (is1 - is0) / 2;
-  trace_patch_tiles(g, f, tile, reach, t0, t1, is0, mid, out, trace);
-  trace_patch_tiles(g, f, tile, reach, t0, t1, mid, is1, out, trace);
+  trace_patch_tiles(g, f, tile, reach, t0, t1, is0, mid, out, max_stretch, trace);
+  trace_patch_tiles(g, f, tile, reach, t0, t1, mid, is1, out, max_stretch, trace);
 }
 
 // The samples of a ring of n_s ≥ 2 whose s = is / (n_s − 1) lies in [sigma0, sigma1), the sample
@@ -79,12 +99,15 @@ void ring_columns(std::uint32_t n_s, double sigma0, double sigma1, std::uint32_t
 // [sigma0, sigma1); kept tiles with more than `tile` points a side are split along the longer side.
 template <typename Trace>
 void trace_wedge_tiles(const WedgeGrid& g, const SweepFilter& f, std::uint32_t tile, double reach, double t0, double t1,
-                       std::uint32_t il0, std::uint32_t il1, double sigma0, double sigma1, const SweptVolume& out, Trace& trace) noexcept {
+                       std::uint32_t il0, std::uint32_t il1, double sigma0, double sigma1, const SweptVolume& out, double max_stretch,
+                       Trace& trace) noexcept {
   const double l0 = g.lambda(il0), l1 = g.lambda(il1 - 1);
-  const PathSpans spans =
-      block_spans(f, {g.point(l0, sigma0, false), g.point(l0, sigma1, false), g.point(l1, sigma0, false), g.point(l1, sigma1, false)},
-                  {g.point(l0, sigma0, true), g.point(l0, sigma1, true), g.point(l1, sigma0, true), g.point(l1, sigma1, true)}, t0, t1, reach,
-                  out.contact_bound());
+  const std::array<Eigen::Vector3d, 4> corners0{g.point(l0, sigma0, false), g.point(l0, sigma1, false), g.point(l1, sigma0, false),
+                                                g.point(l1, sigma1, false)};
+  const std::array<Eigen::Vector3d, 4> corners1{g.point(l0, sigma0, true), g.point(l0, sigma1, true), g.point(l1, sigma0, true),
+                                                g.point(l1, sigma1, true)};
+  if (after_the_least_contact(out, corners0, corners1, t0, t1, max_stretch)) return;
+  const PathSpans spans = block_spans(f, corners0, corners1, t0, t1, reach, out.contact_bound());
   if (spans.kept == 0) return;
   const double widest = (sigma1 - sigma0) * static_cast<double>(g.ring_samples(il1 - 1));
   const std::uint32_t rings = il1 - il0;
@@ -101,12 +124,12 @@ void trace_wedge_tiles(const WedgeGrid& g, const SweepFilter& f, std::uint32_t t
     }
   } else if (widest >= static_cast<double>(rings)) {
     const double mid = 0.5 * (sigma0 + sigma1);
-    trace_wedge_tiles(g, f, tile, reach, t0, t1, il0, il1, sigma0, mid, out, trace);
-    trace_wedge_tiles(g, f, tile, reach, t0, t1, il0, il1, mid, sigma1, out, trace);
+    trace_wedge_tiles(g, f, tile, reach, t0, t1, il0, il1, sigma0, mid, out, max_stretch, trace);
+    trace_wedge_tiles(g, f, tile, reach, t0, t1, il0, il1, mid, sigma1, out, max_stretch, trace);
   } else {
     const std::uint32_t mid = il0 + rings / 2;
-    trace_wedge_tiles(g, f, tile, reach, t0, t1, il0, mid, sigma0, sigma1, out, trace);
-    trace_wedge_tiles(g, f, tile, reach, t0, t1, mid, il1, sigma0, sigma1, out, trace);
+    trace_wedge_tiles(g, f, tile, reach, t0, t1, il0, mid, sigma0, sigma1, out, max_stretch, trace);
+    trace_wedge_tiles(g, f, tile, reach, t0, t1, mid, il1, sigma0, sigma1, out, max_stretch, trace);
   }
 }
 
@@ -133,7 +156,7 @@ bool add_patch(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen
   const std::uint32_t end = trace_end ? g.n_s : g.n_s - 1;
   auto trace = path_tracer(out, label, t0, t1, o, filter);
   if (filter != nullptr && filter->tile_samples() > 0) {
-    trace_patch_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * h, t0, t1, 0, end, out, trace);
+    trace_patch_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * h, t0, t1, 0, end, out, o.max_stretch_s, trace);
   } else if (filter == nullptr || filter->keep(box_of({a0, b0, a1, b1}, t0, t1))) {
     for (std::uint32_t is = 0; is < end; ++is) trace(g.point(is, false), g.point(is, true));
   }
@@ -161,7 +184,8 @@ bool add_solid(const CurveSet& c0, const CurveSet& c1, const Curve& curve, doubl
     const std::uint32_t label = c0.labels[i];
     auto trace = path_tracer(out, label, t0, t1, o, filter);
     if (filter != nullptr && filter->tile_samples() > 0) {
-      trace_wedge_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * out.spacing(), t0, t1, 0, g.n_l, 0.0, 1.0, out, trace);
+      trace_wedge_tiles(g, *filter, filter->tile_samples(), filter->tile_samples() * out.spacing(), t0, t1, 0, g.n_l, 0.0, 1.0, out, o.max_stretch_s,
+                        trace);
     } else if (filter == nullptr || filter->keep(box_of({centre0, c0.points[i], c0.points[j], centre1, c1.points[i], c1.points[j]}, t0, t1))) {
       g.for_each_point(trace);
     }

@@ -76,6 +76,8 @@ void SweptVolume::clear() noexcept {
   t_max_ = -std::numeric_limits<double>::infinity();
   cutting_ = false;
   contact_bound_ = std::numeric_limits<double>::infinity();
+  first_instant_ = -std::numeric_limits<double>::infinity();
+  least_contact_voxel_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
 }
 
 void SweptVolume::add(const Eigen::Vector3d& p, double t_begin, double t_end, std::uint32_t label) noexcept {
@@ -108,6 +110,17 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
   if (!((x0.array().abs() <= lim).all() && (x1.array().abs() <= lim).all()) || !std::isfinite(t0) || !std::isfinite(t1) || !(t1 >= t0)) {
     ++rejected_;  // also NaN
     return;
+  }
+  // The least voxel at the first instant (least_contact_voxel()): a stay that begins by the cut is
+  // entered by the cut + the stretch (at most max_stretch_s), at u ≤ u_cut, in a voxel whose index
+  // is at least the floor of the line's there, less one (entered through its upper face); when
+  // that corner of the line's part before u_cut comes after the least voxel, so does every voxel
+  // the walk would add.
+  if (t0 < first_instant_) first_instant_ = -std::numeric_limits<double>::infinity();  // not the promise: no such cut
+  if (Eigen::Vector3i least; least_contact_voxel(least)) {
+    const double u_cut = t1 > t0 ? std::min((contact_bound_ + merge_slack() + max_stretch_s - t0) / (t1 - t0) + 1e-6, 1.0) : 1.0;
+    const Eigen::Vector3d low = x0.cwiseMin(x0 + std::max(u_cut, 0.0) * (x1 - x0));
+    if (voxel_after(Eigen::Vector3i(floor_to_int(low.x()) - 1, floor_to_int(low.y()) - 1, floor_to_int(low.z()) - 1), least)) return;
   }
   const Eigen::Vector3i first(floor_to_int(x0.x()), floor_to_int(x0.y()), floor_to_int(x0.z()));  // = voxel_of(p0)
   const Eigen::Vector3i end(floor_to_int(x1.x()), floor_to_int(x1.y()), floor_to_int(x1.z()));
@@ -185,11 +198,17 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
   // (add_voxel writes the volume) and stored back when the walk ends.
   const bool probe = cutting_ && stays != nullptr;
   double bound = contact_bound_;
+  // The least voxel at the first instant (least_contact_voxel()), held in a local as the bound is.
+  const double first_instant = first_instant_;
+  Eigen::Vector3i least = least_contact_voxel_;
   // The voxel v from u_enter to u_leave (of the line's parameter), if its stretched stay reaches a
-  // kept span; false once it begins past the cut (every later stay of the path does too).
+  // kept span; false once it begins past the cut (every later stay of the path does too), or
+  // comes after the least voxel at the first instant with x no longer falling (every later one does too).
   const auto stay = [&](double u_enter, double u_leave, double enter, double leave) {
     const double t_begin = std::max(t0, enter - stretch), t_end = std::min(t1, leave + stretch);
     if (t_begin > bound + slack) return false;
+    const bool at_first_instant = bound <= first_instant;  // the contact is then
+    if (at_first_instant && voxel_after(v, least)) return v.x() <= least.x() || (step[0] < 0 && crossed[0] < faces[0]);
     if (!one_run) {
       const auto span_of = [&](double w) { return static_cast<std::uint32_t>(std::clamp(std::floor(w * count), 0.0, count - 1.0)); };
       const std::uint32_t k0 = span_of(u_enter - stretch_u), k1 = span_of(u_leave + stretch_u);
@@ -201,7 +220,11 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
     } else if (stays != nullptr && !stays->keep_stay(v, t_begin - slack, t_end + slack)) {
       return true;
     }
-    if (probe && t_begin < bound) bound = std::min(bound, stays->contact_time(v, t_begin, t_end));
+    if (probe && (t_begin < bound || (at_first_instant && voxel_after(least, v)))) {
+      const double contact = stays->contact_time(v, t_begin, t_end);
+      bound = std::min(bound, contact);
+      if (contact <= first_instant && voxel_after(least, v)) least = v;  // a contact at the first instant, in v
+    }
     add_voxel(v, {t_begin, t_end, label});  // the interval built only for a kept stay
     return true;
   };
@@ -219,6 +242,7 @@ void SweptVolume::add_path(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
     next[a] = ++crossed[a] == faces[a] ? kNever : crossing(a, crossed[a]);
   }
   contact_bound_ = bound;
+  least_contact_voxel_ = least;
 }
 
 void SweptVolume::add_interval(VoxelKey key, const OccupancyInterval& iv) noexcept {

@@ -146,12 +146,29 @@ class SweptVolume {
   /// those of the volume without the cut, for a check against the robot sweep the filter was
   /// prepared with, or one whose earliest contact is `known` (docs/DESIGN.md 6.3, "Earliest contact
   /// first"); how many voxels collide is not: the stays after the cut are missing.
-  void cut_at_earliest_contact(double known = std::numeric_limits<double>::infinity()) noexcept {
+  /// `first_instant`: no stay added from now on begins before it (the window's start; a path that
+  /// begins before it turns this off). Once the bound is that instant the contact is then, and a
+  /// stay whose contact_time() is that instant names a voxel the check's answer is at or before
+  /// in its voxel order (pack_voxel's); from then on no stay of a voxel after the least such one
+  /// is added (least_contact_voxel(); docs/DESIGN.md 6.3, "The least voxel at the first instant").
+  void cut_at_earliest_contact(double known = std::numeric_limits<double>::infinity(),
+                               double first_instant = -std::numeric_limits<double>::infinity()) noexcept {
     cutting_ = true;
     contact_bound_ = known;
+    first_instant_ = first_instant;
+    least_contact_voxel_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
   }
   /// The least contact_time() of the stays added since cut_at_earliest_contact() (+∞: none, or not cutting).
   [[nodiscard]] double contact_bound() const noexcept { return contact_bound_; }
+  /// Merge gap + touch tolerance: a stay beginning more than this after contact_bound() is not added.
+  [[nodiscard]] double merge_slack() const noexcept { return merge_gap_ + kTouchTolerance_s; }
+  /// True when the contact is known to be at the first instant (cut_at_earliest_contact()), with
+  /// `v` the least voxel known to meet the robot then: a stay in a voxel after it (pack_voxel's
+  /// order: x, then y, then z) is not added. False otherwise.
+  [[nodiscard]] bool least_contact_voxel(Eigen::Vector3i& v) const noexcept {
+    v = least_contact_voxel_;
+    return contact_bound_ <= first_instant_ && least_contact_voxel_.x() != std::numeric_limits<int>::max();
+  }
   /// Adds an interval to a voxel directly (tests, other producers), merging like add().
   void add_interval(VoxelKey key, const OccupancyInterval& interval) noexcept;
   /// add_interval() for each of the `count` voxels first, first + x̂, …, in that order (a row of a
@@ -254,6 +271,16 @@ class SweptVolume {
   double t_max_ = -std::numeric_limits<double>::infinity();
   bool cutting_ = false;
   double contact_bound_ = std::numeric_limits<double>::infinity();
+  double first_instant_ = -std::numeric_limits<double>::infinity();
+  Eigen::Vector3i least_contact_voxel_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
 };
+
+/// Whether voxel a comes after voxel b in pack_voxel's order (x, then y, then z): the check's
+/// tie-break between voxels.
+[[nodiscard]] inline bool voxel_after(const Eigen::Vector3i& a, const Eigen::Vector3i& b) noexcept {
+  if (a.x() != b.x()) return a.x() > b.x();
+  if (a.y() != b.y()) return a.y() > b.y();
+  return a.z() > b.z();
+}
 
 }  // namespace sweepwatch
