@@ -3,9 +3,11 @@
 // answers the check exactly as the full sweep does. Oracles: brute force over the real UR5's
 // swept volume, interval by interval.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -473,6 +475,135 @@ TEST(CheckDrivenSweep, CutJustBeforeTheRobotArrivesItHoldsTheStaysThatBeganBefor
     ASSERT_TRUE(std::isnan(lost)) << "trial " << trial << ": an interval beginning at " << lost << " s, cut at " << cut_at << " s";
   }
   EXPECT_GT(early, static_cast<std::size_t>(trials) * 10);
+}
+
+TEST(CheckDrivenSweep, CutAtTheLeastVoxelAtTheWindowsStartItAnswersAsWithoutTheCut) {
+  // SweptVolume::cut_at_earliest_contact with the window's first instant (docs/DESIGN.md 6.3, "The
+  // least voxel at the first instant"): random loops pressed against the real UR5's moving links
+  // (contacts at the window's start, tied in many voxels) and approaching from up to 25 cm, with
+  // a 3 cm margin and a 0.05 s tolerance and without. The check names the contact, its time,
+  // voxel, link and body part as the uncut check-driven sweep's does (itself the full sweep's
+  // answer), its intervals are pieces of the uncut one's, the least voxel it reports is not before
+  // the contact's, and it adds fewer stays than the cut at the contact's time alone.
+  const SweptVolume& robot = fixture().robot;
+  std::mt19937 rng(31);
+  for (const double margin : {0.0, 0.03}) {
+    const CollisionOptions o{margin, margin > 0.0 ? 0.05 : 0.0};
+    const int trials = test::scaled(24, 8);
+    int at_start = 0, fewer = 0;
+    CollisionChecker checker(kGrid, o);
+    checker.prepare(robot);
+    for (int trial = 0; trial < trials; ++trial) {
+      const auto [from, to, t0] = random_window_near_the_arm(rng, trial % 3 == 2 ? 0.25 : 0.04);
+      SweptVolume uncut(kGrid), cut(kGrid), least(kGrid);
+      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, uncut, &checker), SweepStatus::Ok);
+      cut.cut_at_earliest_contact();
+      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, cut, &checker), SweepStatus::Ok);
+      least.cut_at_earliest_contact(std::numeric_limits<double>::infinity(), t0);
+      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, least, &checker), SweepStatus::Ok);
+      ASSERT_TRUE(pieces_of(least, uncut)) << "trial " << trial << ", margin " << o.safety_margin_m;
+      CollisionResult want, got;
+      ASSERT_EQ(checker.check(uncut, robot, want), CheckStatus::Ok);
+      ASSERT_EQ(checker.check(least, robot, got), CheckStatus::Ok);
+      ASSERT_TRUE(same_contact(got, want)) << "trial " << trial << ", margin " << o.safety_margin_m;
+      if (!want.collision) continue;
+      ASSERT_EQ(got.human_label, want.human_label) << "trial " << trial << ", margin " << o.safety_margin_m;
+      Eigen::Vector3i voxel;
+      if (!least.least_contact_voxel(voxel)) continue;
+      ++at_start;
+      ASSERT_EQ(want.time, t0) << "trial " << trial << ": a least voxel, so the contact is at the window's start";
+      ASSERT_FALSE(voxel_after(unpack_voxel(want.human_voxel), voxel)) << "trial " << trial << ", margin " << o.safety_margin_m;
+      if (least.samples() < cut.samples()) ++fewer;
+    }
+    EXPECT_GT(at_start, trials / 3) << "margin " << o.safety_margin_m;
+    EXPECT_GT(fewer, at_start / 2) << "margin " << o.safety_margin_m;
+  }
+}
+
+// Keeps every box and stay; a stay that begins at `first` in voxel `at` meets the robot then
+// (contact_time `first`), none other does: the least voxel at the first instant is `at` once the
+// sweep reaches a stay there.
+class MeetsAtTheStartIn final : public SweepFilter, public StayFilter {
+ public:
+  MeetsAtTheStartIn(double first, const Eigen::Vector3i& at) : first_(first), at_(at) {}
+  [[nodiscard]] bool keep(const SpaceTimeBox&) const noexcept override { return true; }
+  [[nodiscard]] std::uint32_t tile_samples() const noexcept override { return CollisionChecker::kBroadPhaseTileSamples; }
+  [[nodiscard]] const StayFilter* stay_filter() const noexcept override { return this; }
+  [[nodiscard]] bool keep_stay(const Eigen::Vector3i&, double, double) const noexcept override { return true; }
+  [[nodiscard]] double contact_time(const Eigen::Vector3i& voxel, double t_begin, double) const noexcept override {
+    return t_begin <= first_ && voxel == at_ ? first_ : std::numeric_limits<double>::infinity();
+  }
+
+ private:
+  double first_;
+  Eigen::Vector3i at_;
+};
+
+TEST(CheckDrivenSweep, CutAtTheLeastVoxelItHoldsEveryBeginningAtTheStartUpToIt) {
+  // What the least-voxel cut's exactness rests on (docs/DESIGN.md 6.3, "The least voxel at the
+  // first instant"): random loops moving up to 0.5 m across a half-second window, a filter by
+  // which a stay beginning at the window's start meets the robot in one voxel, drawn from those
+  // the loop occupies then. Cut at the window's start, the volume reports that voxel and still
+  // covers, at every voxel not after it, the beginning of each of the full sweep's intervals that
+  // begins by the cut (with its label), and adds fewer stays than without the least voxel. It fails if the cut drops the least voxel's own stays, ends a walk whose x can
+  // still fall, or judges a tile or a path by its places at the cut without the stretch after it.
+  std::mt19937 rng(37);
+  std::uniform_real_distribution<double> where(-0.5, 0.5), step(-0.5, 0.5), unit(0.0, 1.0);
+  const int trials = test::scaled(60, 16);
+  std::size_t early = 0, fewer = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Eigen::Vector3d centre = test::draw3(where, rng) + Eigen::Vector3d(0.0, 0.0, 1.0);
+    CurveSet from = random_loop(rng, centre, 100);
+    CurveSet to = from;
+    const Eigen::Vector3d move = test::draw3(step, rng);
+    for (Eigen::Vector3d& p : to.points) p += move;
+    const double t0 = 2.0;
+    SweptVolume full(kGrid), least(kGrid), cut(kGrid);
+    ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, full), SweepStatus::Ok);
+    std::vector<Eigen::Vector3i> at_start;
+    full.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+      bool begins_at_start = false;
+      for (std::uint32_t n = head; n != SweptVolume::kNone; n = full.node(n).next) begins_at_start |= full.node(n).interval.t_begin == t0;
+      if (begins_at_start) at_start.push_back(unpack_voxel(k));
+    });
+    ASSERT_FALSE(at_start.empty());
+    std::sort(at_start.begin(), at_start.end(), [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) { return voxel_after(b, a); });
+    const Eigen::Vector3i meets = at_start[std::min(at_start.size() - 1, static_cast<std::size_t>(unit(rng) * static_cast<double>(at_start.size())))];
+    const MeetsAtTheStartIn filter(t0, meets);
+    least.cut_at_earliest_contact(t0, t0);
+    ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, least, &filter), SweepStatus::Ok);
+    cut.cut_at_earliest_contact(t0);
+    ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, cut, &filter), SweepStatus::Ok);
+    ASSERT_TRUE(pieces_of(least, full)) << "trial " << trial;
+    Eigen::Vector3i reported;
+    ASSERT_TRUE(least.least_contact_voxel(reported)) << "trial " << trial;
+    ASSERT_EQ(reported, meets) << "trial " << trial;
+    if (least.samples() < cut.samples()) ++fewer;
+    // Every interval of the full sweep that begins by the cut, in a voxel not after the least one.
+    const double by = t0 + least.merge_slack();
+    std::string lost;
+    full.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+      if (!lost.empty() || voxel_after(unpack_voxel(k), reported)) return;
+      for (std::uint32_t n = head; n != SweptVolume::kNone && lost.empty(); n = full.node(n).next) {
+        const OccupancyInterval& u = full.node(n).interval;
+        if (u.t_begin > by) continue;
+        ++early;
+        bool covered = false;
+        for (std::uint32_t m = least.first(k); m != SweptVolume::kNone && !covered; m = least.node(m).next) {
+          const OccupancyInterval& c = least.node(m).interval;
+          covered = c.t_begin <= u.t_begin && u.t_begin <= c.t_end && (c.t_begin < u.t_begin || c.label == u.label);
+        }
+        if (!covered) {
+          const Eigen::Vector3i v = unpack_voxel(k);
+          lost = "voxel (" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + ", " + std::to_string(v.z()) + "), least (" +
+                 std::to_string(reported.x()) + ", " + std::to_string(reported.y()) + ", " + std::to_string(reported.z()) + ")";
+        }
+      }
+    });
+    ASSERT_TRUE(lost.empty()) << "trial " << trial << ": an interval beginning at the start lost at " << lost;
+  }
+  EXPECT_GT(early, static_cast<std::size_t>(trials) * 10);
+  EXPECT_GT(fewer, static_cast<std::size_t>(trials / 2));
 }
 
 // The checker's narrow phase asked per stay through the virtual keep_stay (its mask index
