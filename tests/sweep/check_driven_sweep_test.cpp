@@ -494,7 +494,8 @@ TEST(CheckDrivenSweep, CutAtTheLeastVoxelAtTheWindowsStartItAnswersAsWithoutTheC
     CollisionChecker checker(kGrid, o);
     checker.prepare(robot);
     for (int trial = 0; trial < trials; ++trial) {
-      const auto [from, to, t0] = random_window_near_the_arm(rng, trial % 3 == 2 ? 0.25 : 0.04);
+      auto [from, to, t0] = random_window_near_the_arm(rng, trial % 3 == 2 ? 0.25 : 0.04);
+      std::reverse(from.labels.begin(), from.labels.end());  // the first wedge traced has the largest label: ties by label matter
       SweptVolume uncut(kGrid), cut(kGrid), least(kGrid);
       ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, uncut, &checker), SweepStatus::Ok);
       cut.cut_at_earliest_contact();
@@ -512,7 +513,7 @@ TEST(CheckDrivenSweep, CutAtTheLeastVoxelAtTheWindowsStartItAnswersAsWithoutTheC
       if (!least.least_contact_voxel(voxel)) continue;
       ++at_start;
       ASSERT_EQ(want.time, t0) << "trial " << trial << ": a least voxel, so the contact is at the window's start";
-      ASSERT_FALSE(voxel_after(unpack_voxel(want.human_voxel), voxel)) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_LE(want.human_voxel, pack_voxel(voxel.x(), voxel.y(), voxel.z())) << "trial " << trial << ", margin " << o.safety_margin_m;
       if (least.samples() < cut.samples()) ++fewer;
     }
     EXPECT_GT(at_start, trials / 3) << "margin " << o.safety_margin_m;
@@ -521,22 +522,23 @@ TEST(CheckDrivenSweep, CutAtTheLeastVoxelAtTheWindowsStartItAnswersAsWithoutTheC
 }
 
 // Keeps every box and stay; a stay that begins at `first` in voxel `at` meets the robot then
-// (contact_time `first`), none other does: the least voxel at the first instant is `at` once the
-// sweep reaches a stay there.
+// (contact_time `first`), one in voxel `later` only 10 ms after (contact_time first + 0.01), none
+// other does: the least voxel at the first instant is `at` once the sweep reaches a stay there.
 class MeetsAtTheStartIn final : public SweepFilter, public StayFilter {
  public:
-  MeetsAtTheStartIn(double first, const Eigen::Vector3i& at) : first_(first), at_(at) {}
+  MeetsAtTheStartIn(double first, const Eigen::Vector3i& at, const Eigen::Vector3i& later) : first_(first), at_(at), later_(later) {}
   [[nodiscard]] bool keep(const SpaceTimeBox&) const noexcept override { return true; }
   [[nodiscard]] std::uint32_t tile_samples() const noexcept override { return CollisionChecker::kBroadPhaseTileSamples; }
   [[nodiscard]] const StayFilter* stay_filter() const noexcept override { return this; }
   [[nodiscard]] bool keep_stay(const Eigen::Vector3i&, double, double) const noexcept override { return true; }
   [[nodiscard]] double contact_time(const Eigen::Vector3i& voxel, double t_begin, double) const noexcept override {
-    return t_begin <= first_ && voxel == at_ ? first_ : std::numeric_limits<double>::infinity();
+    if (t_begin > first_) return std::numeric_limits<double>::infinity();
+    return voxel == at_ ? first_ : voxel == later_ ? first_ + 0.01 : std::numeric_limits<double>::infinity();
   }
 
  private:
   double first_;
-  Eigen::Vector3i at_;
+  Eigen::Vector3i at_, later_;
 };
 
 TEST(CheckDrivenSweep, CutAtTheLeastVoxelItHoldsEveryBeginningAtTheStartUpToIt) {
@@ -545,8 +547,10 @@ TEST(CheckDrivenSweep, CutAtTheLeastVoxelItHoldsEveryBeginningAtTheStartUpToIt) 
   // which a stay beginning at the window's start meets the robot in one voxel, drawn from those
   // the loop occupies then. Cut at the window's start, the volume reports that voxel and still
   // covers, at every voxel not after it, the beginning of each of the full sweep's intervals that
-  // begins by the cut (with its label), and adds fewer stays than without the least voxel. It fails if the cut drops the least voxel's own stays, ends a walk whose x can
-  // still fall, or judges a tile or a path by its places at the cut without the stretch after it.
+  // begins by the cut (with its label), and adds fewer stays than without the least voxel; a
+  // voxel that meets the robot only after the start does not become the least. It fails if the cut
+  // drops the least voxel's own stays, ends a walk whose x can still fall, or takes a contact
+  // after the start for one at it.
   std::mt19937 rng(37);
   std::uniform_real_distribution<double> where(-0.5, 0.5), step(-0.5, 0.5), unit(0.0, 1.0);
   const int trials = test::scaled(60, 16);
@@ -554,22 +558,24 @@ TEST(CheckDrivenSweep, CutAtTheLeastVoxelItHoldsEveryBeginningAtTheStartUpToIt) 
   for (int trial = 0; trial < trials; ++trial) {
     const Eigen::Vector3d centre = test::draw3(where, rng) + Eigen::Vector3d(0.0, 0.0, 1.0);
     CurveSet from = random_loop(rng, centre, 100);
+    std::reverse(from.labels.begin(), from.labels.end());  // the first wedge traced has the largest label: ties by label matter
     CurveSet to = from;
     const Eigen::Vector3d move = test::draw3(step, rng);
     for (Eigen::Vector3d& p : to.points) p += move;
     const double t0 = 2.0;
     SweptVolume full(kGrid), least(kGrid), cut(kGrid);
     ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, full), SweepStatus::Ok);
-    std::vector<Eigen::Vector3i> at_start;
+    std::vector<VoxelKey> at_start;
     full.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
       bool begins_at_start = false;
       for (std::uint32_t n = head; n != SweptVolume::kNone; n = full.node(n).next) begins_at_start |= full.node(n).interval.t_begin == t0;
-      if (begins_at_start) at_start.push_back(unpack_voxel(k));
+      if (begins_at_start) at_start.push_back(k);
     });
     ASSERT_FALSE(at_start.empty());
-    std::sort(at_start.begin(), at_start.end(), [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) { return voxel_after(b, a); });
-    const Eigen::Vector3i meets = at_start[std::min(at_start.size() - 1, static_cast<std::size_t>(unit(rng) * static_cast<double>(at_start.size())))];
-    const MeetsAtTheStartIn filter(t0, meets);
+    std::sort(at_start.begin(), at_start.end());  // the check's voxel order
+    const std::size_t pick = std::min(at_start.size() - 1, static_cast<std::size_t>(unit(rng) * static_cast<double>(at_start.size())));
+    const VoxelKey meets = at_start[pick];
+    const MeetsAtTheStartIn filter(t0, unpack_voxel(meets), unpack_voxel(at_start[pick / 2]));  // `later` before `meets` (or it)
     least.cut_at_earliest_contact(t0, t0);
     ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, least, &filter), SweepStatus::Ok);
     cut.cut_at_earliest_contact(t0);
@@ -577,13 +583,13 @@ TEST(CheckDrivenSweep, CutAtTheLeastVoxelItHoldsEveryBeginningAtTheStartUpToIt) 
     ASSERT_TRUE(pieces_of(least, full)) << "trial " << trial;
     Eigen::Vector3i reported;
     ASSERT_TRUE(least.least_contact_voxel(reported)) << "trial " << trial;
-    ASSERT_EQ(reported, meets) << "trial " << trial;
+    ASSERT_EQ(pack_voxel(reported.x(), reported.y(), reported.z()), meets) << "trial " << trial;
     if (least.samples() < cut.samples()) ++fewer;
     // Every interval of the full sweep that begins by the cut, in a voxel not after the least one.
     const double by = t0 + least.merge_slack();
     std::string lost;
     full.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
-      if (!lost.empty() || voxel_after(unpack_voxel(k), reported)) return;
+      if (!lost.empty() || k > meets) return;
       for (std::uint32_t n = head; n != SweptVolume::kNone && lost.empty(); n = full.node(n).next) {
         const OccupancyInterval& u = full.node(n).interval;
         if (u.t_begin > by) continue;
