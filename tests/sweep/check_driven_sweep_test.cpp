@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <random>
-#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -326,38 +325,57 @@ TEST(CheckDrivenSweep, CutAtTheEarliestContactItAnswersAsWithoutTheCut) {
   // time, voxel, link and body part as the uncut check-driven sweep's does (itself the full
   // sweep's answer: the tests above), its intervals are pieces of the uncut one's, and its
   // contact bound is never before the contact. It fails if the cut drops a stay that ties with
-  // the earliest contact or holds it.
+  // the earliest contact or holds it. Cut with the window's start as its first instant as well
+  // (docs/DESIGN.md 6.3, "The least voxel at the first instant"; the loops' labels reversed, so
+  // that the order the wedges are traced in does not pick the smallest label at a voxel): the same
+  // answer again, the least voxel reported not before the contact's, fewer stays than the cut
+  // alone.
   const SweptVolume& robot = fixture().robot;
   std::mt19937 rng(19);
   for (const double margin : {0.0, 0.03}) {
     const CollisionOptions o{margin, margin > 0.0 ? 0.05 : 0.0};
     const int trials = test::scaled(40, 12);
-    int contacts = 0, cut_some = 0, tied = 0;
+    int contacts = 0, cut_some = 0, tied = 0, at_start = 0, fewer = 0;
     CollisionChecker checker(kGrid, o);
     checker.prepare(robot);
     for (int trial = 0; trial < trials; ++trial) {
-      const auto [from, to, t0] = random_window_near_the_arm(rng, trial % 2 == 0 ? 0.04 : 0.25);
-      SweptVolume uncut(kGrid), cut(kGrid);
+      auto [from, to, t0] = random_window_near_the_arm(rng, trial % 2 == 0 ? 0.04 : 0.25);
+      std::reverse(from.labels.begin(), from.labels.end());
+      SweptVolume uncut(kGrid), cut(kGrid), least(kGrid);
       ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, uncut, &checker), SweepStatus::Ok);
       cut.cut_at_earliest_contact();
       ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, cut, &checker), SweepStatus::Ok);
+      least.cut_at_earliest_contact(std::numeric_limits<double>::infinity(), t0);
+      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, least, &checker), SweepStatus::Ok);
       ASSERT_TRUE(pieces_of(cut, uncut)) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_TRUE(pieces_of(least, uncut)) << "trial " << trial << ", margin " << o.safety_margin_m;
       if (cut.samples() < uncut.samples()) ++cut_some;
-      CollisionResult want, got;
+      CollisionResult want, got, got_least;
       ASSERT_EQ(checker.check(uncut, robot, want), CheckStatus::Ok);
       ASSERT_EQ(checker.check(cut, robot, got), CheckStatus::Ok);
+      ASSERT_EQ(checker.check(least, robot, got_least), CheckStatus::Ok);
       ASSERT_TRUE(same_contact(got, want)) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_TRUE(same_contact(got_least, want)) << "least voxel: trial " << trial << ", margin " << o.safety_margin_m;
       if (!want.collision) {
         ASSERT_EQ(cut.samples(), uncut.samples()) << "trial " << trial << ": no contact, nothing to cut at";
         continue;
       }
       ++contacts;
       ASSERT_EQ(got.human_label, want.human_label) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_EQ(got_least.human_label, want.human_label) << "least voxel: trial " << trial << ", margin " << o.safety_margin_m;
       ASSERT_LE(want.time, cut.contact_bound()) << "trial " << trial << ", margin " << o.safety_margin_m;
       if (o.safety_margin_m == 0.0 && voxels_meeting_first_at(uncut, robot, want.time) > 1) ++tied;
+      if (Eigen::Vector3i voxel; least.least_contact_voxel(voxel)) {
+        ++at_start;
+        ASSERT_EQ(want.time, t0) << "trial " << trial << ": a least voxel, so the contact is at the window's start";
+        ASSERT_LE(want.human_voxel, pack_voxel(voxel.x(), voxel.y(), voxel.z())) << "trial " << trial << ", margin " << o.safety_margin_m;
+        if (least.samples() < cut.samples()) ++fewer;
+      }
     }
     EXPECT_GT(contacts, trials / 3) << "margin " << o.safety_margin_m;
     EXPECT_GT(cut_some, trials / 4) << "margin " << o.safety_margin_m;
+    EXPECT_GT(at_start, trials / 4) << "margin " << o.safety_margin_m;
+    EXPECT_GT(fewer, at_start / 2) << "margin " << o.safety_margin_m;
     if (o.safety_margin_m == 0.0) {
       EXPECT_GT(tied, trials / 6) << "contacts tied in several voxels";
     }
@@ -382,10 +400,13 @@ class WithoutContactTimes final : public SweepFilter, public StayFilter {
 
 // The beginning of the first interval of `uncut` that begins by `cut_at` and that no interval of
 // `cut` at its voxel covers (with its label, when one begins there too), NaN when there is none;
-// `early` counts the intervals that begin by `cut_at`.
-double first_uncovered_beginning(const SweptVolume& uncut, const SweptVolume& cut, double cut_at, std::size_t& early) {
+// `early` counts the intervals that begin by `cut_at`. Only voxels up to `up_to` (the check's
+// voxel order) are looked at.
+double first_uncovered_beginning(const SweptVolume& uncut, const SweptVolume& cut, double cut_at, std::size_t& early,
+                                 VoxelKey up_to = std::numeric_limits<VoxelKey>::max()) {
   double lost = std::numeric_limits<double>::quiet_NaN();
   uncut.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+    if (k > up_to) return;
     for (std::uint32_t n = head; n != SweptVolume::kNone && std::isnan(lost); n = uncut.node(n).next) {
       const OccupancyInterval& u = uncut.node(n).interval;
       if (u.t_begin > cut_at) continue;
@@ -477,50 +498,6 @@ TEST(CheckDrivenSweep, CutJustBeforeTheRobotArrivesItHoldsTheStaysThatBeganBefor
   EXPECT_GT(early, static_cast<std::size_t>(trials) * 10);
 }
 
-TEST(CheckDrivenSweep, CutAtTheLeastVoxelAtTheWindowsStartItAnswersAsWithoutTheCut) {
-  // SweptVolume::cut_at_earliest_contact with the window's first instant (docs/DESIGN.md 6.3, "The
-  // least voxel at the first instant"): random loops pressed against the real UR5's moving links
-  // (contacts at the window's start, tied in many voxels) and approaching from up to 25 cm, with
-  // a 3 cm margin and a 0.05 s tolerance and without. The check names the contact, its time,
-  // voxel, link and body part as the uncut check-driven sweep's does (itself the full sweep's
-  // answer), its intervals are pieces of the uncut one's, the least voxel it reports is not before
-  // the contact's, and it adds fewer stays than the cut at the contact's time alone.
-  const SweptVolume& robot = fixture().robot;
-  std::mt19937 rng(31);
-  for (const double margin : {0.0, 0.03}) {
-    const CollisionOptions o{margin, margin > 0.0 ? 0.05 : 0.0};
-    const int trials = test::scaled(24, 8);
-    int at_start = 0, fewer = 0;
-    CollisionChecker checker(kGrid, o);
-    checker.prepare(robot);
-    for (int trial = 0; trial < trials; ++trial) {
-      auto [from, to, t0] = random_window_near_the_arm(rng, trial % 3 == 2 ? 0.25 : 0.04);
-      std::reverse(from.labels.begin(), from.labels.end());  // the first wedge traced has the largest label: ties by label matter
-      SweptVolume uncut(kGrid), cut(kGrid), least(kGrid);
-      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, uncut, &checker), SweepStatus::Ok);
-      cut.cut_at_earliest_contact();
-      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, cut, &checker), SweepStatus::Ok);
-      least.cut_at_earliest_contact(std::numeric_limits<double>::infinity(), t0);
-      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, least, &checker), SweepStatus::Ok);
-      ASSERT_TRUE(pieces_of(least, uncut)) << "trial " << trial << ", margin " << o.safety_margin_m;
-      CollisionResult want, got;
-      ASSERT_EQ(checker.check(uncut, robot, want), CheckStatus::Ok);
-      ASSERT_EQ(checker.check(least, robot, got), CheckStatus::Ok);
-      ASSERT_TRUE(same_contact(got, want)) << "trial " << trial << ", margin " << o.safety_margin_m;
-      if (!want.collision) continue;
-      ASSERT_EQ(got.human_label, want.human_label) << "trial " << trial << ", margin " << o.safety_margin_m;
-      Eigen::Vector3i voxel;
-      if (!least.least_contact_voxel(voxel)) continue;
-      ++at_start;
-      ASSERT_EQ(want.time, t0) << "trial " << trial << ": a least voxel, so the contact is at the window's start";
-      ASSERT_LE(want.human_voxel, pack_voxel(voxel.x(), voxel.y(), voxel.z())) << "trial " << trial << ", margin " << o.safety_margin_m;
-      if (least.samples() < cut.samples()) ++fewer;
-    }
-    EXPECT_GT(at_start, trials / 3) << "margin " << o.safety_margin_m;
-    EXPECT_GT(fewer, at_start / 2) << "margin " << o.safety_margin_m;
-  }
-}
-
 // Keeps every box and stay; a stay that begins at `first` in voxel `at` meets the robot then
 // (contact_time `first`), one in voxel `later` only 10 ms after (contact_time first + 0.01), none
 // other does: the least voxel at the first instant is `at` once the sweep reaches a stay there.
@@ -586,27 +563,8 @@ TEST(CheckDrivenSweep, CutAtTheLeastVoxelItHoldsEveryBeginningAtTheStartUpToIt) 
     ASSERT_EQ(pack_voxel(reported.x(), reported.y(), reported.z()), meets) << "trial " << trial;
     if (least.samples() < cut.samples()) ++fewer;
     // Every interval of the full sweep that begins by the cut, in a voxel not after the least one.
-    const double by = t0 + least.merge_slack();
-    std::string lost;
-    full.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
-      if (!lost.empty() || k > meets) return;
-      for (std::uint32_t n = head; n != SweptVolume::kNone && lost.empty(); n = full.node(n).next) {
-        const OccupancyInterval& u = full.node(n).interval;
-        if (u.t_begin > by) continue;
-        ++early;
-        bool covered = false;
-        for (std::uint32_t m = least.first(k); m != SweptVolume::kNone && !covered; m = least.node(m).next) {
-          const OccupancyInterval& c = least.node(m).interval;
-          covered = c.t_begin <= u.t_begin && u.t_begin <= c.t_end && (c.t_begin < u.t_begin || c.label == u.label);
-        }
-        if (!covered) {
-          const Eigen::Vector3i v = unpack_voxel(k);
-          lost = "voxel (" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + ", " + std::to_string(v.z()) + "), least (" +
-                 std::to_string(reported.x()) + ", " + std::to_string(reported.y()) + ", " + std::to_string(reported.z()) + ")";
-        }
-      }
-    });
-    ASSERT_TRUE(lost.empty()) << "trial " << trial << ": an interval beginning at the start lost at " << lost;
+    const double lost = first_uncovered_beginning(full, least, t0 + least.merge_slack(), early, meets);
+    ASSERT_TRUE(std::isnan(lost)) << "trial " << trial << ": an interval beginning at " << lost - t0 << " s lost";
   }
   EXPECT_GT(early, static_cast<std::size_t>(trials) * 10);
   EXPECT_GT(fewer, static_cast<std::size_t>(trials / 2));
