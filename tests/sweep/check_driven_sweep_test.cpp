@@ -3,6 +3,7 @@
 // answers the check exactly as the full sweep does. Oracles: brute force over the real UR5's
 // swept volume, interval by interval.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -324,38 +325,57 @@ TEST(CheckDrivenSweep, CutAtTheEarliestContactItAnswersAsWithoutTheCut) {
   // time, voxel, link and body part as the uncut check-driven sweep's does (itself the full
   // sweep's answer: the tests above), its intervals are pieces of the uncut one's, and its
   // contact bound is never before the contact. It fails if the cut drops a stay that ties with
-  // the earliest contact or holds it.
+  // the earliest contact or holds it. Cut with the window's start as its first instant as well
+  // (docs/DESIGN.md 6.3, "The least voxel at the first instant"; the loops' labels reversed, so
+  // that the order the wedges are traced in does not pick the smallest label at a voxel): the same
+  // answer again, the least voxel reported not before the contact's, fewer stays than the cut
+  // alone.
   const SweptVolume& robot = fixture().robot;
   std::mt19937 rng(19);
   for (const double margin : {0.0, 0.03}) {
     const CollisionOptions o{margin, margin > 0.0 ? 0.05 : 0.0};
     const int trials = test::scaled(40, 12);
-    int contacts = 0, cut_some = 0, tied = 0;
+    int contacts = 0, cut_some = 0, tied = 0, at_start = 0, fewer = 0;
     CollisionChecker checker(kGrid, o);
     checker.prepare(robot);
     for (int trial = 0; trial < trials; ++trial) {
-      const auto [from, to, t0] = random_window_near_the_arm(rng, trial % 2 == 0 ? 0.04 : 0.25);
-      SweptVolume uncut(kGrid), cut(kGrid);
+      auto [from, to, t0] = random_window_near_the_arm(rng, trial % 2 == 0 ? 0.04 : 0.25);
+      std::reverse(from.labels.begin(), from.labels.end());
+      SweptVolume uncut(kGrid), cut(kGrid), least(kGrid);
       ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, uncut, &checker), SweepStatus::Ok);
       cut.cut_at_earliest_contact();
       ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, cut, &checker), SweepStatus::Ok);
+      least.cut_at_earliest_contact(std::numeric_limits<double>::infinity(), t0);
+      ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, least, &checker), SweepStatus::Ok);
       ASSERT_TRUE(pieces_of(cut, uncut)) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_TRUE(pieces_of(least, uncut)) << "trial " << trial << ", margin " << o.safety_margin_m;
       if (cut.samples() < uncut.samples()) ++cut_some;
-      CollisionResult want, got;
+      CollisionResult want, got, got_least;
       ASSERT_EQ(checker.check(uncut, robot, want), CheckStatus::Ok);
       ASSERT_EQ(checker.check(cut, robot, got), CheckStatus::Ok);
+      ASSERT_EQ(checker.check(least, robot, got_least), CheckStatus::Ok);
       ASSERT_TRUE(same_contact(got, want)) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_TRUE(same_contact(got_least, want)) << "least voxel: trial " << trial << ", margin " << o.safety_margin_m;
       if (!want.collision) {
         ASSERT_EQ(cut.samples(), uncut.samples()) << "trial " << trial << ": no contact, nothing to cut at";
         continue;
       }
       ++contacts;
       ASSERT_EQ(got.human_label, want.human_label) << "trial " << trial << ", margin " << o.safety_margin_m;
+      ASSERT_EQ(got_least.human_label, want.human_label) << "least voxel: trial " << trial << ", margin " << o.safety_margin_m;
       ASSERT_LE(want.time, cut.contact_bound()) << "trial " << trial << ", margin " << o.safety_margin_m;
       if (o.safety_margin_m == 0.0 && voxels_meeting_first_at(uncut, robot, want.time) > 1) ++tied;
+      if (Eigen::Vector3i voxel; least.least_contact_voxel(voxel)) {
+        ++at_start;
+        ASSERT_EQ(want.time, t0) << "trial " << trial << ": a least voxel, so the contact is at the window's start";
+        ASSERT_LE(want.human_voxel, pack_voxel(voxel.x(), voxel.y(), voxel.z())) << "trial " << trial << ", margin " << o.safety_margin_m;
+        if (least.samples() < cut.samples()) ++fewer;
+      }
     }
     EXPECT_GT(contacts, trials / 3) << "margin " << o.safety_margin_m;
     EXPECT_GT(cut_some, trials / 4) << "margin " << o.safety_margin_m;
+    EXPECT_GT(at_start, trials / 4) << "margin " << o.safety_margin_m;
+    EXPECT_GT(fewer, at_start / 2) << "margin " << o.safety_margin_m;
     if (o.safety_margin_m == 0.0) {
       EXPECT_GT(tied, trials / 6) << "contacts tied in several voxels";
     }
@@ -380,10 +400,13 @@ class WithoutContactTimes final : public SweepFilter, public StayFilter {
 
 // The beginning of the first interval of `uncut` that begins by `cut_at` and that no interval of
 // `cut` at its voxel covers (with its label, when one begins there too), NaN when there is none;
-// `early` counts the intervals that begin by `cut_at`.
-double first_uncovered_beginning(const SweptVolume& uncut, const SweptVolume& cut, double cut_at, std::size_t& early) {
+// `early` counts the intervals that begin by `cut_at`. Only voxels up to `up_to` (the check's
+// voxel order) are looked at.
+double first_uncovered_beginning(const SweptVolume& uncut, const SweptVolume& cut, double cut_at, std::size_t& early,
+                                 VoxelKey up_to = std::numeric_limits<VoxelKey>::max()) {
   double lost = std::numeric_limits<double>::quiet_NaN();
   uncut.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+    if (k > up_to) return;
     for (std::uint32_t n = head; n != SweptVolume::kNone && std::isnan(lost); n = uncut.node(n).next) {
       const OccupancyInterval& u = uncut.node(n).interval;
       if (u.t_begin > cut_at) continue;
@@ -473,6 +496,78 @@ TEST(CheckDrivenSweep, CutJustBeforeTheRobotArrivesItHoldsTheStaysThatBeganBefor
     ASSERT_TRUE(std::isnan(lost)) << "trial " << trial << ": an interval beginning at " << lost << " s, cut at " << cut_at << " s";
   }
   EXPECT_GT(early, static_cast<std::size_t>(trials) * 10);
+}
+
+// Keeps every box and stay; a stay that begins at `first` in voxel `at` meets the robot then
+// (contact_time `first`), one in voxel `later` only 10 ms after (contact_time first + 0.01), none
+// other does: the least voxel at the first instant is `at` once the sweep reaches a stay there.
+class MeetsAtTheStartIn final : public SweepFilter, public StayFilter {
+ public:
+  MeetsAtTheStartIn(double first, const Eigen::Vector3i& at, const Eigen::Vector3i& later) : first_(first), at_(at), later_(later) {}
+  [[nodiscard]] bool keep(const SpaceTimeBox&) const noexcept override { return true; }
+  [[nodiscard]] std::uint32_t tile_samples() const noexcept override { return CollisionChecker::kBroadPhaseTileSamples; }
+  [[nodiscard]] const StayFilter* stay_filter() const noexcept override { return this; }
+  [[nodiscard]] bool keep_stay(const Eigen::Vector3i&, double, double) const noexcept override { return true; }
+  [[nodiscard]] double contact_time(const Eigen::Vector3i& voxel, double t_begin, double) const noexcept override {
+    if (t_begin > first_) return std::numeric_limits<double>::infinity();
+    return voxel == at_ ? first_ : voxel == later_ ? first_ + 0.01 : std::numeric_limits<double>::infinity();
+  }
+
+ private:
+  double first_;
+  Eigen::Vector3i at_, later_;
+};
+
+TEST(CheckDrivenSweep, CutAtTheLeastVoxelItHoldsEveryBeginningAtTheStartUpToIt) {
+  // What the least-voxel cut's exactness rests on (docs/DESIGN.md 6.3, "The least voxel at the
+  // first instant"): random loops moving up to 0.5 m across a half-second window, a filter by
+  // which a stay beginning at the window's start meets the robot in one voxel, drawn from those
+  // the loop occupies then. Cut at the window's start, the volume reports that voxel and still
+  // covers, at every voxel not after it, the beginning of each of the full sweep's intervals that
+  // begins by the cut (with its label), and adds fewer stays than without the least voxel; a
+  // voxel that meets the robot only after the start does not become the least. It fails if the cut
+  // drops the least voxel's own stays, ends a walk whose x can still fall, or takes a contact
+  // after the start for one at it.
+  std::mt19937 rng(37);
+  std::uniform_real_distribution<double> where(-0.5, 0.5), step(-0.5, 0.5), unit(0.0, 1.0);
+  const int trials = test::scaled(60, 16);
+  std::size_t early = 0, fewer = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Eigen::Vector3d centre = test::draw3(where, rng) + Eigen::Vector3d(0.0, 0.0, 1.0);
+    CurveSet from = random_loop(rng, centre, 100);
+    std::reverse(from.labels.begin(), from.labels.end());  // the first wedge traced has the largest label: ties by label matter
+    CurveSet to = from;
+    const Eigen::Vector3d move = test::draw3(step, rng);
+    for (Eigen::Vector3d& p : to.points) p += move;
+    const double t0 = 2.0;
+    SweptVolume full(kGrid), least(kGrid), cut(kGrid);
+    ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, full), SweepStatus::Ok);
+    std::vector<VoxelKey> at_start;
+    full.for_each_voxel([&](VoxelKey k, std::uint32_t head) {
+      bool begins_at_start = false;
+      for (std::uint32_t n = head; n != SweptVolume::kNone; n = full.node(n).next) begins_at_start |= full.node(n).interval.t_begin == t0;
+      if (begins_at_start) at_start.push_back(k);
+    });
+    ASSERT_FALSE(at_start.empty());
+    std::sort(at_start.begin(), at_start.end());  // the check's voxel order
+    const std::size_t pick = std::min(at_start.size() - 1, static_cast<std::size_t>(unit(rng) * static_cast<double>(at_start.size())));
+    const VoxelKey meets = at_start[pick];
+    const MeetsAtTheStartIn filter(t0, unpack_voxel(meets), unpack_voxel(at_start[pick / 2]));  // `later` before `meets` (or it)
+    least.cut_at_earliest_contact(t0, t0);
+    ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, least, &filter), SweepStatus::Ok);
+    cut.cut_at_earliest_contact(t0);
+    ASSERT_EQ(sweep_window(from, t0, to, t0 + 0.5, {}, cut, &filter), SweepStatus::Ok);
+    ASSERT_TRUE(pieces_of(least, full)) << "trial " << trial;
+    Eigen::Vector3i reported;
+    ASSERT_TRUE(least.least_contact_voxel(reported)) << "trial " << trial;
+    ASSERT_EQ(pack_voxel(reported.x(), reported.y(), reported.z()), meets) << "trial " << trial;
+    if (least.samples() < cut.samples()) ++fewer;
+    // Every interval of the full sweep that begins by the cut, in a voxel not after the least one.
+    const double lost = first_uncovered_beginning(full, least, t0 + least.merge_slack(), early, meets);
+    ASSERT_TRUE(std::isnan(lost)) << "trial " << trial << ": an interval beginning at " << lost - t0 << " s lost";
+  }
+  EXPECT_GT(early, static_cast<std::size_t>(trials) * 10);
+  EXPECT_GT(fewer, static_cast<std::size_t>(trials / 2));
 }
 
 // The checker's narrow phase asked per stay through the virtual keep_stay (its mask index
