@@ -71,6 +71,7 @@ Monitor::Monitor(const MonitorSettings& settings, const SweptVolume& robot, cons
       carry_(settings.carry),
       predictor_(settings.prediction),
       predicted_profile_(settings.profile),
+      present_profile_(settings.profile),
       governor_(settings.reaction) {
   if (settings.prediction.mode == PredictionMode::Estimator) estimator_.emplace(settings.estimator);
   if (robot_model != nullptr) separation_.emplace(*robot_model, settings.profile.dimensions);
@@ -173,12 +174,18 @@ double Monitor::human_speed() const noexcept {
 
 // This camera's frame, judged by the filter (§3.2), updates the estimate at its own timestamp
 // with its camera's noise; the estimate at the cycle's time t takes its place (joints the
-// estimator has coasted past its bound are missing: the carry and §3.4's repair follow).
+// estimator has coasted past its bound are missing: the carry and §3.4's repair follow). So is a
+// joint less sure than the uncertainty margin can cover (largest_covered_sigma): a track just
+// restarted, its velocity two measurements' difference, is not extrapolated away from where it
+// was last seen; the carry puts it there (docs/DESIGN.md 6.9).
 void Monitor::fuse(double t) noexcept {
   const Clock::time_point start = Clock::now();
   event_.estimated = true;
   event_.estimator_update = estimator_->update(event_.repaired);
   estimator_->estimate(t, estimate_);
+  const double covered = largest_covered_sigma(settings_.prediction);
+  for (Joint j : kAllJoints)
+    if (estimate_.pose[j].observed() && !(estimate_.position_variance[index(j)] <= covered * covered)) estimate_.pose.clear(j);
   const std::uint32_t camera = event_.repaired.camera_id;
   const std::uint32_t person = event_.repaired.person_id;
   event_.repaired = estimate_.pose;
@@ -187,12 +194,23 @@ void Monitor::fuse(double t) noexcept {
   event_.timing.estimator_ms += ms_since(start);
 }
 
+// The present pose's parts grow by the estimate's uncertainty at t, by the margin's law
+// (uncertainty_margin.hpp) with the estimate's variances and no displacement: min(k·σ, m_max); a
+// joint not taken from the estimate (carried, repaired) by m_max.
+void Monitor::grow_present_pose() noexcept {
+  const PartMargins m = uncertainty_margins(event_.repaired, event_.repaired, estimate_, settings_.prediction);
+  present_profile_.dimensions = grown_dimensions(settings_.profile.dimensions, m);
+  present_widening_ = limb_widening(m);
+}
+
 // The estimator's prediction shift_s after t; a joint it does not have (carried, repaired) moves
 // with the body (the mean displacement of the trunk joints it has). The predicted pose's parts
 // grow by the prediction's uncertainty (uncertainty_margin.hpp).
 void Monitor::predict_from_estimate(double t) noexcept {
   const Clock::time_point start = Clock::now();
   estimator_->predict(t, settings_.prediction, predicted_estimate_);
+  for (Joint j : kAllJoints)
+    if (!estimate_.pose[j].observed()) predicted_estimate_.pose.clear(j);  // not taken from the estimate (fuse())
   Eigen::Vector3d body = Eigen::Vector3d::Zero();
   int trunk = 0;
   for (Joint j : {Joint::Neck, Joint::RHip, Joint::LHip})
@@ -415,7 +433,11 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   }
 
   const Clock::time_point t_curves = Clock::now();
-  const CurveStatus curves = build_human_curves(event_.repaired, settings_.profile, current_);
+  // With the estimator the present pose is an estimate too: it grows by its own uncertainty, as
+  // the predicted pose by the prediction's (docs/DESIGN.md 6.9).
+  if (fusing) grow_present_pose();
+  const CurveStatus curves = build_human_curves(event_.repaired, fusing ? present_profile_ : settings_.profile, current_, nullptr,
+                                                fusing ? &present_widening_ : nullptr);
   event_.timing.curves_ms = ms_since(t_curves);
   if (curves != CurveStatus::Ok) {  // cannot happen after a successful repair; never read as "no human"
     stop_because_sweep_failed();
@@ -423,7 +445,9 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
     return event_;
   }
   event_.frame_accepted = true;
-  carry_.remember(event_.repaired, t);
+  // With the estimator, a joint is seen where this frame measured it, not where its estimate
+  // was propagated to: the carry keeps its offset from the last measurement.
+  carry_.remember(event_.repaired, t, fusing ? event_.estimator_update.measured : HiddenJointCarry::kEveryJoint);
   continuity_.remember(event_.repaired);
   last_accepted_time_ = t;
   event_.since_accepted_s = 0.0;

@@ -70,23 +70,25 @@ std::uint8_t HiddenJointCarry::carry(SkeletonFrame& f, double t, const Collision
   return carried;
 }
 
-void HiddenJointCarry::remember(const SkeletonFrame& f, double t) noexcept {
+void HiddenJointCarry::remember(const SkeletonFrame& f, double t, std::uint32_t sighted) noexcept {
+  // A joint's offset is remembered where it was seen; its parent need only be where it is now.
+  const auto seen = [&](Joint j) { return f[j].observed() && (sighted >> index(j) & 1U) != 0; };
   for (Joint j : kAllJoints)
-    if (f[j].observed()) last_position_[index(j)] = f[j].position;
+    if (seen(j)) last_position_[index(j)] = f[j].position;
   if (f[Joint::Neck].observed()) {
     for (Joint hip : {Joint::RHip, Joint::LHip})
-      if (f[hip].observed()) {
+      if (seen(hip)) {
         last_offset_[index(hip)] = f[hip].position - f[Joint::Neck].position;
         last_seen_[index(hip)] = t;
       }
-    if (f[Joint::RHip].observed() && f[Joint::LHip].observed()) {
+    if (seen(Joint::Neck) && f[Joint::RHip].observed() && f[Joint::LHip].observed()) {
       last_offset_[index(Joint::Neck)] = f[Joint::Neck].position - 0.5 * (f[Joint::RHip].position + f[Joint::LHip].position);
       last_seen_[index(Joint::Neck)] = t;
     }
   }
   for (Joint j : kCarryOrder) {
     const Joint p = *parent(j);
-    if (f[j].observed() && f[p].present()) {
+    if (seen(j) && f[p].present()) {
       last_offset_[index(j)] = f[j].position - f[p].position;
       last_seen_[index(j)] = t;
     }

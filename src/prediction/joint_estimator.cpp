@@ -585,10 +585,12 @@ FrameUpdate JointEstimator::update(const SkeletonFrame& frame) noexcept {
       case Outcome::Accepted:
         ++c.accepted;
         ++u.accepted;
+        u.measured |= 1U << index(j);
         break;
       case Outcome::Started:
         ++c.started;
         ++u.started;
+        u.measured |= 1U << index(j);
         break;
       case Outcome::Gated:
         ++c.gated;

@@ -35,6 +35,11 @@ PartMargins uncertainty_margins(const SkeletonFrame& present, const SkeletonFram
   return out;
 }
 
+double largest_covered_sigma(const PredictionSettings& s) noexcept {
+  if (!(s.max_uncertainty_margin_m > 0.0) || !(s.uncertainty_sigmas > 0.0)) return std::numeric_limits<double>::infinity();
+  return s.max_uncertainty_margin_m / s.uncertainty_sigmas;
+}
+
 BodyDimensions grown_dimensions(const BodyDimensions& base, const PartMargins& m) noexcept {
   BodyDimensions d = base;
   d.torso_half_depth_m += m.torso;

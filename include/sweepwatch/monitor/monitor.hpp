@@ -220,6 +220,7 @@ class Monitor {
   void fuse(double t) noexcept;
   // Estimator mode: the predicted pose into predicted_frame_, its part margins into event_.uncertainty.
   void predict_from_estimate(double t) noexcept;
+  void grow_present_pose() noexcept;
   void apply_staleness(VerdictReason held_reason) noexcept;
   void stop_because_sweep_failed() noexcept;
   void stop_because_not_one_body() noexcept;
@@ -299,6 +300,8 @@ class Monitor {
   PoseEstimate predicted_estimate_{};        // at the cycle's time + shift
   BodyProfile predicted_profile_;            // the profile with the torso's and head's uncertainty margins (Estimator)
   JointWidening predicted_widening_{};       // each limb joint's uncertainty margin (Estimator)
+  BodyProfile present_profile_;              // the same for the present pose: the estimate's uncertainty (Estimator)
+  JointWidening present_widening_{};
   SpeedGovernor governor_;
   std::optional<SeparationMeter> separation_;
   std::vector<VoxelKey> colliding_;  // closed loop: the check's colliding human voxels (reserved)

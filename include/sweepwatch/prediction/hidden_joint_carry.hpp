@@ -41,8 +41,11 @@ class HiddenJointCarry {
   /// whether a joint vanished near the robot's sweep (CollisionChecker::robot_within; asked once
   /// per disappearance). Returns the number of joints carried.
   [[nodiscard]] std::uint8_t carry(SkeletonFrame& frame, double t, const CollisionChecker& robot) noexcept;
-  /// Remembers the offsets of the observed joints of `frame` (after repair) at time t.
-  void remember(const SkeletonFrame& frame, double t) noexcept;
+  /// Remembers the offsets of the observed joints of `frame` (after repair) at time t. Only the
+  /// joints whose bit index(j) is set in `sighted` were seen at t (the others may still be parents):
+  /// an estimate propagated past its last measurement is not a sighting (docs/DESIGN.md 6.9).
+  void remember(const SkeletonFrame& frame, double t, std::uint32_t sighted = kEveryJoint) noexcept;
+  static constexpr std::uint32_t kEveryJoint = (std::uint32_t{1} << kJointCount) - 1U;
   /// Forgets everything seen.
   void reset() noexcept;
 

@@ -158,6 +158,10 @@ struct [[nodiscard]] FrameUpdate {
   std::uint8_t started = 0;   ///< measurements that started (or confirmed the start of) a joint
   std::uint8_t gated = 0;     ///< wild points: outside the Mahalanobis gate
   std::uint8_t rejected = 0;  ///< non-finite positions, or older than max_lag_s
+  /// Bit index(j) set when this frame's measurement of joint j was accepted or started it: where
+  /// the frame saw j is where the estimate of j now is (the monitor's carry remembers only those).
+  std::uint32_t measured = 0;
+  [[nodiscard]] bool measured_joint(Joint j) const noexcept { return (measured >> index(j) & 1U) != 0; }
 };
 
 /// Counts per camera since construction or reset().

@@ -43,6 +43,13 @@ struct PartMargins {
 [[nodiscard]] PartMargins uncertainty_margins(const SkeletonFrame& present, const SkeletonFrame& to, const PoseEstimate& predicted,
                                               const PredictionSettings& settings) noexcept;
 
+/// The largest per-axis σ of a joint's estimate that the margin can cover, m_max / k (k·σ ≤ m_max);
+/// infinite with the margin off (m_max or k 0: nothing grows, so nothing is judged uncovered). The
+/// monitor takes a joint less sure than this at the cycle's time not from the estimate but from
+/// where it was last seen (the carry): a track restarted from two measurements, its velocity their
+/// difference, extrapolated 9–20 cm between them while the cap grew it by 10 (docs/DESIGN.md 6.9).
+[[nodiscard]] double largest_covered_sigma(const PredictionSettings& settings) noexcept;
+
 /// `base` with the torso and the head grown by their margins (the torso's and head's depths, the
 /// neck and head points of §3.3 placed that much farther out); the limbs grow per side through
 /// limb_widening(). Allocation-free.
