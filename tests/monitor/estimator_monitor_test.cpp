@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sweepwatch/human/boundary_curves.hpp"
 #include "sweepwatch/monitor/monitor.hpp"
 #include "sweepwatch/prediction/uncertainty_margin.hpp"
 #include "sweepwatch/scenario/replay.hpp"
@@ -124,6 +125,96 @@ TEST(EstimatorMonitor, AJointHiddenFromCameraAAndSeenByCameraBStaysObserved) {
   EXPECT_EQ(fused.not_observed, 0U);  // every cycle, camera B's wrist
   EXPECT_LT(fused.rms_m, 0.04);
   EXPECT_EQ(a.not_observed, a.events);  // camera A alone never observes it: carried or repaired
+}
+
+// The CMU walk's first pose, still, every joint observed at confidence c and exact.
+SkeletonFrame still_pose(double t, std::uint32_t camera, float c) {
+  SkeletonFrame f = test::cmu_walk().frames.front();
+  for (Joint j : kAllJoints) f.observe(j, f[j].position, c);
+  f.timestamp = t;
+  f.camera_id = camera;
+  return f;
+}
+
+// Location 5, seed 5049 of the dither test (EVALUATION.md): a wrist only camera 1 sees, hidden past
+// the coasting bound, restarts from two measurements 8 cm apart, whose difference is its velocity
+// (−2.2 m/s); then only camera 0's frames, without the wrist and half a period later, arrive. By
+// 6.9's Q worked by hand (σ² = r + 2τr/Δ + τ²(r₀ + r)/Δ² + qτ³/3, r₀ = 0.02²/0.9, r = 0.02²/0.5,
+// Δ = 1/27 s, q = 8) the estimate is σ 4.4 cm unsure after τ = Δ/2, within what the margin covers
+// (0.10 / 2), and 8.0 cm after 3Δ/2, beyond it: from then on the present wrist stays where camera 1
+// last saw it, carried from the elbow (exact here) by the offset of that sighting — neither the
+// estimate flown on by that velocity (16 cm off) nor the estimate of Δ/2 (8 cm off, not a sighting).
+TEST(EstimatorMonitor, ARestartedWristStaysWhereItWasLastSeenInsteadOfFlyingOnItsTwoPointVelocity) {
+  MonitorSettings s;
+  s.prediction.mode = PredictionMode::Estimator;
+  s.estimator.cameras.assign(2, CameraNoise{});
+  const SweptVolume robot(kDefaultGridSpacing_m, 0.1);
+  Monitor monitor(s, robot);
+  const double dt = 1.0 / 27.0;
+  const Eigen::Vector3d truth = still_pose(0.0, 0, 0.9F)[Joint::RWrist].position;
+  const Eigen::Vector3d last_seen = truth - Eigen::Vector3d(0.04, 0.0, 0.0);
+  for (int i = 0; i <= 42; ++i) {
+    const double t = i * dt;
+    if (i <= 40) {  // then camera 1's frames no longer arrive
+      SkeletonFrame b = still_pose(t, 1, 0.9F);
+      if (i >= 27 && i < 39) b.clear(Joint::RWrist);                                    // hidden 0.44 s
+      if (i == 39) b[Joint::RWrist].position = truth + Eigen::Vector3d(0.04, 0.0, 0.0);  // the restart ...
+      if (i == 40) b.observe(Joint::RWrist, last_seen, 0.5F);                           // ... 8 cm from it
+      const MonitorEvent& eb = monitor.process(b);
+      if (i == 40) {
+        ASSERT_TRUE(eb.frame_accepted);
+        EXPECT_TRUE(eb.repaired[Joint::RWrist].observed());  // started: at its measurement
+        EXPECT_LT((eb.repaired[Joint::RWrist].position - last_seen).norm(), 1e-9);
+      }
+    }
+    SkeletonFrame a = still_pose(t + 0.5 * dt, 0, 0.9F);
+    a.clear(Joint::RWrist);  // camera 0 never sees it
+    const MonitorEvent& ea = monitor.process(a);
+    ASSERT_TRUE(ea.frame_accepted) << i;
+    if (i == 40) EXPECT_TRUE(ea.repaired[Joint::RWrist].observed());  // the estimate, still covered
+    if (i >= 41) {
+      EXPECT_EQ(ea.repaired[Joint::RWrist].status, JointStatus::Repaired) << i;  // carried
+      EXPECT_LT((ea.repaired[Joint::RWrist].position - last_seen).norm(), 1e-9)
+          << i << ": " << (ea.repaired[Joint::RWrist].position - truth).transpose();
+    }
+  }
+}
+
+// The present pose is an estimate too: with the estimator it grows by k·σ of each joint's estimate
+// (its part's largest), as the predicted pose by the prediction's. On a body's second frame every
+// joint has just started from two exact measurements, so σ² is that frame's measurement variance,
+// σ_class² / c (Q of 6.9: x = z₂, P₀₀ = r₂), far below the cap.
+TEST(EstimatorMonitor, ThePresentPoseGrowsByTheEstimatesUncertainty) {
+  MonitorSettings s;
+  s.prediction.mode = PredictionMode::Estimator;
+  const SweptVolume robot(kDefaultGridSpacing_m, 0.1);
+  Monitor monitor(s, robot);
+  constexpr float kC = 0.9F;
+  EXPECT_FALSE(monitor.process(still_pose(0.0, 0, kC)).frame_accepted);  // tentative: two are needed
+  const MonitorEvent& e = monitor.process(still_pose(1.0 / 27.0, 0, kC));
+  ASSERT_TRUE(e.frame_accepted);
+  for (Joint j : kAllJoints) ASSERT_TRUE(e.repaired[j].observed()) << joint_name(j);
+  const CameraNoise noise;
+  const auto two_sigma = [&](double sigma) { return 2.0 * sigma / std::sqrt(static_cast<double>(kC)); };
+  PartMargins m;
+  m.torso = two_sigma(noise.sigma_m.torso);
+  m.r_arm = m.l_arm = m.r_leg = m.l_leg = two_sigma(noise.sigma_m.limb);  // shoulder, elbow; hip < knee
+  m.r_hand = m.l_hand = m.r_foot = m.l_foot = m.head = two_sigma(noise.sigma_m.extremity);
+  BodyProfile grown = s.profile;
+  grown.dimensions = grown_dimensions(s.profile.dimensions, m);
+  const JointWidening widening = limb_widening(m);
+  CurveSet expected = make_human_curve_set();
+  ASSERT_EQ(build_human_curves(e.repaired, grown, expected, nullptr, &widening), CurveStatus::Ok);
+  const CurveSet& present = monitor.newest_curves();
+  ASSERT_TRUE(present.same_layout(expected));
+  double worst = 0.0;
+  for (std::size_t i = 0; i < expected.points.size(); ++i) worst = std::max(worst, (present.points[i] - expected.points[i]).norm());
+  EXPECT_LT(worst, 1e-12);
+  CurveSet bare = make_human_curve_set();
+  ASSERT_EQ(build_human_curves(e.repaired, s.profile, bare), CurveStatus::Ok);
+  double grew = 0.0;
+  for (std::size_t i = 0; i < bare.points.size(); ++i) grew = std::max(grew, (present.points[i] - bare.points[i]).norm());
+  EXPECT_GT(grew, 0.01);  // not the bare pose
 }
 
 // A scenario of the real CMU walk beside a UR5 holding still, seen by two cameras (issue 13's

@@ -47,6 +47,33 @@ void expect_carried(const SkeletonFrame& f, Joint j, const Eigen::Vector3d& expe
   EXPECT_LT((f[j].position - expected).norm(), 1e-12) << joint_name(j);
 }
 
+TEST(HiddenJointCarry, OnlySightedJointsAreRemembered) {
+  // A wrist present in a later frame but not sighted there (an estimate propagated past its last
+  // measurement) leaves its remembered offset, and its time, as they were at its last sighting.
+  HiddenJointCarry carry(CarrySettings{});
+  const SkeletonFrame seen = walk_pose();
+  carry.remember(seen, 1.0);
+  SkeletonFrame drifted = walk_pose();
+  drifted.observe(Joint::RWrist, drifted[Joint::RWrist].position + Eigen::Vector3d(0.0, 0.15, 0.0));
+  carry.remember(drifted, 1.1, HiddenJointCarry::kEveryJoint & ~(std::uint32_t{1} << index(Joint::RWrist)));
+  SkeletonFrame now = walk_pose({0.1, 0.0, 0.0});
+  now.clear(Joint::RWrist);
+  now.clear(Joint::LWrist);
+  EXPECT_EQ(carry.carry(now, 1.2, far_robot()), 2);
+  expect_carried(now, Joint::RWrist, now[Joint::RElbow].position + offset(seen, Joint::RWrist, Joint::RElbow));
+  expect_carried(now, Joint::LWrist, now[Joint::LElbow].position + offset(drifted, Joint::LWrist, Joint::LElbow));
+  // Its time is the sighting's too: a hidden knee unsighted at 1.1 is past the carry time at 1.35.
+  HiddenJointCarry knee_carry(CarrySettings{0.3, 0.0, false});
+  knee_carry.remember(seen, 1.0);
+  knee_carry.remember(drifted, 1.1, HiddenJointCarry::kEveryJoint & ~(std::uint32_t{1} << index(Joint::RKnee)));
+  SkeletonFrame later = walk_pose();
+  later.clear(Joint::RKnee);
+  later.clear(Joint::LKnee);
+  EXPECT_EQ(knee_carry.carry(later, 1.35, far_robot()), 1);
+  EXPECT_TRUE(later[Joint::RKnee].missing());
+  expect_carried(later, Joint::LKnee, later[Joint::LHip].position + offset(drifted, Joint::LKnee, Joint::LHip));
+}
+
 TEST(HiddenJointCarry, AHiddenChainKeepsItsOffsetsFromTheParentsInTheNewFrame) {
   HiddenJointCarry carry(CarrySettings{});
   const SkeletonFrame seen = walk_pose();

@@ -262,6 +262,34 @@ TEST(JointEstimator, AWildPointIsGatedAndCountedForItsCamera) {
   ASSERT_TRUE(planted);
 }
 
+// FrameUpdate::measured names the joints a frame's measurements went into (accepted, or started
+// or restarted a joint), never a gated one or one the frame did not have: by the rules of 6.9.
+TEST(JointEstimator, AFrameNamesTheJointsItsMeasurementsUpdatedOrStarted) {
+  JointEstimator est{EstimatorSettings{}};
+  const auto frame = [](double t, std::initializer_list<std::pair<Joint, Eigen::Vector3d>> joints) {
+    SkeletonFrame f;
+    f.timestamp = t;
+    for (const auto& [j, p] : joints) f.observe(j, p, 0.9F);
+    return f;
+  };
+  const auto bit = [](Joint j) { return std::uint32_t{1} << index(j); };
+  const Eigen::Vector3d neck(0.0, 0.0, 1.5), wrist(0.5, 0.0, 1.2);
+  FrameUpdate u = est.update(frame(0.0, {{Joint::Neck, neck}, {Joint::RWrist, wrist}}));
+  EXPECT_EQ(u.measured, bit(Joint::Neck) | bit(Joint::RWrist));  // both tentative: started
+  u = est.update(frame(0.04, {{Joint::Neck, neck}, {Joint::RWrist, wrist}}));
+  EXPECT_EQ(u.started, 2);
+  EXPECT_EQ(u.measured, bit(Joint::Neck) | bit(Joint::RWrist));
+  EXPECT_TRUE(u.measured_joint(Joint::RWrist));
+  EXPECT_FALSE(u.measured_joint(Joint::LWrist));
+  u = est.update(frame(0.08, {{Joint::Neck, neck}, {Joint::RWrist, wrist + Eigen::Vector3d(0.0, 0.0, 1.0)}}));  // a wild wrist
+  EXPECT_EQ(u.accepted, 1);
+  EXPECT_EQ(u.gated, 1);
+  EXPECT_EQ(u.measured, bit(Joint::Neck));
+  u = est.update(frame(0.12, {{Joint::RWrist, wrist}}));
+  EXPECT_EQ(u.accepted, 1);
+  EXPECT_EQ(u.measured, bit(Joint::RWrist));
+}
+
 TEST(JointEstimator, AJointHiddenFromOneCameraAndSeenByTheOtherStaysObserved) {
   const std::vector<TrackerModel> cams = {test::plain_camera(0, 1.0, 5), test::plain_camera(1, 1.0, 6, 0.018)};
   const std::vector<CameraDelivery> in = deliveries(cams);
