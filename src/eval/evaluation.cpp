@@ -532,6 +532,36 @@ const char* to_string(DitherPoint p) noexcept {
   return "?";
 }
 
+void DitherRunCount::add(const MonitorEvent& e, double dist) {
+  seeing_ = seeing_ || e.frame_accepted;
+  if (!e.has_frame || !seeing_) return;  // before the first accepted frame the stop says nothing of distance
+  // A held verdict is what the last fresh one said: blind if that was "no data".
+  if (e.reason != VerdictReason::HeldAfterRejection && e.reason != VerdictReason::TimeNotIncreasing) fresh_ = e.reason;
+  const VerdictReason why = e.reason == VerdictReason::HeldAfterRejection ? fresh_ : e.reason;
+  if (e.time < kDitherLeadIn_s) return;  // standing at the start: the monitor settles
+  if (dist >= 0.0) last_before_contact_ = why;
+  // Blind frames say nothing about distance; after contact the test is over.
+  if (why == VerdictReason::NoData || dist < 0.0) return;
+  // A frame the reaction's hysteresis holds (`resuming`: no contact predicted on it) is what
+  // the detection said, clear: the band measures detection, not the hold that hides it.
+  seen_.emplace_back(dist, e.verdict != Verdict::Clear && why != VerdictReason::Resuming);
+}
+
+double DitherRunCount::flicker_start_m() const noexcept {
+  double flicker = 0.0;
+  for (const auto& [dist, hit] : seen_)
+    if (hit) flicker = std::max(flicker, dist);
+  return flicker;
+}
+
+double DitherRunCount::solid_m() const noexcept {
+  const double flicker = flicker_start_m();
+  double solid = flicker;
+  for (const auto& [dist, hit] : seen_)
+    if (!hit && dist < flicker) solid = std::min(solid, dist);
+  return solid;
+}
+
 std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const Recording& stand, std::size_t runs,
                                                     const std::function<void(std::size_t, std::size_t)>& progress,
                                                     const DitherVariant& variant, double approach_from_m) {
@@ -649,42 +679,19 @@ std::array<DitherResult, kDitherPoints> dither_test(const Scenario& base, const 
         }
       }
       place_human(s, Eigen::Isometry3d::Identity());  // where it is: simulates the cameras
-      std::vector<std::pair<double, bool>> seen;  // (true distance, not clear)
-      bool seeing = false;
-      VerdictReason last_before_contact = VerdictReason::NoCollision;
-      VerdictReason fresh = VerdictReason::NoData;
+      DitherRunCount count;
       ReplayOptions o;
       o.on_event = [&](const MonitorEvent& e, const Monitor&, const SkeletonFrame*) {
-        seeing = seeing || e.frame_accepted;
-        if (!e.has_frame || !seeing) return;  // before the first accepted frame the stop says nothing of distance
+        if (!e.has_frame) return;
         std::array<Eigen::Vector3d, kJointCount> p;
         joint_positions_at(s.human, e.time, p);  // the clean pose the tracker saw
-        const double dist = human_robot_distance(p, ur, pose, HumanCapsuleRadii{});
-        // A held verdict is what the last fresh one said: blind if that was "no data".
-        if (e.reason != VerdictReason::HeldAfterRejection && e.reason != VerdictReason::TimeNotIncreasing) fresh = e.reason;
-        const VerdictReason why = e.reason == VerdictReason::HeldAfterRejection ? fresh : e.reason;
-        if (e.time < kDitherLeadIn_s) return;  // standing at the start: the monitor settles
-        if (dist >= 0.0) last_before_contact = why;
-        // Blind frames say nothing about distance; after contact the test is over.
-        if (why == VerdictReason::NoData || dist < 0.0) return;
-        // A frame the reaction's hysteresis holds (`resuming`: no contact predicted on it) is what
-        // the detection said, clear: the band measures detection, not the hold that hides it.
-        seen.emplace_back(dist, e.verdict != Verdict::Clear && why != VerdictReason::Resuming);
+        count.add(e, human_robot_distance(p, ur, pose, HumanCapsuleRadii{}));
       };
       replay(s, robot, o);
-      // Flicker starts at the farthest non-clear frame; detection is solid below the nearest
-      // clear frame (0 when the monitor was still clear at contact).
-      double flicker = 0.0;
-      for (const auto& [dist, hit] : seen)
-        if (hit) flicker = std::max(flicker, dist);
-      double solid = flicker;
-      for (const auto& [dist, hit] : seen)
-        if (!hit && dist < flicker) solid = std::min(solid, dist);
-      if (flicker == 0.0) solid = 0.0;
-      res.flicker_start_m.push_back(flicker);
-      res.solid_m.push_back(solid);
-      res.band_m.push_back(std::max(0.0, flicker - solid));
-      if (last_before_contact == VerdictReason::NoData) ++res.blind_at_contact;
+      res.flicker_start_m.push_back(count.flicker_start_m());
+      res.solid_m.push_back(count.solid_m());
+      res.band_m.push_back(std::max(0.0, count.flicker_start_m() - count.solid_m()));
+      if (count.blind_at_contact()) ++res.blind_at_contact;
       if (progress) progress(++done, kDitherPoints * runs);
     }
   }

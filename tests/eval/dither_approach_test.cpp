@@ -66,6 +66,49 @@ TEST(DitherApproach, TheFiftySeedSuitesAreTheDitherTestWithFiftySeeds) {
   EXPECT_EQ(far.runs.front().scenario, base.runs.front().scenario);
 }
 
+MonitorEvent dither_event(double t, Verdict v, VerdictReason why, bool accepted = true) {
+  MonitorEvent e;
+  e.time = t;
+  e.has_frame = true;
+  e.frame_accepted = accepted;
+  e.verdict = v;
+  e.reason = why;
+  return e;
+}
+
+// The counting rule of the dither test (DitherRunCount) on events made by hand, each answer read
+// off them: the lead-in's frames (a monitor that has just started stops 0.35 m out) are left out;
+// a `resuming` stop is clear; a held verdict is the last fresh one's; `no data` says nothing of
+// distance but is blind at contact.
+TEST(DitherRunCount, LeavesOutTheLeadInAndCountsHeldAndResumingFramesAsTheirVerdictsSay) {
+  constexpr double kIn = kDitherLeadIn_s;
+  DitherRunCount c;
+  c.add(dither_event(0.0, Verdict::Stop, VerdictReason::HeldAfterRejection, false), 0.36);  // not yet seeing
+  c.add(dither_event(0.1, Verdict::Stop, VerdictReason::CollisionPredicted), 0.35);          // the lead-in
+  c.add(dither_event(kIn - 0.01, Verdict::Stop, VerdictReason::CollisionPredicted), 0.35);
+  c.add(dither_event(kIn, Verdict::Stop, VerdictReason::Resuming), 0.34);  // the hold after it: clear
+  c.add(dither_event(kIn + 0.1, Verdict::Clear, VerdictReason::NoCollision), 0.30);
+  c.add(dither_event(kIn + 0.2, Verdict::Slow, VerdictReason::CollisionPredicted), 0.20);
+  c.add(dither_event(kIn + 0.3, Verdict::Clear, VerdictReason::NoCollision), 0.15);
+  c.add(dither_event(kIn + 0.4, Verdict::Stop, VerdictReason::CollisionPredicted), 0.12);
+  c.add(dither_event(kIn + 0.5, Verdict::Stop, VerdictReason::HeldAfterRejection, false), 0.11);  // held: a stop
+  c.add(dither_event(kIn + 0.6, Verdict::Stop, VerdictReason::Resuming), 0.10);  // clear
+  c.add(dither_event(kIn + 0.7, Verdict::Stop, VerdictReason::CollisionPredicted), 0.05);
+  EXPECT_DOUBLE_EQ(c.flicker_start_m(), 0.20);
+  EXPECT_DOUBLE_EQ(c.solid_m(), 0.10);
+  EXPECT_FALSE(c.blind_at_contact());
+  c.add(dither_event(kIn + 0.8, Verdict::Stop, VerdictReason::NoData, false), 0.03);
+  c.add(dither_event(kIn + 0.9, Verdict::Stop, VerdictReason::HeldAfterRejection, false), 0.01);  // blind too
+  c.add(dither_event(kIn + 1.0, Verdict::Clear, VerdictReason::NoCollision), -0.01);            // contact: over
+  EXPECT_DOUBLE_EQ(c.flicker_start_m(), 0.20);
+  EXPECT_DOUBLE_EQ(c.solid_m(), 0.10);
+  EXPECT_TRUE(c.blind_at_contact());
+  DitherRunCount never;
+  never.add(dither_event(kIn + 0.1, Verdict::Clear, VerdictReason::NoCollision), 0.2);
+  EXPECT_EQ(never.flicker_start_m(), 0.0);
+  EXPECT_EQ(never.solid_m(), 0.0);
+}
+
 TEST(DitherApproach, AnApproachFromFartherOutStartsFartherOut) {
   const Scenario base = load_scenario(kRepository / "scenarios" / "fig7-still-robot-touched.yaml");
   const Recording standing = read_bvh(kRepository / "data" / "mocap" / "cmu" / "79_13.bvh");

@@ -187,6 +187,30 @@ struct DitherResult {
   std::size_t blind_at_contact = 0;     ///< runs whose last verdict before contact was a "no data" stop
 };
 
+/// One dither run's events as the test counts them (dither_test feeds it every frame event with
+/// the ground truth's surface distance at its time; negative: contact). From the monitor's first
+/// accepted frame on, a frame at or after kDitherLeadIn_s (the person standing at the start, seen:
+/// the monitor's start, not its dither) and before contact is a sample: non-clear or not, at its
+/// distance — a held verdict (a rejected frame) is what the last fresh one said, a `resuming` one
+/// (the hysteresis, no contact predicted) is clear, and `no data` frames say nothing of distance.
+class DitherRunCount {
+ public:
+  void add(const MonitorEvent& event, double distance_m);
+  /// The farthest non-clear sample (0: none).
+  [[nodiscard]] double flicker_start_m() const noexcept;
+  /// Below this every sample is non-clear: the nearest clear sample below the flicker start, or
+  /// the flicker start (0 when there is none).
+  [[nodiscard]] double solid_m() const noexcept;
+  /// The last verdict before contact was a `no data` stop (or held after one).
+  [[nodiscard]] bool blind_at_contact() const noexcept { return last_before_contact_ == VerdictReason::NoData; }
+
+ private:
+  std::vector<std::pair<double, bool>> seen_;  // (true distance, not clear)
+  bool seeing_ = false;
+  VerdictReason last_before_contact_ = VerdictReason::NoCollision;
+  VerdictReason fresh_ = VerdictReason::NoData;
+};
+
 /// The dither test of one variant.
 struct DitherRun {
   DitherVariant variant;
