@@ -17,6 +17,7 @@ add_library(sweepwatch_core
   sweep/swept_volume.cpp
   sweep/curve_set.cpp
   sweep/sweep.cpp
+  sweep/ball_sweep.cpp
   io/recording.cpp
   io/hierarchy_motion.cpp
   io/json_reader.cpp
@@ -47,6 +48,7 @@ add_library(sweepwatch_core
   prediction/constant_velocity_predictor.cpp
   prediction/joint_estimator.cpp
   prediction/uncertainty_margin.cpp
+  prediction/unplaced_reach.cpp
   monitor/monitor.cpp
   monitor/people_monitor.cpp
   monitor/reaction.cpp

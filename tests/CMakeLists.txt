@@ -58,6 +58,7 @@ sweepwatch_test(test_robot
 sweepwatch_test(test_prediction
   prediction/constant_velocity_predictor_test.cpp
   prediction/hidden_joint_carry_test.cpp
+  prediction/unplaced_reach_test.cpp
   prediction/joint_estimator_test.cpp
   prediction/joint_estimator_reference_test.cpp
   prediction/joint_estimator_imm_test.cpp)
@@ -132,6 +133,7 @@ sweepwatch_test(test_sweep
   sweep/sweep_test.cpp
   sweep/check_driven_sweep_test.cpp
   sweep/solid_sweep_test.cpp
+  sweep/ball_sweep_test.cpp
   collision/collision_check_test.cpp)
 
 if(SWEEPWATCH_BUILD_VIEWER)

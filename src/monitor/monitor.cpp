@@ -7,6 +7,7 @@
 
 #include "sweepwatch/human/boundary_curves.hpp"
 #include "sweepwatch/monitor/setting_ranges.hpp"
+#include "sweepwatch/sweep/ball_sweep.hpp"
 
 namespace sweepwatch {
 namespace {
@@ -98,6 +99,7 @@ void Monitor::begin_event(double time, bool has_frame) noexcept {
   event_.estimated = false;
   event_.estimator_update = FrameUpdate{};
   event_.uncertainty = PartMargins{};
+  event_.reach = UnplacedReach{};
   event_.continuity = ContinuityResult{};
   event_.time_to_contact_s = std::numeric_limits<double>::infinity();
   event_.demand = ReactionDemand{};
@@ -327,7 +329,9 @@ void Monitor::name_contact_as_full_sweep(const ScheduleReach& reach) noexcept {
   // (docs/DESIGN.md 6.3, "Earliest contact first").
   if (!settings_.closed_loop) label_probe_.cut_at_earliest_contact(event_.collision.time);
   const ReachesVoxel reaches(voxel, settings_.grid_spacing_m);
-  if (sweep_window(*window_from_, window_t0_, *window_to_, window_t1_, settings_.sweep, label_probe_, &reaches) != SweepStatus::Ok) return;
+  if (sweep_window(*window_from_, window_t0_, *window_to_, window_t1_, settings_.sweep, label_probe_, &reaches) != SweepStatus::Ok ||
+      sweep_balls(window_balls_, window_t0_, window_t1_, settings_.sweep, label_probe_, &reaches) != SweepStatus::Ok)
+    return;
   if (settings_.closed_loop) label_probe_.retime([&reach](double& b, double& e) { reach.to_schedule_time(b, e); });
   const bool on_wall_clock = settings_.closed_loop && settings_.collision.safety_margin_m <= 0.0;  // contact_on_wall_clock's exact path
   if (on_wall_clock) {
@@ -344,7 +348,8 @@ void Monitor::name_contact_as_full_sweep(const ScheduleReach& reach) noexcept {
 SweepStatus Monitor::full_human_sweep(SweptVolume& out) const noexcept {
   out.clear();
   if (window_from_ == nullptr) return SweepStatus::Ok;
-  return sweep_window(*window_from_, window_t0_, *window_to_, window_t1_, settings_.sweep, out);
+  const SweepStatus s = sweep_window(*window_from_, window_t0_, *window_to_, window_t1_, settings_.sweep, out);
+  return s != SweepStatus::Ok ? s : sweep_balls(window_balls_, window_t0_, window_t1_, settings_.sweep, out);
 }
 
 const MonitorEvent& Monitor::tick(double now) noexcept {
@@ -465,6 +470,10 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
     from = &current_;
     to = &predicted_;
   }
+  // A limb nothing placed sweeps its reach from the window's first pose to its last.
+  event_.reach = unplaced_reach(event_.repaired, settings_.profile, settings_.unplaced_reach);
+  window_balls_ = reach_balls(event_.reach, from == &previous_ ? previous_frame_ : event_.repaired,
+                              to == &predicted_ ? predicted_frame_ : event_.repaired);
   {
     const CurveSet* sets[2] = {from, to};
     Eigen::Vector3i lo, hi;
@@ -481,6 +490,7 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   // kept stays already show (docs/DESIGN.md 6.3, "Earliest contact first").
   if (near_robot == &checker_) human_.cut_at_earliest_contact();
   if (status == SweepStatus::Ok) status = sweep_window(*from, t0, *to, t1, settings_.sweep, human_, near_robot);
+  if (status == SweepStatus::Ok) status = sweep_balls(window_balls_, t0, t1, settings_.sweep, human_, near_robot);
   event_.window_begin_s = t0;
   event_.window_end_s = t1;
   event_.timing.sweep_ms = ms_since(t_sweep);
@@ -493,6 +503,7 @@ const MonitorEvent& Monitor::process(const SkeletonFrame& frame) noexcept {
   window_t1_ = t1;
   have_previous_ = true;
   previous_time_ = t;
+  previous_frame_ = event_.repaired;
   if (status != SweepStatus::Ok) {
     stop_because_sweep_failed();
     event_.timing.total_ms = ms_since(start);

@@ -89,6 +89,12 @@ std::string format_event(const MonitorEvent& e, std::int32_t person) {
       if (e.repaired[joint].repaired())
         repaired.push_back(std::string(joint_name(joint)) + "->" + std::string(joint_name(e.repaired[joint].mapped_to)));
     j["repaired"] = std::move(repaired);
+    if (e.reach.joints != 0) {  // monitor.unplaced_reach: the joints swept with their reach
+      nlohmann::ordered_json reach = nlohmann::ordered_json::array();
+      for (Joint joint : kAllJoints)
+        if ((e.reach.joints >> index(joint) & 1U) != 0) reach.push_back(joint_name(joint));
+      j["reach"] = std::move(reach);
+    }
     j["window"] = {e.window_begin_s, e.window_end_s};
   }
   if (e.reason == VerdictReason::CollisionPredicted && e.collision.collision) {

@@ -256,6 +256,8 @@ void read_monitor_section(const Yaml& y, const YAML::Node& root, MonitorSettings
     if (mon["interior"]) m.sweep.interior = y.as<bool>(mon["interior"], "monitor.interior", "true or false");
     if (mon["profile"]) m.profile = load_body_profile(y.relative_path(mon["profile"], "monitor.profile"));
     if (mon["plausibility"]) m.plausibility = read_plausibility_rule(y, mon["plausibility"], "monitor.plausibility");
+    if (mon["unplaced_reach"])
+      m.unplaced_reach = read_name<ReachRule>(y, mon["unplaced_reach"], "monitor.unplaced_reach", reach_rule_from_name, "off, arms or limbs");
   }
 }
 

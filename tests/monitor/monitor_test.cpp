@@ -13,6 +13,7 @@
 #include "sweepwatch/scenario/replay.hpp"
 #include "sweepwatch/scenario/scenario.hpp"
 #include "sweepwatch/sim/ground_truth.hpp"
+#include "sweepwatch/skeleton/torso_frame.hpp"
 #include "test_support.hpp"
 #include "sequenced_draws.hpp"
 
@@ -692,6 +693,53 @@ TEST(GroundTruth, ContactOfAStillRobotAndAWalkerStartsWhenTheCapsulesMeet) {
   EXPECT_LT(gt.first_contact(), mid.timestamp);
   EXPECT_LT(gt.min_distance_m, 0.0);
   EXPECT_THROW(ground_truth(walk, ur, {still}, 0, 1, 0.005), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sweepwatch
+
+namespace sweepwatch {
+namespace {
+
+// A still person whose right wrist no camera shows, beside a small still obstacle (a 2-voxel cube
+// standing for a link) straight ahead of the elbow out of the chest: 0.30 m away (within forearm +
+// hand, 0.38 m, of the elbow) it is a contact of the right hand the arm's curves alone cannot
+// meet; 0.45 m away (beyond the reach, its lattice's voxel diagonal and the voxel) it is none.
+TEST(Monitor, AHiddenHandIsWhereverItsReachAroundTheElbowTakesIt) {
+  SkeletonFrame f = walk_frame(0, 1.0);
+  f.clear(Joint::RWrist);
+  const Eigen::Vector3d elbow = f[Joint::RElbow].position;
+  const Eigen::Vector3d forward = torso_frame(f[Joint::Neck].position, f[Joint::RHip].position, f[Joint::LHip].position).u_z();
+  for (const double away : {0.30, 0.45}) {
+    SweptVolume robot(0.01);
+    VoxelKey key = 0;
+    ASSERT_TRUE(voxel_of(elbow + away * forward, 0.01, key));
+    const Eigen::Vector3i v = unpack_voxel(key);
+    for (int dz = 0; dz < 2; ++dz)
+      for (int dy = 0; dy < 2; ++dy) robot.add_row(v + Eigen::Vector3i(0, dy, dz), 2, OccupancyInterval{0.0, 100.0, 0});
+    for (const ReachRule rule : {ReachRule::Off, ReachRule::Arms}) {
+      MonitorSettings s = without_hysteresis();
+      s.unplaced_reach = rule;
+      Monitor m(s, robot);
+      (void)m.process(f);
+      SkeletonFrame again = f;
+      again.timestamp = 1.033;
+      const MonitorEvent& e = m.process(again);
+      ASSERT_TRUE(e.frame_accepted);
+      const bool reached = rule == ReachRule::Arms && away < 0.38;
+      EXPECT_EQ(e.collision.collision, reached) << away << " m, " << to_string(rule);
+      EXPECT_EQ(e.reach.joints, rule == ReachRule::Arms ? 1U << index(Joint::RWrist) : 0U);
+      if (reached) {
+        EXPECT_EQ(label_body_part(e.collision.human_label), BodyPart::RHand);
+        EXPECT_NEAR(e.collision.time, 1.033, 1e-9);  // the hand may be there now
+        EXPECT_EQ(e.verdict, Verdict::Stop);
+        // The check-driven sweep's answer is the full sweep's: the ball is in the whole sweep too.
+        SweptVolume full(0.01);
+        ASSERT_EQ(m.full_human_sweep(full), SweepStatus::Ok);
+        EXPECT_NE(full.first(key), SweptVolume::kNone);
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "sweepwatch/prediction/joint_estimator.hpp"
 #include "sweepwatch/prediction/prediction_settings.hpp"
 #include "sweepwatch/prediction/uncertainty_margin.hpp"
+#include "sweepwatch/prediction/unplaced_reach.hpp"
 #include "sweepwatch/robot/robot_state.hpp"
 #include "sweepwatch/robot/schedule_clock.hpp"
 #include "sweepwatch/skeleton/body_continuity.hpp"
@@ -99,6 +100,10 @@ struct MonitorSettings {
   /// (SpeedGovernor::ceiling: a slowed or held robot speeds up no sooner than a verdict may let
   /// it). False (a measured robot, `watch`): it may be told anything.
   bool robot_obeys_verdicts = false;
+  /// A limb §3.4 repaired onto an ancestor because nothing supplied its end joint (no camera,
+  /// carry or estimate) is swept with its reach: the ball its hidden hand (foot) may be in around
+  /// the joint it was repaired onto (prediction/unplaced_reach.hpp; docs/DESIGN.md 6.6).
+  ReachRule unplaced_reach = ReachRule::Arms;
 };
 
 /// Milliseconds spent per submodule on one frame (the columns of Table II).
@@ -132,6 +137,8 @@ struct MonitorEvent {
   PartMargins uncertainty{};
   ContinuityResult continuity{};  ///< this frame's trunk against the last accepted frame's
   SkeletonFrame repaired{};      ///< the frame after repair (joints mapped as recorded)
+  /// An accepted frame's limbs given their reach (MonitorSettings::unplaced_reach).
+  UnplacedReach reach{};
   /// Valid when reason == CollisionPredicted; its colliding_voxels is 0: open loop the sweep adds
   /// no stay after the earliest contact (docs/DESIGN.md 6.3, "Earliest contact first"), so how
   /// many voxels collide is not known, and no event says it in any mode.
@@ -286,6 +293,8 @@ class Monitor {
   const CurveSet* window_to_ = nullptr;
   double window_t0_ = 0.0;
   double window_t1_ = 0.0;
+  ReachBalls window_balls_{};    // the window's reach balls (unplaced_reach.hpp), swept with its curves
+  SkeletonFrame previous_frame_{};  // the last accepted repaired frame (the window's first pose without a prediction)
   // One voxel of the full sweep, replayed to name the contact's body part exactly (monitor.cpp).
   SweptVolume label_probe_;
   CurveSet previous_;
