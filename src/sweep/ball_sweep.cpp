@@ -32,17 +32,20 @@ SweepStatus sweep_ball(const ReachBall& b, double t0, double t1, const SweepOpti
         const int k1 = std::min(m, k0 + block - 1);
         const Eigen::Vector3d n(nearest(i0, i1), nearest(j0, j1), nearest(k0, k1));
         if ((step * n).squaredNorm() > rho2) continue;  // no lattice point of the block is in the ball
-        if (filter != nullptr) {
-          const Eigen::Vector3d lo = lo_c + step * Eigen::Vector3d(i0, j0, k0);
-          const Eigen::Vector3d hi = hi_c + step * Eigen::Vector3d(i1, j1, k1);
-          if (!filter->keep({lo, hi, t0, t1})) continue;
+        PathSpans spans;
+        if (filter != nullptr) {  // the block's lattice points lie in its box around the centre
+          const Eigen::Vector3d lo = step * Eigen::Vector3d(i0, j0, k0);
+          const Eigen::Vector3d hi = step * Eigen::Vector3d(i1, j1, k1);
+          spans = block_spans(*filter, {b.c0 + lo, b.c0 + hi, b.c0 + lo, b.c0 + hi}, {b.c1 + lo, b.c1 + hi, b.c1 + lo, b.c1 + hi}, t0, t1,
+                              std::max(step, (hi - lo).maxCoeff()), out.contact_bound());
+          if (spans.kept == 0) continue;
         }
         for (int i = i0; i <= i1; ++i)
           for (int j = j0; j <= j1; ++j)
             for (int k = k0; k <= k1; ++k) {
               const Eigen::Vector3d u = step * Eigen::Vector3d(i, j, k);
               if (u.squaredNorm() > rho2) continue;
-              out.add_path(b.c0 + u, b.c1 + u, t0, t1, b.label, options.max_stretch_s, PathSpans{}, stays);
+              out.add_path(b.c0 + u, b.c1 + u, t0, t1, b.label, options.max_stretch_s, spans, stays);
             }
       }
     }

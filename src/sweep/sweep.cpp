@@ -19,8 +19,9 @@ SpaceTimeBox box_of(std::initializer_list<Eigen::Vector3d> points, double t_begi
   return box;
 }
 
-// A block of a primitive's material points, at the first pose (corners0) and the last (corners1):
-// a block of a bilinear or multilinear map lies in the hull of its corners at every v, and at v
+}  // namespace
+
+// A block of a bilinear or multilinear map lies in the hull of its corners at every v, and at v
 // between v_a and v_b in the hull of its corners at both. The window is cut into spans over which
 // no corner moves more than `reach` (the tile's own size), each judged by its own box: the spans
 // kept (PathSpans), none when the filter refuses every one. The spans that begin after `cut` (the
@@ -48,6 +49,9 @@ PathSpans block_spans(const SweepFilter& f, const std::array<Eigen::Vector3d, 4>
   }
   return spans;
 }
+
+namespace {
+
 
 // Traces the points [is0, is1) of a patch if the filter keeps them, splitting them while there are
 // more than `tile`.

@@ -102,8 +102,9 @@ struct MonitorSettings {
   bool robot_obeys_verdicts = false;
   /// A limb §3.4 repaired onto an ancestor because nothing supplied its end joint (no camera,
   /// carry or estimate) is swept with its reach: the ball its hidden hand (foot) may be in around
-  /// the joint it was repaired onto (prediction/unplaced_reach.hpp; docs/DESIGN.md 6.6).
-  ReachRule unplaced_reach = ReachRule::Arms;
+  /// the joint it was repaired onto (prediction/unplaced_reach.hpp; docs/DESIGN.md 6.6). Opt-in:
+  /// measured, it stops clear runs (EVALUATION.md, "Closed loop", session 14).
+  ReachRule unplaced_reach = ReachRule::Off;
 };
 
 /// Milliseconds spent per submodule on one frame (the columns of Table II).

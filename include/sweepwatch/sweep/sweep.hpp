@@ -11,6 +11,7 @@
 /// surface S(s, v) = (1−v)·c0(s) + v·c1(s), occupied at t(v) = t0 + v·(t1 − t0).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -140,6 +141,14 @@ struct WedgeGrid {
     }
   }
 };
+
+/// The spans of a window [t0, t1] over which a filter keeps a block of a primitive's material
+/// points, given at the first pose (corners0) and the last (corners1), every point of the block
+/// in the box of its corners at each instant: the window cut into spans over which no corner
+/// moves more than `reach` (the block's own size), each judged by its box (docs/DESIGN.md 6.3);
+/// those beginning after `cut` (SweptVolume::contact_bound()) judged together.
+[[nodiscard]] PathSpans block_spans(const SweepFilter& f, const std::array<Eigen::Vector3d, 4>& corners0,
+                                    const std::array<Eigen::Vector3d, 4>& corners1, double t0, double t1, double reach, double cut) noexcept;
 
 /// The grid of the wedge (c0, a0, b0) → (c1, a1, b1); false when it is absurdly large or its
 /// material points × (travel / spacing + 2) exceed `max_samples`.
