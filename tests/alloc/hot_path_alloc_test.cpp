@@ -156,6 +156,54 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
   EXPECT_GT(per_joint_closed_loop_collisions, 0U);
 }
 
+// The reach of an unplaced limb (monitor.unplaced_reach): the right wrist never seen, the left
+// elbow and wrist hidden every third frame, the walker beside the moving arm.
+TEST(HotPath, MonitorProcessWithTheReachOfUnplacedLimbsAllocatesNothingInSteadyState) {
+  const test::SweptMovement1 swept(0.01);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  const Recording& walk = test::cmu_walk();
+  for (const bool closed_loop : {false, true}) {
+    MonitorSettings settings;
+    settings.unplaced_reach = ReachRule::Limbs;
+    settings.closed_loop = closed_loop;
+    settings.robot_obeys_verdicts = closed_loop;
+    const RobotModel model = ur5();
+    const TaskSchedule schedule{swept.task};
+    Monitor monitor(settings, swept.robot, &model);
+    double t = swept.task.trajectory.start();
+    ScheduleClock clock(robot_clock_limits(settings.reaction), t, t, 0.0);
+    std::size_t k = 0, reached = 0, collisions = 0;
+    auto run = [&](std::size_t cycles) {
+      for (const std::size_t end = k + cycles; k < end; ++k) {
+        const std::size_t period = 2 * (walk.frames.size() / 4) - 2;
+        const std::size_t i = k % period;
+        SkeletonFrame f = walk.frames[4 * (i < period / 2 + 1 ? i : period - i)];
+        f.transform(Eigen::Isometry3d(Eigen::Translation3d(0.3, -0.5, 0.0)));
+        f.clear(Joint::RWrist);
+        if (k % 3 == 0) {
+          f.clear(Joint::LWrist);
+          f.clear(Joint::LElbow);
+          f.clear(Joint::RAnkle);
+        }
+        t += 0.1;
+        f.timestamp = t;
+        clock.advance_to(t, monitor.last_event().speed_scale);
+        monitor.observe_robot(closed_loop ? following_robot_state(schedule, t, clock.schedule_time(), clock.speed_scale())
+                                          : planned_robot_state(schedule, t));
+        const MonitorEvent& e = monitor.process(f);
+        reached += e.reach.joints != 0 ? 1 : 0;
+        collisions += e.reason == VerdictReason::CollisionPredicted ? 1 : 0;
+      }
+    };
+    run(160);
+    const std::size_t before = test::allocation_count();
+    run(160);
+    EXPECT_EQ(test::allocation_count() - before, 0U) << (closed_loop ? "closed loop" : "open loop");
+    EXPECT_GT(reached, 100U);
+    EXPECT_GT(collisions, 0U) << (closed_loop ? "closed loop" : "open loop");
+  }
+}
+
 // The live monitor per message (issue 14): decoded frames and joint states of the bundled cell's
 // scenario, with a late, a repeated and an unknown-camera frame and a heartbeat among them.
 TEST(HotPath, CellWatchAllocatesNothingPerMessageInSteadyState) {
