@@ -26,6 +26,15 @@
 namespace sweepwatch {
 namespace {
 
+// Cycle k of the walk played forth and back (every 4th frame), beside the arm of SweptMovement1.
+SkeletonFrame walk_beside_the_arm(const Recording& walk, std::size_t k) {
+  const std::size_t period = 2 * (walk.frames.size() / 4) - 2;
+  const std::size_t i = k % period;
+  SkeletonFrame f = walk.frames[4 * (i < period / 2 + 1 ? i : period - i)];
+  f.transform(Eigen::Isometry3d(Eigen::Translation3d(0.3, -0.5, 0.0)));
+  return f;
+}
+
 TEST(HotPath, NoAllocationPerFrameInSteadyState) {
   const double h = 0.01;
   const BodyProfile profile = default_adult_profile();
@@ -111,10 +120,7 @@ TEST(HotPath, MonitorProcessAllocatesNothingInSteadyState) {
       std::size_t k = 0;  // one continuous motion across both runs
       auto run = [&](std::size_t cycles) {
         for (const std::size_t end = k + cycles; k < end; ++k) {
-          const std::size_t period = 2 * (walk.frames.size() / 4) - 2;
-          const std::size_t i = k % period;
-          SkeletonFrame f = walk.frames[4 * (i < period / 2 + 1 ? i : period - i)];
-          f.transform(Eigen::Isometry3d(Eigen::Translation3d(0.3, -0.5, 0.0)));
+          SkeletonFrame f = walk_beside_the_arm(walk, k);
           if (k % 7 == 0) f.clear(Joint::LElbow);
           if (k % 11 == 0) f.observe(Joint::RWrist, f[Joint::RWrist].position + Eigen::Vector3d(0, 0, 2.0));  // rejected, or dropped
           t += 0.1;  // 10 Hz: the run covers 32 s of the robot's task
@@ -175,10 +181,7 @@ TEST(HotPath, MonitorProcessWithTheReachOfUnplacedLimbsAllocatesNothingInSteadyS
     std::size_t k = 0, reached = 0, collisions = 0;
     auto run = [&](std::size_t cycles) {
       for (const std::size_t end = k + cycles; k < end; ++k) {
-        const std::size_t period = 2 * (walk.frames.size() / 4) - 2;
-        const std::size_t i = k % period;
-        SkeletonFrame f = walk.frames[4 * (i < period / 2 + 1 ? i : period - i)];
-        f.transform(Eigen::Isometry3d(Eigen::Translation3d(0.3, -0.5, 0.0)));
+        SkeletonFrame f = walk_beside_the_arm(walk, k);
         f.clear(Joint::RWrist);
         if (k % 3 == 0) {
           f.clear(Joint::LWrist);

@@ -10,23 +10,19 @@ namespace {
 
 // Every joint observed, arms hanging, legs straight (metres, any frame).
 SkeletonFrame standing() {
+  struct Place {
+    Joint joint;
+    double x, y, z;
+  };
+  static constexpr Place kPlaces[] = {
+      {Joint::Nose, 0.0, 0.1, 1.7},      {Joint::Neck, 0.0, 0.0, 1.5},      {Joint::RShoulder, -0.18, 0.0, 1.5},
+      {Joint::LShoulder, 0.18, 0.0, 1.5}, {Joint::RElbow, -0.2, 0.0, 1.21},  {Joint::LElbow, 0.2, 0.0, 1.21},
+      {Joint::RWrist, -0.2, 0.0, 0.96},  {Joint::LWrist, 0.2, 0.0, 0.96},   {Joint::RHip, -0.1, 0.0, 1.04},
+      {Joint::LHip, 0.1, 0.0, 1.04},     {Joint::RKnee, -0.1, 0.0, 0.62},   {Joint::LKnee, 0.1, 0.0, 0.62},
+      {Joint::RAnkle, -0.1, 0.0, 0.21},  {Joint::LAnkle, 0.1, 0.0, 0.21},   {Joint::REye, 0.0, 0.1, 1.72},
+      {Joint::LEye, 0.0, 0.1, 1.72},     {Joint::REar, 0.0, 0.1, 1.72},     {Joint::LEar, 0.0, 0.1, 1.72}};
   SkeletonFrame f;
-  const auto at = [&](Joint j, double x, double y, double z) { f.observe(j, Eigen::Vector3d(x, y, z)); };
-  at(Joint::Nose, 0.0, 0.1, 1.7);
-  at(Joint::Neck, 0.0, 0.0, 1.5);
-  at(Joint::RShoulder, -0.18, 0.0, 1.5);
-  at(Joint::LShoulder, 0.18, 0.0, 1.5);
-  at(Joint::RElbow, -0.2, 0.0, 1.21);
-  at(Joint::LElbow, 0.2, 0.0, 1.21);
-  at(Joint::RWrist, -0.2, 0.0, 0.96);
-  at(Joint::LWrist, 0.2, 0.0, 0.96);
-  at(Joint::RHip, -0.1, 0.0, 1.04);
-  at(Joint::LHip, 0.1, 0.0, 1.04);
-  at(Joint::RKnee, -0.1, 0.0, 0.62);
-  at(Joint::LKnee, 0.1, 0.0, 0.62);
-  at(Joint::RAnkle, -0.1, 0.0, 0.21);
-  at(Joint::LAnkle, 0.1, 0.0, 0.21);
-  for (Joint j : {Joint::REye, Joint::LEye, Joint::REar, Joint::LEar}) at(j, 0.0, 0.1, 1.72);
+  for (const Place& p : kPlaces) f.observe(p.joint, Eigen::Vector3d(p.x, p.y, p.z));
   return f;
 }
 
