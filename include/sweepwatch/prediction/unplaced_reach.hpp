@@ -25,6 +25,7 @@
 
 #include "sweepwatch/skeleton/body_profile.hpp"
 #include "sweepwatch/skeleton/skeleton_frame.hpp"
+#include "sweepwatch/sweep/ball_sweep.hpp"
 
 namespace sweepwatch {
 
@@ -56,21 +57,8 @@ struct UnplacedReach {
 /// `rule`, with their radii from `profile`. Allocation-free.
 [[nodiscard]] UnplacedReach unplaced_reach(const SkeletonFrame& repaired, const BodyProfile& profile, ReachRule rule) noexcept;
 
-/// A reach ball of one window: centred on c0 at the window's start, moving on a straight line to
-/// c1 at its end; `label` is what the sweep's voxels carry (the limb's hand or foot).
-struct ReachBall {
-  Eigen::Vector3d c0 = Eigen::Vector3d::Zero();
-  Eigen::Vector3d c1 = Eigen::Vector3d::Zero();
-  double radius_m = 0.0;
-  std::uint32_t label = 0;
-};
-
-/// The window's balls: each limb's anchor where `from` has it (the window's first pose) and where
-/// `to` has it (its last pose, the prediction). Allocation-free.
-struct ReachBalls {
-  std::array<ReachBall, 4> balls{};
-  std::uint8_t count = 0;
-};
+/// The window's balls (sweep/ball_sweep.hpp): each limb's anchor where `from` has it (the window's
+/// first pose) and where `to` has it (its last pose, the prediction). Allocation-free.
 [[nodiscard]] ReachBalls reach_balls(const UnplacedReach& reach, const SkeletonFrame& from, const SkeletonFrame& to) noexcept;
 
 /// "off", "arms", "limbs".

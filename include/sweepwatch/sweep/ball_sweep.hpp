@@ -9,10 +9,29 @@
 /// point then too (a cube of side h holds a point of any lattice of step < h, and that point lies
 /// within the voxel's diagonal of the ball), so every voxel the ball occupies holds that instant.
 
-#include "sweepwatch/prediction/unplaced_reach.hpp"
+#include <array>
+#include <cstdint>
+
+#include <Eigen/Core>
+
 #include "sweepwatch/sweep/sweep.hpp"
 
 namespace sweepwatch {
+
+/// A reach ball of one window: centred on c0 at the window's start, moving on a straight line to
+/// c1 at its end; `label` is what the sweep's voxels carry (the limb's hand or foot).
+struct ReachBall {
+  Eigen::Vector3d c0 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d c1 = Eigen::Vector3d::Zero();
+  double radius_m = 0.0;
+  std::uint32_t label = 0;
+};
+
+/// The balls of one window.
+struct ReachBalls {
+  std::array<ReachBall, 4> balls{};
+  std::uint8_t count = 0;
+};
 
 /// Sweeps the ball into `out`; with a `filter`, only blocks of lattice points (filter's
 /// tile_samples() a side) whose space-time box it keeps, and of their stays those its
