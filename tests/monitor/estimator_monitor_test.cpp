@@ -171,7 +171,9 @@ TEST(EstimatorMonitor, ARestartedWristStaysWhereItWasLastSeenInsteadOfFlyingOnIt
     a.clear(Joint::RWrist);  // camera 0 never sees it
     const MonitorEvent& ea = monitor.process(a);
     ASSERT_TRUE(ea.frame_accepted) << i;
-    if (i == 40) EXPECT_TRUE(ea.repaired[Joint::RWrist].observed());  // the estimate, still covered
+    if (i == 40) {
+      EXPECT_TRUE(ea.repaired[Joint::RWrist].observed());  // the estimate, still covered
+    }
     if (i >= 41) {
       EXPECT_EQ(ea.repaired[Joint::RWrist].status, JointStatus::Repaired) << i;  // carried
       EXPECT_LT((ea.repaired[Joint::RWrist].position - last_seen).norm(), 1e-9)
